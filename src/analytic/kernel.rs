@@ -1,0 +1,332 @@
+//! The numerical core of the closed forms: the characteristic roots of
+//! `m s² + c s + k = 0`, the two free-response basis functions, and divided differences
+//! of `z ↦ e^{zt}`, each evaluated in a form that stays accurate through ζ = 1, through
+//! ω = ω₀ and for heavy overdamping.
+//!
+//! # How the forms are chosen
+//!
+//! * Free response: `x = x₀ E + (v₀ + σ x₀) F` with `E = e^{−σt} C(t)`, `F = e^{−σt} S(t)`,
+//!   where `C = cosh γt` or `cos ω_d t` and `S = sinh(γt)/γ` or `sin(ω_d t)/ω_d` are
+//!   entire functions of `γ²t²` (series near 0), so the formula is continuous through
+//!   ζ = 1 with no snapping. For overdamped systems with `γt > 1` the exponentials would
+//!   overflow before they cancel, so the modal form `A_s e^{λ_s t} + A_f e^{λ_f t}` is used
+//!   there, with the slow root `λ_s = −ω₀²/(σ + γ)` (no cancellation).
+//! * Forced response from rest to `e^{iωt}`: `y(t) = f[iω, λ₁, λ₂] / m`, the second divided
+//!   difference of `f(z) = e^{zt}` at the forcing node and the two roots. It is evaluated
+//!   by a Taylor series when all nodes lie within `0.5/t` of each other and otherwise by
+//!   the recurrence over the two most separated nodes, each first difference written as
+//!   `t e^{bt} φ₁((a − b)t)` with `φ₁(z) = (e^z − 1)/z`. Coincident nodes (critical
+//!   damping, undamped resonance) are ordinary points of these formulas: the secular
+//!   `t sin(ω₀t)/(2mω₀)` falls out with no special case.
+
+use crate::Real;
+use crate::error::{Result, non_negative, positive};
+use crate::system::discriminant;
+use num_complex::Complex;
+
+/// Displacement, velocity and acceleration of one degree of freedom at one instant.
+///
+/// In the units of the system's coordinate: m, m/s and m/s² for a mass-spring-damper;
+/// C, A and A/s for a series RLC.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{analytic::Motion, MassSpringDamper, ScalarSystem};
+/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let m: Motion<f64> = s.free_response(1.0, 0.0)?.at(0.0)?;
+/// assert_eq!((m.x, m.v, m.a), (1.0, 0.0, -1.0));
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Motion<T> {
+    /// Displacement `x`.
+    pub x: T,
+    /// Velocity `v = x'`.
+    pub v: T,
+    /// Acceleration `a = x''`.
+    pub a: T,
+}
+
+impl<T: Real> Motion<T> {
+    pub(crate) fn zero() -> Self {
+        Self {
+            x: T::zero(),
+            v: T::zero(),
+            a: T::zero(),
+        }
+    }
+
+    pub(crate) fn scaled(self, s: T) -> Self {
+        Self {
+            x: self.x * s,
+            v: self.v * s,
+            a: self.a * s,
+        }
+    }
+
+    /// Typed error instead of a silent overflow or NaN.
+    pub(crate) fn checked(self) -> Result<Self> {
+        crate::error::representable("displacement", self.x)?;
+        crate::error::representable("velocity", self.v)?;
+        crate::error::representable("acceleration", self.a)?;
+        Ok(self)
+    }
+}
+
+/// Checks an evaluation time: finite and not negative.
+pub(crate) fn check_time<T: Real>(t: T) -> Result<T> {
+    non_negative("t", t)
+}
+
+/// The characteristic data of `m x'' + c x' + k x = 0`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Modes<T> {
+    pub m: T,
+    pub c: T,
+    pub k: T,
+    /// σ = c / 2m.
+    sigma: T,
+    /// ω₀² = k / m.
+    w0sq: T,
+    /// γ² = σ² − ω₀² (negative when underdamped), from the near-exact discriminant.
+    gamma2: T,
+    /// γ = √|γ²| (ω_d when underdamped).
+    gamma: T,
+    /// Roots: λ₁ = −σ + iγ, λ₂ = −σ − iγ (underdamped), or slow and fast real roots.
+    pub lam1: Complex<T>,
+    pub lam2: Complex<T>,
+}
+
+impl<T: Real> Modes<T> {
+    pub fn new(m: T, c: T, k: T) -> Result<Self> {
+        let m = positive("mass", m)?;
+        let c = non_negative("damping", c)?;
+        let k = non_negative("stiffness", k)?;
+        let two_m = T::lit(2.0) * m;
+        let sigma = c / two_m;
+        let w0sq = k / m;
+        let gamma2 = discriminant(m, c, k) / two_m / two_m;
+        let gamma = gamma2.abs().sqrt();
+        let (lam1, lam2) = if gamma2 > T::zero() {
+            let fast = sigma + gamma;
+            (
+                Complex::new(-w0sq / fast, T::zero()),
+                Complex::new(-fast, T::zero()),
+            )
+        } else {
+            (Complex::new(-sigma, gamma), Complex::new(-sigma, -gamma))
+        };
+        Ok(Self {
+            m,
+            c,
+            k,
+            sigma,
+            w0sq,
+            gamma2,
+            gamma,
+            lam1,
+            lam2,
+        })
+    }
+
+    /// Free response from `x(0) = x0`, `v(0) = v0` at time `t ≥ 0`, with the acceleration
+    /// from the analytic derivative.
+    pub fn free(&self, x0: T, v0: T, t: T) -> Motion<T> {
+        let y = self.gamma * t;
+        if self.gamma2 > T::zero() && y > T::one() {
+            // Modal form: two decaying exponentials, neither of which can overflow.
+            let (ls, lf) = (self.lam1.re, self.lam2.re);
+            let d = T::lit(2.0) * self.gamma; // λ_s − λ_f
+            let a_s = (v0 - lf * x0) / d;
+            let a_f = (ls * x0 - v0) / d;
+            let es = a_s * (ls * t).exp();
+            let ef = a_f * (lf * t).exp();
+            return Motion {
+                x: es + ef,
+                v: ls * es + lf * ef,
+                a: ls * ls * es + lf * lf * ef,
+            };
+        }
+        let (ch, sh) = cosh_sinhc(self.gamma2 > T::zero(), y);
+        let decay = (-self.sigma * t).exp();
+        let e = decay * ch;
+        let f = decay * t * sh;
+        let w = self.w0sq * x0 + self.sigma * v0;
+        Motion {
+            x: x0 * e + (v0 + self.sigma * x0) * f,
+            v: v0 * e - w * f,
+            a: -(self.sigma * v0 + w) * e + (v0 * self.gamma2 + self.sigma * w) * f,
+        }
+    }
+
+    /// The forced response from rest to the complex input `m·e^{iωt}`:
+    /// `(y, y', y'')` with `y = f[iω, λ₁, λ₂]`.
+    pub fn forced_unit(&self, omega: T, t: T) -> [Complex<T>; 3] {
+        let node = Complex::new(T::zero(), omega);
+        let y = divided_difference_2(node, self.lam1, self.lam2, t);
+        // Leibniz: (z g)[iω, λ₁, λ₂] = iω g[iω, λ₁, λ₂] + g[λ₁, λ₂], and g[λ₁, λ₂] for
+        // g = e^{zt}, z e^{zt} is the free response from (0, 1) and its derivative.
+        let basis = self.free(T::zero(), T::one(), t);
+        let dy = node * y + Complex::new(basis.x, T::zero());
+        let ddy = node * dy + Complex::new(basis.v, T::zero());
+        [y, dy, ddy]
+    }
+}
+
+/// `(cosh y, sinh(y)/y)` for `hyperbolic`, else `(cos y, sin(y)/y)`, `y ≥ 0`; a series near
+/// `y = 0`, so both are smooth functions of `±y²` through 0.
+fn cosh_sinhc<T: Real>(hyperbolic: bool, y: T) -> (T, T) {
+    if y < T::lit(0.03) {
+        let q = if hyperbolic { y * y } else { -(y * y) };
+        // Σ qⁿ/(2n)! and Σ qⁿ/(2n+1)!, truncated where qⁿ/(2n)! < 1e-22.
+        let ch = T::one()
+            + q * (T::lit(1.0 / 2.0)
+                + q * (T::lit(1.0 / 24.0) + q * (T::lit(1.0 / 720.0) + q * T::lit(1.0 / 40320.0))));
+        let sh = T::one()
+            + q * (T::lit(1.0 / 6.0)
+                + q * (T::lit(1.0 / 120.0)
+                    + q * (T::lit(1.0 / 5040.0) + q * T::lit(1.0 / 362_880.0))));
+        (ch, sh)
+    } else if hyperbolic {
+        (y.cosh(), y.sinh() / y)
+    } else {
+        (y.cos(), y.sin() / y)
+    }
+}
+
+#[inline]
+fn cabs<T: Real>(z: Complex<T>) -> T {
+    z.re.hypot(z.im)
+}
+
+#[inline]
+fn cexp<T: Real>(z: Complex<T>) -> Complex<T> {
+    let r = z.re.exp();
+    Complex::new(r * z.im.cos(), r * z.im.sin())
+}
+
+/// `e^z − 1`, accurate for small `|z|`.
+#[inline]
+fn cexpm1<T: Real>(z: Complex<T>) -> Complex<T> {
+    let half = (z.im * T::lit(0.5)).sin();
+    Complex::new(
+        z.re.exp_m1() * z.im.cos() - T::lit(2.0) * half * half,
+        z.re.exp() * z.im.sin(),
+    )
+}
+
+/// Smith's complex division, free of spurious overflow.
+#[inline]
+fn cdiv<T: Real>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
+    if b.re.abs() >= b.im.abs() {
+        let r = b.im / b.re;
+        let d = b.re + b.im * r;
+        Complex::new((a.re + a.im * r) / d, (a.im - a.re * r) / d)
+    } else {
+        let r = b.re / b.im;
+        let d = b.re * r + b.im;
+        Complex::new((a.re * r + a.im) / d, (a.im * r - a.re) / d)
+    }
+}
+
+/// `φ₁(z) = (e^z − 1)/z`, entire, with `φ₁(0) = 1`.
+#[inline]
+fn phi1<T: Real>(z: Complex<T>) -> Complex<T> {
+    if z.re.abs().max(z.im.abs()) < T::lit(1e-3) {
+        // Σ zⁿ/(n+1)!, truncated at |z|⁶/7! < 2e-22.
+        let one = Complex::new(T::one(), T::zero());
+        let c = |x: f64| Complex::new(T::lit(x), T::zero());
+        one + z * (c(1.0 / 2.0)
+            + z * (c(1.0 / 6.0) + z * (c(1.0 / 24.0) + z * (c(1.0 / 120.0) + z * c(1.0 / 720.0)))))
+    } else {
+        cdiv(cexpm1(z), z)
+    }
+}
+
+/// First divided difference `f[a, b] = (e^{at} − e^{bt})/(a − b)`, also for `a = b`
+/// (`t e^{at}`). The exponential is taken at the node with the larger real part, so
+/// nothing overflows when both real parts are ≤ 0.
+#[inline]
+fn divided_difference_1<T: Real>(a: Complex<T>, b: Complex<T>, t: T) -> Complex<T> {
+    let (hi, lo) = if a.re >= b.re { (a, b) } else { (b, a) };
+    cexp(hi * t) * phi1((lo - hi) * t) * t
+}
+
+/// Second divided difference `f[a, b, c]` of `f(z) = e^{zt}`, for any (possibly
+/// coincident) nodes with real parts ≤ 0.
+fn divided_difference_2<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
+    let dab = cabs(a - b);
+    let dac = cabs(a - c);
+    let dbc = cabs(b - c);
+    let spread = dab.max(dac).max(dbc);
+    if spread * t <= T::lit(0.5) {
+        // e^{at} t² Σ_j h_j(B, G)/(j+2)!, with B = (b−a)t, G = (c−a)t and h_j the complete
+        // homogeneous symmetric polynomial of degree j; |B|, |G| ≤ 0.5 so 18 terms reach
+        // 1e-21 relative.
+        let bb = (b - a) * t;
+        let gg = (c - a) * t;
+        let mut h = Complex::new(T::one(), T::zero());
+        let mut gpow = h;
+        let mut fact = T::lit(2.0);
+        let mut sum = h * (T::one() / fact);
+        for j in 1..18 {
+            gpow *= gg;
+            h = bb * h + gpow;
+            fact *= T::lit((j + 2) as f64);
+            sum += h * (T::one() / fact);
+        }
+        return cexp(a * t) * sum * (t * t);
+    }
+    // Recurrence over the most separated pair (p, q): f[r,p,q] = (f[r,p] − f[r,q])/(p − q).
+    let (r, p, q) = if dbc >= dab && dbc >= dac {
+        (a, b, c)
+    } else if dac >= dab {
+        (b, a, c)
+    } else {
+        (c, a, b)
+    };
+    cdiv(
+        divided_difference_1(r, p, t) - divided_difference_1(r, q, t),
+        p - q,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> Complex<f64> {
+        Complex::new(re, im)
+    }
+
+    #[test]
+    fn divided_differences_match_definitions() {
+        let t = 1.7;
+        let f = |z: Complex<f64>| cexp(z * t);
+        let (a, b, cc) = (c(0.0, 2.0), c(-0.3, 1.1), c(-0.3, -1.1));
+        let d1 = (f(a) - f(b)) / (a - b);
+        assert!(cabs(divided_difference_1(a, b, t) - d1) < 1e-15);
+        let d2 = ((f(a) - f(b)) / (a - b) - (f(a) - f(cc)) / (a - cc)) / (b - cc);
+        assert!(cabs(divided_difference_2(a, b, cc, t) - d2) < 1e-15);
+        // Confluent limits: f[a,a] = t e^{at}, f[a,a,a] = t² e^{at}/2.
+        assert!(cabs(divided_difference_1(b, b, t) - f(b) * t) < 1e-15);
+        assert!(cabs(divided_difference_2(b, b, b, t) - f(b) * (t * t / 2.0)) < 1e-15);
+        // The series and the recurrence agree where they meet.
+        let t = 0.5 / 2.2;
+        let s = divided_difference_2(a, b, cc, t * 0.999_999);
+        let r = divided_difference_2(a, b, cc, t * 1.000_001);
+        assert!(cabs(s - r) < 1e-6 * cabs(s));
+    }
+
+    #[test]
+    fn phi1_is_continuous_at_threshold() {
+        for &z in &[c(0.999e-3, 0.0), c(1.001e-3, 0.0), c(0.0, 1.001e-3), c(-0.7e-3, 0.999e-3)] {
+            let exact = (z.re.exp_m1(), 0.0);
+            let _ = exact;
+            let p = phi1(z);
+            let direct = cdiv(cexpm1(z), z);
+            assert!(cabs(p - direct) < 1e-15, "{z}");
+        }
+    }
+}

@@ -1,0 +1,62 @@
+//! Closed-form responses of a one-degree-of-freedom system `m x'' + c x' + k x = F(t)`:
+//! the oracle that every numerical method of the crate is checked against.
+//!
+//! | response | type | from |
+//! |---|---|---|
+//! | free, every regime | [`FreeResponse`] | [`ScalarSystem::free_response`] |
+//! | harmonic `F₀ cos(ωt + φ)`, total / transient / steady state | [`HarmonicResponse`] | [`ScalarSystem::harmonic_response`] |
+//! | step `F₀` from `t₀`, from rest | [`StepResponse`] | [`ScalarSystem::step_response`] |
+//! | impulse `I δ(t − t₀)`, from rest | [`ImpulseResponse`] | [`ScalarSystem::impulse_response`] |
+//!
+//! Each is built once (validating its input and precomputing the roots) and evaluated
+//! with `at(t)`, which returns a [`Motion`] (displacement, velocity and acceleration, the
+//! acceleration from the analytic second derivative) without allocating.
+//!
+//! # Accuracy
+//!
+//! The formulas are chosen to keep full f64 accuracy where the textbook ones lose it:
+//!
+//! * **through critical damping** (ζ = 1 ± 1e-9 and exactly 1): no branch on `ζ == 1`, no
+//!   snapping; the free response uses `cosh`/`sinh(x)/x` factors with a series at 0;
+//! * **through resonance** (ω → ω₀, also undamped): the forced response is a divided
+//!   difference of `e^{zt}`, so the secular `F₀ t sin(ω₀t)/(2mω₀)` is its ordinary value at
+//!   ω = ω₀;
+//! * **heavy overdamping** (ζ = 50, long t): no `e^{+…}` that overflows before it cancels,
+//!   and the slow root is computed as `−ω₀²/(σ + γ)`;
+//! * **small t**: the forced part is a Taylor series in `t`, so `x ≈ F₀t²/2m` keeps its
+//!   relative accuracy.
+//!
+//! They agree with independent 50-digit reference data within each row's strict
+//! tolerance (see `tests/reference.rs`).
+//!
+//! # Examples
+//!
+//! Pushing a swing exactly at its natural frequency: the amplitude grows linearly.
+//!
+//! ```
+//! use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+//!
+//! let swing = MassSpringDamper::new(1.0, 0.0, 4.0)?; // ω₀ = 2 rad/s, undamped
+//! let push = Harmonic::cosine(1.0, 2.0)?;
+//! let r = swing.harmonic_response(push, 0.0, 0.0)?;
+//! let t = 100.0;
+//! let secular = t * (2.0 * t).sin() / (2.0 * 2.0); // F₀ t sin(ω₀t)/(2mω₀)
+//! assert!((r.at(t)?.x - secular).abs() < 1e-12 * t);
+//! assert!(r.steady_amplitude().is_err()); // no periodic steady state exists
+//! # Ok::<(), vibration::VibrationError>(())
+//! ```
+
+mod free;
+mod harmonic;
+mod kernel;
+mod step;
+
+pub use free::FreeResponse;
+pub use harmonic::HarmonicResponse;
+pub use kernel::Motion;
+pub use step::{ImpulseResponse, StepResponse};
+
+pub(crate) use kernel::{Modes, check_time};
+
+#[cfg(doc)]
+use crate::ScalarSystem;

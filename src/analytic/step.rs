@@ -1,0 +1,204 @@
+use super::{Modes, Motion};
+use crate::error::{Result, finite};
+use crate::forcing::Step;
+use crate::{Real, ScalarSystem};
+
+/// The response from rest to a step `F(t) = F₀` for `t ≥ t₀` (0 before):
+///
+/// ```text
+/// x(t) = (F₀/k) [1 − e^{−στ}(C(τ) + σ S(τ))],   τ = t − t₀
+/// ```
+///
+/// (with `C`, `S` as in [`FreeResponse`](super::FreeResponse)), evaluated as
+/// `F₀ f[0, λ₁, λ₂](τ)/m`, so the small-τ behaviour `x ≈ F₀τ²/2m` keeps full relative
+/// accuracy and nothing cancels near ζ = 1 or overflows at ζ = 50. The velocity is exactly
+/// `F₀/m` times the unit impulse response. Units: `F₀` in N, `x` in m, `t` in s.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+///
+/// let s = MassSpringDamper::new(1.0, 2.0, 1.0)?; // critically damped
+/// let r = s.step_response(Step::constant(3.0)?)?;
+/// let t = 2.0_f64;
+/// let exact = 3.0 * (1.0 - (1.0 + t) * (-t).exp());
+/// assert!((r.at(t)?.x - exact).abs() < 1e-15);
+/// assert_eq!(r.static_deflection(), 3.0); // F₀/k
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepResponse<T> {
+    modes: Modes<T>,
+    step: Step<T>,
+}
+
+impl<T: Real> StepResponse<T> {
+    /// The step response of `system` to `step`, from rest.
+    ///
+    /// # Errors
+    ///
+    /// A parameter error for an invalid user [`ScalarSystem`] or a non-finite step.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{analytic::StepResponse, forcing::Step, MassSpringDamper};
+    /// let s = MassSpringDamper::new(1.0, 0.5, 2.0)?;
+    /// let r = StepResponse::new(&s, Step::new(1.0, 1.0)?)?;
+    /// assert_eq!(r.at(0.5)?.x, 0.0); // before the step
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, step: Step<T>) -> Result<Self> {
+        finite("amplitude", step.amplitude())?;
+        finite("start time", step.start())?;
+        Ok(Self {
+            modes: Modes::new(system.mass(), system.damping(), system.stiffness())?,
+            step,
+        })
+    }
+
+    /// The static deflection `F₀/k` the response settles to (infinite for `k = 0`).
+    ///
+    /// ```
+    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+    /// let r = MassSpringDamper::new(1.0, 0.5, 4.0)?.step_response(Step::constant(2.0)?)?;
+    /// assert_eq!(r.static_deflection(), 0.5);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn static_deflection(&self) -> T {
+        self.step.amplitude() / self.modes.k
+    }
+
+    /// Displacement, velocity and acceleration at time `t` (s); zero before the step.
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) for a bad `t`;
+    /// [`Overflow`](crate::VibrationError::Overflow) if not representable.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::new(2.0, 0.0, 8.0)?;
+    /// let r = s.step_response(Step::constant(1.0)?)?;
+    /// let m = r.at(1e-6)?;
+    /// assert!((m.x / (0.25e-12) - 1.0).abs() < 1e-10); // F₀t²/2m
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn at(&self, t: T) -> Result<Motion<T>> {
+        let t = finite("t", t)?;
+        if t < self.step.start() {
+            return Ok(Motion::zero());
+        }
+        let tau = t - self.step.start();
+        let [y, dy, ddy] = self.modes.forced_unit(T::zero(), tau);
+        let s = self.step.amplitude() / self.modes.m;
+        Motion {
+            x: y.re,
+            v: dy.re,
+            a: ddy.re,
+        }
+        .scaled(s)
+        .checked()
+    }
+}
+
+/// The response from rest to an impulse `I δ(t − t₀)` (I in N·s): the system leaves
+/// `t₀` with velocity `I/m` and moves freely,
+///
+/// ```text
+/// x(t) = (I/m) e^{−στ} S(τ),   τ = t − t₀ ≥ 0
+/// ```
+///
+/// zero before `t₀`. With `I = 1` this is the impulse response function `h(t)`.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{MassSpringDamper, ScalarSystem};
+/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let h = s.impulse_response(2.0, 0.0)?;
+/// assert!((h.at(1.0)?.x - 2.0 * 1.0_f64.sin()).abs() < 1e-15);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImpulseResponse<T> {
+    modes: Modes<T>,
+    impulse: T,
+    time: T,
+}
+
+impl<T: Real> ImpulseResponse<T> {
+    /// The response of `system` to an impulse `impulse` (N·s) applied at `time` (s).
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) for NaN or infinite input; a
+    /// parameter error for an invalid user [`ScalarSystem`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{analytic::ImpulseResponse, MassSpringDamper};
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// assert!(ImpulseResponse::new(&s, 1.0, f64::NAN).is_err());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, impulse: T, time: T) -> Result<Self> {
+        Ok(Self {
+            modes: Modes::new(system.mass(), system.damping(), system.stiffness())?,
+            impulse: finite("impulse", impulse)?,
+            time: finite("impulse time", time)?,
+        })
+    }
+
+    /// Displacement, velocity and acceleration at time `t` (s); zero before the impulse.
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) for a bad `t`;
+    /// [`Overflow`](crate::VibrationError::Overflow) if not representable.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::new(2.0, 0.0, 2.0)?;
+    /// let h = s.impulse_response(4.0, 1.0)?;
+    /// assert_eq!(h.at(0.5)?.x, 0.0);
+    /// assert_eq!(h.at(1.0)?.v, 2.0); // I/m
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn at(&self, t: T) -> Result<Motion<T>> {
+        let t = finite("t", t)?;
+        if t < self.time {
+            return Ok(Motion::zero());
+        }
+        self.modes
+            .free(T::zero(), self.impulse / self.modes.m, t - self.time)
+            .checked()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::MassSpringDamper;
+
+    #[test]
+    fn impulse_is_derivative_of_step() {
+        // h(t) = (1/F₀)·d/dt x_step(t); our step velocity is F₀/m·(impulse response·m).
+        for &c in &[0.0, 0.3, 2.0, 2.0 + 1e-9, 7.0] {
+            let s = MassSpringDamper::new(1.0, c, 1.0).unwrap();
+            let step = StepResponse::new(&s, Step::constant(1.0).unwrap()).unwrap();
+            let imp = ImpulseResponse::new(&s, 1.0, 0.0).unwrap();
+            for &t in &[0.0, 1e-3, 0.5, 3.0, 40.0] {
+                let (a, b) = (step.at(t).unwrap(), imp.at(t).unwrap());
+                assert!((a.v - b.x).abs() <= 1e-15 * b.x.abs().max(1e-300) + 1e-300, "c={c} t={t}");
+                assert!((a.a - b.v).abs() <= 1e-14 * b.v.abs().max(1e-12), "c={c} t={t}");
+            }
+        }
+    }
+}

@@ -1,0 +1,184 @@
+//! The crate's one error type.
+
+use thiserror::Error;
+
+/// Everything that can go wrong in `vibration`.
+///
+/// Every constructor and every function that takes user input returns
+/// [`Result<_, VibrationError>`](crate::Result); public functions never panic on bad
+/// input. Values are reported as `f64` whatever the scalar type.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{MassSpringDamper, VibrationError};
+///
+/// let err = MassSpringDamper::new(-1.0, 0.1, 4.0).unwrap_err();
+/// assert_eq!(err, VibrationError::NonPositive { name: "mass", value: -1.0 });
+/// assert!(err.to_string().contains("mass"));
+/// ```
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum VibrationError {
+    /// A parameter is NaN or infinite.
+    #[error("{name} must be finite, got {value}")]
+    NonFinite {
+        /// Which parameter.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// A parameter that must be strictly positive (mass, inductance, capacitance, …) is not.
+    #[error("{name} must be positive, got {value}")]
+    NonPositive {
+        /// Which parameter.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// A parameter that must be zero or positive (damping, stiffness, time, …) is negative.
+    #[error("{name} must not be negative, got {value}")]
+    Negative {
+        /// Which parameter.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// A matrix is not square.
+    #[error("{name} must be square, got {rows}×{cols}")]
+    NotSquare {
+        /// Which matrix.
+        name: &'static str,
+        /// Its number of rows.
+        rows: usize,
+        /// Its number of columns.
+        cols: usize,
+    },
+    /// Two matrices or vectors that must have the same size do not.
+    #[error("{name} must be {expected}×{expected}, got {rows}×{cols}")]
+    DimensionMismatch {
+        /// Which matrix or vector.
+        name: &'static str,
+        /// The required size.
+        expected: usize,
+        /// Its number of rows.
+        rows: usize,
+        /// Its number of columns.
+        cols: usize,
+    },
+    /// A system matrix is empty (zero degrees of freedom).
+    #[error("{name} must have at least one row")]
+    Empty {
+        /// Which matrix or table.
+        name: &'static str,
+    },
+    /// A matrix that must be symmetric is not (beyond rounding).
+    #[error("{name} must be symmetric: entry ({row}, {col}) differs from its transpose")]
+    NotSymmetric {
+        /// Which matrix.
+        name: &'static str,
+        /// Row of the first offending entry.
+        row: usize,
+        /// Column of the first offending entry.
+        col: usize,
+    },
+    /// A matrix that must be positive definite (the mass matrix) is not.
+    #[error("{name} must be positive definite")]
+    NotPositiveDefinite {
+        /// Which matrix.
+        name: &'static str,
+    },
+    /// A matrix that must be positive semidefinite (damping, stiffness) has a negative
+    /// eigenvalue beyond rounding.
+    #[error("{name} must be positive semidefinite, smallest eigenvalue is {min_eigenvalue}")]
+    NotPositiveSemidefinite {
+        /// Which matrix.
+        name: &'static str,
+        /// Its smallest eigenvalue.
+        min_eigenvalue: f64,
+    },
+    /// The sample times of a table are not strictly increasing.
+    #[error("sample times must be strictly increasing, but t[{index}] = {value} is not")]
+    UnsortedSamples {
+        /// Index of the first sample that is not after its predecessor.
+        index: usize,
+        /// Its time, in s.
+        value: f64,
+    },
+    /// Two sequences that must have the same length do not.
+    #[error("{name}: lengths differ ({left} vs {right})")]
+    LengthMismatch {
+        /// What was being built.
+        name: &'static str,
+        /// The first length.
+        left: usize,
+        /// The second length.
+        right: usize,
+    },
+    /// An undamped system driven exactly at its natural frequency has no periodic steady
+    /// state: the response grows linearly with time (use the total response instead).
+    #[error("undamped system driven at its natural frequency {omega} rad/s has no steady state")]
+    UndampedResonance {
+        /// The driving angular frequency, in rad/s.
+        omega: f64,
+    },
+    /// A result overflowed or became NaN although every input was valid (for example
+    /// parameters near `1e300`).
+    #[error("{quantity} is not representable (overflow) for these inputs")]
+    Overflow {
+        /// Which result.
+        quantity: &'static str,
+    },
+}
+
+/// `Result` with [`VibrationError`] as its error type.
+pub type Result<T, E = VibrationError> = core::result::Result<T, E>;
+
+use crate::Real;
+
+/// Checks that `value` is finite.
+pub(crate) fn finite<T: Real>(name: &'static str, value: T) -> Result<T> {
+    if value.finite() {
+        Ok(value)
+    } else {
+        Err(VibrationError::NonFinite {
+            name,
+            value: value.to_f64(),
+        })
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive<T: Real>(name: &'static str, value: T) -> Result<T> {
+    finite(name, value)?;
+    if value > T::zero() {
+        Ok(value)
+    } else {
+        Err(VibrationError::NonPositive {
+            name,
+            value: value.to_f64(),
+        })
+    }
+}
+
+/// Checks that `value` is finite and zero or positive.
+pub(crate) fn non_negative<T: Real>(name: &'static str, value: T) -> Result<T> {
+    finite(name, value)?;
+    if value >= T::zero() {
+        Ok(value)
+    } else {
+        Err(VibrationError::Negative {
+            name,
+            value: value.to_f64(),
+        })
+    }
+}
+
+/// Checks that a computed result is finite.
+pub(crate) fn representable<T: Real>(quantity: &'static str, value: T) -> Result<T> {
+    if value.finite() {
+        Ok(value)
+    } else {
+        Err(VibrationError::Overflow { quantity })
+    }
+}

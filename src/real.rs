@@ -1,0 +1,69 @@
+//! The scalar bound shared by every type in the crate.
+
+use core::fmt::{Debug, Display, LowerExp};
+
+/// A real floating-point scalar: implemented for [`f32`] and [`f64`].
+///
+/// Every type of the crate is generic over `T: Real`, so one bound is all a user ever
+/// writes. It builds on [`nalgebra::RealField`] (which brings `sqrt`, `exp`, `sin`, `cos`,
+/// `atan2`, … and the matrix decompositions used by MDOF systems) and adds the few
+/// helpers the crate needs to write constants and report errors.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::Real;
+///
+/// fn half<T: Real>(x: T) -> T {
+///     x * T::lit(0.5)
+/// }
+/// assert_eq!(half(3.0_f64), 1.5);
+/// assert_eq!(half(3.0_f32), 1.5);
+/// assert_eq!(2.5_f32.to_f64(), 2.5);
+/// ```
+pub trait Real:
+    nalgebra::RealField
+    + crate::system::Coordinates<Self>
+    + Copy
+    + Debug
+    + Display
+    + LowerExp
+    + Send
+    + Sync
+    + 'static
+{
+    /// Converts an `f64` literal to `Self` (rounding to nearest for `f32`).
+    fn lit(x: f64) -> Self;
+    /// Converts `self` to `f64` exactly (used in error values and reports).
+    fn to_f64(self) -> f64;
+    /// The machine epsilon of the type (`2⁻⁵²` for `f64`, `2⁻²³` for `f32`).
+    fn epsilon() -> Self;
+    /// `true` if `self` is neither infinite nor NaN.
+    fn finite(self) -> bool;
+}
+
+macro_rules! impl_real {
+    ($t:ty) => {
+        impl Real for $t {
+            #[inline(always)]
+            fn lit(x: f64) -> Self {
+                x as $t
+            }
+            #[inline(always)]
+            fn to_f64(self) -> f64 {
+                self as f64
+            }
+            #[inline(always)]
+            fn epsilon() -> Self {
+                <$t>::EPSILON
+            }
+            #[inline(always)]
+            fn finite(self) -> bool {
+                <$t>::is_finite(self)
+            }
+        }
+    };
+}
+
+impl_real!(f32);
+impl_real!(f64);

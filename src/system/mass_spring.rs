@@ -1,0 +1,159 @@
+use super::{ScalarSystem, scalar_second_order_system};
+use crate::Real;
+use crate::error::{Result, non_negative, positive};
+
+/// A mass on a spring with a viscous damper: `m x'' + c x' + k x = F(t)`.
+///
+/// | parameter | meaning | unit |
+/// |---|---|---|
+/// | `m` | mass | kg |
+/// | `c` | viscous damping coefficient | N·s/m |
+/// | `k` | spring stiffness | N/m |
+/// | `x` | displacement from static equilibrium, positive along `F` | m |
+/// | `F` | applied force | N |
+///
+/// Derived quantities (natural frequency in rad/s and Hz, damping ratio, Q, …) come from
+/// [`ScalarSystem`]; closed-form responses from [`analytic`](crate::analytic).
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{MassSpringDamper, ScalarSystem};
+///
+/// let s = MassSpringDamper::new(2.0, 0.8, 50.0)?; // kg, N·s/m, N/m
+/// assert_eq!(s.natural_frequency().value(), 5.0); // rad/s
+/// assert!((s.damping_ratio() - 0.04).abs() < 1e-16);
+///
+/// let t = MassSpringDamper::from_natural_frequency(2.0, 5.0, 0.04)?;
+/// assert_eq!(t.stiffness(), 50.0);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MassSpringDamper<T> {
+    m: T,
+    c: T,
+    k: T,
+}
+
+impl<T: Real> MassSpringDamper<T> {
+    /// A system from mass `m` (kg), damping `c` (N·s/m) and stiffness `k` (N/m).
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) for NaN or infinite input,
+    /// [`NonPositive`](crate::VibrationError::NonPositive) for `m ≤ 0`,
+    /// [`Negative`](crate::VibrationError::Negative) for `c < 0` or `k < 0`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, VibrationError};
+    /// assert!(MassSpringDamper::new(1.0, 0.0, 1.0).is_ok());
+    /// assert_eq!(
+    ///     MassSpringDamper::new(1.0, -0.1, 1.0),
+    ///     Err(VibrationError::Negative { name: "damping", value: -0.1 })
+    /// );
+    /// assert!(matches!(
+    ///     MassSpringDamper::new(f64::NAN, 0.0, 1.0),
+    ///     Err(VibrationError::NonFinite { name: "mass", .. })
+    /// ));
+    /// ```
+    pub fn new(m: T, c: T, k: T) -> Result<Self> {
+        Ok(Self {
+            m: positive("mass", m)?,
+            c: non_negative("damping", c)?,
+            k: non_negative("stiffness", k)?,
+        })
+    }
+
+    /// A system from mass `m` (kg), undamped natural frequency `omega0` (**rad/s**) and
+    /// damping ratio `zeta`: `k = m ω₀²`, `c = 2 ζ m ω₀`.
+    ///
+    /// # Errors
+    ///
+    /// As [`new`](Self::new), for `m`, `omega0` (must not be negative) and `zeta`
+    /// (must not be negative), and [`Overflow`](crate::VibrationError::Overflow) if
+    /// `k` or `c` is not representable.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::from_natural_frequency(0.5, 4.0, 0.25)?;
+    /// assert_eq!((s.mass(), s.damping(), s.stiffness()), (0.5, 1.0, 8.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn from_natural_frequency(m: T, omega0: T, zeta: T) -> Result<Self> {
+        let m = positive("mass", m)?;
+        let w = non_negative("natural frequency", omega0)?;
+        let z = non_negative("damping ratio", zeta)?;
+        let k = crate::error::representable("stiffness", m * w * w)?;
+        let c = crate::error::representable("damping", T::lit(2.0) * z * m * w)?;
+        Self::new(m, c, k)
+    }
+
+    /// Returns a copy with damping `c` (N·s/m).
+    ///
+    /// # Errors
+    ///
+    /// As [`new`](Self::new) for `c`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?.with_damping(0.3)?;
+    /// assert_eq!(s.damping(), 0.3);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn with_damping(self, c: T) -> Result<Self> {
+        Self::new(self.m, c, self.k)
+    }
+}
+
+impl<T: Real> ScalarSystem<T> for MassSpringDamper<T> {
+    #[inline]
+    fn mass(&self) -> T {
+        self.m
+    }
+    #[inline]
+    fn damping(&self) -> T {
+        self.c
+    }
+    #[inline]
+    fn stiffness(&self) -> T {
+        self.k
+    }
+}
+
+scalar_second_order_system!(MassSpringDamper);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::VibrationError;
+
+    #[test]
+    fn rejects_bad_parameters() {
+        assert!(matches!(
+            MassSpringDamper::new(0.0, 1.0, 1.0),
+            Err(VibrationError::NonPositive { name: "mass", .. })
+        ));
+        assert!(matches!(
+            MassSpringDamper::new(1.0, 1.0, -1.0),
+            Err(VibrationError::Negative { name: "stiffness", .. })
+        ));
+        assert!(matches!(
+            MassSpringDamper::new(1.0, f64::INFINITY, 1.0),
+            Err(VibrationError::NonFinite { name: "damping", .. })
+        ));
+        assert!(matches!(
+            MassSpringDamper::from_natural_frequency(1e300, 1e300, 1.0),
+            Err(VibrationError::Overflow { .. })
+        ));
+        assert!(matches!(
+            MassSpringDamper::from_natural_frequency(1.0_f32, 1.0, -0.5),
+            Err(VibrationError::Negative { name: "damping ratio", .. })
+        ));
+    }
+}

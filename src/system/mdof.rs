@@ -1,0 +1,300 @@
+use super::SecondOrderSystem;
+use crate::Real;
+use crate::error::{Result, VibrationError};
+use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
+
+/// A general n-degree-of-freedom linear system `M x'' + C x' + K x = f(t)` from its
+/// matrices: a building, a shaft, a chain of 100 masses.
+///
+/// `M` must be symmetric positive definite, `C` and `K` symmetric positive semidefinite,
+/// all n×n. Symmetry and semidefiniteness are checked to within rounding (relative
+/// `n·ε·max|entry|`). Units are those of the coordinates: for displacements in m, `M` in
+/// kg, `C` in N·s/m, `K` in N/m and `f` in N.
+///
+/// The Cholesky factor of `M` is computed once at construction, so
+/// [`acceleration`](SecondOrderSystem::acceleration) solves in place without allocating.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{MdofSystem, SecondOrderSystem};
+/// use nalgebra::{dmatrix, dvector, DVector};
+///
+/// let sys = MdofSystem::new(
+///     dmatrix![2.0, 0.0; 0.0, 1.0],
+///     dmatrix![0.1, 0.0; 0.0, 0.1],
+///     dmatrix![6.0, -2.0; -2.0, 4.0],
+/// )?;
+/// let mut a = DVector::zeros(2);
+/// sys.acceleration(&dvector![1.0, 0.0], &dvector![0.0, 0.0], &dvector![0.0, 0.0], &mut a);
+/// assert_eq!(a, dvector![-3.0, 2.0]);
+/// assert_eq!(sys.natural_frequencies()?.len(), 2);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct MdofSystem<T: Real> {
+    m: DMatrix<T>,
+    c: DMatrix<T>,
+    k: DMatrix<T>,
+    chol: Cholesky<T, Dyn>,
+}
+
+impl<T: Real> MdofSystem<T> {
+    /// A system from its mass `m`, damping `c` and stiffness `k` matrices.
+    ///
+    /// # Errors
+    ///
+    /// - [`Empty`](VibrationError::Empty) for 0×0 matrices;
+    /// - [`NotSquare`](VibrationError::NotSquare) if `M` is not square,
+    ///   [`DimensionMismatch`](VibrationError::DimensionMismatch) if `C` or `K` is not the
+    ///   size of `M`;
+    /// - [`NonFinite`](VibrationError::NonFinite) for a NaN or infinite entry;
+    /// - [`NotSymmetric`](VibrationError::NotSymmetric) beyond rounding;
+    /// - [`NotPositiveDefinite`](VibrationError::NotPositiveDefinite) for `M`,
+    ///   [`NotPositiveSemidefinite`](VibrationError::NotPositiveSemidefinite) for `C`, `K`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MdofSystem, VibrationError};
+    /// use nalgebra::dmatrix;
+    /// let m = dmatrix![1.0, 0.0; 0.0, 1.0];
+    /// let z = dmatrix![0.0, 0.0; 0.0, 0.0];
+    /// let bad_k = dmatrix![1.0, 0.0; 0.0, -1.0];
+    /// assert!(matches!(
+    ///     MdofSystem::new(m.clone(), z.clone(), bad_k),
+    ///     Err(VibrationError::NotPositiveSemidefinite { name: "stiffness matrix", .. })
+    /// ));
+    /// assert!(matches!(
+    ///     MdofSystem::new(m, z, dmatrix![1.0, 2.0, 3.0]),
+    ///     Err(VibrationError::DimensionMismatch { name: "stiffness matrix", .. })
+    /// ));
+    /// ```
+    pub fn new(m: DMatrix<T>, c: DMatrix<T>, k: DMatrix<T>) -> Result<Self> {
+        let n = m.nrows();
+        if n == 0 || m.ncols() == 0 {
+            return Err(VibrationError::Empty { name: "mass matrix" });
+        }
+        if m.ncols() != n {
+            return Err(VibrationError::NotSquare {
+                name: "mass matrix",
+                rows: n,
+                cols: m.ncols(),
+            });
+        }
+        for (name, a) in [("damping matrix", &c), ("stiffness matrix", &k)] {
+            if a.nrows() != n || a.ncols() != n {
+                return Err(VibrationError::DimensionMismatch {
+                    name,
+                    expected: n,
+                    rows: a.nrows(),
+                    cols: a.ncols(),
+                });
+            }
+        }
+        for (name, a) in [
+            ("mass matrix", &m),
+            ("damping matrix", &c),
+            ("stiffness matrix", &k),
+        ] {
+            check_finite_symmetric(name, a)?;
+        }
+        let chol = Cholesky::new(m.clone())
+            .ok_or(VibrationError::NotPositiveDefinite { name: "mass matrix" })?;
+        check_semidefinite("damping matrix", &c)?;
+        check_semidefinite("stiffness matrix", &k)?;
+        Ok(Self { m, c, k, chol })
+    }
+
+    /// The mass matrix `M`.
+    ///
+    /// ```
+    /// use vibration::MdofSystem;
+    /// use nalgebra::DMatrix;
+    /// let i = DMatrix::<f64>::identity(3, 3);
+    /// let s = MdofSystem::new(i.clone(), i.clone() * 0.0, i.clone())?;
+    /// assert_eq!(s.mass(), &i);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn mass(&self) -> &DMatrix<T> {
+        &self.m
+    }
+
+    /// The damping matrix `C`.
+    ///
+    /// ```
+    /// use vibration::MdofSystem;
+    /// use nalgebra::DMatrix;
+    /// let i = DMatrix::<f64>::identity(3, 3);
+    /// let s = MdofSystem::new(i.clone(), i.clone() * 0.5, i.clone())?;
+    /// assert_eq!(s.damping()[(2, 2)], 0.5);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn damping(&self) -> &DMatrix<T> {
+        &self.c
+    }
+
+    /// The stiffness matrix `K`.
+    ///
+    /// ```
+    /// use vibration::MdofSystem;
+    /// use nalgebra::DMatrix;
+    /// let i = DMatrix::<f64>::identity(3, 3);
+    /// let s = MdofSystem::new(i.clone(), i.clone() * 0.0, i.clone() * 4.0)?;
+    /// assert_eq!(s.stiffness()[(0, 0)], 4.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn stiffness(&self) -> &DMatrix<T> {
+        &self.k
+    }
+}
+
+/// The tolerance for "equal within rounding" in an n×n matrix with largest entry `scale`.
+fn rounding<T: Real>(n: usize, scale: T) -> T {
+    T::lit(16.0 * n as f64) * T::epsilon() * scale
+}
+
+fn max_abs<T: Real>(a: &DMatrix<T>) -> T {
+    a.iter().fold(T::zero(), |s, x| s.max(x.abs()))
+}
+
+fn check_finite_symmetric<T: Real>(name: &'static str, a: &DMatrix<T>) -> Result<()> {
+    if let Some(bad) = a.iter().find(|x| !x.finite()) {
+        return Err(VibrationError::NonFinite {
+            name,
+            value: bad.to_f64(),
+        });
+    }
+    let tol = rounding(a.nrows(), max_abs(a));
+    for j in 0..a.ncols() {
+        for i in 0..j {
+            if (a[(i, j)] - a[(j, i)]).abs() > tol {
+                return Err(VibrationError::NotSymmetric {
+                    name,
+                    row: i,
+                    col: j,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_semidefinite<T: Real>(name: &'static str, a: &DMatrix<T>) -> Result<()> {
+    let n = a.nrows();
+    let scale = max_abs(a);
+    if scale == T::zero() {
+        return Ok(());
+    }
+    // A + δI is positive definite for every A that is semidefinite within rounding.
+    let shifted = a + DMatrix::identity(n, n) * rounding(n, scale);
+    if Cholesky::new(shifted).is_some() {
+        return Ok(());
+    }
+    let sym = (a + a.transpose()) * T::lit(0.5);
+    let min = sym
+        .symmetric_eigenvalues()
+        .iter()
+        .fold(T::max_value().unwrap_or(T::zero()), |m, &x| m.min(x));
+    Err(VibrationError::NotPositiveSemidefinite {
+        name,
+        min_eigenvalue: min.to_f64(),
+    })
+}
+
+impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
+    type Coords = DVector<T>;
+
+    fn dof(&self) -> usize {
+        self.m.nrows()
+    }
+
+    fn zero_coords(&self) -> DVector<T> {
+        DVector::zeros(self.dof())
+    }
+
+    fn mass_matrix(&self) -> DMatrix<T> {
+        self.m.clone()
+    }
+
+    fn damping_matrix(&self) -> DMatrix<T> {
+        self.c.clone()
+    }
+
+    fn stiffness_matrix(&self) -> DMatrix<T> {
+        self.k.clone()
+    }
+
+    /// `a = M⁻¹ (f − C v − K x)` with two matrix–vector products and the stored Cholesky
+    /// factor; no allocation. All vectors must have `n` entries.
+    fn acceleration(&self, x: &DVector<T>, v: &DVector<T>, f: &DVector<T>, a: &mut DVector<T>) {
+        a.copy_from(f);
+        a.gemv(-T::one(), &self.c, v, T::one());
+        a.gemv(-T::one(), &self.k, x, T::one());
+        self.chol.solve_mut(a);
+    }
+
+    fn kinetic_energy(&self, v: &DVector<T>) -> T {
+        T::lit(0.5) * v.dot(&(&self.m * v))
+    }
+
+    fn potential_energy(&self, x: &DVector<T>) -> T {
+        T::lit(0.5) * x.dot(&(&self.k * x))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::dmatrix;
+
+    #[test]
+    fn validation() {
+        let i = DMatrix::<f64>::identity(2, 2);
+        let z = DMatrix::<f64>::zeros(2, 2);
+        assert!(matches!(
+            MdofSystem::new(DMatrix::<f64>::zeros(0, 0), z.clone(), z.clone()),
+            Err(VibrationError::Empty { .. })
+        ));
+        assert!(matches!(
+            MdofSystem::new(DMatrix::<f64>::zeros(2, 3), z.clone(), z.clone()),
+            Err(VibrationError::NotSquare { .. })
+        ));
+        assert!(matches!(
+            MdofSystem::new(dmatrix![1.0, 0.5; 0.0, 1.0], z.clone(), z.clone()),
+            Err(VibrationError::NotSymmetric { name: "mass matrix", row: 0, col: 1 })
+        ));
+        assert!(matches!(
+            MdofSystem::new(dmatrix![1.0, 0.0; 0.0, 0.0], z.clone(), z.clone()),
+            Err(VibrationError::NotPositiveDefinite { .. })
+        ));
+        assert!(matches!(
+            MdofSystem::new(i.clone(), dmatrix![1.0, 2.0; 2.0, 1.0], z.clone()),
+            Err(VibrationError::NotPositiveSemidefinite { name: "damping matrix", .. })
+        ));
+        assert!(matches!(
+            MdofSystem::new(i.clone(), z.clone(), dmatrix![f64::NAN, 0.0; 0.0, 1.0]),
+            Err(VibrationError::NonFinite { .. })
+        ));
+        // A singular but semidefinite stiffness (a free-free chain) is accepted.
+        assert!(MdofSystem::new(i, z, dmatrix![1.0, -1.0; -1.0, 1.0]).is_ok());
+    }
+
+    #[test]
+    fn energy_and_acceleration() {
+        let s = MdofSystem::new(
+            dmatrix![2.0, 0.0; 0.0, 1.0],
+            dmatrix![0.2, -0.1; -0.1, 0.1],
+            dmatrix![3.0, -1.0; -1.0, 1.0],
+        )
+        .unwrap();
+        let x = DVector::from_vec(vec![1.0, 2.0]);
+        let v = DVector::from_vec(vec![0.5, -0.5]);
+        assert_eq!(s.kinetic_energy(&v), 0.5 * (2.0 * 0.25 + 0.25));
+        assert_eq!(s.potential_energy(&x), 0.5 * (3.0 - 4.0 + 4.0));
+        let mut a = DVector::zeros(2);
+        s.acceleration(&x, &v, &DVector::zeros(2), &mut a);
+        let expect = -(s.mass().clone().try_inverse().unwrap()) * (s.damping() * &v + s.stiffness() * &x);
+        assert!((a - expect).norm() < 1e-14);
+    }
+}

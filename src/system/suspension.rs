@@ -1,0 +1,356 @@
+use super::{ScalarSystem, SecondOrderSystem, scalar_second_order_system};
+use crate::Real;
+use crate::error::{Result, non_negative, positive};
+#[cfg(doc)]
+use crate::error::VibrationError;
+use crate::units::RadPerSec;
+use nalgebra::{DMatrix, Vector2};
+
+/// The 2-DOF quarter-car model of a vehicle suspension over a road.
+///
+/// ```text
+/// ms zs'' + cs (zs' − zu') + ks (zs − zu)                               = 0
+/// mu zu'' + cs (zu' − zs') + ks (zu − zs) + ct (zu' − zr') + kt (zu − zr) = 0
+/// ```
+///
+/// | parameter | meaning | unit |
+/// |---|---|---|
+/// | `ms` | sprung mass (a quarter of the body) | kg |
+/// | `mu` | unsprung mass (wheel, hub, brake) | kg |
+/// | `ks`, `cs` | suspension spring and damper | N/m, N·s/m |
+/// | `kt`, `ct` | tyre stiffness and (optional, default 0) tyre damping | N/m, N·s/m |
+/// | `zs`, `zu` | body and wheel displacement from static equilibrium, up | m |
+/// | `zr(t)` | road displacement under the tyre, up | m |
+///
+/// The coordinates are `[zs, zu]` (a [`Vector2`]). The road enters as the generalized
+/// force [`road_force`](Self::road_force) `= [0, kt zr + ct zr']`. The quantities a
+/// suspension engineer watches are the body and wheel displacements, the suspension
+/// travel `zs − zu` (working space) and the tyre deflection `zu − zr` (road holding).
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{QuarterCar, SecondOrderSystem};
+///
+/// let car = QuarterCar::new(300.0, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+/// let w = car.natural_frequencies()?; // rad/s: body bounce and wheel hop
+/// assert!((w[0].to_hz().value() - 1.23).abs() < 0.01);
+/// assert!((w[1].to_hz().value() - 11.8).abs() < 0.1);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuarterCar<T> {
+    ms: T,
+    mu: T,
+    ks: T,
+    cs: T,
+    kt: T,
+    ct: T,
+}
+
+impl<T: Real> QuarterCar<T> {
+    /// A quarter car from sprung mass `ms` (kg), unsprung mass `mu` (kg), suspension
+    /// stiffness `ks` (N/m) and damping `cs` (N·s/m), and tyre stiffness `kt` (N/m); the
+    /// tyre is undamped (see [`with_tyre_damping`](Self::with_tyre_damping)).
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input,
+    /// [`NonPositive`](VibrationError::NonPositive) for a mass `≤ 0`,
+    /// [`Negative`](VibrationError::Negative) for a negative stiffness or damping.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, VibrationError};
+    /// assert!(matches!(
+    ///     QuarterCar::new(300.0, -40.0, 2e4, 1.5e3, 2e5),
+    ///     Err(VibrationError::NonPositive { name: "unsprung mass", .. })
+    /// ));
+    /// ```
+    pub fn new(ms: T, mu: T, ks: T, cs: T, kt: T) -> Result<Self> {
+        Ok(Self {
+            ms: positive("sprung mass", ms)?,
+            mu: positive("unsprung mass", mu)?,
+            ks: non_negative("suspension stiffness", ks)?,
+            cs: non_negative("suspension damping", cs)?,
+            kt: non_negative("tyre stiffness", kt)?,
+            ct: T::zero(),
+        })
+    }
+
+    /// Returns a copy with tyre damping `ct` (N·s/m).
+    ///
+    /// # Errors
+    ///
+    /// [`Negative`](VibrationError::Negative) or [`NonFinite`](VibrationError::NonFinite).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, SecondOrderSystem};
+    /// let car = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.with_tyre_damping(100.0)?;
+    /// assert_eq!(car.damping_matrix()[(1, 1)], 1_600.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn with_tyre_damping(self, ct: T) -> Result<Self> {
+        Ok(Self {
+            ct: non_negative("tyre damping", ct)?,
+            ..self
+        })
+    }
+
+    /// Sprung mass `ms` in kg.
+    ///
+    /// ```
+    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// assert_eq!(car.sprung_mass(), 300.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn sprung_mass(&self) -> T {
+        self.ms
+    }
+
+    /// Unsprung mass `mu` in kg.
+    ///
+    /// ```
+    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// assert_eq!(car.unsprung_mass(), 40.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn unsprung_mass(&self) -> T {
+        self.mu
+    }
+
+    /// Suspension stiffness `ks` (N/m) and damping `cs` (N·s/m).
+    ///
+    /// ```
+    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// assert_eq!(car.suspension(), (2e4, 1.5e3));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn suspension(&self) -> (T, T) {
+        (self.ks, self.cs)
+    }
+
+    /// Tyre stiffness `kt` (N/m) and damping `ct` (N·s/m).
+    ///
+    /// ```
+    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// assert_eq!(car.tyre(), (2e5, 0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn tyre(&self) -> (T, T) {
+        (self.kt, self.ct)
+    }
+
+    /// The generalized force `[0, kt zr + ct zr']` (N) that a road displacement `zr` (m)
+    /// rising at `zr_rate` (m/s) applies through the tyre.
+    ///
+    /// ```
+    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// let f = car.road_force(0.01, 0.0);
+    /// assert_eq!((f[0], f[1]), (0.0, 2_000.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn road_force(&self, zr: T, zr_rate: T) -> Vector2<T> {
+        Vector2::new(T::zero(), self.kt * zr + self.ct * zr_rate)
+    }
+
+    /// Suspension travel `zs − zu` (m) of a state `z = [zs, zu]`: positive in extension.
+    ///
+    /// ```
+    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// use nalgebra::Vector2;
+    /// assert_eq!(car.suspension_travel(&Vector2::new(0.03, 0.01)), 0.02);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn suspension_travel(&self, z: &Vector2<T>) -> T {
+        z[0] - z[1]
+    }
+
+    /// Tyre deflection `zu − zr` (m) for wheel state `z = [zs, zu]` and road `zr` (m):
+    /// negative when the tyre is compressed.
+    ///
+    /// ```
+    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// use nalgebra::Vector2;
+    /// assert_eq!(car.tyre_deflection(&Vector2::new(0.03, 0.01), 0.015), 0.01 - 0.015);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn tyre_deflection(&self, z: &Vector2<T>, zr: T) -> T {
+        z[1] - zr
+    }
+}
+
+impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
+    type Coords = Vector2<T>;
+
+    fn dof(&self) -> usize {
+        2
+    }
+
+    fn zero_coords(&self) -> Vector2<T> {
+        Vector2::zeros()
+    }
+
+    fn mass_matrix(&self) -> DMatrix<T> {
+        DMatrix::from_row_slice(2, 2, &[self.ms, T::zero(), T::zero(), self.mu])
+    }
+
+    fn damping_matrix(&self) -> DMatrix<T> {
+        DMatrix::from_row_slice(2, 2, &[self.cs, -self.cs, -self.cs, self.cs + self.ct])
+    }
+
+    fn stiffness_matrix(&self) -> DMatrix<T> {
+        DMatrix::from_row_slice(2, 2, &[self.ks, -self.ks, -self.ks, self.ks + self.kt])
+    }
+
+    #[inline]
+    fn acceleration(&self, x: &Vector2<T>, v: &Vector2<T>, f: &Vector2<T>, a: &mut Vector2<T>) {
+        let susp = self.ks * (x[0] - x[1]) + self.cs * (v[0] - v[1]);
+        let tyre = self.kt * x[1] + self.ct * v[1];
+        a[0] = (f[0] - susp) / self.ms;
+        a[1] = (f[1] + susp - tyre) / self.mu;
+    }
+
+    /// The body-bounce and wheel-hop frequencies in rad/s, in closed form: the roots of
+    /// `ms mu ω⁴ − (ms (ks + kt) + mu ks) ω² + ks kt = 0`, evaluated without
+    /// cancellation (the discriminant is written as a sum of squares and the smaller
+    /// root as a product quotient).
+    fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
+        let (ms, mu, ks, kt) = (self.ms, self.mu, self.ks, self.kt);
+        let b = ms * (ks + kt) + mu * ks;
+        let s = ms * (ks + kt) - mu * ks;
+        let disc = s * s + T::lit(4.0) * ms * mu * ks * ks;
+        let two_a = T::lit(2.0) * ms * mu;
+        let w2_hi = (b + disc.sqrt()) / two_a;
+        let w2_lo = if w2_hi > T::zero() {
+            (ks * kt) / (ms * mu * w2_hi)
+        } else {
+            T::zero()
+        };
+        let lo = crate::error::representable("natural frequency", w2_lo.sqrt())?;
+        let hi = crate::error::representable("natural frequency", w2_hi.sqrt())?;
+        Ok(vec![RadPerSec(lo), RadPerSec(hi)])
+    }
+}
+
+/// A 1-DOF base-excited system (a seat, an instrument on a vibrating floor, the single
+/// mass model of a suspension):
+///
+/// ```text
+/// m x'' + c (x' − y') + k (x − y) = 0   ⇔   m x'' + c x' + k x = c y' + k y
+/// ```
+///
+/// `x` is the absolute displacement of the mass (m) and `y(t)` the base displacement (m);
+/// `m` in kg, `c` in N·s/m, `k` in N/m. It is a [`ScalarSystem`] driven by the force
+/// [`base_force`](Self::base_force) `= c y' + k y`, so every closed form applies.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{BaseExcited, ScalarSystem};
+/// let seat = BaseExcited::new(80.0, 400.0, 32_000.0)?;
+/// assert_eq!(seat.natural_frequency().value(), 20.0);
+/// assert_eq!(seat.base_force(0.01, 0.5), 400.0 * 0.5 + 32_000.0 * 0.01);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BaseExcited<T> {
+    m: T,
+    c: T,
+    k: T,
+}
+
+impl<T: Real> BaseExcited<T> {
+    /// A base-excited system from mass `m` (kg), damping `c` (N·s/m), stiffness `k` (N/m).
+    ///
+    /// # Errors
+    ///
+    /// As [`MassSpringDamper::new`](crate::MassSpringDamper::new).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// assert!(vibration::BaseExcited::new(1.0, 0.1, f64::NAN).is_err());
+    /// ```
+    pub fn new(m: T, c: T, k: T) -> Result<Self> {
+        Ok(Self {
+            m: positive("mass", m)?,
+            c: non_negative("damping", c)?,
+            k: non_negative("stiffness", k)?,
+        })
+    }
+
+    /// The force `c y' + k y` (N) that base displacement `y` (m) moving at `y_rate` (m/s)
+    /// transmits to the mass.
+    ///
+    /// ```
+    /// let s = vibration::BaseExcited::new(1.0, 2.0, 3.0)?;
+    /// assert_eq!(s.base_force(1.0, 1.0), 5.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn base_force(&self, y: T, y_rate: T) -> T {
+        self.c * y_rate + self.k * y
+    }
+}
+
+impl<T: Real> ScalarSystem<T> for BaseExcited<T> {
+    #[inline]
+    fn mass(&self) -> T {
+        self.m
+    }
+    #[inline]
+    fn damping(&self) -> T {
+        self.c
+    }
+    #[inline]
+    fn stiffness(&self) -> T {
+        self.k
+    }
+}
+
+scalar_second_order_system!(BaseExcited);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quarter_car_closed_form_matches_generic_eigen() {
+        let car = QuarterCar::new(320.0, 45.0, 22_000.0, 1_800.0, 190_000.0).unwrap();
+        let closed = car.natural_frequencies().unwrap();
+        let generic = crate::MdofSystem::new(
+            car.mass_matrix(),
+            car.damping_matrix(),
+            car.stiffness_matrix(),
+        )
+        .unwrap()
+        .natural_frequencies()
+        .unwrap();
+        for (a, b) in closed.iter().zip(&generic) {
+            assert!((a.0 - b.0).abs() <= 1e-13 * b.0, "{a:?} vs {b:?}");
+        }
+    }
+
+    #[test]
+    fn quarter_car_acceleration_matches_matrices() {
+        let car = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)
+            .unwrap()
+            .with_tyre_damping(50.0)
+            .unwrap();
+        let x = Vector2::new(0.01, -0.02);
+        let v = Vector2::new(0.3, 0.1);
+        let f = car.road_force(0.005, 0.2);
+        let mut a = Vector2::zeros();
+        car.acceleration(&x, &v, &f, &mut a);
+        let m = car.mass_matrix();
+        let rhs = nalgebra::DVector::from_column_slice(f.as_slice())
+            - car.damping_matrix() * nalgebra::DVector::from_column_slice(v.as_slice())
+            - car.stiffness_matrix() * nalgebra::DVector::from_column_slice(x.as_slice());
+        for i in 0..2 {
+            assert!((a[i] - rhs[i] / m[(i, i)]).abs() < 1e-12 * rhs[i].abs().max(1.0));
+        }
+    }
+}

@@ -1,0 +1,338 @@
+//! Every row of the independent 50-digit reference data (`tests/data/reference/`, see
+//! its README) against the closed forms, at each row's **strict** tolerance
+//! (`1e-12·scale + 16u·(S + P)`) for f64.
+//!
+//! f32 is checked against the same rows with the same tolerance model at f32 precision:
+//! `64·u₃₂·scale + 16·u₃₂·(S + P)`, where `scale` and `S + P` are recovered exactly from
+//! the row's two published tolerances (`tol = 1e-9·scale + 64u(S+P)` and
+//! `tol_strict = 1e-12·scale + 16u(S+P)`), plus an absolute floor of the smallest normal
+//! f32 (1.2e-38): many decaying rows hold values near 1e-85, which f32 cannot represent.
+//!
+//! Each test prints the worst error per case (as a fraction of the tolerance, and
+//! relative to the row's scale) so that the numbers can be quoted.
+
+use serde_json::Value;
+use std::f64::consts::PI;
+use vibration::forcing::{Harmonic, Step};
+use vibration::{MassSpringDamper, QuarterCar, Real, ScalarSystem, SecondOrderSystem, SeriesRlc};
+use vibration::{VibrationError, analytic::Motion};
+
+const U64: f64 = f64::EPSILON / 2.0;
+const U32: f64 = f32::EPSILON as f64 / 2.0;
+
+fn rows(file: &str) -> Vec<Value> {
+    let path = format!("{}/tests/data/reference/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let rows: Vec<Value> = text
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| serde_json::from_str(l).expect("valid JSON line"))
+        .collect();
+    assert_eq!(rows.len(), 300, "{file}: every row is checked");
+    rows
+}
+
+fn num(row: &Value, key: &str) -> f64 {
+    row[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{}: {key} missing", row["id"]))
+}
+
+fn lit<T: Real>(row: &Value, key: &str) -> T {
+    T::lit(num(row, key))
+}
+
+/// Which precision a run is for.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Precision {
+    F64,
+    F32,
+}
+
+struct Checker {
+    case: &'static str,
+    precision: Precision,
+    checked: usize,
+    worst_ratio: (f64, String),
+    worst_rel: (f64, String),
+    failures: Vec<String>,
+    /// An extra, separately justified allowance for the next check (0 by default).
+    extra: f64,
+}
+
+impl Checker {
+    fn new(case: &'static str, precision: Precision) -> Self {
+        Self {
+            case,
+            precision,
+            checked: 0,
+            worst_ratio: (0.0, String::new()),
+            worst_rel: (0.0, String::new()),
+            failures: Vec::new(),
+            extra: 0.0,
+        }
+    }
+
+    /// The gate for `key` in `row`.
+    fn tolerance(&self, row: &Value, key: &str) -> f64 {
+        let strict = row["tol_strict"][key].as_f64().expect("tol_strict");
+        match self.precision {
+            Precision::F64 => strict,
+            Precision::F32 => {
+                let loose = row["tol"][key].as_f64().expect("tol");
+                let scale = ((loose - 4.0 * strict) / (1e-9 - 4e-12)).max(0.0);
+                let sp = ((strict - 1e-12 * scale) / (16.0 * U64)).max(0.0);
+                64.0 * U32 * scale + 16.0 * U32 * sp + f32::MIN_POSITIVE as f64
+            }
+        }
+    }
+
+    /// Compares one output; `scale` is the row's scale for the relative error report.
+    fn check(&mut self, row: &Value, key: &str, tol_key: &str, lib: f64, scale: f64, phase: bool) {
+        let id = row["id"].as_str().unwrap_or("?").to_string();
+        let reference = num(row, key);
+        let mut err = (lib - reference).abs();
+        if phase {
+            let d = (lib - reference).rem_euclid(2.0 * PI);
+            err = d.min(2.0 * PI - d);
+        }
+        let tol = self.tolerance(row, tol_key) + self.extra;
+        self.checked += 1;
+        let ratio = err / tol;
+        if !(ratio <= 1.0) {
+            self.failures.push(format!(
+                "{id} [{}] {key}: lib {lib:e} ref {reference:e} err {err:e} tol {tol:e}",
+                row["tag"].as_str().unwrap_or("")
+            ));
+        }
+        if ratio > self.worst_ratio.0 || ratio.is_nan() {
+            self.worst_ratio = (ratio, format!("{id} {key}"));
+        }
+        let rel = if scale > 0.0 { err / scale } else { err };
+        if rel > self.worst_rel.0 {
+            self.worst_rel = (rel, format!("{id} {key}"));
+        }
+    }
+
+    fn fail(&mut self, row: &Value, what: String) {
+        self.failures.push(format!("{}: {what}", row["id"]));
+    }
+
+    fn finish(self) {
+        println!(
+            "{:>14} {:?}: {} values, worst err/tol {:.3e} ({}), worst relative error {:.3e} ({})",
+            self.case,
+            self.precision,
+            self.checked,
+            self.worst_ratio.0,
+            self.worst_ratio.1,
+            self.worst_rel.0,
+            self.worst_rel.1
+        );
+        assert!(
+            self.failures.is_empty(),
+            "{} {:?}: {} failures:\n{}",
+            self.case,
+            self.precision,
+            self.failures.len(),
+            self.failures.join("\n")
+        );
+    }
+}
+
+fn f<T: Real>(x: T) -> f64 {
+    x.to_f64()
+}
+
+fn check_motion<T: Real>(c: &mut Checker, row: &Value, m: Motion<T>) {
+    c.check(row, "x", "x", f(m.x), num(row, "scale_x"), false);
+    c.check(row, "v", "v", f(m.v), num(row, "scale_v"), false);
+    c.check(row, "a", "a", f(m.a), num(row, "scale_a"), false);
+}
+
+fn system<T: Real>(row: &Value) -> MassSpringDamper<T> {
+    MassSpringDamper::new(lit(row, "m"), lit(row, "c"), lit(row, "k")).expect("valid row")
+}
+
+fn free<T: Real>(precision: Precision) {
+    let mut c = Checker::new("sdof_free", precision);
+    for row in rows("sdof_free.jsonl") {
+        let s = system::<T>(&row);
+        match s
+            .free_response(lit(&row, "x0"), lit(&row, "v0"))
+            .and_then(|r| r.at(lit(&row, "t")))
+        {
+            Ok(m) => check_motion(&mut c, &row, m),
+            Err(e) => c.fail(&row, format!("error {e}")),
+        }
+    }
+    c.finish();
+}
+
+fn harmonic<T: Real>(precision: Precision) {
+    let mut c = Checker::new("sdof_harmonic", precision);
+    for row in rows("sdof_harmonic.jsonl") {
+        let s = system::<T>(&row);
+        let force = Harmonic::new(lit(&row, "F0"), lit(&row, "omega"), lit(&row, "phi"))
+            .expect("valid forcing");
+        let r = match s.harmonic_response(force, lit(&row, "x0"), lit(&row, "v0")) {
+            Ok(r) => r,
+            Err(e) => {
+                c.fail(&row, format!("error {e}"));
+                continue;
+            }
+        };
+        match r.at(lit(&row, "t")) {
+            Ok(m) => check_motion(&mut c, &row, m),
+            Err(e) => c.fail(&row, format!("error {e}")),
+        }
+        if row["xss_amp"].is_null() {
+            // Exact undamped resonance: no steady state, and the crate must say so.
+            if precision == Precision::F64 {
+                let exact = matches!(r.steady_amplitude(), Err(VibrationError::UndampedResonance { .. }))
+                    && matches!(r.steady_phase(), Err(VibrationError::UndampedResonance { .. }));
+                if !exact {
+                    c.fail(&row, "expected UndampedResonance".into());
+                }
+                c.checked += 1;
+            }
+            continue;
+        }
+        match (r.steady_amplitude(), r.steady_phase()) {
+            (Ok(amp), Ok(ph)) => {
+                let scale = num(&row, "xss_amp");
+                // The row tolerances are first order in the input rounding. At resonance
+                // with ζ = 1e-6 the amplitude F0/|k − mω² + icω| is stationary in k and m,
+                // so rounding the inputs to f32 moves it at second order:
+                // δ|H|/|H| ≈ ½ (δ(k − mω²)/|1/H|)², with δ(k − mω²) ≤ 4u₃₂(k + mω²).
+                // That term is below 1e-20 for f64 and is added for f32 only.
+                c.extra = if precision == Precision::F32 {
+                    let (m, k, cc, w) = (num(&row, "m"), num(&row, "k"), num(&row, "c"), num(&row, "omega"));
+                    let d = 4.0 * U32 * (k + m * w * w) / (k - m * w * w).hypot(cc * w);
+                    0.5 * d * d * scale
+                } else {
+                    0.0
+                };
+                c.check(&row, "xss_amp", "xss_amp", f(amp), scale, false);
+                c.extra = 0.0;
+                c.check(&row, "xss_phase", "xss_phase", f(ph), 1.0, true);
+            }
+            // In f32 a near-resonant undamped row can round to exact resonance.
+            (Err(VibrationError::UndampedResonance { .. }), _) if precision == Precision::F32 => {}
+            (a, p) => c.fail(&row, format!("steady state: {a:?} {p:?}")),
+        }
+    }
+    c.finish();
+}
+
+fn step<T: Real>(precision: Precision) {
+    let mut c = Checker::new("step", precision);
+    for row in rows("step.jsonl") {
+        let s = system::<T>(&row);
+        let r = s
+            .step_response(Step::constant(lit(&row, "F0")).expect("finite"))
+            .expect("valid");
+        match r.at(lit(&row, "t")) {
+            Ok(m) => check_motion(&mut c, &row, m),
+            Err(e) => c.fail(&row, format!("error {e}")),
+        }
+        let xs = num(&row, "x_static");
+        // x_static = F0/k is one correctly rounded division: exact to 1/2 ulp.
+        let lib = f(r.static_deflection());
+        let ulp = match precision {
+            Precision::F64 => U64,
+            Precision::F32 => 3.0 * U32,
+        };
+        c.checked += 1;
+        if (lib - xs).abs() > ulp * xs.abs() {
+            c.fail(&row, format!("x_static {lib:e} vs {xs:e}"));
+        }
+    }
+    c.finish();
+}
+
+fn quarter_car<T: Real>(precision: Precision) {
+    let mut c = Checker::new("quarter_car", precision);
+    for row in rows("quarter_car.jsonl") {
+        let car = QuarterCar::<T>::new(
+            lit(&row, "ms"),
+            lit(&row, "mu"),
+            lit(&row, "ks"),
+            lit(&row, "cs"),
+            lit(&row, "kt"),
+        )
+        .expect("valid row");
+        let w = car.natural_frequencies().expect("frequencies");
+        let (w1, w2) = (num(&row, "omega_n1"), num(&row, "omega_n2"));
+        c.check(&row, "omega_n1", "omega_n1", f(w[0].value()), w1, false);
+        c.check(&row, "omega_n2", "omega_n2", f(w[1].value()), w2, false);
+    }
+    c.finish();
+}
+
+fn rlc<T: Real>(precision: Precision) {
+    let mut c = Checker::new("rlc", precision);
+    for row in rows("rlc.jsonl") {
+        let circuit = SeriesRlc::<T>::new(lit(&row, "L"), lit(&row, "R"), lit(&row, "C"))
+            .expect("valid row");
+        let z = circuit.impedance(lit(&row, "omega")).expect("ω > 0");
+        let zabs = num(&row, "Z_abs");
+        c.check(&row, "Z_re", "Z", f(z.re), zabs, false);
+        c.check(&row, "Z_im", "Z", f(z.im), zabs, false);
+        c.check(&row, "Z_abs", "Z", f(z.re.hypot(z.im)), zabs, false);
+        c.check(&row, "Z_arg", "Z_arg", f(z.im.atan2(z.re)), 1.0, true);
+        let w = circuit.resonant_frequency().value();
+        c.check(&row, "omega_res", "omega_res", f(w), num(&row, "omega_res"), false);
+        c.check(&row, "Q", "Q", f(circuit.quality_factor()), num(&row, "Q"), false);
+        let bw = circuit.bandwidth().value();
+        c.check(&row, "bandwidth", "bandwidth", f(bw), num(&row, "bandwidth"), false);
+        let (lo, hi) = circuit.half_power_frequencies();
+        c.check(&row, "omega_lo", "omega_lo", f(lo.value()), num(&row, "omega_lo"), false);
+        c.check(&row, "omega_hi", "omega_hi", f(hi.value()), num(&row, "omega_hi"), false);
+        // The same circuit through the mechanical analogy: Q and ω₀ agree.
+        let q_trait = ScalarSystem::quality_factor(&circuit);
+        c.check(&row, "Q", "Q", f(q_trait), num(&row, "Q"), false);
+    }
+    c.finish();
+}
+
+#[test]
+fn sdof_free_f64() {
+    free::<f64>(Precision::F64);
+}
+#[test]
+fn sdof_free_f32() {
+    free::<f32>(Precision::F32);
+}
+#[test]
+fn sdof_harmonic_f64() {
+    harmonic::<f64>(Precision::F64);
+}
+#[test]
+fn sdof_harmonic_f32() {
+    harmonic::<f32>(Precision::F32);
+}
+#[test]
+fn step_f64() {
+    step::<f64>(Precision::F64);
+}
+#[test]
+fn step_f32() {
+    step::<f32>(Precision::F32);
+}
+#[test]
+fn quarter_car_natural_frequencies_f64() {
+    quarter_car::<f64>(Precision::F64);
+}
+#[test]
+fn quarter_car_natural_frequencies_f32() {
+    quarter_car::<f32>(Precision::F32);
+}
+#[test]
+fn rlc_f64() {
+    rlc::<f64>(Precision::F64);
+}
+#[test]
+fn rlc_f32() {
+    rlc::<f32>(Precision::F32);
+}
