@@ -256,29 +256,38 @@ fn divided_difference_1<T: Real>(a: Complex<T>, b: Complex<T>, t: T) -> Complex<
 /// Second divided difference `f[a, b, c]` of `f(z) = e^{zt}`, for any (possibly
 /// coincident) nodes with real parts ≤ 0.
 fn divided_difference_2<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
+    let spread = cabs(a - b).max(cabs(a - c)).max(cabs(b - c));
+    if spread * t <= T::lit(0.5) {
+        dd2_series(a, b, c, t)
+    } else {
+        dd2_recurrence(a, b, c, t)
+    }
+}
+
+/// `f[a, b, c] = e^{at} t² Σ_j h_j(B, G)/(j+2)!` with `B = (b−a)t`, `G = (c−a)t` and `h_j`
+/// the complete homogeneous symmetric polynomial of degree j. For `|B|, |G| ≤ 0.5`, 18
+/// terms reach 1e-21 relative.
+fn dd2_series<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
+    let bb = (b - a) * t;
+    let gg = (c - a) * t;
+    let mut h = Complex::new(T::one(), T::zero());
+    let mut gpow = h;
+    let mut fact = T::lit(2.0);
+    let mut sum = h * (T::one() / fact);
+    for j in 1..18 {
+        gpow *= gg;
+        h = bb * h + gpow;
+        fact *= T::lit((j + 2) as f64);
+        sum += h * (T::one() / fact);
+    }
+    cexp(a * t) * sum * (t * t)
+}
+
+/// `f[r, p, q] = (f[r, p] − f[r, q])/(p − q)` over the most separated pair `(p, q)`.
+fn dd2_recurrence<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
     let dab = cabs(a - b);
     let dac = cabs(a - c);
     let dbc = cabs(b - c);
-    let spread = dab.max(dac).max(dbc);
-    if spread * t <= T::lit(0.5) {
-        // e^{at} t² Σ_j h_j(B, G)/(j+2)!, with B = (b−a)t, G = (c−a)t and h_j the complete
-        // homogeneous symmetric polynomial of degree j; |B|, |G| ≤ 0.5 so 18 terms reach
-        // 1e-21 relative.
-        let bb = (b - a) * t;
-        let gg = (c - a) * t;
-        let mut h = Complex::new(T::one(), T::zero());
-        let mut gpow = h;
-        let mut fact = T::lit(2.0);
-        let mut sum = h * (T::one() / fact);
-        for j in 1..18 {
-            gpow *= gg;
-            h = bb * h + gpow;
-            fact *= T::lit((j + 2) as f64);
-            sum += h * (T::one() / fact);
-        }
-        return cexp(a * t) * sum * (t * t);
-    }
-    // Recurrence over the most separated pair (p, q): f[r,p,q] = (f[r,p] − f[r,q])/(p − q).
     let (r, p, q) = if dbc >= dab && dbc >= dac {
         (a, b, c)
     } else if dac >= dab {
@@ -312,18 +321,18 @@ mod tests {
         // Confluent limits: f[a,a] = t e^{at}, f[a,a,a] = t² e^{at}/2.
         assert!(cabs(divided_difference_1(b, b, t) - f(b) * t) < 1e-15);
         assert!(cabs(divided_difference_2(b, b, b, t) - f(b) * (t * t / 2.0)) < 1e-15);
-        // The series and the recurrence agree where they meet.
-        let t = 0.5 / 2.2;
-        let s = divided_difference_2(a, b, cc, t * 0.999_999);
-        let r = divided_difference_2(a, b, cc, t * 1.000_001);
-        assert!(cabs(s - r) < 1e-6 * cabs(s));
+        // The series and the recurrence agree where they meet (spread·t = 0.5).
+        let t = 0.5 / cabs(b - cc);
+        let s = dd2_series(a, b, cc, t);
+        let r = dd2_recurrence(a, b, cc, t);
+        // The recurrence divides a difference by the spread: about 1/(spread·t) = 2 times
+        // the rounding of its two terms, a few ulp in all.
+        assert!(cabs(s - r) < 2e-15 * cabs(s), "{s} vs {r}");
     }
 
     #[test]
     fn phi1_is_continuous_at_threshold() {
         for &z in &[c(0.999e-3, 0.0), c(1.001e-3, 0.0), c(0.0, 1.001e-3), c(-0.7e-3, 0.999e-3)] {
-            let exact = (z.re.exp_m1(), 0.0);
-            let _ = exact;
             let p = phi1(z);
             let direct = cdiv(cexpm1(z), z);
             assert!(cabs(p - direct) < 1e-15, "{z}");

@@ -190,8 +190,8 @@ mod tests {
     #[test]
     fn impulse_is_derivative_of_step() {
         // h(t) = (1/F₀)·d/dt x_step(t); our step velocity is F₀/m·(impulse response·m).
-        for &c in &[0.0, 0.3, 2.0, 2.0 + 1e-9, 7.0] {
-            let s = MassSpringDamper::new(1.0, c, 1.0).unwrap();
+        for &c in &[0.0_f64, 0.3, 2.0, 2.0 + 1e-9, 7.0] {
+            let s = MassSpringDamper::<f64>::new(1.0, c, 1.0).unwrap();
             let step = StepResponse::new(&s, Step::constant(1.0).unwrap()).unwrap();
             let imp = ImpulseResponse::new(&s, 1.0, 0.0).unwrap();
             for &t in &[0.0, 1e-3, 0.5, 3.0, 40.0] {

@@ -319,7 +319,7 @@ mod tests {
 
     #[test]
     fn quarter_car_closed_form_matches_generic_eigen() {
-        let car = QuarterCar::new(320.0, 45.0, 22_000.0, 1_800.0, 190_000.0).unwrap();
+        let car = QuarterCar::<f64>::new(320.0, 45.0, 22_000.0, 1_800.0, 190_000.0).unwrap();
         let closed = car.natural_frequencies().unwrap();
         let generic = crate::MdofSystem::new(
             car.mass_matrix(),
@@ -336,7 +336,7 @@ mod tests {
 
     #[test]
     fn quarter_car_acceleration_matches_matrices() {
-        let car = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)
+        let car = QuarterCar::<f64>::new(300.0, 40.0, 2e4, 1.5e3, 2e5)
             .unwrap()
             .with_tyre_damping(50.0)
             .unwrap();
