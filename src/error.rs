@@ -13,7 +13,7 @@ use thiserror::Error;
 /// ```
 /// use vibration::{MassSpringDamper, VibrationError};
 ///
-/// let err = MassSpringDamper::new(-1.0, 0.1, 4.0).unwrap_err();
+/// let err = MassSpringDamper::new(-1.0_f64, 0.1, 4.0).unwrap_err();
 /// assert_eq!(err, VibrationError::NonPositive { name: "mass", value: -1.0 });
 /// assert!(err.to_string().contains("mass"));
 /// ```

@@ -10,11 +10,11 @@
 //! use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
 //!
 //! // A 2 kg mass on a 50 N/m spring with a light damper (ζ = 0.04).
-//! let s = MassSpringDamper::new(2.0, 0.8, 50.0)?;
+//! let s = MassSpringDamper::new(2.0_f64, 0.8, 50.0)?;
 //! assert_eq!(s.natural_frequency().value(), 5.0); // rad/s
 //!
 //! // Driven at resonance from rest: the response builds up to F₀/(c ω₀) = 2.5 m.
-//! let r = s.harmonic_response(Harmonic::cosine(10.0, 5.0)?, 0.0, 0.0)?;
+//! let r = s.harmonic_response(Harmonic::cosine(10.0_f64, 5.0)?, 0.0, 0.0)?;
 //! assert!((r.steady_amplitude()? - 2.5).abs() < 1e-15);
 //! let late = r.at(200.0)?; // after ~40 time constants the transient is gone
 //! assert!((late.x - r.steady_state(200.0)?.x).abs() < 1e-12);

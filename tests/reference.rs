@@ -99,7 +99,7 @@ impl Checker {
         let tol = self.tolerance(row, tol_key) + self.extra;
         self.checked += 1;
         let ratio = err / tol;
-        if !(ratio <= 1.0) {
+        if ratio.is_nan() || ratio > 1.0 {
             self.failures.push(format!(
                 "{id} [{}] {key}: lib {lib:e} ref {reference:e} err {err:e} tol {tol:e}",
                 row["tag"].as_str().unwrap_or("")
@@ -189,8 +189,13 @@ fn harmonic<T: Real>(precision: Precision) {
         if row["xss_amp"].is_null() {
             // Exact undamped resonance: no steady state, and the crate must say so.
             if precision == Precision::F64 {
-                let exact = matches!(r.steady_amplitude(), Err(VibrationError::UndampedResonance { .. }))
-                    && matches!(r.steady_phase(), Err(VibrationError::UndampedResonance { .. }));
+                let exact = matches!(
+                    r.steady_amplitude(),
+                    Err(VibrationError::UndampedResonance { .. })
+                ) && matches!(
+                    r.steady_phase(),
+                    Err(VibrationError::UndampedResonance { .. })
+                );
                 if !exact {
                     c.fail(&row, "expected UndampedResonance".into());
                 }
@@ -207,7 +212,12 @@ fn harmonic<T: Real>(precision: Precision) {
                 // δ|H|/|H| ≈ ½ (δ(k − mω²)/|1/H|)², with δ(k − mω²) ≤ 4u₃₂(k + mω²).
                 // That term is below 1e-20 for f64 and is added for f32 only.
                 c.extra = if precision == Precision::F32 {
-                    let (m, k, cc, w) = (num(&row, "m"), num(&row, "k"), num(&row, "c"), num(&row, "omega"));
+                    let (m, k, cc, w) = (
+                        num(&row, "m"),
+                        num(&row, "k"),
+                        num(&row, "c"),
+                        num(&row, "omega"),
+                    );
                     let d = 4.0 * U32 * (k + m * w * w) / (k - m * w * w).hypot(cc * w);
                     0.5 * d * d * scale
                 } else {
@@ -273,8 +283,8 @@ fn quarter_car<T: Real>(precision: Precision) {
 fn rlc<T: Real>(precision: Precision) {
     let mut c = Checker::new("rlc", precision);
     for row in rows("rlc.jsonl") {
-        let circuit = SeriesRlc::<T>::new(lit(&row, "L"), lit(&row, "R"), lit(&row, "C"))
-            .expect("valid row");
+        let circuit =
+            SeriesRlc::<T>::new(lit(&row, "L"), lit(&row, "R"), lit(&row, "C")).expect("valid row");
         let z = circuit.impedance(lit(&row, "omega")).expect("ω > 0");
         let zabs = num(&row, "Z_abs");
         c.check(&row, "Z_re", "Z", f(z.re), zabs, false);
@@ -282,13 +292,48 @@ fn rlc<T: Real>(precision: Precision) {
         c.check(&row, "Z_abs", "Z", f(z.re.hypot(z.im)), zabs, false);
         c.check(&row, "Z_arg", "Z_arg", f(z.im.atan2(z.re)), 1.0, true);
         let w = circuit.resonant_frequency().value();
-        c.check(&row, "omega_res", "omega_res", f(w), num(&row, "omega_res"), false);
-        c.check(&row, "Q", "Q", f(circuit.quality_factor()), num(&row, "Q"), false);
+        c.check(
+            &row,
+            "omega_res",
+            "omega_res",
+            f(w),
+            num(&row, "omega_res"),
+            false,
+        );
+        c.check(
+            &row,
+            "Q",
+            "Q",
+            f(circuit.quality_factor()),
+            num(&row, "Q"),
+            false,
+        );
         let bw = circuit.bandwidth().value();
-        c.check(&row, "bandwidth", "bandwidth", f(bw), num(&row, "bandwidth"), false);
+        c.check(
+            &row,
+            "bandwidth",
+            "bandwidth",
+            f(bw),
+            num(&row, "bandwidth"),
+            false,
+        );
         let (lo, hi) = circuit.half_power_frequencies();
-        c.check(&row, "omega_lo", "omega_lo", f(lo.value()), num(&row, "omega_lo"), false);
-        c.check(&row, "omega_hi", "omega_hi", f(hi.value()), num(&row, "omega_hi"), false);
+        c.check(
+            &row,
+            "omega_lo",
+            "omega_lo",
+            f(lo.value()),
+            num(&row, "omega_lo"),
+            false,
+        );
+        c.check(
+            &row,
+            "omega_hi",
+            "omega_hi",
+            f(hi.value()),
+            num(&row, "omega_hi"),
+            false,
+        );
         // The same circuit through the mechanical analogy: Q and ω₀ agree.
         let q_trait = ScalarSystem::quality_factor(&circuit);
         c.check(&row, "Q", "Q", f(q_trait), num(&row, "Q"), false);

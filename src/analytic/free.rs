@@ -23,7 +23,7 @@ use crate::{Real, ScalarSystem};
 /// // Critically damped (c² = 4km exactly) and a hair either side: one smooth curve.
 /// let t = 0.7;
 /// let at = |c: f64| {
-///     MassSpringDamper::new(1.0, c, 1.0)?.free_response(1.0, 0.0)?.at(t).map(|m| m.x)
+///     MassSpringDamper::new(1.0_f64, c, 1.0)?.free_response(1.0, 0.0)?.at(t).map(|m| m.x)
 /// };
 /// let critical = (1.0 + t) * (-t as f64).exp();
 /// assert!((at(2.0)? - critical).abs() < 1e-16);
@@ -51,7 +51,7 @@ impl<T: Real> FreeResponse<T> {
     ///
     /// ```
     /// use vibration::{analytic::FreeResponse, MassSpringDamper};
-    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
     /// assert!(FreeResponse::new(&s, f64::NAN, 0.0).is_err());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -75,7 +75,7 @@ impl<T: Real> FreeResponse<T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0, 0.0, 4.0)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let m = s.free_response(0.0, 2.0)?.at(1.0)?;
     /// assert!((m.x - 2.0_f64.sin()).abs() < 1e-15);
     /// assert!((m.v - 2.0 * 2.0_f64.cos()).abs() < 1e-15);

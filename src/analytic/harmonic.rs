@@ -25,8 +25,8 @@ use num_complex::Complex;
 /// ```
 /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
 ///
-/// let s = MassSpringDamper::new(1.0, 0.2, 4.0)?; // ζ = 0.05
-/// let r = s.harmonic_response(Harmonic::cosine(1.0, 2.0)?, 0.0, 0.0)?;
+/// let s = MassSpringDamper::new(1.0_f64, 0.2, 4.0)?; // ζ = 0.05
+/// let r = s.harmonic_response(Harmonic::cosine(1.0_f64, 2.0)?, 0.0, 0.0)?;
 /// // At resonance the steady amplitude is F₀/(cω₀) and the phase lag is 90°.
 /// assert!((r.steady_amplitude()? - 2.5).abs() < 1e-15);
 /// assert!((r.steady_phase()? + std::f64::consts::FRAC_PI_2).abs() < 1e-15);
@@ -59,8 +59,8 @@ impl<T: Real> HarmonicResponse<T> {
     ///
     /// ```
     /// use vibration::{analytic::HarmonicResponse, forcing::Harmonic, MassSpringDamper};
-    /// let s = MassSpringDamper::new(1.0, 0.1, 1.0)?;
-    /// let f = Harmonic::sine(1.0, 0.5)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.1, 1.0)?;
+    /// let f = Harmonic::sine(1.0_f64, 0.5)?;
     /// assert!(HarmonicResponse::new(&s, f, 0.0, f64::INFINITY).is_err());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -110,8 +110,8 @@ impl<T: Real> HarmonicResponse<T> {
     ///
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
-    /// let f = Harmonic::cosine(2.0, 3.0)?;
-    /// let r = MassSpringDamper::new(1.0, 0.1, 1.0)?.harmonic_response(f, 0.0, 0.0)?;
+    /// let f = Harmonic::cosine(2.0_f64, 3.0)?;
+    /// let r = MassSpringDamper::new(1.0_f64, 0.1, 1.0)?.harmonic_response(f, 0.0, 0.0)?;
     /// assert_eq!(r.forcing(), f);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -132,8 +132,8 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
     /// // Undamped, ω = ω₀/2, from rest: x = F₀/(k − mω²)·(cos ωt − cos ω₀t).
-    /// let s = MassSpringDamper::new(1.0, 0.0, 4.0)?;
-    /// let r = s.harmonic_response(Harmonic::cosine(3.0, 1.0)?, 0.0, 0.0)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
+    /// let r = s.harmonic_response(Harmonic::cosine(3.0_f64, 1.0)?, 0.0, 0.0)?;
     /// let t = 2.5_f64;
     /// assert!((r.at(t)?.x - (t.cos() - (2.0 * t).cos())).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
@@ -165,8 +165,8 @@ impl<T: Real> HarmonicResponse<T> {
     ///
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0, 0.0, 4.0)?;
-    /// let r = s.harmonic_response(Harmonic::cosine(3.0, 1.0)?, 0.0, 0.0)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
+    /// let r = s.harmonic_response(Harmonic::cosine(3.0_f64, 1.0)?, 0.0, 0.0)?;
     /// assert_eq!(r.steady_state(0.0)?.x, 1.0); // F₀/(k − mω²)
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -194,8 +194,8 @@ impl<T: Real> HarmonicResponse<T> {
     ///
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(2.0, 0.6, 8.0)?;
-    /// let r = s.harmonic_response(Harmonic::new(1.0, 1.5, 0.3)?, 0.1, -0.2)?;
+    /// let s = MassSpringDamper::new(2.0_f64, 0.6, 8.0)?;
+    /// let r = s.harmonic_response(Harmonic::new(1.0_f64, 1.5, 0.3)?, 0.1, -0.2)?;
     /// let t = 3.0;
     /// let sum = r.transient(t)?.x + r.steady_state(t)?.x;
     /// assert!((sum - r.at(t)?.x).abs() < 1e-15);
@@ -204,9 +204,7 @@ impl<T: Real> HarmonicResponse<T> {
     pub fn transient(&self, t: T) -> Result<Motion<T>> {
         let t = check_time(t)?;
         let s0 = self.steady_state(T::zero())?;
-        self.modes
-            .free(self.x0 - s0.x, self.v0 - s0.v, t)
-            .checked()
+        self.modes.free(self.x0 - s0.x, self.v0 - s0.v, t).checked()
     }
 
     /// Steady-state amplitude `|H| |F₀|` (units of `x`).
@@ -221,8 +219,8 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
     /// // Static load: the amplitude is F₀/k.
-    /// let r = MassSpringDamper::new(1.0, 0.3, 5.0)?
-    ///     .harmonic_response(Harmonic::cosine(2.0, 0.0)?, 0.0, 0.0)?;
+    /// let r = MassSpringDamper::new(1.0_f64, 0.3, 5.0)?
+    ///     .harmonic_response(Harmonic::cosine(2.0_f64, 0.0)?, 0.0, 0.0)?;
     /// assert_eq!(r.steady_amplitude()?, 0.4);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -244,8 +242,8 @@ impl<T: Real> HarmonicResponse<T> {
     ///
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
-    /// let above = s.harmonic_response(Harmonic::cosine(1.0, 3.0)?, 0.0, 0.0)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
+    /// let above = s.harmonic_response(Harmonic::cosine(1.0_f64, 3.0)?, 0.0, 0.0)?;
     /// assert_eq!(above.steady_phase()?, std::f64::consts::PI); // −π wrapped to π
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```

@@ -33,7 +33,7 @@ use num_complex::Complex;
 ///
 /// ```
 /// use vibration::{analytic::Motion, MassSpringDamper, ScalarSystem};
-/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
 /// let m: Motion<f64> = s.free_response(1.0, 0.0)?.at(0.0)?;
 /// assert_eq!((m.x, m.v, m.a), (1.0, 0.0, -1.0));
 /// # Ok::<(), vibration::VibrationError>(())
@@ -237,8 +237,10 @@ fn phi1<T: Real>(z: Complex<T>) -> Complex<T> {
         // Σ zⁿ/(n+1)!, truncated at |z|⁶/7! < 2e-22.
         let one = Complex::new(T::one(), T::zero());
         let c = |x: f64| Complex::new(T::lit(x), T::zero());
-        one + z * (c(1.0 / 2.0)
-            + z * (c(1.0 / 6.0) + z * (c(1.0 / 24.0) + z * (c(1.0 / 120.0) + z * c(1.0 / 720.0)))))
+        one + z
+            * (c(1.0 / 2.0)
+                + z * (c(1.0 / 6.0)
+                    + z * (c(1.0 / 24.0) + z * (c(1.0 / 120.0) + z * c(1.0 / 720.0)))))
     } else {
         cdiv(cexpm1(z), z)
     }
@@ -332,7 +334,12 @@ mod tests {
 
     #[test]
     fn phi1_is_continuous_at_threshold() {
-        for &z in &[c(0.999e-3, 0.0), c(1.001e-3, 0.0), c(0.0, 1.001e-3), c(-0.7e-3, 0.999e-3)] {
+        for &z in &[
+            c(0.999e-3, 0.0),
+            c(1.001e-3, 0.0),
+            c(0.0, 1.001e-3),
+            c(-0.7e-3, 0.999e-3),
+        ] {
             let p = phi1(z);
             let direct = cdiv(cexpm1(z), z);
             assert!(cabs(p - direct) < 1e-15, "{z}");

@@ -19,8 +19,8 @@ use crate::{Real, ScalarSystem};
 /// ```
 /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
 ///
-/// let s = MassSpringDamper::new(1.0, 2.0, 1.0)?; // critically damped
-/// let r = s.step_response(Step::constant(3.0)?)?;
+/// let s = MassSpringDamper::new(1.0_f64, 2.0, 1.0)?; // critically damped
+/// let r = s.step_response(Step::constant(3.0_f64)?)?;
 /// let t = 2.0_f64;
 /// let exact = 3.0 * (1.0 - (1.0 + t) * (-t).exp());
 /// assert!((r.at(t)?.x - exact).abs() < 1e-15);
@@ -44,8 +44,8 @@ impl<T: Real> StepResponse<T> {
     ///
     /// ```
     /// use vibration::{analytic::StepResponse, forcing::Step, MassSpringDamper};
-    /// let s = MassSpringDamper::new(1.0, 0.5, 2.0)?;
-    /// let r = StepResponse::new(&s, Step::new(1.0, 1.0)?)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.5, 2.0)?;
+    /// let r = StepResponse::new(&s, Step::new(1.0_f64, 1.0)?)?;
     /// assert_eq!(r.at(0.5)?.x, 0.0); // before the step
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -62,7 +62,7 @@ impl<T: Real> StepResponse<T> {
     ///
     /// ```
     /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
-    /// let r = MassSpringDamper::new(1.0, 0.5, 4.0)?.step_response(Step::constant(2.0)?)?;
+    /// let r = MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.step_response(Step::constant(2.0_f64)?)?;
     /// assert_eq!(r.static_deflection(), 0.5);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -81,8 +81,8 @@ impl<T: Real> StepResponse<T> {
     ///
     /// ```
     /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(2.0, 0.0, 8.0)?;
-    /// let r = s.step_response(Step::constant(1.0)?)?;
+    /// let s = MassSpringDamper::new(2.0_f64, 0.0, 8.0)?;
+    /// let r = s.step_response(Step::constant(1.0_f64)?)?;
     /// let m = r.at(1e-6)?;
     /// assert!((m.x / (0.25e-12) - 1.0).abs() < 1e-10); // F₀t²/2m
     /// # Ok::<(), vibration::VibrationError>(())
@@ -118,7 +118,7 @@ impl<T: Real> StepResponse<T> {
 ///
 /// ```
 /// use vibration::{MassSpringDamper, ScalarSystem};
-/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
 /// let h = s.impulse_response(2.0, 0.0)?;
 /// assert!((h.at(1.0)?.x - 2.0 * 1.0_f64.sin()).abs() < 1e-15);
 /// # Ok::<(), vibration::VibrationError>(())
@@ -142,7 +142,7 @@ impl<T: Real> ImpulseResponse<T> {
     ///
     /// ```
     /// use vibration::{analytic::ImpulseResponse, MassSpringDamper};
-    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
     /// assert!(ImpulseResponse::new(&s, 1.0, f64::NAN).is_err());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -165,7 +165,7 @@ impl<T: Real> ImpulseResponse<T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(2.0, 0.0, 2.0)?;
+    /// let s = MassSpringDamper::new(2.0_f64, 0.0, 2.0)?;
     /// let h = s.impulse_response(4.0, 1.0)?;
     /// assert_eq!(h.at(0.5)?.x, 0.0);
     /// assert_eq!(h.at(1.0)?.v, 2.0); // I/m
@@ -196,8 +196,14 @@ mod tests {
             let imp = ImpulseResponse::new(&s, 1.0, 0.0).unwrap();
             for &t in &[0.0, 1e-3, 0.5, 3.0, 40.0] {
                 let (a, b) = (step.at(t).unwrap(), imp.at(t).unwrap());
-                assert!((a.v - b.x).abs() <= 1e-15 * b.x.abs().max(1e-300) + 1e-300, "c={c} t={t}");
-                assert!((a.a - b.v).abs() <= 1e-14 * b.v.abs().max(1e-12), "c={c} t={t}");
+                assert!(
+                    (a.v - b.x).abs() <= 1e-15 * b.x.abs().max(1e-300) + 1e-300,
+                    "c={c} t={t}"
+                );
+                assert!(
+                    (a.a - b.v).abs() <= 1e-14 * b.v.abs().max(1e-12),
+                    "c={c} t={t}"
+                );
             }
         }
     }

@@ -20,11 +20,11 @@ use crate::error::{Result, non_negative, positive};
 /// ```
 /// use vibration::{MassSpringDamper, ScalarSystem};
 ///
-/// let s = MassSpringDamper::new(2.0, 0.8, 50.0)?; // kg, N·s/m, N/m
+/// let s = MassSpringDamper::new(2.0_f64, 0.8, 50.0)?; // kg, N·s/m, N/m
 /// assert_eq!(s.natural_frequency().value(), 5.0); // rad/s
 /// assert!((s.damping_ratio() - 0.04).abs() < 1e-16);
 ///
-/// let t = MassSpringDamper::from_natural_frequency(2.0, 5.0, 0.04)?;
+/// let t = MassSpringDamper::from_natural_frequency(2.0_f64, 5.0, 0.04)?;
 /// assert_eq!(t.stiffness(), 50.0);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -48,9 +48,9 @@ impl<T: Real> MassSpringDamper<T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, VibrationError};
-    /// assert!(MassSpringDamper::new(1.0, 0.0, 1.0).is_ok());
+    /// assert!(MassSpringDamper::new(1.0_f64, 0.0, 1.0).is_ok());
     /// assert_eq!(
-    ///     MassSpringDamper::new(1.0, -0.1, 1.0),
+    ///     MassSpringDamper::new(1.0_f64, -0.1, 1.0),
     ///     Err(VibrationError::Negative { name: "damping", value: -0.1 })
     /// );
     /// assert!(matches!(
@@ -79,7 +79,7 @@ impl<T: Real> MassSpringDamper<T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::from_natural_frequency(0.5, 4.0, 0.25)?;
+    /// let s = MassSpringDamper::from_natural_frequency(0.5_f64, 4.0, 0.25)?;
     /// assert_eq!((s.mass(), s.damping(), s.stiffness()), (0.5, 1.0, 8.0));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -102,7 +102,7 @@ impl<T: Real> MassSpringDamper<T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?.with_damping(0.3)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.with_damping(0.3)?;
     /// assert_eq!(s.damping(), 0.3);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -141,11 +141,17 @@ mod tests {
         ));
         assert!(matches!(
             MassSpringDamper::new(1.0, 1.0, -1.0),
-            Err(VibrationError::Negative { name: "stiffness", .. })
+            Err(VibrationError::Negative {
+                name: "stiffness",
+                ..
+            })
         ));
         assert!(matches!(
             MassSpringDamper::new(1.0, f64::INFINITY, 1.0),
-            Err(VibrationError::NonFinite { name: "damping", .. })
+            Err(VibrationError::NonFinite {
+                name: "damping",
+                ..
+            })
         ));
         assert!(matches!(
             MassSpringDamper::from_natural_frequency(1e300, 1e300, 1.0),
@@ -153,7 +159,10 @@ mod tests {
         ));
         assert!(matches!(
             MassSpringDamper::from_natural_frequency(1.0_f32, 1.0, -0.5),
-            Err(VibrationError::Negative { name: "damping ratio", .. })
+            Err(VibrationError::Negative {
+                name: "damping ratio",
+                ..
+            })
         ));
     }
 }

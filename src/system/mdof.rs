@@ -27,7 +27,7 @@ use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 /// )?;
 /// let mut a = DVector::zeros(2);
 /// sys.acceleration(&dvector![1.0, 0.0], &dvector![0.0, 0.0], &dvector![0.0, 0.0], &mut a);
-/// assert_eq!(a, dvector![-3.0, 2.0]);
+/// assert!((a - dvector![-3.0, 2.0]).norm() < 1e-15);
 /// assert_eq!(sys.natural_frequencies()?.len(), 2);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -58,7 +58,7 @@ impl<T: Real> MdofSystem<T> {
     /// ```
     /// use vibration::{MdofSystem, VibrationError};
     /// use nalgebra::dmatrix;
-    /// let m = dmatrix![1.0, 0.0; 0.0, 1.0];
+    /// let m = dmatrix![1.0_f64, 0.0; 0.0, 1.0];
     /// let z = dmatrix![0.0, 0.0; 0.0, 0.0];
     /// let bad_k = dmatrix![1.0, 0.0; 0.0, -1.0];
     /// assert!(matches!(
@@ -73,7 +73,9 @@ impl<T: Real> MdofSystem<T> {
     pub fn new(m: DMatrix<T>, c: DMatrix<T>, k: DMatrix<T>) -> Result<Self> {
         let n = m.nrows();
         if n == 0 || m.ncols() == 0 {
-            return Err(VibrationError::Empty { name: "mass matrix" });
+            return Err(VibrationError::Empty {
+                name: "mass matrix",
+            });
         }
         if m.ncols() != n {
             return Err(VibrationError::NotSquare {
@@ -99,8 +101,9 @@ impl<T: Real> MdofSystem<T> {
         ] {
             check_finite_symmetric(name, a)?;
         }
-        let chol = Cholesky::new(m.clone())
-            .ok_or(VibrationError::NotPositiveDefinite { name: "mass matrix" })?;
+        let chol = Cholesky::new(m.clone()).ok_or(VibrationError::NotPositiveDefinite {
+            name: "mass matrix",
+        })?;
         check_semidefinite("damping matrix", &c)?;
         check_semidefinite("stiffness matrix", &k)?;
         Ok(Self { m, c, k, chol })
@@ -262,7 +265,11 @@ mod tests {
         ));
         assert!(matches!(
             MdofSystem::new(dmatrix![1.0, 0.5; 0.0, 1.0], z.clone(), z.clone()),
-            Err(VibrationError::NotSymmetric { name: "mass matrix", row: 0, col: 1 })
+            Err(VibrationError::NotSymmetric {
+                name: "mass matrix",
+                row: 0,
+                col: 1
+            })
         ));
         assert!(matches!(
             MdofSystem::new(dmatrix![1.0, 0.0; 0.0, 0.0], z.clone(), z.clone()),
@@ -270,7 +277,10 @@ mod tests {
         ));
         assert!(matches!(
             MdofSystem::new(i.clone(), dmatrix![1.0, 2.0; 2.0, 1.0], z.clone()),
-            Err(VibrationError::NotPositiveSemidefinite { name: "damping matrix", .. })
+            Err(VibrationError::NotPositiveSemidefinite {
+                name: "damping matrix",
+                ..
+            })
         ));
         assert!(matches!(
             MdofSystem::new(i.clone(), z.clone(), dmatrix![f64::NAN, 0.0; 0.0, 1.0]),
@@ -294,7 +304,8 @@ mod tests {
         assert_eq!(s.potential_energy(&x), 0.5 * (3.0 - 4.0 + 4.0));
         let mut a = DVector::zeros(2);
         s.acceleration(&x, &v, &DVector::zeros(2), &mut a);
-        let expect = -(s.mass().clone().try_inverse().unwrap()) * (s.damping() * &v + s.stiffness() * &x);
+        let expect =
+            -(s.mass().clone().try_inverse().unwrap()) * (s.damping() * &v + s.stiffness() * &x);
         assert!((a - expect).norm() < 1e-14);
     }
 }

@@ -31,9 +31,9 @@ pub use mdof::MdofSystem;
 pub use rlc::{ParallelRlc, SeriesRlc};
 pub use suspension::{BaseExcited, QuarterCar};
 
+use crate::Real;
 use crate::error::{Result, VibrationError};
 use crate::units::{Hertz, RadPerSec};
-use crate::Real;
 use nalgebra::{DMatrix, DVector, SVector};
 
 /// Generalized coordinates of a system: a scalar for one degree of freedom, a static
@@ -119,10 +119,10 @@ impl<T: Real> Coordinates<T> for DVector<T> {
 /// fn lowest_frequency<S: SecondOrderSystem<f64>>(s: &S) -> f64 {
 ///     s.natural_frequencies().unwrap()[0].value()
 /// }
-/// let oscillator = MassSpringDamper::new(1.0, 0.2, 4.0)?;
+/// let oscillator = MassSpringDamper::new(1.0_f64, 0.2, 4.0)?;
 /// assert_eq!(lowest_frequency(&oscillator), 2.0);
-/// let car = QuarterCar::new(300.0, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
-/// assert!((lowest_frequency(&car) - 7.75).abs() < 0.01);
+/// let car = QuarterCar::new(300.0_f64, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+/// assert!((lowest_frequency(&car) - 7.78).abs() < 0.01);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub trait SecondOrderSystem<T: Real> {
@@ -147,13 +147,19 @@ pub trait SecondOrderSystem<T: Real> {
     /// Writes the acceleration `a = M⁻¹ (f − C v − K x)` into `a`, without allocating.
     ///
     /// This is the right-hand side every time integrator calls once or more per step.
-    fn acceleration(&self, x: &Self::Coords, v: &Self::Coords, f: &Self::Coords, a: &mut Self::Coords);
+    fn acceleration(
+        &self,
+        x: &Self::Coords,
+        v: &Self::Coords,
+        f: &Self::Coords,
+        a: &mut Self::Coords,
+    );
 
     /// Kinetic energy `½ vᵀ M v` of a velocity `v` (J for mechanical systems).
     ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
-    /// let s = MassSpringDamper::new(2.0, 0.0, 8.0)?;
+    /// let s = MassSpringDamper::new(2.0_f64, 0.0, 8.0)?;
     /// assert_eq!(s.kinetic_energy(&3.0), 9.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -165,7 +171,7 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
-    /// let s = MassSpringDamper::new(2.0, 0.0, 8.0)?;
+    /// let s = MassSpringDamper::new(2.0_f64, 0.0, 8.0)?;
     /// assert_eq!(s.potential_energy(&0.5), 1.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -177,7 +183,7 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
-    /// let s = MassSpringDamper::new(2.0, 0.0, 8.0)?;
+    /// let s = MassSpringDamper::new(2.0_f64, 0.0, 8.0)?;
     /// assert_eq!(s.energy(&0.5, &3.0), 10.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -202,16 +208,20 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
-    /// let a = MassSpringDamper::new(2.0, 1.0, 8.0)?.state_matrix()?;
+    /// let a = MassSpringDamper::new(2.0_f64, 1.0, 8.0)?.state_matrix()?;
     /// assert_eq!(a[(0, 1)], 1.0);
-    /// assert_eq!(a[(1, 0)], -4.0);
-    /// assert_eq!(a[(1, 1)], -0.5);
+    /// assert!((a[(1, 0)] + 4.0).abs() < 1e-15); // −k/m
+    /// assert_eq!(a[(0, 0)], 0.0);
+    /// assert!((a[(1, 1)] + 0.5).abs() < 1e-15); // −c/m
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn state_matrix(&self) -> Result<DMatrix<T>> {
         let n = self.dof();
-        let chol = nalgebra::Cholesky::new(self.mass_matrix())
-            .ok_or(VibrationError::NotPositiveDefinite { name: "mass matrix" })?;
+        let chol = nalgebra::Cholesky::new(self.mass_matrix()).ok_or(
+            VibrationError::NotPositiveDefinite {
+                name: "mass matrix",
+            },
+        )?;
         let mk = chol.solve(&self.stiffness_matrix());
         let mc = chol.solve(&self.damping_matrix());
         let mut a = DMatrix::zeros(2 * n, 2 * n);
@@ -243,7 +253,7 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// // Two unit masses, three unit springs (wall–m–m–wall): ω = 1 and √3 rad/s.
     /// let sys = MdofSystem::new(
-    ///     dmatrix![1.0, 0.0; 0.0, 1.0],
+    ///     dmatrix![1.0_f64, 0.0; 0.0, 1.0],
     ///     dmatrix![0.0, 0.0; 0.0, 0.0],
     ///     dmatrix![2.0, -1.0; -1.0, 2.0],
     /// )?;
@@ -253,17 +263,24 @@ pub trait SecondOrderSystem<T: Real> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
-        let chol = nalgebra::Cholesky::new(self.mass_matrix())
-            .ok_or(VibrationError::NotPositiveDefinite { name: "mass matrix" })?;
+        let chol = nalgebra::Cholesky::new(self.mass_matrix()).ok_or(
+            VibrationError::NotPositiveDefinite {
+                name: "mass matrix",
+            },
+        )?;
         let l = chol.l();
         let k = self.stiffness_matrix();
         // A = L⁻¹ K L⁻ᵀ, by two triangular solves.
         let y = l
             .solve_lower_triangular(&k)
-            .ok_or(VibrationError::NotPositiveDefinite { name: "mass matrix" })?;
-        let a = l
-            .solve_lower_triangular(&y.transpose())
-            .ok_or(VibrationError::NotPositiveDefinite { name: "mass matrix" })?;
+            .ok_or(VibrationError::NotPositiveDefinite {
+                name: "mass matrix",
+            })?;
+        let a = l.solve_lower_triangular(&y.transpose()).ok_or(
+            VibrationError::NotPositiveDefinite {
+                name: "mass matrix",
+            },
+        )?;
         let a = (&a + a.transpose()) * T::lit(0.5);
         let eig = nalgebra::SymmetricEigen::new(a);
         let mut w: Vec<RadPerSec<T>> = eig
@@ -285,7 +302,7 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
-    /// let s = MassSpringDamper::new(1.0, 0.0, (2.0 * std::f64::consts::PI).powi(2))?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, (2.0 * std::f64::consts::PI).powi(2))?;
     /// assert!((s.natural_frequencies_hz()?[0].value() - 1.0).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -319,10 +336,10 @@ fn quadratic_form<T: Real>(a: &DMatrix<T>, x: &[T]) -> T {
 ///
 /// ```
 /// use vibration::{DampingRegime, MassSpringDamper, ScalarSystem};
-/// assert_eq!(MassSpringDamper::new(1.0, 0.0, 1.0)?.regime(), DampingRegime::Undamped);
-/// assert_eq!(MassSpringDamper::new(1.0, 1.0, 1.0)?.regime(), DampingRegime::Underdamped);
-/// assert_eq!(MassSpringDamper::new(1.0, 2.0, 1.0)?.regime(), DampingRegime::Critical);
-/// assert_eq!(MassSpringDamper::new(1.0, 3.0, 1.0)?.regime(), DampingRegime::Overdamped);
+/// assert_eq!(MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.regime(), DampingRegime::Undamped);
+/// assert_eq!(MassSpringDamper::new(1.0_f64, 1.0, 1.0)?.regime(), DampingRegime::Underdamped);
+/// assert_eq!(MassSpringDamper::new(1.0_f64, 2.0, 1.0)?.regime(), DampingRegime::Critical);
+/// assert_eq!(MassSpringDamper::new(1.0_f64, 3.0, 1.0)?.regime(), DampingRegime::Overdamped);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -371,7 +388,7 @@ pub(crate) fn discriminant<T: Real>(m: T, c: T, k: T) -> T {
 ///
 /// ```
 /// use vibration::{MassSpringDamper, ScalarSystem};
-/// let s = MassSpringDamper::new(1.0, 0.4, 4.0)?;
+/// let s = MassSpringDamper::new(1.0_f64, 0.4, 4.0)?;
 /// assert_eq!(s.natural_frequency().value(), 2.0);
 /// assert_eq!(s.damping_ratio(), 0.1);
 /// assert!((s.quality_factor() - 5.0).abs() < 1e-15);
@@ -389,7 +406,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// assert_eq!(MassSpringDamper::new(2.0, 0.0, 18.0)?.natural_frequency().value(), 3.0);
+    /// assert_eq!(MassSpringDamper::new(2.0_f64, 0.0, 18.0)?.natural_frequency().value(), 3.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequency(&self) -> RadPerSec<T> {
@@ -400,7 +417,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0, 0.0, std::f64::consts::TAU.powi(2))?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, std::f64::consts::TAU.powi(2))?;
     /// assert!((s.natural_frequency_hz().value() - 1.0).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -412,7 +429,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// assert_eq!(MassSpringDamper::new(1.0, 1.0, 1.0)?.damping_ratio(), 0.5);
+    /// assert_eq!(MassSpringDamper::new(1.0_f64, 1.0, 1.0)?.damping_ratio(), 0.5);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn damping_ratio(&self) -> T {
@@ -423,7 +440,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// assert_eq!(MassSpringDamper::new(4.0, 0.0, 9.0)?.critical_damping(), 12.0);
+    /// assert_eq!(MassSpringDamper::new(4.0_f64, 0.0, 9.0)?.critical_damping(), 12.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn critical_damping(&self) -> T {
@@ -434,7 +451,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// assert_eq!(MassSpringDamper::new(2.0, 1.0, 9.0)?.decay_rate(), 0.25);
+    /// assert_eq!(MassSpringDamper::new(2.0_f64, 1.0, 9.0)?.decay_rate(), 0.25);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn decay_rate(&self) -> T {
@@ -449,9 +466,9 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0, 2.0, 5.0)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 2.0, 5.0)?;
     /// assert_eq!(s.damped_natural_frequency().unwrap().value(), 2.0);
-    /// assert!(MassSpringDamper::new(1.0, 2.0, 1.0)?.damped_natural_frequency().is_none());
+    /// assert!(MassSpringDamper::new(1.0_f64, 2.0, 1.0)?.damped_natural_frequency().is_none());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn damped_natural_frequency(&self) -> Option<RadPerSec<T>> {
@@ -465,7 +482,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{DampingRegime, MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::from_natural_frequency(1.0, 10.0, 1.0)?;
+    /// let s = MassSpringDamper::from_natural_frequency(1.0_f64, 10.0, 1.0)?;
     /// assert_eq!(s.regime(), DampingRegime::Critical);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -487,8 +504,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// assert_eq!(MassSpringDamper::new(1.0, 0.5, 4.0)?.quality_factor(), 4.0);
-    /// assert!(MassSpringDamper::new(1.0, 0.0, 4.0)?.quality_factor().is_infinite());
+    /// assert_eq!(MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.quality_factor(), 4.0);
+    /// assert!(MassSpringDamper::new(1.0_f64, 0.0, 4.0)?.quality_factor().is_infinite());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn quality_factor(&self) -> T {
@@ -500,7 +517,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0, 2.0, 5.0)?; // σ = 1, ω_d = 2
+    /// let s = MassSpringDamper::new(1.0_f64, 2.0, 5.0)?; // σ = 1, ω_d = 2
     /// assert!((s.log_decrement().unwrap() - std::f64::consts::PI).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -520,7 +537,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let x = MassSpringDamper::new(1.0, 0.0, 1.0)?.free_response(1.0, 0.0)?.at(2.0)?.x;
+    /// let x = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.free_response(1.0, 0.0)?.at(2.0)?.x;
     /// assert_eq!(x, 2.0_f64.cos());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -542,8 +559,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
-    /// let r = s.harmonic_response(Harmonic::cosine(1.0, 2.0)?, 0.0, 0.0)?;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
+    /// let r = s.harmonic_response(Harmonic::cosine(1.0_f64, 2.0)?, 0.0, 0.0)?;
     /// assert!((r.steady_amplitude()? - 1.0 / 3.0).abs() < 1e-16);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -570,11 +587,14 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
-    /// let r = MassSpringDamper::new(1.0, 5.0, 4.0)?.step_response(Step::constant(8.0)?)?;
+    /// let r = MassSpringDamper::new(1.0_f64, 5.0, 4.0)?.step_response(Step::constant(8.0_f64)?)?;
     /// assert!((r.at(100.0)?.x - 2.0).abs() < 1e-14);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    fn step_response(&self, step: crate::forcing::Step<T>) -> Result<crate::analytic::StepResponse<T>>
+    fn step_response(
+        &self,
+        step: crate::forcing::Step<T>,
+    ) -> Result<crate::analytic::StepResponse<T>>
     where
         Self: Sized,
     {
@@ -592,7 +612,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let h = MassSpringDamper::new(1.0, 0.0, 1.0)?.impulse_response(1.0, 0.0)?;
+    /// let h = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.impulse_response(1.0, 0.0)?;
     /// assert_eq!(h.at(0.0)?.v, 1.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -639,9 +659,7 @@ macro_rules! scalar_second_order_system {
             fn potential_energy(&self, x: &T) -> T {
                 T::lit(0.5) * $crate::ScalarSystem::stiffness(self) * *x * *x
             }
-            fn natural_frequencies(
-                &self,
-            ) -> $crate::Result<Vec<$crate::units::RadPerSec<T>>> {
+            fn natural_frequencies(&self) -> $crate::Result<Vec<$crate::units::RadPerSec<T>>> {
                 Ok(vec![$crate::ScalarSystem::natural_frequency(self)])
             }
         }

@@ -28,7 +28,7 @@ use num_complex::Complex;
 /// ```
 /// use vibration::SeriesRlc;
 ///
-/// let rlc = SeriesRlc::new(10e-3, 5.0, 1e-6)?; // 10 mH, 5 Ω, 1 µF
+/// let rlc = SeriesRlc::new(10e-3_f64, 5.0, 1e-6)?; // 10 mH, 5 Ω, 1 µF
 /// assert!((rlc.resonant_frequency().value() - 10_000.0).abs() < 1e-9); // rad/s
 /// assert!((rlc.quality_factor() - 20.0).abs() < 1e-12);
 /// assert_eq!(rlc.bandwidth().value(), 500.0); // rad/s
@@ -105,7 +105,7 @@ impl<T: Real> SeriesRlc<T> {
     /// resistive and the current peaks.
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.0, 1.0, 0.25)?;
+    /// let rlc = vibration::SeriesRlc::new(1.0_f64, 1.0, 0.25)?;
     /// assert_eq!(rlc.resonant_frequency().value(), 2.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -116,7 +116,7 @@ impl<T: Real> SeriesRlc<T> {
     /// Quality factor `Q = (1/R)·√(L/C) = ω_r L / R` (`+∞` for `R = 0`).
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.0, 0.5, 0.25)?;
+    /// let rlc = vibration::SeriesRlc::new(1.0_f64, 0.5, 0.25)?;
     /// assert_eq!(rlc.quality_factor(), 4.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -127,7 +127,7 @@ impl<T: Real> SeriesRlc<T> {
     /// Half-power bandwidth `Δω = ω_hi − ω_lo = R/L` in rad/s.
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(2.0, 0.5, 0.25)?;
+    /// let rlc = vibration::SeriesRlc::new(2.0_f64, 0.5, 0.25)?;
     /// assert_eq!(rlc.bandwidth().value(), 0.25);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -141,7 +141,7 @@ impl<T: Real> SeriesRlc<T> {
     /// `ω_hi − ω_lo = R/L`.
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.0, 1.5, 0.5)?; // R/2L = 0.75, ω_r² = 2
+    /// let rlc = vibration::SeriesRlc::new(1.0_f64, 1.5, 0.5)?; // R/2L = 0.75, ω_r² = 2
     /// let (lo, hi) = rlc.half_power_frequencies();
     /// assert_eq!(hi.value(), 0.75 + 2.5625_f64.sqrt());
     /// assert!((hi.value() - lo.value() - 1.5).abs() < 1e-15);
@@ -165,7 +165,7 @@ impl<T: Real> SeriesRlc<T> {
     /// # Examples
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.0, 3.0, 0.25)?;
+    /// let rlc = vibration::SeriesRlc::new(1.0_f64, 3.0, 0.25)?;
     /// let z = rlc.impedance(2.0)?; // at resonance
     /// assert_eq!((z.re, z.im), (3.0, 0.0));
     /// # Ok::<(), vibration::VibrationError>(())
@@ -214,7 +214,7 @@ scalar_second_order_system!(SeriesRlc);
 /// ```
 /// use vibration::{ParallelRlc, ScalarSystem};
 ///
-/// let tank = ParallelRlc::new(1_000.0, 1e-3, 1e-6)?; // 1 kΩ, 1 mH, 1 µF
+/// let tank = ParallelRlc::new(1_000.0_f64, 1e-3, 1e-6)?; // 1 kΩ, 1 mH, 1 µF
 /// assert!((tank.resonant_frequency().value() - 31_622.776_601_683_792).abs() < 1e-9);
 /// assert!((tank.quality_factor() - 31.622_776_601_683_79).abs() < 1e-12);
 /// assert!((tank.natural_frequency().value() - tank.resonant_frequency().value()).abs() < 1e-9);
@@ -244,7 +244,7 @@ impl<T: Real> ParallelRlc<T> {
     /// ```
     /// use vibration::{ParallelRlc, VibrationError};
     /// assert!(matches!(
-    ///     ParallelRlc::new(0.0, 1e-3, 1e-6),
+    ///     ParallelRlc::new(0.0_f64, 1e-3, 1e-6),
     ///     Err(VibrationError::NonPositive { name: "resistance", .. })
     /// ));
     /// ```
@@ -266,7 +266,7 @@ impl<T: Real> ParallelRlc<T> {
     /// Resistance `R` in Ω.
     ///
     /// ```
-    /// assert_eq!(vibration::ParallelRlc::new(50.0, 1e-3, 1e-6)?.resistance(), 50.0);
+    /// assert_eq!(vibration::ParallelRlc::new(50.0_f64, 1e-3, 1e-6)?.resistance(), 50.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn resistance(&self) -> T {
@@ -276,7 +276,7 @@ impl<T: Real> ParallelRlc<T> {
     /// Inductance `L` in H.
     ///
     /// ```
-    /// assert_eq!(vibration::ParallelRlc::new(50.0, 1e-3, 1e-6)?.inductance(), 1e-3);
+    /// assert_eq!(vibration::ParallelRlc::new(50.0_f64, 1e-3, 1e-6)?.inductance(), 1e-3);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn inductance(&self) -> T {
@@ -286,7 +286,7 @@ impl<T: Real> ParallelRlc<T> {
     /// Capacitance `C` in F.
     ///
     /// ```
-    /// assert_eq!(vibration::ParallelRlc::new(50.0, 1e-3, 1e-6)?.capacitance(), 1e-6);
+    /// assert_eq!(vibration::ParallelRlc::new(50.0_f64, 1e-3, 1e-6)?.capacitance(), 1e-6);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn capacitance(&self) -> T {
@@ -296,7 +296,7 @@ impl<T: Real> ParallelRlc<T> {
     /// Resonant angular frequency `ω_r = 1/√(LC)` in rad/s.
     ///
     /// ```
-    /// let p = vibration::ParallelRlc::new(1.0, 0.25, 1.0)?;
+    /// let p = vibration::ParallelRlc::new(1.0_f64, 0.25, 1.0)?;
     /// assert_eq!(p.resonant_frequency().value(), 2.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -307,7 +307,7 @@ impl<T: Real> ParallelRlc<T> {
     /// Quality factor `Q = R √(C/L)`.
     ///
     /// ```
-    /// let p = vibration::ParallelRlc::new(3.0, 0.25, 1.0)?;
+    /// let p = vibration::ParallelRlc::new(3.0_f64, 0.25, 1.0)?;
     /// assert_eq!(p.quality_factor(), 6.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -318,7 +318,7 @@ impl<T: Real> ParallelRlc<T> {
     /// Half-power bandwidth `Δω = 1/(RC)` in rad/s.
     ///
     /// ```
-    /// let p = vibration::ParallelRlc::new(4.0, 0.25, 0.5)?;
+    /// let p = vibration::ParallelRlc::new(4.0_f64, 0.25, 0.5)?;
     /// assert_eq!(p.bandwidth().value(), 0.5);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -337,7 +337,7 @@ impl<T: Real> ParallelRlc<T> {
     /// # Examples
     ///
     /// ```
-    /// let p = vibration::ParallelRlc::new(4.0, 0.25, 1.0)?;
+    /// let p = vibration::ParallelRlc::new(4.0_f64, 0.25, 1.0)?;
     /// let y = p.admittance(2.0)?; // at resonance
     /// assert_eq!((y.re, y.im), (0.25, 0.0));
     /// # Ok::<(), vibration::VibrationError>(())
@@ -345,7 +345,10 @@ impl<T: Real> ParallelRlc<T> {
     pub fn admittance(&self, omega: T) -> Result<Complex<T>> {
         let w = positive("omega", omega)?;
         let b = w * self.c - T::one() / (w * self.l);
-        Ok(Complex::new(self.conductance, representable("susceptance", b)?))
+        Ok(Complex::new(
+            self.conductance,
+            representable("susceptance", b)?,
+        ))
     }
 }
 

@@ -1,8 +1,8 @@
 use super::{ScalarSystem, SecondOrderSystem, scalar_second_order_system};
 use crate::Real;
-use crate::error::{Result, non_negative, positive};
 #[cfg(doc)]
 use crate::error::VibrationError;
+use crate::error::{Result, non_negative, positive};
 use crate::units::RadPerSec;
 use nalgebra::{DMatrix, Vector2};
 
@@ -32,7 +32,7 @@ use nalgebra::{DMatrix, Vector2};
 /// ```
 /// use vibration::{QuarterCar, SecondOrderSystem};
 ///
-/// let car = QuarterCar::new(300.0, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+/// let car = QuarterCar::new(300.0_f64, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
 /// let w = car.natural_frequencies()?; // rad/s: body bounce and wheel hop
 /// assert!((w[0].to_hz().value() - 1.23).abs() < 0.01);
 /// assert!((w[1].to_hz().value() - 11.8).abs() < 0.1);
@@ -64,7 +64,7 @@ impl<T: Real> QuarterCar<T> {
     /// ```
     /// use vibration::{QuarterCar, VibrationError};
     /// assert!(matches!(
-    ///     QuarterCar::new(300.0, -40.0, 2e4, 1.5e3, 2e5),
+    ///     QuarterCar::new(300.0_f64, -40.0, 2e4, 1.5e3, 2e5),
     ///     Err(VibrationError::NonPositive { name: "unsprung mass", .. })
     /// ));
     /// ```
@@ -89,7 +89,7 @@ impl<T: Real> QuarterCar<T> {
     ///
     /// ```
     /// use vibration::{QuarterCar, SecondOrderSystem};
-    /// let car = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.with_tyre_damping(100.0)?;
+    /// let car = QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?.with_tyre_damping(100.0)?;
     /// assert_eq!(car.damping_matrix()[(1, 1)], 1_600.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -103,7 +103,7 @@ impl<T: Real> QuarterCar<T> {
     /// Sprung mass `ms` in kg.
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
     /// assert_eq!(car.sprung_mass(), 300.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -114,7 +114,7 @@ impl<T: Real> QuarterCar<T> {
     /// Unsprung mass `mu` in kg.
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
     /// assert_eq!(car.unsprung_mass(), 40.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -125,7 +125,7 @@ impl<T: Real> QuarterCar<T> {
     /// Suspension stiffness `ks` (N/m) and damping `cs` (N·s/m).
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
     /// assert_eq!(car.suspension(), (2e4, 1.5e3));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -136,7 +136,7 @@ impl<T: Real> QuarterCar<T> {
     /// Tyre stiffness `kt` (N/m) and damping `ct` (N·s/m).
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
     /// assert_eq!(car.tyre(), (2e5, 0.0));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -148,7 +148,7 @@ impl<T: Real> QuarterCar<T> {
     /// rising at `zr_rate` (m/s) applies through the tyre.
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
     /// let f = car.road_force(0.01, 0.0);
     /// assert_eq!((f[0], f[1]), (0.0, 2_000.0));
     /// # Ok::<(), vibration::VibrationError>(())
@@ -160,9 +160,9 @@ impl<T: Real> QuarterCar<T> {
     /// Suspension travel `zs − zu` (m) of a state `z = [zs, zu]`: positive in extension.
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
     /// use nalgebra::Vector2;
-    /// assert_eq!(car.suspension_travel(&Vector2::new(0.03, 0.01)), 0.02);
+    /// assert_eq!(car.suspension_travel(&Vector2::new(0.5, 0.25)), 0.25);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn suspension_travel(&self, z: &Vector2<T>) -> T {
@@ -173,9 +173,9 @@ impl<T: Real> QuarterCar<T> {
     /// negative when the tyre is compressed.
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
     /// use nalgebra::Vector2;
-    /// assert_eq!(car.tyre_deflection(&Vector2::new(0.03, 0.01), 0.015), 0.01 - 0.015);
+    /// assert_eq!(car.tyre_deflection(&Vector2::new(0.5, 0.25), 0.375), -0.125);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn tyre_deflection(&self, z: &Vector2<T>, zr: T) -> T {
@@ -251,7 +251,7 @@ impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
 ///
 /// ```
 /// use vibration::{BaseExcited, ScalarSystem};
-/// let seat = BaseExcited::new(80.0, 400.0, 32_000.0)?;
+/// let seat = BaseExcited::new(80.0_f64, 400.0, 32_000.0)?;
 /// assert_eq!(seat.natural_frequency().value(), 20.0);
 /// assert_eq!(seat.base_force(0.01, 0.5), 400.0 * 0.5 + 32_000.0 * 0.01);
 /// # Ok::<(), vibration::VibrationError>(())
@@ -273,7 +273,7 @@ impl<T: Real> BaseExcited<T> {
     /// # Examples
     ///
     /// ```
-    /// assert!(vibration::BaseExcited::new(1.0, 0.1, f64::NAN).is_err());
+    /// assert!(vibration::BaseExcited::new(1.0_f64, 0.1, f64::NAN).is_err());
     /// ```
     pub fn new(m: T, c: T, k: T) -> Result<Self> {
         Ok(Self {
@@ -287,7 +287,7 @@ impl<T: Real> BaseExcited<T> {
     /// transmits to the mass.
     ///
     /// ```
-    /// let s = vibration::BaseExcited::new(1.0, 2.0, 3.0)?;
+    /// let s = vibration::BaseExcited::new(1.0_f64, 2.0, 3.0)?;
     /// assert_eq!(s.base_force(1.0, 1.0), 5.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
