@@ -122,6 +122,12 @@ pub enum VibrationError {
         /// The driving angular frequency, in rad/s.
         omega: f64,
     },
+    /// An iterative algorithm (the symmetric eigenvalue iteration) did not converge.
+    #[error("{what} did not converge")]
+    NoConvergence {
+        /// Which algorithm.
+        what: &'static str,
+    },
     /// A result overflowed or became NaN although every input was valid (for example
     /// parameters near `1e300`).
     #[error("{quantity} is not representable (overflow) for these inputs")]

@@ -1,4 +1,4 @@
-use super::SecondOrderSystem;
+use super::{SecondOrderSystem, factor_mass, max_abs};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
@@ -36,7 +36,10 @@ pub struct MdofSystem<T: Real> {
     m: DMatrix<T>,
     c: DMatrix<T>,
     k: DMatrix<T>,
+    /// Cholesky factor of `M / m_scale`.
     chol: Cholesky<T, Dyn>,
+    /// `max |Mᵢⱼ|`, so that the factorization never overflows.
+    m_scale: T,
 }
 
 impl<T: Real> MdofSystem<T> {
@@ -101,12 +104,17 @@ impl<T: Real> MdofSystem<T> {
         ] {
             check_finite_symmetric(name, a)?;
         }
-        let chol = Cholesky::new(m.clone()).ok_or(VibrationError::NotPositiveDefinite {
-            name: "mass matrix",
-        })?;
+        let m_scale = max_abs(&m);
+        let chol = factor_mass(&m, m_scale)?;
         check_semidefinite("damping matrix", &c)?;
         check_semidefinite("stiffness matrix", &k)?;
-        Ok(Self { m, c, k, chol })
+        Ok(Self {
+            m,
+            c,
+            k,
+            chol,
+            m_scale,
+        })
     }
 
     /// The mass matrix `M`.
@@ -157,10 +165,6 @@ fn rounding<T: Real>(n: usize, scale: T) -> T {
     T::lit(16.0 * n as f64) * T::epsilon() * scale
 }
 
-fn max_abs<T: Real>(a: &DMatrix<T>) -> T {
-    a.iter().fold(T::zero(), |s, x| s.max(x.abs()))
-}
-
 fn check_finite_symmetric<T: Real>(name: &'static str, a: &DMatrix<T>) -> Result<()> {
     if let Some(bad) = a.iter().find(|x| !x.finite()) {
         return Err(VibrationError::NonFinite {
@@ -189,19 +193,19 @@ fn check_semidefinite<T: Real>(name: &'static str, a: &DMatrix<T>) -> Result<()>
     if scale == T::zero() {
         return Ok(());
     }
+    // Work on A / max|Aᵢⱼ| (entries in [−1, 1]): nothing can overflow.
     // A + δI is positive definite for every A that is semidefinite within rounding.
-    let shifted = a + DMatrix::identity(n, n) * rounding(n, scale);
+    let unit = a / scale;
+    let shifted = &unit + DMatrix::identity(n, n) * rounding(n, T::one());
     if Cholesky::new(shifted).is_some() {
         return Ok(());
     }
-    let sym = (a + a.transpose()) * T::lit(0.5);
-    let min = sym
-        .symmetric_eigenvalues()
-        .iter()
-        .fold(T::max_value().unwrap_or(T::zero()), |m, &x| m.min(x));
+    let sym = (&unit + unit.transpose()) * T::lit(0.5);
+    let min = nalgebra::SymmetricEigen::try_new(sym, T::epsilon(), 1000 * n + 1000)
+        .map(|e| e.eigenvalues.iter().fold(T::one(), |m, &x| m.min(x)) * scale);
     Err(VibrationError::NotPositiveSemidefinite {
         name,
-        min_eigenvalue: min.to_f64(),
+        min_eigenvalue: min.map_or(f64::NAN, |m| m.to_f64()),
     })
 }
 
@@ -235,6 +239,7 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
         a.gemv(-T::one(), &self.c, v, T::one());
         a.gemv(-T::one(), &self.k, x, T::one());
         self.chol.solve_mut(a);
+        a.unscale_mut(self.m_scale);
     }
 
     fn kinetic_energy(&self, v: &DVector<T>) -> T {

@@ -217,13 +217,25 @@ pub trait SecondOrderSystem<T: Real> {
     /// ```
     fn state_matrix(&self) -> Result<DMatrix<T>> {
         let n = self.dof();
-        let chol = nalgebra::Cholesky::new(self.mass_matrix()).ok_or(
-            VibrationError::NotPositiveDefinite {
-                name: "mass matrix",
-            },
-        )?;
-        let mk = chol.solve(&self.stiffness_matrix());
-        let mc = chol.solve(&self.damping_matrix());
+        let m = self.mass_matrix();
+        let sm = max_abs(&m);
+        let chol = factor_mass(&m, sm)?;
+        let solve = |a: DMatrix<T>| -> Result<DMatrix<T>> {
+            let sa = max_abs(&a);
+            if sa == T::zero() {
+                return Ok(a);
+            }
+            let mut x = chol.solve(&(a / sa));
+            x *= sa / sm;
+            match x.iter().all(|v| v.finite()) {
+                true => Ok(x),
+                false => Err(VibrationError::Overflow {
+                    quantity: "state matrix",
+                }),
+            }
+        };
+        let mk = solve(self.stiffness_matrix())?;
+        let mc = solve(self.damping_matrix())?;
         let mut a = DMatrix::zeros(2 * n, 2 * n);
         for i in 0..n {
             a[(i, n + i)] = T::one();
@@ -243,7 +255,9 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// # Errors
     ///
-    /// [`VibrationError::NotPositiveDefinite`] if `M` cannot be factored.
+    /// [`VibrationError::NotPositiveDefinite`] if `M` cannot be factored;
+    /// [`VibrationError::Overflow`] if `M` is so ill-conditioned that `L⁻¹ K L⁻ᵀ`
+    /// overflows; [`VibrationError::NoConvergence`] if the eigenvalue iteration fails.
     ///
     /// # Examples
     ///
@@ -263,33 +277,12 @@ pub trait SecondOrderSystem<T: Real> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
-        let chol = nalgebra::Cholesky::new(self.mass_matrix()).ok_or(
-            VibrationError::NotPositiveDefinite {
-                name: "mass matrix",
-            },
-        )?;
-        let l = chol.l();
-        let k = self.stiffness_matrix();
-        // A = L⁻¹ K L⁻ᵀ, by two triangular solves.
-        let y = l
-            .solve_lower_triangular(&k)
-            .ok_or(VibrationError::NotPositiveDefinite {
-                name: "mass matrix",
-            })?;
-        let a = l.solve_lower_triangular(&y.transpose()).ok_or(
-            VibrationError::NotPositiveDefinite {
-                name: "mass matrix",
-            },
-        )?;
-        let a = (&a + a.transpose()) * T::lit(0.5);
-        let eig = nalgebra::SymmetricEigen::new(a);
-        let mut w: Vec<RadPerSec<T>> = eig
-            .eigenvalues
-            .iter()
-            .map(|&l| RadPerSec(l.max(T::zero()).sqrt()))
-            .collect();
-        w.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap_or(core::cmp::Ordering::Equal));
-        Ok(w)
+        Ok(
+            generalized_eigenvalues(&self.mass_matrix(), &self.stiffness_matrix())?
+                .into_iter()
+                .map(|l| RadPerSec(l.max(T::zero()).sqrt()))
+                .collect(),
+        )
     }
 
     /// The undamped natural frequencies in **Hz**, `fᵢ = ωᵢ / 2π`, ascending.
@@ -313,6 +306,71 @@ pub trait SecondOrderSystem<T: Real> {
             .map(RadPerSec::to_hz)
             .collect())
     }
+}
+
+/// Largest absolute entry.
+pub(crate) fn max_abs<T: Real>(a: &DMatrix<T>) -> T {
+    a.iter().fold(T::zero(), |s, x| s.max(x.abs()))
+}
+
+/// Cholesky factor of `m / scale` (scaled so nothing overflows), `scale = max|mᵢⱼ|`.
+pub(crate) fn factor_mass<T: Real>(
+    m: &DMatrix<T>,
+    scale: T,
+) -> Result<nalgebra::Cholesky<T, nalgebra::Dyn>> {
+    let not_pd = VibrationError::NotPositiveDefinite {
+        name: "mass matrix",
+    };
+    if !(scale > T::zero()) || !scale.finite() {
+        return Err(not_pd);
+    }
+    let chol = nalgebra::Cholesky::new(m / scale).ok_or(not_pd.clone())?;
+    if chol.l_dirty().iter().all(|x| x.finite()) {
+        Ok(chol)
+    } else {
+        Err(not_pd)
+    }
+}
+
+/// Eigenvalues of `K φ = λ M φ` in ascending order, computed on scaled copies of `M`
+/// and `K` so that no intermediate overflows for any representable input.
+pub(crate) fn generalized_eigenvalues<T: Real>(m: &DMatrix<T>, k: &DMatrix<T>) -> Result<Vec<T>> {
+    let n = m.nrows();
+    let sm = max_abs(m);
+    let chol = factor_mass(m, sm)?;
+    let sk = max_abs(k);
+    if sk == T::zero() {
+        return Ok(vec![T::zero(); n]);
+    }
+    let l = chol.l();
+    let overflow = VibrationError::Overflow {
+        quantity: "natural frequencies",
+    };
+    // A = L⁻¹ K' L⁻ᵀ with K' = K/sk, by two triangular solves.
+    let y = l
+        .solve_lower_triangular(&(k / sk))
+        .ok_or(overflow.clone())?;
+    let a = l
+        .solve_lower_triangular(&y.transpose())
+        .ok_or(overflow.clone())?;
+    if !a.iter().all(|x| x.finite()) {
+        return Err(overflow);
+    }
+    let a = (&a + a.transpose()) * T::lit(0.5);
+    let eig = nalgebra::SymmetricEigen::try_new(a, T::epsilon(), 1000 * n + 1000).ok_or(
+        VibrationError::NoConvergence {
+            what: "symmetric eigenvalue iteration",
+        },
+    )?;
+    let ratio = sk / sm;
+    let mut w: Vec<T> = eig.eigenvalues.iter().map(|&l| l * ratio).collect();
+    if !w.iter().all(|x| x.finite()) {
+        return Err(VibrationError::Overflow {
+            quantity: "natural frequencies",
+        });
+    }
+    w.sort_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
+    Ok(w)
 }
 
 /// `½ xᵀ A x` without allocating.
@@ -425,7 +483,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         self.natural_frequency().to_hz()
     }
 
-    /// Damping ratio `ζ = c / (2√(km))` (dimensionless; infinite when `k = 0 < c`).
+    /// Damping ratio `ζ = c / (2√(km))` (dimensionless). With no spring (`k = 0`) it is
+    /// `+∞` if `c > 0` and 0 if `c = 0`.
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
@@ -433,6 +492,9 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn damping_ratio(&self) -> T {
+        if self.damping() == T::zero() {
+            return T::zero();
+        }
         self.damping() / self.critical_damping()
     }
 
@@ -509,6 +571,9 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn quality_factor(&self) -> T {
+        if self.damping() == T::zero() {
+            return T::one() / T::zero(); // +∞: an undamped resonator
+        }
         (self.stiffness() * self.mass()).sqrt() / self.damping()
     }
 
