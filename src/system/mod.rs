@@ -321,7 +321,7 @@ pub(crate) fn factor_mass<T: Real>(
     let not_pd = VibrationError::NotPositiveDefinite {
         name: "mass matrix",
     };
-    if !(scale > T::zero()) || !scale.finite() {
+    if !scale.finite() || scale <= T::zero() {
         return Err(not_pd);
     }
     let chol = nalgebra::Cholesky::new(m / scale).ok_or(not_pd.clone())?;
