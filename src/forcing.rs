@@ -589,8 +589,18 @@ impl<T: Real> Forcing<T> for Sampled<T> {
         }
         let (t0, t1) = (self.times[i - 1], self.times[i]);
         let (v0, v1) = (self.values[i - 1], self.values[i]);
-        let w = (t - t0) / (t1 - t0);
-        v0 + (v1 - v0) * w
+        let mut w = (t - t0) / (t1 - t0);
+        if !w.finite() {
+            // Samples near ±f64::MAX: the differences overflow, their halves do not.
+            let h = T::lit(0.5);
+            w = (t * h - t0 * h) / (t1 * h - t0 * h);
+        }
+        let dv = v1 - v0;
+        if dv.finite() {
+            v0 + dv * w
+        } else {
+            v0 * (T::one() - w) + v1 * w
+        }
     }
 }
 

@@ -38,6 +38,8 @@ pub trait Real:
     fn to_f64(self) -> f64;
     /// The machine epsilon of the type (`2⁻⁵²` for `f64`, `2⁻²³` for `f32`).
     fn epsilon() -> Self;
+    /// The smallest positive normal value (`f64::MIN_POSITIVE`, `f32::MIN_POSITIVE`).
+    fn min_positive() -> Self;
     /// `true` if `self` is neither infinite nor NaN.
     fn finite(self) -> bool;
 }
@@ -56,6 +58,10 @@ macro_rules! impl_real {
             #[inline(always)]
             fn epsilon() -> Self {
                 <$t>::EPSILON
+            }
+            #[inline(always)]
+            fn min_positive() -> Self {
+                <$t>::MIN_POSITIVE
             }
             #[inline(always)]
             fn finite(self) -> bool {

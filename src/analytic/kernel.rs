@@ -21,7 +21,7 @@
 
 use crate::Real;
 use crate::error::{Result, non_negative, positive};
-use crate::system::discriminant;
+use crate::system::Discriminant;
 use num_complex::Complex;
 
 /// Displacement, velocity and acceleration of one degree of freedom at one instant.
@@ -106,7 +106,7 @@ impl<T: Real> Modes<T> {
         let two_m = T::lit(2.0) * m;
         let sigma = c / two_m;
         let w0sq = k / m;
-        let gamma2 = discriminant(m, c, k) / two_m / two_m;
+        let gamma2 = Discriminant::new(m, c, k).gamma_squared();
         let gamma = gamma2.abs().sqrt();
         let (lam1, lam2) = if gamma2 > T::zero() {
             let fast = sigma + gamma;

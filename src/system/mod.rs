@@ -412,15 +412,45 @@ pub enum DampingRegime {
     Overdamped,
 }
 
-/// `c² − 4km`, nearly exactly (error-free products), so its sign and its value stay
-/// accurate when `c² ≈ 4km`.
-pub(crate) fn discriminant<T: Real>(m: T, c: T, k: T) -> T {
-    let p1 = c * c;
-    let e1 = c.mul_add(c, -p1);
-    let k4 = k * T::lit(4.0);
-    let p2 = k4 * m;
-    let e2 = k4.mul_add(m, -p2);
-    (p1 - p2) + (e1 - e2)
+/// The discriminant of `m s² + c s + k`, computed on `(m, c, k)` scaled by a common power
+/// of two `p ≈ 1/m` (exact), so that neither `c²` nor `4km` leaves the normal range for
+/// any physically meaningful rates `c/m`, `k/m`, however small or large `m` is.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Discriminant<T> {
+    /// `p·m ∈ [0.5, 4)`.
+    pub m: T,
+    /// `p·c`.
+    pub c: T,
+    /// `p²·(c² − 4km)`, nearly exactly (error-free products), so its sign and its value
+    /// stay accurate when `c² ≈ 4km`.
+    pub d: T,
+}
+
+impl<T: Real> Discriminant<T> {
+    pub fn new(m: T, c: T, k: T) -> Self {
+        // p = 2^{−e} in two halves, each representable even for subnormal m.
+        let e = m.log2().floor();
+        let e = if e.finite() { e.to_f64() as i32 } else { 0 };
+        let p1 = T::lit(2.0).powi(-(e / 2));
+        let p2 = T::lit(2.0).powi(-(e - e / 2));
+        let (m, c, k) = (m * p1 * p2, c * p1 * p2, k * p1 * p2);
+        let p1 = c * c;
+        let e1 = c.mul_add(c, -p1);
+        let k4 = k * T::lit(4.0);
+        let p2 = k4 * m;
+        let e2 = k4.mul_add(m, -p2);
+        Self {
+            m,
+            c,
+            d: (p1 - p2) + (e1 - e2),
+        }
+    }
+
+    /// `γ² = σ² − ω₀² = (c² − 4km)/(4m²)`.
+    pub fn gamma_squared(&self) -> T {
+        let two_m = T::lit(2.0) * self.m;
+        self.d / two_m / two_m
+    }
 }
 
 /// A one-degree-of-freedom system `m x'' + c x' + k x = f(t)` with scalar access to its
@@ -534,9 +564,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn damped_natural_frequency(&self) -> Option<RadPerSec<T>> {
-        let m = self.mass();
-        let d = discriminant(m, self.damping(), self.stiffness());
-        (d < T::zero()).then(|| RadPerSec((-d).sqrt() / (T::lit(2.0) * m)))
+        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness());
+        (d.d < T::zero()).then(|| RadPerSec((-d.gamma_squared()).sqrt()))
     }
 
     /// The damping regime, decided from the sign of `c² − 4km` (computed with
@@ -552,7 +581,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         if self.damping() == T::zero() {
             return DampingRegime::Undamped;
         }
-        let d = discriminant(self.mass(), self.damping(), self.stiffness());
+        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness()).d;
         if d < T::zero() {
             DampingRegime::Underdamped
         } else if d > T::zero() {
@@ -587,8 +616,10 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn log_decrement(&self) -> Option<T> {
-        self.damped_natural_frequency()
-            .map(|wd| T::two_pi() * self.decay_rate() / wd.0)
+        // 2πσ/ω_d = 2πc/√(4km − c²): scale-free, and accurate as ζ → 1 because the
+        // discriminant is evaluated with error-free products.
+        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness());
+        (d.d < T::zero()).then(|| T::two_pi() * d.c / (-d.d).sqrt())
     }
 
     /// The closed-form free response from `x(0) = x0`, `v(0) = v0`; see

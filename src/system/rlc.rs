@@ -110,7 +110,7 @@ impl<T: Real> SeriesRlc<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn resonant_frequency(&self) -> RadPerSec<T> {
-        RadPerSec(T::one() / (self.l * self.c).sqrt())
+        RadPerSec(inverse_sqrt_product(self.l, self.c))
     }
 
     /// Quality factor `Q = (1/R)·√(L/C) = ω_r L / R` (`+∞` for `R = 0`).
@@ -148,10 +148,25 @@ impl<T: Real> SeriesRlc<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn half_power_frequencies(&self) -> (RadPerSec<T>, RadPerSec<T>) {
-        let a = self.r / (T::lit(2.0) * self.l);
-        let wr2 = T::one() / (self.l * self.c);
-        let hi = a + (a * a + wr2).sqrt();
-        (RadPerSec(wr2 / hi), RadPerSec(hi))
+        let a = self.r / self.l * T::lit(0.5);
+        let wr = self.resonant_frequency().0;
+        if a == T::zero() || !wr.finite() {
+            // R = 0: the band collapses onto the resonance; or ω_r itself overflows
+            // (and with it both edges).
+            return (RadPerSec(wr), RadPerSec(wr));
+        }
+        let hi = a + a.hypot(wr);
+        if hi.finite() {
+            return (RadPerSec(wr / hi * wr), RadPerSec(hi));
+        }
+        // R/2L overflows: ω_hi is beyond range; ω_lo = ω_r²/ω_hi = 2/(R C s) with
+        // s = 1 + √(1 + 4Q²), since (2Q)² = (ω_r/a)².
+        let q = self.quality_factor();
+        let s = T::one() + (T::one() + T::lit(4.0) * q * q).sqrt();
+        (
+            RadPerSec(T::lit(2.0) / (self.r * self.c) / s),
+            RadPerSec(hi),
+        )
     }
 
     /// Complex impedance `Z(ω) = R + i(ωL − 1/(ωC))` in Ω at angular frequency `omega`
@@ -174,6 +189,17 @@ impl<T: Real> SeriesRlc<T> {
         let w = positive("omega", omega)?;
         let x = w * self.l - T::one() / (w * self.c);
         Ok(Complex::new(self.r, representable("reactance", x)?))
+    }
+}
+
+/// `1/√(l c)`, correctly rounded in the common case and free of overflow and underflow
+/// of the product otherwise.
+fn inverse_sqrt_product<T: Real>(l: T, c: T) -> T {
+    let lc = l * c;
+    if lc.finite() && lc >= T::min_positive() {
+        T::one() / lc.sqrt()
+    } else {
+        T::one() / l.sqrt() / c.sqrt()
     }
 }
 
@@ -301,7 +327,7 @@ impl<T: Real> ParallelRlc<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn resonant_frequency(&self) -> RadPerSec<T> {
-        RadPerSec(T::one() / (self.l * self.c).sqrt())
+        RadPerSec(inverse_sqrt_product(self.l, self.c))
     }
 
     /// Quality factor `Q = R √(C/L)`.

@@ -1,0 +1,206 @@
+//! No public constructor, closed form or derived quantity panics on arbitrary input, and
+//! none returns a silent NaN: every call gives `Err(VibrationError)` or a value that is
+//! not NaN (an infinity is allowed only where it is the documented answer, such as the
+//! Q of an undamped system).
+
+use nalgebra::{DMatrix, DVector, Vector2};
+use proptest::prelude::*;
+use vibration::forcing::{Forcing, Harmonic, RectangularPulse, RotatingUnbalance, Sampled, Step};
+use vibration::{
+    BaseExcited, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, ScalarSystem,
+    SecondOrderSystem, SeriesRlc, analytic::Motion,
+};
+
+/// Any f64, with the awkward ones much more likely than uniform sampling would make them.
+fn wild() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        Just(f64::NAN),
+        Just(f64::INFINITY),
+        Just(f64::NEG_INFINITY),
+        Just(0.0),
+        Just(-0.0),
+        Just(f64::MIN_POSITIVE / 4.0), // subnormal
+        Just(5e-324),
+        Just(1e300),
+        Just(-1e300),
+        Just(f64::MAX),
+        Just(1.0),
+        Just(-1.0),
+        any::<f64>(),
+        -1e3..1e3f64,
+        (-300.0..300.0f64).prop_map(|e| 10f64.powf(e)),
+    ]
+}
+
+fn ok_motion(m: vibration::Result<Motion<f64>>) -> Result<(), TestCaseError> {
+    if let Ok(m) = m {
+        prop_assert!(
+            m.x.is_finite() && m.v.is_finite() && m.a.is_finite(),
+            "{m:?}"
+        );
+    }
+    Ok(())
+}
+
+fn not_nan(x: f64) -> Result<(), TestCaseError> {
+    prop_assert!(!x.is_nan(), "NaN result");
+    Ok(())
+}
+
+fn scalar_system<S: ScalarSystem<f64>>(s: &S, p: [f64; 6]) -> Result<(), TestCaseError> {
+    let [x0, v0, t, f0, w, phi] = p;
+    for (i, q) in [
+        s.natural_frequency().value(),
+        s.natural_frequency_hz().value(),
+        s.damping_ratio(),
+        s.critical_damping(),
+        s.decay_rate(),
+        s.quality_factor(),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        prop_assert!(!q.is_nan(), "derived quantity {i} is NaN");
+    }
+    if let Some(wd) = s.damped_natural_frequency() {
+        not_nan(wd.value())?;
+    }
+    if let Some(d) = s.log_decrement() {
+        not_nan(d)?;
+    }
+    let _ = s.regime();
+    // Coordinates are not validated (they are the integrators' hot path): only finite,
+    // moderate ones promise a number.
+    if x0.abs() < 1e100 && v0.abs() < 1e100 && s.mass() < 1e100 && s.stiffness() < 1e100 {
+        not_nan(s.energy(&x0, &v0))?;
+    }
+    let mut a = 0.0;
+    s.acceleration(&x0, &v0, &f0, &mut a);
+    let _ = s.state_matrix();
+    if let Ok(w) = s.natural_frequencies() {
+        for w in w {
+            not_nan(w.value())?;
+        }
+    }
+    if let Ok(r) = s.free_response(x0, v0) {
+        ok_motion(r.at(t))?;
+    }
+    if let Ok(force) = Harmonic::new(f0, w, phi) {
+        if let Ok(r) = s.harmonic_response(force, x0, v0) {
+            ok_motion(r.at(t))?;
+            ok_motion(r.transient(t))?;
+            ok_motion(r.steady_state(t))?;
+            if let Ok(a) = r.steady_amplitude() {
+                not_nan(a)?;
+            }
+            if let Ok(p) = r.steady_phase() {
+                prop_assert!(p.is_finite());
+            }
+        }
+    }
+    if let Ok(step) = Step::new(f0, phi) {
+        if let Ok(r) = s.step_response(step) {
+            ok_motion(r.at(t))?;
+        }
+    }
+    if let Ok(r) = s.impulse_response(f0, phi) {
+        ok_motion(r.at(t))?;
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn scalar_models_never_panic(m in wild(), c in wild(), k in wild(),
+                                 p in proptest::array::uniform6(wild())) {
+        if let Ok(s) = MassSpringDamper::new(m, c, k) {
+            scalar_system(&s, p)?;
+            let _ = s.with_damping(p[0]);
+        }
+        if let Ok(s) = MassSpringDamper::from_natural_frequency(m, c, k) {
+            scalar_system(&s, p)?;
+        }
+        if let Ok(s) = SeriesRlc::new(m, c, k) {
+            scalar_system(&s, p)?;
+            not_nan(s.resonant_frequency().value())?;
+            not_nan(s.bandwidth().value())?;
+            let (lo, hi) = s.half_power_frequencies();
+            not_nan(lo.value())?;
+            not_nan(hi.value())?;
+            if let Ok(z) = s.impedance(p[4]) {
+                prop_assert!(z.re.is_finite() && z.im.is_finite());
+            }
+        }
+        if let Ok(s) = ParallelRlc::new(m, c, k) {
+            scalar_system(&s, p)?;
+            if let Ok(y) = s.admittance(p[4]) {
+                prop_assert!(y.re.is_finite() && y.im.is_finite());
+            }
+        }
+        if let Ok(s) = BaseExcited::new(m, c, k) {
+            scalar_system(&s, p)?;
+        }
+    }
+
+    #[test]
+    fn quarter_car_never_panics(v in proptest::array::uniform6(wild()), z in proptest::array::uniform2(wild())) {
+        if let Ok(car) = QuarterCar::new(v[0], v[1], v[2], v[3], v[4]) {
+            if let Ok(w) = car.natural_frequencies() {
+                for w in w {
+                    not_nan(w.value())?;
+                }
+            }
+            let car = car.with_tyre_damping(v[5]).unwrap_or(car);
+            let x = Vector2::new(z[0], z[1]);
+            let mut a = Vector2::zeros();
+            car.acceleration(&x, &x, &car.road_force(z[0], z[1]), &mut a);
+            let _ = car.state_matrix();
+            let _ = (car.suspension_travel(&x), car.tyre_deflection(&x, z[1]));
+        }
+    }
+
+    #[test]
+    fn mdof_never_panics(e in proptest::collection::vec(wild(), 12), n in 1usize..3) {
+        let take = |o: usize| {
+            let mut a = DMatrix::from_fn(n, n, |i, j| e[(o + i * 2 + j) % 12]);
+            if o % 2 == 0 {
+                // Half the time make it symmetric so that the deeper checks run.
+                a = (&a + a.transpose()) * 0.5;
+            }
+            a
+        };
+        if let Ok(s) = MdofSystem::new(take(0), take(4), take(8)) {
+            if let Ok(w) = s.natural_frequencies() {
+                for w in w {
+                    not_nan(w.value())?;
+                }
+            }
+            let _ = s.state_matrix();
+            let x = DVector::from_element(n, e[0]);
+            let mut a = DVector::zeros(n);
+            s.acceleration(&x, &x, &x, &mut a);
+        }
+        let _ = MdofSystem::new(take(0), take(4), DMatrix::zeros(n + 1, n));
+    }
+
+    #[test]
+    fn forcing_never_panics(v in proptest::array::uniform4(wild()), t in wild(),
+                            samples in proptest::collection::vec(wild(), 0..6)) {
+        if let Ok(f) = Harmonic::new(v[0], v[1], v[2]) { let _ = f.force(t); }
+        let _ = (Harmonic::cosine(v[0], v[1]), Harmonic::sine(v[0], v[1]));
+        if let Ok(f) = Step::new(v[0], v[1]) { let _ = f.force(t); }
+        if let Ok(f) = RectangularPulse::new(v[0], v[1], v[2]) { let _ = (f.force(t), f.impulse()); }
+        if let Ok(f) = RotatingUnbalance::new(v[0], v[1], v[2], v[3]) {
+            prop_assert!(!f.force(0.0).is_nan());
+        }
+        let half = samples.len() / 2;
+        if let Ok(f) = Sampled::new(samples[..half].to_vec(), samples[half..2 * half].to_vec()) {
+            prop_assert!(!f.force(t).is_nan());
+        }
+        if let Ok(f) = Sampled::uniform(v[0], v[1], samples.clone()) {
+            prop_assert!(!f.force(t).is_nan());
+        }
+    }
+}
