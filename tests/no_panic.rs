@@ -85,23 +85,23 @@ fn scalar_system<S: ScalarSystem<f64>>(s: &S, p: [f64; 6]) -> Result<(), TestCas
     if let Ok(r) = s.free_response(x0, v0) {
         ok_motion(r.at(t))?;
     }
-    if let Ok(force) = Harmonic::new(f0, w, phi) {
-        if let Ok(r) = s.harmonic_response(force, x0, v0) {
-            ok_motion(r.at(t))?;
-            ok_motion(r.transient(t))?;
-            ok_motion(r.steady_state(t))?;
-            if let Ok(a) = r.steady_amplitude() {
-                not_nan(a)?;
-            }
-            if let Ok(p) = r.steady_phase() {
-                prop_assert!(p.is_finite());
-            }
+    if let Ok(force) = Harmonic::new(f0, w, phi)
+        && let Ok(r) = s.harmonic_response(force, x0, v0)
+    {
+        ok_motion(r.at(t))?;
+        ok_motion(r.transient(t))?;
+        ok_motion(r.steady_state(t))?;
+        if let Ok(a) = r.steady_amplitude() {
+            not_nan(a)?;
+        }
+        if let Ok(p) = r.steady_phase() {
+            prop_assert!(p.is_finite());
         }
     }
-    if let Ok(step) = Step::new(f0, phi) {
-        if let Ok(r) = s.step_response(step) {
-            ok_motion(r.at(t))?;
-        }
+    if let Ok(step) = Step::new(f0, phi)
+        && let Ok(r) = s.step_response(step)
+    {
+        ok_motion(r.at(t))?;
     }
     if let Ok(r) = s.impulse_response(f0, phi) {
         ok_motion(r.at(t))?;
@@ -162,11 +162,12 @@ proptest! {
     }
 
     #[test]
-    fn mdof_never_panics(e in proptest::collection::vec(wild(), 12), n in 1usize..3) {
+    fn mdof_never_panics(e in proptest::collection::vec(wild(), 12), n in 1usize..3,
+                         symmetric in proptest::array::uniform3(any::<bool>())) {
         let take = |o: usize| {
             let mut a = DMatrix::from_fn(n, n, |i, j| e[(o + i * 2 + j) % 12]);
-            if o % 2 == 0 {
-                // Half the time make it symmetric so that the deeper checks run.
+            if symmetric[o / 4] {
+                // Most draws are made symmetric so that the deeper checks run.
                 a = (&a + a.transpose()) * 0.5;
             }
             a
