@@ -1,1 +1,105 @@
-fn main() {}
+//! Closed-form evaluation speed against hand-written textbook loops, side by side in one
+//! run. The baselines are the formulas a user would write for the *easy* regime
+//! (underdamped two-term sinusoid, superposition of transient and steady state); they are
+//! not accurate near ζ = 1 or ω = ω₀, which is the point of the crate's forms, so the
+//! ratio is the price of that accuracy. Quote medians and ratios: the machine is noisy.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use vibration::forcing::{Harmonic, Step};
+use vibration::{MassSpringDamper, ScalarSystem};
+
+const N: usize = 10_000;
+
+fn times() -> Vec<f64> {
+    (0..N).map(|i| i as f64 * 1e-3).collect()
+}
+
+fn free(c: &mut Criterion) {
+    let (m, cc, k, x0, v0) = (2.0, 0.6, 800.0, 0.01, 0.3);
+    let s = MassSpringDamper::new(m, cc, k).unwrap();
+    let r = s.free_response(x0, v0).unwrap();
+    let ts = times();
+    let mut g = c.benchmark_group("free_response_10k_points");
+    g.bench_function("vibration", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for &t in &ts {
+                acc += r.at(black_box(t)).unwrap().x;
+            }
+            acc
+        })
+    });
+    g.bench_function("textbook_underdamped_loop", |b| {
+        let sigma = cc / (2.0 * m);
+        let wd = (k / m - sigma * sigma).sqrt();
+        b.iter(|| {
+            let mut acc = 0.0;
+            for &t in &ts {
+                let t = black_box(t);
+                let (sn, cs) = (wd * t).sin_cos();
+                acc += (-sigma * t).exp() * (x0 * cs + (v0 + sigma * x0) / wd * sn);
+            }
+            acc
+        })
+    });
+    g.finish();
+}
+
+fn harmonic(c: &mut Criterion) {
+    let (m, cc, k, f0, w) = (2.0, 0.6, 800.0, 5.0, 19.0);
+    let s = MassSpringDamper::new(m, cc, k).unwrap();
+    let r = s
+        .harmonic_response(Harmonic::cosine(f0, w).unwrap(), 0.0, 0.0)
+        .unwrap();
+    let ts = times();
+    let mut g = c.benchmark_group("harmonic_response_10k_points");
+    g.bench_function("vibration", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for &t in &ts {
+                acc += r.at(black_box(t)).unwrap().x;
+            }
+            acc
+        })
+    });
+    g.bench_function("textbook_superposition_loop", |b| {
+        // x = X cos(ωt − θ) + e^{−σt}(A cos ω_d t + B sin ω_d t), A and B from rest.
+        let sigma = cc / (2.0 * m);
+        let wd = (k / m - sigma * sigma).sqrt();
+        let (re, im) = (k - m * w * w, cc * w);
+        let den = re * re + im * im;
+        let (hr, hi) = (f0 * re / den, -f0 * im / den);
+        let a = -hr;
+        let bb = (w * hi - sigma * a) / wd;
+        b.iter(|| {
+            let mut acc = 0.0;
+            for &t in &ts {
+                let t = black_box(t);
+                let (s1, c1) = (w * t).sin_cos();
+                let (s2, c2) = (wd * t).sin_cos();
+                acc += hr * c1 - hi * s1 + (-sigma * t).exp() * (a * c2 + bb * s2);
+            }
+            acc
+        })
+    });
+    g.finish();
+}
+
+fn step(c: &mut Criterion) {
+    let s = MassSpringDamper::new(1.0, 2.0 * 20.0 * 1.000_001, 400.0).unwrap();
+    let r = s.step_response(Step::constant(1.0).unwrap()).unwrap();
+    let ts = times();
+    c.bench_function("step_response_10k_points/vibration_near_critical", |b| {
+        b.iter(|| {
+            let mut acc = 0.0;
+            for &t in &ts {
+                acc += r.at(black_box(t)).unwrap().x;
+            }
+            acc
+        })
+    });
+}
+
+criterion_group!(benches, free, harmonic, step);
+criterion_main!(benches);

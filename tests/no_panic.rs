@@ -167,7 +167,7 @@ proptest! {
         let take = |o: usize| {
             let mut a = DMatrix::from_fn(n, n, |i, j| e[(o + i * 2 + j) % 12]);
             if symmetric[o / 4] {
-                // Most draws are made symmetric so that the deeper checks run.
+                // Half the draws are made symmetric so that the deeper checks run.
                 a = (&a + a.transpose()) * 0.5;
             }
             a

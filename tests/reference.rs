@@ -55,7 +55,11 @@ struct Checker {
     checked: usize,
     worst_ratio: (f64, String),
     worst_rel: (f64, String),
+    /// Worst `err / (scale · max(1, cond))`: the error beyond the row's own conditioning.
+    worst_conditioned: (f64, String),
     failures: Vec<String>,
+    /// Which subset of the case's rows this is ("" for all).
+    label: &'static str,
     /// An extra, separately justified allowance for the next check (0 by default).
     extra: f64,
 }
@@ -68,7 +72,9 @@ impl Checker {
             checked: 0,
             worst_ratio: (0.0, String::new()),
             worst_rel: (0.0, String::new()),
+            worst_conditioned: (0.0, String::new()),
             failures: Vec::new(),
+            label: "",
             extra: 0.0,
         }
     }
@@ -109,9 +115,24 @@ impl Checker {
             self.worst_ratio = (ratio, format!("{id} {key}"));
         }
         let rel = if scale > 0.0 { err / scale } else { err };
-        if rel > self.worst_rel.0 {
+        // Relative errors are reported only where the scalar type has full precision:
+        // decayed rows near 1e-45 are subnormal (or zero) in f32.
+        let representable = match self.precision {
+            Precision::F64 => true,
+            Precision::F32 => scale >= 1e-30,
+        };
+        if representable && rel > self.worst_rel.0 {
             self.worst_rel = (rel, format!("{id} {key}"));
         }
+        let cond = row["cond"].as_f64().unwrap_or(1.0).max(1.0);
+        if representable && rel / cond > self.worst_conditioned.0 {
+            self.worst_conditioned = (rel / cond, format!("{id} {key}"));
+        }
+    }
+
+    fn labelled(mut self, label: &'static str) -> Self {
+        self.label = label;
+        self
     }
 
     fn fail(&mut self, row: &Value, what: String) {
@@ -119,15 +140,26 @@ impl Checker {
     }
 
     fn finish(self) {
+        if self.checked == 0 && !self.label.is_empty() {
+            return; // this case has no rows in the subset
+        }
         println!(
-            "{:>14} {:?}: {} values, worst err/tol {:.3e} ({}), worst relative error {:.3e} ({})",
+            "{:>14} {:?}{}: {} values, worst err/tol {:.3e} ({}), worst relative error {:.3e} ({}), \
+             worst relative error / cond {:.3e} ({})",
             self.case,
             self.precision,
+            if self.label.is_empty() {
+                String::new()
+            } else {
+                format!(" [{}]", self.label)
+            },
             self.checked,
             self.worst_ratio.0,
             self.worst_ratio.1,
             self.worst_rel.0,
-            self.worst_rel.1
+            self.worst_rel.1,
+            self.worst_conditioned.0,
+            self.worst_conditioned.1
         );
         assert!(
             self.failures.is_empty(),
@@ -150,27 +182,65 @@ fn check_motion<T: Real>(c: &mut Checker, row: &Value, m: Motion<T>) {
     c.check(row, "a", "a", f(m.a), num(row, "scale_a"), false);
 }
 
+/// The rows that exercise the two classic traps, tracked again on their own so that the
+/// worst case near each can be quoted: |ζ − 1| ≤ 1e-6, and ω/ω₀ ∈ {0.99, 1, 1.01}.
+struct Traps {
+    critical: Checker,
+    resonance: Checker,
+}
+
+impl Traps {
+    fn new(case: &'static str, precision: Precision) -> Self {
+        Self {
+            critical: Checker::new(case, precision).labelled("near ζ = 1"),
+            resonance: Checker::new(case, precision).labelled("near ω = ω₀"),
+        }
+    }
+
+    fn motion<T: Real>(&mut self, row: &Value, m: Motion<T>) {
+        let zeta = row["zeta_nom"].as_f64().unwrap_or(0.0);
+        if (zeta - 1.0).abs() <= 1.000_000_1e-6 {
+            check_motion(&mut self.critical, row, m);
+        }
+        let r = row["r_nom"].as_f64().unwrap_or(0.0);
+        if (r - 1.0).abs() <= 0.010_000_1 {
+            check_motion(&mut self.resonance, row, m);
+        }
+    }
+
+    fn finish(self) {
+        self.critical.finish();
+        self.resonance.finish();
+    }
+}
+
 fn system<T: Real>(row: &Value) -> MassSpringDamper<T> {
     MassSpringDamper::new(lit(row, "m"), lit(row, "c"), lit(row, "k")).expect("valid row")
 }
 
 fn free<T: Real>(precision: Precision) {
     let mut c = Checker::new("sdof_free", precision);
+    let mut traps = Traps::new("sdof_free", precision);
     for row in rows("sdof_free.jsonl") {
         let s = system::<T>(&row);
         match s
             .free_response(lit(&row, "x0"), lit(&row, "v0"))
             .and_then(|r| r.at(lit(&row, "t")))
         {
-            Ok(m) => check_motion(&mut c, &row, m),
+            Ok(m) => {
+                check_motion(&mut c, &row, m);
+                traps.motion(&row, m);
+            }
             Err(e) => c.fail(&row, format!("error {e}")),
         }
     }
     c.finish();
+    traps.finish();
 }
 
 fn harmonic<T: Real>(precision: Precision) {
     let mut c = Checker::new("sdof_harmonic", precision);
+    let mut traps = Traps::new("sdof_harmonic", precision);
     for row in rows("sdof_harmonic.jsonl") {
         let s = system::<T>(&row);
         let force = Harmonic::new(lit(&row, "F0"), lit(&row, "omega"), lit(&row, "phi"))
@@ -183,7 +253,10 @@ fn harmonic<T: Real>(precision: Precision) {
             }
         };
         match r.at(lit(&row, "t")) {
-            Ok(m) => check_motion(&mut c, &row, m),
+            Ok(m) => {
+                check_motion(&mut c, &row, m);
+                traps.motion(&row, m);
+            }
             Err(e) => c.fail(&row, format!("error {e}")),
         }
         if row["xss_amp"].is_null() {
@@ -233,17 +306,22 @@ fn harmonic<T: Real>(precision: Precision) {
         }
     }
     c.finish();
+    traps.finish();
 }
 
 fn step<T: Real>(precision: Precision) {
     let mut c = Checker::new("step", precision);
+    let mut traps = Traps::new("step", precision);
     for row in rows("step.jsonl") {
         let s = system::<T>(&row);
         let r = s
             .step_response(Step::constant(lit(&row, "F0")).expect("finite"))
             .expect("valid");
         match r.at(lit(&row, "t")) {
-            Ok(m) => check_motion(&mut c, &row, m),
+            Ok(m) => {
+                check_motion(&mut c, &row, m);
+                traps.motion(&row, m);
+            }
             Err(e) => c.fail(&row, format!("error {e}")),
         }
         let xs = num(&row, "x_static");
@@ -259,6 +337,7 @@ fn step<T: Real>(precision: Precision) {
         }
     }
     c.finish();
+    traps.finish();
 }
 
 fn quarter_car<T: Real>(precision: Precision) {

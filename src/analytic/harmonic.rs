@@ -1,3 +1,4 @@
+use super::kernel::Forced;
 use super::{Modes, Motion, check_time};
 use crate::error::{Result, VibrationError, finite, representable};
 use crate::forcing::Harmonic;
@@ -43,6 +44,8 @@ pub struct HarmonicResponse<T> {
     v0: T,
     /// `F₀ e^{iφ} / m`, the complex input of the unit forced response.
     drive: Complex<T>,
+    /// The divided-difference evaluator at the nodes `iω, λ₁, λ₂`.
+    forced: Forced<T>,
     /// `H F₀ e^{iφ}`, the complex steady-state amplitude, if a steady state exists.
     steady: Option<Complex<T>>,
 }
@@ -97,6 +100,7 @@ impl<T: Real> HarmonicResponse<T> {
             Some(h * rotor * f0)
         };
         Ok(Self {
+            forced: modes.forced(w),
             modes,
             force,
             x0: finite("x0", x0)?,
@@ -140,8 +144,9 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = check_time(t)?;
-        let free = self.modes.free(self.x0, self.v0, t);
-        let [y, dy, ddy] = self.modes.forced_unit(self.force.omega(), t);
+        let basis = self.modes.basis(t);
+        let free = basis.motion(self.x0, self.v0);
+        let [y, dy, ddy] = self.modes.forced_unit(&self.forced, &basis, t);
         let re = |z: Complex<T>| (self.drive * z).re;
         Motion {
             x: free.x + re(y),

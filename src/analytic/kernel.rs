@@ -130,47 +130,115 @@ impl<T: Real> Modes<T> {
         })
     }
 
-    /// Free response from `x(0) = x0`, `v(0) = v0` at time `t ≥ 0`, with the acceleration
-    /// from the analytic derivative.
-    pub fn free(&self, x0: T, v0: T, t: T) -> Motion<T> {
+    /// The two free-response basis functions at time `t ≥ 0`, evaluated once and
+    /// combined for any initial state with [`Basis::motion`].
+    #[inline]
+    pub fn basis(&self, t: T) -> Basis<T> {
         let y = self.gamma * t;
         if self.gamma2 > T::zero() && y > T::one() {
             // Modal form: two decaying exponentials, neither of which can overflow.
-            let (ls, lf) = (self.lam1.re, self.lam2.re);
-            let d = T::lit(2.0) * self.gamma; // λ_s − λ_f
-            let a_s = (v0 - lf * x0) / d;
-            let a_f = (ls * x0 - v0) / d;
-            let es = a_s * (ls * t).exp();
-            let ef = a_f * (lf * t).exp();
-            return Motion {
-                x: es + ef,
-                v: ls * es + lf * ef,
-                a: ls * ls * es + lf * lf * ef,
-            };
-        }
-        let (ch, sh) = cosh_sinhc(self.gamma2 > T::zero(), y);
-        let decay = (-self.sigma * t).exp();
-        let e = decay * ch;
-        let f = decay * t * sh;
-        let w = self.w0sq * x0 + self.sigma * v0;
-        Motion {
-            x: x0 * e + (v0 + self.sigma * x0) * f,
-            v: v0 * e - w * f,
-            a: -(self.sigma * v0 + w) * e + (v0 * self.gamma2 + self.sigma * w) * f,
+            Basis::Modal {
+                slow: self.lam1.re,
+                fast: self.lam2.re,
+                two_gamma: T::lit(2.0) * self.gamma,
+                es: (self.lam1.re * t).exp(),
+                ef: (self.lam2.re * t).exp(),
+            }
+        } else {
+            let (ch, sh) = cosh_sinhc(self.gamma2 > T::zero(), y);
+            let decay = (-self.sigma * t).exp();
+            Basis::Oscillatory {
+                sigma: self.sigma,
+                w0sq: self.w0sq,
+                gamma2: self.gamma2,
+                e: decay * ch,
+                f: decay * t * sh,
+            }
         }
     }
 
+    /// Free response from `x(0) = x0`, `v(0) = v0` at time `t ≥ 0`, with the acceleration
+    /// from the analytic derivative.
+    #[inline]
+    pub fn free(&self, x0: T, v0: T, t: T) -> Motion<T> {
+        self.basis(t).motion(x0, v0)
+    }
+
+    /// The divided-difference evaluator for the forced response to `e^{iωt}`.
+    pub fn forced(&self, omega: T) -> Forced<T> {
+        Forced::new(Complex::new(T::zero(), omega), self.lam1, self.lam2)
+    }
+
     /// The forced response from rest to the complex input `m·e^{iωt}`:
-    /// `(y, y', y'')` with `y = f[iω, λ₁, λ₂]`.
-    pub fn forced_unit(&self, omega: T, t: T) -> [Complex<T>; 3] {
-        let node = Complex::new(T::zero(), omega);
-        let y = divided_difference_2(node, self.lam1, self.lam2, t);
+    /// `(y, y', y'')` with `y = f[iω, λ₁, λ₂]`, given the free basis at the same `t`.
+    #[inline]
+    pub fn forced_unit(&self, forced: &Forced<T>, basis: &Basis<T>, t: T) -> [Complex<T>; 3] {
+        let y = forced.eval(t);
         // Leibniz: (z g)[iω, λ₁, λ₂] = iω g[iω, λ₁, λ₂] + g[λ₁, λ₂], and g[λ₁, λ₂] for
         // g = e^{zt}, z e^{zt} is the free response from (0, 1) and its derivative.
-        let basis = self.free(T::zero(), T::one(), t);
-        let dy = node * y + Complex::new(basis.x, T::zero());
-        let ddy = node * dy + Complex::new(basis.v, T::zero());
+        let unit = basis.motion(T::zero(), T::one());
+        let node = forced.node;
+        let dy = node * y + Complex::new(unit.x, T::zero());
+        let ddy = node * dy + Complex::new(unit.v, T::zero());
         [y, dy, ddy]
+    }
+}
+
+/// The free-response basis at one instant: `E = e^{−σt} C(t)` and `F = e^{−σt} S(t)`, or
+/// the two modal exponentials of a strongly overdamped system.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Basis<T> {
+    Oscillatory {
+        sigma: T,
+        w0sq: T,
+        gamma2: T,
+        e: T,
+        f: T,
+    },
+    Modal {
+        slow: T,
+        fast: T,
+        two_gamma: T,
+        es: T,
+        ef: T,
+    },
+}
+
+impl<T: Real> Basis<T> {
+    /// The free motion from `(x0, v0)`.
+    #[inline]
+    pub fn motion(&self, x0: T, v0: T) -> Motion<T> {
+        match *self {
+            Basis::Oscillatory {
+                sigma,
+                w0sq,
+                gamma2,
+                e,
+                f,
+            } => {
+                let w = w0sq * x0 + sigma * v0;
+                Motion {
+                    x: x0 * e + (v0 + sigma * x0) * f,
+                    v: v0 * e - w * f,
+                    a: -(sigma * v0 + w) * e + (v0 * gamma2 + sigma * w) * f,
+                }
+            }
+            Basis::Modal {
+                slow,
+                fast,
+                two_gamma,
+                es,
+                ef,
+            } => {
+                let es = (v0 - fast * x0) / two_gamma * es;
+                let ef = (slow * x0 - v0) / two_gamma * ef;
+                Motion {
+                    x: es + ef,
+                    v: slow * es + fast * ef,
+                    a: slow * slow * es + fast * fast * ef,
+                }
+            }
+        }
     }
 }
 
@@ -196,23 +264,22 @@ fn cosh_sinhc<T: Real>(hyperbolic: bool, y: T) -> (T, T) {
 }
 
 #[inline]
-fn cabs<T: Real>(z: Complex<T>) -> T {
-    z.re.hypot(z.im)
-}
-
-#[inline]
 fn cexp<T: Real>(z: Complex<T>) -> Complex<T> {
     let r = z.re.exp();
-    Complex::new(r * z.im.cos(), r * z.im.sin())
+    let (s, c) = z.im.sin_cos();
+    Complex::new(r * c, r * s)
 }
 
-/// `e^z − 1`, accurate for small `|z|`.
+/// `e^z − 1`, accurate for small `|z|`, from one `expm1` and one half-angle `sin_cos`:
+/// `cos y − 1 = −2 sin²(y/2)`, `sin y = 2 sin(y/2) cos(y/2)`.
 #[inline]
 fn cexpm1<T: Real>(z: Complex<T>) -> Complex<T> {
-    let half = (z.im * T::lit(0.5)).sin();
+    let (s, c) = (z.im * T::lit(0.5)).sin_cos();
+    let em1 = z.re.exp_m1();
+    let two_s2 = T::lit(2.0) * s * s;
     Complex::new(
-        z.re.exp_m1() * z.im.cos() - T::lit(2.0) * half * half,
-        z.re.exp() * z.im.sin(),
+        em1 * (T::one() - two_s2) - two_s2,
+        (em1 + T::one()) * (T::lit(2.0) * s * c),
     )
 }
 
@@ -255,15 +322,57 @@ fn divided_difference_1<T: Real>(a: Complex<T>, b: Complex<T>, t: T) -> Complex<
     cexp(hi * t) * phi1((lo - hi) * t) * t
 }
 
-/// Second divided difference `f[a, b, c]` of `f(z) = e^{zt}`, for any (possibly
-/// coincident) nodes with real parts ≤ 0.
-fn divided_difference_2<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
-    let spread = cabs(a - b).max(cabs(a - c)).max(cabs(b - c));
-    if spread * t <= T::lit(0.5) {
-        dd2_series(a, b, c, t)
-    } else {
-        dd2_recurrence(a, b, c, t)
+/// Second divided difference `f[a, b, c]` of `f(z) = e^{zt}` at fixed nodes (real parts
+/// ≤ 0, possibly coincident), as a function of `t`. The node geometry (spread, most
+/// separated pair) is worked out once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Forced<T> {
+    /// The forcing node `iω`.
+    node: Complex<T>,
+    /// Nodes reordered so that `(p, q)` is the most separated pair.
+    r: Complex<T>,
+    p: Complex<T>,
+    q: Complex<T>,
+    /// `max |nodeᵢ − nodeⱼ|`.
+    spread: T,
+}
+
+impl<T: Real> Forced<T> {
+    fn new(node: Complex<T>, l1: Complex<T>, l2: Complex<T>) -> Self {
+        let (a, b, c) = (node, l1, l2);
+        let dab = (a - b).norm_sqr();
+        let dac = (a - c).norm_sqr();
+        let dbc = (b - c).norm_sqr();
+        let (r, p, q) = if dbc >= dab && dbc >= dac {
+            (a, b, c)
+        } else if dac >= dab {
+            (b, a, c)
+        } else {
+            (c, a, b)
+        };
+        Self {
+            node,
+            r,
+            p,
+            q,
+            spread: dab.max(dac).max(dbc).sqrt(),
+        }
     }
+
+    /// `f[iω, λ₁, λ₂](t)`.
+    #[inline]
+    fn eval(&self, t: T) -> Complex<T> {
+        if self.spread * t <= T::lit(0.5) {
+            dd2_series(self.r, self.p, self.q, t)
+        } else {
+            dd2_recurrence(self.r, self.p, self.q, t)
+        }
+    }
+}
+
+#[cfg(test)]
+fn divided_difference_2<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
+    Forced::new(a, b, c).eval(t)
 }
 
 /// `f[a, b, c] = e^{at} t² Σ_j h_j(B, G)/(j+2)!` with `B = (b−a)t`, `G = (c−a)t` and `h_j`
@@ -285,22 +394,19 @@ fn dd2_series<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Com
     cexp(a * t) * sum * (t * t)
 }
 
-/// `f[r, p, q] = (f[r, p] − f[r, q])/(p − q)` over the most separated pair `(p, q)`.
-fn dd2_recurrence<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
-    let dab = cabs(a - b);
-    let dac = cabs(a - c);
-    let dbc = cabs(b - c);
-    let (r, p, q) = if dbc >= dab && dbc >= dac {
-        (a, b, c)
-    } else if dac >= dab {
-        (b, a, c)
-    } else {
-        (c, a, b)
+/// `f[r, p, q] = (f[r, p] − f[r, q])/(p − q)`, for `(p, q)` the most separated pair.
+/// `e^{rt}` is shared by both first differences whenever `r` has the larger real part.
+#[inline]
+fn dd2_recurrence<T: Real>(r: Complex<T>, p: Complex<T>, q: Complex<T>, t: T) -> Complex<T> {
+    let er = cexp(r * t);
+    let first = |o: Complex<T>| {
+        if r.re >= o.re {
+            er * phi1((o - r) * t) * t
+        } else {
+            divided_difference_1(r, o, t)
+        }
     };
-    cdiv(
-        divided_difference_1(r, p, t) - divided_difference_1(r, q, t),
-        p - q,
-    )
+    cdiv(first(p) - first(q), p - q)
 }
 
 #[cfg(test)]
@@ -309,6 +415,10 @@ mod tests {
 
     fn c(re: f64, im: f64) -> Complex<f64> {
         Complex::new(re, im)
+    }
+
+    fn cabs(z: Complex<f64>) -> f64 {
+        z.re.hypot(z.im)
     }
 
     #[test]
@@ -326,7 +436,7 @@ mod tests {
         // The series and the recurrence agree where they meet (spread·t = 0.5).
         let t = 0.5 / cabs(b - cc);
         let s = dd2_series(a, b, cc, t);
-        let r = dd2_recurrence(a, b, cc, t);
+        let r = dd2_recurrence(a, b, cc, t); // (b, cc) is the most separated pair
         // The recurrence divides a difference by the spread: about 1/(spread·t) = 2 times
         // the rounding of its two terms, a few ulp in all.
         assert!(cabs(s - r) < 2e-15 * cabs(s), "{s} vs {r}");

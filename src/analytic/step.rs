@@ -1,3 +1,4 @@
+use super::kernel::Forced;
 use super::{Modes, Motion};
 use crate::error::{Result, finite};
 use crate::forcing::Step;
@@ -30,6 +31,7 @@ use crate::{Real, ScalarSystem};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepResponse<T> {
     modes: Modes<T>,
+    forced: Forced<T>,
     step: Step<T>,
 }
 
@@ -52,8 +54,10 @@ impl<T: Real> StepResponse<T> {
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, step: Step<T>) -> Result<Self> {
         finite("amplitude", step.amplitude())?;
         finite("start time", step.start())?;
+        let modes = Modes::new(system.mass(), system.damping(), system.stiffness())?;
         Ok(Self {
-            modes: Modes::new(system.mass(), system.damping(), system.stiffness())?,
+            forced: modes.forced(T::zero()),
+            modes,
             step,
         })
     }
@@ -93,7 +97,8 @@ impl<T: Real> StepResponse<T> {
             return Ok(Motion::zero());
         }
         let tau = t - self.step.start();
-        let [y, dy, ddy] = self.modes.forced_unit(T::zero(), tau);
+        let basis = self.modes.basis(tau);
+        let [y, dy, ddy] = self.modes.forced_unit(&self.forced, &basis, tau);
         let s = self.step.amplitude() / self.modes.m;
         Motion {
             x: y.re,
