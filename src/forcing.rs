@@ -19,7 +19,7 @@ use crate::error::{Result, VibrationError, finite, non_negative};
 /// ```
 /// use vibration::forcing::{Forcing, Harmonic, Step};
 ///
-/// let f = Harmonic::cosine(2.0_f64, 3.0)?.plus(Step::new(1.0_f64, 0.5)?);
+/// let f = Harmonic::cosine(2.0, 3.0)?.plus(Step::new(1.0, 0.5)?);
 /// assert_eq!(f.force(0.0), 2.0);
 /// assert_eq!(f.force(1.0), 2.0 * 3.0_f64.cos() + 1.0);
 /// # Ok::<(), vibration::VibrationError>(())
@@ -32,7 +32,7 @@ pub trait Forcing<T: Real> {
     ///
     /// ```
     /// use vibration::forcing::{Forcing, Step};
-    /// let f = Step::constant(1.0_f64)?.plus(Step::constant(2.0_f64)?);
+    /// let f = Step::constant(1.0)?.plus(Step::constant(2.0)?);
     /// assert_eq!(f.force(10.0), 3.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -60,7 +60,7 @@ impl<T: Real, F: Forcing<T> + ?Sized> Forcing<T> for &F {
 ///
 /// ```
 /// use vibration::forcing::{Forcing, Harmonic};
-/// let f = Harmonic::new(3.0_f64, 2.0, 0.5)?;
+/// let f = Harmonic::new(3.0, 2.0, 0.5)?;
 /// assert_eq!(f.force(1.0), 3.0 * 2.5_f64.cos());
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -84,8 +84,8 @@ impl<T: Real> Harmonic<T> {
     ///
     /// ```
     /// use vibration::forcing::Harmonic;
-    /// assert!(Harmonic::new(1.0_f64, -1.0, 0.0).is_err());
-    /// assert!(Harmonic::new(1.0_f64, 0.0, f64::NAN).is_err());
+    /// assert!(Harmonic::new(1.0, -1.0, 0.0).is_err());
+    /// assert!(Harmonic::new(1.0, 0.0, f64::NAN).is_err());
     /// ```
     pub fn new(amplitude: T, omega: T, phase: T) -> Result<Self> {
         Ok(Self {
@@ -105,7 +105,7 @@ impl<T: Real> Harmonic<T> {
     ///
     /// ```
     /// use vibration::forcing::{Forcing, Harmonic};
-    /// assert_eq!(Harmonic::cosine(2.0_f64, 1.0)?.force(0.0), 2.0);
+    /// assert_eq!(Harmonic::cosine(2.0, 1.0)?.force(0.0), 2.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn cosine(amplitude: T, omega: T) -> Result<Self> {
@@ -122,7 +122,7 @@ impl<T: Real> Harmonic<T> {
     ///
     /// ```
     /// use vibration::forcing::{Forcing, Harmonic};
-    /// let f = Harmonic::sine(2.0_f64, 1.0)?;
+    /// let f = Harmonic::sine(2.0, 1.0)?;
     /// assert!((f.force(std::f64::consts::FRAC_PI_2) - 2.0).abs() < 1e-15);
     /// assert_eq!(f.phase(), -std::f64::consts::FRAC_PI_2);
     /// # Ok::<(), vibration::VibrationError>(())
@@ -134,7 +134,7 @@ impl<T: Real> Harmonic<T> {
     /// Amplitude F₀.
     ///
     /// ```
-    /// assert_eq!(vibration::forcing::Harmonic::cosine(2.0_f64, 1.0)?.amplitude(), 2.0);
+    /// assert_eq!(vibration::forcing::Harmonic::cosine(2.0, 1.0)?.amplitude(), 2.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn amplitude(&self) -> T {
@@ -144,7 +144,7 @@ impl<T: Real> Harmonic<T> {
     /// Angular frequency ω in **rad/s**.
     ///
     /// ```
-    /// assert_eq!(vibration::forcing::Harmonic::cosine(2.0_f64, 1.5)?.omega(), 1.5);
+    /// assert_eq!(vibration::forcing::Harmonic::cosine(2.0, 1.5)?.omega(), 1.5);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn omega(&self) -> T {
@@ -154,7 +154,7 @@ impl<T: Real> Harmonic<T> {
     /// Phase φ in rad.
     ///
     /// ```
-    /// assert_eq!(vibration::forcing::Harmonic::new(2.0_f64, 1.5, 0.25)?.phase(), 0.25);
+    /// assert_eq!(vibration::forcing::Harmonic::new(2.0, 1.5, 0.25)?.phase(), 0.25);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn phase(&self) -> T {
@@ -175,7 +175,7 @@ impl<T: Real> Forcing<T> for Harmonic<T> {
 ///
 /// ```
 /// use vibration::forcing::{Forcing, Step};
-/// let f = Step::new(5.0_f64, 1.0)?;
+/// let f = Step::new(5.0, 1.0)?;
 /// assert_eq!((f.force(0.999), f.force(1.0)), (0.0, 5.0));
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -195,7 +195,7 @@ impl<T: Real> Step<T> {
     /// # Examples
     ///
     /// ```
-    /// assert!(vibration::forcing::Step::new(1.0_f64, f64::INFINITY).is_err());
+    /// assert!(vibration::forcing::Step::new(1.0, f64::INFINITY).is_err());
     /// ```
     pub fn new(amplitude: T, start: T) -> Result<Self> {
         Ok(Self {
@@ -214,7 +214,7 @@ impl<T: Real> Step<T> {
     ///
     /// ```
     /// use vibration::forcing::{Forcing, Step};
-    /// assert_eq!(Step::constant(2.0_f64)?.force(1e9), 2.0);
+    /// assert_eq!(Step::constant(2.0)?.force(1e9), 2.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn constant(amplitude: T) -> Result<Self> {
@@ -224,7 +224,7 @@ impl<T: Real> Step<T> {
     /// Step height F₀.
     ///
     /// ```
-    /// assert_eq!(vibration::forcing::Step::constant(2.0_f64)?.amplitude(), 2.0);
+    /// assert_eq!(vibration::forcing::Step::constant(2.0)?.amplitude(), 2.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn amplitude(&self) -> T {
@@ -234,7 +234,7 @@ impl<T: Real> Step<T> {
     /// Switch-on time t₀ in s.
     ///
     /// ```
-    /// assert_eq!(vibration::forcing::Step::new(2.0_f64, 0.5)?.start(), 0.5);
+    /// assert_eq!(vibration::forcing::Step::new(2.0, 0.5)?.start(), 0.5);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn start(&self) -> T {
@@ -396,7 +396,7 @@ impl<T: Real> Forcing<T> for RotatingUnbalance<T> {
 ///
 /// ```
 /// use vibration::forcing::{Forcing, Step, Sum};
-/// let s = Sum(Step::constant(1.0_f64)?, Step::constant(2.5_f64)?);
+/// let s = Sum(Step::constant(1.0)?, Step::constant(2.5)?);
 /// assert_eq!(s.force(0.0), 3.5);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```

@@ -14,7 +14,7 @@
 //! assert_eq!(s.natural_frequency().value(), 5.0); // rad/s
 //!
 //! // Driven at resonance from rest: the response builds up to F₀/(c ω₀) = 2.5 m.
-//! let r = s.harmonic_response(Harmonic::cosine(10.0_f64, 5.0)?, 0.0, 0.0)?;
+//! let r = s.harmonic_response(Harmonic::cosine(10.0, 5.0)?, 0.0, 0.0)?;
 //! assert!((r.steady_amplitude()? - 2.5).abs() < 1e-15);
 //! let late = r.at(200.0)?; // after ~40 time constants the transient is gone
 //! assert!((late.x - r.steady_state(200.0)?.x).abs() < 1e-12);
@@ -61,6 +61,11 @@ pub mod system;
 pub mod units;
 
 pub use error::{Result, VibrationError};
+
+/// The README's examples are doc tests too.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
 pub use real::Real;
 pub use system::{
     BaseExcited, DampingRegime, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,

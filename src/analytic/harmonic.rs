@@ -27,7 +27,7 @@ use num_complex::Complex;
 /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
 ///
 /// let s = MassSpringDamper::new(1.0_f64, 0.2, 4.0)?; // ζ = 0.05
-/// let r = s.harmonic_response(Harmonic::cosine(1.0_f64, 2.0)?, 0.0, 0.0)?;
+/// let r = s.harmonic_response(Harmonic::cosine(1.0, 2.0)?, 0.0, 0.0)?;
 /// // At resonance the steady amplitude is F₀/(cω₀) and the phase lag is 90°.
 /// assert!((r.steady_amplitude()? - 2.5).abs() < 1e-15);
 /// assert!((r.steady_phase()? + std::f64::consts::FRAC_PI_2).abs() < 1e-15);
@@ -63,7 +63,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     /// use vibration::{analytic::HarmonicResponse, forcing::Harmonic, MassSpringDamper};
     /// let s = MassSpringDamper::new(1.0_f64, 0.1, 1.0)?;
-    /// let f = Harmonic::sine(1.0_f64, 0.5)?;
+    /// let f = Harmonic::sine(1.0, 0.5)?;
     /// assert!(HarmonicResponse::new(&s, f, 0.0, f64::INFINITY).is_err());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -114,7 +114,7 @@ impl<T: Real> HarmonicResponse<T> {
     ///
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
-    /// let f = Harmonic::cosine(2.0_f64, 3.0)?;
+    /// let f = Harmonic::cosine(2.0, 3.0)?;
     /// let r = MassSpringDamper::new(1.0_f64, 0.1, 1.0)?.harmonic_response(f, 0.0, 0.0)?;
     /// assert_eq!(r.forcing(), f);
     /// # Ok::<(), vibration::VibrationError>(())
@@ -137,7 +137,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
     /// // Undamped, ω = ω₀/2, from rest: x = F₀/(k − mω²)·(cos ωt − cos ω₀t).
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
-    /// let r = s.harmonic_response(Harmonic::cosine(3.0_f64, 1.0)?, 0.0, 0.0)?;
+    /// let r = s.harmonic_response(Harmonic::cosine(3.0, 1.0)?, 0.0, 0.0)?;
     /// let t = 2.5_f64;
     /// assert!((r.at(t)?.x - (t.cos() - (2.0 * t).cos())).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
@@ -171,7 +171,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
-    /// let r = s.harmonic_response(Harmonic::cosine(3.0_f64, 1.0)?, 0.0, 0.0)?;
+    /// let r = s.harmonic_response(Harmonic::cosine(3.0, 1.0)?, 0.0, 0.0)?;
     /// assert_eq!(r.steady_state(0.0)?.x, 1.0); // F₀/(k − mω²)
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -200,7 +200,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
     /// let s = MassSpringDamper::new(2.0_f64, 0.6, 8.0)?;
-    /// let r = s.harmonic_response(Harmonic::new(1.0_f64, 1.5, 0.3)?, 0.1, -0.2)?;
+    /// let r = s.harmonic_response(Harmonic::new(1.0, 1.5, 0.3)?, 0.1, -0.2)?;
     /// let t = 3.0;
     /// let sum = r.transient(t)?.x + r.steady_state(t)?.x;
     /// assert!((sum - r.at(t)?.x).abs() < 1e-15);
@@ -225,7 +225,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
     /// // Static load: the amplitude is F₀/k.
     /// let r = MassSpringDamper::new(1.0_f64, 0.3, 5.0)?
-    ///     .harmonic_response(Harmonic::cosine(2.0_f64, 0.0)?, 0.0, 0.0)?;
+    ///     .harmonic_response(Harmonic::cosine(2.0, 0.0)?, 0.0, 0.0)?;
     /// assert_eq!(r.steady_amplitude()?, 0.4);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -248,7 +248,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
-    /// let above = s.harmonic_response(Harmonic::cosine(1.0_f64, 3.0)?, 0.0, 0.0)?;
+    /// let above = s.harmonic_response(Harmonic::cosine(1.0, 3.0)?, 0.0, 0.0)?;
     /// assert_eq!(above.steady_phase()?, std::f64::consts::PI); // −π wrapped to π
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```

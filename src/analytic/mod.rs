@@ -37,7 +37,7 @@
 //! use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
 //!
 //! let swing = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?; // ω₀ = 2 rad/s, undamped
-//! let push = Harmonic::cosine(1.0_f64, 2.0)?;
+//! let push = Harmonic::cosine(1.0, 2.0)?;
 //! let r = swing.harmonic_response(push, 0.0, 0.0)?;
 //! let t = 100.0_f64;
 //! let secular = t * (2.0 * t).sin() / (2.0 * 2.0); // F₀ t sin(ω₀t)/(2mω₀)

@@ -21,7 +21,7 @@ use crate::{Real, ScalarSystem};
 /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
 ///
 /// let s = MassSpringDamper::new(1.0_f64, 2.0, 1.0)?; // critically damped
-/// let r = s.step_response(Step::constant(3.0_f64)?)?;
+/// let r = s.step_response(Step::constant(3.0)?)?;
 /// let t = 2.0_f64;
 /// let exact = 3.0 * (1.0 - (1.0 + t) * (-t).exp());
 /// assert!((r.at(t)?.x - exact).abs() < 1e-15);
@@ -47,7 +47,7 @@ impl<T: Real> StepResponse<T> {
     /// ```
     /// use vibration::{analytic::StepResponse, forcing::Step, MassSpringDamper};
     /// let s = MassSpringDamper::new(1.0_f64, 0.5, 2.0)?;
-    /// let r = StepResponse::new(&s, Step::new(1.0_f64, 1.0)?)?;
+    /// let r = StepResponse::new(&s, Step::new(1.0, 1.0)?)?;
     /// assert_eq!(r.at(0.5)?.x, 0.0); // before the step
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -66,7 +66,7 @@ impl<T: Real> StepResponse<T> {
     ///
     /// ```
     /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
-    /// let r = MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.step_response(Step::constant(2.0_f64)?)?;
+    /// let r = MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.step_response(Step::constant(2.0)?)?;
     /// assert_eq!(r.static_deflection(), 0.5);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -86,7 +86,7 @@ impl<T: Real> StepResponse<T> {
     /// ```
     /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
     /// let s = MassSpringDamper::new(2.0_f64, 0.0, 8.0)?;
-    /// let r = s.step_response(Step::constant(1.0_f64)?)?;
+    /// let r = s.step_response(Step::constant(1.0)?)?;
     /// let m = r.at(1e-6)?;
     /// assert!((m.x / (0.25e-12) - 1.0).abs() < 1e-10); // F₀t²/2m
     /// # Ok::<(), vibration::VibrationError>(())

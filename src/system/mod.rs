@@ -656,7 +656,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// ```
     /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
-    /// let r = s.harmonic_response(Harmonic::cosine(1.0_f64, 2.0)?, 0.0, 0.0)?;
+    /// let r = s.harmonic_response(Harmonic::cosine(1.0, 2.0)?, 0.0, 0.0)?;
     /// assert!((r.steady_amplitude()? - 1.0 / 3.0).abs() < 1e-16);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -683,7 +683,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
-    /// let r = MassSpringDamper::new(1.0_f64, 5.0, 4.0)?.step_response(Step::constant(8.0_f64)?)?;
+    /// let r = MassSpringDamper::new(1.0_f64, 5.0, 4.0)?.step_response(Step::constant(8.0)?)?;
     /// assert!((r.at(100.0)?.x - 2.0).abs() < 1e-14);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
