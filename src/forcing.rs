@@ -26,6 +26,12 @@ use crate::error::{Result, VibrationError, finite, non_negative};
 /// ```
 pub trait Forcing<T: Real> {
     /// The input at time `t` (s).
+    ///
+    /// ```
+    /// use vibration::forcing::{Forcing, Step};
+    /// assert_eq!(Step::new(2.0, 1.0)?.force(1.5), 2.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn force(&self, t: T) -> T;
 
     /// The sum `self + other`.

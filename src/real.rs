@@ -33,14 +33,39 @@ pub trait Real:
     + 'static
 {
     /// Converts an `f64` literal to `Self` (rounding to nearest for `f32`).
+    ///
+    /// ```
+    /// use vibration::Real;
+    /// assert_eq!(f32::lit(0.1), 0.1_f32);
+    /// ```
     fn lit(x: f64) -> Self;
     /// Converts `self` to `f64` exactly (used in error values and reports).
+    ///
+    /// ```
+    /// use vibration::Real;
+    /// assert_eq!(0.1_f32.to_f64(), 0.1_f32 as f64);
+    /// ```
     fn to_f64(self) -> f64;
     /// The machine epsilon of the type (`2⁻⁵²` for `f64`, `2⁻²³` for `f32`).
+    ///
+    /// ```
+    /// use vibration::Real;
+    /// assert_eq!(<f64 as Real>::epsilon(), f64::EPSILON);
+    /// ```
     fn epsilon() -> Self;
     /// The smallest positive normal value (`f64::MIN_POSITIVE`, `f32::MIN_POSITIVE`).
+    ///
+    /// ```
+    /// use vibration::Real;
+    /// assert_eq!(f32::min_positive(), f32::MIN_POSITIVE);
+    /// ```
     fn min_positive() -> Self;
     /// `true` if `self` is neither infinite nor NaN.
+    ///
+    /// ```
+    /// use vibration::Real;
+    /// assert!(1e300_f64.finite() && !f64::NAN.finite() && !f32::INFINITY.finite());
+    /// ```
     fn finite(self) -> bool;
 }
 

@@ -234,6 +234,17 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
 
     /// `a = M⁻¹ (f − C v − K x)` with two matrix–vector products and the stored Cholesky
     /// factor; no allocation. All vectors must have `n` entries.
+    ///
+    /// ```
+    /// use vibration::{MdofSystem, SecondOrderSystem};
+    /// use nalgebra::{DMatrix, DVector};
+    /// let i = DMatrix::<f64>::identity(2, 2);
+    /// let s = MdofSystem::new(i.clone() * 2.0, i.clone() * 0.0, i.clone() * 8.0)?;
+    /// let mut a = DVector::zeros(2);
+    /// s.acceleration(&DVector::from_element(2, 1.0), &DVector::zeros(2), &DVector::zeros(2), &mut a);
+    /// assert!((a - DVector::from_element(2, -4.0)).norm() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn acceleration(&self, x: &DVector<T>, v: &DVector<T>, f: &DVector<T>, a: &mut DVector<T>) {
         a.copy_from(f);
         a.gemv(-T::one(), &self.c, v, T::one());

@@ -56,8 +56,21 @@ use nalgebra::{DMatrix, DVector, SVector};
 /// ```
 pub trait Coordinates<T>: Clone + core::fmt::Debug {
     /// The coordinates as a slice, one entry per degree of freedom.
+    ///
+    /// ```
+    /// use vibration::system::Coordinates;
+    /// let x = nalgebra::DVector::from_vec(vec![1.0_f64, 2.0, 3.0]);
+    /// assert_eq!(Coordinates::as_slice(&x).len(), 3);
+    /// ```
     fn as_slice(&self) -> &[T];
     /// The coordinates as a mutable slice.
+    ///
+    /// ```
+    /// use vibration::system::Coordinates;
+    /// let mut x = 1.0_f64;
+    /// Coordinates::<f64>::as_mut_slice(&mut x)[0] = 4.0;
+    /// assert_eq!(x, 4.0);
+    /// ```
     fn as_mut_slice(&mut self) -> &mut [T];
 }
 
@@ -130,23 +143,66 @@ pub trait SecondOrderSystem<T: Real> {
     type Coords: Coordinates<T>;
 
     /// Number of degrees of freedom `n`.
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, SecondOrderSystem};
+    /// assert_eq!(QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.dof(), 2);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn dof(&self) -> usize;
 
     /// A coordinate value of the right size with every entry zero.
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, SecondOrderSystem};
+    /// let car = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// assert_eq!(car.zero_coords(), nalgebra::Vector2::new(0.0, 0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn zero_coords(&self) -> Self::Coords;
 
     /// The mass matrix `M` (n×n, symmetric positive definite).
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, SecondOrderSystem};
+    /// let m = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.mass_matrix();
+    /// assert_eq!((m[(0, 0)], m[(1, 1)], m[(0, 1)]), (300.0, 40.0, 0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn mass_matrix(&self) -> DMatrix<T>;
 
     /// The damping matrix `C` (n×n, symmetric positive semidefinite).
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, SecondOrderSystem};
+    /// let c = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.damping_matrix();
+    /// assert_eq!((c[(0, 0)], c[(0, 1)]), (1.5e3, -1.5e3));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn damping_matrix(&self) -> DMatrix<T>;
 
     /// The stiffness matrix `K` (n×n, symmetric positive semidefinite).
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, SecondOrderSystem};
+    /// let k = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.stiffness_matrix();
+    /// assert_eq!((k[(0, 0)], k[(1, 1)]), (2e4, 2.2e5));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn stiffness_matrix(&self) -> DMatrix<T>;
 
     /// Writes the acceleration `a = M⁻¹ (f − C v − K x)` into `a`, without allocating.
     ///
     /// This is the right-hand side every time integrator calls once or more per step.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, SecondOrderSystem};
+    /// let s = MassSpringDamper::new(2.0, 1.0, 8.0)?;
+    /// let mut a = 0.0;
+    /// s.acceleration(&1.0, &2.0, &4.0, &mut a); // (4 − 1·2 − 8·1)/2
+    /// assert_eq!(a, -3.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn acceleration(
         &self,
         x: &Self::Coords,
@@ -484,10 +540,28 @@ impl<T: Real> Discriminant<T> {
 /// ```
 pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// The inertia `m` (mass, inductance, capacitance, … see the [module table](self)).
+    ///
+    /// ```
+    /// use vibration::{ScalarSystem, SeriesRlc};
+    /// assert_eq!(SeriesRlc::new(2e-3, 1.0, 1e-6)?.mass(), 2e-3); // L
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn mass(&self) -> T;
     /// The damping `c` (damping coefficient, resistance, conductance, …).
+    ///
+    /// ```
+    /// use vibration::{ParallelRlc, ScalarSystem};
+    /// assert_eq!(ParallelRlc::new(4.0, 1e-3, 1e-6)?.damping(), 0.25); // 1/R
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn damping(&self) -> T;
     /// The stiffness `k` (spring constant, inverse capacitance, inverse inductance, …).
+    ///
+    /// ```
+    /// use vibration::{ScalarSystem, SeriesRlc};
+    /// assert_eq!(SeriesRlc::new(1e-3, 1.0, 0.25)?.stiffness(), 4.0); // 1/C
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn stiffness(&self) -> T;
 
     /// Undamped natural frequency `ω₀ = √(k/m)` in rad/s.

@@ -218,6 +218,15 @@ impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
     /// `ms mu ω⁴ − (ms (ks + kt) + mu ks) ω² + ks kt = 0`, evaluated without
     /// cancellation (the discriminant is written as a sum of squares and the smaller
     /// root as a product quotient).
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, SecondOrderSystem};
+    /// // Without a tyre spring the wheel and body move together: one zero frequency.
+    /// let w = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 0.0)?.natural_frequencies()?;
+    /// assert_eq!(w[0].value(), 0.0);
+    /// assert!((w[1].value() - (2e4 * (1.0 / 300.0 + 1.0 / 40.0_f64)).sqrt()).abs() < 1e-12);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
         let (ms, mu, ks, kt) = (self.ms, self.mu, self.ks, self.kt);
         let b = ms * (ks + kt) + mu * ks;
