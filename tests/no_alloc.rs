@@ -1,0 +1,95 @@
+//! The one-degree-of-freedom paths allocate nothing per time point: a counting global
+//! allocator watches `at(t)` on every closed form, the scalar `acceleration`, and the
+//! MDOF `acceleration` (which solves with the stored factor in place).
+//!
+//! This file holds a single test so that no other test thread allocates while counting.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use nalgebra::{DMatrix, DVector};
+use vibration::forcing::{Forcing, Harmonic, Sampled, Step};
+use vibration::{MassSpringDamper, MdofSystem, ScalarSystem, SecondOrderSystem};
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    f();
+    ALLOCATIONS.load(Ordering::SeqCst) - before
+}
+
+#[test]
+fn hot_paths_do_not_allocate() {
+    // The counter sees allocations (so a zero below means something).
+    assert_eq!(
+        allocations_during(|| drop(std::hint::black_box(vec![1u8]))),
+        1
+    );
+    let systems = [
+        MassSpringDamper::new(2.0, 0.0, 8.0).unwrap(),
+        MassSpringDamper::new(2.0, 0.4, 8.0).unwrap(),
+        MassSpringDamper::new(2.0, 8.0, 8.0).unwrap(),
+        MassSpringDamper::new(2.0, 400.0, 8.0).unwrap(),
+    ];
+    let ts: Vec<f64> = (0..2000).map(|i| i as f64 * 0.01).collect();
+    let table = Sampled::uniform(0.0, 0.5, vec![0.0, 1.0, -1.0, 0.5]).unwrap();
+    for s in &systems {
+        let free = s.free_response(0.1, -0.2).unwrap();
+        let harm = s
+            .harmonic_response(Harmonic::new(3.0, 2.5, 0.3).unwrap(), 0.1, 0.0)
+            .unwrap();
+        let step = s.step_response(Step::new(1.0, 0.5).unwrap()).unwrap();
+        let imp = s.impulse_response(1.0, 0.0).unwrap();
+        let mut sum = 0.0;
+        let n = allocations_during(|| {
+            for &t in &ts {
+                sum += free.at(t).unwrap().x;
+                sum += harm.at(t).unwrap().x + harm.steady_state(t).unwrap().v;
+                sum += harm.transient(t).unwrap().a;
+                sum += step.at(t).unwrap().x + imp.at(t).unwrap().v;
+                let mut a = 0.0;
+                s.acceleration(&0.1, &t, &table.force(t), &mut a);
+                sum += a + s.energy(&t, &0.5);
+            }
+        });
+        assert_eq!(n, 0, "allocations in the scalar hot path of {s:?}");
+        assert!(sum.is_finite());
+    }
+
+    let n = 50;
+    let k = DMatrix::from_fn(n, n, |i, j| match i.abs_diff(j) {
+        0 => 2.0,
+        1 => -1.0,
+        _ => 0.0,
+    });
+    let sys = MdofSystem::new(DMatrix::identity(n, n), &k * 0.01, k).unwrap();
+    let (x, v, f) = (
+        DVector::from_element(n, 0.1),
+        DVector::from_element(n, -0.1),
+        DVector::from_element(n, 1.0),
+    );
+    let mut a = DVector::<f64>::zeros(n);
+    let count = allocations_during(|| {
+        for _ in 0..100 {
+            sys.acceleration(&x, &v, &f, &mut a);
+        }
+    });
+    assert_eq!(count, 0, "allocations in MdofSystem::acceleration");
+    assert!(a.iter().all(|x: &f64| x.is_finite()));
+}
