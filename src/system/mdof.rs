@@ -1,6 +1,6 @@
 use super::{SecondOrderSystem, factor_mass, max_abs};
 use crate::Real;
-use crate::error::{Result, VibrationError};
+use crate::error::{Result, VibrationError, non_negative, positive};
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
 /// A general n-degree-of-freedom linear system `M x'' + C x' + K x = f(t)` from its
@@ -115,6 +115,101 @@ impl<T: Real> MdofSystem<T> {
             chol,
             m_scale,
         })
+    }
+
+    /// A fixed–free chain of `n` masses (a shear building, a train of cars against a
+    /// wall): mass `i` is tied to mass `i − 1` by spring `stiffnesses[i]` (N/m) and damper
+    /// `dampings[i]` (N·s/m), and mass 0 to the ground by `stiffnesses[0]`, `dampings[0]`.
+    /// Masses in kg; coordinates are the absolute displacements of the masses (m).
+    ///
+    /// ```text
+    /// ground ─k₀,c₀─ m₀ ─k₁,c₁─ m₁ ─ … ─kₙ₋₁,cₙ₋₁─ mₙ₋₁
+    /// ```
+    ///
+    /// # Errors
+    ///
+    /// [`Empty`](VibrationError::Empty) for no masses,
+    /// [`LengthMismatch`](VibrationError::LengthMismatch) if the three slices differ in
+    /// length, [`NonPositive`](VibrationError::NonPositive) for a mass ≤ 0,
+    /// [`Negative`](VibrationError::Negative) for a negative stiffness or damping,
+    /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MdofSystem, SecondOrderSystem};
+    /// // A three-storey shear building: 1 t floors, 2 MN/m columns, 2 % damping-ish.
+    /// let b = MdofSystem::chain(&[1e3; 3], &[2e6; 3], &[2e3; 3])?;
+    /// let k = b.stiffness();
+    /// assert_eq!((k[(0, 0)], k[(0, 1)], k[(2, 2)]), (4e6, -2e6, 2e6));
+    /// assert_eq!(b.natural_frequencies()?.len(), 3);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn chain(masses: &[T], stiffnesses: &[T], dampings: &[T]) -> Result<Self> {
+        let n = masses.len();
+        if n == 0 {
+            return Err(VibrationError::Empty { name: "chain" });
+        }
+        for len in [stiffnesses.len(), dampings.len()] {
+            if len != n {
+                return Err(VibrationError::LengthMismatch {
+                    name: "chain (masses, stiffnesses, dampings)",
+                    left: n,
+                    right: len,
+                });
+            }
+        }
+        for i in 0..n {
+            positive("mass", masses[i])?;
+            non_negative("stiffness", stiffnesses[i])?;
+            non_negative("damping", dampings[i])?;
+        }
+        let tridiagonal = |e: &[T]| {
+            DMatrix::from_fn(n, n, |i, j| {
+                if i == j {
+                    e[i] + if i + 1 < n { e[i + 1] } else { T::zero() }
+                } else if i.abs_diff(j) == 1 {
+                    -e[i.max(j)]
+                } else {
+                    T::zero()
+                }
+            })
+        };
+        Self::new(
+            DMatrix::from_diagonal(&DVector::from_column_slice(masses)),
+            tridiagonal(dampings),
+            tridiagonal(stiffnesses),
+        )
+    }
+
+    /// Returns a copy with Rayleigh (proportional) damping `C = α M + β K`: `alpha` in
+    /// 1/s, `beta` in s. Mode `j` then has damping ratio `ζⱼ = α/(2ωⱼ) + β ωⱼ/2`.
+    ///
+    /// # Errors
+    ///
+    /// [`Negative`](VibrationError::Negative) or [`NonFinite`](VibrationError::NonFinite)
+    /// for a bad coefficient; [`Overflow`](VibrationError::Overflow) if `C` overflows.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::MdofSystem;
+    /// let b = MdofSystem::chain(&[2.0, 1.0], &[4.0, 2.0], &[0.0, 0.0])?
+    ///     .with_rayleigh_damping(0.1, 0.01)?;
+    /// assert!((b.damping()[(0, 0)] - (0.1 * 2.0 + 0.01 * 6.0)).abs() < 1e-15);
+    /// assert!((b.damping()[(0, 1)] + 0.01 * 2.0).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn with_rayleigh_damping(self, alpha: T, beta: T) -> Result<Self> {
+        let alpha = non_negative("Rayleigh alpha", alpha)?;
+        let beta = non_negative("Rayleigh beta", beta)?;
+        let c = &self.m * alpha + &self.k * beta;
+        if !c.iter().all(|x| x.finite()) {
+            return Err(VibrationError::Overflow {
+                quantity: "Rayleigh damping matrix",
+            });
+        }
+        Ok(Self { c, ..self })
     }
 
     /// The mass matrix `M`.

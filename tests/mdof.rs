@@ -1,0 +1,158 @@
+//! Many-degree-of-freedom systems against closed forms: a uniform 100-mass chain, the
+//! quarter car written as a chain, energies and the state-space matrix.
+
+use nalgebra::{DVector, Vector2};
+use vibration::{MdofSystem, QuarterCar, SecondOrderSystem, VibrationError};
+
+/// A uniform fixed–free chain of n masses m and springs k has
+/// `ω_j = 2√(k/m) sin((2j − 1)π / (2(2n + 1)))`, j = 1..n.
+///
+/// The symmetric eigenvalue solver is backward stable: each `ω_j²` is exact for a matrix
+/// within `O(n·u)·‖A‖` of `A`, so the test bounds `|ω_j² − exact|` by `16·n·u·‖A‖`,
+/// `‖A‖ ≤ 4k/m`. That is 1e-12 relative for the top modes and looser, as it must be, for
+/// the lowest (λ₁/λ_max ≈ 1.5e-5 here).
+#[test]
+fn uniform_chain_of_100_matches_closed_form() {
+    let (n, m, k) = (100usize, 2.0_f64, 5.0e4);
+    let sys = MdofSystem::chain(&vec![m; n], &vec![k; n], &vec![0.0; n]).unwrap();
+    let w = sys.natural_frequencies().unwrap();
+    assert_eq!(w.len(), n);
+    let norm = 4.0 * k / m;
+    let tol = 16.0 * n as f64 * f64::EPSILON * norm;
+    let mut worst = 0.0_f64;
+    for (j, wj) in w.iter().enumerate() {
+        let angle = (2 * j + 1) as f64 * std::f64::consts::PI / (2.0 * (2 * n + 1) as f64);
+        let exact = 2.0 * (k / m).sqrt() * angle.sin();
+        let err = (wj.value().powi(2) - exact * exact).abs();
+        worst = worst.max(err / norm);
+        assert!(err <= tol, "mode {j}: ω² error {err:e} > {tol:e}");
+    }
+    println!("100-mass chain: worst |ω² − exact| / ‖A‖ = {worst:.2e}");
+    // Hz is ω/2π.
+    let hz = sys.natural_frequencies_hz().unwrap();
+    assert!((hz[5].value() * std::f64::consts::TAU - w[5].value()).abs() <= 1e-15 * w[5].value());
+}
+
+/// The quarter car is the chain ground–kt–mu–ks–ms (coordinates reversed).
+#[test]
+fn quarter_car_is_a_two_mass_chain() {
+    let (ms, mu, ks, cs, kt, ct): (f64, f64, f64, f64, f64, f64) =
+        (320.0, 42.0, 21_000.0, 1_700.0, 185_000.0, 60.0);
+    let car = QuarterCar::new(ms, mu, ks, cs, kt)
+        .unwrap()
+        .with_tyre_damping(ct)
+        .unwrap();
+    let chain = MdofSystem::chain(&[mu, ms], &[kt, ks], &[ct, cs]).unwrap();
+    let (a, b) = (
+        car.natural_frequencies().unwrap(),
+        chain.natural_frequencies().unwrap(),
+    );
+    for i in 0..2 {
+        assert!((a[i].value() - b[i].value()).abs() <= 4.0 * f64::EPSILON * a[i].value());
+    }
+    // Same acceleration for the same state and road input.
+    let (zs, zu, vs, vu, zr, vr) = (0.01, -0.004, 0.2, -0.5, 0.003, 0.1);
+    let mut a_car = Vector2::zeros();
+    car.acceleration(
+        &Vector2::new(zs, zu),
+        &Vector2::new(vs, vu),
+        &car.road_force(zr, vr),
+        &mut a_car,
+    );
+    let mut a_chain = DVector::zeros(2);
+    chain.acceleration(
+        &DVector::from_vec(vec![zu, zs]),
+        &DVector::from_vec(vec![vu, vs]),
+        &DVector::from_vec(vec![kt * zr + ct * vr, 0.0]),
+        &mut a_chain,
+    );
+    assert!((a_car[0] - a_chain[1]).abs() <= 1e-13 * a_car[0].abs());
+    assert!((a_car[1] - a_chain[0]).abs() <= 1e-13 * a_car[1].abs());
+    // And the same energy.
+    let e_car = car.energy(&Vector2::new(zs, zu), &Vector2::new(vs, vu));
+    let e_chain = chain.energy(
+        &DVector::from_vec(vec![zu, zs]),
+        &DVector::from_vec(vec![vu, vs]),
+    );
+    assert!((e_car - e_chain).abs() <= 1e-14 * e_car);
+}
+
+#[test]
+fn chain_energy_is_the_sum_over_springs() {
+    let m = [1.0_f64, 2.0, 3.0];
+    let k = [10.0, 20.0, 30.0];
+    let s = MdofSystem::chain(&m, &k, &[0.1; 3]).unwrap();
+    let x = DVector::from_vec(vec![0.1, -0.2, 0.4]);
+    let v = DVector::from_vec(vec![1.0, 0.5, -0.5]);
+    let pe = 0.5 * (k[0] * 0.1f64.powi(2) + k[1] * 0.3f64.powi(2) + k[2] * 0.6f64.powi(2));
+    let ke = 0.5 * (m[0] * 1.0 + m[1] * 0.25 + m[2] * 0.25);
+    assert!((s.potential_energy(&x) - pe).abs() < 1e-15);
+    assert!((s.kinetic_energy(&v) - ke).abs() < 1e-15);
+    assert!((s.energy(&x, &v) - pe - ke).abs() < 1e-15);
+}
+
+/// `A [x; v] = [v; a]` with `a` from the allocation-free acceleration.
+#[test]
+fn state_matrix_agrees_with_acceleration() {
+    let s = MdofSystem::chain(&[1.0, 2.0, 3.0], &[10.0, 20.0, 30.0], &[0.1, 0.2, 0.3])
+        .unwrap()
+        .with_rayleigh_damping(0.05, 0.002)
+        .unwrap();
+    let a = s.state_matrix().unwrap();
+    let x = DVector::from_vec(vec![0.1, -0.2, 0.4]);
+    let v = DVector::from_vec(vec![1.0, 0.5, -0.5]);
+    let mut y = DVector::zeros(6);
+    y.rows_mut(0, 3).copy_from(&x);
+    y.rows_mut(3, 3).copy_from(&v);
+    let dy = &a * &y;
+    let mut acc = DVector::zeros(3);
+    s.acceleration(&x, &v, &DVector::zeros(3), &mut acc);
+    assert!((dy.rows(0, 3) - &v).norm() < 1e-15);
+    assert!((dy.rows(3, 3) - acc).norm() < 1e-13);
+}
+
+#[test]
+fn chain_validation() {
+    assert!(matches!(
+        MdofSystem::<f64>::chain(&[], &[], &[]),
+        Err(VibrationError::Empty { .. })
+    ));
+    assert!(matches!(
+        MdofSystem::chain(&[1.0, 1.0], &[1.0], &[0.0, 0.0]),
+        Err(VibrationError::LengthMismatch {
+            left: 2,
+            right: 1,
+            ..
+        })
+    ));
+    assert!(matches!(
+        MdofSystem::chain(&[1.0, 0.0], &[1.0, 1.0], &[0.0, 0.0]),
+        Err(VibrationError::NonPositive { name: "mass", .. })
+    ));
+    assert!(matches!(
+        MdofSystem::chain(&[1.0], &[1.0], &[f64::NAN]),
+        Err(VibrationError::NonFinite {
+            name: "damping",
+            ..
+        })
+    ));
+    let s = MdofSystem::chain(&[1.0], &[1.0], &[0.0]).unwrap();
+    assert!(matches!(
+        s.clone().with_rayleigh_damping(-1.0, 0.0),
+        Err(VibrationError::Negative { .. })
+    ));
+    assert!(matches!(
+        s.with_rayleigh_damping(f64::MAX, f64::MAX),
+        Err(VibrationError::Overflow { .. })
+    ));
+}
+
+/// f32 works through the same code.
+#[test]
+fn chain_f32() {
+    let s = MdofSystem::<f32>::chain(&[1.0, 1.0], &[1.0, 1.0], &[0.0, 0.0]).unwrap();
+    let w = s.natural_frequencies().unwrap();
+    // ω² = (3 ∓ √5)/2.
+    assert!((w[0].value().powi(2) - (3.0 - 5f32.sqrt()) / 2.0).abs() < 1e-6);
+    assert!((w[1].value().powi(2) - (3.0 + 5f32.sqrt()) / 2.0).abs() < 1e-6);
+}
