@@ -69,6 +69,11 @@ fn eps<T: Real>() -> f64 {
 /// `floor = (m + c + k)·MIN_POSITIVE`: a decayed state below the normal range of `T`
 /// (e^{−σt} < 1e-308 for f64) has only absolute precision, one subnormal ulp.
 fn residual<T: Real>(s: &MassSpringDamper<T>, mo: Motion<T>, force: f64) -> f64 {
+    residual_with(s, mo, force, 0.0)
+}
+
+/// As [`residual`], with `extra` added to the size of the terms.
+fn residual_with<T: Real>(s: &MassSpringDamper<T>, mo: Motion<T>, force: f64, extra: f64) -> f64 {
     let (m, c, k) = (
         s.mass().to_f64(),
         s.damping().to_f64(),
@@ -76,8 +81,27 @@ fn residual<T: Real>(s: &MassSpringDamper<T>, mo: Motion<T>, force: f64) -> f64 
     );
     let (x, v, a) = (mo.x.to_f64(), mo.v.to_f64(), mo.a.to_f64());
     let tiny = T::min_positive().to_f64();
-    let terms = (m * a).abs() + (c * v).abs() + (k * x).abs() + force.abs() + (m + c + k) * tiny;
+    let terms =
+        (m * a).abs() + (c * v).abs() + (k * x).abs() + force.abs() + extra + (m + c + k) * tiny;
     (m * a + c * v + k * x - force).abs() / terms
+}
+
+/// The size of the ODE's terms for the two basis solutions that a free response from
+/// `(x0, v0)` superposes: `Σ |x0|·T(u₁) + |v0|·T(u₂)` with `u₁` from (1, 0), `u₂` from
+/// (0, 1) and `T(u) = m|a| + c|v| + k|x|`. Rounding in the superposition is relative to
+/// this, not to the (possibly much smaller) result: initial data near the slow
+/// eigendirection (`v0 ≈ −σ x0` at critical damping) cancel to leave a small state.
+fn basis_terms<T: Real>(s: &MassSpringDamper<T>, x0: f64, v0: f64, t: T) -> f64 {
+    let (m, c, k) = (
+        s.mass().to_f64(),
+        s.damping().to_f64(),
+        s.stiffness().to_f64(),
+    );
+    let size =
+        |u: Motion<T>| m * u.a.to_f64().abs() + c * u.v.to_f64().abs() + k * u.x.to_f64().abs();
+    let u1 = s.free_response(T::one(), T::zero()).unwrap().at(t).unwrap();
+    let u2 = s.free_response(T::zero(), T::one()).unwrap().at(t).unwrap();
+    x0.abs() * size(u1) + v0.abs() * size(u2)
 }
 
 fn initial_conditions<T: Real>(p: Params, x0: f64, v0: f64) -> Result<(), TestCaseError> {
@@ -108,7 +132,8 @@ fn initial_conditions<T: Real>(p: Params, x0: f64, v0: f64) -> Result<(), TestCa
     Ok(())
 }
 
-/// The residual of the ODE is a few ε of the size of its terms. The only growth with
+/// The residual of the ODE is a few ε of the size of its terms (including the basis
+/// terms the free part superposes, see [`basis_terms`]). The only growth with
 /// time is the rounding of the phase `ωt + φ` of the forcing, evaluated here by the test
 /// as `F₀ cos(ωt + φ)` and inside the crate as `Re(F₀ e^{iφ} e^{iωt})`: an absolute phase
 /// difference of about ε·ωt, hence the `(1 + ωt)` factor.
@@ -127,7 +152,8 @@ fn ode<T: Real>(
         .unwrap()
         .at(t)
         .unwrap();
-    let res = residual(&s, free, 0.0);
+    let basis = basis_terms(&s, x0, v0, t);
+    let res = residual_with(&s, free, 0.0, basis);
     prop_assert!(
         res <= 64.0 * eps::<T>(),
         "free residual {res:e} for {p:?}, τ = {tau}"
@@ -141,7 +167,7 @@ fn ode<T: Real>(
         .at(t)
         .unwrap();
     let force = 5.0 * (w.to_f64() * t.to_f64() + T::lit(phi).to_f64()).cos();
-    let res = residual(&s, mo, force);
+    let res = residual_with(&s, mo, force, basis);
     let allowed = 64.0 * eps::<T>() * (1.0 + w.to_f64() * t.to_f64());
     prop_assert!(
         res <= allowed,
@@ -150,10 +176,12 @@ fn ode<T: Real>(
     Ok(())
 }
 
-/// `|x(ζ₀ + δ) − 2x(ζ₀) + x(ζ₀ − δ)|` at ζ₀ = 1, relative to the state scale. The exact
-/// second difference is δ² x_ζζ; x is analytic in ζ (a function of σ and γ²) with
-/// `|x_ζζ| ≲ (1 + τ)⁴ · scale`, so for `δ ≤ 1e-8` (f64) and `τ ≤ 10` it is below 2e-12.
-/// The rounding part is a few ε per evaluation. A formula that loses
+/// `|x(c₀ + h) − 2x(c₀) + x(c₀ − h)|` at `c₀ = 2√(km)` (critical, to rounding), relative
+/// to the state scale, with `h` a power of two near `δ·c₀`, so that `c₀ ± h` are exact
+/// and the three systems differ by exactly ±h (no input rounding enters the difference).
+/// The exact second difference is `δ² x_ζζ`; x is analytic in ζ (a function of σ and γ²)
+/// with `|x_ζζ| ≲ (1 + τ)⁴ · scale`, so for `δ ≤ 1e-8` (f64) and `τ ≤ 10` it is below
+/// 2e-12. The rounding part is a few ε per evaluation. A formula that loses
 /// `log10(1/√|ζ² − 1|)` digits (the two-exponential form) fails this by orders of
 /// magnitude.
 fn continuity_zeta<T: Real>(
@@ -163,14 +191,21 @@ fn continuity_zeta<T: Real>(
     tau: f64,
     delta: f64,
 ) -> Result<(), TestCaseError> {
-    let at = |z: f64| {
-        let s = sys::<T>(Params { zeta: z, ..p });
+    let m = T::lit(p.m);
+    let k = m * T::lit(p.w0) * T::lit(p.w0);
+    let c0 = T::lit(2.0) * (k * m).sqrt();
+    let h = T::lit(2.0).powi((c0.to_f64() * delta).log2().floor() as i32);
+    let (lo_c, hi_c) = (c0 - h, c0 + h);
+    prop_assume!(hi_c - c0 == h && c0 - lo_c == h);
+    let delta = (h / c0).to_f64();
+    let at = |c: T| {
+        let s = MassSpringDamper::new(m, c, k).unwrap();
         s.free_response(T::lit(x0), T::lit(v0))
             .unwrap()
             .at(T::lit(tau / p.w0))
             .unwrap()
     };
-    let (lo, mid, hi) = (at(1.0 - delta), at(1.0), at(1.0 + delta));
+    let (lo, mid, hi) = (at(lo_c), at(c0), at(hi_c));
     let scale = mid.x.to_f64().abs() + mid.v.to_f64().abs() / p.w0 + 1e-300;
     let second = (hi.x.to_f64() - 2.0 * mid.x.to_f64() + lo.x.to_f64()).abs() / scale;
     let allowed = 64.0 * eps::<T>() + delta * delta * (1.0 + tau).powi(4);
@@ -268,44 +303,82 @@ fn linearity<T: Real>(p: Params, tau: f64, r: f64, phi: f64) -> Result<(), TestC
 }
 
 /// A series RLC with `L = m`, `R = c`, `C = 1/k` and a parallel RLC with `C = m`,
-/// `R = 1/c`, `L = 1/k` are the same system. `1/(1/k)` may differ from `k` by an ulp,
-/// which moves the response by about `ε·(1 + τ)` of its scale.
-fn analogy<T: Real>(p: Params, x0: f64, v0: f64, tau: f64) -> Result<(), TestCaseError> {
+/// `R = 1/c`, `L = 1/k` are the same system: their `(m, c, k)` are the mechanical ones
+/// to within the rounding of `1/(1/x)` (2 ulp), and with the same `(m, c, k)` every
+/// closed form gives bit-identical numbers, because there is one implementation.
+fn analogy<T: Real>(p: Params, x0: f64, v0: f64, tau: f64, r: f64) -> Result<(), TestCaseError> {
     prop_assume!(p.zeta > 0.0);
     let s = sys::<T>(p);
     let (m, c, k) = (s.mass(), s.damping(), s.stiffness());
     let series = SeriesRlc::new(m, c, T::one() / k).unwrap();
     let parallel = ParallelRlc::new(T::one() / c, T::one() / k, m).unwrap();
-    let t = T::lit(tau / p.w0);
-    let a = s
-        .free_response(T::lit(x0), T::lit(v0))
-        .unwrap()
-        .at(t)
-        .unwrap();
-    let scale = a.x.to_f64().abs() + a.v.to_f64().abs() / p.w0 + 1e-300;
-    for b in [
-        series
-            .free_response(T::lit(x0), T::lit(v0))
-            .unwrap()
-            .at(t)
-            .unwrap(),
-        parallel
-            .free_response(T::lit(x0), T::lit(v0))
-            .unwrap()
-            .at(t)
-            .unwrap(),
+    let ulp2 = T::lit(2.0) * T::epsilon();
+    for (name, sm, sc, sk) in [
+        (
+            "series",
+            series.mass(),
+            series.damping(),
+            series.stiffness(),
+        ),
+        (
+            "parallel",
+            parallel.mass(),
+            parallel.damping(),
+            parallel.stiffness(),
+        ),
     ] {
-        let d = (a.x - b.x).to_f64().abs() / scale;
-        prop_assert!(
-            d <= 64.0 * eps::<T>() * (1.0 + tau),
-            "analogy differs by {d:e}"
-        );
+        prop_assert!((sm - m).abs() <= ulp2 * m, "{name} m");
+        prop_assert!((sc - c).abs() <= ulp2 * c, "{name} c");
+        prop_assert!((sk - k).abs() <= ulp2 * k, "{name} k");
     }
+    let t = T::lit(tau / p.w0);
+    let (x0, v0) = (T::lit(x0), T::lit(v0));
+    let force = Harmonic::new(T::lit(2.0), T::lit(p.w0 * r), T::lit(0.3)).unwrap();
+    let same = |a: Motion<T>, b: Motion<T>| a == b;
+    let twin_s =
+        MassSpringDamper::new(series.mass(), series.damping(), series.stiffness()).unwrap();
+    let twin_p =
+        MassSpringDamper::new(parallel.mass(), parallel.damping(), parallel.stiffness()).unwrap();
+    prop_assert!(same(
+        series.free_response(x0, v0).unwrap().at(t).unwrap(),
+        twin_s.free_response(x0, v0).unwrap().at(t).unwrap()
+    ));
+    prop_assert!(same(
+        parallel.free_response(x0, v0).unwrap().at(t).unwrap(),
+        twin_p.free_response(x0, v0).unwrap().at(t).unwrap()
+    ));
+    prop_assert!(same(
+        series
+            .harmonic_response(force, x0, v0)
+            .unwrap()
+            .at(t)
+            .unwrap(),
+        twin_s
+            .harmonic_response(force, x0, v0)
+            .unwrap()
+            .at(t)
+            .unwrap()
+    ));
+    prop_assert!(same(
+        parallel
+            .harmonic_response(force, x0, v0)
+            .unwrap()
+            .at(t)
+            .unwrap(),
+        twin_p
+            .harmonic_response(force, x0, v0)
+            .unwrap()
+            .at(t)
+            .unwrap()
+    ));
+    // The electrical Q is the mechanical one.
     prop_assert!(
-        ((series.quality_factor() - s.quality_factor()) / s.quality_factor())
-            .abs()
-            .to_f64()
-            <= 4.0 * eps::<T>()
+        ((series.quality_factor() - s.quality_factor()) / s.quality_factor()).abs()
+            <= T::lit(4.0) * T::epsilon()
+    );
+    prop_assert!(
+        ((parallel.quality_factor() - s.quality_factor()) / s.quality_factor()).abs()
+            <= T::lit(4.0) * T::epsilon()
     );
     Ok(())
 }
@@ -374,12 +447,12 @@ proptest! {
     }
 
     #[test]
-    fn rlc_analogy_f64(p in params(), (x0, v0) in state(), tau in tau()) {
-        analogy::<f64>(p, x0, v0, tau)?;
+    fn rlc_analogy_f64(p in params(), (x0, v0) in state(), tau in tau(), r in log_uniform(1e-2, 1e2)) {
+        analogy::<f64>(p, x0, v0, tau, r)?;
     }
 
     #[test]
-    fn rlc_analogy_f32(p in params(), (x0, v0) in state(), tau in tau()) {
-        analogy::<f32>(p, x0, v0, tau)?;
+    fn rlc_analogy_f32(p in params(), (x0, v0) in state(), tau in tau(), r in log_uniform(1e-2, 1e2)) {
+        analogy::<f32>(p, x0, v0, tau, r)?;
     }
 }
