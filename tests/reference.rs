@@ -14,7 +14,9 @@
 use serde_json::Value;
 use std::f64::consts::PI;
 use vibration::forcing::{Harmonic, Step};
-use vibration::{MassSpringDamper, QuarterCar, Real, ScalarSystem, SecondOrderSystem, SeriesRlc};
+use vibration::{
+    BaseExcited, MassSpringDamper, QuarterCar, Real, ScalarSystem, SecondOrderSystem, SeriesRlc,
+};
 use vibration::{VibrationError, analytic::Motion};
 
 const U64: f64 = f64::EPSILON / 2.0;
@@ -413,11 +415,104 @@ fn rlc<T: Real>(precision: Precision) {
             num(&row, "omega_hi"),
             false,
         );
+        // The loop current is the charge's velocity: its phasor is iω·(charge phasor),
+        // from the same steady state as any mass-spring-damper.
+        let drive = Harmonic::cosine(lit(&row, "V0"), lit(&row, "omega")).expect("valid");
+        let r = circuit
+            .harmonic_response(drive, T::zero(), T::zero())
+            .expect("valid");
+        match (r.steady_amplitude(), r.steady_phase()) {
+            (Ok(q), Ok(phase)) => {
+                let i_amp = f(q) * num(&row, "omega");
+                let i_phase = f(phase) + std::f64::consts::FRAC_PI_2;
+                let ref_amp = num(&row, "I_amp");
+                c.check(&row, "I_amp", "I", i_amp, ref_amp, false);
+                c.check(&row, "I_phase", "I_phase", i_phase, 1.0, true);
+                c.check(&row, "I_re", "I", i_amp * i_phase.cos(), ref_amp, false);
+                c.check(&row, "I_im", "I", i_amp * i_phase.sin(), ref_amp, false);
+            }
+            (a, p) => c.fail(&row, format!("current: {a:?} {p:?}")),
+        }
         // The same circuit through the mechanical analogy: Q and ω₀ agree.
         let q_trait = ScalarSystem::quality_factor(&circuit);
         c.check(&row, "Q", "Q", f(q_trait), num(&row, "Q"), false);
     }
     c.finish();
+}
+
+/// Receptance `H = 1/(k − mω² + icω)` through the steady state of a unit force:
+/// amplitude `|H|`, phase `arg H`.
+fn receptance<T: Real>(precision: Precision) {
+    let mut c = Checker::new("receptance", precision);
+    for row in rows("receptance.jsonl") {
+        let s = system::<T>(&row);
+        let force = Harmonic::cosine(T::one(), lit(&row, "omega")).expect("valid");
+        let r = s
+            .harmonic_response(force, T::zero(), T::zero())
+            .expect("valid");
+        let (amp, phase) = match (r.steady_amplitude(), r.steady_phase()) {
+            (Ok(a), Ok(p)) => (f(a), f(p)),
+            (Err(VibrationError::UndampedResonance { .. }), _) if precision == Precision::F32 => {
+                continue;
+            }
+            (a, p) => {
+                c.fail(&row, format!("{a:?} {p:?}"));
+                continue;
+            }
+        };
+        let habs = num(&row, "H_abs");
+        c.check(&row, "H_abs", "H", amp, habs, false);
+        c.check(&row, "H_arg", "H_arg", phase, 1.0, true);
+        c.check(&row, "H_re", "H", amp * phase.cos(), habs, false);
+        c.check(&row, "H_im", "H", amp * phase.sin(), habs, false);
+    }
+    c.finish();
+}
+
+/// Base-excitation transmissibility `T = (k + icω)/(k − mω² + icω)` through the steady
+/// state of [`BaseExcited::harmonic_base_force`] with unit base amplitude.
+fn base_excitation<T: Real>(precision: Precision) {
+    let mut c = Checker::new("base_excitation", precision);
+    for row in rows("base_excitation.jsonl") {
+        let s =
+            BaseExcited::<T>::new(lit(&row, "m"), lit(&row, "c"), lit(&row, "k")).expect("valid");
+        let force = s
+            .harmonic_base_force(T::one(), lit(&row, "omega"))
+            .expect("valid");
+        let r = s
+            .harmonic_response(force, T::zero(), T::zero())
+            .expect("valid");
+        let (amp, phase) = match (r.steady_amplitude(), r.steady_phase()) {
+            (Ok(a), Ok(p)) => (f(a), f(p)),
+            (a, p) => {
+                c.fail(&row, format!("{a:?} {p:?}"));
+                continue;
+            }
+        };
+        let tabs = num(&row, "T_abs");
+        c.check(&row, "T_abs", "T", amp, tabs, false);
+        c.check(&row, "T_arg", "T_arg", phase, 1.0, true);
+        c.check(&row, "T_re", "T", amp * phase.cos(), tabs, false);
+        c.check(&row, "T_im", "T", amp * phase.sin(), tabs, false);
+    }
+    c.finish();
+}
+
+#[test]
+fn receptance_f64() {
+    receptance::<f64>(Precision::F64);
+}
+#[test]
+fn receptance_f32() {
+    receptance::<f32>(Precision::F32);
+}
+#[test]
+fn base_excitation_f64() {
+    base_excitation::<f64>(Precision::F64);
+}
+#[test]
+fn base_excitation_f32() {
+    base_excitation::<f32>(Precision::F32);
 }
 
 #[test]

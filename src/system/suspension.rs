@@ -303,6 +303,43 @@ impl<T: Real> BaseExcited<T> {
     pub fn base_force(&self, y: T, y_rate: T) -> T {
         self.c * y_rate + self.k * y
     }
+
+    /// The force `c y' + k y` for the harmonic base motion `y(t) = Y cos(ωt)`, as a
+    /// [`Harmonic`](crate::forcing::Harmonic): amplitude `Y |k + icω|` (N) and phase
+    /// `atan2(cω, k)` (rad). Driving the system with it gives the absolute motion, whose
+    /// steady state is `|T| Y cos(ωt + arg T)` with the transmissibility
+    /// `T = (k + icω)/(k − mω² + icω)`.
+    ///
+    /// `amplitude` Y in m, `omega` ω in **rad/s**.
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) or
+    /// [`Negative`](crate::VibrationError::Negative) (ω < 0);
+    /// [`Overflow`](crate::VibrationError::Overflow) if the amplitude overflows.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{BaseExcited, ScalarSystem};
+    /// // Undamped, driven at ω = √2·ω₀: the classic crossover where |T| = 1.
+    /// let s = BaseExcited::new(1.0, 0.0, 1.0)?;
+    /// let f = s.harmonic_base_force(0.01, 2.0_f64.sqrt())?;
+    /// let r = s.harmonic_response(f, 0.0, 0.0)?;
+    /// assert!((r.steady_amplitude()? - 0.01).abs() < 1e-16);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn harmonic_base_force(
+        &self,
+        amplitude: T,
+        omega: T,
+    ) -> Result<crate::forcing::Harmonic<T>> {
+        let y = crate::error::finite("amplitude", amplitude)?;
+        let w = non_negative("omega", omega)?;
+        let cw = self.c * w;
+        let f0 = crate::error::representable("base force amplitude", y * self.k.hypot(cw))?;
+        crate::forcing::Harmonic::new(f0, w, cw.atan2(self.k))
+    }
 }
 
 impl<T: Real> ScalarSystem<T> for BaseExcited<T> {
