@@ -194,7 +194,7 @@ impl<T: Real> MdofSystem<T> {
     ///
     /// ```
     /// use vibration::MdofSystem;
-    /// let b = MdofSystem::chain(&[2.0, 1.0], &[4.0, 2.0], &[0.0, 0.0])?
+    /// let b = MdofSystem::chain(&[2.0_f64, 1.0], &[4.0, 2.0], &[0.0, 0.0])?
     ///     .with_rayleigh_damping(0.1, 0.01)?;
     /// assert!((b.damping()[(0, 0)] - (0.1 * 2.0 + 0.01 * 6.0)).abs() < 1e-15);
     /// assert!((b.damping()[(0, 1)] + 0.01 * 2.0).abs() < 1e-15);
