@@ -101,6 +101,29 @@ impl<T: Real> Harmonic<T> {
         })
     }
 
+    /// `F₀ cos(2π f t + φ)` from a cyclic frequency `hz` in **Hz** (≥ 0).
+    ///
+    /// # Errors
+    ///
+    /// As [`new`](Self::new).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::forcing::Harmonic;
+    /// let mains = Harmonic::from_hz(325.0, 50.0, 0.0)?; // 230 V rms at 50 Hz
+    /// assert!((mains.omega() - 100.0 * std::f64::consts::PI).abs() < 1e-12);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn from_hz(amplitude: T, hz: T, phase: T) -> Result<Self> {
+        let hz = non_negative("frequency (Hz)", hz)?;
+        Self::new(
+            amplitude,
+            crate::units::Hertz(hz).to_rad_per_sec().value(),
+            phase,
+        )
+    }
+
     /// `F₀ cos ωt` (ω in **rad/s**).
     ///
     /// # Errors

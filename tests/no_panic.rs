@@ -122,6 +122,9 @@ proptest! {
         if let Ok(s) = MassSpringDamper::from_natural_frequency(m, c, k) {
             scalar_system(&s, p)?;
         }
+        if let Ok(s) = MassSpringDamper::from_natural_frequency_hz(m, c, k) {
+            scalar_system(&s, p)?;
+        }
         if let Ok(s) = SeriesRlc::new(m, c, k) {
             scalar_system(&s, p)?;
             not_nan(s.resonant_frequency().value())?;
@@ -191,6 +194,7 @@ proptest! {
                             samples in proptest::collection::vec(wild(), 0..6)) {
         if let Ok(f) = Harmonic::new(v[0], v[1], v[2]) { let _ = f.force(t); }
         let _ = (Harmonic::cosine(v[0], v[1]), Harmonic::sine(v[0], v[1]));
+        if let Ok(f) = Harmonic::from_hz(v[0], v[1], v[2]) { let _ = f.force(t); }
         if let Ok(f) = Step::new(v[0], v[1]) { let _ = f.force(t); }
         if let Ok(f) = RectangularPulse::new(v[0], v[1], v[2]) { let _ = (f.force(t), f.impulse()); }
         if let Ok(f) = RotatingUnbalance::new(v[0], v[1], v[2], v[3]) {

@@ -92,6 +92,28 @@ impl<T: Real> MassSpringDamper<T> {
         Self::new(m, c, k)
     }
 
+    /// A system from mass `m` (kg), undamped natural frequency `f0_hz` (**Hz**) and
+    /// damping ratio `zeta`: `ω₀ = 2π f₀`, then as
+    /// [`from_natural_frequency`](Self::from_natural_frequency).
+    ///
+    /// # Errors
+    ///
+    /// As [`from_natural_frequency`](Self::from_natural_frequency).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::from_natural_frequency_hz(1.0_f64, 1.0, 0.0)?;
+    /// assert!((s.stiffness() - 4.0 * std::f64::consts::PI.powi(2)).abs() < 1e-13);
+    /// assert!((s.natural_frequency_hz().value() - 1.0).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn from_natural_frequency_hz(m: T, f0_hz: T, zeta: T) -> Result<Self> {
+        let f = non_negative("natural frequency (Hz)", f0_hz)?;
+        Self::from_natural_frequency(m, crate::units::Hertz(f).to_rad_per_sec().value(), zeta)
+    }
+
     /// Returns a copy with damping `c` (N·s/m).
     ///
     /// # Errors

@@ -1,4 +1,4 @@
-use super::{ScalarSystem, SecondOrderSystem, scalar_second_order_system};
+use super::{MassSpringDamper, ScalarSystem, SecondOrderSystem, scalar_second_order_system};
 use crate::Real;
 #[cfg(doc)]
 use crate::error::VibrationError;
@@ -267,9 +267,8 @@ impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BaseExcited<T> {
-    m: T,
-    c: T,
-    k: T,
+    /// The same `(m, c, k)`; only the way the input enters differs.
+    inner: MassSpringDamper<T>,
 }
 
 impl<T: Real> BaseExcited<T> {
@@ -286,9 +285,7 @@ impl<T: Real> BaseExcited<T> {
     /// ```
     pub fn new(m: T, c: T, k: T) -> Result<Self> {
         Ok(Self {
-            m: positive("mass", m)?,
-            c: non_negative("damping", c)?,
-            k: non_negative("stiffness", k)?,
+            inner: MassSpringDamper::new(m, c, k)?,
         })
     }
 
@@ -301,7 +298,7 @@ impl<T: Real> BaseExcited<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn base_force(&self, y: T, y_rate: T) -> T {
-        self.c * y_rate + self.k * y
+        self.damping() * y_rate + self.stiffness() * y
     }
 
     /// The force `c y' + k y` for the harmonic base motion `y(t) = Y cos(ωt)`, as a
@@ -336,24 +333,25 @@ impl<T: Real> BaseExcited<T> {
     ) -> Result<crate::forcing::Harmonic<T>> {
         let y = crate::error::finite("amplitude", amplitude)?;
         let w = non_negative("omega", omega)?;
-        let cw = self.c * w;
-        let f0 = crate::error::representable("base force amplitude", y * self.k.hypot(cw))?;
-        crate::forcing::Harmonic::new(f0, w, cw.atan2(self.k))
+        let (c, k) = (self.damping(), self.stiffness());
+        let cw = c * w;
+        let f0 = crate::error::representable("base force amplitude", y * k.hypot(cw))?;
+        crate::forcing::Harmonic::new(f0, w, cw.atan2(k))
     }
 }
 
 impl<T: Real> ScalarSystem<T> for BaseExcited<T> {
     #[inline]
     fn mass(&self) -> T {
-        self.m
+        self.inner.mass()
     }
     #[inline]
     fn damping(&self) -> T {
-        self.c
+        self.inner.damping()
     }
     #[inline]
     fn stiffness(&self) -> T {
-        self.k
+        self.inner.stiffness()
     }
 }
 
