@@ -88,7 +88,7 @@ impl<T: Real> HarmonicResponse<T> {
             None
         } else {
             let den = re * re + im * im;
-            let h = if den.finite() && den > T::zero() {
+            let h = if den.finite() && den >= T::min_positive() {
                 Complex::new(re / den, -im / den)
             } else {
                 // Scale to avoid overflow or underflow of the squared modulus.
