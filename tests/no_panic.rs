@@ -7,11 +7,12 @@ use nalgebra::{DMatrix, DVector, Vector2};
 use proptest::prelude::*;
 use vibration::forcing::{Forcing, Harmonic, RectangularPulse, RotatingUnbalance, Sampled, Step};
 use vibration::{
-    BaseExcited, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, ScalarSystem,
+    BaseExcited, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, Real, ScalarSystem,
     SecondOrderSystem, SeriesRlc, analytic::Motion,
 };
 
-/// Any f64, with the awkward ones much more likely than uniform sampling would make them.
+/// Any f64, with the awkward ones (for f64 and for f32) much more likely than uniform
+/// sampling would make them.
 fn wild() -> impl Strategy<Value = f64> {
     prop_oneof![
         Just(f64::NAN),
@@ -24,6 +25,9 @@ fn wild() -> impl Strategy<Value = f64> {
         Just(1e300),
         Just(-1e300),
         Just(f64::MAX),
+        Just(3.0e38), // near f32::MAX
+        Just(1e-40),  // subnormal in f32
+        Just(1e-45),
         Just(1.0),
         Just(-1.0),
         any::<f64>(),
@@ -32,23 +36,20 @@ fn wild() -> impl Strategy<Value = f64> {
     ]
 }
 
-fn ok_motion(m: vibration::Result<Motion<f64>>) -> Result<(), TestCaseError> {
+fn ok_motion<T: Real>(m: vibration::Result<Motion<T>>) -> Result<(), TestCaseError> {
     if let Ok(m) = m {
-        prop_assert!(
-            m.x.is_finite() && m.v.is_finite() && m.a.is_finite(),
-            "{m:?}"
-        );
+        prop_assert!(m.x.finite() && m.v.finite() && m.a.finite(), "{m:?}");
     }
     Ok(())
 }
 
-fn not_nan(x: f64) -> Result<(), TestCaseError> {
-    prop_assert!(!x.is_nan(), "NaN result");
+fn not_nan<T: Real>(x: T) -> Result<(), TestCaseError> {
+    prop_assert!(!x.to_f64().is_nan(), "NaN result");
     Ok(())
 }
 
-fn scalar_system<S: ScalarSystem<f64>>(s: &S, p: [f64; 6]) -> Result<(), TestCaseError> {
-    let [x0, v0, t, f0, w, phi] = p;
+fn scalar_system<T: Real, S: ScalarSystem<T>>(s: &S, p: [f64; 6]) -> Result<(), TestCaseError> {
+    let [x0, v0, t, f0, w, phi] = p.map(T::lit);
     for (i, q) in [
         s.natural_frequency().value(),
         s.natural_frequency_hz().value(),
@@ -60,7 +61,7 @@ fn scalar_system<S: ScalarSystem<f64>>(s: &S, p: [f64; 6]) -> Result<(), TestCas
     .into_iter()
     .enumerate()
     {
-        prop_assert!(!q.is_nan(), "derived quantity {i} is NaN");
+        prop_assert!(!q.to_f64().is_nan(), "derived quantity {i} is NaN");
     }
     if let Some(wd) = s.damped_natural_frequency() {
         not_nan(wd.value())?;
@@ -71,10 +72,11 @@ fn scalar_system<S: ScalarSystem<f64>>(s: &S, p: [f64; 6]) -> Result<(), TestCas
     let _ = s.regime();
     // Coordinates are not validated (they are the integrators' hot path): only finite,
     // moderate ones promise a number.
-    if x0.abs() < 1e100 && v0.abs() < 1e100 && s.mass() < 1e100 && s.stiffness() < 1e100 {
+    let moderate = |x: T| x.to_f64().abs() < 1e15;
+    if moderate(x0) && moderate(v0) && moderate(s.mass()) && moderate(s.stiffness()) {
         not_nan(s.energy(&x0, &v0))?;
     }
-    let mut a = 0.0;
+    let mut a = T::zero();
     s.acceleration(&x0, &v0, &f0, &mut a);
     let _ = s.state_matrix();
     if let Ok(w) = s.natural_frequencies() {
@@ -95,7 +97,7 @@ fn scalar_system<S: ScalarSystem<f64>>(s: &S, p: [f64; 6]) -> Result<(), TestCas
             not_nan(a)?;
         }
         if let Ok(p) = r.steady_phase() {
-            prop_assert!(p.is_finite());
+            prop_assert!(p.finite());
         }
     }
     if let Ok(step) = Step::new(f0, phi)
@@ -109,42 +111,59 @@ fn scalar_system<S: ScalarSystem<f64>>(s: &S, p: [f64; 6]) -> Result<(), TestCas
     Ok(())
 }
 
+/// Every scalar model and derived quantity, in the precision `T`.
+fn scalar_models<T: Real>(m: f64, c: f64, k: f64, p: [f64; 6]) -> Result<(), TestCaseError> {
+    let (m, c, k) = (T::lit(m), T::lit(c), T::lit(k));
+    if let Ok(s) = MassSpringDamper::new(m, c, k) {
+        scalar_system(&s, p)?;
+        let _ = s.with_damping(T::lit(p[0]));
+    }
+    if let Ok(s) = MassSpringDamper::from_natural_frequency(m, c, k) {
+        scalar_system(&s, p)?;
+    }
+    if let Ok(s) = MassSpringDamper::from_natural_frequency_hz(m, c, k) {
+        scalar_system(&s, p)?;
+    }
+    if let Ok(s) = SeriesRlc::new(m, c, k) {
+        scalar_system(&s, p)?;
+        not_nan(s.resonant_frequency().value())?;
+        not_nan(s.bandwidth().value())?;
+        let (lo, hi) = s.half_power_frequencies();
+        not_nan(lo.value())?;
+        not_nan(hi.value())?;
+        if let Ok(z) = s.impedance(T::lit(p[4])) {
+            prop_assert!(z.re.finite() && z.im.finite());
+        }
+    }
+    if let Ok(s) = ParallelRlc::new(m, c, k) {
+        scalar_system(&s, p)?;
+        not_nan(s.resonant_frequency().value())?;
+        if let Ok(y) = s.admittance(T::lit(p[4])) {
+            prop_assert!(y.re.finite() && y.im.finite());
+        }
+    }
+    if let Ok(s) = BaseExcited::new(m, c, k) {
+        scalar_system(&s, p)?;
+        if let Ok(f) = s.harmonic_base_force(T::lit(p[0]), T::lit(p[4])) {
+            not_nan(f.amplitude())?;
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
     #[test]
-    fn scalar_models_never_panic(m in wild(), c in wild(), k in wild(),
-                                 p in proptest::array::uniform6(wild())) {
-        if let Ok(s) = MassSpringDamper::new(m, c, k) {
-            scalar_system(&s, p)?;
-            let _ = s.with_damping(p[0]);
-        }
-        if let Ok(s) = MassSpringDamper::from_natural_frequency(m, c, k) {
-            scalar_system(&s, p)?;
-        }
-        if let Ok(s) = MassSpringDamper::from_natural_frequency_hz(m, c, k) {
-            scalar_system(&s, p)?;
-        }
-        if let Ok(s) = SeriesRlc::new(m, c, k) {
-            scalar_system(&s, p)?;
-            not_nan(s.resonant_frequency().value())?;
-            not_nan(s.bandwidth().value())?;
-            let (lo, hi) = s.half_power_frequencies();
-            not_nan(lo.value())?;
-            not_nan(hi.value())?;
-            if let Ok(z) = s.impedance(p[4]) {
-                prop_assert!(z.re.is_finite() && z.im.is_finite());
-            }
-        }
-        if let Ok(s) = ParallelRlc::new(m, c, k) {
-            scalar_system(&s, p)?;
-            if let Ok(y) = s.admittance(p[4]) {
-                prop_assert!(y.re.is_finite() && y.im.is_finite());
-            }
-        }
-        if let Ok(s) = BaseExcited::new(m, c, k) {
-            scalar_system(&s, p)?;
-        }
+    fn scalar_models_never_panic_f64(m in wild(), c in wild(), k in wild(),
+                                     p in proptest::array::uniform6(wild())) {
+        scalar_models::<f64>(m, c, k, p)?;
+    }
+
+    #[test]
+    fn scalar_models_never_panic_f32(m in wild(), c in wild(), k in wild(),
+                                     p in proptest::array::uniform6(wild())) {
+        scalar_models::<f32>(m, c, k, p)?;
     }
 
     #[test]
