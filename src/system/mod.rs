@@ -538,6 +538,23 @@ impl<T: Real> Discriminant<T> {
 /// assert!((s.quality_factor() - 5.0).abs() < 1e-15);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
+///
+/// The trait is object safe, so different models can share a collection and the closed
+/// forms (which accept `?Sized` systems):
+///
+/// ```
+/// use vibration::{analytic::FreeResponse, MassSpringDamper, ScalarSystem, SeriesRlc};
+/// let models: Vec<Box<dyn ScalarSystem<f64>>> = vec![
+///     Box::new(MassSpringDamper::new(1.0, 0.1, 1.0)?),
+///     Box::new(SeriesRlc::new(1.0, 0.1, 1.0)?), // the same oscillator, as a circuit
+/// ];
+/// let x: Vec<f64> = models
+///     .iter()
+///     .map(|m| FreeResponse::new(m.as_ref(), 1.0, 0.0)?.at(2.0).map(|s| s.x))
+///     .collect::<Result<_, _>>()?;
+/// assert_eq!(x[0], x[1]);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
 pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// The inertia `m` (mass, inductance, capacitance, … see the [module table](self)).
     ///
