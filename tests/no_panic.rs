@@ -175,6 +175,11 @@ proptest! {
                 }
             }
             let car = car.with_tyre_damping(v[5]).unwrap_or(car);
+            if let Ok(r) = car.road_response(z[0]) {
+                for q in [r.body, r.wheel, r.suspension_travel, r.tyre_deflection] {
+                    prop_assert!(q.re.is_finite() && q.im.is_finite());
+                }
+            }
             let x = Vector2::new(z[0], z[1]);
             let mut a = Vector2::zeros();
             car.acceleration(&x, &x, &car.road_force(z[0], z[1]), &mut a);

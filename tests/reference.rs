@@ -357,6 +357,32 @@ fn quarter_car<T: Real>(precision: Precision) {
         let (w1, w2) = (num(&row, "omega_n1"), num(&row, "omega_n2"));
         c.check(&row, "omega_n1", "omega_n1", f(w[0].value()), w1, false);
         c.check(&row, "omega_n2", "omega_n2", f(w[1].value()), w2, false);
+        let r = match car.road_response(lit(&row, "omega")) {
+            Ok(r) => r,
+            Err(e) => {
+                c.fail(&row, format!("road response: {e}"));
+                continue;
+            }
+        };
+        for (name, z) in [("Zs", r.body), ("Zu", r.wheel)] {
+            let (re, im) = (f(z.re), f(z.im));
+            let abs = num(&row, &format!("{name}_abs"));
+            c.check(&row, &format!("{name}_re"), name, re, abs, false);
+            c.check(&row, &format!("{name}_im"), name, im, abs, false);
+            c.check(&row, &format!("{name}_abs"), name, re.hypot(im), abs, false);
+            c.check(
+                &row,
+                &format!("{name}_arg"),
+                &format!("{name}_arg"),
+                im.atan2(re),
+                1.0,
+                true,
+            );
+        }
+        let defl = f(r.suspension_travel.re).hypot(f(r.suspension_travel.im));
+        c.check(&row, "defl_abs", "defl", defl, num(&row, "defl_abs"), false);
+        let tyre = f(r.tyre_deflection.re).hypot(f(r.tyre_deflection.im));
+        c.check(&row, "tyre_abs", "tyre", tyre, num(&row, "tyre_abs"), false);
     }
     c.finish();
 }
@@ -540,11 +566,11 @@ fn step_f32() {
     step::<f32>(Precision::F32);
 }
 #[test]
-fn quarter_car_natural_frequencies_f64() {
+fn quarter_car_f64() {
     quarter_car::<f64>(Precision::F64);
 }
 #[test]
-fn quarter_car_natural_frequencies_f32() {
+fn quarter_car_f32() {
     quarter_car::<f32>(Precision::F32);
 }
 #[test]

@@ -285,7 +285,7 @@ fn cexpm1<T: Real>(z: Complex<T>) -> Complex<T> {
 
 /// Smith's complex division, free of spurious overflow.
 #[inline]
-fn cdiv<T: Real>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
+pub(crate) fn cdiv<T: Real>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
     if b.re.abs() >= b.im.abs() {
         let r = b.im / b.re;
         let d = b.re + b.im * r;

@@ -29,7 +29,7 @@ mod suspension;
 pub use mass_spring::MassSpringDamper;
 pub use mdof::MdofSystem;
 pub use rlc::{ParallelRlc, SeriesRlc};
-pub use suspension::{BaseExcited, QuarterCar};
+pub use suspension::{BaseExcited, QuarterCar, RoadResponse};
 
 use crate::Real;
 use crate::error::{Result, VibrationError};

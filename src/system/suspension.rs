@@ -5,6 +5,7 @@ use crate::error::VibrationError;
 use crate::error::{Result, non_negative, positive};
 use crate::units::RadPerSec;
 use nalgebra::{DMatrix, Vector2};
+use num_complex::Complex;
 
 /// The 2-DOF quarter-car model of a vehicle suspension over a road.
 ///
@@ -180,6 +181,92 @@ impl<T: Real> QuarterCar<T> {
     /// ```
     pub fn tyre_deflection(&self, z: &Vector2<T>, zr: T) -> T {
         z[1] - zr
+    }
+}
+
+/// The steady response of a [`QuarterCar`] to the road `z_r(t) = Z_r cos ωt`, as complex
+/// ratios to the road amplitude (dimensionless). Each quantity `q(t) = Re(Q Z_r e^{iωt})`
+/// = `|Q| Z_r cos(ωt + arg Q)`: `|Q|` is the transmissibility, `arg Q` the phase (rad).
+///
+/// # Examples
+///
+/// ```
+/// use vibration::QuarterCar;
+/// let car = QuarterCar::new(300.0_f64, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+/// let slow = car.road_response(0.1)?; // a long gentle hill: everything follows the road
+/// assert!((slow.body.norm() - 1.0).abs() < 1e-3);
+/// assert!(slow.tyre_deflection.norm() < 1e-3);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadResponse<T> {
+    /// Body displacement per road displacement, `Z_s/Z_r`.
+    pub body: Complex<T>,
+    /// Wheel displacement per road displacement, `Z_u/Z_r`.
+    pub wheel: Complex<T>,
+    /// Suspension travel per road displacement, `(Z_s − Z_u)/Z_r` (working space).
+    pub suspension_travel: Complex<T>,
+    /// Tyre deflection per road displacement, `(Z_u − Z_r)/Z_r` (road holding).
+    pub tyre_deflection: Complex<T>,
+}
+
+impl<T: Real> QuarterCar<T> {
+    /// The steady response to a harmonic road `z_r = Z_r cos ωt` at `omega` (**rad/s**,
+    /// ≥ 0). With `s = ks + i cs ω`, `t = kt + i ct ω` and the determinant written without
+    /// the `s²` cancellation, `D = s (t − (ms + mu) ω²) − ms ω² (t − mu ω²)`:
+    ///
+    /// ```text
+    /// Z_s/Z_r = s t / D        Z_u/Z_r = (s − ms ω²) t / D
+    /// (Z_s − Z_u)/Z_r = ms ω² t / D        (Z_u − Z_r)/Z_r = ω² (s (ms + mu) − ms mu ω²) / D
+    /// ```
+    ///
+    /// The last two are formed directly, not as differences of the first two, so small
+    /// travel and deflection keep their relative accuracy.
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) or
+    /// [`Negative`](crate::VibrationError::Negative) for a bad ω;
+    /// [`UndampedResonance`](crate::VibrationError::UndampedResonance) when `D = 0` (an
+    /// undamped car driven exactly at a natural frequency, or a free rigid-body mode at
+    /// ω = 0 with `ks = 0` or `kt = 0`); [`Overflow`](crate::VibrationError::Overflow).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::QuarterCar;
+    /// let car = QuarterCar::new(300.0_f64, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+    /// let r = car.road_response(7.8)?; // near body bounce
+    /// assert!(r.body.norm() > 2.0); // the body moves more than the road
+    /// let diff = r.body - r.wheel - r.suspension_travel;
+    /// assert!(diff.norm() < 1e-14);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn road_response(&self, omega: T) -> Result<RoadResponse<T>> {
+        let w = non_negative("omega", omega)?;
+        let w2 = w * w;
+        let s = Complex::new(self.ks, self.cs * w);
+        let t = Complex::new(self.kt, self.ct * w);
+        let msw2 = self.ms * w2;
+        let total = (self.ms + self.mu) * w2;
+        let d = s * (t - Complex::new(total, T::zero()))
+            - (t - Complex::new(self.mu * w2, T::zero())) * msw2;
+        if d.re == T::zero() && d.im == T::zero() {
+            return Err(crate::VibrationError::UndampedResonance { omega: w.to_f64() });
+        }
+        let over_d = |n: Complex<T>| -> Result<Complex<T>> {
+            let q = crate::analytic::cdiv(n, d);
+            crate::error::representable("road response", q.re)?;
+            crate::error::representable("road response", q.im)?;
+            Ok(q)
+        };
+        let tyre = (s * (self.ms + self.mu) - Complex::new(self.ms * self.mu * w2, T::zero())) * w2;
+        Ok(RoadResponse {
+            body: over_d(s * t)?,
+            wheel: over_d((s - Complex::new(msw2, T::zero())) * t)?,
+            suspension_travel: over_d(t * msw2)?,
+            tyre_deflection: over_d(tyre)?,
+        })
     }
 }
 
