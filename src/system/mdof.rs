@@ -328,7 +328,12 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
     }
 
     /// `a = M⁻¹ (f − C v − K x)` with two matrix–vector products and the stored Cholesky
-    /// factor; no allocation. All vectors must have `n` entries.
+    /// factor; no allocation.
+    ///
+    /// # Panics
+    ///
+    /// If a vector does not have `n` entries (see
+    /// [`SecondOrderSystem::acceleration`]).
     ///
     /// ```
     /// use vibration::{MdofSystem, SecondOrderSystem};
@@ -341,6 +346,15 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn acceleration(&self, x: &DVector<T>, v: &DVector<T>, f: &DVector<T>, a: &mut DVector<T>) {
+        let n = self.dof();
+        assert!(
+            x.len() == n && v.len() == n && f.len() == n && a.len() == n,
+            "MdofSystem::acceleration: vectors must have {n} entries (x {}, v {}, f {}, a {})",
+            x.len(),
+            v.len(),
+            f.len(),
+            a.len()
+        );
         a.copy_from(f);
         a.gemv(-T::one(), &self.c, v, T::one());
         a.gemv(-T::one(), &self.k, x, T::one());

@@ -195,6 +195,13 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// This is the right-hand side every time integrator calls once or more per step.
     ///
+    /// # Panics
+    ///
+    /// Only for dynamically sized coordinates (`DVector`) whose length is not
+    /// [`dof`](Self::dof), a programming error like a nalgebra dimension mismatch. Scalar
+    /// and static coordinates cannot be mis-sized. Make buffers with
+    /// [`zero_coords`](Self::zero_coords).
+    ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
     /// let s = MassSpringDamper::new(2.0, 1.0, 8.0)?;
@@ -213,6 +220,9 @@ pub trait SecondOrderSystem<T: Real> {
 
     /// Kinetic energy `½ vᵀ M v` of a velocity `v` (J for mechanical systems).
     ///
+    /// Panics only for `DVector` coordinates of the wrong length, as
+    /// [`acceleration`](Self::acceleration).
+    ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
     /// let s = MassSpringDamper::new(2.0_f64, 0.0, 8.0)?;
@@ -225,6 +235,9 @@ pub trait SecondOrderSystem<T: Real> {
 
     /// Potential (strain) energy `½ xᵀ K x` of a displacement `x`.
     ///
+    /// Panics only for `DVector` coordinates of the wrong length, as
+    /// [`acceleration`](Self::acceleration).
+    ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
     /// let s = MassSpringDamper::new(2.0_f64, 0.0, 8.0)?;
@@ -236,6 +249,9 @@ pub trait SecondOrderSystem<T: Real> {
     }
 
     /// Total mechanical energy `½ vᵀ M v + ½ xᵀ K x` of the state `(x, v)`.
+    ///
+    /// Panics only for `DVector` coordinates of the wrong length, as
+    /// [`acceleration`](Self::acceleration).
     ///
     /// ```
     /// use vibration::{MassSpringDamper, SecondOrderSystem};
@@ -432,6 +448,11 @@ pub(crate) fn generalized_eigenvalues<T: Real>(m: &DMatrix<T>, k: &DMatrix<T>) -
 /// `½ xᵀ A x` without allocating.
 fn quadratic_form<T: Real>(a: &DMatrix<T>, x: &[T]) -> T {
     let n = x.len();
+    assert!(
+        a.nrows() == n && a.ncols() == n,
+        "energy: coordinates have {n} entries, the system {}",
+        a.nrows()
+    );
     let mut s = T::zero();
     for j in 0..n {
         let mut col = T::zero();
