@@ -156,3 +156,17 @@ fn chain_f32() {
     assert!((w[0].value().powi(2) - (3.0 - 5f32.sqrt()) / 2.0).abs() < 1e-6);
     assert!((w[1].value().powi(2) - (3.0 + 5f32.sqrt()) / 2.0).abs() < 1e-6);
 }
+
+/// A mis-sized `DVector` is a programming error: a clear panic, never a partial result.
+#[test]
+#[should_panic(expected = "vectors must have 2 entries")]
+fn mis_sized_coordinates_panic_clearly() {
+    let s = MdofSystem::chain(&[1.0, 1.0], &[1.0, 1.0], &[0.0, 0.0]).unwrap();
+    let mut a = DVector::zeros(2);
+    s.acceleration(
+        &DVector::zeros(3),
+        &DVector::zeros(2),
+        &DVector::zeros(2),
+        &mut a,
+    );
+}
