@@ -15,6 +15,12 @@ fn times() -> Vec<f64> {
     (0..N).map(|i| i as f64 * 1e-3).collect()
 }
 
+/// Sums `f(t)` over the time points, with `t` hidden from the optimiser.
+#[inline(always)]
+fn sweep(ts: &[f64], mut f: impl FnMut(f64) -> f64) -> f64 {
+    ts.iter().map(|&t| f(black_box(t))).sum()
+}
+
 fn free(c: &mut Criterion) {
     let (m, cc, k, x0, v0) = (2.0, 0.6, 800.0, 0.01, 0.3);
     let s = MassSpringDamper::new(m, cc, k).unwrap();
@@ -22,25 +28,16 @@ fn free(c: &mut Criterion) {
     let ts = times();
     let mut g = c.benchmark_group("free_response_10k_points");
     g.bench_function("vibration", |b| {
-        b.iter(|| {
-            let mut acc = 0.0;
-            for &t in &ts {
-                acc += r.at(black_box(t)).unwrap().x;
-            }
-            acc
-        })
+        b.iter(|| sweep(&ts, |t| r.at(t).unwrap().x))
     });
     g.bench_function("textbook_underdamped_loop", |b| {
         let sigma = cc / (2.0 * m);
         let wd = (k / m - sigma * sigma).sqrt();
         b.iter(|| {
-            let mut acc = 0.0;
-            for &t in &ts {
-                let t = black_box(t);
+            sweep(&ts, |t| {
                 let (sn, cs) = (wd * t).sin_cos();
-                acc += (-sigma * t).exp() * (x0 * cs + (v0 + sigma * x0) / wd * sn);
-            }
-            acc
+                (-sigma * t).exp() * (x0 * cs + (v0 + sigma * x0) / wd * sn)
+            })
         })
     });
     g.finish();
@@ -55,13 +52,7 @@ fn harmonic(c: &mut Criterion) {
     let ts = times();
     let mut g = c.benchmark_group("harmonic_response_10k_points");
     g.bench_function("vibration", |b| {
-        b.iter(|| {
-            let mut acc = 0.0;
-            for &t in &ts {
-                acc += r.at(black_box(t)).unwrap().x;
-            }
-            acc
-        })
+        b.iter(|| sweep(&ts, |t| r.at(t).unwrap().x))
     });
     g.bench_function("textbook_superposition_loop", |b| {
         // x = X cos(ωt − θ) + e^{−σt}(A cos ω_d t + B sin ω_d t), A and B from rest.
@@ -73,14 +64,11 @@ fn harmonic(c: &mut Criterion) {
         let a = -hr;
         let bb = (w * hi - sigma * a) / wd;
         b.iter(|| {
-            let mut acc = 0.0;
-            for &t in &ts {
-                let t = black_box(t);
+            sweep(&ts, |t| {
                 let (s1, c1) = (w * t).sin_cos();
                 let (s2, c2) = (wd * t).sin_cos();
-                acc += hr * c1 - hi * s1 + (-sigma * t).exp() * (a * c2 + bb * s2);
-            }
-            acc
+                hr * c1 - hi * s1 + (-sigma * t).exp() * (a * c2 + bb * s2)
+            })
         })
     });
     g.finish();
@@ -91,13 +79,7 @@ fn step(c: &mut Criterion) {
     let r = s.step_response(Step::constant(1.0).unwrap()).unwrap();
     let ts = times();
     c.bench_function("step_response_10k_points/vibration_near_critical", |b| {
-        b.iter(|| {
-            let mut acc = 0.0;
-            for &t in &ts {
-                acc += r.at(black_box(t)).unwrap().x;
-            }
-            acc
-        })
+        b.iter(|| sweep(&ts, |t| r.at(t).unwrap().x))
     });
 }
 

@@ -1,5 +1,5 @@
 use super::kernel::Forced;
-use super::{Modes, Motion, check_time};
+use super::{Modes, Motion, cdiv, check_time};
 use crate::error::{Result, VibrationError, finite, representable};
 use crate::forcing::Harmonic;
 use crate::{Real, ScalarSystem};
@@ -46,8 +46,19 @@ pub struct HarmonicResponse<T> {
     drive: Complex<T>,
     /// The divided-difference evaluator at the nodes `iω, λ₁, λ₂`.
     forced: Forced<T>,
-    /// `H F₀ e^{iφ}`, the complex steady-state amplitude, if a steady state exists.
-    steady: Option<Complex<T>>,
+    /// The periodic steady state, if one exists (not at exact undamped resonance).
+    steady: Option<Steady<T>>,
+}
+
+/// The steady state, worked out once per response.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Steady<T> {
+    /// `H F₀ e^{iφ}`, the complex amplitude: `x_ss(t) = Re(amp e^{iωt})`.
+    amp: Complex<T>,
+    /// `φ + arg H` (+π for `F₀ < 0`), wrapped to `(−π, π]`.
+    phase: T,
+    /// The transient's initial state `(x₀ − x_ss(0), v₀ − v_ss(0))`.
+    transient0: (T, T),
 }
 
 impl<T: Real> HarmonicResponse<T> {
@@ -79,32 +90,31 @@ impl<T: Real> HarmonicResponse<T> {
             finite("omega", force.omega())?,
             finite("phase", force.phase())?,
         );
+        let (x0, v0) = (finite("x0", x0)?, finite("v0", v0)?);
         let rotor = Complex::new(phi.cos(), phi.sin());
         let drive = rotor * (f0 / modes.m);
-        // 1/H = (k − mω²) + icω.
+        // 1/H = (k − mω²) + icω; Smith's division keeps H F₀ e^{iφ} free of spurious
+        // overflow or underflow of |1/H|².
         let re = (-modes.m * w).mul_add(w, modes.k);
         let im = modes.c * w;
-        let steady = if re == T::zero() && im == T::zero() {
-            None
-        } else {
-            let den = re * re + im * im;
-            let h = if den.finite() && den >= T::min_positive() {
-                Complex::new(re / den, -im / den)
-            } else {
-                // Scale to avoid overflow or underflow of the squared modulus.
-                let s = re.abs().max(im.abs());
-                let (r, i) = (re / s, im / s);
-                let d = (r * r + i * i) * s;
-                Complex::new(r / d, -i / d)
-            };
-            Some(h * rotor * f0)
-        };
+        let steady = (re != T::zero() || im != T::zero()).then(|| {
+            let amp = cdiv(rotor * f0, Complex::new(re, im));
+            let mut phase = phi - im.atan2(re);
+            if f0 < T::zero() {
+                phase += T::pi();
+            }
+            Steady {
+                amp,
+                phase: wrap_phase(phase),
+                transient0: (x0 - amp.re, v0 + w * amp.im),
+            }
+        });
         Ok(Self {
             forced: modes.forced(w),
             modes,
             force,
-            x0: finite("x0", x0)?,
-            v0: finite("v0", v0)?,
+            x0,
+            v0,
             drive,
             steady,
         })
@@ -177,7 +187,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn steady_state(&self, t: T) -> Result<Motion<T>> {
         let t = finite("t", t)?;
-        let s = self.steady_amplitude_complex()?;
+        let s = self.steady()?.amp;
         let w = self.force.omega();
         let z = s * Complex::new((w * t).cos(), (w * t).sin());
         Motion {
@@ -208,8 +218,8 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn transient(&self, t: T) -> Result<Motion<T>> {
         let t = check_time(t)?;
-        let s0 = self.steady_state(T::zero())?;
-        self.modes.free(self.x0 - s0.x, self.v0 - s0.v, t).checked()
+        let (x0, v0) = self.steady()?.transient0;
+        self.modes.free(x0, v0, t).checked()
     }
 
     /// Steady-state amplitude `|H| |F₀|` (units of `x`).
@@ -230,7 +240,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn steady_amplitude(&self) -> Result<T> {
-        let s = self.steady_amplitude_complex()?;
+        let s = self.steady()?.amp;
         representable("steady-state amplitude", s.re.hypot(s.im))
     }
 
@@ -253,18 +263,10 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn steady_phase(&self) -> Result<T> {
-        self.steady_amplitude_complex()?;
-        let m = &self.modes;
-        let w = self.force.omega();
-        let re = (-m.m * w).mul_add(w, m.k);
-        let mut phase = self.force.phase() - (m.c * w).atan2(re);
-        if self.force.amplitude() < T::zero() {
-            phase += T::pi();
-        }
-        Ok(wrap_phase(phase))
+        Ok(self.steady()?.phase)
     }
 
-    fn steady_amplitude_complex(&self) -> Result<Complex<T>> {
+    fn steady(&self) -> Result<Steady<T>> {
         self.steady.ok_or(VibrationError::UndampedResonance {
             omega: self.force.omega().to_f64(),
         })

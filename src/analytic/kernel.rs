@@ -442,17 +442,29 @@ mod tests {
         assert!(cabs(s - r) < 2e-15 * cabs(s), "{s} vs {r}");
     }
 
+    /// φ₁ on both sides of its series threshold (|Re|, |Im| < 1e-3), against closed
+    /// forms that share no code with it: real z gives expm1(z)/z; imaginary z = iy gives
+    /// sin(y)/y + i·2 sin²(y/2)/y.
     #[test]
-    fn phi1_is_continuous_at_threshold() {
-        for &z in &[
-            c(0.999e-3, 0.0),
-            c(1.001e-3, 0.0),
-            c(0.0, 1.001e-3),
-            c(-0.7e-3, 0.999e-3),
-        ] {
-            let p = phi1(z);
-            let direct = cdiv(cexpm1(z), z);
-            assert!(cabs(p - direct) < 1e-15, "{z}");
+    fn phi1_matches_independent_forms_across_threshold() {
+        for &y in &[1e-9_f64, 0.5e-3, 0.999e-3, 1.001e-3, 2e-3, 0.3, 5.0] {
+            for &x in &[y, -y] {
+                let exact = x.exp_m1() / x;
+                let p = phi1(c(x, 0.0));
+                assert!(
+                    (p.re - exact).abs() <= 2.0 * f64::EPSILON * exact,
+                    "x = {x}"
+                );
+                assert_eq!(p.im, 0.0);
+            }
+            let half = (y / 2.0).sin();
+            let exact = c(y.sin() / y, 2.0 * half * half / y);
+            let p = phi1(c(0.0, y));
+            assert!(
+                cabs(p - exact) <= 2.0 * f64::EPSILON * cabs(exact),
+                "y = {y}"
+            );
         }
+        assert_eq!(phi1(c(0.0, 0.0)), c(1.0, 0.0));
     }
 }
