@@ -56,6 +56,7 @@
 pub mod analytic;
 mod error;
 pub mod forcing;
+mod numerics;
 mod real;
 pub mod system;
 pub mod units;

@@ -22,15 +22,7 @@ use core::fmt::{Debug, Display, LowerExp};
 /// assert_eq!(2.5_f32.to_f64(), 2.5);
 /// ```
 pub trait Real:
-    nalgebra::RealField
-    + crate::system::Coordinates<Self>
-    + Copy
-    + Debug
-    + Display
-    + LowerExp
-    + Send
-    + Sync
-    + 'static
+    nalgebra::RealField + Copy + Debug + Display + LowerExp + Send + Sync + 'static
 {
     /// Converts an `f64` literal to `Self` (rounding to nearest for `f32`).
     ///

@@ -1,4 +1,4 @@
-use super::{Modes, Motion, check_time};
+use super::{Motion, Roots, check_time};
 use crate::error::{Result, finite};
 use crate::{Real, ScalarSystem};
 
@@ -33,7 +33,7 @@ use crate::{Real, ScalarSystem};
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FreeResponse<T> {
-    modes: Modes<T>,
+    roots: Roots<T>,
     x0: T,
     v0: T,
 }
@@ -57,7 +57,7 @@ impl<T: Real> FreeResponse<T> {
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, x0: T, v0: T) -> Result<Self> {
         Ok(Self {
-            modes: Modes::new(system.mass(), system.damping(), system.stiffness())?,
+            roots: Roots::new(system.mass(), system.damping(), system.stiffness())?,
             x0: finite("x0", x0)?,
             v0: finite("v0", v0)?,
         })
@@ -84,6 +84,6 @@ impl<T: Real> FreeResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = check_time(t)?;
-        self.modes.free(self.x0, self.v0, t).checked()
+        self.roots.free(self.x0, self.v0, t).checked()
     }
 }

@@ -1,7 +1,8 @@
 use super::kernel::Forced;
-use super::{Modes, Motion, cdiv, check_time};
+use super::{Motion, Roots, check_time};
 use crate::error::{Result, VibrationError, finite, representable};
 use crate::forcing::Harmonic;
+use crate::numerics::cdiv;
 use crate::{Real, ScalarSystem};
 use num_complex::Complex;
 
@@ -38,7 +39,7 @@ use num_complex::Complex;
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HarmonicResponse<T> {
-    modes: Modes<T>,
+    roots: Roots<T>,
     force: Harmonic<T>,
     x0: T,
     v0: T,
@@ -84,7 +85,7 @@ impl<T: Real> HarmonicResponse<T> {
         x0: T,
         v0: T,
     ) -> Result<Self> {
-        let modes = Modes::new(system.mass(), system.damping(), system.stiffness())?;
+        let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
         let (f0, w, phi) = (
             finite("amplitude", force.amplitude())?,
             finite("omega", force.omega())?,
@@ -92,11 +93,11 @@ impl<T: Real> HarmonicResponse<T> {
         );
         let (x0, v0) = (finite("x0", x0)?, finite("v0", v0)?);
         let rotor = Complex::new(phi.cos(), phi.sin());
-        let drive = rotor * (f0 / modes.m);
+        let drive = rotor * (f0 / roots.m);
         // 1/H = (k − mω²) + icω; Smith's division keeps H F₀ e^{iφ} free of spurious
         // overflow or underflow of |1/H|².
-        let re = (-modes.m * w).mul_add(w, modes.k);
-        let im = modes.c * w;
+        let re = (-roots.m * w).mul_add(w, roots.k);
+        let im = roots.c * w;
         let steady = (re != T::zero() || im != T::zero()).then(|| {
             let amp = cdiv(rotor * f0, Complex::new(re, im));
             let mut phase = phi - im.atan2(re);
@@ -110,8 +111,8 @@ impl<T: Real> HarmonicResponse<T> {
             }
         });
         Ok(Self {
-            forced: modes.forced(w),
-            modes,
+            forced: roots.forced(w),
+            roots,
             force,
             x0,
             v0,
@@ -154,9 +155,9 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = check_time(t)?;
-        let basis = self.modes.basis(t);
+        let basis = self.roots.basis(t);
         let free = basis.motion(self.x0, self.v0);
-        let [y, dy, ddy] = self.modes.forced_unit(&self.forced, &basis, t);
+        let [y, dy, ddy] = self.roots.forced_unit(&self.forced, &basis, t);
         let re = |z: Complex<T>| (self.drive * z).re;
         Motion {
             x: free.x + re(y),
@@ -219,7 +220,7 @@ impl<T: Real> HarmonicResponse<T> {
     pub fn transient(&self, t: T) -> Result<Motion<T>> {
         let t = check_time(t)?;
         let (x0, v0) = self.steady()?.transient0;
-        self.modes.free(x0, v0, t).checked()
+        self.roots.free(x0, v0, t).checked()
     }
 
     /// Steady-state amplitude `|H| |F₀|` (units of `x`).

@@ -21,7 +21,7 @@
 
 use crate::Real;
 use crate::error::{Result, non_negative, positive};
-use crate::system::Discriminant;
+use crate::numerics::{Discriminant, cdiv};
 use num_complex::Complex;
 
 /// Displacement, velocity and acceleration of one degree of freedom at one instant.
@@ -79,9 +79,9 @@ pub(crate) fn check_time<T: Real>(t: T) -> Result<T> {
     non_negative("t", t)
 }
 
-/// The characteristic data of `m x'' + c x' + k x = 0`.
+/// The characteristic roots of `m s² + c s + k = 0` and the data derived from them.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct Modes<T> {
+pub(crate) struct Roots<T> {
     pub m: T,
     pub c: T,
     pub k: T,
@@ -98,7 +98,7 @@ pub(crate) struct Modes<T> {
     pub lam2: Complex<T>,
 }
 
-impl<T: Real> Modes<T> {
+impl<T: Real> Roots<T> {
     pub fn new(m: T, c: T, k: T) -> Result<Self> {
         let m = positive("mass", m)?;
         let c = non_negative("damping", c)?;
@@ -281,20 +281,6 @@ fn cexpm1<T: Real>(z: Complex<T>) -> Complex<T> {
         em1 * (T::one() - two_s2) - two_s2,
         (em1 + T::one()) * (T::lit(2.0) * s * c),
     )
-}
-
-/// Smith's complex division, free of spurious overflow.
-#[inline]
-pub(crate) fn cdiv<T: Real>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
-    if b.re.abs() >= b.im.abs() {
-        let r = b.im / b.re;
-        let d = b.re + b.im * r;
-        Complex::new((a.re + a.im * r) / d, (a.im - a.re * r) / d)
-    } else {
-        let r = b.re / b.im;
-        let d = b.re * r + b.im;
-        Complex::new((a.re * r + a.im) / d, (a.im * r - a.re) / d)
-    }
 }
 
 /// `φ₁(z) = (e^z − 1)/z`, entire, with `φ₁(0) = 1`.

@@ -56,7 +56,7 @@ pub use harmonic::HarmonicResponse;
 pub use kernel::Motion;
 pub use step::{ImpulseResponse, StepResponse};
 
-pub(crate) use kernel::{Modes, cdiv, check_time};
+pub(crate) use kernel::{Roots, check_time};
 
 #[cfg(doc)]
 use crate::ScalarSystem;

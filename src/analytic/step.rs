@@ -1,5 +1,5 @@
 use super::kernel::Forced;
-use super::{Modes, Motion};
+use super::{Motion, Roots};
 use crate::error::{Result, finite};
 use crate::forcing::Step;
 use crate::{Real, ScalarSystem};
@@ -30,7 +30,7 @@ use crate::{Real, ScalarSystem};
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepResponse<T> {
-    modes: Modes<T>,
+    roots: Roots<T>,
     forced: Forced<T>,
     step: Step<T>,
 }
@@ -54,10 +54,10 @@ impl<T: Real> StepResponse<T> {
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, step: Step<T>) -> Result<Self> {
         finite("amplitude", step.amplitude())?;
         finite("start time", step.start())?;
-        let modes = Modes::new(system.mass(), system.damping(), system.stiffness())?;
+        let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
         Ok(Self {
-            forced: modes.forced(T::zero()),
-            modes,
+            forced: roots.forced(T::zero()),
+            roots,
             step,
         })
     }
@@ -71,7 +71,7 @@ impl<T: Real> StepResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn static_deflection(&self) -> T {
-        self.step.amplitude() / self.modes.k
+        self.step.amplitude() / self.roots.k
     }
 
     /// Displacement, velocity and acceleration at time `t` (s); zero before the step.
@@ -97,9 +97,9 @@ impl<T: Real> StepResponse<T> {
             return Ok(Motion::zero());
         }
         let tau = t - self.step.start();
-        let basis = self.modes.basis(tau);
-        let [y, dy, ddy] = self.modes.forced_unit(&self.forced, &basis, tau);
-        let s = self.step.amplitude() / self.modes.m;
+        let basis = self.roots.basis(tau);
+        let [y, dy, ddy] = self.roots.forced_unit(&self.forced, &basis, tau);
+        let s = self.step.amplitude() / self.roots.m;
         Motion {
             x: y.re,
             v: dy.re,
@@ -130,7 +130,7 @@ impl<T: Real> StepResponse<T> {
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ImpulseResponse<T> {
-    modes: Modes<T>,
+    roots: Roots<T>,
     impulse: T,
     time: T,
 }
@@ -153,7 +153,7 @@ impl<T: Real> ImpulseResponse<T> {
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, impulse: T, time: T) -> Result<Self> {
         Ok(Self {
-            modes: Modes::new(system.mass(), system.damping(), system.stiffness())?,
+            roots: Roots::new(system.mass(), system.damping(), system.stiffness())?,
             impulse: finite("impulse", impulse)?,
             time: finite("impulse time", time)?,
         })
@@ -181,8 +181,8 @@ impl<T: Real> ImpulseResponse<T> {
         if t < self.time {
             return Ok(Motion::zero());
         }
-        self.modes
-            .free(T::zero(), self.impulse / self.modes.m, t - self.time)
+        self.roots
+            .free(T::zero(), self.impulse / self.roots.m, t - self.time)
             .checked()
     }
 }

@@ -1,6 +1,7 @@
-use super::{SecondOrderSystem, factor_mass, max_abs};
+use super::SecondOrderSystem;
 use crate::Real;
 use crate::error::{Result, VibrationError, non_negative, positive};
+use crate::numerics::linalg::{factor_mass, max_abs};
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
 /// A general n-degree-of-freedom linear system `M x'' + C x' + K x = f(t)` from its

@@ -1,0 +1,70 @@
+//! Scaled dense linear algebra: nothing overflows for any representable input.
+
+use crate::Real;
+use crate::error::{Result, VibrationError};
+use nalgebra::DMatrix;
+
+/// Largest absolute entry.
+pub(crate) fn max_abs<T: Real>(a: &DMatrix<T>) -> T {
+    a.iter().fold(T::zero(), |s, x| s.max(x.abs()))
+}
+
+/// Cholesky factor of `m / scale` (scaled so nothing overflows), `scale = max|mᵢⱼ|`.
+pub(crate) fn factor_mass<T: Real>(
+    m: &DMatrix<T>,
+    scale: T,
+) -> Result<nalgebra::Cholesky<T, nalgebra::Dyn>> {
+    let not_pd = VibrationError::NotPositiveDefinite {
+        name: "mass matrix",
+    };
+    if !scale.finite() || scale <= T::zero() {
+        return Err(not_pd);
+    }
+    let chol = nalgebra::Cholesky::new(m / scale).ok_or(not_pd.clone())?;
+    if chol.l_dirty().iter().all(|x| x.finite()) {
+        Ok(chol)
+    } else {
+        Err(not_pd)
+    }
+}
+
+/// Eigenvalues of `K φ = λ M φ` in ascending order, computed on scaled copies of `M`
+/// and `K` so that no intermediate overflows for any representable input.
+pub(crate) fn generalized_eigenvalues<T: Real>(m: &DMatrix<T>, k: &DMatrix<T>) -> Result<Vec<T>> {
+    let n = m.nrows();
+    let sm = max_abs(m);
+    let chol = factor_mass(m, sm)?;
+    let sk = max_abs(k);
+    if sk == T::zero() {
+        return Ok(vec![T::zero(); n]);
+    }
+    let l = chol.l();
+    let overflow = VibrationError::Overflow {
+        quantity: "natural frequencies",
+    };
+    // A = L⁻¹ K' L⁻ᵀ with K' = K/sk, by two triangular solves.
+    let y = l
+        .solve_lower_triangular(&(k / sk))
+        .ok_or(overflow.clone())?;
+    let a = l
+        .solve_lower_triangular(&y.transpose())
+        .ok_or(overflow.clone())?;
+    if !a.iter().all(|x| x.finite()) {
+        return Err(overflow);
+    }
+    let a = (&a + a.transpose()) * T::lit(0.5);
+    let eig = nalgebra::SymmetricEigen::try_new(a, T::epsilon(), 1000 * n + 1000).ok_or(
+        VibrationError::NoConvergence {
+            what: "symmetric eigenvalue iteration",
+        },
+    )?;
+    let ratio = sk / sm;
+    let mut w: Vec<T> = eig.eigenvalues.iter().map(|&l| l * ratio).collect();
+    if !w.iter().all(|x| x.finite()) {
+        return Err(VibrationError::Overflow {
+            quantity: "natural frequencies",
+        });
+    }
+    w.sort_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
+    Ok(w)
+}

@@ -1,0 +1,375 @@
+use super::SecondOrderSystem;
+use crate::Real;
+use crate::error::Result;
+use crate::numerics::Discriminant;
+use crate::units::{Hertz, RadPerSec};
+
+/// The damping regime of a one-degree-of-freedom system, decided from the sign of
+/// `c² − 4 k m`.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{DampingRegime, MassSpringDamper, ScalarSystem};
+/// assert_eq!(MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.regime(), DampingRegime::Undamped);
+/// assert_eq!(MassSpringDamper::new(1.0_f64, 1.0, 1.0)?.regime(), DampingRegime::Underdamped);
+/// assert_eq!(MassSpringDamper::new(1.0_f64, 2.0, 1.0)?.regime(), DampingRegime::Critical);
+/// assert_eq!(MassSpringDamper::new(1.0_f64, 3.0, 1.0)?.regime(), DampingRegime::Overdamped);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum DampingRegime {
+    /// `c = 0`: the system oscillates forever at ω₀.
+    Undamped,
+    /// `0 < c² < 4km` (0 < ζ < 1): decaying oscillation at ω_d.
+    Underdamped,
+    /// `c² = 4km` exactly (ζ = 1): fastest return without oscillation.
+    Critical,
+    /// `c² > 4km` (ζ > 1): return without oscillation, two real decay rates.
+    Overdamped,
+}
+
+/// A one-degree-of-freedom system `m x'' + c x' + k x = f(t)` with scalar access to its
+/// parameters and derived quantities.
+///
+/// Implementors supply `m`, `c`, `k`; the rest is provided. The closed-form responses in
+/// [`analytic`](crate::analytic) take any `ScalarSystem`, so a mass-spring-damper, an RLC
+/// circuit and a base-excited suspension share one implementation of the physics.
+///
+/// With `ω₀ = √(k/m)` and `ζ = c / (2√(km))`:
+///
+/// | quantity | formula | unit |
+/// |---|---|---|
+/// | natural frequency | `ω₀` | rad/s |
+/// | damping ratio | `ζ` | 1 |
+/// | damped natural frequency | `ω_d = ω₀ √(1 − ζ²)` | rad/s |
+/// | critical damping | `c_c = 2√(km)` | units of `c` |
+/// | decay rate | `σ = c / 2m` | 1/s |
+/// | quality factor | `Q = √(km)/c = 1/(2ζ)` | 1 |
+/// | logarithmic decrement | `δ = 2πζ/√(1 − ζ²)` | 1 |
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{MassSpringDamper, ScalarSystem};
+/// let s = MassSpringDamper::new(1.0_f64, 0.4, 4.0)?;
+/// assert_eq!(s.natural_frequency().value(), 2.0);
+/// assert_eq!(s.damping_ratio(), 0.1);
+/// assert!((s.quality_factor() - 5.0).abs() < 1e-15);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+///
+/// The trait is object safe, so different models can share a collection and the closed
+/// forms (which accept `?Sized` systems):
+///
+/// ```
+/// use vibration::{analytic::FreeResponse, MassSpringDamper, ScalarSystem, SeriesRlc};
+/// let models: Vec<Box<dyn ScalarSystem<f64>>> = vec![
+///     Box::new(MassSpringDamper::new(1.0, 0.1, 1.0)?),
+///     Box::new(SeriesRlc::new(1.0, 0.1, 1.0)?), // the same oscillator, as a circuit
+/// ];
+/// let x: Vec<f64> = models
+///     .iter()
+///     .map(|m| FreeResponse::new(m.as_ref(), 1.0, 0.0)?.at(2.0).map(|s| s.x))
+///     .collect::<Result<_, _>>()?;
+/// assert_eq!(x[0], x[1]);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
+    /// The inertia `m` (mass, inductance, capacitance, … see the [module table](self)).
+    ///
+    /// ```
+    /// use vibration::{ScalarSystem, SeriesRlc};
+    /// assert_eq!(SeriesRlc::new(2e-3, 1.0, 1e-6)?.mass(), 2e-3); // L
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn mass(&self) -> T;
+    /// The damping `c` (damping coefficient, resistance, conductance, …).
+    ///
+    /// ```
+    /// use vibration::{ParallelRlc, ScalarSystem};
+    /// assert_eq!(ParallelRlc::new(4.0, 1e-3, 1e-6)?.damping(), 0.25); // 1/R
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn damping(&self) -> T;
+    /// The stiffness `k` (spring constant, inverse capacitance, inverse inductance, …).
+    ///
+    /// ```
+    /// use vibration::{ScalarSystem, SeriesRlc};
+    /// assert_eq!(SeriesRlc::new(1e-3, 1.0, 0.25)?.stiffness(), 4.0); // 1/C
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn stiffness(&self) -> T;
+
+    /// Undamped natural frequency `ω₀ = √(k/m)` in rad/s.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// assert_eq!(MassSpringDamper::new(2.0_f64, 0.0, 18.0)?.natural_frequency().value(), 3.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn natural_frequency(&self) -> RadPerSec<T> {
+        RadPerSec((self.stiffness() / self.mass()).sqrt())
+    }
+
+    /// Undamped natural frequency `f₀ = ω₀ / 2π` in Hz.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, std::f64::consts::TAU.powi(2))?;
+    /// assert!((s.natural_frequency_hz().value() - 1.0).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn natural_frequency_hz(&self) -> Hertz<T> {
+        self.natural_frequency().to_hz()
+    }
+
+    /// Damping ratio `ζ = c / (2√(km))` (dimensionless). With no spring (`k = 0`) it is
+    /// `+∞` if `c > 0` and 0 if `c = 0`.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// assert_eq!(MassSpringDamper::new(1.0_f64, 1.0, 1.0)?.damping_ratio(), 0.5);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn damping_ratio(&self) -> T {
+        if self.damping() == T::zero() {
+            return T::zero();
+        }
+        self.damping() / self.critical_damping()
+    }
+
+    /// Critical damping `c_c = 2√(km)`, in the units of `c`.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// assert_eq!(MassSpringDamper::new(4.0_f64, 0.0, 9.0)?.critical_damping(), 12.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn critical_damping(&self) -> T {
+        T::lit(2.0) * (self.stiffness() * self.mass()).sqrt()
+    }
+
+    /// Exponential decay rate of the envelope `σ = c / 2m`, in 1/s.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// assert_eq!(MassSpringDamper::new(2.0_f64, 1.0, 9.0)?.decay_rate(), 0.25);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn decay_rate(&self) -> T {
+        self.damping() / (T::lit(2.0) * self.mass())
+    }
+
+    /// Damped natural frequency `ω_d = √(k/m − (c/2m)²)` in rad/s, or `None` when the
+    /// system does not oscillate (critical or overdamped).
+    ///
+    /// Computed from `4km − c²` evaluated with error-free products, so it stays accurate
+    /// as ζ → 1.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::new(1.0_f64, 2.0, 5.0)?;
+    /// assert_eq!(s.damped_natural_frequency().unwrap().value(), 2.0);
+    /// assert!(MassSpringDamper::new(1.0_f64, 2.0, 1.0)?.damped_natural_frequency().is_none());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn damped_natural_frequency(&self) -> Option<RadPerSec<T>> {
+        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness());
+        (d.d < T::zero()).then(|| RadPerSec((-d.gamma_squared()).sqrt()))
+    }
+
+    /// The damping regime, decided from the sign of `c² − 4km` (computed with
+    /// error-free products, so exactly critical parameters are recognised).
+    ///
+    /// ```
+    /// use vibration::{DampingRegime, MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::from_natural_frequency(1.0_f64, 10.0, 1.0)?;
+    /// assert_eq!(s.regime(), DampingRegime::Critical);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn regime(&self) -> DampingRegime {
+        if self.damping() == T::zero() {
+            return DampingRegime::Undamped;
+        }
+        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness()).d;
+        if d < T::zero() {
+            DampingRegime::Underdamped
+        } else if d > T::zero() {
+            DampingRegime::Overdamped
+        } else {
+            DampingRegime::Critical
+        }
+    }
+
+    /// Quality factor `Q = √(km) / c = 1/(2ζ)`; `+∞` for an undamped system.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// assert_eq!(MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.quality_factor(), 4.0);
+    /// assert!(MassSpringDamper::new(1.0_f64, 0.0, 4.0)?.quality_factor().is_infinite());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn quality_factor(&self) -> T {
+        if self.damping() == T::zero() {
+            return T::one() / T::zero(); // +∞: an undamped resonator
+        }
+        (self.stiffness() * self.mass()).sqrt() / self.damping()
+    }
+
+    /// Logarithmic decrement `δ = ln(x_n / x_{n+1}) = 2πζ/√(1 − ζ²) = 2π σ / ω_d`, the
+    /// log of the ratio of successive peaks; `None` when the system does not oscillate.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::new(1.0_f64, 2.0, 5.0)?; // σ = 1, ω_d = 2
+    /// assert!((s.log_decrement().unwrap() - std::f64::consts::PI).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn log_decrement(&self) -> Option<T> {
+        // 2πσ/ω_d = 2πc/√(4km − c²): scale-free, and accurate as ζ → 1 because the
+        // discriminant is evaluated with error-free products.
+        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness());
+        (d.d < T::zero()).then(|| T::two_pi() * d.c / (-d.d).sqrt())
+    }
+
+    /// The closed-form free response from `x(0) = x0`, `v(0) = v0`; see
+    /// [`FreeResponse`](crate::analytic::FreeResponse).
+    ///
+    /// # Errors
+    ///
+    /// As [`FreeResponse::new`](crate::analytic::FreeResponse::new).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let x = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.free_response(1.0, 0.0)?.at(2.0)?.x;
+    /// assert_eq!(x, 2.0_f64.cos());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn free_response(&self, x0: T, v0: T) -> Result<crate::analytic::FreeResponse<T>>
+    where
+        Self: Sized,
+    {
+        crate::analytic::FreeResponse::new(self, x0, v0)
+    }
+
+    /// The closed-form response to `F₀ cos(ωt + φ)` from `x(0) = x0`, `v(0) = v0`; see
+    /// [`HarmonicResponse`](crate::analytic::HarmonicResponse).
+    ///
+    /// # Errors
+    ///
+    /// As [`HarmonicResponse::new`](crate::analytic::HarmonicResponse::new).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
+    /// let r = s.harmonic_response(Harmonic::cosine(1.0, 2.0)?, 0.0, 0.0)?;
+    /// assert!((r.steady_amplitude()? - 1.0 / 3.0).abs() < 1e-16);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn harmonic_response(
+        &self,
+        force: crate::forcing::Harmonic<T>,
+        x0: T,
+        v0: T,
+    ) -> Result<crate::analytic::HarmonicResponse<T>>
+    where
+        Self: Sized,
+    {
+        crate::analytic::HarmonicResponse::new(self, force, x0, v0)
+    }
+
+    /// The closed-form response from rest to a step; see
+    /// [`StepResponse`](crate::analytic::StepResponse).
+    ///
+    /// # Errors
+    ///
+    /// As [`StepResponse::new`](crate::analytic::StepResponse::new).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+    /// let r = MassSpringDamper::new(1.0_f64, 5.0, 4.0)?.step_response(Step::constant(8.0)?)?;
+    /// assert!((r.at(100.0)?.x - 2.0).abs() < 1e-14);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn step_response(
+        &self,
+        step: crate::forcing::Step<T>,
+    ) -> Result<crate::analytic::StepResponse<T>>
+    where
+        Self: Sized,
+    {
+        crate::analytic::StepResponse::new(self, step)
+    }
+
+    /// The closed-form response from rest to an impulse `impulse` (N·s) at `time` (s);
+    /// see [`ImpulseResponse`](crate::analytic::ImpulseResponse).
+    ///
+    /// # Errors
+    ///
+    /// As [`ImpulseResponse::new`](crate::analytic::ImpulseResponse::new).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// let h = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.impulse_response(1.0, 0.0)?;
+    /// assert_eq!(h.at(0.0)?.v, 1.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn impulse_response(&self, impulse: T, time: T) -> Result<crate::analytic::ImpulseResponse<T>>
+    where
+        Self: Sized,
+    {
+        crate::analytic::ImpulseResponse::new(self, impulse, time)
+    }
+}
+
+/// Implements [`SecondOrderSystem`] for a type that implements [`ScalarSystem`].
+macro_rules! scalar_second_order_system {
+    ($ty:ident) => {
+        impl<T: $crate::Real> $crate::SecondOrderSystem<T> for $ty<T> {
+            type Coords = T;
+            #[inline]
+            fn dof(&self) -> usize {
+                1
+            }
+            #[inline]
+            fn zero_coords(&self) -> T {
+                T::zero()
+            }
+            fn mass_matrix(&self) -> nalgebra::DMatrix<T> {
+                nalgebra::DMatrix::from_element(1, 1, $crate::ScalarSystem::mass(self))
+            }
+            fn damping_matrix(&self) -> nalgebra::DMatrix<T> {
+                nalgebra::DMatrix::from_element(1, 1, $crate::ScalarSystem::damping(self))
+            }
+            fn stiffness_matrix(&self) -> nalgebra::DMatrix<T> {
+                nalgebra::DMatrix::from_element(1, 1, $crate::ScalarSystem::stiffness(self))
+            }
+            #[inline]
+            fn acceleration(&self, x: &T, v: &T, f: &T, a: &mut T) {
+                use $crate::ScalarSystem;
+                *a = (*f - self.damping() * *v - self.stiffness() * *x) / self.mass();
+            }
+            #[inline]
+            fn kinetic_energy(&self, v: &T) -> T {
+                T::lit(0.5) * $crate::ScalarSystem::mass(self) * *v * *v
+            }
+            #[inline]
+            fn potential_energy(&self, x: &T) -> T {
+                T::lit(0.5) * $crate::ScalarSystem::stiffness(self) * *x * *x
+            }
+            fn natural_frequencies(&self) -> $crate::Result<Vec<$crate::units::RadPerSec<T>>> {
+                Ok(vec![$crate::ScalarSystem::natural_frequency(self)])
+            }
+        }
+    };
+}
+pub(crate) use scalar_second_order_system;
