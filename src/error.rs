@@ -122,6 +122,16 @@ pub enum VibrationError {
         /// The driving angular frequency, in rad/s.
         omega: f64,
     },
+    /// The asked-for quantity grows without bound: a static (ω = 0) load on a system with
+    /// a rigid-body mode (no spring holds it, `k = 0`), whose displacement drifts for as
+    /// long as the load acts, damped or not.
+    #[error(
+        "{quantity} is unbounded: a static load on a system with a rigid-body (zero-stiffness) mode"
+    )]
+    Unbounded {
+        /// Which result.
+        quantity: &'static str,
+    },
     /// An iterative algorithm (the symmetric eigenvalue iteration) did not converge.
     #[error("{what} did not converge")]
     NoConvergence {

@@ -8,6 +8,9 @@
 
 use crate::Real;
 use crate::error::{Result, VibrationError, finite, non_negative};
+use crate::units::RadPerSec;
+#[cfg(doc)]
+use crate::units::{Hertz, Rpm};
 
 /// A scalar input `F(t)`, with `t` in s.
 ///
@@ -78,8 +81,9 @@ pub struct Harmonic<T> {
 }
 
 impl<T: Real> Harmonic<T> {
-    /// `F₀ cos(ω t + φ)` from amplitude F₀, angular frequency ω (**rad/s**, ≥ 0; ω = 0 is
-    /// the static load `F₀ cos φ`) and phase φ (rad).
+    /// `F₀ cos(ω t + φ)` from amplitude F₀, angular frequency ω (≥ 0; ω = 0 is the static
+    /// load `F₀ cos φ`) and phase φ (rad). `omega` is a plain number in **rad/s**, a
+    /// [`RadPerSec`], or a [`Hertz`] / [`Rpm`] converted to rad/s (see [`units`](crate::units)).
     ///
     /// # Errors
     ///
@@ -90,41 +94,22 @@ impl<T: Real> Harmonic<T> {
     ///
     /// ```
     /// use vibration::forcing::Harmonic;
+    /// use vibration::units::Hertz;
+    /// let mains = Harmonic::new(325.0, Hertz(50.0), 0.0)?; // 230 V rms at 50 Hz
+    /// assert!((mains.omega() - 100.0 * std::f64::consts::PI).abs() < 1e-12);
     /// assert!(Harmonic::new(1.0, -1.0, 0.0).is_err());
     /// assert!(Harmonic::new(1.0, 0.0, f64::NAN).is_err());
+    /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn new(amplitude: T, omega: T, phase: T) -> Result<Self> {
+    pub fn new(amplitude: T, omega: impl Into<RadPerSec<T>>, phase: T) -> Result<Self> {
         Ok(Self {
             amplitude: finite("amplitude", amplitude)?,
-            omega: non_negative("omega", omega)?,
+            omega: non_negative("omega", omega.into().value())?,
             phase: finite("phase", phase)?,
         })
     }
 
-    /// `F₀ cos(2π f t + φ)` from a cyclic frequency `hz` in **Hz** (≥ 0).
-    ///
-    /// # Errors
-    ///
-    /// As [`new`](Self::new).
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::forcing::Harmonic;
-    /// let mains = Harmonic::from_hz(325.0, 50.0, 0.0)?; // 230 V rms at 50 Hz
-    /// assert!((mains.omega() - 100.0 * std::f64::consts::PI).abs() < 1e-12);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn from_hz(amplitude: T, hz: T, phase: T) -> Result<Self> {
-        let hz = non_negative("frequency (Hz)", hz)?;
-        Self::new(
-            amplitude,
-            crate::units::Hertz(hz).to_rad_per_sec().value(),
-            phase,
-        )
-    }
-
-    /// `F₀ cos ωt` (ω in **rad/s**).
+    /// `F₀ cos ωt` (`omega` as in [`new`](Self::new)).
     ///
     /// # Errors
     ///
@@ -137,11 +122,12 @@ impl<T: Real> Harmonic<T> {
     /// assert_eq!(Harmonic::cosine(2.0, 1.0)?.force(0.0), 2.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn cosine(amplitude: T, omega: T) -> Result<Self> {
+    pub fn cosine(amplitude: T, omega: impl Into<RadPerSec<T>>) -> Result<Self> {
         Self::new(amplitude, omega, T::zero())
     }
 
-    /// `F₀ sin ωt`, stored as φ = −π/2 rounded to the scalar type (ω in **rad/s**).
+    /// `F₀ sin ωt`, stored as φ = −π/2 rounded to the scalar type (`omega` as in
+    /// [`new`](Self::new)).
     ///
     /// # Errors
     ///
@@ -156,7 +142,7 @@ impl<T: Real> Harmonic<T> {
     /// assert_eq!(f.phase(), -std::f64::consts::FRAC_PI_2);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn sine(amplitude: T, omega: T) -> Result<Self> {
+    pub fn sine(amplitude: T, omega: impl Into<RadPerSec<T>>) -> Result<Self> {
         Self::new(amplitude, omega, -T::frac_pi_2())
     }
 
@@ -346,9 +332,16 @@ impl<T: Real> Forcing<T> for RectangularPulse<T> {
 /// The force of a rotating unbalance (a washing machine drum, an unbalanced rotor):
 /// `F(t) = mₑ e ω² cos(ω t + φ)`.
 ///
-/// `unbalance_mass` mₑ in kg, `eccentricity` e in m, `omega` ω in **rad/s**, `phase` φ in
-/// rad. The amplitude grows with ω², which is why an unbalanced machine shakes hardest
-/// at high speed above resonance.
+/// `unbalance_mass` mₑ in kg, `eccentricity` e in m, `omega` ω in **rad/s** (or [`Rpm`],
+/// [`Hertz`]), `phase` φ in rad. The amplitude grows with ω², which is why an unbalanced
+/// machine shakes hardest at high speed above resonance.
+///
+/// **Which mass goes into the system.** The standard model is
+/// `M x'' + c x' + k x = mₑ e ω² cos(ωt + φ)` where `M` is the **total** vibrating mass of
+/// the machine, *including* the unbalance mass `mₑ` (it moves with the frame and also
+/// whirls about it). Build the system with `M`, not `M − mₑ`: for a 60 kg drum with a
+/// 0.5 kg unbalance on 40 kN/m mounts the critical speed `√(k/M)` is 245.5 rpm with
+/// M = 60.5 kg, and 246.6 rpm if the unbalance were left out.
 ///
 /// # Examples
 ///
@@ -366,7 +359,8 @@ pub struct RotatingUnbalance<T> {
 }
 
 impl<T: Real> RotatingUnbalance<T> {
-    /// An unbalance mₑ (kg) at radius e (m) spinning at ω (**rad/s**) with phase φ (rad).
+    /// An unbalance mₑ (kg) at radius e (m) spinning at ω (a plain number in **rad/s**, or
+    /// [`Rpm`], [`Hertz`]) with phase φ (rad).
     ///
     /// # Errors
     ///
@@ -377,12 +371,22 @@ impl<T: Real> RotatingUnbalance<T> {
     /// # Examples
     ///
     /// ```
-    /// assert!(vibration::forcing::RotatingUnbalance::new(-0.5, 0.2, 100.0, 0.0).is_err());
+    /// use vibration::forcing::RotatingUnbalance;
+    /// use vibration::units::Rpm;
+    /// let spin = RotatingUnbalance::new(0.5, 0.25, Rpm(1200.0), 0.0)?;
+    /// assert!((spin.amplitude() - 0.5 * 0.25 * (40.0 * std::f64::consts::PI).powi(2)).abs() < 1e-9);
+    /// assert!(RotatingUnbalance::new(-0.5, 0.2, 100.0, 0.0).is_err());
+    /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn new(unbalance_mass: T, eccentricity: T, omega: T, phase: T) -> Result<Self> {
+    pub fn new(
+        unbalance_mass: T,
+        eccentricity: T,
+        omega: impl Into<RadPerSec<T>>,
+        phase: T,
+    ) -> Result<Self> {
         let me = non_negative("unbalance mass", unbalance_mass)?;
         let e = non_negative("eccentricity", eccentricity)?;
-        let w = non_negative("omega", omega)?;
+        let w = non_negative("omega", omega.into().value())?;
         let amplitude = crate::error::representable("unbalance force", me * e * w * w)?;
         Ok(Self {
             harmonic: Harmonic::new(amplitude, w, phase)?,

@@ -56,6 +56,7 @@
 pub mod analytic;
 mod error;
 pub mod forcing;
+mod motion;
 mod numerics;
 mod real;
 pub mod system;
@@ -67,8 +68,9 @@ pub use error::{Result, VibrationError};
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 pub struct ReadmeDoctests;
+pub use motion::Motion;
 pub use real::Real;
 pub use system::{
-    BaseExcited, DampingRegime, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
-    ScalarSystem, SecondOrderSystem, SeriesRlc,
+    BaseExcited, ChainLink, DampingRegime, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
+    QuarterCarParameters, ScalarSystem, SecondOrderSystem, SeriesRlc,
 };

@@ -2,7 +2,22 @@
 //! quarter car written as a chain, energies and the state-space matrix.
 
 use nalgebra::{DVector, Vector2};
-use vibration::{MdofSystem, QuarterCar, SecondOrderSystem, VibrationError};
+use vibration::{
+    ChainLink, MdofSystem, QuarterCar, QuarterCarParameters, Real, SecondOrderSystem,
+    VibrationError,
+};
+
+/// Chain links from parallel columns (test shorthand).
+fn links<T: Real>(m: &[T], k: &[T], c: &[T]) -> Vec<ChainLink<T>> {
+    assert!(m.len() == k.len() && k.len() == c.len());
+    (0..m.len())
+        .map(|i| ChainLink {
+            mass: m[i],
+            stiffness: k[i],
+            damping: c[i],
+        })
+        .collect()
+}
 
 /// A uniform fixed–free chain of n masses m and springs k has
 /// `ω_j = 2√(k/m) sin((2j − 1)π / (2(2n + 1)))`, j = 1..n.
@@ -14,7 +29,7 @@ use vibration::{MdofSystem, QuarterCar, SecondOrderSystem, VibrationError};
 #[test]
 fn uniform_chain_of_100_matches_closed_form() {
     let (n, m, k) = (100usize, 2.0_f64, 5.0e4);
-    let sys = MdofSystem::chain(&vec![m; n], &vec![k; n], &vec![0.0; n]).unwrap();
+    let sys = MdofSystem::chain(&links(&vec![m; n], &vec![k; n], &vec![0.0; n])).unwrap();
     let w = sys.natural_frequencies().unwrap();
     assert_eq!(w.len(), n);
     let norm = 4.0 * k / m;
@@ -38,11 +53,16 @@ fn uniform_chain_of_100_matches_closed_form() {
 fn quarter_car_is_a_two_mass_chain() {
     let (ms, mu, ks, cs, kt, ct): (f64, f64, f64, f64, f64, f64) =
         (320.0, 42.0, 21_000.0, 1_700.0, 185_000.0, 60.0);
-    let car = QuarterCar::new(ms, mu, ks, cs, kt)
-        .unwrap()
-        .with_tyre_damping(ct)
-        .unwrap();
-    let chain = MdofSystem::chain(&[mu, ms], &[kt, ks], &[ct, cs]).unwrap();
+    let car = QuarterCar::new(QuarterCarParameters {
+        sprung_mass: ms,
+        unsprung_mass: mu,
+        suspension_stiffness: ks,
+        suspension_damping: cs,
+        tyre_stiffness: kt,
+        tyre_damping: ct,
+    })
+    .unwrap();
+    let chain = MdofSystem::chain(&links(&[mu, ms], &[kt, ks], &[ct, cs])).unwrap();
     let (a, b) = (
         car.natural_frequencies().unwrap(),
         chain.natural_frequencies().unwrap(),
@@ -81,7 +101,7 @@ fn quarter_car_is_a_two_mass_chain() {
 fn chain_energy_is_the_sum_over_springs() {
     let m = [1.0_f64, 2.0, 3.0];
     let k = [10.0, 20.0, 30.0];
-    let s = MdofSystem::chain(&m, &k, &[0.1; 3]).unwrap();
+    let s = MdofSystem::chain(&links(&m, &k, &[0.1; 3])).unwrap();
     let x = DVector::from_vec(vec![0.1, -0.2, 0.4]);
     let v = DVector::from_vec(vec![1.0, 0.5, -0.5]);
     let pe = 0.5 * (k[0] * 0.1f64.powi(2) + k[1] * 0.3f64.powi(2) + k[2] * 0.6f64.powi(2));
@@ -94,10 +114,14 @@ fn chain_energy_is_the_sum_over_springs() {
 /// `A [x; v] = [v; a]` with `a` from the allocation-free acceleration.
 #[test]
 fn state_matrix_agrees_with_acceleration() {
-    let s = MdofSystem::chain(&[1.0, 2.0, 3.0], &[10.0, 20.0, 30.0], &[0.1, 0.2, 0.3])
-        .unwrap()
-        .with_rayleigh_damping(0.05, 0.002)
-        .unwrap();
+    let s = MdofSystem::chain(&links(
+        &[1.0, 2.0, 3.0],
+        &[10.0, 20.0, 30.0],
+        &[0.1, 0.2, 0.3],
+    ))
+    .unwrap()
+    .with_rayleigh_damping(0.05, 0.002)
+    .unwrap();
     let a = s.state_matrix().unwrap();
     let x = DVector::from_vec(vec![0.1, -0.2, 0.4]);
     let v = DVector::from_vec(vec![1.0, 0.5, -0.5]);
@@ -114,29 +138,27 @@ fn state_matrix_agrees_with_acceleration() {
 #[test]
 fn chain_validation() {
     assert!(matches!(
-        MdofSystem::<f64>::chain(&[], &[], &[]),
+        MdofSystem::<f64>::chain(&links(&[], &[], &[])),
         Err(VibrationError::Empty { .. })
     ));
     assert!(matches!(
-        MdofSystem::chain(&[1.0, 1.0], &[1.0], &[0.0, 0.0]),
-        Err(VibrationError::LengthMismatch {
-            left: 2,
-            right: 1,
-            ..
+        MdofSystem::chain(&links(&[1.0, 1e308], &[1e308, 1e308], &[0.0, 0.0])),
+        Err(VibrationError::Overflow {
+            quantity: "chain stiffness matrix"
         })
     ));
     assert!(matches!(
-        MdofSystem::chain(&[1.0, 0.0], &[1.0, 1.0], &[0.0, 0.0]),
+        MdofSystem::chain(&links(&[1.0, 0.0], &[1.0, 1.0], &[0.0, 0.0])),
         Err(VibrationError::NonPositive { name: "mass", .. })
     ));
     assert!(matches!(
-        MdofSystem::chain(&[1.0], &[1.0], &[f64::NAN]),
+        MdofSystem::chain(&links(&[1.0], &[1.0], &[f64::NAN])),
         Err(VibrationError::NonFinite {
             name: "damping",
             ..
         })
     ));
-    let s = MdofSystem::chain(&[1.0], &[1.0], &[0.0]).unwrap();
+    let s = MdofSystem::chain(&links(&[1.0], &[1.0], &[0.0])).unwrap();
     assert!(matches!(
         s.clone().with_rayleigh_damping(-1.0, 0.0),
         Err(VibrationError::Negative { .. })
@@ -150,7 +172,7 @@ fn chain_validation() {
 /// f32 works through the same code.
 #[test]
 fn chain_f32() {
-    let s = MdofSystem::<f32>::chain(&[1.0, 1.0], &[1.0, 1.0], &[0.0, 0.0]).unwrap();
+    let s = MdofSystem::<f32>::chain(&links(&[1.0, 1.0], &[1.0, 1.0], &[0.0, 0.0])).unwrap();
     let w = s.natural_frequencies().unwrap();
     // ω² = (3 ∓ √5)/2.
     assert!((w[0].value().powi(2) - (3.0 - 5f32.sqrt()) / 2.0).abs() < 1e-6);
@@ -161,7 +183,7 @@ fn chain_f32() {
 #[test]
 #[should_panic(expected = "vectors must have 2 entries")]
 fn mis_sized_coordinates_panic_clearly() {
-    let s = MdofSystem::chain(&[1.0, 1.0], &[1.0, 1.0], &[0.0, 0.0]).unwrap();
+    let s = MdofSystem::chain(&links(&[1.0, 1.0], &[1.0, 1.0], &[0.0, 0.0])).unwrap();
     let mut a = DVector::zeros(2);
     s.acceleration(
         &DVector::zeros(3),

@@ -6,9 +6,10 @@
 use nalgebra::{DMatrix, DVector, Vector2};
 use proptest::prelude::*;
 use vibration::forcing::{Forcing, Harmonic, RectangularPulse, RotatingUnbalance, Sampled, Step};
+use vibration::units::{Hertz, Rpm};
 use vibration::{
-    BaseExcited, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, Real, ScalarSystem,
-    SecondOrderSystem, SeriesRlc, analytic::Motion,
+    BaseExcited, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, QuarterCarParameters, Real,
+    ScalarSystem, SecondOrderSystem, SeriesRlc, analytic::Motion,
 };
 
 /// Any f64, with the awkward ones (for f64 and for f32) much more likely than uniform
@@ -121,7 +122,35 @@ fn scalar_models<T: Real>(m: f64, c: f64, k: f64, p: [f64; 6]) -> Result<(), Tes
     if let Ok(s) = MassSpringDamper::from_natural_frequency(m, c, k) {
         scalar_system(&s, p)?;
     }
-    if let Ok(s) = MassSpringDamper::from_natural_frequency_hz(m, c, k) {
+    if let Ok(s) = MassSpringDamper::from_natural_frequency(m, Hertz(c), k) {
+        scalar_system(&s, p)?;
+    }
+    if let Ok(s) = MassSpringDamper::from_damping_ratio(m, k, c) {
+        scalar_system(&s, p)?;
+    }
+    if let Ok(s) = SeriesRlc::lossless(m, k) {
+        scalar_system(&s, p)?;
+    }
+    if let Ok(s) = ParallelRlc::lossless(m, k) {
+        scalar_system(&s, p)?;
+        let st = s.circuit_state(&Motion {
+            x: T::lit(p[0]),
+            v: T::lit(p[1]),
+            a: T::lit(p[2]),
+        });
+        // A user-made Motion with NaN in it gives NaN back; no panic is the property here.
+        let _ = st.inductor_current;
+    }
+    if let Ok(s) = SeriesRlc::tuned(m, c, T::lit(p[5])) {
+        scalar_system(&s, p)?;
+        let _ = s.circuit_state(&Motion {
+            x: T::lit(p[0]),
+            v: T::lit(p[1]),
+            a: T::lit(p[2]),
+        });
+        let _ = s.capacitor_voltage(T::lit(p[3]));
+    }
+    if let Ok(s) = SeriesRlc::tuned(m, c, Hertz(T::lit(p[5]))) {
         scalar_system(&s, p)?;
     }
     if let Ok(s) = SeriesRlc::new(m, c, k) {
@@ -134,11 +163,14 @@ fn scalar_models<T: Real>(m: f64, c: f64, k: f64, p: [f64; 6]) -> Result<(), Tes
         if let Ok(z) = s.impedance(T::lit(p[4])) {
             prop_assert!(z.re.finite() && z.im.finite());
         }
+        if let Ok(z) = s.impedance(Hertz::from_mhz(T::lit(p[4]))) {
+            prop_assert!(z.re.finite() && z.im.finite());
+        }
     }
     if let Ok(s) = ParallelRlc::new(m, c, k) {
         scalar_system(&s, p)?;
         not_nan(s.resonant_frequency().value())?;
-        if let Ok(y) = s.admittance(T::lit(p[4])) {
+        if let Ok(y) = s.admittance(Rpm(T::lit(p[4]))) {
             prop_assert!(y.re.finite() && y.im.finite());
         }
     }
@@ -168,13 +200,19 @@ proptest! {
 
     #[test]
     fn quarter_car_never_panics(v in proptest::array::uniform6(wild()), z in proptest::array::uniform2(wild())) {
-        if let Ok(car) = QuarterCar::new(v[0], v[1], v[2], v[3], v[4]) {
+        if let Ok(car) = QuarterCar::new(QuarterCarParameters {
+            sprung_mass: v[0],
+            unsprung_mass: v[1],
+            suspension_stiffness: v[2],
+            suspension_damping: v[3],
+            tyre_stiffness: v[4],
+            tyre_damping: v[5],
+        }) {
             if let Ok(w) = car.natural_frequencies() {
                 for w in w {
                     not_nan(w.value())?;
                 }
             }
-            let car = car.with_tyre_damping(v[5]).unwrap_or(car);
             if let Ok(r) = car.road_response(z[0]) {
                 for q in [r.body, r.wheel, r.suspension_travel, r.tyre_deflection] {
                     prop_assert!(q.re.is_finite() && q.im.is_finite());
@@ -218,7 +256,9 @@ proptest! {
                             samples in proptest::collection::vec(wild(), 0..6)) {
         if let Ok(f) = Harmonic::new(v[0], v[1], v[2]) { let _ = f.force(t); }
         let _ = (Harmonic::cosine(v[0], v[1]), Harmonic::sine(v[0], v[1]));
-        if let Ok(f) = Harmonic::from_hz(v[0], v[1], v[2]) { let _ = f.force(t); }
+        if let Ok(f) = Harmonic::new(v[0], Hertz(v[1]), v[2]) { let _ = f.force(t); }
+        if let Ok(f) = Harmonic::new(v[0], Rpm(v[1]), v[2]) { let _ = f.force(t); }
+        if let Ok(f) = Harmonic::cosine(v[0], Hertz::from_khz(v[1])) { let _ = f.force(t); }
         if let Ok(f) = Step::new(v[0], v[1]) { let _ = f.force(t); }
         if let Ok(f) = RectangularPulse::new(v[0], v[1], v[2]) { let _ = (f.force(t), f.impulse()); }
         if let Ok(f) = RotatingUnbalance::new(v[0], v[1], v[2], v[3]) {

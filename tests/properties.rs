@@ -310,7 +310,7 @@ fn analogy<T: Real>(p: Params, x0: f64, v0: f64, tau: f64, r: f64) -> Result<(),
     prop_assume!(p.zeta > 0.0);
     let s = sys::<T>(p);
     let (m, c, k) = (s.mass(), s.damping(), s.stiffness());
-    let series = SeriesRlc::new(m, c, T::one() / k).unwrap();
+    let series = SeriesRlc::new(c, m, T::one() / k).unwrap();
     let parallel = ParallelRlc::new(T::one() / c, T::one() / k, m).unwrap();
     let ulp2 = T::lit(2.0) * T::epsilon();
     for (name, sm, sc, sk) in [

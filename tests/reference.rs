@@ -15,7 +15,8 @@ use serde_json::Value;
 use std::f64::consts::PI;
 use vibration::forcing::{Harmonic, Step};
 use vibration::{
-    BaseExcited, MassSpringDamper, QuarterCar, Real, ScalarSystem, SecondOrderSystem, SeriesRlc,
+    BaseExcited, MassSpringDamper, QuarterCar, QuarterCarParameters, Real, ScalarSystem,
+    SecondOrderSystem, SeriesRlc,
 };
 use vibration::{VibrationError, analytic::Motion};
 
@@ -245,7 +246,7 @@ fn harmonic<T: Real>(precision: Precision) {
     let mut traps = Traps::new("sdof_harmonic", precision);
     for row in rows("sdof_harmonic.jsonl") {
         let s = system::<T>(&row);
-        let force = Harmonic::new(lit(&row, "F0"), lit(&row, "omega"), lit(&row, "phi"))
+        let force = Harmonic::new(lit(&row, "F0"), lit::<T>(&row, "omega"), lit(&row, "phi"))
             .expect("valid forcing");
         let r = match s.harmonic_response(force, lit(&row, "x0"), lit(&row, "v0")) {
             Ok(r) => r,
@@ -328,7 +329,7 @@ fn step<T: Real>(precision: Precision) {
         }
         let xs = num(&row, "x_static");
         // x_static = F0/k is one correctly rounded division: exact to 1/2 ulp.
-        let lib = f(r.static_deflection());
+        let lib = f(r.static_deflection().expect("k > 0 in every row"));
         let ulp = match precision {
             Precision::F64 => U64,
             Precision::F32 => 3.0 * U32,
@@ -345,19 +346,20 @@ fn step<T: Real>(precision: Precision) {
 fn quarter_car<T: Real>(precision: Precision) {
     let mut c = Checker::new("quarter_car", precision);
     for row in rows("quarter_car.jsonl") {
-        let car = QuarterCar::<T>::new(
-            lit(&row, "ms"),
-            lit(&row, "mu"),
-            lit(&row, "ks"),
-            lit(&row, "cs"),
-            lit(&row, "kt"),
-        )
+        let car = QuarterCar::<T>::new(QuarterCarParameters {
+            sprung_mass: lit(&row, "ms"),
+            unsprung_mass: lit(&row, "mu"),
+            suspension_stiffness: lit(&row, "ks"),
+            suspension_damping: lit(&row, "cs"),
+            tyre_stiffness: lit(&row, "kt"),
+            tyre_damping: T::zero(),
+        })
         .expect("valid row");
         let w = car.natural_frequencies().expect("frequencies");
         let (w1, w2) = (num(&row, "omega_n1"), num(&row, "omega_n2"));
         c.check(&row, "omega_n1", "omega_n1", f(w[0].value()), w1, false);
         c.check(&row, "omega_n2", "omega_n2", f(w[1].value()), w2, false);
-        let r = match car.road_response(lit(&row, "omega")) {
+        let r = match car.road_response(lit::<T>(&row, "omega")) {
             Ok(r) => r,
             Err(e) => {
                 c.fail(&row, format!("road response: {e}"));
@@ -391,8 +393,8 @@ fn rlc<T: Real>(precision: Precision) {
     let mut c = Checker::new("rlc", precision);
     for row in rows("rlc.jsonl") {
         let circuit =
-            SeriesRlc::<T>::new(lit(&row, "L"), lit(&row, "R"), lit(&row, "C")).expect("valid row");
-        let z = circuit.impedance(lit(&row, "omega")).expect("ω > 0");
+            SeriesRlc::<T>::new(lit(&row, "R"), lit(&row, "L"), lit(&row, "C")).expect("valid row");
+        let z = circuit.impedance(lit::<T>(&row, "omega")).expect("ω > 0");
         let zabs = num(&row, "Z_abs");
         c.check(&row, "Z_re", "Z", f(z.re), zabs, false);
         c.check(&row, "Z_im", "Z", f(z.im), zabs, false);
@@ -443,7 +445,7 @@ fn rlc<T: Real>(precision: Precision) {
         );
         // The loop current is the charge's velocity: its phasor is iω·(charge phasor),
         // from the same steady state as any mass-spring-damper.
-        let drive = Harmonic::cosine(lit(&row, "V0"), lit(&row, "omega")).expect("valid");
+        let drive = Harmonic::cosine(lit(&row, "V0"), lit::<T>(&row, "omega")).expect("valid");
         let r = circuit
             .harmonic_response(drive, T::zero(), T::zero())
             .expect("valid");
@@ -472,7 +474,7 @@ fn receptance<T: Real>(precision: Precision) {
     let mut c = Checker::new("receptance", precision);
     for row in rows("receptance.jsonl") {
         let s = system::<T>(&row);
-        let force = Harmonic::cosine(T::one(), lit(&row, "omega")).expect("valid");
+        let force = Harmonic::cosine(T::one(), lit::<T>(&row, "omega")).expect("valid");
         let r = s
             .harmonic_response(force, T::zero(), T::zero())
             .expect("valid");
@@ -503,7 +505,7 @@ fn base_excitation<T: Real>(precision: Precision) {
         let s =
             BaseExcited::<T>::new(lit(&row, "m"), lit(&row, "c"), lit(&row, "k")).expect("valid");
         let force = s
-            .harmonic_base_force(T::one(), lit(&row, "omega"))
+            .harmonic_base_force(T::one(), lit::<T>(&row, "omega"))
             .expect("valid");
         let r = s
             .harmonic_response(force, T::zero(), T::zero())

@@ -12,6 +12,15 @@
 //! with `at(t)`, which returns a [`Motion`] (displacement, velocity and acceleration, the
 //! acceleration from the analytic second derivative) without allocating.
 //!
+//! # Time
+//!
+//! One rule for every response: it starts at **t = 0** from its initial state (rest, for
+//! the step and impulse responses), so `at(t)` and `transient(t)` take `t ≥ 0` and return
+//! [`Negative`](crate::VibrationError::Negative) for `t < 0`. A step or an impulse may act
+//! later (`t₀ ≥ 0`); until then the system is at rest. Only the periodic steady state
+//! ([`HarmonicResponse::steady_state`]), which does not depend on the initial state,
+//! accepts any finite `t`.
+//!
 //! # Accuracy
 //!
 //! The formulas are chosen to keep full f64 accuracy where the textbook ones lose it:
@@ -51,9 +60,9 @@ mod harmonic;
 mod kernel;
 mod step;
 
+pub use crate::Motion;
 pub use free::FreeResponse;
 pub use harmonic::HarmonicResponse;
-pub use kernel::Motion;
 pub use step::{ImpulseResponse, StepResponse};
 
 pub(crate) use kernel::{Roots, check_time};

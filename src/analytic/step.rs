@@ -1,6 +1,6 @@
 use super::kernel::Forced;
-use super::{Motion, Roots};
-use crate::error::{Result, finite};
+use super::{Motion, Roots, check_time};
+use crate::error::{Result, finite, non_negative};
 use crate::forcing::Step;
 use crate::{Real, ScalarSystem};
 
@@ -25,7 +25,7 @@ use crate::{Real, ScalarSystem};
 /// let t = 2.0_f64;
 /// let exact = 3.0 * (1.0 - (1.0 + t) * (-t).exp());
 /// assert!((r.at(t)?.x - exact).abs() < 1e-15);
-/// assert_eq!(r.static_deflection(), 3.0); // F₀/k
+/// assert_eq!(r.static_deflection()?, 3.0); // F₀/k
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,9 +38,13 @@ pub struct StepResponse<T> {
 impl<T: Real> StepResponse<T> {
     /// The step response of `system` to `step`, from rest.
     ///
+    /// The system is at rest at t = 0 and stays there until the step starts at `t₀ ≥ 0`.
+    ///
     /// # Errors
     ///
-    /// A parameter error for an invalid user [`ScalarSystem`] or a non-finite step.
+    /// [`Negative`](crate::VibrationError::Negative) for a step that starts before
+    /// t = 0 (the response starts from rest at t = 0); a parameter error for an invalid
+    /// user [`ScalarSystem`] or a non-finite step.
     ///
     /// # Examples
     ///
@@ -48,12 +52,13 @@ impl<T: Real> StepResponse<T> {
     /// use vibration::{analytic::StepResponse, forcing::Step, MassSpringDamper};
     /// let s = MassSpringDamper::new(1.0_f64, 0.5, 2.0)?;
     /// let r = StepResponse::new(&s, Step::new(1.0, 1.0)?)?;
-    /// assert_eq!(r.at(0.5)?.x, 0.0); // before the step
+    /// assert_eq!(r.at(0.5)?.x, 0.0); // before the step: at rest
+    /// assert!(StepResponse::new(&s, Step::new(1.0, -1.0)?).is_err());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, step: Step<T>) -> Result<Self> {
         finite("amplitude", step.amplitude())?;
-        finite("start time", step.start())?;
+        non_negative("step start", step.start())?;
         let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
         Ok(Self {
             forced: roots.forced(T::zero()),
@@ -62,23 +67,48 @@ impl<T: Real> StepResponse<T> {
         })
     }
 
-    /// The static deflection `F₀/k` the response settles to (infinite for `k = 0`).
-    ///
-    /// ```
-    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
-    /// let r = MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.step_response(Step::constant(2.0)?)?;
-    /// assert_eq!(r.static_deflection(), 0.5);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn static_deflection(&self) -> T {
-        self.step.amplitude() / self.roots.k
-    }
-
-    /// Displacement, velocity and acceleration at time `t` (s); zero before the step.
+    /// The static deflection `F₀/k` the response settles to (for a series RLC, the final
+    /// charge `C V₀`).
     ///
     /// # Errors
     ///
-    /// [`NonFinite`](crate::VibrationError::NonFinite) for a bad `t`;
+    /// [`Unbounded`](crate::VibrationError::Unbounded) for `k = 0` and `F₀ ≠ 0` (no
+    /// spring: the mass drifts for ever); [`Overflow`](crate::VibrationError::Overflow)
+    /// if `F₀/k` is not representable.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem, VibrationError};
+    /// let r = MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.step_response(Step::constant(2.0)?)?;
+    /// assert_eq!(r.static_deflection()?, 0.5);
+    /// let free_mass = MassSpringDamper::new(1.0_f64, 0.5, 0.0)?;
+    /// assert!(matches!(
+    ///     free_mass.step_response(Step::constant(2.0)?)?.static_deflection(),
+    ///     Err(VibrationError::Unbounded { .. })
+    /// ));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn static_deflection(&self) -> Result<T> {
+        let f0 = self.step.amplitude();
+        if f0 == T::zero() {
+            return Ok(T::zero());
+        }
+        if self.roots.k == T::zero() {
+            return Err(crate::VibrationError::Unbounded {
+                quantity: "static deflection",
+            });
+        }
+        crate::error::representable("static deflection", f0 / self.roots.k)
+    }
+
+    /// Displacement, velocity and acceleration at time `t ≥ 0` (s); zero (rest) for
+    /// `t < t₀`.
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) or
+    /// [`Negative`](crate::VibrationError::Negative) for a bad `t`;
     /// [`Overflow`](crate::VibrationError::Overflow) if not representable.
     ///
     /// # Examples
@@ -92,7 +122,7 @@ impl<T: Real> StepResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
-        let t = finite("t", t)?;
+        let t = check_time(t)?;
         if t < self.step.start() {
             return Ok(Motion::zero());
         }
@@ -136,12 +166,14 @@ pub struct ImpulseResponse<T> {
 }
 
 impl<T: Real> ImpulseResponse<T> {
-    /// The response of `system` to an impulse `impulse` (N·s) applied at `time` (s).
+    /// The response of `system` to an impulse `impulse` (N·s) applied at `time ≥ 0` (s);
+    /// the system is at rest from t = 0 until then.
     ///
     /// # Errors
     ///
-    /// [`NonFinite`](crate::VibrationError::NonFinite) for NaN or infinite input; a
-    /// parameter error for an invalid user [`ScalarSystem`].
+    /// [`NonFinite`](crate::VibrationError::NonFinite) for NaN or infinite input;
+    /// [`Negative`](crate::VibrationError::Negative) for `time < 0`; a parameter error
+    /// for an invalid user [`ScalarSystem`].
     ///
     /// # Examples
     ///
@@ -155,15 +187,17 @@ impl<T: Real> ImpulseResponse<T> {
         Ok(Self {
             roots: Roots::new(system.mass(), system.damping(), system.stiffness())?,
             impulse: finite("impulse", impulse)?,
-            time: finite("impulse time", time)?,
+            time: non_negative("impulse time", time)?,
         })
     }
 
-    /// Displacement, velocity and acceleration at time `t` (s); zero before the impulse.
+    /// Displacement, velocity and acceleration at time `t ≥ 0` (s); zero (rest) before
+    /// the impulse.
     ///
     /// # Errors
     ///
-    /// [`NonFinite`](crate::VibrationError::NonFinite) for a bad `t`;
+    /// [`NonFinite`](crate::VibrationError::NonFinite) or
+    /// [`Negative`](crate::VibrationError::Negative) for a bad `t`;
     /// [`Overflow`](crate::VibrationError::Overflow) if not representable.
     ///
     /// # Examples
@@ -177,7 +211,7 @@ impl<T: Real> ImpulseResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
-        let t = finite("t", t)?;
+        let t = check_time(t)?;
         if t < self.time {
             return Ok(Motion::zero());
         }

@@ -1,6 +1,7 @@
 use super::{MassSpringDamper, ScalarSystem, scalar_second_order_system};
 use crate::Real;
 use crate::error::{Result, non_negative};
+use crate::units::RadPerSec;
 
 /// A 1-DOF base-excited system (a seat, an instrument on a vibrating floor, the single
 /// mass model of a suspension):
@@ -64,7 +65,8 @@ impl<T: Real> BaseExcited<T> {
     /// steady state is `|T| Y cos(ωt + arg T)` with the transmissibility
     /// `T = (k + icω)/(k − mω² + icω)`.
     ///
-    /// `amplitude` Y in m, `omega` ω in **rad/s**.
+    /// `amplitude` Y in m, `omega` ω a plain number in **rad/s**, a
+    /// [`RadPerSec`] or a [`Hertz`](crate::units::Hertz).
     ///
     /// # Errors
     ///
@@ -86,10 +88,10 @@ impl<T: Real> BaseExcited<T> {
     pub fn harmonic_base_force(
         &self,
         amplitude: T,
-        omega: T,
+        omega: impl Into<RadPerSec<T>>,
     ) -> Result<crate::forcing::Harmonic<T>> {
         let y = crate::error::finite("amplitude", amplitude)?;
-        let w = non_negative("omega", omega)?;
+        let w = non_negative("omega", omega.into().value())?;
         let (c, k) = (self.damping(), self.stiffness());
         let cw = c * w;
         let f0 = crate::error::representable("base force amplitude", y * k.hypot(cw))?;

@@ -1,6 +1,7 @@
 use super::{ScalarSystem, scalar_second_order_system};
 use crate::Real;
 use crate::error::{Result, non_negative, positive};
+use crate::units::RadPerSec;
 
 /// A mass on a spring with a viscous damper: `m x'' + c x' + k x = F(t)`.
 ///
@@ -24,8 +25,12 @@ use crate::error::{Result, non_negative, positive};
 /// assert_eq!(s.natural_frequency().value(), 5.0); // rad/s
 /// assert!((s.damping_ratio() - 0.04).abs() < 1e-16);
 ///
+/// // The same system from its natural frequency (rad/s) and damping ratio, or from its
+/// // spring and damping ratio:
 /// let t = MassSpringDamper::from_natural_frequency(2.0_f64, 5.0, 0.04)?;
 /// assert_eq!(t.stiffness(), 50.0);
+/// let u = MassSpringDamper::from_damping_ratio(2.0_f64, 50.0, 0.04)?;
+/// assert_eq!(u.damping(), 0.8);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,8 +71,9 @@ impl<T: Real> MassSpringDamper<T> {
         })
     }
 
-    /// A system from mass `m` (kg), undamped natural frequency `omega0` (**rad/s**) and
-    /// damping ratio `zeta`: `k = m ω₀²`, `c = 2 ζ m ω₀`.
+    /// A system from mass `m` (kg), undamped natural frequency `omega0` and damping ratio
+    /// `zeta`: `k = m ω₀²`, `c = 2 ζ m ω₀`. `omega0` is a plain number in **rad/s**, a
+    /// [`RadPerSec`], or a [`Hertz`](crate::units::Hertz) converted by `ω₀ = 2π f₀`.
     ///
     /// # Errors
     ///
@@ -79,39 +85,53 @@ impl<T: Real> MassSpringDamper<T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// use vibration::units::Hertz;
     /// let s = MassSpringDamper::from_natural_frequency(0.5_f64, 4.0, 0.25)?;
     /// assert_eq!((s.mass(), s.damping(), s.stiffness()), (0.5, 1.0, 8.0));
+    /// let one_hz = MassSpringDamper::from_natural_frequency(1.0_f64, Hertz(1.0), 0.0)?;
+    /// assert!((one_hz.natural_frequency_hz().value() - 1.0).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn from_natural_frequency(m: T, omega0: T, zeta: T) -> Result<Self> {
+    pub fn from_natural_frequency(m: T, omega0: impl Into<RadPerSec<T>>, zeta: T) -> Result<Self> {
         let m = positive("mass", m)?;
-        let w = non_negative("natural frequency", omega0)?;
+        let w = non_negative("natural frequency", omega0.into().value())?;
         let z = non_negative("damping ratio", zeta)?;
         let k = crate::error::representable("stiffness", m * w * w)?;
         let c = crate::error::representable("damping", T::lit(2.0) * z * m * w)?;
         Self::new(m, c, k)
     }
 
-    /// A system from mass `m` (kg), undamped natural frequency `f0_hz` (**Hz**) and
-    /// damping ratio `zeta`: `ω₀ = 2π f₀`, then as
-    /// [`from_natural_frequency`](Self::from_natural_frequency).
+    /// A system from mass `m` (kg), stiffness `k` (N/m) and damping ratio `zeta`:
+    /// `c = 2 ζ √(k m)`. The form for "this spring, this mass, 5 % damping".
     ///
     /// # Errors
     ///
-    /// As [`from_natural_frequency`](Self::from_natural_frequency).
+    /// As [`new`](Self::new) for `m`, `k` and `zeta` (must not be negative), and
+    /// [`Overflow`](crate::VibrationError::Overflow) if `c` is not representable.
     ///
     /// # Examples
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::from_natural_frequency_hz(1.0_f64, 1.0, 0.0)?;
-    /// assert!((s.stiffness() - 4.0 * std::f64::consts::PI.powi(2)).abs() < 1e-13);
-    /// assert!((s.natural_frequency_hz().value() - 1.0).abs() < 1e-15);
+    /// let s = MassSpringDamper::from_damping_ratio(4.0_f64, 100.0, 0.05)?;
+    /// assert_eq!(s.damping(), 2.0); // 2 · 0.05 · √400
+    /// assert!((s.damping_ratio() - 0.05).abs() < 1e-17);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn from_natural_frequency_hz(m: T, f0_hz: T, zeta: T) -> Result<Self> {
-        let f = non_negative("natural frequency (Hz)", f0_hz)?;
-        Self::from_natural_frequency(m, crate::units::Hertz(f).to_rad_per_sec().value(), zeta)
+    pub fn from_damping_ratio(m: T, k: T, zeta: T) -> Result<Self> {
+        let m = positive("mass", m)?;
+        let k = non_negative("stiffness", k)?;
+        let z = non_negative("damping ratio", zeta)?;
+        // √(km), correctly rounded while km is a normal number, else as √k·√m so that
+        // the product never overflows or underflows.
+        let km = k * m;
+        let root = if km.finite() && km >= T::min_positive() {
+            km.sqrt()
+        } else {
+            k.sqrt() * m.sqrt()
+        };
+        let c = crate::error::representable("damping", T::lit(2.0) * z * root)?;
+        Self::new(m, c, k)
     }
 
     /// Returns a copy with damping `c` (N·s/m).

@@ -8,8 +8,9 @@ use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 /// matrices: a building, a shaft, a chain of 100 masses.
 ///
 /// `M` must be symmetric positive definite, `C` and `K` symmetric positive semidefinite,
-/// all n×n. Symmetry and semidefiniteness are checked to within rounding (relative
-/// `n·ε·max|entry|`). Units are those of the coordinates: for displacements in m, `M` in
+/// all n×n. Symmetry and semidefiniteness are checked to within rounding: an entry may
+/// differ from its transpose, and an eigenvalue may fall below zero, by at most
+/// `16·n·ε·max|entry|` (ε the machine epsilon of `T`). Units are those of the coordinates: for displacements in m, `M` in
 /// kg, `C` in N·s/m, `K` in N/m and `f` in N.
 ///
 /// The Cholesky factor of `M` is computed once at construction, so
@@ -118,10 +119,10 @@ impl<T: Real> MdofSystem<T> {
         })
     }
 
-    /// A fixed–free chain of `n` masses (a shear building, a train of cars against a
-    /// wall): mass `i` is tied to mass `i − 1` by spring `stiffnesses[i]` (N/m) and damper
-    /// `dampings[i]` (N·s/m), and mass 0 to the ground by `stiffnesses[0]`, `dampings[0]`.
-    /// Masses in kg; coordinates are the absolute displacements of the masses (m).
+    /// A fixed–free chain of masses (a shear building, a train of cars against a wall),
+    /// from its links, ground first: link `i` is mass `i` (kg) tied to mass `i − 1` by a
+    /// spring (N/m) and a damper (N·s/m); link 0 ties mass 0 to the ground. Coordinates
+    /// are the absolute displacements of the masses (m).
     ///
     /// ```text
     /// ground ─k₀,c₀─ m₀ ─k₁,c₁─ m₁ ─ … ─kₙ₋₁,cₙ₋₁─ mₙ₋₁
@@ -129,57 +130,57 @@ impl<T: Real> MdofSystem<T> {
     ///
     /// # Errors
     ///
-    /// [`Empty`](VibrationError::Empty) for no masses,
-    /// [`LengthMismatch`](VibrationError::LengthMismatch) if the three slices differ in
-    /// length, [`NonPositive`](VibrationError::NonPositive) for a mass ≤ 0,
+    /// [`Empty`](VibrationError::Empty) for no links,
+    /// [`NonPositive`](VibrationError::NonPositive) for a mass ≤ 0,
     /// [`Negative`](VibrationError::Negative) for a negative stiffness or damping,
-    /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input.
+    /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input,
+    /// [`Overflow`](VibrationError::Overflow) if a diagonal sum `kᵢ + kᵢ₊₁` overflows.
     ///
     /// # Examples
     ///
     /// ```
-    /// use vibration::{MdofSystem, SecondOrderSystem};
-    /// // A three-storey shear building: 1 t floors, 2 MN/m columns, 2 % damping-ish.
-    /// let b = MdofSystem::chain(&[1e3; 3], &[2e6; 3], &[2e3; 3])?;
+    /// use vibration::{ChainLink, MdofSystem, SecondOrderSystem};
+    /// // A three-storey shear building: 1 t floors, 2 MN/m storeys, 2 kN·s/m dampers.
+    /// let storey = ChainLink { mass: 1e3, stiffness: 2e6, damping: 2e3 };
+    /// let b = MdofSystem::chain(&[storey; 3])?;
     /// let k = b.stiffness();
     /// assert_eq!((k[(0, 0)], k[(0, 1)], k[(2, 2)]), (4e6, -2e6, 2e6));
     /// assert_eq!(b.natural_frequencies()?.len(), 3);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn chain(masses: &[T], stiffnesses: &[T], dampings: &[T]) -> Result<Self> {
-        let n = masses.len();
+    pub fn chain(links: &[ChainLink<T>]) -> Result<Self> {
+        let n = links.len();
         if n == 0 {
             return Err(VibrationError::Empty { name: "chain" });
         }
-        for len in [stiffnesses.len(), dampings.len()] {
-            if len != n {
-                return Err(VibrationError::LengthMismatch {
-                    name: "chain (masses, stiffnesses, dampings)",
-                    left: n,
-                    right: len,
-                });
-            }
+        for l in links {
+            positive("mass", l.mass)?;
+            non_negative("stiffness", l.stiffness)?;
+            non_negative("damping", l.damping)?;
         }
-        for i in 0..n {
-            positive("mass", masses[i])?;
-            non_negative("stiffness", stiffnesses[i])?;
-            non_negative("damping", dampings[i])?;
-        }
-        let tridiagonal = |e: &[T]| {
-            DMatrix::from_fn(n, n, |i, j| {
-                if i == j {
-                    e[i] + if i + 1 < n { e[i + 1] } else { T::zero() }
-                } else if i.abs_diff(j) == 1 {
-                    -e[i.max(j)]
+        let tridiagonal = |e: &dyn Fn(&ChainLink<T>) -> T, name| {
+            let mut a = DMatrix::zeros(n, n);
+            for i in 0..n {
+                let next = if i + 1 < n {
+                    e(&links[i + 1])
                 } else {
                     T::zero()
+                };
+                a[(i, i)] = e(&links[i]) + next;
+                if i + 1 < n {
+                    a[(i, i + 1)] = -next;
+                    a[(i + 1, i)] = -next;
                 }
-            })
+            }
+            match a.iter().all(|x| x.finite()) {
+                true => Ok(a),
+                false => Err(VibrationError::Overflow { quantity: name }),
+            }
         };
         Self::new(
-            DMatrix::from_diagonal(&DVector::from_column_slice(masses)),
-            tridiagonal(dampings),
-            tridiagonal(stiffnesses),
+            DMatrix::from_fn(n, n, |i, j| if i == j { links[i].mass } else { T::zero() }),
+            tridiagonal(&|l| l.damping, "chain damping matrix")?,
+            tridiagonal(&|l| l.stiffness, "chain stiffness matrix")?,
         )
     }
 
@@ -195,8 +196,12 @@ impl<T: Real> MdofSystem<T> {
     ///
     /// ```
     /// use vibration::MdofSystem;
-    /// let b = MdofSystem::chain(&[2.0_f64, 1.0], &[4.0, 2.0], &[0.0, 0.0])?
-    ///     .with_rayleigh_damping(0.1, 0.01)?;
+    /// use vibration::ChainLink;
+    /// let b = MdofSystem::chain(&[
+    ///     ChainLink { mass: 2.0_f64, stiffness: 4.0, damping: 0.0 },
+    ///     ChainLink { mass: 1.0, stiffness: 2.0, damping: 0.0 },
+    /// ])?
+    /// .with_rayleigh_damping(0.1, 0.01)?;
     /// assert!((b.damping()[(0, 0)] - (0.1 * 2.0 + 0.01 * 6.0)).abs() < 1e-15);
     /// assert!((b.damping()[(0, 1)] + 0.01 * 2.0).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
@@ -254,6 +259,29 @@ impl<T: Real> MdofSystem<T> {
     pub fn stiffness(&self) -> &DMatrix<T> {
         &self.k
     }
+}
+
+/// One link of a [`MdofSystem::chain`]: a mass and the spring and damper that tie it to
+/// the previous mass (or, for the first link, to the ground).
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{ChainLink, MdofSystem};
+/// let links: Vec<ChainLink<f64>> = (0..10)
+///     .map(|i| ChainLink { mass: 1.0, stiffness: 1000.0 - 50.0 * i as f64, damping: 0.5 })
+///     .collect();
+/// assert_eq!(MdofSystem::chain(&links)?.mass().nrows(), 10);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ChainLink<T> {
+    /// The mass (kg).
+    pub mass: T,
+    /// The spring to the previous mass or the ground (N/m).
+    pub stiffness: T,
+    /// The damper to the previous mass or the ground (N·s/m).
+    pub damping: T,
 }
 
 /// The tolerance for "equal within rounding" in an n×n matrix with largest entry `scale`.

@@ -33,9 +33,9 @@ mod second_order;
 pub use base_excited::BaseExcited;
 pub use coordinates::Coordinates;
 pub use mass_spring::MassSpringDamper;
-pub use mdof::MdofSystem;
-pub use quarter_car::{QuarterCar, RoadResponse};
-pub use rlc::{ParallelRlc, SeriesRlc};
+pub use mdof::{ChainLink, MdofSystem};
+pub use quarter_car::{QuarterCar, QuarterCarParameters, RoadResponse};
+pub use rlc::{ParallelRlc, ParallelRlcState, SeriesRlc, SeriesRlcState};
 pub use scalar::{DampingRegime, ScalarSystem};
 pub use second_order::SecondOrderSystem;
 

@@ -33,7 +33,14 @@ use num_complex::Complex;
 /// ```
 /// use vibration::{QuarterCar, SecondOrderSystem};
 ///
-/// let car = QuarterCar::new(300.0_f64, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+/// let car = QuarterCar::new(vibration::QuarterCarParameters {
+///     sprung_mass: 300.0_f64,
+///     unsprung_mass: 40.0,
+///     suspension_stiffness: 20_000.0,
+///     suspension_damping: 1_500.0,
+///     tyre_stiffness: 200_000.0,
+///     tyre_damping: 0.0,
+/// })?;
 /// let w = car.natural_frequencies()?; // rad/s: body bounce and wheel hop
 /// assert!((w[0].to_hz().value() - 1.23).abs() < 0.01);
 /// assert!((w[1].to_hz().value() - 11.8).abs() < 0.1);
@@ -49,107 +56,99 @@ pub struct QuarterCar<T> {
     ct: T,
 }
 
+/// The six numbers of a [`QuarterCar`], each named at the call site.
+///
+/// `tyre_damping` is usually 0 (a tyre is a stiff, lightly damped spring), so
+/// `..Default::default()` can fill it; every other field must be given.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::{QuarterCar, QuarterCarParameters};
+/// let car = QuarterCar::new(QuarterCarParameters {
+///     sprung_mass: 300.0_f64,
+///     unsprung_mass: 40.0,
+///     suspension_stiffness: 20_000.0,
+///     suspension_damping: 1_500.0,
+///     tyre_stiffness: 200_000.0,
+///     ..Default::default() // tyre_damping: 0
+/// })?;
+/// assert_eq!(car.parameters().tyre_damping, 0.0);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct QuarterCarParameters<T> {
+    /// Sprung mass `ms`: a quarter of the body (kg).
+    pub sprung_mass: T,
+    /// Unsprung mass `mu`: wheel, hub, brake (kg).
+    pub unsprung_mass: T,
+    /// Suspension spring `ks` (N/m).
+    pub suspension_stiffness: T,
+    /// Suspension damper `cs` (N·s/m).
+    pub suspension_damping: T,
+    /// Tyre stiffness `kt` (N/m).
+    pub tyre_stiffness: T,
+    /// Tyre damping `ct` (N·s/m), usually 0.
+    pub tyre_damping: T,
+}
+
 impl<T: Real> QuarterCar<T> {
-    /// A quarter car from sprung mass `ms` (kg), unsprung mass `mu` (kg), suspension
-    /// stiffness `ks` (N/m) and damping `cs` (N·s/m), and tyre stiffness `kt` (N/m); the
-    /// tyre is undamped (see [`with_tyre_damping`](Self::with_tyre_damping)).
+    /// A quarter car from its [`QuarterCarParameters`].
     ///
     /// # Errors
     ///
     /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input,
     /// [`NonPositive`](VibrationError::NonPositive) for a mass `≤ 0`,
-    /// [`Negative`](VibrationError::Negative) for a negative stiffness or damping.
+    /// [`Negative`](VibrationError::Negative) for a negative stiffness or damping; the
+    /// error names the field.
     ///
     /// # Examples
     ///
     /// ```
-    /// use vibration::{QuarterCar, VibrationError};
+    /// use vibration::{QuarterCar, QuarterCarParameters, VibrationError};
+    /// let p = QuarterCarParameters {
+    ///     sprung_mass: 300.0_f64,
+    ///     unsprung_mass: -40.0,
+    ///     suspension_stiffness: 2e4,
+    ///     suspension_damping: 1.5e3,
+    ///     tyre_stiffness: 2e5,
+    ///     tyre_damping: 0.0,
+    /// };
     /// assert!(matches!(
-    ///     QuarterCar::new(300.0_f64, -40.0, 2e4, 1.5e3, 2e5),
+    ///     QuarterCar::new(p),
     ///     Err(VibrationError::NonPositive { name: "unsprung mass", .. })
     /// ));
     /// ```
-    pub fn new(ms: T, mu: T, ks: T, cs: T, kt: T) -> Result<Self> {
+    pub fn new(p: QuarterCarParameters<T>) -> Result<Self> {
         Ok(Self {
-            ms: positive("sprung mass", ms)?,
-            mu: positive("unsprung mass", mu)?,
-            ks: non_negative("suspension stiffness", ks)?,
-            cs: non_negative("suspension damping", cs)?,
-            kt: non_negative("tyre stiffness", kt)?,
-            ct: T::zero(),
+            ms: positive("sprung mass", p.sprung_mass)?,
+            mu: positive("unsprung mass", p.unsprung_mass)?,
+            ks: non_negative("suspension stiffness", p.suspension_stiffness)?,
+            cs: non_negative("suspension damping", p.suspension_damping)?,
+            kt: non_negative("tyre stiffness", p.tyre_stiffness)?,
+            ct: non_negative("tyre damping", p.tyre_damping)?,
         })
     }
 
-    /// Returns a copy with tyre damping `ct` (N·s/m).
-    ///
-    /// # Errors
-    ///
-    /// [`Negative`](VibrationError::Negative) or [`NonFinite`](VibrationError::NonFinite).
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::{QuarterCar, SecondOrderSystem};
-    /// let car = QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?.with_tyre_damping(100.0)?;
-    /// assert_eq!(car.damping_matrix()[(1, 1)], 1_600.0);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn with_tyre_damping(self, ct: T) -> Result<Self> {
-        Ok(Self {
-            ct: non_negative("tyre damping", ct)?,
-            ..self
-        })
-    }
-
-    /// Sprung mass `ms` in kg.
-    ///
-    /// ```
-    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
-    /// assert_eq!(car.sprung_mass(), 300.0);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn sprung_mass(&self) -> T {
-        self.ms
-    }
-
-    /// Unsprung mass `mu` in kg.
-    ///
-    /// ```
-    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
-    /// assert_eq!(car.unsprung_mass(), 40.0);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn unsprung_mass(&self) -> T {
-        self.mu
-    }
-
-    /// Suspension stiffness `ks` (N/m) and damping `cs` (N·s/m).
-    ///
-    /// ```
-    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
-    /// assert_eq!(car.suspension(), (2e4, 1.5e3));
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn suspension(&self) -> (T, T) {
-        (self.ks, self.cs)
-    }
-
-    /// Tyre stiffness `kt` (N/m) and damping `ct` (N·s/m).
-    ///
-    /// ```
-    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
-    /// assert_eq!(car.tyre(), (2e5, 0.0));
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn tyre(&self) -> (T, T) {
-        (self.kt, self.ct)
+    /// The parameters the car was built from.
+    pub fn parameters(&self) -> QuarterCarParameters<T> {
+        QuarterCarParameters {
+            sprung_mass: self.ms,
+            unsprung_mass: self.mu,
+            suspension_stiffness: self.ks,
+            suspension_damping: self.cs,
+            tyre_stiffness: self.kt,
+            tyre_damping: self.ct,
+        }
     }
 
     /// The generalized force `[0, kt zr + ct zr']` (N) that a road displacement `zr` (m)
     /// rising at `zr_rate` (m/s) applies through the tyre.
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(vibration::QuarterCarParameters {
+    /// #     sprung_mass: 300.0_f64, unsprung_mass: 40.0, suspension_stiffness: 2e4,
+    /// #     suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
     /// let f = car.road_force(0.01, 0.0);
     /// assert_eq!((f[0], f[1]), (0.0, 2_000.0));
     /// # Ok::<(), vibration::VibrationError>(())
@@ -161,7 +160,9 @@ impl<T: Real> QuarterCar<T> {
     /// Suspension travel `zs − zu` (m) of a state `z = [zs, zu]`: positive in extension.
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(vibration::QuarterCarParameters {
+    /// #     sprung_mass: 300.0_f64, unsprung_mass: 40.0, suspension_stiffness: 2e4,
+    /// #     suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
     /// use nalgebra::Vector2;
     /// assert_eq!(car.suspension_travel(&Vector2::new(0.5, 0.25)), 0.25);
     /// # Ok::<(), vibration::VibrationError>(())
@@ -174,7 +175,9 @@ impl<T: Real> QuarterCar<T> {
     /// negative when the tyre is compressed.
     ///
     /// ```
-    /// # let car = vibration::QuarterCar::new(300.0_f64, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = vibration::QuarterCar::new(vibration::QuarterCarParameters {
+    /// #     sprung_mass: 300.0_f64, unsprung_mass: 40.0, suspension_stiffness: 2e4,
+    /// #     suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
     /// use nalgebra::Vector2;
     /// assert_eq!(car.tyre_deflection(&Vector2::new(0.5, 0.25), 0.375), -0.125);
     /// # Ok::<(), vibration::VibrationError>(())
@@ -192,7 +195,14 @@ impl<T: Real> QuarterCar<T> {
 ///
 /// ```
 /// use vibration::QuarterCar;
-/// let car = QuarterCar::new(300.0_f64, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+/// let car = QuarterCar::new(vibration::QuarterCarParameters {
+///     sprung_mass: 300.0_f64,
+///     unsprung_mass: 40.0,
+///     suspension_stiffness: 20_000.0,
+///     suspension_damping: 1_500.0,
+///     tyre_stiffness: 200_000.0,
+///     tyre_damping: 0.0,
+/// })?;
 /// let slow = car.road_response(0.1)?; // a long gentle hill: everything follows the road
 /// assert!((slow.body.norm() - 1.0).abs() < 1e-3);
 /// assert!(slow.tyre_deflection.norm() < 1e-3);
@@ -235,15 +245,22 @@ impl<T: Real> QuarterCar<T> {
     ///
     /// ```
     /// use vibration::QuarterCar;
-    /// let car = QuarterCar::new(300.0_f64, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+    /// let car = QuarterCar::new(vibration::QuarterCarParameters {
+    ///     sprung_mass: 300.0_f64,
+    ///     unsprung_mass: 40.0,
+    ///     suspension_stiffness: 20_000.0,
+    ///     suspension_damping: 1_500.0,
+    ///     tyre_stiffness: 200_000.0,
+    ///     tyre_damping: 0.0,
+    /// })?;
     /// let r = car.road_response(7.8)?; // near body bounce
     /// assert!(r.body.norm() > 2.0); // the body moves more than the road
     /// let diff = r.body - r.wheel - r.suspension_travel;
     /// assert!(diff.norm() < 1e-14);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn road_response(&self, omega: T) -> Result<RoadResponse<T>> {
-        let w = non_negative("omega", omega)?;
+    pub fn road_response(&self, omega: impl Into<RadPerSec<T>>) -> Result<RoadResponse<T>> {
+        let w = non_negative("omega", omega.into().value())?;
         let w2 = w * w;
         let s = Complex::new(self.ks, self.cs * w);
         let t = Complex::new(self.kt, self.ct * w);
@@ -309,7 +326,15 @@ impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
     /// ```
     /// use vibration::{QuarterCar, SecondOrderSystem};
     /// // Without a tyre spring the wheel and body move together: one zero frequency.
-    /// let w = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 0.0)?.natural_frequencies()?;
+    /// let w = QuarterCar::new(vibration::QuarterCarParameters {
+    ///     sprung_mass: 300.0,
+    ///     unsprung_mass: 40.0,
+    ///     suspension_stiffness: 2e4,
+    ///     suspension_damping: 1.5e3,
+    ///     tyre_stiffness: 0.0,
+    ///     tyre_damping: 0.0,
+    /// })?
+    /// .natural_frequencies()?;
     /// assert_eq!(w[0].value(), 0.0);
     /// assert!((w[1].value() - (2e4 * (1.0 / 300.0 + 1.0 / 40.0_f64)).sqrt()).abs() < 1e-12);
     /// # Ok::<(), vibration::VibrationError>(())
@@ -338,7 +363,15 @@ mod tests {
 
     #[test]
     fn quarter_car_closed_form_matches_generic_eigen() {
-        let car = QuarterCar::<f64>::new(320.0, 45.0, 22_000.0, 1_800.0, 190_000.0).unwrap();
+        let car = QuarterCar::<f64>::new(QuarterCarParameters {
+            sprung_mass: 320.0,
+            unsprung_mass: 45.0,
+            suspension_stiffness: 22_000.0,
+            suspension_damping: 1_800.0,
+            tyre_stiffness: 190_000.0,
+            tyre_damping: 0.0,
+        })
+        .unwrap();
         let closed = car.natural_frequencies().unwrap();
         let generic = crate::MdofSystem::new(
             car.mass_matrix(),
@@ -355,10 +388,15 @@ mod tests {
 
     #[test]
     fn quarter_car_acceleration_matches_matrices() {
-        let car = QuarterCar::<f64>::new(300.0, 40.0, 2e4, 1.5e3, 2e5)
-            .unwrap()
-            .with_tyre_damping(50.0)
-            .unwrap();
+        let car = QuarterCar::<f64>::new(QuarterCarParameters {
+            sprung_mass: 300.0,
+            unsprung_mass: 40.0,
+            suspension_stiffness: 2e4,
+            suspension_damping: 1.5e3,
+            tyre_stiffness: 2e5,
+            tyre_damping: 50.0,
+        })
+        .unwrap();
         let x = Vector2::new(0.01, -0.02);
         let v = Vector2::new(0.3, 0.1);
         let f = car.road_force(0.005, 0.2);

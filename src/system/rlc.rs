@@ -1,7 +1,7 @@
 use super::{ScalarSystem, scalar_second_order_system};
-use crate::Real;
-use crate::error::{Result, positive, representable};
+use crate::error::{Result, non_negative, positive, representable};
 use crate::units::RadPerSec;
+use crate::{Motion, Real};
 use num_complex::Complex;
 
 /// A series RLC circuit driven by a voltage source: `L q'' + R q' + q/C = V(t)`.
@@ -28,7 +28,7 @@ use num_complex::Complex;
 /// ```
 /// use vibration::SeriesRlc;
 ///
-/// let rlc = SeriesRlc::new(10e-3_f64, 5.0, 1e-6)?; // 10 mH, 5 Ω, 1 µF
+/// let rlc = SeriesRlc::new(5.0_f64, 10e-3, 1e-6)?; // R = 5 Ω, L = 10 mH, C = 1 µF
 /// assert!((rlc.resonant_frequency().value() - 10_000.0).abs() < 1e-9); // rad/s
 /// assert!((rlc.quality_factor() - 20.0).abs() < 1e-12);
 /// assert_eq!(rlc.bandwidth().value(), 500.0); // rad/s
@@ -43,8 +43,8 @@ pub struct SeriesRlc<T> {
 }
 
 impl<T: Real> SeriesRlc<T> {
-    /// A circuit from inductance `l` (H), resistance `r` (Ω) and capacitance `c` (F), in
-    /// the order of the analogous `(m, c, k)`.
+    /// A circuit from resistance `r` (Ω), inductance `l` (H) and capacitance `c` (F), in
+    /// the order of the name R, L, C (the same order as [`ParallelRlc::new`]).
     ///
     /// # Errors
     ///
@@ -57,48 +57,124 @@ impl<T: Real> SeriesRlc<T> {
     ///
     /// ```
     /// use vibration::{SeriesRlc, VibrationError};
-    /// assert!(SeriesRlc::new(1e-3, 0.0, 1e-9).is_ok()); // an ideal LC tank
+    /// assert!(SeriesRlc::new(0.0, 1e-3, 1e-9).is_ok()); // R = 0: an ideal LC circuit
     /// assert_eq!(
-    ///     SeriesRlc::new(1e-3, 1.0, 0.0),
+    ///     SeriesRlc::new(1.0, 1e-3, 0.0),
     ///     Err(VibrationError::NonPositive { name: "capacitance", value: 0.0 })
     /// );
     /// ```
-    pub fn new(l: T, r: T, c: T) -> Result<Self> {
+    pub fn new(r: T, l: T, c: T) -> Result<Self> {
+        let r = non_negative("resistance", r)?;
         let l = positive("inductance", l)?;
-        let r = crate::error::non_negative("resistance", r)?;
         let c = positive("capacitance", c)?;
         let elastance = representable("elastance 1/C", T::one() / c)?;
         Ok(Self { l, r, c, elastance })
     }
 
-    /// Inductance `L` in H.
+    /// A lossless (R = 0) LC circuit from inductance `l` (H) and capacitance `c` (F).
+    ///
+    /// # Errors
+    ///
+    /// As [`new`](Self::new).
+    ///
+    /// # Examples
     ///
     /// ```
-    /// assert_eq!(vibration::SeriesRlc::new(2e-3, 1.0, 1e-6)?.inductance(), 2e-3);
+    /// use vibration::SeriesRlc;
+    /// let lc = SeriesRlc::lossless(1.0_f64, 0.25)?;
+    /// assert_eq!(lc.resonant_frequency().value(), 2.0);
+    /// assert!(lc.quality_factor().is_infinite());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
+    pub fn lossless(l: T, c: T) -> Result<Self> {
+        Self::new(T::zero(), l, c)
+    }
+
+    /// A circuit tuned to resonate at `omega_r` from resistance `r` (Ω) and inductance
+    /// `l` (H): `C = 1/(L ω_r²)`. `omega_r` is a plain number in **rad/s**, a
+    /// [`RadPerSec`], or a [`Hertz`](crate::units::Hertz) (e.g. `Hertz::from_mhz(1.0)`),
+    /// converted by `ω = 2π f`.
+    ///
+    /// # Errors
+    ///
+    /// As [`new`](Self::new); [`NonPositive`](crate::VibrationError::NonPositive) for
+    /// `ω_r ≤ 0`; [`Overflow`](crate::VibrationError::Overflow) if `C` is not
+    /// representable.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{units::Hertz, SeriesRlc};
+    /// // A radio front end: 240 µH tuned to 1 MHz needs C ≈ 105.5 pF.
+    /// let tuner = SeriesRlc::tuned(10.0_f64, 240e-6, Hertz::from_mhz(1.0))?;
+    /// assert!((tuner.capacitance() - 105.543e-12).abs() < 1e-15);
+    /// assert!((tuner.resonant_frequency().to_hz().to_mhz() - 1.0).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn tuned(r: T, l: T, omega_r: impl Into<RadPerSec<T>>) -> Result<Self> {
+        let l = positive("inductance", l)?;
+        let w = positive("resonant frequency", omega_r.into().value())?;
+        // 1/(L ω²) as (1/(ω√L))², so neither L ω² nor its reciprocal leaves the range
+        // while C itself is representable.
+        let c = representable("capacitance", (T::one() / (w * l.sqrt())).powi(2))?;
+        Self::new(r, l, c)
+    }
+
+    /// Inductance `L` in H.
     pub fn inductance(&self) -> T {
         self.l
     }
 
     /// Resistance `R` in Ω.
-    ///
-    /// ```
-    /// assert_eq!(vibration::SeriesRlc::new(2e-3, 1.5, 1e-6)?.resistance(), 1.5);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
     pub fn resistance(&self) -> T {
         self.r
     }
 
     /// Capacitance `C` in F.
-    ///
-    /// ```
-    /// assert_eq!(vibration::SeriesRlc::new(2e-3, 1.5, 1e-6)?.capacitance(), 1e-6);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
     pub fn capacitance(&self) -> T {
         self.c
+    }
+
+    /// The capacitor voltage `v_C = q / C` (V) of a charge `q` (C).
+    ///
+    /// ```
+    /// let rlc = vibration::SeriesRlc::new(1.0_f64, 1e-3, 1e-6)?;
+    /// assert_eq!(rlc.capacitor_voltage(2e-6), 2.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn capacitor_voltage(&self, q: T) -> T {
+        q * self.elastance
+    }
+
+    /// The circuit quantities of a response at one instant: the [`Motion`] of the charge
+    /// coordinate (`x = q` in C, `v = i` in A, `a = di/dt` in A/s, as returned by every
+    /// closed form) read in circuit terms.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{forcing::Step, ScalarSystem, SeriesRlc};
+    /// // A 12 V step into 10 Ω, 1 mH, 10 µF.
+    /// let rlc = SeriesRlc::new(10.0_f64, 1e-3, 10e-6)?;
+    /// let r = rlc.step_response(Step::constant(12.0)?)?;
+    /// let now = rlc.circuit_state(&r.at(1e-4)?);
+    /// // Kirchhoff's voltage law: the three drops add up to the source.
+    /// let sum = now.inductor_voltage + now.resistor_voltage + now.capacitor_voltage;
+    /// assert!((sum - 12.0).abs() < 1e-12);
+    /// // Long after the step the capacitor holds the source voltage and no current flows.
+    /// let late = rlc.circuit_state(&r.at(0.1)?);
+    /// assert!((late.capacitor_voltage - 12.0).abs() < 1e-12);
+    /// assert!(late.current.abs() < 1e-12);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn circuit_state(&self, motion: &Motion<T>) -> SeriesRlcState<T> {
+        SeriesRlcState {
+            charge: motion.x,
+            current: motion.v,
+            capacitor_voltage: self.capacitor_voltage(motion.x),
+            resistor_voltage: self.r * motion.v,
+            inductor_voltage: self.l * motion.a,
+        }
     }
 
     /// Resonant angular frequency `ω_r = 1/√(LC)` in rad/s, where the impedance is purely
@@ -113,21 +189,25 @@ impl<T: Real> SeriesRlc<T> {
         RadPerSec(inverse_sqrt_product(self.l, self.c))
     }
 
-    /// Quality factor `Q = (1/R)·√(L/C) = ω_r L / R` (`+∞` for `R = 0`).
+    /// Quality factor `Q = (1/R)·√(L/C) = ω_r L / R` (`+∞` for `R = 0`): the same value,
+    /// to the bit, as [`ScalarSystem::quality_factor`] (`√(km)/c` with `m = L`, `c = R`,
+    /// `k = 1/C`), which it calls.
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.0_f64, 0.5, 0.25)?;
+    /// use vibration::{ScalarSystem, SeriesRlc};
+    /// let rlc = SeriesRlc::new(0.5_f64, 1.0, 0.25)?;
     /// assert_eq!(rlc.quality_factor(), 4.0);
+    /// assert_eq!(rlc.quality_factor(), ScalarSystem::quality_factor(&rlc));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn quality_factor(&self) -> T {
-        (self.l / self.c).sqrt() / self.r
+        ScalarSystem::quality_factor(self)
     }
 
     /// Half-power bandwidth `Δω = ω_hi − ω_lo = R/L` in rad/s.
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(2.0_f64, 0.5, 0.25)?;
+    /// let rlc = vibration::SeriesRlc::new(0.5_f64, 2.0, 0.25)?;
     /// assert_eq!(rlc.bandwidth().value(), 0.25);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -141,7 +221,7 @@ impl<T: Real> SeriesRlc<T> {
     /// `ω_hi − ω_lo = R/L`.
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.0_f64, 1.5, 0.5)?; // R/2L = 0.75, ω_r² = 2
+    /// let rlc = vibration::SeriesRlc::new(1.5_f64, 1.0, 0.5)?; // R/2L = 0.75, ω_r² = 2
     /// let (lo, hi) = rlc.half_power_frequencies();
     /// assert_eq!(hi.value(), 0.75 + 2.5625_f64.sqrt());
     /// assert!((hi.value() - lo.value() - 1.5).abs() < 1e-15);
@@ -170,7 +250,8 @@ impl<T: Real> SeriesRlc<T> {
     }
 
     /// Complex impedance `Z(ω) = R + i(ωL − 1/(ωC))` in Ω at angular frequency `omega`
-    /// (**rad/s**).
+    /// (a plain number in **rad/s**, a [`RadPerSec`], or a
+    /// [`Hertz`](crate::units::Hertz) converted by `ω = 2π f`).
     ///
     /// # Errors
     ///
@@ -180,16 +261,50 @@ impl<T: Real> SeriesRlc<T> {
     /// # Examples
     ///
     /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.0_f64, 3.0, 0.25)?;
+    /// let rlc = vibration::SeriesRlc::new(3.0_f64, 1.0, 0.25)?;
     /// let z = rlc.impedance(2.0)?; // at resonance
     /// assert_eq!((z.re, z.im), (3.0, 0.0));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn impedance(&self, omega: T) -> Result<Complex<T>> {
-        let w = positive("omega", omega)?;
+    pub fn impedance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        let w = positive("omega", omega.into().value())?;
         let x = w * self.l - T::one() / (w * self.c);
         Ok(Complex::new(self.r, representable("reactance", x)?))
     }
+}
+
+/// The quantities of a [`SeriesRlc`] at one instant, from
+/// [`SeriesRlc::circuit_state`]. By Kirchhoff's voltage law
+/// `inductor_voltage + resistor_voltage + capacitor_voltage` is the source voltage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeriesRlcState<T> {
+    /// Capacitor charge `q` (C).
+    pub charge: T,
+    /// Loop current `i = q'` (A).
+    pub current: T,
+    /// Capacitor voltage `v_C = q/C` (V).
+    pub capacitor_voltage: T,
+    /// Resistor voltage `v_R = R i` (V).
+    pub resistor_voltage: T,
+    /// Inductor voltage `v_L = L di/dt` (V).
+    pub inductor_voltage: T,
+}
+
+/// The quantities of a [`ParallelRlc`] at one instant, from
+/// [`ParallelRlc::circuit_state`]. By Kirchhoff's current law
+/// `capacitor_current + resistor_current + inductor_current` is the source current.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParallelRlcState<T> {
+    /// Inductor flux linkage `φ` (Wb).
+    pub flux: T,
+    /// Node voltage `v = φ'` (V), common to the three branches.
+    pub voltage: T,
+    /// Capacitor current `i_C = C dv/dt` (A).
+    pub capacitor_current: T,
+    /// Resistor current `i_R = v/R` (A).
+    pub resistor_current: T,
+    /// Inductor current `i_L = φ/L` (A).
+    pub inductor_current: T,
 }
 
 /// `1/√(l c)`, correctly rounded in the common case and free of overflow and underflow
@@ -240,7 +355,7 @@ scalar_second_order_system!(SeriesRlc);
 /// ```
 /// use vibration::{ParallelRlc, ScalarSystem};
 ///
-/// let tank = ParallelRlc::new(1_000.0_f64, 1e-3, 1e-6)?; // 1 kΩ, 1 mH, 1 µF
+/// let tank = ParallelRlc::new(1_000.0_f64, 1e-3, 1e-6)?; // R = 1 kΩ, L = 1 mH, C = 1 µF
 /// assert!((tank.resonant_frequency().value() - 31_622.776_601_683_792).abs() < 1e-9);
 /// assert!((tank.quality_factor() - 31.622_776_601_683_79).abs() < 1e-12);
 /// assert!((tank.natural_frequency().value() - tank.resonant_frequency().value()).abs() < 1e-9);
@@ -256,7 +371,9 @@ pub struct ParallelRlc<T> {
 }
 
 impl<T: Real> ParallelRlc<T> {
-    /// A circuit from resistance `r` (Ω), inductance `l` (H) and capacitance `c` (F).
+    /// A circuit from resistance `r` (Ω), inductance `l` (H) and capacitance `c` (F), in
+    /// the order of the name R, L, C (the same order as [`SeriesRlc::new`]). For the
+    /// ideal tank without a resistor (R → ∞) use [`lossless`](Self::lossless).
     ///
     /// # Errors
     ///
@@ -289,34 +406,74 @@ impl<T: Real> ParallelRlc<T> {
         })
     }
 
-    /// Resistance `R` in Ω.
+    /// The ideal LC tank: inductance `l` (H) and capacitance `c` (F) in parallel with no
+    /// resistor (R → ∞, conductance 0), so it rings forever at `1/√(LC)`.
+    /// [`resistance`](Self::resistance) is `+∞`.
+    ///
+    /// # Errors
+    ///
+    /// As [`new`](Self::new) for `l` and `c`.
+    ///
+    /// # Examples
     ///
     /// ```
-    /// assert_eq!(vibration::ParallelRlc::new(50.0_f64, 1e-3, 1e-6)?.resistance(), 50.0);
+    /// use vibration::{DampingRegime, ParallelRlc, ScalarSystem};
+    /// let tank = ParallelRlc::lossless(0.25_f64, 1.0)?;
+    /// assert_eq!(tank.regime(), DampingRegime::Undamped);
+    /// assert_eq!(tank.resonant_frequency().value(), 2.0);
+    /// assert!(tank.resistance().is_infinite() && tank.quality_factor().is_infinite());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
+    pub fn lossless(l: T, c: T) -> Result<Self> {
+        let mut tank = Self::new(T::one(), l, c)?;
+        tank.r = T::one() / T::zero();
+        tank.conductance = T::zero();
+        Ok(tank)
+    }
+
+    /// Resistance `R` in Ω (`+∞` for a [`lossless`](Self::lossless) tank).
     pub fn resistance(&self) -> T {
         self.r
     }
 
     /// Inductance `L` in H.
-    ///
-    /// ```
-    /// assert_eq!(vibration::ParallelRlc::new(50.0_f64, 1e-3, 1e-6)?.inductance(), 1e-3);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
     pub fn inductance(&self) -> T {
         self.l
     }
 
     /// Capacitance `C` in F.
-    ///
-    /// ```
-    /// assert_eq!(vibration::ParallelRlc::new(50.0_f64, 1e-3, 1e-6)?.capacitance(), 1e-6);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
     pub fn capacitance(&self) -> T {
         self.c
+    }
+
+    /// The circuit quantities of a response at one instant: the [`Motion`] of the flux
+    /// coordinate (`x = φ` in Wb, `v = φ' = v` in V, `a = dv/dt` in V/s) read in circuit
+    /// terms.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{forcing::Step, ParallelRlc, ScalarSystem};
+    /// // A 1 mA current step into 1 kΩ ∥ 10 mH ∥ 1 µF.
+    /// let tank = ParallelRlc::new(1e3_f64, 10e-3, 1e-6)?;
+    /// let r = tank.step_response(Step::constant(1e-3)?)?;
+    /// let now = tank.circuit_state(&r.at(2e-4)?);
+    /// // Kirchhoff's current law: the branch currents add up to the source.
+    /// let sum = now.capacitor_current + now.resistor_current + now.inductor_current;
+    /// assert!((sum - 1e-3).abs() < 1e-15);
+    /// // In the end the inductor carries all of it and the voltage is gone.
+    /// let late = tank.circuit_state(&r.at(1.0)?);
+    /// assert!((late.inductor_current - 1e-3).abs() < 1e-15 && late.voltage.abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn circuit_state(&self, motion: &Motion<T>) -> ParallelRlcState<T> {
+        ParallelRlcState {
+            flux: motion.x,
+            voltage: motion.v,
+            capacitor_current: self.c * motion.a,
+            resistor_current: self.conductance * motion.v,
+            inductor_current: self.inv_l * motion.x,
+        }
     }
 
     /// Resonant angular frequency `ω_r = 1/√(LC)` in rad/s.
@@ -330,7 +487,8 @@ impl<T: Real> ParallelRlc<T> {
         RadPerSec(inverse_sqrt_product(self.l, self.c))
     }
 
-    /// Quality factor `Q = R √(C/L)`.
+    /// Quality factor `Q = R √(C/L)` (`+∞` for a lossless tank): the same value, to the
+    /// bit, as [`ScalarSystem::quality_factor`], which it calls.
     ///
     /// ```
     /// let p = vibration::ParallelRlc::new(3.0_f64, 0.25, 1.0)?;
@@ -338,7 +496,7 @@ impl<T: Real> ParallelRlc<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn quality_factor(&self) -> T {
-        self.r * (self.c / self.l).sqrt()
+        ScalarSystem::quality_factor(self)
     }
 
     /// Half-power bandwidth `Δω = 1/(RC)` in rad/s.
@@ -349,11 +507,12 @@ impl<T: Real> ParallelRlc<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn bandwidth(&self) -> RadPerSec<T> {
-        RadPerSec(T::one() / (self.r * self.c))
+        RadPerSec(self.conductance / self.c)
     }
 
-    /// Complex admittance `Y(ω) = 1/R + i(ωC − 1/(ωL))` in S at `omega` (**rad/s**);
-    /// the node voltage phasor is `I/Y`.
+    /// Complex admittance `Y(ω) = 1/R + i(ωC − 1/(ωL))` in S at `omega` (a plain number in
+    /// **rad/s**, a [`RadPerSec`] or a [`Hertz`](crate::units::Hertz)); the node voltage
+    /// phasor is `I/Y`.
     ///
     /// # Errors
     ///
@@ -368,8 +527,8 @@ impl<T: Real> ParallelRlc<T> {
     /// assert_eq!((y.re, y.im), (0.25, 0.0));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn admittance(&self, omega: T) -> Result<Complex<T>> {
-        let w = positive("omega", omega)?;
+    pub fn admittance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        let w = positive("omega", omega.into().value())?;
         let b = w * self.c - T::one() / (w * self.l);
         Ok(Complex::new(
             self.conductance,

@@ -66,7 +66,7 @@ pub enum DampingRegime {
 /// use vibration::{analytic::FreeResponse, MassSpringDamper, ScalarSystem, SeriesRlc};
 /// let models: Vec<Box<dyn ScalarSystem<f64>>> = vec![
 ///     Box::new(MassSpringDamper::new(1.0, 0.1, 1.0)?),
-///     Box::new(SeriesRlc::new(1.0, 0.1, 1.0)?), // the same oscillator, as a circuit
+///     Box::new(SeriesRlc::new(0.1, 1.0, 1.0)?), // the same oscillator, as a circuit
 /// ];
 /// let x: Vec<f64> = models
 ///     .iter()
@@ -80,7 +80,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{ScalarSystem, SeriesRlc};
-    /// assert_eq!(SeriesRlc::new(2e-3, 1.0, 1e-6)?.mass(), 2e-3); // L
+    /// assert_eq!(SeriesRlc::new(1.0, 2e-3, 1e-6)?.mass(), 2e-3); // L
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn mass(&self) -> T;
@@ -96,7 +96,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     ///
     /// ```
     /// use vibration::{ScalarSystem, SeriesRlc};
-    /// assert_eq!(SeriesRlc::new(1e-3, 1.0, 0.25)?.stiffness(), 4.0); // 1/C
+    /// assert_eq!(SeriesRlc::new(1.0, 1e-3, 0.25)?.stiffness(), 4.0); // 1/C
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn stiffness(&self) -> T;

@@ -26,7 +26,14 @@ use nalgebra::DMatrix;
 /// }
 /// let oscillator = MassSpringDamper::new(1.0_f64, 0.2, 4.0)?;
 /// assert_eq!(lowest_frequency(&oscillator), 2.0);
-/// let car = QuarterCar::new(300.0_f64, 40.0, 20_000.0, 1_500.0, 200_000.0)?;
+/// let car = QuarterCar::new(vibration::QuarterCarParameters {
+///     sprung_mass: 300.0,
+///     unsprung_mass: 40.0,
+///     suspension_stiffness: 20_000.0,
+///     suspension_damping: 1_500.0,
+///     tyre_stiffness: 200_000.0,
+///     tyre_damping: 0.0,
+/// })?;
 /// assert!((lowest_frequency(&car) - 7.78).abs() < 0.01);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -38,7 +45,8 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{QuarterCar, SecondOrderSystem};
-    /// assert_eq!(QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.dof(), 2);
+    /// # let car = QuarterCar::new(vibration::QuarterCarParameters { sprung_mass: 300.0, unsprung_mass: 40.0, suspension_stiffness: 2e4, suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
+    /// assert_eq!(car.dof(), 2);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn dof(&self) -> usize;
@@ -47,7 +55,7 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{QuarterCar, SecondOrderSystem};
-    /// let car = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?;
+    /// # let car = QuarterCar::new(vibration::QuarterCarParameters { sprung_mass: 300.0, unsprung_mass: 40.0, suspension_stiffness: 2e4, suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
     /// assert_eq!(car.zero_coords(), nalgebra::Vector2::new(0.0, 0.0));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -57,7 +65,8 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{QuarterCar, SecondOrderSystem};
-    /// let m = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.mass_matrix();
+    /// # let car = QuarterCar::new(vibration::QuarterCarParameters { sprung_mass: 300.0, unsprung_mass: 40.0, suspension_stiffness: 2e4, suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
+    /// let m = car.mass_matrix();
     /// assert_eq!((m[(0, 0)], m[(1, 1)], m[(0, 1)]), (300.0, 40.0, 0.0));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -67,7 +76,8 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{QuarterCar, SecondOrderSystem};
-    /// let c = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.damping_matrix();
+    /// # let car = QuarterCar::new(vibration::QuarterCarParameters { sprung_mass: 300.0, unsprung_mass: 40.0, suspension_stiffness: 2e4, suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
+    /// let c = car.damping_matrix();
     /// assert_eq!((c[(0, 0)], c[(0, 1)]), (1.5e3, -1.5e3));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -77,7 +87,8 @@ pub trait SecondOrderSystem<T: Real> {
     ///
     /// ```
     /// use vibration::{QuarterCar, SecondOrderSystem};
-    /// let k = QuarterCar::new(300.0, 40.0, 2e4, 1.5e3, 2e5)?.stiffness_matrix();
+    /// # let car = QuarterCar::new(vibration::QuarterCarParameters { sprung_mass: 300.0, unsprung_mass: 40.0, suspension_stiffness: 2e4, suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
+    /// let k = car.stiffness_matrix();
     /// assert_eq!((k[(0, 0)], k[(1, 1)]), (2e4, 2.2e5));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
