@@ -12,13 +12,12 @@
 //!
 //! Run with `cargo run --example swing`.
 
-use vibration::forcing::Harmonic;
-use vibration::{MassSpringDamper, Result, ScalarSystem};
+use vibration::prelude::*;
 
 fn main() -> Result<()> {
-    let g: f64 = 9.81; // m/s²
+    let g = 9.81; // m/s²
     let length = 2.5; // m, rope length
-    let m: f64 = 25.0; // kg, child and seat
+    let m = 25.0; // kg, child and seat
     let k = m * g / length; // N/m, the pendulum's equivalent stiffness
     let zeta = 0.02; // light air and pivot damping
     let swing = MassSpringDamper::from_natural_frequency(m, (k / m).sqrt(), zeta)?;

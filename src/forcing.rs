@@ -3,8 +3,10 @@
 //!
 //! A [`Forcing`] is a scalar function of time in the units of the system's force (N for a
 //! mass-spring-damper, V for a series RLC, …), evaluated without allocating. The closed
-//! forms in [`analytic`](crate::analytic) take the specific types ([`Harmonic`], [`Step`]);
-//! time integrators take any `Forcing`.
+//! forms in [`analytic`](crate::analytic) take the specific types they have formulas for
+//! ([`Harmonic`], [`Step`]); any `Forcing` can be evaluated at any `t` and fed to
+//! [`SecondOrderSystem::acceleration`](crate::SecondOrderSystem::acceleration) in your own
+//! time-stepping loop.
 
 use crate::Real;
 use crate::error::{Result, VibrationError, finite, non_negative};

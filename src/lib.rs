@@ -7,14 +7,14 @@
 //! resonance and over many periods.
 //!
 //! ```
-//! use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+//! use vibration::prelude::*;
 //!
 //! // A 2 kg mass on a 50 N/m spring with a light damper (ζ = 0.04).
-//! let s = MassSpringDamper::new(2.0_f64, 0.8, 50.0)?;
+//! let s = MassSpringDamper::new(2.0, 0.8, 50.0)?;
 //! assert_eq!(s.natural_frequency().value(), 5.0); // rad/s
 //!
 //! // Driven at resonance from rest: the response builds up to F₀/(c ω₀) = 2.5 m.
-//! let r = s.harmonic_response(Harmonic::cosine(10.0, 5.0)?, 0.0, 0.0)?;
+//! let r = s.harmonic_response(Harmonic::cosine(10.0, s.natural_frequency())?, 0.0, 0.0)?;
 //! assert!((r.steady_amplitude()? - 2.5).abs() < 1e-15);
 //! let late = r.at(200.0)?; // after ~40 time constants the transient is gone
 //! assert!((late.x - r.steady_state(200.0)?.x).abs() < 1e-12);
@@ -24,23 +24,31 @@
 //! ## The pieces
 //!
 //! - [`SecondOrderSystem`]: the one description of a model (`M`, `C`, `K`, an
-//!   allocation-free acceleration, energy, state-space matrix, natural frequencies) that
-//!   every analysis takes. [`ScalarSystem`] adds plain-number access for one degree of
-//!   freedom: natural frequency (rad/s and Hz), damping ratio, damped frequency, regime,
-//!   Q, logarithmic decrement, critical damping.
-//! - Models ([`system`]): [`MassSpringDamper`], [`SeriesRlc`], [`ParallelRlc`],
-//!   [`BaseExcited`], the 2-DOF [`QuarterCar`] and the general [`MdofSystem`].
+//!   allocation-free acceleration, energy, state-space matrix, natural frequencies).
+//!   [`ScalarSystem`] adds plain-number access for one degree of freedom: natural
+//!   frequency (rad/s and Hz), damping ratio, damped frequency, regime, Q, logarithmic
+//!   decrement, critical damping; [`impl_second_order_system!`] turns your own `m`, `c`, `k`
+//!   into a full model.
+//! - Models ([`system`]): [`MassSpringDamper`], [`SeriesRlc`] and [`ParallelRlc`] (with
+//!   their circuit quantities), [`BaseExcited`], the 2-DOF [`QuarterCar`] and the general
+//!   [`MdofSystem`] (or a chain of [`ChainLink`]s).
 //! - Inputs ([`forcing`]): harmonic, step, rectangular pulse, rotating unbalance, sums,
 //!   closures and sampled tables (accelerograms).
 //! - Closed forms ([`analytic`]): free, harmonic (total, transient, steady state), step
 //!   and impulse responses of any [`ScalarSystem`].
-//! - Units ([`units`]): [`RadPerSec`](units::RadPerSec) and [`Hertz`](units::Hertz) never
-//!   mix silently.
+//! - Units ([`units`]): [`RadPerSec`](units::RadPerSec), [`Hertz`](units::Hertz) and
+//!   [`Rpm`](units::Rpm) never mix silently; every function that takes a frequency
+//!   accepts any of them (a plain number is rad/s).
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].
 //!
-//! ## Scalars
+//! Not yet in the crate: a frequency-response module (Bode data, peak search, MDOF
+//! FRFs), time integrators, modal analysis. They are being built on this trait.
 //!
-//! Everything is generic over [`Real`], implemented for `f32` and `f64`.
+//! ## Scalars: `f64` by `prelude`, or generic
+//!
+//! Everything is generic over [`Real`], implemented for `f32` and `f64`. The
+//! [`prelude`] fixes the scalar to `f64`, so float literals need no annotation; the
+//! generic types take either:
 //!
 //! ```
 //! use vibration::{MassSpringDamper, ScalarSystem};
@@ -48,6 +56,29 @@
 //! assert!((s.damping() - 2.0).abs() < 1e-6);
 //! # Ok::<(), vibration::VibrationError>(())
 //! ```
+//!
+//! ## nalgebra and num-complex
+//!
+//! Matrices ([`MdofSystem`]) are [`nalgebra`] types and complex values
+//! ([`SeriesRlc::impedance`]) are [`num_complex`] types. Both crates are re-exported, so
+//! you need no dependency of your own:
+//!
+//! ```
+//! use vibration::nalgebra::{dmatrix, DMatrix};
+//! use vibration::{MdofSystem, SecondOrderSystem};
+//!
+//! let m = DMatrix::<f64>::identity(2, 2);
+//! let k = dmatrix![2.0, -1.0; -1.0, 2.0];
+//! let sys = MdofSystem::new(m, DMatrix::zeros(2, 2), k)?;
+//! assert!((sys.natural_frequencies()?[1].value() - 3f64.sqrt()).abs() < 1e-14);
+//! # Ok::<(), vibration::VibrationError>(())
+//! ```
+//!
+//! If your crate depends on nalgebra itself, it must be the same version as this crate's
+//! (0.35); with another (say 0.34), `MdofSystem::new(m, c, k)` fails to compile with
+//! "expected `Matrix<…>`, found a different `Matrix<…>`" / "multiple different versions
+//! of crate `nalgebra`". Fix it by using `vibration::nalgebra`, or by matching the
+//! version in your `Cargo.toml`.
 
 #![deny(missing_docs)]
 #![forbid(unsafe_code)]
@@ -58,11 +89,20 @@ mod error;
 pub mod forcing;
 mod motion;
 mod numerics;
+pub mod prelude;
 mod real;
 pub mod system;
 pub mod units;
 
 pub use error::{Result, VibrationError};
+
+/// The linear-algebra crate of the public API (`MdofSystem` takes and returns its
+/// matrices), re-exported so that your matrices are the same type as the crate's: use
+/// `vibration::nalgebra` instead of a direct dependency, or depend on the same version.
+pub use nalgebra;
+/// The complex-number crate of the public API (impedances, frequency responses),
+/// re-exported for the same reason as [`nalgebra`].
+pub use num_complex;
 
 /// The README's examples are doc tests too.
 #[cfg(doctest)]

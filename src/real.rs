@@ -21,6 +21,11 @@ use core::fmt::{Debug, Display, LowerExp};
 /// assert_eq!(half(3.0_f32), 1.5);
 /// assert_eq!(2.5_f32.to_f64(), 2.5);
 /// ```
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` is not a floating-point scalar: the crate computes in `f32` or `f64`",
+    label = "expected `f64` or `f32` here",
+    note = "write float literals (`20.0`, not `20`), or fix the type with `vibration::prelude` (f64 aliases) or a suffix (`20.0_f64`)"
+)]
 pub trait Real:
     nalgebra::RealField + Copy + Debug + Display + LowerExp + Send + Sync + 'static
 {

@@ -1,4 +1,4 @@
-use super::{MassSpringDamper, ScalarSystem, scalar_second_order_system};
+use super::{MassSpringDamper, ScalarSystem};
 use crate::Real;
 use crate::error::{Result, non_negative};
 use crate::units::RadPerSec;
@@ -114,4 +114,4 @@ impl<T: Real> ScalarSystem<T> for BaseExcited<T> {
     }
 }
 
-scalar_second_order_system!(BaseExcited);
+crate::impl_second_order_system!(BaseExcited<T>);

@@ -1,4 +1,4 @@
-use super::{ScalarSystem, scalar_second_order_system};
+use super::ScalarSystem;
 use crate::Real;
 use crate::error::{Result, non_negative, positive};
 use crate::units::RadPerSec;
@@ -168,7 +168,7 @@ impl<T: Real> ScalarSystem<T> for MassSpringDamper<T> {
     }
 }
 
-scalar_second_order_system!(MassSpringDamper);
+crate::impl_second_order_system!(MassSpringDamper<T>);
 
 #[cfg(test)]
 mod tests {

@@ -28,6 +28,7 @@ mod mdof;
 mod quarter_car;
 mod rlc;
 mod scalar;
+mod scalar_macro;
 mod second_order;
 
 pub use base_excited::BaseExcited;
@@ -38,5 +39,3 @@ pub use quarter_car::{QuarterCar, QuarterCarParameters, RoadResponse};
 pub use rlc::{ParallelRlc, ParallelRlcState, SeriesRlc, SeriesRlcState};
 pub use scalar::{DampingRegime, ScalarSystem};
 pub use second_order::SecondOrderSystem;
-
-pub(crate) use scalar::scalar_second_order_system;

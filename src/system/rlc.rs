@@ -1,4 +1,4 @@
-use super::{ScalarSystem, scalar_second_order_system};
+use super::ScalarSystem;
 use crate::error::{Result, non_negative, positive, representable};
 use crate::units::RadPerSec;
 use crate::{Motion, Real};
@@ -333,7 +333,7 @@ impl<T: Real> ScalarSystem<T> for SeriesRlc<T> {
     }
 }
 
-scalar_second_order_system!(SeriesRlc);
+crate::impl_second_order_system!(SeriesRlc<T>);
 
 /// A parallel RLC circuit driven by a current source:
 /// `C φ'' + φ'/R + φ/L = I(t)`.
@@ -552,4 +552,4 @@ impl<T: Real> ScalarSystem<T> for ParallelRlc<T> {
     }
 }
 
-scalar_second_order_system!(ParallelRlc);
+crate::impl_second_order_system!(ParallelRlc<T>);

@@ -32,7 +32,9 @@ pub enum DampingRegime {
 /// A one-degree-of-freedom system `m x'' + c x' + k x = f(t)` with scalar access to its
 /// parameters and derived quantities.
 ///
-/// Implementors supply `m`, `c`, `k`; the rest is provided. The closed-form responses in
+/// Implementors supply `m`, `c`, `k`; the rest is provided, and
+/// [`impl_second_order_system!`](crate::impl_second_order_system) writes the
+/// [`SecondOrderSystem`] implementation from them. The closed-form responses in
 /// [`analytic`](crate::analytic) take any `ScalarSystem`, so a mass-spring-damper, an RLC
 /// circuit and a base-excited suspension share one implementation of the physics.
 ///
@@ -330,46 +332,3 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         crate::analytic::ImpulseResponse::new(self, impulse, time)
     }
 }
-
-/// Implements [`SecondOrderSystem`] for a type that implements [`ScalarSystem`].
-macro_rules! scalar_second_order_system {
-    ($ty:ident) => {
-        impl<T: $crate::Real> $crate::SecondOrderSystem<T> for $ty<T> {
-            type Coords = T;
-            #[inline]
-            fn dof(&self) -> usize {
-                1
-            }
-            #[inline]
-            fn zero_coords(&self) -> T {
-                T::zero()
-            }
-            fn mass_matrix(&self) -> nalgebra::DMatrix<T> {
-                nalgebra::DMatrix::from_element(1, 1, $crate::ScalarSystem::mass(self))
-            }
-            fn damping_matrix(&self) -> nalgebra::DMatrix<T> {
-                nalgebra::DMatrix::from_element(1, 1, $crate::ScalarSystem::damping(self))
-            }
-            fn stiffness_matrix(&self) -> nalgebra::DMatrix<T> {
-                nalgebra::DMatrix::from_element(1, 1, $crate::ScalarSystem::stiffness(self))
-            }
-            #[inline]
-            fn acceleration(&self, x: &T, v: &T, f: &T, a: &mut T) {
-                use $crate::ScalarSystem;
-                *a = (*f - self.damping() * *v - self.stiffness() * *x) / self.mass();
-            }
-            #[inline]
-            fn kinetic_energy(&self, v: &T) -> T {
-                T::lit(0.5) * $crate::ScalarSystem::mass(self) * *v * *v
-            }
-            #[inline]
-            fn potential_energy(&self, x: &T) -> T {
-                T::lit(0.5) * $crate::ScalarSystem::stiffness(self) * *x * *x
-            }
-            fn natural_frequencies(&self) -> $crate::Result<Vec<$crate::units::RadPerSec<T>>> {
-                Ok(vec![$crate::ScalarSystem::natural_frequency(self)])
-            }
-        }
-    };
-}
-pub(crate) use scalar_second_order_system;

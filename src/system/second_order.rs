@@ -7,10 +7,13 @@ use nalgebra::DMatrix;
 
 /// A linear second-order system `M x'' + C x' + K x = f(t)`.
 ///
-/// This is the one description of a model that every part of the crate takes: the closed
-/// forms (through [`ScalarSystem`]), frequency responses, modal analysis and time
-/// integrators. Implementors supply the three matrices and an allocation-free
-/// [`acceleration`](Self::acceleration); everything else is provided.
+/// This is the one description of a model that generic code takes: today its natural
+/// frequencies, energies and state-space matrix, and (through [`ScalarSystem`], for one
+/// degree of freedom) the closed forms of [`analytic`](crate::analytic). Implementors
+/// supply the three matrices and an allocation-free
+/// [`acceleration`](Self::acceleration); everything else is provided. A one-degree-of-
+/// freedom model can get the whole implementation from its `m`, `c`, `k` with
+/// [`impl_second_order_system!`](crate::impl_second_order_system).
 ///
 /// Units are those of the model (see the [module table](self)); for a mechanical system
 /// `M` is in kg, `C` in N·s/m, `K` in N/m.
@@ -96,7 +99,8 @@ pub trait SecondOrderSystem<T: Real> {
 
     /// Writes the acceleration `a = M⁻¹ (f − C v − K x)` into `a`, without allocating.
     ///
-    /// This is the right-hand side every time integrator calls once or more per step.
+    /// This is the right-hand side `x'' = a(x, v, f)` of the equation of motion, the one
+    /// function a time-stepping method needs from the system.
     ///
     /// # Panics
     ///

@@ -1,0 +1,65 @@
+//! Everything for the common case in one import: the traits, and every model, input and
+//! response with the scalar fixed to `f64`.
+//!
+//! ```
+//! use vibration::prelude::*;
+//!
+//! let s = MassSpringDamper::new(20.0, 1.6, 78.48)?; // kg, N·s/m, N/m: f64, no annotation
+//! let (zeta, w) = (s.damping_ratio(), s.natural_frequency().value());
+//! let t = 3.0;
+//! let envelope = (-zeta * w * t).exp(); // plain f64 arithmetic on the results
+//! assert!(envelope > 0.0 && envelope < 1.0);
+//! # Ok::<(), VibrationError>(())
+//! ```
+//!
+//! Why it exists: the types of the crate are generic over [`Real`] (`f32` or `f64`). With
+//! the generic `vibration::MassSpringDamper`, `MassSpringDamper::new(20.0, 1.6, 78.48)`
+//! leaves the float type open until something fixes it, and a method call on an
+//! intermediate result such as `(zeta * w * t).exp()` then fails to compile with
+//! "can't call method `exp` on ambiguous numeric type `{float}`". The aliases here fix the
+//! type to `f64`, so literals and results are plain `f64` from the first line. For `f32`,
+//! use the generic types (`vibration::MassSpringDamper::<f32>::new(…)`).
+//!
+//! One thing Rust does not allow: an integer literal where a float is expected
+//! (`MassSpringDamper::new(20, 2, 80)` is a type error). Write `20.0`.
+
+pub use crate::forcing::Forcing;
+pub use crate::units::{Hertz, RadPerSec, Rpm};
+pub use crate::{DampingRegime, Real, Result, ScalarSystem, SecondOrderSystem, VibrationError};
+
+/// [`crate::MassSpringDamper`] in `f64`.
+pub type MassSpringDamper = crate::MassSpringDamper<f64>;
+/// [`crate::SeriesRlc`] in `f64`.
+pub type SeriesRlc = crate::SeriesRlc<f64>;
+/// [`crate::ParallelRlc`] in `f64`.
+pub type ParallelRlc = crate::ParallelRlc<f64>;
+/// [`crate::BaseExcited`] in `f64`.
+pub type BaseExcited = crate::BaseExcited<f64>;
+/// [`crate::QuarterCar`] in `f64`.
+pub type QuarterCar = crate::QuarterCar<f64>;
+/// [`crate::QuarterCarParameters`] in `f64`.
+pub type QuarterCarParameters = crate::QuarterCarParameters<f64>;
+/// [`crate::MdofSystem`] in `f64`.
+pub type MdofSystem = crate::MdofSystem<f64>;
+/// [`crate::ChainLink`] in `f64`.
+pub type ChainLink = crate::ChainLink<f64>;
+/// [`crate::Motion`] in `f64`.
+pub type Motion = crate::Motion<f64>;
+/// [`crate::forcing::Harmonic`] in `f64`.
+pub type Harmonic = crate::forcing::Harmonic<f64>;
+/// [`crate::forcing::Step`] in `f64`.
+pub type Step = crate::forcing::Step<f64>;
+/// [`crate::forcing::RectangularPulse`] in `f64`.
+pub type RectangularPulse = crate::forcing::RectangularPulse<f64>;
+/// [`crate::forcing::RotatingUnbalance`] in `f64`.
+pub type RotatingUnbalance = crate::forcing::RotatingUnbalance<f64>;
+/// [`crate::forcing::Sampled`] in `f64`.
+pub type Sampled = crate::forcing::Sampled<f64>;
+/// [`crate::analytic::FreeResponse`] in `f64`.
+pub type FreeResponse = crate::analytic::FreeResponse<f64>;
+/// [`crate::analytic::HarmonicResponse`] in `f64`.
+pub type HarmonicResponse = crate::analytic::HarmonicResponse<f64>;
+/// [`crate::analytic::StepResponse`] in `f64`.
+pub type StepResponse = crate::analytic::StepResponse<f64>;
+/// [`crate::analytic::ImpulseResponse`] in `f64`.
+pub type ImpulseResponse = crate::analytic::ImpulseResponse<f64>;
