@@ -105,6 +105,26 @@ pub enum VibrationError {
         /// Its time, in s.
         value: f64,
     },
+    /// A range `[from, to]` (a frequency grid, a search interval) is reversed or empty.
+    #[error("{name}: the range from {from} to {to} is empty or reversed")]
+    InvalidRange {
+        /// Which range.
+        name: &'static str,
+        /// Its start.
+        from: f64,
+        /// Its end.
+        to: f64,
+    },
+    /// An index (a degree of freedom) is out of range.
+    #[error("{name} index {index} is out of range for {len} degrees of freedom")]
+    IndexOutOfRange {
+        /// Which index.
+        name: &'static str,
+        /// The offending index.
+        index: usize,
+        /// The number of degrees of freedom.
+        len: usize,
+    },
     /// Two sequences that must have the same length do not.
     #[error("{name}: lengths differ ({left} vs {right})")]
     LengthMismatch {
