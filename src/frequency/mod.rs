@@ -11,6 +11,8 @@
 //! | receptance, mobility, accelerance, dynamic stiffness, impedance of one DOF | [`FrequencyResponse`] |
 //! | magnitude (linear, dB), phase (rad, degrees) of any complex value | [`Polar`] |
 //! | linear and logarithmic grids in rad/s or Hz | [`FrequencyGrid`] |
+//! | the FRF matrix `(K − ω²M + iωC)⁻¹` of n degrees of freedom: entry, column, load vector, matrix | [`Frf`] |
+//! | resonance frequencies (displacement, velocity, acceleration), peak, half-power points and bandwidth (exact and `2ζω₀`), phase at resonance | [`FrequencyResponse::displacement_resonance`], [`HalfPower`], … |
 //! | Bode and Nyquist data, phase unwrapping, sweeps into a buffer | [`Bode`], [`Nyquist`], [`unwrap_phase`], [`FrequencyResponse::magnitude_phase_into`] |
 //!
 //! Frequencies go in as a plain number in **rad/s**, a [`RadPerSec`](crate::units::RadPerSec)
@@ -35,13 +37,17 @@
 //! ```
 
 mod grid;
+mod mdof;
 mod polar;
+mod resonance;
 mod sdof;
 mod sweep;
 
 pub use grid::FrequencyGrid;
+pub use mdof::Frf;
 pub use polar::Polar;
+pub use resonance::HalfPower;
 pub use sdof::FrequencyResponse;
 pub use sweep::{Bode, Nyquist, unwrap_phase};
 
-pub(crate) use sdof::{check_omega, dynamic_stiffness};
+pub(crate) use sdof::{check_omega, dynamic_stiffness, dynamic_stiffness_entry};

@@ -48,6 +48,9 @@ pub struct FrequencyResponse<T> {
     m: T,
     c: T,
     k: T,
+    /// ζ and ω₀ (rad/s) as the system reports them, for the resonance metrics.
+    zeta: T,
+    omega0: T,
 }
 
 impl<T: Real> FrequencyResponse<T> {
@@ -72,6 +75,8 @@ impl<T: Real> FrequencyResponse<T> {
             m: positive("mass", system.mass())?,
             c: non_negative("damping", system.damping())?,
             k: non_negative("stiffness", system.stiffness())?,
+            zeta: system.damping_ratio(),
+            omega0: system.natural_frequency().value(),
         })
     }
 
@@ -233,6 +238,11 @@ impl<T: Real> FrequencyResponse<T> {
     pub(crate) fn parameters(&self) -> (T, T, T) {
         (self.m, self.c, self.k)
     }
+
+    /// `(ζ, ω₀)`.
+    pub(crate) fn ratio_and_frequency(&self) -> (T, T) {
+        (self.zeta, self.omega0)
+    }
 }
 
 /// Validates an angular frequency: finite and ≥ 0.
@@ -262,6 +272,15 @@ pub(crate) fn dynamic_stiffness<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
     let re = (-e).mul_add(w, (-p).mul_add(w, k));
     let back = T::lit(2.0).powi(300);
     Complex::new(re * back * back, c * w * back * back)
+}
+
+/// One entry `K_ij − ω² M_ij + iω C_ij` of a dynamic stiffness matrix, where the entries
+/// may be negative (off-diagonal couplings): the same nearly exact real part, no rescue.
+#[inline]
+pub(crate) fn dynamic_stiffness_entry<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
+    let p = m * w;
+    let e = m.mul_add(w, -p);
+    Complex::new((-e).mul_add(w, (-p).mul_add(w, k)), c * w)
 }
 
 /// `c + i(mω − k/ω)` for `ω > 0`, `mω − k/ω` as `(mω² − k)/ω` formed nearly exactly.

@@ -1,0 +1,376 @@
+//! The FRF matrix `H(ω) = (K − ω²M + iωC)⁻¹` of any system, by a direct complex solve:
+//! dense LU, or an O(n) pivoted tridiagonal solve for chains and shear buildings.
+
+use super::check_omega;
+use crate::error::{Result, VibrationError};
+use crate::numerics::cdiv;
+use crate::units::RadPerSec;
+use crate::{Real, SecondOrderSystem};
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex;
+
+/// The frequency-response function of an n-degree-of-freedom system
+/// `M x'' + C x' + K x = f̂ e^{iωt}`: the steady amplitude is `x̂ = H(ω) f̂` with
+///
+/// ```text
+/// H(ω) = Z(ω)⁻¹,   Z(ω) = K − ω²M + iωC   (the dynamic stiffness matrix)
+/// ```
+///
+/// `H_ij` is the displacement of coordinate `i` per unit force at coordinate `j` (m/N
+/// for a mechanical system). Built once from any [`SecondOrderSystem`] (its matrices are
+/// copied); each evaluation assembles `Z` and solves. When `M`, `C` and `K` are all
+/// tridiagonal (a chain, a shear building, the quarter car) the solve is an O(n) pivoted
+/// tridiagonal LU (LAPACK's `gtsv` scheme) instead of a dense O(n³) one, with the same
+/// answers to rounding; [`is_tridiagonal`](Self::is_tridiagonal) says which is used.
+///
+/// `omega` is a plain number in **rad/s**, a [`RadPerSec`] or a
+/// [`Hertz`](crate::units::Hertz).
+///
+/// # Examples
+///
+/// ```
+/// use vibration::frequency::Frf;
+/// use vibration::nalgebra::dmatrix;
+/// use vibration::MdofSystem;
+///
+/// // Two unit masses between walls, unit springs, light damping.
+/// let sys = MdofSystem::new(
+///     dmatrix![1.0_f64, 0.0; 0.0, 1.0],
+///     dmatrix![0.02, -0.01; -0.01, 0.02],
+///     dmatrix![2.0, -1.0; -1.0, 2.0],
+/// )?;
+/// let frf = Frf::new(&sys)?;
+/// let h = frf.matrix(0.0)?; // static: K⁻¹ = [[2, 1], [1, 2]]/3
+/// assert!((h[(0, 1)].re - 1.0 / 3.0).abs() < 1e-15);
+/// // Reciprocity: H is symmetric.
+/// let h = frf.matrix(1.3)?;
+/// assert!((h[(0, 1)] - h[(1, 0)]).norm() < 1e-15 * h[(0, 1)].norm());
+/// assert_eq!(frf.entry(1, 0, 1.3)?, frf.column(0, 1.3)?[1]);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frf<T: Real> {
+    m: DMatrix<T>,
+    c: DMatrix<T>,
+    k: DMatrix<T>,
+    tridiagonal: bool,
+}
+
+impl<T: Real> Frf<T> {
+    /// The FRF of `system`.
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](VibrationError::NonFinite) if a matrix entry is not finite (only
+    /// possible for a user implementation of [`SecondOrderSystem`]).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{frequency::Frf, ChainLink, MdofSystem};
+    /// let link = ChainLink { mass: 1.0_f64, stiffness: 1000.0, damping: 1.0 };
+    /// let frf = Frf::new(&MdofSystem::chain(&[link; 50])?)?;
+    /// assert!(frf.is_tridiagonal());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
+        let (m, c, k) = (
+            system.mass_matrix(),
+            system.damping_matrix(),
+            system.stiffness_matrix(),
+        );
+        for (name, a) in [
+            ("mass matrix", &m),
+            ("damping matrix", &c),
+            ("stiffness matrix", &k),
+        ] {
+            if let Some(bad) = a.iter().find(|x| !x.finite()) {
+                return Err(VibrationError::NonFinite {
+                    name,
+                    value: bad.to_f64(),
+                });
+            }
+        }
+        let tridiagonal = [&m, &c, &k].iter().all(|a| is_tridiagonal(a));
+        Ok(Self {
+            m,
+            c,
+            k,
+            tridiagonal,
+        })
+    }
+
+    /// The number of degrees of freedom n.
+    pub fn dof(&self) -> usize {
+        self.m.nrows()
+    }
+
+    /// Whether the banded O(n) solve is used (`M`, `C`, `K` all tridiagonal).
+    pub fn is_tridiagonal(&self) -> bool {
+        self.tridiagonal
+    }
+
+    /// The dynamic stiffness matrix `Z(ω) = K − ω²M + iωC` (N/m).
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](VibrationError::NonFinite) or [`Negative`](VibrationError::Negative)
+    /// for a bad ω; [`Overflow`](VibrationError::Overflow) if an entry overflows.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{frequency::Frf, MassSpringDamper};
+    /// let z = Frf::new(&MassSpringDamper::new(2.0_f64, 0.5, 8.0)?)?.dynamic_stiffness(1.0)?;
+    /// assert_eq!((z[(0, 0)].re, z[(0, 0)].im), (6.0, 0.5));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn dynamic_stiffness(&self, omega: impl Into<RadPerSec<T>>) -> Result<DMatrix<Complex<T>>> {
+        let w = check_omega(omega.into().value())?;
+        let n = self.dof();
+        let mut z = DMatrix::from_element(n, n, Complex::new(T::zero(), T::zero()));
+        for j in 0..n {
+            for i in 0..n {
+                z[(i, j)] = self.z_entry(i, j, w)?;
+            }
+        }
+        Ok(z)
+    }
+
+    /// The full FRF matrix `H(ω)` (n×n).
+    ///
+    /// # Errors
+    ///
+    /// As [`dynamic_stiffness`](Self::dynamic_stiffness), and
+    /// [`UndampedResonance`](VibrationError::UndampedResonance) if `Z(ω)` is singular (an
+    /// undamped system exactly at a natural frequency, or a rigid-body mode at ω = 0).
+    ///
+    /// # Examples
+    ///
+    /// See [`Frf`].
+    pub fn matrix(&self, omega: impl Into<RadPerSec<T>>) -> Result<DMatrix<Complex<T>>> {
+        let w = check_omega(omega.into().value())?;
+        let n = self.dof();
+        let mut h = DMatrix::from_element(n, n, Complex::new(T::zero(), T::zero()));
+        for j in 0..n {
+            let col = self.column(j, w)?;
+            h.set_column(j, &col);
+        }
+        Ok(h)
+    }
+
+    /// Column `j` of `H(ω)`: the displacements of every coordinate per unit force at
+    /// coordinate `j`.
+    ///
+    /// # Errors
+    ///
+    /// [`IndexOutOfRange`](VibrationError::IndexOutOfRange) for `j ≥ n`; as
+    /// [`matrix`](Self::matrix).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{frequency::Frf, ChainLink, MdofSystem};
+    /// // Static tip load on two unit springs in series: the tip moves 2, the middle 1.
+    /// let link = ChainLink { mass: 1.0_f64, stiffness: 1.0, damping: 0.1 };
+    /// let frf = Frf::new(&MdofSystem::chain(&[link; 2])?)?;
+    /// let x = frf.column(1, 0.0)?;
+    /// assert!((x[0].re - 1.0).abs() < 1e-15 && (x[1].re - 2.0).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn column(&self, j: usize, omega: impl Into<RadPerSec<T>>) -> Result<DVector<Complex<T>>> {
+        let n = self.dof();
+        if j >= n {
+            return Err(VibrationError::IndexOutOfRange {
+                name: "load coordinate",
+                index: j,
+                len: n,
+            });
+        }
+        let mut f = vec![Complex::new(T::zero(), T::zero()); n];
+        f[j] = Complex::new(T::one(), T::zero());
+        self.response(&f, omega)
+    }
+
+    /// The entry `H_ij(ω)`: displacement at `i` per unit force at `j`.
+    ///
+    /// # Errors
+    ///
+    /// [`IndexOutOfRange`](VibrationError::IndexOutOfRange) for `i` or `j ≥ n`; as
+    /// [`matrix`](Self::matrix).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{frequency::{Frf, FrequencyResponse}, MassSpringDamper};
+    /// // One degree of freedom: the 1×1 FRF is the receptance.
+    /// let s = MassSpringDamper::new(1.0_f64, 0.3, 2.0)?;
+    /// let (a, b) = (Frf::new(&s)?.entry(0, 0, 1.1)?, FrequencyResponse::new(&s)?.receptance(1.1)?);
+    /// assert!((a - b).norm() <= 1e-16 * b.norm());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn entry(&self, i: usize, j: usize, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        let n = self.dof();
+        if i >= n {
+            return Err(VibrationError::IndexOutOfRange {
+                name: "response coordinate",
+                index: i,
+                len: n,
+            });
+        }
+        Ok(self.column(j, omega)?[i])
+    }
+
+    /// The steady complex displacements `x̂ = H(ω) f̂` for the complex load amplitudes
+    /// `load` (one per coordinate): a force pattern, an influence vector, a road input.
+    ///
+    /// # Errors
+    ///
+    /// [`LengthMismatch`](VibrationError::LengthMismatch) if `load.len() ≠ n`;
+    /// [`NonFinite`](VibrationError::NonFinite) for a non-finite load; as
+    /// [`matrix`](Self::matrix).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::frequency::Frf;
+    /// use vibration::num_complex::Complex;
+    /// use vibration::{ChainLink, MdofSystem};
+    /// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.0 };
+    /// let frf = Frf::new(&MdofSystem::chain(&[link])?)?;
+    /// let x = frf.response(&[Complex::new(3.0, 0.0)], 1.0)?; // 3/(4 − 1)
+    /// assert_eq!(x[0].re, 1.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn response(
+        &self,
+        load: &[Complex<T>],
+        omega: impl Into<RadPerSec<T>>,
+    ) -> Result<DVector<Complex<T>>> {
+        let w = check_omega(omega.into().value())?;
+        let n = self.dof();
+        if load.len() != n {
+            return Err(VibrationError::LengthMismatch {
+                name: "load vector",
+                left: n,
+                right: load.len(),
+            });
+        }
+        for f in load {
+            crate::error::finite("load", f.re)?;
+            crate::error::finite("load", f.im)?;
+        }
+        let x = if self.tridiagonal {
+            self.solve_tridiagonal(load, w)?
+        } else {
+            self.solve_dense(load, w)?
+        };
+        for v in x.iter() {
+            if !(v.re.finite() && v.im.finite()) {
+                return Err(VibrationError::Overflow {
+                    quantity: "frequency response",
+                });
+            }
+        }
+        Ok(x)
+    }
+
+    /// The dense solve, for any structure (the baseline the banded solve is checked
+    /// against).
+    pub(crate) fn solve_dense(&self, load: &[Complex<T>], w: T) -> Result<DVector<Complex<T>>> {
+        let n = self.dof();
+        let mut z = DMatrix::from_element(n, n, Complex::new(T::zero(), T::zero()));
+        for j in 0..n {
+            for i in 0..n {
+                z[(i, j)] = self.z_entry(i, j, w)?;
+            }
+        }
+        let b = DVector::from_column_slice(load);
+        z.lu()
+            .solve(&b)
+            .ok_or(VibrationError::UndampedResonance { omega: w.to_f64() })
+    }
+
+    fn solve_tridiagonal(&self, load: &[Complex<T>], w: T) -> Result<DVector<Complex<T>>> {
+        let n = self.dof();
+        let zero = Complex::new(T::zero(), T::zero());
+        // Sub-, main and super-diagonal, and the second super-diagonal that pivoting fills.
+        let mut dl = vec![zero; n.saturating_sub(1)];
+        let mut d = vec![zero; n];
+        let mut du = vec![zero; n.saturating_sub(1)];
+        let mut du2 = vec![zero; n.saturating_sub(2)];
+        for i in 0..n {
+            d[i] = self.z_entry(i, i, w)?;
+            if i + 1 < n {
+                dl[i] = self.z_entry(i + 1, i, w)?;
+                du[i] = self.z_entry(i, i + 1, w)?;
+            }
+        }
+        let mut b: Vec<Complex<T>> = load.to_vec();
+        let singular = VibrationError::UndampedResonance { omega: w.to_f64() };
+        let norm1 = |z: Complex<T>| z.re.abs() + z.im.abs();
+        // Gaussian elimination with partial pivoting on the tridiagonal band (gtsv).
+        for i in 0..n.saturating_sub(1) {
+            if norm1(d[i]) >= norm1(dl[i]) {
+                // No row interchange.
+                if norm1(d[i]) == T::zero() {
+                    return Err(singular);
+                }
+                let f = cdiv(dl[i], d[i]);
+                d[i + 1] -= f * du[i];
+                b[i + 1] = b[i + 1] - f * b[i];
+                if i + 2 < n {
+                    du2[i] = zero;
+                }
+                dl[i] = f;
+            } else {
+                // Interchange rows i and i + 1.
+                let f = cdiv(d[i], dl[i]);
+                d[i] = dl[i];
+                let tmp = d[i + 1];
+                d[i + 1] = du[i] - f * tmp;
+                du[i] = tmp;
+                if i + 2 < n {
+                    du2[i] = du[i + 1];
+                    du[i + 1] = -(f * du2[i]);
+                }
+                let bi = b[i];
+                b[i] = b[i + 1];
+                b[i + 1] = bi - f * b[i];
+                dl[i] = f;
+            }
+        }
+        if norm1(d[n - 1]) == T::zero() {
+            return Err(singular);
+        }
+        // Back substitution with the upper band (d, du, du2).
+        let mut x = b;
+        x[n - 1] = cdiv(x[n - 1], d[n - 1]);
+        if n >= 2 {
+            x[n - 2] = cdiv(x[n - 2] - du[n - 2] * x[n - 1], d[n - 2]);
+        }
+        for i in (0..n.saturating_sub(2)).rev() {
+            x[i] = cdiv(x[i] - du[i] * x[i + 1] - du2[i] * x[i + 2], d[i]);
+        }
+        Ok(DVector::from_vec(x))
+    }
+
+    /// `Z_ij = K_ij − ω² M_ij + iω C_ij`, the real part with the rounding of `M_ij ω`
+    /// put back (nearly exact, as for one degree of freedom).
+    #[inline]
+    fn z_entry(&self, i: usize, j: usize, w: T) -> Result<Complex<T>> {
+        let z = super::dynamic_stiffness_entry(self.m[(i, j)], self.c[(i, j)], self.k[(i, j)], w);
+        if z.re.finite() && z.im.finite() {
+            Ok(z)
+        } else {
+            Err(VibrationError::Overflow {
+                quantity: "dynamic stiffness matrix",
+            })
+        }
+    }
+}
+
+fn is_tridiagonal<T: Real>(a: &DMatrix<T>) -> bool {
+    let n = a.nrows();
+    (0..n).all(|j| (0..n).all(|i| i.abs_diff(j) <= 1 || a[(i, j)] == T::zero()))
+}
