@@ -154,7 +154,7 @@ impl<T: Real> FrequencyResponse<T> {
         let (z, w0) = self.ratio_and_frequency();
         let (_, c, k) = self.parameters();
         let u = T::one() - T::lit(2.0) * z * z;
-        if !(u > T::zero()) || c == T::zero() || k == T::zero() {
+        if u <= T::zero() || u.is_nan() || c == T::zero() || k == T::zero() {
             return None;
         }
         let s = T::lit(2.0) * z * (T::one() - z * z).sqrt();
