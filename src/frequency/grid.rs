@@ -2,9 +2,9 @@
 
 use crate::Real;
 use crate::error::{Result, VibrationError, finite, positive};
-use crate::units::RadPerSec;
 #[cfg(doc)]
 use crate::units::Hertz;
+use crate::units::RadPerSec;
 
 /// A list of angular frequencies (stored in **rad/s**, ascending) to sweep a response
 /// over. Build it from either end given in rad/s (a plain number or [`RadPerSec`]) or in
@@ -161,9 +161,7 @@ impl<T: Real> FrequencyGrid<T> {
 
     /// The frequencies in Hz, `f = ω/2π`.
     pub fn hz(&self) -> impl Iterator<Item = T> + '_ {
-        self.omega
-            .iter()
-            .map(|&w| RadPerSec(w).to_hz().value())
+        self.omega.iter().map(|&w| RadPerSec(w).to_hz().value())
     }
 
     /// The number of frequencies.

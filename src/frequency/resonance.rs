@@ -32,7 +32,8 @@ impl<T: Real> HalfPower<T> {
     /// The exact half-power bandwidth `ω_upper − ω_lower` (rad/s), `None` without a
     /// lower edge.
     pub fn bandwidth(&self) -> Option<RadPerSec<T>> {
-        self.lower.map(|lo| RadPerSec(self.upper.value() - lo.value()))
+        self.lower
+            .map(|lo| RadPerSec(self.upper.value() - lo.value()))
     }
 }
 
@@ -154,7 +155,10 @@ impl<T: Real> FrequencyResponse<T> {
         let (z, w0) = self.ratio_and_frequency();
         let (_, c, k) = self.parameters();
         let u = T::one() - T::lit(2.0) * z * z;
-        if u <= T::zero() || u.is_nan() || c == T::zero() || k == T::zero() {
+        if u.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater)
+            || c == T::zero()
+            || k == T::zero()
+        {
             return None;
         }
         let s = T::lit(2.0) * z * (T::one() - z * z).sqrt();

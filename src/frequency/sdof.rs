@@ -291,7 +291,11 @@ fn impedance<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
     }
     let d = dynamic_stiffness(m, c, k, w);
     let x = -d.re / w;
-    let x = if x.finite() { x } else { -(d.re / T::lit(2.0)) / w * T::lit(2.0) };
+    let x = if x.finite() {
+        x
+    } else {
+        -(d.re / T::lit(2.0)) / w * T::lit(2.0)
+    };
     Complex::new(c, x)
 }
 

@@ -3,8 +3,8 @@
 
 use super::polar::degrees;
 use super::{FrequencyGrid, FrequencyResponse, Polar, check_omega, dynamic_stiffness};
-use crate::error::{Result, VibrationError};
 use crate::Real;
+use crate::error::{Result, VibrationError};
 use num_complex::Complex;
 
 /// Bode data: magnitude and phase of a complex response against frequency, as named
