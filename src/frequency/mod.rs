@@ -13,6 +13,9 @@
 //! | linear and logarithmic grids in rad/s or Hz | [`FrequencyGrid`] |
 //! | the FRF matrix `(K − ω²M + iωC)⁻¹` of n degrees of freedom: entry, column, load vector, matrix | [`Frf`] |
 //! | resonance frequencies (displacement, velocity, acceleration), peak, half-power points and bandwidth (exact and `2ζω₀`), phase at resonance | [`FrequencyResponse::displacement_resonance`], [`HalfPower`], … |
+//! | transmissibility (base motion and force to the foundation), rotating unbalance, the quarter car by the generic path | [`FrequencyResponse::transmissibility`], [`FrequencyResponse::unbalance_ratio`], [`road_response`] |
+//! | circuits: current per volt, capacitor/inductor/resistor transfer functions, branch currents | [`SeriesRlc::capacitor_transfer`](crate::SeriesRlc::capacitor_transfer), … |
+//! | the steady state `A cos ωt + B sin ωt` by undetermined coefficients | [`SteadyState`] |
 //! | Bode and Nyquist data, phase unwrapping, sweeps into a buffer | [`Bode`], [`Nyquist`], [`unwrap_phase`], [`FrequencyResponse::magnitude_phase_into`] |
 //!
 //! Frequencies go in as a plain number in **rad/s**, a [`RadPerSec`](crate::units::RadPerSec)
@@ -36,18 +39,23 @@
 //! # Ok::<(), vibration::VibrationError>(())
 //! ```
 
+mod circuit;
 mod grid;
 mod mdof;
 mod polar;
 mod resonance;
 mod sdof;
+mod steady;
 mod sweep;
+mod transmissibility;
 
 pub use grid::FrequencyGrid;
 pub use mdof::Frf;
 pub use polar::Polar;
 pub use resonance::HalfPower;
 pub use sdof::FrequencyResponse;
+pub use steady::SteadyState;
 pub use sweep::{Bode, Nyquist, unwrap_phase};
+pub use transmissibility::road_response;
 
 pub(crate) use sdof::{check_omega, dynamic_stiffness, dynamic_stiffness_entry};

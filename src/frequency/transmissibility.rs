@@ -1,0 +1,151 @@
+//! Transmissibility: base excitation, force to the foundation, rotating unbalance, and the
+//! quarter car's road response through the generic FRF.
+
+use super::{FrequencyResponse, Frf, check_omega};
+use crate::error::Result;
+use crate::system::RoadResponse;
+use crate::units::RadPerSec;
+use crate::{QuarterCar, Real};
+use num_complex::Complex;
+
+impl<T: Real> FrequencyResponse<T> {
+    /// The transmissibility `T(ω) = (k + icω)/(k − mω² + icω)` (dimensionless), which is
+    /// two things at once for one degree of freedom:
+    ///
+    /// * the **displacement transmissibility** of base excitation, `X/Y` for a base
+    ///   moving as `Y e^{iωt}` (a seat on a vibrating floor);
+    /// * the **force transmissibility** `F_T/F` of a machine on mounts: the force that
+    ///   spring and damper pass to the foundation, `(k + icω)X`, per applied force.
+    ///
+    /// Both equal `1 + mω²H`; the form used here has no cancellation above resonance,
+    /// where `|T| ≪ 1`. `|T| = 1` at `ω = √2 ω₀` for every ζ; isolation (`|T| < 1`) only
+    /// above it.
+    ///
+    /// # Errors
+    ///
+    /// As [`receptance`](Self::receptance).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{frequency::FrequencyResponse, MassSpringDamper};
+    /// let h = FrequencyResponse::new(&MassSpringDamper::new(1.0_f64, 0.3, 1.0)?)?;
+    /// let t = h.transmissibility(2.0_f64.sqrt())?;
+    /// assert!((t.norm() - 1.0).abs() < 1e-15); // the crossover
+    /// assert!(h.transmissibility(10.0)?.norm() < 0.1); // isolation well above it
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn transmissibility(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        let w = check_omega(omega.into().value())?;
+        let (_, c, k) = self.parameters();
+        let h = self.receptance_at(w)?;
+        let t = Complex::new(k, c * w) * h;
+        crate::error::representable("transmissibility", t.re)?;
+        crate::error::representable("transmissibility", t.im)?;
+        Ok(t)
+    }
+
+    /// The response to a rotating unbalance `mₑ e ω² cos ωt` as the dimensionless ratio
+    /// `m X/(mₑ e) = mω² H` (complex; its magnitude is `r²/√((1 − r²)² + (2ζr)²)` with
+    /// `r = ω/ω₀`), where `m` is the total mass of the machine including `mₑ` (see
+    /// [`RotatingUnbalance`](crate::forcing::RotatingUnbalance)). It tends to 1 far above
+    /// resonance: the frame then whirls opposite the unbalance about their common centre
+    /// of mass. The force sent through the mounts is `mₑ e ω² |T(ω)|`, with
+    /// [`transmissibility`](Self::transmissibility).
+    ///
+    /// # Errors
+    ///
+    /// As [`receptance`](Self::receptance).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{frequency::FrequencyResponse, MassSpringDamper};
+    /// let drum = FrequencyResponse::new(&MassSpringDamper::new(60.5_f64, 300.0, 40e3)?)?;
+    /// let fast = drum.unbalance_ratio(125.66)?; // 1200 rpm, far above resonance
+    /// assert!((fast.norm() - 1.0).abs() < 0.05);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn unbalance_ratio(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        let w = check_omega(omega.into().value())?;
+        let (m, _, _) = self.parameters();
+        if w == T::zero() {
+            return Ok(Complex::new(T::zero(), T::zero()));
+        }
+        let a = self.accelerance(w)?; // −ω²H
+        let r = -(a * m);
+        crate::error::representable("unbalance ratio", r.re)?;
+        crate::error::representable("unbalance ratio", r.im)?;
+        Ok(r)
+    }
+}
+
+impl<T: Real> QuarterCar<T> {
+    /// The generalized load amplitude per unit road amplitude at `omega`, `[0, kt + i ct ω]`
+    /// (N/m): the road input of the quarter car as a load vector for [`Frf::response`].
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) or
+    /// [`Negative`](crate::VibrationError::Negative) for a bad ω.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, QuarterCarParameters};
+    /// let car = QuarterCar::new(QuarterCarParameters {
+    ///     sprung_mass: 300.0_f64, unsprung_mass: 40.0, suspension_stiffness: 2e4,
+    ///     suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 100.0,
+    /// })?;
+    /// let f = car.road_load(3.0)?;
+    /// assert_eq!((f[1].re, f[1].im), (2e5, 300.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn road_load(&self, omega: impl Into<RadPerSec<T>>) -> Result<[Complex<T>; 2]> {
+        let w = check_omega(omega.into().value())?;
+        let p = self.parameters();
+        Ok([
+            Complex::new(T::zero(), T::zero()),
+            Complex::new(p.tyre_stiffness, p.tyre_damping * w),
+        ])
+    }
+}
+
+/// The quarter car's steady response to a harmonic road through the **generic** path:
+/// `[Z_s, Z_u] = H(ω)·road_load(ω)` with the car's own matrices, then the travel
+/// `Z_s − Z_u` and tyre deflection `Z_u − 1` as differences. It equals
+/// [`QuarterCar::road_response`] (the closed form, which forms travel and deflection
+/// without cancellation and stays the more accurate oracle) to rounding of the
+/// normwise size of the response.
+///
+/// # Errors
+///
+/// As [`Frf::response`].
+///
+/// # Examples
+///
+/// ```
+/// use vibration::frequency::road_response;
+/// use vibration::{QuarterCar, QuarterCarParameters};
+/// let car = QuarterCar::new(QuarterCarParameters {
+///     sprung_mass: 300.0_f64, unsprung_mass: 40.0, suspension_stiffness: 2e4,
+///     suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0,
+/// })?;
+/// let (generic, closed) = (road_response(&car, 8.0)?, car.road_response(8.0)?);
+/// assert!((generic.body - closed.body).norm() < 1e-14 * closed.body.norm());
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+pub fn road_response<T: Real>(
+    car: &QuarterCar<T>,
+    omega: impl Into<RadPerSec<T>>,
+) -> Result<RoadResponse<T>> {
+    let w = check_omega(omega.into().value())?;
+    let z = Frf::new(car)?.response(&car.road_load(w)?, w)?;
+    let one = Complex::new(T::one(), T::zero());
+    Ok(RoadResponse {
+        body: z[0],
+        wheel: z[1],
+        suspension_travel: z[0] - z[1],
+        tyre_deflection: z[1] - one,
+    })
+}
