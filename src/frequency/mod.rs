@@ -12,10 +12,12 @@
 //! | magnitude (linear, dB), phase (rad, degrees) of any complex value | [`Polar`] |
 //! | linear and logarithmic grids in rad/s or Hz | [`FrequencyGrid`] |
 //! | the FRF matrix `(K − ω²M + iωC)⁻¹` of n degrees of freedom: entry, column, load vector, matrix | [`Frf`] |
+//! | every peak of an FRF entry in a range, with its half-power band | [`Frf::peaks`], [`Peak`] |
 //! | resonance frequencies (displacement, velocity, acceleration), peak, half-power points and bandwidth (exact and `2ζω₀`), phase at resonance | [`FrequencyResponse::displacement_resonance`], [`HalfPower`], … |
 //! | transmissibility (base motion and force to the foundation), rotating unbalance, the quarter car by the generic path | [`FrequencyResponse::transmissibility`], [`FrequencyResponse::unbalance_ratio`], [`road_response`] |
 //! | circuits: current per volt, capacitor/inductor/resistor transfer functions, branch currents | [`SeriesRlc::capacitor_transfer`](crate::SeriesRlc::capacitor_transfer), … |
 //! | the steady state `A cos ωt + B sin ωt` by undetermined coefficients | [`SteadyState`] |
+//! | periodic input as a Fourier series (coefficients, samples, square, sawtooth, rectified sine) and its steady state | [`FourierSeries`], [`PeriodicResponse`] |
 //! | Bode and Nyquist data, phase unwrapping, sweeps into a buffer | [`Bode`], [`Nyquist`], [`unwrap_phase`], [`FrequencyResponse::magnitude_phase_into`] |
 //!
 //! Frequencies go in as a plain number in **rad/s**, a [`RadPerSec`](crate::units::RadPerSec)
@@ -42,6 +44,8 @@
 mod circuit;
 mod grid;
 mod mdof;
+mod peaks;
+mod periodic;
 mod polar;
 mod resonance;
 mod sdof;
@@ -51,6 +55,8 @@ mod transmissibility;
 
 pub use grid::FrequencyGrid;
 pub use mdof::Frf;
+pub use peaks::Peak;
+pub use periodic::{FourierSeries, PeriodicResponse};
 pub use polar::Polar;
 pub use resonance::HalfPower;
 pub use sdof::FrequencyResponse;
