@@ -1,0 +1,975 @@
+//! The frequency module against the independent 50-digit reference data (every row of
+//! `receptance`, `rlc`, `base_excitation` and `quarter_car`, through the module's own
+//! public functions), against the model-specific closed forms (generic vs specific), and
+//! against the 100-mass chain's modal closed form.
+//!
+//! f64 is checked at each row's `tol_strict` (absolute, per the data's README: the `H`
+//! key applies to re, im and abs). Receptance is also checked **componentwise**: the real
+//! and the imaginary part each against `8u·(S + |part|)`, where `S = Σ_p |p ∂part/∂p|`
+//! over the inputs `p = m, c, k, ω` is the part's own first-order sensitivity to input
+//! rounding (computed here from `∂H/∂p = −H² ∂D/∂p`, `D = k − mω² + icω`). That bound
+//! is what an algorithm with a componentwise-accurate `D` and a relative-accurate
+//! division can meet: the kernel forms `k − mω²` nearly exactly and Smith's division
+//! gives `Re H = D_re/|D|²`, `Im H = −D_im/|D|²` to a few ulps each.
+//!
+//! f32 is checked with the same error model at f32 precision: `64·u₃₂·(1 + cond)·scale`,
+//! where `cond` is the row's own condition number (the max over its outputs of
+//! `S_y/scale_y`) and `scale` the row's magnitude for that output (`|H|`, `|Z|`, …); the
+//! factor 64 covers the few roundings of the evaluation and the `(1 + ...)` the input
+//! rounding the row's `cond` measures. Each test prints its worst error / tolerance.
+
+use serde_json::Value;
+use std::f64::consts::PI;
+use vibration::forcing::Harmonic;
+use vibration::frequency::{
+    FourierSeries, FrequencyGrid, FrequencyResponse, Frf, PeriodicResponse, Polar, SteadyState,
+    road_response,
+};
+use vibration::nalgebra::DMatrix;
+use vibration::num_complex::Complex;
+use vibration::{
+    ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, Real, ScalarSystem,
+    SecondOrderSystem, SeriesRlc, VibrationError,
+};
+
+const U64: f64 = f64::EPSILON / 2.0;
+const U32: f64 = f32::EPSILON as f64 / 2.0;
+
+fn rows(file: &str) -> Vec<Value> {
+    let path = format!("{}/tests/data/reference/{file}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let rows: Vec<Value> = text
+        .lines()
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| serde_json::from_str(l).expect("valid JSON line"))
+        .collect();
+    assert_eq!(rows.len(), 300, "{file}: every row is checked");
+    rows
+}
+
+fn num(row: &Value, key: &str) -> f64 {
+    row[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{}: {key} missing", row["id"]))
+}
+
+fn lit<T: Real>(row: &Value, key: &str) -> T {
+    T::lit(num(row, key))
+}
+
+/// Collects checks and reports the worst error as a fraction of its tolerance.
+struct Gate {
+    name: String,
+    checked: usize,
+    worst: (f64, String),
+    failures: Vec<String>,
+}
+
+impl Gate {
+    fn new(name: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            checked: 0,
+            worst: (0.0, String::new()),
+            failures: Vec::new(),
+        }
+    }
+
+    fn check(&mut self, row: &Value, what: &str, lib: f64, reference: f64, tol: f64, phase: bool) {
+        let mut err = (lib - reference).abs();
+        if phase {
+            let d = (lib - reference).rem_euclid(2.0 * PI);
+            err = d.min(2.0 * PI - d);
+        }
+        self.checked += 1;
+        let ratio = err / tol;
+        let id = row["id"].as_str().unwrap_or("?");
+        if !(ratio <= 1.0) {
+            self.failures.push(format!(
+                "{id} [{}] {what}: lib {lib:e} ref {reference:e} err {err:e} tol {tol:e}",
+                row["tag"].as_str().unwrap_or("")
+            ));
+        }
+        if ratio > self.worst.0 || ratio.is_nan() {
+            self.worst = (ratio, format!("{id} {what}"));
+        }
+    }
+
+    fn fail(&mut self, row: &Value, what: String) {
+        self.failures.push(format!("{}: {what}", row["id"]));
+    }
+
+    fn finish(self) {
+        println!(
+            "{}: {} values, worst err/tol {:.3e} ({})",
+            self.name, self.checked, self.worst.0, self.worst.1
+        );
+        assert!(
+            self.failures.is_empty(),
+            "{}: {} failures:\n{}",
+            self.name,
+            self.failures.len(),
+            self.failures.join("\n")
+        );
+    }
+}
+
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum Precision {
+    F64,
+    F32,
+}
+
+fn precision<T: Real>() -> Precision {
+    if T::epsilon().to_f64() == f64::EPSILON {
+        Precision::F64
+    } else {
+        Precision::F32
+    }
+}
+
+/// The gate for output `key` (tolerance key `tol_key`) of magnitude `scale`.
+fn tol<T: Real>(row: &Value, tol_key: &str, scale: f64) -> f64 {
+    match precision::<T>() {
+        Precision::F64 => row["tol_strict"][tol_key].as_f64().expect("tol_strict"),
+        Precision::F32 => {
+            let cond = row["cond"].as_f64().unwrap_or(1.0);
+            64.0 * U32 * (1.0 + cond) * scale + f32::MIN_POSITIVE as f64
+        }
+    }
+}
+
+fn receptance<T: Real>() {
+    let mut g = Gate::new(format!("receptance {:?}", precision::<T>()));
+    let mut gc = Gate::new(format!("receptance componentwise {:?}", precision::<T>()));
+    for row in rows("receptance.jsonl") {
+        let s = MassSpringDamper::<T>::new(lit(&row, "m"), lit(&row, "c"), lit(&row, "k"))
+            .expect("valid row");
+        let h = match FrequencyResponse::new(&s)
+            .expect("valid")
+            .receptance(lit::<T>(&row, "omega"))
+        {
+            Ok(h) => h,
+            Err(e) => {
+                g.fail(&row, format!("error {e}"));
+                continue;
+            }
+        };
+        let habs = num(&row, "H_abs");
+        let (re, im) = (h.re.to_f64(), h.im.to_f64());
+        g.check(
+            &row,
+            "H_re",
+            re,
+            num(&row, "H_re"),
+            tol::<T>(&row, "H", habs),
+            false,
+        );
+        g.check(
+            &row,
+            "H_im",
+            im,
+            num(&row, "H_im"),
+            tol::<T>(&row, "H", habs),
+            false,
+        );
+        let abs = h.magnitude().to_f64();
+        g.check(&row, "H_abs", abs, habs, tol::<T>(&row, "H", habs), false);
+        let arg = h.phase().to_f64();
+        g.check(
+            &row,
+            "H_arg",
+            arg,
+            num(&row, "H_arg"),
+            tol::<T>(&row, "H_arg", 1.0),
+            true,
+        );
+        if precision::<T>() == Precision::F64 {
+            // Componentwise: each part against its own sensitivity.
+            let (m, c, k, w) = (
+                num(&row, "m"),
+                num(&row, "c"),
+                num(&row, "k"),
+                num(&row, "omega"),
+            );
+            let hh = Complex::new(num(&row, "H_re"), num(&row, "H_im"));
+            let h2 = hh * hh;
+            let dd = [
+                (m, Complex::new(-w * w, 0.0)),
+                (c, Complex::new(0.0, w)),
+                (k, Complex::new(1.0, 0.0)),
+                (w, Complex::new(-2.0 * m * w, c)),
+            ];
+            let (mut s_re, mut s_im) = (0.0, 0.0);
+            for (p, d) in dd {
+                let dh = -h2 * d;
+                s_re += (p * dh.re).abs();
+                s_im += (p * dh.im).abs();
+            }
+            let ref_re = num(&row, "H_re");
+            let ref_im = num(&row, "H_im");
+            gc.check(
+                &row,
+                "Re H",
+                re,
+                ref_re,
+                8.0 * U64 * (s_re + ref_re.abs()) + f64::MIN_POSITIVE,
+                false,
+            );
+            gc.check(
+                &row,
+                "Im H",
+                im,
+                ref_im,
+                8.0 * U64 * (s_im + ref_im.abs()) + f64::MIN_POSITIVE,
+                false,
+            );
+        }
+    }
+    g.finish();
+    if precision::<T>() == Precision::F64 {
+        gc.finish();
+    }
+}
+
+#[test]
+fn receptance_rows_f64() {
+    receptance::<f64>();
+}
+
+#[test]
+fn receptance_rows_f32() {
+    receptance::<f32>();
+}
+
+/// Series RLC rows in circuit terms: impedance, current, resonance, Q, half-power band,
+/// all through the frequency module (`FrequencyResponse` of the circuit and the
+/// circuit transfer functions).
+fn rlc<T: Real>() {
+    let mut g = Gate::new(format!("rlc {:?}", precision::<T>()));
+    for row in rows("rlc.jsonl") {
+        let circuit =
+            SeriesRlc::<T>::new(lit(&row, "R"), lit(&row, "L"), lit(&row, "C")).expect("valid row");
+        let fr = FrequencyResponse::new(&circuit).expect("valid");
+        let w: T = lit(&row, "omega");
+        let z = fr.impedance(w).expect("ω > 0");
+        let zabs = num(&row, "Z_abs");
+        g.check(
+            &row,
+            "Z_re",
+            z.re.to_f64(),
+            num(&row, "Z_re"),
+            tol::<T>(&row, "Z", zabs),
+            false,
+        );
+        g.check(
+            &row,
+            "Z_im",
+            z.im.to_f64(),
+            num(&row, "Z_im"),
+            tol::<T>(&row, "Z", zabs),
+            false,
+        );
+        g.check(
+            &row,
+            "Z_abs",
+            z.magnitude().to_f64(),
+            zabs,
+            tol::<T>(&row, "Z", zabs),
+            false,
+        );
+        g.check(
+            &row,
+            "Z_arg",
+            z.phase().to_f64(),
+            num(&row, "Z_arg"),
+            tol::<T>(&row, "Z_arg", 1.0),
+            true,
+        );
+        let i = circuit.current_per_volt(w).expect("valid") * lit::<T>(&row, "V0");
+        let iamp = num(&row, "I_amp");
+        g.check(
+            &row,
+            "I_re",
+            i.re.to_f64(),
+            num(&row, "I_re"),
+            tol::<T>(&row, "I", iamp),
+            false,
+        );
+        g.check(
+            &row,
+            "I_im",
+            i.im.to_f64(),
+            num(&row, "I_im"),
+            tol::<T>(&row, "I", iamp),
+            false,
+        );
+        g.check(
+            &row,
+            "I_amp",
+            i.magnitude().to_f64(),
+            iamp,
+            tol::<T>(&row, "I", iamp),
+            false,
+        );
+        g.check(
+            &row,
+            "I_phase",
+            i.phase().to_f64(),
+            num(&row, "I_phase"),
+            tol::<T>(&row, "I_phase", 1.0),
+            true,
+        );
+        let wr = num(&row, "omega_res");
+        g.check(
+            &row,
+            "omega_res",
+            fr.velocity_resonance().value().to_f64(),
+            wr,
+            tol::<T>(&row, "omega_res", wr),
+            false,
+        );
+        let q = num(&row, "Q");
+        g.check(
+            &row,
+            "Q",
+            circuit.quality_factor().to_f64(),
+            q,
+            tol::<T>(&row, "Q", q),
+            false,
+        );
+        let hp = fr.velocity_half_power().expect("R > 0");
+        let (lo, hi) = (num(&row, "omega_lo"), num(&row, "omega_hi"));
+        g.check(
+            &row,
+            "omega_lo",
+            hp.lower.unwrap().value().to_f64(),
+            lo,
+            tol::<T>(&row, "omega_lo", lo),
+            false,
+        );
+        g.check(
+            &row,
+            "omega_hi",
+            hp.upper.value().to_f64(),
+            hi,
+            tol::<T>(&row, "omega_hi", hi),
+            false,
+        );
+        let bw = num(&row, "bandwidth");
+        g.check(
+            &row,
+            "bandwidth",
+            fr.bandwidth_estimate().value().to_f64(),
+            bw,
+            tol::<T>(&row, "bandwidth", bw),
+            false,
+        );
+    }
+    g.finish();
+}
+
+#[test]
+fn rlc_rows_f64() {
+    rlc::<f64>();
+}
+
+#[test]
+fn rlc_rows_f32() {
+    rlc::<f32>();
+}
+
+fn base_excitation<T: Real>() {
+    let mut g = Gate::new(format!("base_excitation {:?}", precision::<T>()));
+    for row in rows("base_excitation.jsonl") {
+        let s = MassSpringDamper::<T>::new(lit(&row, "m"), lit(&row, "c"), lit(&row, "k"))
+            .expect("valid row");
+        let fr = FrequencyResponse::new(&s).expect("valid");
+        let w: T = lit(&row, "omega");
+        let t = match fr.transmissibility(w) {
+            Ok(t) => t,
+            Err(e) => {
+                g.fail(&row, format!("error {e}"));
+                continue;
+            }
+        };
+        let tabs = num(&row, "T_abs");
+        g.check(
+            &row,
+            "T_re",
+            t.re.to_f64(),
+            num(&row, "T_re"),
+            tol::<T>(&row, "T", tabs),
+            false,
+        );
+        g.check(
+            &row,
+            "T_im",
+            t.im.to_f64(),
+            num(&row, "T_im"),
+            tol::<T>(&row, "T", tabs),
+            false,
+        );
+        g.check(
+            &row,
+            "T_abs",
+            t.magnitude().to_f64(),
+            tabs,
+            tol::<T>(&row, "T", tabs),
+            false,
+        );
+        g.check(
+            &row,
+            "T_arg",
+            t.phase().to_f64(),
+            num(&row, "T_arg"),
+            tol::<T>(&row, "T_arg", 1.0),
+            true,
+        );
+        // |X − Y|/|Y| = |T − 1| = |mω²H|: the unbalance ratio, formed without the
+        // cancellation of T − 1.
+        let rel = num(&row, "rel_abs");
+        let r = fr.unbalance_ratio(w).expect("valid").magnitude().to_f64();
+        g.check(&row, "rel_abs", r, rel, tol::<T>(&row, "rel", rel), false);
+    }
+    g.finish();
+}
+
+#[test]
+fn base_excitation_rows_f64() {
+    base_excitation::<f64>();
+}
+
+#[test]
+fn base_excitation_rows_f32() {
+    base_excitation::<f32>();
+}
+
+fn car<T: Real>(row: &Value) -> QuarterCar<T> {
+    QuarterCar::new(QuarterCarParameters {
+        sprung_mass: lit(row, "ms"),
+        unsprung_mass: lit(row, "mu"),
+        suspension_stiffness: lit(row, "ks"),
+        suspension_damping: lit(row, "cs"),
+        tyre_stiffness: lit(row, "kt"),
+        tyre_damping: T::zero(),
+    })
+    .expect("valid row")
+}
+
+/// The quarter car through the generic path (`Frf` of the car's matrices with its road
+/// load). Body and wheel meet `tol_strict`. Travel and tyre deflection are differences
+/// of the two here (the closed form `QuarterCar::road_response` forms them directly), so
+/// they inherit the absolute errors of both terms: the gates of `Zs` and `Zu` plus one
+/// rounding of `|Zs| + |Zu| + 1` are added to theirs, stated here rather than hidden.
+fn quarter_car<T: Real>() {
+    let mut g = Gate::new(format!("quarter_car (generic path) {:?}", precision::<T>()));
+    let u = match precision::<T>() {
+        Precision::F64 => U64,
+        Precision::F32 => U32,
+    };
+    for row in rows("quarter_car.jsonl") {
+        let r = match road_response(&car::<T>(&row), lit::<T>(&row, "omega")) {
+            Ok(r) => r,
+            Err(e) => {
+                g.fail(&row, format!("error {e}"));
+                continue;
+            }
+        };
+        for (q, name, key) in [(r.body, "Zs", "Zs"), (r.wheel, "Zu", "Zu")] {
+            let abs = num(&row, &format!("{name}_abs"));
+            g.check(
+                &row,
+                &format!("{name}_re"),
+                q.re.to_f64(),
+                num(&row, &format!("{name}_re")),
+                tol::<T>(&row, key, abs),
+                false,
+            );
+            g.check(
+                &row,
+                &format!("{name}_im"),
+                q.im.to_f64(),
+                num(&row, &format!("{name}_im")),
+                tol::<T>(&row, key, abs),
+                false,
+            );
+            g.check(
+                &row,
+                &format!("{name}_abs"),
+                q.magnitude().to_f64(),
+                abs,
+                tol::<T>(&row, key, abs),
+                false,
+            );
+        }
+        // A difference inherits the absolute errors of both terms (and one rounding).
+        let extra = tol::<T>(&row, "Zs", num(&row, "Zs_abs"))
+            + tol::<T>(&row, "Zu", num(&row, "Zu_abs"))
+            + u * (num(&row, "Zs_abs") + num(&row, "Zu_abs") + 1.0);
+        let defl = num(&row, "defl_abs");
+        g.check(
+            &row,
+            "defl_abs",
+            r.suspension_travel.magnitude().to_f64(),
+            defl,
+            tol::<T>(&row, "defl", defl) + extra,
+            false,
+        );
+        let tyre = num(&row, "tyre_abs");
+        g.check(
+            &row,
+            "tyre_abs",
+            r.tyre_deflection.magnitude().to_f64(),
+            tyre,
+            tol::<T>(&row, "tyre", tyre) + extra,
+            false,
+        );
+    }
+    g.finish();
+}
+
+#[test]
+fn quarter_car_rows_generic_f64() {
+    quarter_car::<f64>();
+}
+
+#[test]
+fn quarter_car_rows_generic_f32() {
+    quarter_car::<f32>();
+}
+
+/// Generic vs specific: a 1-DOF `MdofSystem` built from a mass-spring-damper's (m, c, k)
+/// has the SDOF receptance; the quarter car's generic FRF equals its closed form.
+#[test]
+fn generic_frf_equals_specific_forms() {
+    let mut worst = 0.0_f64;
+    for (m, c, k) in [
+        (1.0, 0.1, 4.0),
+        (3.5, 0.0, 2.0),
+        (0.01, 5.0, 1e4),
+        (2.0, 40.0, 3.0),
+    ] {
+        let s = MassSpringDamper::new(m, c, k).unwrap();
+        let mdof = MdofSystem::new(
+            DMatrix::from_element(1, 1, m),
+            DMatrix::from_element(1, 1, c),
+            DMatrix::from_element(1, 1, k),
+        )
+        .unwrap();
+        let (fr, frf) = (
+            FrequencyResponse::new(&s).unwrap(),
+            Frf::new(&mdof).unwrap(),
+        );
+        for w in [0.0, 0.3, 1.0, 1.9, 2.1, 7.0, 1e3] {
+            if c == 0.0 && m * w * w == k {
+                continue;
+            }
+            let (a, b) = (fr.receptance(w).unwrap(), frf.entry(0, 0, w).unwrap());
+            let rel = (a - b).norm() / a.norm();
+            worst = worst.max(rel);
+            assert!(
+                rel <= 2.0 * f64::EPSILON,
+                "(m, c, k) = {:?}, ω = {w}: {a} vs {b}",
+                (m, c, k)
+            );
+        }
+    }
+    let car = QuarterCar::new(QuarterCarParameters {
+        sprung_mass: 320.0,
+        unsprung_mass: 45.0,
+        suspension_stiffness: 22e3,
+        suspension_damping: 1.8e3,
+        tyre_stiffness: 190e3,
+        tyre_damping: 80.0,
+    })
+    .unwrap();
+    let mut worst_car = 0.0_f64;
+    for i in 0..200 {
+        let w = 0.1 * 1.05_f64.powi(i);
+        let (a, b) = (
+            road_response(&car, w).unwrap(),
+            car.road_response(w).unwrap(),
+        );
+        for (x, y) in [(a.body, b.body), (a.wheel, b.wheel)] {
+            let rel = (x - y).norm() / y.norm();
+            worst_car = worst_car.max(rel);
+            assert!(rel < 1e-14, "ω = {w}: {x} vs {y}");
+        }
+        let size = b.body.norm() + b.wheel.norm() + 1.0;
+        assert!((a.suspension_travel - b.suspension_travel).norm() < 1e-14 * size);
+        assert!((a.tyre_deflection - b.tyre_deflection).norm() < 1e-14 * size);
+    }
+    println!("1-DOF MDOF vs SDOF receptance: worst relative difference {worst:.2e}");
+    println!("quarter car generic vs closed form: worst relative difference {worst_car:.2e}");
+}
+
+/// The 100-mass fixed–free chain (unit masses, springs 1000, C = 0.01 K): its tip FRF
+/// has the modal closed form `H_nn = Σ_j φ_j(n)²/(λ_j − ω² + i ω 0.01 λ_j)` with
+/// `φ_j(i) ∝ sin(i θ_j)`, `θ_j = (2j − 1)π/201`, `λ_j = 4k sin²(θ_j/2)`, normalised to
+/// `Σ_i φ_j(i)² = 1`. Both the banded and the dense solve meet it to 1e-10 relative over
+/// [0.1, 100] rad/s (the closed form itself sums 100 terms of both signs, rounding at a
+/// few 1e-14 of the largest term, which bounds what can be asked).
+#[test]
+fn chain_of_100_tip_frf_matches_modal_closed_form() {
+    let n = 100;
+    let k = 1000.0;
+    let link = ChainLink {
+        mass: 1.0,
+        stiffness: k,
+        damping: 0.0,
+    };
+    let sys = MdofSystem::chain(&vec![link; n])
+        .unwrap()
+        .with_rayleigh_damping(0.0, 0.01)
+        .unwrap();
+    let frf = Frf::new(&sys).unwrap();
+    assert!(frf.is_tridiagonal());
+    let modes: Vec<(f64, f64)> = (1..=n)
+        .map(|j| {
+            let theta = (2 * j - 1) as f64 * PI / (2 * n + 1) as f64;
+            let lambda = 4.0 * k * (theta / 2.0).sin().powi(2);
+            let norm: f64 = (1..=n).map(|i| (i as f64 * theta).sin().powi(2)).sum();
+            let tip = (n as f64 * theta).sin();
+            (lambda, tip * tip / norm)
+        })
+        .collect();
+    let grid = FrequencyGrid::logarithmic(0.1, 100.0, 200).unwrap();
+    let (mut worst_banded, mut worst_dense, mut worst_mutual) = (0.0_f64, 0.0_f64, 0.0_f64);
+    for &w in grid.omega() {
+        let exact: Complex<f64> = modes
+            .iter()
+            .map(|&(l, phi2)| Complex::new(phi2, 0.0) / Complex::new(l - w * w, w * 0.01 * l))
+            .sum();
+        let banded = frf.entry(n - 1, n - 1, w).unwrap();
+        let dense = dense_tip(&sys, w);
+        let rb = (banded - exact).norm() / exact.norm();
+        let rd = (dense - exact).norm() / exact.norm();
+        worst_banded = worst_banded.max(rb);
+        worst_dense = worst_dense.max(rd);
+        assert!(rb < 1e-10, "ω = {w}: banded {banded} vs {exact}");
+        assert!(rd < 1e-10, "ω = {w}: dense {dense} vs {exact}");
+        // Banded and dense agree to 1e-12 relative where Z is well conditioned; next to
+        // a lightly damped mode both are backward stable and differ by up to u·κ(Z),
+        // κ(Z) = max|μ_j|/min|μ_j| with μ_j = λ_j − ω² + iω·0.01λ_j the eigenvalues of
+        // the normal matrix Z (M = I).
+        let mu = |l: f64| Complex::new(l - w * w, w * 0.01 * l).norm();
+        let kappa = modes.iter().map(|&(l, _)| mu(l)).fold(0.0, f64::max)
+            / modes.iter().map(|&(l, _)| mu(l)).fold(f64::MAX, f64::min);
+        let gate = (1e-12_f64).max(4.0 * f64::EPSILON * kappa) * exact.norm();
+        worst_mutual = worst_mutual.max((banded - dense).norm() / gate);
+        assert!(
+            (banded - dense).norm() <= gate,
+            "ω = {w}: banded {banded} dense {dense} exact {exact}, κ = {kappa:e}"
+        );
+    }
+    println!(
+        "100-mass chain tip FRF vs modal closed form: banded {worst_banded:.2e}, dense {worst_dense:.2e}; banded vs dense / gate {worst_mutual:.2e}"
+    );
+}
+
+/// The tip entry through a dense LU (nalgebra), as the independent baseline.
+fn dense_tip(sys: &MdofSystem<f64>, w: f64) -> Complex<f64> {
+    let n = sys.dof();
+    let z = DMatrix::from_fn(n, n, |i, j| {
+        Complex::new(
+            sys.stiffness()[(i, j)] - w * w * sys.mass()[(i, j)],
+            w * sys.damping()[(i, j)],
+        )
+    });
+    let mut b = vibration::nalgebra::DVector::from_element(n, Complex::new(0.0, 0.0));
+    b[n - 1] = Complex::new(1.0, 0.0);
+    z.lu().solve(&b).unwrap()[n - 1]
+}
+
+/// The steady state from the frequency module equals the closed-form steady state of
+/// `HarmonicResponse` at any t, and (for damped systems) the total response long after
+/// the transient has died.
+#[test]
+fn steady_state_matches_closed_form() {
+    for (m, c, k, f0, w, phi) in [
+        (1.0, 0.2, 4.0, 1.0, 2.0, 0.0),
+        (2.0, 0.0, 3.0, -2.0, 0.5, 0.7),
+        (0.5, 3.0, 8.0, 1.5, 9.0, -1.2),
+    ] {
+        let s = MassSpringDamper::<f64>::new(m, c, k).unwrap();
+        let force = Harmonic::new(f0, w, phi).unwrap();
+        let ss = SteadyState::new(&s, &force).unwrap();
+        let r = s.harmonic_response(force, 0.0, 0.0).unwrap();
+        assert!(
+            (ss.amplitude() - r.steady_amplitude().unwrap()).abs()
+                <= 4.0 * f64::EPSILON * ss.amplitude()
+        );
+        for t in [-3.0, 0.0, 0.37, 12.0, 1e3] {
+            let (a, b) = (ss.at(t), r.steady_state(t).unwrap());
+            let scale = ss.amplitude();
+            assert!(
+                (a.x - b.x).abs() <= 1e-13 * scale * (1.0 + (w * t).abs()),
+                "t = {t}"
+            );
+            assert!(
+                (a.v - b.v).abs() <= 1e-13 * scale * w * (1.0 + (w * t).abs()),
+                "t = {t}"
+            );
+            // A cos ωt + B sin ωt.
+            let ab = ss.a() * (w * t).cos() + ss.b() * (w * t).sin();
+            assert!((ab - a.x).abs() <= 1e-14 * scale * (1.0 + (w * t).abs()));
+        }
+    }
+}
+
+/// A periodic input's steady state is the sum of its harmonics' steady states, and the
+/// total closed-form response to the same harmonics converges to it.
+#[test]
+fn periodic_steady_state_is_sum_of_harmonic_pieces() {
+    let s = MassSpringDamper::new(1.0, 0.4, 9.0).unwrap();
+    let sq = FourierSeries::square_wave(2.0, 1.3, 15).unwrap();
+    let p = PeriodicResponse::new(&s, &sq).unwrap();
+    let t = 80.0; // 12 time constants 1/σ = 5 s: e^{−16} ≈ 1e-7 of the transient is left
+    let mut total = 0.0;
+    for (i, f) in sq.harmonics().iter().enumerate() {
+        if f.norm() == 0.0 {
+            continue;
+        }
+        let h = Harmonic::new(f.norm(), (i + 1) as f64 * 1.3, f.arg()).unwrap();
+        total += s.harmonic_response(h, 0.0, 0.0).unwrap().at(t).unwrap().x;
+    }
+    let x = p.at(t).x;
+    assert!(
+        (x - total).abs() < 1e-6 * x.abs().max(0.1),
+        "{x} vs {total}"
+    );
+    // And exactly against the sum of steady states.
+    let mut steady = 0.0;
+    for (i, f) in sq.harmonics().iter().enumerate() {
+        if f.norm() == 0.0 {
+            continue;
+        }
+        let h = Harmonic::new(f.norm(), (i + 1) as f64 * 1.3, f.arg()).unwrap();
+        steady += SteadyState::new(&s, &h).unwrap().at(t).x;
+    }
+    assert!((x - steady).abs() < 1e-13, "{x} vs {steady}");
+}
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let s = MassSpringDamper::new(1.0, 0.0, 4.0).unwrap();
+    let fr = FrequencyResponse::new(&s).unwrap();
+    assert!(matches!(
+        fr.receptance(-1.0),
+        Err(VibrationError::Negative { .. })
+    ));
+    assert!(matches!(
+        fr.receptance(f64::NAN),
+        Err(VibrationError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        fr.receptance(f64::INFINITY),
+        Err(VibrationError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        fr.receptance(2.0),
+        Err(VibrationError::UndampedResonance { .. })
+    ));
+    assert!(matches!(
+        fr.impedance(0.0),
+        Err(VibrationError::NonPositive { .. })
+    ));
+    let free = FrequencyResponse::new(&MassSpringDamper::new(1.0, 0.5, 0.0).unwrap()).unwrap();
+    assert!(matches!(
+        free.receptance(0.0),
+        Err(VibrationError::Unbounded { .. })
+    ));
+    assert_eq!(free.mobility(0.0).unwrap(), Complex::new(0.0, 0.0));
+    assert!(matches!(
+        FrequencyGrid::<f64>::linear(0.0, 1.0, 0),
+        Err(VibrationError::Empty { .. })
+    ));
+    assert!(matches!(
+        FrequencyGrid::<f64>::linear(1.0, 1.0, 5),
+        Err(VibrationError::InvalidRange { .. })
+    ));
+    assert!(matches!(
+        FrequencyGrid::<f64>::linear(2.0, 1.0, 5),
+        Err(VibrationError::InvalidRange { .. })
+    ));
+    assert!(matches!(
+        FrequencyGrid::<f64>::logarithmic(-1.0, 1.0, 5),
+        Err(VibrationError::NonPositive { .. })
+    ));
+    assert!(matches!(
+        FrequencyGrid::<f64>::linear(f64::NAN, 1.0, 5),
+        Err(VibrationError::NonFinite { .. })
+    ));
+    assert_eq!(
+        FrequencyGrid::<f64>::linear(1.0, 1.0, 1).unwrap().omega(),
+        &[1.0]
+    );
+    // Undamped MDOF exactly at a natural frequency: singular K − ω²M.
+    let sys = MdofSystem::chain(&[ChainLink {
+        mass: 1.0,
+        stiffness: 4.0,
+        damping: 0.0,
+    }])
+    .unwrap();
+    assert!(matches!(
+        Frf::new(&sys).unwrap().column(0, 2.0),
+        Err(VibrationError::UndampedResonance { .. })
+    ));
+    let frf = Frf::new(&sys).unwrap();
+    assert!(matches!(
+        frf.column(1, 1.0),
+        Err(VibrationError::IndexOutOfRange { .. })
+    ));
+    assert!(matches!(
+        frf.entry(3, 0, 1.0),
+        Err(VibrationError::IndexOutOfRange { .. })
+    ));
+    assert!(matches!(
+        frf.response(&[], 1.0),
+        Err(VibrationError::LengthMismatch { .. })
+    ));
+    let (mut a, mut b) = ([0.0; 2], [0.0; 3]);
+    assert!(matches!(
+        fr.magnitude_phase_into(&[1.0, 3.0], &mut a, &mut b),
+        Err(VibrationError::LengthMismatch { .. })
+    ));
+    assert!(FourierSeries::from_samples(&[1.0, 2.0, 3.0], 1.0, 2).is_err());
+    assert!(FourierSeries::<f64>::from_samples(&[], 1.0, 0).is_err());
+    assert!(FourierSeries::square_wave(1.0, 0.0, 3).is_err());
+}
+
+/// The banded solve against an independent dense LU of `Z(ω)` on a banded system, and the
+/// dense path (taken for a full matrix) checked by `Z H = I`; both give a symmetric `H`.
+#[test]
+fn dense_and_banded_paths_agree() {
+    let m = DMatrix::from_row_slice(3, 3, &[2.0, 0.1, 0.0, 0.1, 1.0, 0.2, 0.0, 0.2, 1.5]);
+    let k = DMatrix::from_row_slice(3, 3, &[3.0, -1.0, 0.0, -1.0, 2.0, -1.0, 0.0, -1.0, 1.0]);
+    let c = &k * 0.02;
+    let banded = Frf::new(&MdofSystem::new(m.clone(), c.clone(), k.clone()).unwrap()).unwrap();
+    assert!(banded.is_tridiagonal());
+    let mut m_full = m.clone();
+    m_full[(0, 2)] = 0.01;
+    m_full[(2, 0)] = 0.01;
+    let full = Frf::new(&MdofSystem::new(m_full, c, k).unwrap()).unwrap();
+    assert!(!full.is_tridiagonal());
+    for frf in [&banded, &full] {
+        for w in [0.0, 0.5, 1.1, 2.0, 30.0] {
+            let h = frf.matrix(w).unwrap();
+            let z = frf.dynamic_stiffness(w).unwrap();
+            let reference = z.clone().lu().try_inverse().unwrap();
+            assert!(
+                (&h - &reference).norm() <= 1e-13 * reference.norm(),
+                "ω = {w}"
+            );
+            let id = &z * &h;
+            for i in 0..3 {
+                for j in 0..3 {
+                    let e = if i == j { 1.0 } else { 0.0 };
+                    assert!(
+                        (id[(i, j)] - Complex::new(e, 0.0)).norm() < 1e-13,
+                        "ω = {w}"
+                    );
+                    assert!((h[(i, j)] - h[(j, i)]).norm() < 1e-14 * h.norm());
+                }
+            }
+        }
+    }
+}
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+        (lo.ln()..hi.ln()).prop_map(f64::exp)
+    }
+
+    /// (m, ζ, ω₀) over wide ranges, and a frequency ratio.
+    fn system() -> impl Strategy<Value = (f64, f64, f64, f64)> {
+        (
+            log_uniform(1e-3, 1e3),
+            log_uniform(1e-4, 0.69),
+            log_uniform(1e-2, 1e3),
+            log_uniform(1e-2, 1e2),
+        )
+    }
+
+    fn check<T: Real>(m: f64, zeta: f64, w0: f64, r: f64) -> Result<(), TestCaseError> {
+        let s = MassSpringDamper::<T>::from_natural_frequency(T::lit(m), T::lit(w0), T::lit(zeta))
+            .unwrap();
+        let fr = FrequencyResponse::new(&s).unwrap();
+        let u = T::epsilon().to_f64();
+        let w = T::lit(w0 * r);
+        // H · (1/H) = 1.
+        let h = fr.receptance(w).unwrap();
+        let d = fr.dynamic_stiffness(w).unwrap();
+        let one = h * d;
+        prop_assert!((one.re.to_f64() - 1.0).abs() < 8.0 * u && one.im.to_f64().abs() < 8.0 * u);
+        // The phase at ω₀ is −π/2.
+        let p = fr
+            .receptance(s.natural_frequency())
+            .unwrap()
+            .phase()
+            .to_f64();
+        prop_assert!(
+            (p + PI / 2.0).abs() < 8.0 * u * (1.0 + 1.0 / zeta),
+            "phase {p}"
+        );
+        // The peak is a maximum, at the displacement resonance, with the stated height.
+        let wr = fr.displacement_resonance().unwrap().value();
+        let peak = fr.peak_receptance().unwrap().to_f64();
+        let at = fr.receptance(wr).unwrap().magnitude().to_f64();
+        prop_assert!((at - peak).abs() <= 64.0 * u * peak, "{at} vs {peak}");
+        for f in [0.9, 0.99, 0.999, 1.001, 1.01, 1.1] {
+            let near = fr.receptance(wr * T::lit(f)).unwrap().magnitude().to_f64();
+            prop_assert!(
+                near <= peak * (1.0 + 64.0 * u),
+                "not a maximum at {f}: {near} > {peak}"
+            );
+        }
+        // The half-power points have |H| = peak/√2 and bracket the peak.
+        let hp = fr.half_power().unwrap();
+        for edge in [hp.lower, Some(hp.upper)].into_iter().flatten() {
+            let ratio = fr.receptance(edge).unwrap().magnitude().to_f64() / peak;
+            // At an edge |H| changes by about 1/ζ per relative change of ω, so an edge
+            // frequency accurate to a few ulps gives the level to a few ulps over ζ.
+            prop_assert!(
+                (ratio - 0.5f64.sqrt()).abs() < 16.0 * u * (1.0 + 1.0 / zeta),
+                "ratio {ratio}"
+            );
+        }
+        if let Some(lo) = hp.lower {
+            prop_assert!(lo.value() < wr && wr < hp.upper.value());
+        }
+        // The RLC quantities equal the mechanical ones under L↔m, R↔c, 1/C↔k.
+        let rlc = SeriesRlc::new(s.damping(), s.mass(), T::one() / s.stiffness()).unwrap();
+        let fe = FrequencyResponse::new(&rlc).unwrap();
+        let (zm, ze) = (fr.impedance(w).unwrap(), rlc.impedance(w).unwrap());
+        prop_assert!((zm - ze).magnitude().to_f64() <= 16.0 * u * zm.magnitude().to_f64());
+        let (ym, ye) = (fr.mobility(w).unwrap(), fe.mobility(w).unwrap());
+        prop_assert!((ym - ye).magnitude().to_f64() <= 16.0 * u * ym.magnitude().to_f64());
+        // The steady state from the frequency module equals the closed form's.
+        let force = Harmonic::new(T::one(), w, T::lit(0.3)).unwrap();
+        let ss = SteadyState::new(&s, &force).unwrap();
+        let r = s.harmonic_response(force, T::zero(), T::zero()).unwrap();
+        let t = T::lit(1.7) / s.natural_frequency().value();
+        let (a, b) = (ss.at(t).x.to_f64(), r.steady_state(t).unwrap().x.to_f64());
+        prop_assert!((a - b).abs() <= 16.0 * u * ss.amplitude().to_f64());
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(300))]
+
+        #[test]
+        fn frequency_properties_f64((m, z, w0, r) in system()) {
+            check::<f64>(m, z, w0, r)?;
+        }
+
+        #[test]
+        fn frequency_properties_f32((m, z, w0, r) in system()) {
+            check::<f32>(m, z, w0, r)?;
+        }
+    }
+}
