@@ -84,7 +84,7 @@ impl Gate {
         self.checked += 1;
         let ratio = err / tol;
         let id = row["id"].as_str().unwrap_or("?");
-        if !(ratio <= 1.0) {
+        if ratio.is_nan() || ratio > 1.0 {
             self.failures.push(format!(
                 "{id} [{}] {what}: lib {lib:e} ref {reference:e} err {err:e} tol {tol:e}",
                 row["tag"].as_str().unwrap_or("")
