@@ -97,6 +97,24 @@ pub enum VibrationError {
         /// Its smallest eigenvalue.
         min_eigenvalue: f64,
     },
+    /// A parameter lies outside the interval it must lie in (a settling band in (0, 1),
+    /// rise-time limits in [0, 1]).
+    #[error("{name} must lie in {range}, got {value}")]
+    OutOfRange {
+        /// Which parameter.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+        /// The allowed interval, in interval notation (`"(0, 1)"`, `"(lower limit, 1]"`).
+        range: &'static str,
+    },
+    /// Step-response metrics are fractions of the steady-state value, and it is zero (a
+    /// zero step, or a sampled record whose final value is 0): none of them is defined.
+    #[error("{name}: the steady-state value is zero, so step metrics are undefined")]
+    ZeroSteadyState {
+        /// What was being measured (`"step response"`, `"samples"`).
+        name: &'static str,
+    },
     /// The sample times of a table are not strictly increasing.
     #[error("sample times must be strictly increasing, but t[{index}] = {value} is not")]
     UnsortedSamples {

@@ -36,13 +36,13 @@ pub(crate) struct Roots<T> {
     pub c: T,
     pub k: T,
     /// σ = c / 2m.
-    sigma: T,
+    pub sigma: T,
     /// ω₀² = k / m.
-    w0sq: T,
+    pub w0sq: T,
     /// γ² = σ² − ω₀² (negative when underdamped), from the near-exact discriminant.
-    gamma2: T,
+    pub gamma2: T,
     /// γ = √|γ²| (ω_d when underdamped).
-    gamma: T,
+    pub gamma: T,
     /// Roots: λ₁ = −σ + iγ, λ₂ = −σ − iγ (underdamped), or slow and fast real roots.
     pub lam1: Complex<T>,
     pub lam2: Complex<T>,
@@ -117,6 +117,14 @@ impl<T: Real> Roots<T> {
     /// The divided-difference evaluator for the forced response to `e^{iωt}`.
     pub fn forced(&self, omega: T) -> Forced<T> {
         Forced::new(Complex::new(T::zero(), omega), self.lam1, self.lam2)
+    }
+
+    /// The step response from rest as a fraction of its final value,
+    /// `x k/F₀ = ω₀² f[0, λ₁, λ₂](t)`, for `forced` built by `self.forced(0)`: full relative
+    /// accuracy also for small `t`, where it is `≈ ω₀²t²/2`.
+    #[inline]
+    pub fn step_fraction(&self, forced: &Forced<T>, t: T) -> T {
+        self.w0sq * forced.eval(t).re
     }
 
     /// The forced response from rest to the complex input `m·e^{iωt}`:
