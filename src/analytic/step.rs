@@ -30,9 +30,9 @@ use crate::{Real, ScalarSystem};
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepResponse<T> {
-    roots: Roots<T>,
-    forced: Forced<T>,
-    step: Step<T>,
+    pub(super) roots: Roots<T>,
+    pub(super) forced: Forced<T>,
+    pub(super) step: Step<T>,
 }
 
 impl<T: Real> StepResponse<T> {
