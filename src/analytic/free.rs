@@ -33,9 +33,9 @@ use crate::{Real, ScalarSystem};
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FreeResponse<T> {
-    roots: Roots<T>,
-    x0: T,
-    v0: T,
+    pub(super) roots: Roots<T>,
+    pub(super) x0: T,
+    pub(super) v0: T,
 }
 
 impl<T: Real> FreeResponse<T> {

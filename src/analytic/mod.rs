@@ -8,6 +8,11 @@
 //! | step `F₀` from `t₀`, from rest | [`StepResponse`] | [`ScalarSystem::step_response`] |
 //! | impulse `I δ(t − t₀)`, from rest | [`ImpulseResponse`] | [`ScalarSystem::impulse_response`] |
 //!
+//! | derived from a response | type | from |
+//! |---|---|---|
+//! | step metrics: rise, peak, overshoot, settling, steady state | [`StepInfo`] ([`StepInfoSettings`]) | [`StepResponse::info`], [`StepInfo::from_samples`] |
+//! | envelope `A e^{−σt}` of a decaying oscillation | [`Envelope`] | [`FreeResponse::envelope`], [`StepResponse::transient_envelope`] |
+//!
 //! Each is built once (validating its input and precomputing the roots) and evaluated
 //! with `at(t)`, which returns a [`Motion`] (displacement, velocity and acceleration, the
 //! acceleration from the analytic second derivative) without allocating.
@@ -55,15 +60,19 @@
 //! # Ok::<(), vibration::VibrationError>(())
 //! ```
 
+mod envelope;
 mod free;
 mod harmonic;
 mod kernel;
 mod step;
+mod step_info;
 
 pub use crate::Motion;
+pub use envelope::Envelope;
 pub use free::FreeResponse;
 pub use harmonic::HarmonicResponse;
 pub use step::{ImpulseResponse, StepResponse};
+pub use step_info::{StepInfo, StepInfoSettings};
 
 pub(crate) use kernel::{Roots, check_time};
 
