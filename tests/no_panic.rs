@@ -1,7 +1,8 @@
 //! No public constructor, closed form or derived quantity panics on arbitrary input, and
 //! none returns a silent NaN: every call gives `Err(VibrationError)` or a value that is
 //! not NaN (an infinity is allowed only where it is the documented answer, such as the
-//! Q of an undamped system).
+//! Q of an undamped system). Step metrics and envelopes promise more: finite values, and
+//! times that are finite and not negative, or `None`.
 
 use nalgebra::{DMatrix, DVector, Vector2};
 use proptest::prelude::*;
@@ -9,7 +10,8 @@ use vibration::forcing::{Forcing, Harmonic, RectangularPulse, RotatingUnbalance,
 use vibration::units::{Hertz, Rpm};
 use vibration::{
     BaseExcited, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, QuarterCarParameters, Real,
-    ScalarSystem, SecondOrderSystem, SeriesRlc, analytic::Motion,
+    ScalarSystem, SecondOrderSystem, SeriesRlc,
+    analytic::{Envelope, Motion, StepInfo, StepInfoSettings},
 };
 
 /// Any f64, with the awkward ones (for f64 and for f32) much more likely than uniform
@@ -40,6 +42,45 @@ fn wild() -> impl Strategy<Value = f64> {
 fn ok_motion<T: Real>(m: vibration::Result<Motion<T>>) -> Result<(), TestCaseError> {
     if let Ok(m) = m {
         prop_assert!(m.x.finite() && m.v.finite() && m.a.finite(), "{m:?}");
+    }
+    Ok(())
+}
+
+/// Step metrics: every value and every time that exists is finite.
+fn ok_info<T: Real>(i: vibration::Result<StepInfo<T>>) -> Result<(), TestCaseError> {
+    if let Ok(i) = i {
+        for q in [i.peak, i.overshoot, i.undershoot, i.steady_state] {
+            prop_assert!(q.finite(), "{i:?}");
+        }
+        for q in [i.rise_time, i.peak_time, i.settling_time]
+            .into_iter()
+            .flatten()
+        {
+            prop_assert!(q.finite() && q >= T::zero(), "{i:?}");
+        }
+    }
+    Ok(())
+}
+
+/// Settings from arbitrary numbers (usually invalid, sometimes not).
+fn settings<T: Real>(band: T, lo: T, hi: T) -> vibration::Result<StepInfoSettings<T>> {
+    StepInfoSettings::new()
+        .with_settling_band(band)?
+        .with_rise_limits(lo, hi)
+}
+
+fn ok_envelope<T: Real>(e: &Envelope<T>, t: T) -> Result<(), TestCaseError> {
+    for q in [e.amplitude(), e.decay_rate(), e.phase(), e.start()] {
+        prop_assert!(q.finite());
+    }
+    not_nan(e.damped_frequency().value())?;
+    if let Ok(x) = e.at(t) {
+        prop_assert!(x.finite());
+    }
+    for n in [0, 1, usize::MAX] {
+        if let Ok(x) = e.touching_time(n) {
+            prop_assert!(x.finite());
+        }
     }
     Ok(())
 }
@@ -105,6 +146,18 @@ fn scalar_system<T: Real, S: ScalarSystem<T>>(s: &S, p: [f64; 6]) -> Result<(), 
         && let Ok(r) = s.step_response(step)
     {
         ok_motion(r.at(t))?;
+        ok_info(r.info())?;
+        if let Ok(settings) = settings(x0, v0, w) {
+            ok_info(r.info_with(&settings))?;
+        }
+        if let Ok(Some(e)) = r.transient_envelope() {
+            ok_envelope(&e, t)?;
+        }
+    }
+    if let Ok(r) = s.free_response(x0, v0)
+        && let Ok(Some(e)) = r.envelope()
+    {
+        ok_envelope(&e, t)?;
     }
     if let Ok(r) = s.impulse_response(f0, phi) {
         ok_motion(r.at(t))?;
@@ -249,6 +302,29 @@ proptest! {
             s.acceleration(&x, &x, &x, &mut a);
         }
         let _ = MdofSystem::new(take(0), take(4), DMatrix::zeros(n + 1, n));
+    }
+
+    #[test]
+    fn step_metrics_from_samples_never_panic(
+        t in proptest::collection::vec(wild(), 0..8),
+        x in proptest::collection::vec(wild(), 0..8),
+        p in proptest::array::uniform4(wild()),
+        sort in any::<bool>(),
+    ) {
+        let mut t = t;
+        if sort {
+            // Half the draws are made valid (finite, increasing) so that the metrics run.
+            t.retain(|v| v.is_finite());
+            t.sort_by(f64::total_cmp);
+            t.dedup();
+        }
+        let x: Vec<f64> = x.into_iter().take(t.len()).collect();
+        let set = settings(p[0], p[1], p[2]).unwrap_or_default();
+        ok_info(StepInfo::from_samples(&t, &x, &set))?;
+        ok_info(StepInfo::from_samples_with_final(&t, &x, p[3], &set))?;
+        let (t32, x32): (Vec<f32>, Vec<f32>) =
+            (t.iter().map(|&v| v as f32).collect(), x.iter().map(|&v| v as f32).collect());
+        ok_info(StepInfo::from_samples(&t32, &x32, &StepInfoSettings::default()))?;
     }
 
     #[test]

@@ -396,6 +396,9 @@ impl<T: Real> StepResponse<T> {
         let overflow = VibrationError::Overflow {
             quantity: "step metrics",
         };
+        if !(r.sigma.finite() && r.w0sq.finite() && r.gamma2.finite() && r.gamma.finite()) {
+            return Err(overflow);
+        }
         let underdamped = r.gamma2 < T::zero();
         // The peak (underdamped) or the slow time constant: the scale of every bracket.
         let (half_period, overshoot, slow) = if underdamped {
@@ -423,7 +426,8 @@ impl<T: Real> StepResponse<T> {
         };
         let (lower, upper) = settings.rise_limits();
         let rise_time = match (reach(lower)?, reach(upper)?) {
-            (Some(a), Some(b)) => Some(b - a),
+            (Some(a), Some(b)) if fraction(a).finite() && fraction(b).finite() => Some(b - a),
+            (Some(_), Some(_)) => return Err(overflow),
             _ => None,
         };
 
@@ -449,9 +453,13 @@ impl<T: Real> StepResponse<T> {
             let hi = (n + T::one()) * half_period;
             Some(boundary(lo, hi, outside))
         } else {
-            let (lo, hi) = expand(slow, outside).ok_or(overflow)?;
+            let (lo, hi) = expand(slow, outside).ok_or(overflow.clone())?;
             Some(boundary(lo, hi, outside))
         };
+        // A root located on values that overflowed would be silently wrong.
+        if settling_time.is_some_and(|t| !error(t).finite()) {
+            return Err(overflow);
+        }
 
         StepInfo {
             rise_time,
