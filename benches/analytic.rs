@@ -83,5 +83,27 @@ fn step(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, free, harmonic, step);
+/// The exact step metrics (three bisected roots) against the sampled ones on a
+/// 10 000-point record of the same response.
+fn step_info(c: &mut Criterion) {
+    use vibration::analytic::{StepInfo, StepInfoSettings};
+    let mut g = c.benchmark_group("step_info");
+    for zeta in [0.05, 1.0, 10.0] {
+        let s = MassSpringDamper::from_damping_ratio(1.0, 400.0, zeta).unwrap();
+        let r = s.step_response(Step::constant(1.0).unwrap()).unwrap();
+        g.bench_function(format!("exact_zeta_{zeta}"), |b| {
+            b.iter(|| black_box(&r).info().unwrap())
+        });
+    }
+    let s = MassSpringDamper::from_damping_ratio(1.0, 400.0, 0.05).unwrap();
+    let r = s.step_response(Step::constant(1.0).unwrap()).unwrap();
+    let ts: Vec<f64> = (0..N).map(|i| i as f64 * 5e-4).collect();
+    let xs: Vec<f64> = ts.iter().map(|&t| r.at(t).unwrap().x).collect();
+    let set = StepInfoSettings::default();
+    g.bench_function("from_samples_10k_zeta_0.05", |b| {
+        b.iter(|| StepInfo::from_samples(black_box(&ts), black_box(&xs), &set).unwrap())
+    });
+}
+
+criterion_group!(benches, free, harmonic, step, step_info);
 criterion_main!(benches);
