@@ -33,9 +33,7 @@
 //! - Inputs ([`forcing`]): harmonic, step, rectangular pulse, rotating unbalance, sums,
 //!   closures and sampled tables (accelerograms).
 //! - Closed forms ([`analytic`]): free, harmonic (total, transient, steady state), step
-//!   and impulse responses of any [`ScalarSystem`]; step-response metrics (rise, peak,
-//!   overshoot, settling), exact or from a sampled record, and the envelope of a decaying
-//!   oscillation.
+//!   and impulse responses of any [`ScalarSystem`].
 //! - Units ([`units`]): [`RadPerSec`](units::RadPerSec) and [`Hertz`](units::Hertz) never
 //!   mix silently.
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].

@@ -43,7 +43,7 @@ fn underdamped_grid() -> Vec<f64> {
         .collect();
     z.retain(|&z| z < 1.0);
     z.extend((1..=12).map(|k| 1.0 - 10f64.powi(-k)));
-    z.extend([0.5, 0.7071, 0.9, 0.95, 0.99]);
+    z.extend([0.5, std::f64::consts::FRAC_1_SQRT_2, 0.9, 0.95, 0.99]);
     z
 }
 
@@ -238,10 +238,10 @@ fn settling_scan(zeta: f64, band: f64) -> f64 {
     // (Not a divisor of ts: a scan point would otherwise land on the answer itself.)
     let h = (period / 2000.0).min(ts / 20_000.0) * 0.987_654_321;
     let n = (t_end.max(ts) / h).ceil() as usize + 2;
+    // Scanned from the end: every grid point after the one found is inside the band.
     let last_outside = (0..=n)
         .map(|i| i as f64 * h)
-        .filter(|&t| textbook_error(zeta, t).abs() >= band)
-        .last()
+        .rfind(|&t| textbook_error(zeta, t).abs() >= band)
         .unwrap();
     assert!(
         last_outside <= ts && ts <= last_outside + h * (1.0 + 1e-9),

@@ -58,7 +58,7 @@ impl<T: Real> Envelope<T> {
     /// The envelope of the free motion from `(x0, v0)` at `start`, or `None` unless
     /// underdamped.
     fn new(roots: &Roots<T>, x0: T, v0: T, start: T) -> Result<Option<Self>> {
-        if !(roots.gamma2 < T::zero()) {
+        if !roots.underdamped() {
             return Ok(None);
         }
         let wd = roots.gamma;
@@ -202,7 +202,7 @@ impl<T: Real> StepResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn transient_envelope(&self) -> Result<Option<Envelope<T>>> {
-        if !(self.roots.gamma2 < T::zero()) {
+        if !self.roots.underdamped() {
             return Ok(None);
         }
         // Underdamped implies k > 0, so x_ss exists (or overflows).

@@ -80,6 +80,12 @@ impl<T: Real> Roots<T> {
         })
     }
 
+    /// `true` if the system oscillates (`γ² < 0`: 0 ≤ ζ < 1).
+    #[inline]
+    pub fn underdamped(&self) -> bool {
+        self.gamma2 < T::zero()
+    }
+
     /// The two free-response basis functions at time `t ≥ 0`, evaluated once and
     /// combined for any initial state with [`Basis::motion`].
     #[inline]

@@ -12,28 +12,7 @@
 //!   record** (a measurement, or the output of an integrator), with crossings located by
 //!   linear interpolation between samples.
 //!
-//! # How the exact metrics are found
-//!
-//! Write `y(τ) = x/x_ss` for the response as a fraction of its final value and
-//! `e(τ) = y − 1` for its error, `τ` the time since the step. With `σ = c/2m`,
-//! `ω_d = √(ω₀² − σ²)` and `δ = σπ/ω_d`:
-//!
-//! * Underdamped, `e(τ) = −e^{−στ}(cos ω_dτ + (σ/ω_d) sin ω_dτ)` and `y' ∝ e^{−στ} sin ω_dτ`,
-//!   so `e` is monotone between its extrema `τₙ = nπ/ω_d`, where `|e(τₙ)| = e^{−nδ}`.
-//!   The overshoot `e^{−δ} = exp(−ζπ/√(1−ζ²))` is computed from `σ` and `ω_d` (both
-//!   accurate through ζ → 0 and ζ → 1), the peak time is `π/ω_d`. A rise crossing lies in
-//!   `[0, π/ω_d]`, where `y` increases. The last extremum outside the band `b` is
-//!   `n* = ⌊ln(1/b)/δ⌋`; the settling time, the last crossing of `|e| = b`, is the unique
-//!   one in `[τ_{n*}, τ_{n*+1}]`.
-//! * Critically and overdamped, `y` increases monotonically to 1 and never overshoots;
-//!   each crossing is bracketed by doubling from the slow time constant `1/|λ_slow|`.
-//!
-//! The same functions of `τ` are evaluated on both sides of ζ = 1 (`y` by the step
-//! response's divided difference, accurate for small `τ`; `e` as a free response, accurate
-//! for large `τ`), so the rise and settling times are continuous through critical
-//! damping; the peak time, which tends to infinity as ζ → 1⁻, is `None` from ζ = 1 on.
-//! The settling time is ill-conditioned only where the band equals a peak height
-//! `e^{−nδ}` exactly: there it jumps by half a period, as the definition says it must.
+//! The method and its accuracy are described on [`StepInfo`].
 
 use super::StepResponse;
 use crate::error::{Result, finite};
@@ -196,6 +175,37 @@ impl<T: Real> StepInfoSettings<T> {
 /// never peaks); sampled crossings are interpolated linearly between samples rather than
 /// snapped to the next sample; a time that does not exist is `None`, not NaN.
 ///
+/// # How the exact metrics are found
+///
+/// Write `y(τ) = x/x_ss` for the response as a fraction of its final value and
+/// `e(τ) = y − 1` for its error, `τ` the time since the step. With `σ = c/2m`,
+/// `ω_d = √(ω₀² − σ²)` and `δ = σπ/ω_d`:
+///
+/// * Underdamped, `e(τ) = −e^{−στ}(cos ω_dτ + (σ/ω_d) sin ω_dτ)` and `y' ∝ e^{−στ} sin ω_dτ`,
+///   so `e` is monotone between its extrema `τₙ = nπ/ω_d`, where `|e(τₙ)| = e^{−nδ}`.
+///   The overshoot `e^{−δ} = exp(−ζπ/√(1−ζ²))` is computed from `σ` and `ω_d` (both
+///   accurate through ζ → 0 and ζ → 1), the peak time is `π/ω_d`. A rise crossing lies in
+///   `[0, π/ω_d]`, where `y` increases. The last extremum outside the band `b` is
+///   `n* = ⌊ln(1/b)/δ⌋`; the settling time, the last crossing of `|e| = b`, is the unique
+///   one in `[τ_{n*}, τ_{n*+1}]`.
+/// * Critically and overdamped, `y` increases monotonically to 1 and never overshoots;
+///   each crossing is bracketed by doubling from the slow time constant `1/|λ_slow|`.
+///
+/// The same functions of `τ` are evaluated on both sides of ζ = 1 (`y` by the step
+/// response's divided difference, accurate for small `τ`; `e` as a free response, accurate
+/// for large `τ`), so the rise and settling times are continuous through critical
+/// damping; the peak time, which tends to infinity as ζ → 1⁻, is `None` from ζ = 1 on.
+/// The settling time is ill-conditioned only where the band equals a peak height
+/// `e^{−nδ}` exactly: there it jumps by half a period, as the definition says it must.
+///
+/// Accuracy (`tests/step_info.rs`, f64 and f32, ζ from 1e-6 to 1 − 1e-12): overshoot and
+/// peak time within about 1 ε of their closed forms (the overshoot per unit of its
+/// exponent `1 + ζπ/√(1−ζ²)`, which `exp` amplifies); each crossing to within one ulp of
+/// its time, that is a residual `|e(t_s)| − b` within ε(b + t_s|e'(t_s)|). A crossing
+/// where the response is flat is as ill-conditioned as it is anywhere: the 0–100 % rise
+/// time near ζ → 1, where `y − 1 ≈ e^{−σt}` underflows long before the crossing, is only
+/// as good as `e^{σt}ε` relative.
+///
 /// # Examples
 ///
 /// ```
@@ -354,7 +364,7 @@ impl<T: Real> StepResponse<T> {
 
     /// The exact step metrics with `settings`: overshoot `100 e^{−σπ/ω_d}` %, peak time
     /// `π/ω_d`, and the rise and settling times as roots of the closed form (see
-    /// [the module docs](self#how-the-exact-metrics-are-found)). Times are measured from
+    /// [`StepInfo`](StepInfo#how-the-exact-metrics-are-found)). Times are measured from
     /// the step's start `t₀`.
     ///
     /// An undamped system has a steady-state value `F₀/k` (the centre of its oscillation),
@@ -399,7 +409,7 @@ impl<T: Real> StepResponse<T> {
         if !(r.sigma.finite() && r.w0sq.finite() && r.gamma2.finite() && r.gamma.finite()) {
             return Err(overflow);
         }
-        let underdamped = r.gamma2 < T::zero();
+        let underdamped = r.underdamped();
         // The peak (underdamped) or the slow time constant: the scale of every bracket.
         let (half_period, overshoot, slow) = if underdamped {
             let half = T::pi() / r.gamma;
@@ -511,7 +521,7 @@ fn expand<T: Real>(scale: T, inside: impl Fn(T) -> bool) -> Option<(T, T)> {
             return Some((lo, hi));
         }
         lo = hi;
-        hi = hi * T::lit(2.0);
+        hi *= T::lit(2.0);
     }
     None
 }

@@ -5,6 +5,9 @@ use crate::numerics::linalg::{factor_mass, generalized_eigenvalues, max_abs};
 use crate::units::{Hertz, RadPerSec};
 use nalgebra::DMatrix;
 
+#[cfg(doc)]
+use super::ScalarSystem;
+
 /// A linear second-order system `M x'' + C x' + K x = f(t)`.
 ///
 /// This is the one description of a model that every part of the crate takes: the closed
@@ -12,7 +15,7 @@ use nalgebra::DMatrix;
 /// integrators. Implementors supply the three matrices and an allocation-free
 /// [`acceleration`](Self::acceleration); everything else is provided.
 ///
-/// Units are those of the model (see the [module table](self)); for a mechanical system
+/// Units are those of the model (see the [module table](crate::system)); for a mechanical system
 /// `M` is in kg, `C` in N·s/m, `K` in N/m.
 ///
 /// # Examples
