@@ -5,6 +5,9 @@ use crate::numerics::linalg::{factor_mass, generalized_eigenvalues, max_abs};
 use crate::units::{Hertz, RadPerSec};
 use nalgebra::DMatrix;
 
+#[cfg(doc)]
+use super::ScalarSystem;
+
 /// A linear second-order system `M x'' + C x' + K x = f(t)`.
 ///
 /// This is the one description of a model that generic code takes: today its natural
@@ -15,7 +18,7 @@ use nalgebra::DMatrix;
 /// freedom model can get the whole implementation from its `m`, `c`, `k` with
 /// [`impl_second_order_system!`](crate::impl_second_order_system).
 ///
-/// Units are those of the model (see the [module table](self)); for a mechanical system
+/// Units are those of the model (see the [module table](crate::system)); for a mechanical system
 /// `M` is in kg, `C` in N·s/m, `K` in N/m.
 ///
 /// # Examples
