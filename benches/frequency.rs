@@ -1,0 +1,125 @@
+//! Frequency-response speed, side by side in one run with hand-written baselines:
+//!
+//! * a one-DOF receptance sweep, 1 000 000 log-spaced points in [0.01, 100] rad/s,
+//!   magnitude and phase into the caller's buffers, against a plain f64 loop over the
+//!   same formula (`1/√((k − mω²)² + (cω)²)`, `−atan2(cω, k − mω²)`);
+//! * the quarter car's transmissibility through the generic FRF against its closed form
+//!   `road_response`, 100 000 points;
+//! * one FRF column of the 100-mass chain at 1 000 frequencies: the O(n) banded solve
+//!   against a dense nalgebra LU per frequency.
+//!
+//! Quote medians and ratios: the machine is noisy.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use vibration::frequency::{Frf, FrequencyGrid, FrequencyResponse, road_response};
+use vibration::nalgebra::{DMatrix, DVector};
+use vibration::num_complex::Complex;
+use vibration::{ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters};
+
+fn sdof_sweep(c: &mut Criterion) {
+    let n = 1_000_000;
+    let omega = FrequencyGrid::logarithmic(0.01, 100.0, n).unwrap().omega().to_vec();
+    let (m, cc, k) = (1.0_f64, 0.1, 1.0);
+    let fr = FrequencyResponse::new(&MassSpringDamper::new(m, cc, k).unwrap()).unwrap();
+    let (mut mag, mut ph) = (vec![0.0; n], vec![0.0; n]);
+    let mut g = c.benchmark_group("sdof_receptance_sweep_1M");
+    g.sample_size(20);
+    g.bench_function("vibration_magnitude_phase_into", |b| {
+        b.iter(|| {
+            fr.magnitude_phase_into(black_box(&omega), &mut mag, &mut ph)
+                .unwrap();
+            black_box(mag[n / 2] + ph[n / 2])
+        })
+    });
+    g.bench_function("hand_loop_f64", |b| {
+        b.iter(|| {
+            for ((&w, mg), p) in black_box(&omega).iter().zip(mag.iter_mut()).zip(ph.iter_mut()) {
+                let re = k - m * w * w;
+                let im = cc * w;
+                *mg = 1.0 / (re * re + im * im).sqrt();
+                *p = -im.atan2(re);
+            }
+            black_box(mag[n / 2] + ph[n / 2])
+        })
+    });
+    g.finish();
+}
+
+fn quarter_car_sweep(c: &mut Criterion) {
+    let car = QuarterCar::new(QuarterCarParameters {
+        sprung_mass: 300.0,
+        unsprung_mass: 40.0,
+        suspension_stiffness: 20e3,
+        suspension_damping: 1.5e3,
+        tyre_stiffness: 200e3,
+        tyre_damping: 0.0,
+    })
+    .unwrap();
+    let omega = FrequencyGrid::logarithmic(0.1, 500.0, 100_000).unwrap().omega().to_vec();
+    let mut g = c.benchmark_group("quarter_car_transmissibility_100k");
+    g.sample_size(10);
+    g.bench_function("generic_frf", |b| {
+        b.iter(|| {
+            omega
+                .iter()
+                .map(|&w| road_response(&car, black_box(w)).unwrap().body.norm())
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("closed_form_road_response", |b| {
+        b.iter(|| {
+            omega
+                .iter()
+                .map(|&w| car.road_response(black_box(w)).unwrap().body.norm())
+                .sum::<f64>()
+        })
+    });
+    g.finish();
+}
+
+fn chain_column(c: &mut Criterion) {
+    let n = 100;
+    let link = ChainLink {
+        mass: 1.0,
+        stiffness: 1000.0,
+        damping: 0.0,
+    };
+    let sys = MdofSystem::chain(&vec![link; n])
+        .unwrap()
+        .with_rayleigh_damping(0.0, 0.01)
+        .unwrap();
+    let frf = Frf::new(&sys).unwrap();
+    let omega = FrequencyGrid::logarithmic(0.1, 100.0, 1000).unwrap().omega().to_vec();
+    let mut g = c.benchmark_group("chain100_frf_column_1000_freqs");
+    g.sample_size(10);
+    g.bench_function("banded_frf_column", |b| {
+        b.iter(|| {
+            omega
+                .iter()
+                .map(|&w| frf.column(n - 1, black_box(w)).unwrap()[n - 1].norm())
+                .sum::<f64>()
+        })
+    });
+    g.bench_function("dense_nalgebra_lu", |b| {
+        let (mm, cm, km) = (sys.mass(), sys.damping(), sys.stiffness());
+        b.iter(|| {
+            omega
+                .iter()
+                .map(|&w| {
+                    let w = black_box(w);
+                    let z = DMatrix::from_fn(n, n, |i, j| {
+                        Complex::new(km[(i, j)] - w * w * mm[(i, j)], w * cm[(i, j)])
+                    });
+                    let mut rhs = DVector::from_element(n, Complex::new(0.0, 0.0));
+                    rhs[n - 1] = Complex::new(1.0, 0.0);
+                    z.lu().solve(&rhs).unwrap()[n - 1].norm()
+                })
+                .sum::<f64>()
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, sdof_sweep, quarter_car_sweep, chain_column);
+criterion_main!(benches);
