@@ -43,11 +43,11 @@ fn sdof<T: Real>(m: f64, c: f64, k: f64, p: [f64; 4]) -> Result<(), TestCaseErro
         if let Ok(h) = fr.receptance(w) {
             let _ = (h.magnitude(), h.magnitude_db(), h.phase(), h.phase_deg());
         }
-        if let Ok(f) = Harmonic::new(T::lit(p[1]), w, T::lit(p[2])) {
-            if let Ok(ss) = SteadyState::new(&s, &f) {
-                let m = ss.at(T::lit(p[3]));
-                let _ = (ss.a(), ss.b(), ss.amplitude(), ss.phase(), m.x);
-            }
+        if let Ok(f) = Harmonic::new(T::lit(p[1]), w, T::lit(p[2]))
+            && let Ok(ss) = SteadyState::new(&s, &f)
+        {
+            let m = ss.at(T::lit(p[3]));
+            let _ = (ss.a(), ss.b(), ss.amplitude(), ss.phase(), m.x);
         }
     }
     for q in [
@@ -126,23 +126,23 @@ fn mdof<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
             damping: T::lit(e[i + 2]),
         })
         .collect();
-    if let Ok(sys) = MdofSystem::chain(&links) {
-        if let Ok(frf) = Frf::new(&sys) {
-            if let Ok(h) = frf.matrix(w) {
-                prop_assert!(h.iter().all(|z| z.re.finite() && z.im.finite()));
-            }
-            let _ = frf.column(2, w);
-            let _ = frf.entry(0, 7, w);
-            let _ = frf.dynamic_stiffness(w);
-            let _ = frf.response(&[Complex::new(T::lit(e[4]), T::zero()); 3], w);
-            let _ = frf.peaks(0, 0, T::lit(e[5]), T::lit(e[5]) * T::lit(10.0), 8);
+    if let Ok(sys) = MdofSystem::chain(&links)
+        && let Ok(frf) = Frf::new(&sys)
+    {
+        if let Ok(h) = frf.matrix(w) {
+            prop_assert!(h.iter().all(|z| z.re.finite() && z.im.finite()));
         }
+        let _ = frf.column(2, w);
+        let _ = frf.entry(0, 7, w);
+        let _ = frf.dynamic_stiffness(w);
+        let _ = frf.response(&[Complex::new(T::lit(e[4]), T::zero()); 3], w);
+        let _ = frf.peaks(0, 0, T::lit(e[5]), T::lit(e[5]) * T::lit(10.0), 8);
     }
     let m = DMatrix::from_fn(2, 2, |i, j| T::lit(e[i + j]));
-    if let Ok(sys) = MdofSystem::new(m.clone(), m.clone() * T::lit(0.1), m) {
-        if let Ok(frf) = Frf::new(&sys) {
-            let _ = frf.matrix(w);
-        }
+    if let Ok(sys) = MdofSystem::new(m.clone(), m.clone() * T::lit(0.1), m)
+        && let Ok(frf) = Frf::new(&sys)
+    {
+        let _ = frf.matrix(w);
     }
     if let Ok(car) = QuarterCar::new(QuarterCarParameters {
         sprung_mass: T::lit(e[0]),
