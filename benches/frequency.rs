@@ -12,14 +12,17 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use vibration::frequency::{Frf, FrequencyGrid, FrequencyResponse, road_response};
+use vibration::frequency::{FrequencyGrid, FrequencyResponse, Frf, road_response};
 use vibration::nalgebra::{DMatrix, DVector};
 use vibration::num_complex::Complex;
 use vibration::{ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters};
 
 fn sdof_sweep(c: &mut Criterion) {
     let n = 1_000_000;
-    let omega = FrequencyGrid::logarithmic(0.01, 100.0, n).unwrap().omega().to_vec();
+    let omega = FrequencyGrid::logarithmic(0.01, 100.0, n)
+        .unwrap()
+        .omega()
+        .to_vec();
     let (m, cc, k) = (1.0_f64, 0.1, 1.0);
     let fr = FrequencyResponse::new(&MassSpringDamper::new(m, cc, k).unwrap()).unwrap();
     let (mut mag, mut ph) = (vec![0.0; n], vec![0.0; n]);
@@ -34,7 +37,11 @@ fn sdof_sweep(c: &mut Criterion) {
     });
     g.bench_function("hand_loop_f64", |b| {
         b.iter(|| {
-            for ((&w, mg), p) in black_box(&omega).iter().zip(mag.iter_mut()).zip(ph.iter_mut()) {
+            for ((&w, mg), p) in black_box(&omega)
+                .iter()
+                .zip(mag.iter_mut())
+                .zip(ph.iter_mut())
+            {
                 let re = k - m * w * w;
                 let im = cc * w;
                 *mg = 1.0 / (re * re + im * im).sqrt();
@@ -56,7 +63,10 @@ fn quarter_car_sweep(c: &mut Criterion) {
         tyre_damping: 0.0,
     })
     .unwrap();
-    let omega = FrequencyGrid::logarithmic(0.1, 500.0, 100_000).unwrap().omega().to_vec();
+    let omega = FrequencyGrid::logarithmic(0.1, 500.0, 100_000)
+        .unwrap()
+        .omega()
+        .to_vec();
     let mut g = c.benchmark_group("quarter_car_transmissibility_100k");
     g.sample_size(10);
     g.bench_function("generic_frf", |b| {
@@ -90,7 +100,10 @@ fn chain_column(c: &mut Criterion) {
         .with_rayleigh_damping(0.0, 0.01)
         .unwrap();
     let frf = Frf::new(&sys).unwrap();
-    let omega = FrequencyGrid::logarithmic(0.1, 100.0, 1000).unwrap().omega().to_vec();
+    let omega = FrequencyGrid::logarithmic(0.1, 100.0, 1000)
+        .unwrap()
+        .omega()
+        .to_vec();
     let mut g = c.benchmark_group("chain100_frf_column_1000_freqs");
     g.sample_size(10);
     g.bench_function("banded_frf_column", |b| {

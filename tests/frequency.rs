@@ -946,16 +946,30 @@ mod properties {
         let rlc = SeriesRlc::new(s.damping(), s.mass(), T::one() / s.stiffness()).unwrap();
         let fe = FrequencyResponse::new(&rlc).unwrap();
         let (zm, ze) = (fr.impedance(w).unwrap(), rlc.impedance(w).unwrap());
-        prop_assert!((zm - ze).magnitude().to_f64() <= 16.0 * u * zm.magnitude().to_f64());
+        // The reactance mω − k/ω cancels near resonance: its rounding is relative to
+        // the two terms, not to |Z|.
+        let wf = w.to_f64();
+        let terms = m * wf + s.stiffness().to_f64() / wf;
+        prop_assert!(
+            (zm - ze).magnitude().to_f64() <= 16.0 * u * (zm.magnitude().to_f64() + terms)
+        );
         let (ym, ye) = (fr.mobility(w).unwrap(), fe.mobility(w).unwrap());
-        prop_assert!((ym - ye).magnitude().to_f64() <= 16.0 * u * ym.magnitude().to_f64());
+        // The same arithmetic on (L, R, 1/C) = (m, c, k), with 1/(1/k) ≠ k by an ulp.
+        let d = fr.dynamic_stiffness(w).unwrap().magnitude().to_f64();
+        let sens_y = 1.0 + (s.stiffness().to_f64() + m * wf * wf) / d;
+        prop_assert!((ym - ye).magnitude().to_f64() <= 16.0 * u * sens_y * ym.magnitude().to_f64());
         // The steady state from the frequency module equals the closed form's.
         let force = Harmonic::new(T::one(), w, T::lit(0.3)).unwrap();
         let ss = SteadyState::new(&s, &force).unwrap();
         let r = s.harmonic_response(force, T::zero(), T::zero()).unwrap();
         let t = T::lit(1.7) / s.natural_frequency().value();
         let (a, b) = (ss.at(t).x.to_f64(), r.steady_state(t).unwrap().x.to_f64());
-        prop_assert!((a - b).abs() <= 16.0 * u * ss.amplitude().to_f64());
+        // Both are backward stable; next to resonance H is sensitive to the rounding of
+        // k − mω² by (k + mω²)/|1/H| (the closed form rounds it differently).
+        let d = fr.dynamic_stiffness(w).unwrap().magnitude().to_f64();
+        let kk = s.stiffness().to_f64();
+        let sens = 1.0 + (kk + m * wf * wf) / d;
+        prop_assert!((a - b).abs() <= 16.0 * u * sens * ss.amplitude().to_f64());
         Ok(())
     }
 

@@ -7,7 +7,7 @@ use common::wild;
 use proptest::prelude::*;
 use vibration::forcing::{Forcing, Harmonic};
 use vibration::frequency::{
-    Bode, FourierSeries, Frf, FrequencyGrid, FrequencyResponse, Nyquist, PeriodicResponse, Polar,
+    Bode, FourierSeries, FrequencyGrid, FrequencyResponse, Frf, Nyquist, PeriodicResponse, Polar,
     SteadyState, road_response, unwrap_phase,
 };
 use vibration::nalgebra::DMatrix;

@@ -355,8 +355,7 @@ impl<T: Real> Frf<T> {
         Ok(DVector::from_vec(x))
     }
 
-    /// `Z_ij = K_ij − ω² M_ij + iω C_ij`, the real part with the rounding of `M_ij ω`
-    /// put back (nearly exact, as for one degree of freedom).
+    /// `Z_ij = K_ij − ω² M_ij + iω C_ij`.
     #[inline]
     fn z_entry(&self, i: usize, j: usize, w: T) -> Result<Complex<T>> {
         let z = super::dynamic_stiffness_entry(self.m[(i, j)], self.c[(i, j)], self.k[(i, j)], w);

@@ -23,10 +23,11 @@ use num_complex::Complex;
 /// (m = L, c = R, k = 1/C, x = charge) the impedance is the electrical `Z = R + i(ωL −
 /// 1/(ωC))` and the mobility the current per volt.
 ///
-/// `k − mω²` is formed with error-free products, so the real part of `1/H` is accurate to
-/// about one ulp even next to resonance, where it is the difference of two nearly equal
-/// numbers; the division is Smith's and scaled, so nothing overflows or underflows
-/// while the answer is representable.
+/// `k − mω²` is formed backward stably (its rounding is a relative perturbation of `m`
+/// or `ω` of one unit roundoff, inside the problem's own conditioning even next to
+/// resonance), and the division is Smith's and scaled, so each of `Re H` and `Im H` is
+/// accurate to a few ulps of its own sensitivity to the inputs, and nothing overflows or
+/// underflows while the answer is representable.
 ///
 /// # Examples
 ///
@@ -80,8 +81,7 @@ impl<T: Real> FrequencyResponse<T> {
         })
     }
 
-    /// The dynamic stiffness `1/H = k − mω² + icω` (N/m) at `omega`, with `k − mω²`
-    /// nearly exact.
+    /// The dynamic stiffness `1/H = k − mω² + icω` (N/m) at `omega`.
     ///
     /// # Errors
     ///
@@ -251,39 +251,37 @@ pub(crate) fn check_omega<T: Real>(w: T) -> Result<T> {
     non_negative("omega", w)
 }
 
-/// `k − mω² + icω`, the real part nearly exactly (the rounding error of `m·ω` is put
-/// back with a second fused multiply-add). Falls back to a form scaled by an exact power
-/// of two when an intermediate overflows.
+/// `k − mω² + icω`, as `k − (mω)ω`: backward stable (each rounding is a relative
+/// perturbation of `m` or `ω` by at most one unit roundoff, which is within the
+/// conditioning of the result even next to resonance, where `k − mω²` is the difference
+/// of two nearly equal numbers). Plain products rather than fused multiply-adds: on the
+/// default x86-64 target `mul_add` is a library call, several times slower than the rest
+/// of a sweep point. Falls back to a form scaled by an exact power of two when an
+/// intermediate overflows.
 #[inline]
 pub(crate) fn dynamic_stiffness<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
-    let p = m * w;
-    let e = m.mul_add(w, -p);
-    let re = (-e).mul_add(w, (-p).mul_add(w, k));
+    let re = k - m * w * w;
     let im = c * w;
     if re.finite() && im.finite() {
         return Complex::new(re, im);
     }
-    // m·ω or m·ω² overflowed: evaluate with (m, c, k) scaled by 2⁻ˢ, then scale back (the
-    // result is then ±∞ only if it truly is not representable).
+    // m·ω or m·ω² overflowed: evaluate with (m, c, k) scaled by 2⁻⁶⁰⁰, then scale back
+    // (the result is then ±∞ only if it truly is not representable).
     let s = T::lit(2.0).powi(-600);
     let (m, c, k) = (m * s, c * s, k * s);
-    let p = m * w;
-    let e = m.mul_add(w, -p);
-    let re = (-e).mul_add(w, (-p).mul_add(w, k));
+    let re = k - m * w * w;
     let back = T::lit(2.0).powi(300);
     Complex::new(re * back * back, c * w * back * back)
 }
 
 /// One entry `K_ij − ω² M_ij + iω C_ij` of a dynamic stiffness matrix, where the entries
-/// may be negative (off-diagonal couplings): the same nearly exact real part, no rescue.
+/// may be negative (off-diagonal couplings): the same formula, no rescue.
 #[inline]
 pub(crate) fn dynamic_stiffness_entry<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
-    let p = m * w;
-    let e = m.mul_add(w, -p);
-    Complex::new((-e).mul_add(w, (-p).mul_add(w, k)), c * w)
+    Complex::new(k - m * w * w, c * w)
 }
 
-/// `c + i(mω − k/ω)` for `ω > 0`, `mω − k/ω` as `(mω² − k)/ω` formed nearly exactly.
+/// `c + i(mω − k/ω)` for `ω > 0`, `mω − k/ω` as `(mω² − k)/ω`.
 #[inline]
 fn impedance<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
     if w == T::zero() {

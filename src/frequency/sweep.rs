@@ -252,20 +252,22 @@ impl<T: Real> FrequencyResponse<T> {
             });
         }
         let (m, c, k) = self.parameters();
+        let (lo, hi) = (T::min_positive(), T::max_value().unwrap_or(T::one()));
         for ((&w, mag), ph) in omega.iter().zip(magnitude.iter_mut()).zip(phase.iter_mut()) {
-            if !(w >= T::zero() && w.finite()) {
-                check_omega(w)?;
-            }
-            let d = dynamic_stiffness(m, c, k, w);
-            let n2 = d.re * d.re + d.im * d.im;
-            *mag = if n2.finite() && n2 >= T::min_positive() {
-                T::one() / n2.sqrt()
+            let re = k - m * w * w;
+            let im = c * w;
+            let n2 = re * re + im * im;
+            // One test covers a bad ω (NaN, ∞ or negative ω gives n2 NaN/∞ or fails the
+            // sign test) and |1/H|² outside the normal range; both go the careful way.
+            if n2 >= lo && n2 <= hi && w >= T::zero() {
+                *mag = T::one() / n2.sqrt();
+                *ph = -(im.atan2(re));
             } else {
-                // |1/H|² left the normal range: the quotient, not the squares.
-                let h = self.receptance_at(w)?;
-                h.magnitude()
-            };
-            *ph = -(d.im.atan2(d.re));
+                let w = check_omega(w)?;
+                let d = dynamic_stiffness(m, c, k, w);
+                *mag = self.receptance_at(w)?.magnitude();
+                *ph = -(d.im.atan2(d.re));
+            }
         }
         Ok(())
     }
