@@ -987,3 +987,51 @@ mod properties {
         }
     }
 }
+
+/// For one degree of freedom the displacement transmissibility of base excitation and
+/// the force transmissibility of a machine on mounts are the same number: checked here
+/// through two independent time-domain routes (the closed-form steady states), not the
+/// formula `transmissibility` uses.
+#[test]
+fn displacement_and_force_transmissibility_coincide() {
+    use vibration::BaseExcited;
+    for (m, c, k, w) in [
+        (1.0, 0.3, 1.0, 0.5),
+        (2.0, 1.0, 50.0, 7.0),
+        (10.0, 0.0, 1e3, 3.0),
+        (1.0, 5.0, 4.0, 2.0),
+    ] {
+        let t = FrequencyResponse::new(&MassSpringDamper::new(m, c, k).unwrap())
+            .unwrap()
+            .transmissibility(w)
+            .unwrap();
+        // Base motion Y = 1 cm: the absolute motion's steady amplitude over Y.
+        let base = BaseExcited::new(m, c, k).unwrap();
+        let y = 0.01;
+        let drive = base.harmonic_base_force(y, w).unwrap();
+        let x = base.harmonic_response(drive, 0.0, 0.0).unwrap();
+        let displacement = x.steady_amplitude().unwrap() / y;
+        // Force F = 1 N on the machine: spring and damper pass k x + c v to the floor.
+        let machine = MassSpringDamper::new(m, c, k).unwrap();
+        let r = machine
+            .harmonic_response(Harmonic::cosine(1.0, w).unwrap(), 0.0, 0.0)
+            .unwrap();
+        let (a, b) = (
+            r.steady_state(0.0).unwrap(),
+            r.steady_state(0.5 * PI / w).unwrap(),
+        );
+        // Transmitted force k x + c v at two quarter-period-apart instants gives its amplitude.
+        let (f1, f2) = (k * a.x + c * a.v, k * b.x + c * b.v);
+        let force = f1.hypot(f2);
+        assert!(
+            (displacement - t.norm()).abs() <= 1e-14 * t.norm(),
+            "{displacement} vs {}",
+            t.norm()
+        );
+        assert!(
+            (force - t.norm()).abs() <= 1e-14 * t.norm(),
+            "{force} vs {}",
+            t.norm()
+        );
+    }
+}
