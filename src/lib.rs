@@ -91,6 +91,7 @@ pub mod analytic;
 mod error;
 pub mod forcing;
 pub mod frequency;
+pub mod modal;
 mod motion;
 mod numerics;
 pub mod prelude;

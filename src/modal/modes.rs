@@ -1,0 +1,293 @@
+//! Undamped modes `K φ = ω² M φ`: frequencies, mass-normalised shapes, participation and
+//! effective modal mass.
+
+use super::eigen::generalized_eigen_of;
+use crate::error::{Result, VibrationError};
+use crate::units::{Hertz, RadPerSec};
+use crate::{Real, SecondOrderSystem};
+use nalgebra::{DMatrix, DVector};
+
+/// The undamped modes of a system: the solutions of the generalized symmetric
+/// eigenproblem
+///
+/// ```text
+/// K φⱼ = ωⱼ² M φⱼ,    ω₁ ≤ ω₂ ≤ … (rad/s),    Φᵀ M Φ = I,    Φᵀ K Φ = diag(ωⱼ²)
+/// ```
+///
+/// computed as the symmetric eigenproblem of `L⁻¹ K L⁻ᵀ` with `M = L Lᵀ` (both scaled by
+/// exact powers of their largest entries, so nothing overflows). The shapes `φⱼ` are
+/// **mass-normalised** (`φⱼᵀ M φⱼ = 1`, so the modal mass is 1 and the modal stiffness
+/// `ωⱼ²`) with the sign convention that the component of largest magnitude is positive.
+/// Units: `φ` in (coordinate unit)/√(mass unit), e.g. 1/√kg for displacements in m.
+///
+/// For an influence vector `ι` (the displacement of every coordinate for a unit
+/// displacement of the ground, all ones for a shear building), the participation factor
+/// is `Γⱼ = φⱼᵀ M ι` (√kg), the effective modal mass `Γⱼ²` (kg), and the effective masses
+/// sum to the total mass along `ι`, `ιᵀ M ι`.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::modal::Modes;
+/// use vibration::{ChainLink, MdofSystem};
+///
+/// // A 3-storey shear building, 1 t floors, 2 MN/m storeys.
+/// let storey = ChainLink { mass: 1e3_f64, stiffness: 2e6, damping: 0.0 };
+/// let b = MdofSystem::chain(&[storey; 3])?;
+/// let modes = Modes::new(&b)?;
+/// let w = modes.frequencies();
+/// assert!(w[0].value() < w[1].value() && w[1].value() < w[2].value());
+/// // The 90 % rule: how many modes carry 90 % of the mass along the ground motion.
+/// let iota = [1.0; 3];
+/// let fractions = modes.cumulative_effective_mass_fraction(&iota)?;
+/// assert!(fractions[0] > 0.9 && (fractions[2] - 1.0).abs() < 1e-12);
+/// assert_eq!(modes.modes_for_mass_fraction(&iota, 0.9)?, 1);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct Modes<T: Real> {
+    omega2: Vec<T>,
+    shapes: DMatrix<T>,
+    mass: DMatrix<T>,
+}
+
+impl<T: Real> Modes<T> {
+    /// The modes of `system` (its mass and stiffness matrices).
+    ///
+    /// # Errors
+    ///
+    /// [`NotPositiveDefinite`](VibrationError::NotPositiveDefinite) if `M` cannot be
+    /// factored (only for a user implementation of [`SecondOrderSystem`]);
+    /// [`Overflow`](VibrationError::Overflow);
+    /// [`NoConvergence`](VibrationError::NoConvergence).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{modal::Modes, MassSpringDamper};
+    /// let m = Modes::new(&MassSpringDamper::new(4.0_f64, 0.0, 16.0)?)?;
+    /// assert_eq!(m.frequencies()[0].value(), 2.0);
+    /// assert_eq!(m.shape(0)?[0], 0.5); // 1/√m
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
+        let mass = system.mass_matrix();
+        let (omega2, shapes) = generalized_eigen_of(&mass, &system.stiffness_matrix())?;
+        // Eigenvalues of a semidefinite K can come out as −(rounding): a rigid-body mode.
+        let omega2 = omega2.into_iter().map(|l| l.max(T::zero())).collect();
+        Ok(Self {
+            omega2,
+            shapes,
+            mass,
+        })
+    }
+
+    /// The number of modes (degrees of freedom).
+    pub fn len(&self) -> usize {
+        self.omega2.len()
+    }
+
+    /// Always `false`: a system has at least one mode.
+    pub fn is_empty(&self) -> bool {
+        self.omega2.is_empty()
+    }
+
+    /// The natural frequencies `ωⱼ` in rad/s, ascending.
+    pub fn frequencies(&self) -> Vec<RadPerSec<T>> {
+        self.omega2.iter().map(|&l| RadPerSec(l.sqrt())).collect()
+    }
+
+    /// The natural frequencies `fⱼ = ωⱼ/2π` in Hz, ascending.
+    pub fn frequencies_hz(&self) -> Vec<Hertz<T>> {
+        self.frequencies().into_iter().map(RadPerSec::to_hz).collect()
+    }
+
+    /// The eigenvalues `ωⱼ²` (rad²/s²): the modal stiffnesses of the mass-normalised
+    /// shapes.
+    pub fn eigenvalues(&self) -> &[T] {
+        &self.omega2
+    }
+
+    /// The mass-normalised shapes as the columns of `Φ` (n×n).
+    pub fn shapes(&self) -> &DMatrix<T> {
+        &self.shapes
+    }
+
+    /// Shape `j` (0-based), mass-normalised.
+    ///
+    /// # Errors
+    ///
+    /// [`IndexOutOfRange`](VibrationError::IndexOutOfRange) for `j ≥ n`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{modal::Modes, ChainLink, MdofSystem};
+    /// let link = ChainLink { mass: 1.0_f64, stiffness: 1.0, damping: 0.0 };
+    /// let modes = Modes::new(&MdofSystem::chain(&[link; 2])?)?;
+    /// let phi = modes.shape(0)?;
+    /// assert!(phi[0] > 0.0 && phi[1] > phi[0]); // the first mode: both move one way
+    /// assert!(modes.shape(2).is_err());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn shape(&self, j: usize) -> Result<DVector<T>> {
+        self.check(j)?;
+        Ok(self.shapes.column(j).into_owned())
+    }
+
+    /// The generalized (modal) mass `φ̂ⱼᵀ M φ̂ⱼ` and stiffness `φ̂ⱼᵀ K φ̂ⱼ = ωⱼ² φ̂ⱼᵀ M φ̂ⱼ`
+    /// of shape `j` scaled to a largest component of 1 (`φ̂ⱼ = φⱼ / max|φⱼ|`), the
+    /// normalisation of hand calculations; for the mass-normalised shapes they are 1 and
+    /// `ωⱼ²`.
+    ///
+    /// # Errors
+    ///
+    /// [`IndexOutOfRange`](VibrationError::IndexOutOfRange) for `j ≥ n`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{modal::Modes, MassSpringDamper};
+    /// let m = Modes::new(&MassSpringDamper::new(4.0_f64, 0.0, 16.0)?)?;
+    /// assert_eq!(m.modal_mass_and_stiffness(0)?, (4.0, 16.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn modal_mass_and_stiffness(&self, j: usize) -> Result<(T, T)> {
+        self.check(j)?;
+        let v = self.shapes.column(j);
+        let big = v.iter().fold(T::zero(), |s, x| s.max(x.abs()));
+        let mj = T::one() / (big * big);
+        Ok((mj, mj * self.omega2[j]))
+    }
+
+    /// The participation factors `Γⱼ = φⱼᵀ M ι` (√(mass unit)) for the influence vector
+    /// `iota`.
+    ///
+    /// # Errors
+    ///
+    /// [`LengthMismatch`](VibrationError::LengthMismatch) if `iota` does not have `n`
+    /// entries; [`NonFinite`](VibrationError::NonFinite).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{modal::Modes, MassSpringDamper};
+    /// let m = Modes::new(&MassSpringDamper::new(4.0_f64, 0.0, 16.0)?)?;
+    /// assert_eq!(m.participation(&[1.0])?, vec![2.0]); // √m
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn participation(&self, iota: &[T]) -> Result<Vec<T>> {
+        let mi = self.mass_times(iota)?;
+        Ok((0..self.len())
+            .map(|j| self.shapes.column(j).dot(&mi))
+            .collect())
+    }
+
+    /// The effective modal masses `Γⱼ²` (mass unit) for `iota`; they sum to `ιᵀ M ι`.
+    ///
+    /// # Errors
+    ///
+    /// As [`participation`](Self::participation).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{modal::Modes, ChainLink, MdofSystem};
+    /// let b = MdofSystem::chain(&[
+    ///     ChainLink { mass: 2.0_f64, stiffness: 3.0, damping: 0.0 },
+    ///     ChainLink { mass: 1.0, stiffness: 1.0, damping: 0.0 },
+    /// ])?;
+    /// let e = Modes::new(&b)?.effective_mass(&[1.0, 1.0])?;
+    /// assert!((e[0] + e[1] - 3.0).abs() < 1e-14); // the total mass
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn effective_mass(&self, iota: &[T]) -> Result<Vec<T>> {
+        Ok(self
+            .participation(iota)?
+            .into_iter()
+            .map(|g| g * g)
+            .collect())
+    }
+
+    /// The cumulative effective-mass fractions `Σ_{r ≤ j} Γᵣ² / (ιᵀ M ι)`, ascending to 1:
+    /// the "90 % rule" of building codes asks for enough modes to pass 0.9.
+    ///
+    /// # Errors
+    ///
+    /// As [`participation`](Self::participation), and
+    /// [`NonPositive`](VibrationError::NonPositive) if `ιᵀ M ι = 0` (a zero influence
+    /// vector).
+    ///
+    /// # Examples
+    ///
+    /// See [`Modes`].
+    pub fn cumulative_effective_mass_fraction(&self, iota: &[T]) -> Result<Vec<T>> {
+        let total = self.mass_times(iota)?.dot(&DVector::from_column_slice(iota));
+        crate::error::positive("total mass along the influence vector", total)?;
+        let mut acc = T::zero();
+        Ok(self
+            .effective_mass(iota)?
+            .into_iter()
+            .map(|e| {
+                acc += e;
+                acc / total
+            })
+            .collect())
+    }
+
+    /// The smallest number of modes whose cumulative effective-mass fraction reaches
+    /// `fraction` (e.g. 0.9).
+    ///
+    /// # Errors
+    ///
+    /// As [`cumulative_effective_mass_fraction`](Self::cumulative_effective_mass_fraction);
+    /// [`InvalidRange`](VibrationError::InvalidRange) for a fraction outside (0, 1].
+    ///
+    /// # Examples
+    ///
+    /// See [`Modes`].
+    pub fn modes_for_mass_fraction(&self, iota: &[T], fraction: T) -> Result<usize> {
+        if !(fraction > T::zero() && fraction <= T::one()) {
+            return Err(VibrationError::InvalidRange {
+                name: "effective-mass fraction (0, 1]",
+                from: fraction.to_f64(),
+                to: 1.0,
+            });
+        }
+        let f = self.cumulative_effective_mass_fraction(iota)?;
+        // Rounding can leave the full sum a few ulps under 1.
+        let target = fraction * (T::one() - T::lit(16.0 * self.len() as f64) * T::epsilon());
+        Ok(f.iter().position(|&x| x >= target).map_or(self.len(), |i| i + 1))
+    }
+
+    /// The mass matrix the modes were computed with.
+    pub(crate) fn mass(&self) -> &DMatrix<T> {
+        &self.mass
+    }
+
+    fn check(&self, j: usize) -> Result<()> {
+        if j < self.len() {
+            Ok(())
+        } else {
+            Err(VibrationError::IndexOutOfRange {
+                name: "mode",
+                index: j,
+                len: self.len(),
+            })
+        }
+    }
+
+    fn mass_times(&self, iota: &[T]) -> Result<DVector<T>> {
+        if iota.len() != self.len() {
+            return Err(VibrationError::LengthMismatch {
+                name: "influence vector",
+                left: self.len(),
+                right: iota.len(),
+            });
+        }
+        for &x in iota {
+            crate::error::finite("influence vector", x)?;
+        }
+        Ok(&self.mass * DVector::from_column_slice(iota))
+    }
+}
