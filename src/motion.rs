@@ -36,14 +36,6 @@ impl<T: Real> Motion<T> {
         }
     }
 
-    pub(crate) fn scaled(self, s: T) -> Self {
-        Self {
-            x: self.x * s,
-            v: self.v * s,
-            a: self.a * s,
-        }
-    }
-
     /// Typed error instead of a silent overflow or NaN.
     pub(crate) fn checked(self) -> Result<Self> {
         crate::error::representable("displacement", self.x)?;

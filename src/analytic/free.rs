@@ -35,6 +35,7 @@ use crate::{Real, ScalarSystem};
 pub struct FreeResponse<T> {
     roots: Roots<T>,
     x0: T,
+    /// `v₀` in the normalised units of [`Roots`].
     v0: T,
 }
 
@@ -56,10 +57,11 @@ impl<T: Real> FreeResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, x0: T, v0: T) -> Result<Self> {
+        let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
         Ok(Self {
-            roots: Roots::new(system.mass(), system.damping(), system.stiffness())?,
             x0: finite("x0", x0)?,
-            v0: finite("v0", v0)?,
+            v0: roots.velocity(finite("v0", v0)?),
+            roots,
         })
     }
 
@@ -84,6 +86,9 @@ impl<T: Real> FreeResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = check_time(t)?;
-        self.roots.free(self.x0, self.v0, t).checked()
+        let basis = self.roots.basis(self.roots.time(t));
+        self.roots
+            .physical(basis.motion(self.x0, self.v0))
+            .checked()
     }
 }

@@ -3,6 +3,7 @@ use super::{Motion, Roots, check_time};
 use crate::error::{Result, VibrationError, finite, representable};
 use crate::forcing::Harmonic;
 use crate::numerics::cdiv;
+use crate::numerics::scale::{exponent, ldexp, split};
 use crate::{Real, ScalarSystem};
 use num_complex::Complex;
 
@@ -43,23 +44,104 @@ pub struct HarmonicResponse<T> {
     force: Harmonic<T>,
     x0: T,
     v0: T,
-    /// `F₀ e^{iφ} / m`, the complex input of the unit forced response.
-    drive: Complex<T>,
+    /// `e^{iφ}`, and `F₀/m` in the normalised units of [`Roots`]: the complex input of
+    /// the unit forced response is `rotor·drive`.
+    rotor: Complex<T>,
+    drive: T,
     /// The divided-difference evaluator at the nodes `iω, λ₁, λ₂`.
     forced: Forced<T>,
-    /// The periodic steady state, if one exists (not at exact undamped resonance).
-    steady: Option<Steady<T>>,
+    /// The periodic steady state, or why there is none.
+    steady: core::result::Result<Steady<T>, NoSteady>,
+}
+
+/// Why a harmonic response has no periodic steady state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum NoSteady {
+    /// `c = 0` and `k = mω²`, ω > 0.
+    Resonance,
+    /// ω = 0 and `k = 0`: a static load on a free mass.
+    Unbounded,
 }
 
 /// The steady state, worked out once per response.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Steady<T> {
-    /// `H F₀ e^{iφ}`, the complex amplitude: `x_ss(t) = Re(amp e^{iωt})`.
+    /// `H F₀ e^{iφ} = amp·2^{shift}`, the complex amplitude: `x_ss(t) = Re(H F₀ e^{i(ωt+φ)})`.
+    /// `amp` is formed on mantissas, so it neither overflows nor underflows.
     amp: Complex<T>,
+    shift: i32,
+    /// `ω = w·2^{ew}`, `w ∈ [1, 2)` (`w = 0` for ω = 0).
+    w: T,
+    ew: i32,
     /// `φ + arg H` (+π for `F₀ < 0`), wrapped to `(−π, π]`.
     phase: T,
-    /// The transient's initial state `(x₀ − x_ss(0), v₀ − v_ss(0))`.
+    /// The transient's initial state `(x₀ − x_ss(0), v₀ − v_ss(0))`, normalised velocity.
     transient0: (T, T),
+}
+
+/// The steady state of `m x'' + c x' + k x = F₀ cos(ωt + φ)`, formed on mantissas and
+/// exponents: `1/H = k − mω² + icω` is scaled by the power of two of its largest term
+/// (exact), so neither the phase nor the amplitude suffers a spurious overflow or
+/// underflow; the amplitude is rescaled once at the end (to 0 if it underflows).
+fn steady_state<T: Real>(
+    roots: &Roots<T>,
+    f0: T,
+    w: T,
+    phi: T,
+    x0: T,
+    v0: T,
+) -> core::result::Result<Steady<T>, NoSteady> {
+    let (m, c, k) = (roots.m, roots.c, roots.k);
+    let (mw, ew) = if w == T::zero() {
+        (T::zero(), 0)
+    } else {
+        split(w)
+    };
+    let mut top = i32::MIN;
+    if k > T::zero() {
+        top = exponent(k);
+    }
+    if w > T::zero() {
+        top = top.max(exponent(m) + 2 * ew);
+        if c > T::zero() {
+            top = top.max(exponent(c) + ew);
+        }
+    }
+    if top == i32::MIN {
+        return Err(NoSteady::Unbounded);
+    }
+    // (k − mω² + icω)·2^{−top}, bit for bit the unscaled (−mω)·ω + k (one fma) where
+    // that does not overflow.
+    let (re, im) = if w == T::zero() {
+        (ldexp(k, -top), T::zero())
+    } else {
+        (
+            (-(ldexp(m, 2 * ew - top) * mw)).mul_add(mw, ldexp(k, -top)),
+            ldexp(c, ew - top) * mw,
+        )
+    };
+    if re == T::zero() && im == T::zero() {
+        return Err(NoSteady::Resonance);
+    }
+    let (mf, ef) = split(f0);
+    let rotor = Complex::new(phi.cos(), phi.sin());
+    // Smith's division keeps H F₀ e^{iφ} free of spurious overflow or underflow of |1/H|².
+    let amp = cdiv(rotor * mf, Complex::new(re, im));
+    let shift = ef - top;
+    let mut phase = phi - im.atan2(re);
+    if f0 < T::zero() {
+        phase += T::pi();
+    }
+    let xss0 = ldexp(amp.re, shift);
+    let vss0 = -ldexp(mw * amp.im, shift + ew);
+    Ok(Steady {
+        amp,
+        shift,
+        w: mw,
+        ew,
+        phase: wrap_phase(phase),
+        transient0: (x0 - xss0, roots.velocity(v0 - vss0)),
+    })
 }
 
 impl<T: Real> HarmonicResponse<T> {
@@ -92,32 +174,15 @@ impl<T: Real> HarmonicResponse<T> {
             finite("phase", force.phase())?,
         );
         let (x0, v0) = (finite("x0", x0)?, finite("v0", v0)?);
-        let rotor = Complex::new(phi.cos(), phi.sin());
-        let drive = rotor * (f0 / roots.m);
-        // 1/H = (k − mω²) + icω; Smith's division keeps H F₀ e^{iφ} free of spurious
-        // overflow or underflow of |1/H|².
-        let re = (-roots.m * w).mul_add(w, roots.k);
-        let im = roots.c * w;
-        let steady = (re != T::zero() || im != T::zero()).then(|| {
-            let amp = cdiv(rotor * f0, Complex::new(re, im));
-            let mut phase = phi - im.atan2(re);
-            if f0 < T::zero() {
-                phase += T::pi();
-            }
-            Steady {
-                amp,
-                phase: wrap_phase(phase),
-                transient0: (x0 - amp.re, v0 + w * amp.im),
-            }
-        });
         Ok(Self {
             forced: roots.forced(w),
+            rotor: Complex::new(phi.cos(), phi.sin()),
+            drive: roots.acceleration_of(f0),
+            steady: steady_state(&roots, f0, w, phi, x0, v0),
+            x0,
+            v0: roots.velocity(v0),
             roots,
             force,
-            x0,
-            v0,
-            drive,
-            steady,
         })
     }
 
@@ -154,17 +219,18 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
-        let t = check_time(t)?;
+        let t = self.roots.time(check_time(t)?);
         let basis = self.roots.basis(t);
         let free = basis.motion(self.x0, self.v0);
-        let [y, dy, ddy] = self.roots.forced_unit(&self.forced, &basis, t);
-        let re = |z: Complex<T>| (self.drive * z).re;
-        Motion {
-            x: free.x + re(y),
-            v: free.v + re(dy),
-            a: free.a + re(ddy),
-        }
-        .checked()
+        let [y, dy, ddy] = self.roots.forced_unit(&self.forced, &basis, t, self.drive);
+        let re = |z: Complex<T>| (self.rotor * z).re;
+        self.roots
+            .physical(Motion {
+                x: free.x + re(y),
+                v: free.v + re(dy),
+                a: free.a + re(ddy),
+            })
+            .checked()
     }
 
     /// The periodic steady state `x_ss(t) = Re(H F₀ e^{i(ωt + φ)})` at time `t` (s), with
@@ -188,13 +254,13 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn steady_state(&self, t: T) -> Result<Motion<T>> {
         let t = finite("t", t)?;
-        let s = self.steady()?.amp;
+        let s = self.steady()?;
         let w = self.force.omega();
-        let z = s * Complex::new((w * t).cos(), (w * t).sin());
+        let z = s.amp * Complex::new((w * t).cos(), (w * t).sin());
         Motion {
-            x: z.re,
-            v: -w * z.im,
-            a: -w * w * z.re,
+            x: ldexp(z.re, s.shift),
+            v: ldexp(-s.w * z.im, s.shift + s.ew),
+            a: ldexp(-s.w * s.w * z.re, s.shift + 2 * s.ew),
         }
         .checked()
     }
@@ -218,9 +284,11 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn transient(&self, t: T) -> Result<Motion<T>> {
-        let t = check_time(t)?;
+        let t = self.roots.time(check_time(t)?);
         let (x0, v0) = self.steady()?.transient0;
-        self.roots.free(x0, v0, t).checked()
+        self.roots
+            .physical(self.roots.basis(t).motion(x0, v0))
+            .checked()
     }
 
     /// Steady-state amplitude `|H| |F₀|` (units of `x`).
@@ -241,8 +309,11 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn steady_amplitude(&self) -> Result<T> {
-        let s = self.steady()?.amp;
-        representable("steady-state amplitude", s.re.hypot(s.im))
+        let s = self.steady()?;
+        representable(
+            "steady-state amplitude",
+            ldexp(s.amp.re.hypot(s.amp.im), s.shift),
+        )
     }
 
     /// Steady-state phase `φ + arg H` in rad, wrapped to `(−π, π]`: the response is
@@ -268,8 +339,13 @@ impl<T: Real> HarmonicResponse<T> {
     }
 
     fn steady(&self) -> Result<Steady<T>> {
-        self.steady.ok_or(VibrationError::UndampedResonance {
-            omega: self.force.omega().to_f64(),
+        self.steady.map_err(|why| match why {
+            NoSteady::Resonance => VibrationError::UndampedResonance {
+                omega: self.force.omega().to_f64(),
+            },
+            NoSteady::Unbounded => VibrationError::Unbounded {
+                quantity: "steady state",
+            },
         })
     }
 }

@@ -20,6 +20,7 @@
 //!   `t sin(ω₀t)/(2mω₀)` falls out with no special case.
 
 use crate::error::{Result, non_negative, positive};
+use crate::numerics::scale::{exponent, exponent_range, ldexp, pow2, split};
 use crate::numerics::{Discriminant, cdiv};
 use crate::{Motion, Real};
 use num_complex::Complex;
@@ -30,22 +31,46 @@ pub(crate) fn check_time<T: Real>(t: T) -> Result<T> {
 }
 
 /// The characteristic roots of `m s² + c s + k = 0` and the data derived from them.
+///
+/// Everything is held for the system **normalised** by exact powers of two: the mass by
+/// its binary exponent (`m' ∈ [1, 2)`), and time by `2^r`, a power of two near `1/ω₀`
+/// (near `1/σ` when `k = 0`), so that `ω₀' = ω₀·2^{−r} ∈ [0.7, 2)` and every rate of the
+/// normalised system is representable whenever the damping ratio is. Physical time and
+/// velocity convert with [`time`](Self::time) and [`physical`](Self::physical). A change
+/// of units by powers of two (mass, force, time) therefore leaves the normalised system,
+/// and hence every result, unchanged bit for bit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Roots<T> {
+    /// The physical parameters.
     pub m: T,
     pub c: T,
     pub k: T,
-    /// σ = c / 2m.
+    /// `2^r`: normalised time is `t·2^r`, physical velocity `v'·2^r`.
+    time: T,
+    /// `2^{−r}`.
+    inv_time: T,
+    /// `−(binary exponent of m) − 2r`: a force `F` is `F·2^{shift}/m'` in normalised
+    /// units of acceleration.
+    force_shift: i32,
+    /// The normalised mass `m' ∈ [1, 2)`.
+    mass: T,
+    /// σ' = c'/2m'.
     sigma: T,
-    /// ω₀² = k / m.
+    /// ω₀'² = k'/m'.
     w0sq: T,
-    /// γ² = σ² − ω₀² (negative when underdamped), from the near-exact discriminant.
+    /// γ'² = σ'² − ω₀'² (negative when underdamped), from the exact discriminant; used
+    /// only for its sign.
     gamma2: T,
-    /// γ = √|γ²| (ω_d when underdamped).
+    /// γ' = √|γ'²| (ω_d' when underdamped).
     gamma: T,
+    /// `±γ'` with the sign of γ'²: `γ'² = signed_gamma·γ'` without overflow.
+    signed_gamma: T,
     /// Roots: λ₁ = −σ + iγ, λ₂ = −σ − iγ (underdamped), or slow and fast real roots.
     pub lam1: Complex<T>,
     pub lam2: Complex<T>,
+    /// Overdamped: `λ_fast/2γ` and `1/2γ` (modal coefficients formed without overflow).
+    rho_fast: T,
+    inv_two_gamma: T,
 }
 
 impl<T: Real> Roots<T> {
@@ -53,15 +78,37 @@ impl<T: Real> Roots<T> {
         let m = positive("mass", m)?;
         let c = non_negative("damping", c)?;
         let k = non_negative("stiffness", k)?;
-        let two_m = T::lit(2.0) * m;
-        let sigma = c / two_m;
-        let w0sq = k / m;
-        let gamma2 = Discriminant::new(m, c, k).gamma_squared();
-        let gamma = gamma2.abs().sqrt();
+        let (mass, em) = split(m);
+        let (lo, hi) = exponent_range::<T>();
+        let r = if k > T::zero() {
+            (exponent(k) - em).div_euclid(2)
+        } else if c > T::zero() {
+            exponent(c) - em
+        } else {
+            0
+        };
+        let r = r.clamp(lo + 2, hi - 2);
+        let cn = ldexp(c, -em - r);
+        let kn = ldexp(k, -em - 2 * r);
+        let sigma = cn / (T::lit(2.0) * mass);
+        let w0sq = kn / mass;
+        let disc = Discriminant::new(mass, cn, kn);
+        let gamma2 = disc.d;
+        let gamma = disc.gamma();
+        let signed_gamma = if gamma2 > T::zero() { gamma } else { -gamma };
+        let (mut rho_fast, mut inv_two_gamma) = (T::zero(), T::zero());
         let (lam1, lam2) = if gamma2 > T::zero() {
             let fast = sigma + gamma;
+            // λ_slow = −ω₀²/(σ + γ) (no cancellation), also when σ + γ overflows.
+            let slow = if fast.finite() {
+                w0sq / fast
+            } else {
+                (w0sq / sigma) / (T::one() + gamma / sigma)
+            };
+            rho_fast = -(T::lit(0.5) + T::lit(0.5) * (sigma / gamma));
+            inv_two_gamma = T::lit(0.5) / gamma;
             (
-                Complex::new(-w0sq / fast, T::zero()),
+                Complex::new(-slow, T::zero()),
                 Complex::new(-fast, T::zero()),
             )
         } else {
@@ -71,17 +118,61 @@ impl<T: Real> Roots<T> {
             m,
             c,
             k,
+            time: pow2(r),
+            inv_time: pow2(-r),
+            force_shift: -em - 2 * r,
+            mass,
             sigma,
             w0sq,
             gamma2,
             gamma,
+            signed_gamma,
             lam1,
             lam2,
+            rho_fast,
+            inv_two_gamma,
         })
     }
 
-    /// The two free-response basis functions at time `t ≥ 0`, evaluated once and
-    /// combined for any initial state with [`Basis::motion`].
+    /// Normalised time `t·2^r` of a physical time `t`.
+    #[inline]
+    pub fn time(&self, t: T) -> T {
+        t * self.time
+    }
+
+    /// Normalised velocity `v·2^{−r}` of a physical velocity `v`.
+    #[inline]
+    pub fn velocity(&self, v: T) -> T {
+        v * self.inv_time
+    }
+
+    /// A force `F` as a normalised acceleration `F/m` (in units of `2^{2r}`), rounded
+    /// once: also when `F/m` itself would over- or underflow.
+    #[inline]
+    pub fn acceleration_of(&self, f: T) -> T {
+        let (mf, ef) = split(f);
+        ldexp(mf / self.mass, ef + self.force_shift)
+    }
+
+    /// An impulse `I` as a normalised velocity `I/m` (in units of `2^r`).
+    #[inline]
+    pub fn velocity_of(&self, impulse: T) -> T {
+        let (mi, ei) = split(impulse);
+        ldexp(mi / self.mass, ei + self.force_shift + exponent(self.time))
+    }
+
+    /// The physical motion of a normalised one: `v = v'·2^r`, `a = a'·2^{2r}`.
+    #[inline]
+    pub fn physical(&self, m: Motion<T>) -> Motion<T> {
+        Motion {
+            x: m.x,
+            v: m.v * self.time,
+            a: m.a * self.time * self.time,
+        }
+    }
+
+    /// The two free-response basis functions at normalised time `t ≥ 0`, evaluated
+    /// once and combined for any (normalised) initial state with [`Basis::motion`].
     #[inline]
     pub fn basis(&self, t: T) -> Basis<T> {
         let y = self.gamma * t;
@@ -90,7 +181,8 @@ impl<T: Real> Roots<T> {
             Basis::Modal {
                 slow: self.lam1.re,
                 fast: self.lam2.re,
-                two_gamma: T::lit(2.0) * self.gamma,
+                rho_fast: self.rho_fast,
+                inv_two_gamma: self.inv_two_gamma,
                 es: (self.lam1.re * t).exp(),
                 ef: (self.lam2.re * t).exp(),
             }
@@ -100,33 +192,34 @@ impl<T: Real> Roots<T> {
             Basis::Oscillatory {
                 sigma: self.sigma,
                 w0sq: self.w0sq,
-                gamma2: self.gamma2,
+                gamma: self.gamma,
+                signed_gamma: self.signed_gamma,
                 e: decay * ch,
                 f: decay * t * sh,
             }
         }
     }
 
-    /// Free response from `x(0) = x0`, `v(0) = v0` at time `t ≥ 0`, with the acceleration
-    /// from the analytic derivative.
-    #[inline]
-    pub fn free(&self, x0: T, v0: T, t: T) -> Motion<T> {
-        self.basis(t).motion(x0, v0)
-    }
-
-    /// The divided-difference evaluator for the forced response to `e^{iωt}`.
+    /// The divided-difference evaluator for the forced response to `e^{iωt}` (ω in
+    /// physical units).
     pub fn forced(&self, omega: T) -> Forced<T> {
-        Forced::new(Complex::new(T::zero(), omega), self.lam1, self.lam2)
+        Forced::new(
+            Complex::new(T::zero(), omega * self.inv_time),
+            self.lam1,
+            self.lam2,
+        )
     }
 
-    /// The forced response from rest to the complex input `m·e^{iωt}`:
-    /// `(y, y', y'')` with `y = f[iω, λ₁, λ₂]`, given the free basis at the same `t`.
+    /// The forced response from rest to the complex input `m·s·e^{iωt}` in normalised
+    /// units: `s·(y, y', y'')` with `y = f[iω, λ₁, λ₂]`, given the free basis at the same
+    /// normalised `t`. The real scale `s` is applied before the small-`t` factor `t²`
+    /// can underflow.
     #[inline]
-    pub fn forced_unit(&self, forced: &Forced<T>, basis: &Basis<T>, t: T) -> [Complex<T>; 3] {
-        let y = forced.eval(t);
+    pub fn forced_unit(&self, forced: &Forced<T>, basis: &Basis<T>, t: T, s: T) -> [Complex<T>; 3] {
+        let y = forced.eval(t, s);
         // Leibniz: (z g)[iω, λ₁, λ₂] = iω g[iω, λ₁, λ₂] + g[λ₁, λ₂], and g[λ₁, λ₂] for
         // g = e^{zt}, z e^{zt} is the free response from (0, 1) and its derivative.
-        let unit = basis.motion(T::zero(), T::one());
+        let unit = basis.motion(T::zero(), s);
         let node = forced.node;
         let dy = node * y + Complex::new(unit.x, T::zero());
         let ddy = node * dy + Complex::new(unit.v, T::zero());
@@ -141,14 +234,16 @@ pub(crate) enum Basis<T> {
     Oscillatory {
         sigma: T,
         w0sq: T,
-        gamma2: T,
+        gamma: T,
+        signed_gamma: T,
         e: T,
         f: T,
     },
     Modal {
         slow: T,
         fast: T,
-        two_gamma: T,
+        rho_fast: T,
+        inv_two_gamma: T,
         es: T,
         ef: T,
     },
@@ -162,30 +257,40 @@ impl<T: Real> Basis<T> {
             Basis::Oscillatory {
                 sigma,
                 w0sq,
-                gamma2,
+                gamma,
+                signed_gamma,
                 e,
                 f,
             } => {
                 let w = w0sq * x0 + sigma * v0;
+                // (v0 γ² + σ w)·f with γ² = signed_gamma·γ, grouped so that nothing
+                // overflows for a very large damping ratio at small t (f ≤ t ≤ 1/γ).
+                let wf = w * f;
                 Motion {
                     x: x0 * e + (v0 + sigma * x0) * f,
-                    v: v0 * e - w * f,
-                    a: -(sigma * v0 + w) * e + (v0 * gamma2 + sigma * w) * f,
+                    v: v0 * e - wf,
+                    a: -(sigma * v0 + w) * e + v0 * (signed_gamma * (gamma * f)) + sigma * wf,
                 }
             }
             Basis::Modal {
                 slow,
                 fast,
-                two_gamma,
+                rho_fast,
+                inv_two_gamma,
                 es,
                 ef,
             } => {
-                let es = (v0 - fast * x0) / two_gamma * es;
-                let ef = (slow * x0 - v0) / two_gamma * ef;
+                // x = A_s e^{λ_s t} + A_f e^{λ_f t}, A_s = (v0 − λ_f x0)/2γ,
+                // A_f = (λ_s x0 − v0)/2γ; λ_f/2γ is formed once, so λ_f A_f never
+                // overflows when λ_f does not.
+                let xs = (v0 * inv_two_gamma - rho_fast * x0) * es;
+                let g = slow * x0 - v0;
+                let vs = slow * xs;
+                let vf = rho_fast * g * ef;
                 Motion {
-                    x: es + ef,
-                    v: slow * es + fast * ef,
-                    a: slow * slow * es + fast * fast * ef,
+                    x: xs + g * inv_two_gamma * ef,
+                    v: vs + vf,
+                    a: slow * vs + fast * vf,
                 }
             }
         }
@@ -295,26 +400,28 @@ impl<T: Real> Forced<T> {
         }
     }
 
-    /// `f[iω, λ₁, λ₂](t)`.
+    /// `s·f[iω, λ₁, λ₂](t)`, with the real scale `s` applied where it keeps the small-t
+    /// value `s t²/2` from underflowing while it is representable.
     #[inline]
-    fn eval(&self, t: T) -> Complex<T> {
+    fn eval(&self, t: T, s: T) -> Complex<T> {
         if self.spread * t <= T::lit(0.5) {
-            dd2_series(self.r, self.p, self.q, t)
+            dd2_series(self.r, self.p, self.q, t, s)
         } else {
-            dd2_recurrence(self.r, self.p, self.q, t)
+            dd2_recurrence(self.r, self.p, self.q, t) * s
         }
     }
 }
 
 #[cfg(test)]
-fn divided_difference_2<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
-    Forced::new(a, b, c).eval(t)
+fn divided_difference_2(a: Complex<f64>, b: Complex<f64>, c: Complex<f64>, t: f64) -> Complex<f64> {
+    Forced::new(a, b, c).eval(t, 1.0)
 }
 
-/// `f[a, b, c] = e^{at} t² Σ_j h_j(B, G)/(j+2)!` with `B = (b−a)t`, `G = (c−a)t` and `h_j`
-/// the complete homogeneous symmetric polynomial of degree j. For `|B|, |G| ≤ 0.5`, 18
-/// terms reach 1e-21 relative.
-fn dd2_series<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Complex<T> {
+/// `s·f[a, b, c] = e^{at} (s t²) Σ_j h_j(B, G)/(j+2)!` with `B = (b−a)t`, `G = (c−a)t` and
+/// `h_j` the complete homogeneous symmetric polynomial of degree j. For `|B|, |G| ≤ 0.5`,
+/// 18 terms reach 1e-21 relative. `s t²` is formed as `(s t) t` for `|s| ≥ 1` and as
+/// `s (t t)` otherwise, so it underflows only when its value does.
+fn dd2_series<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T, s: T) -> Complex<T> {
     let bb = (b - a) * t;
     let gg = (c - a) * t;
     let mut h = Complex::new(T::one(), T::zero());
@@ -327,7 +434,12 @@ fn dd2_series<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T) -> Com
         fact *= T::lit((j + 2) as f64);
         sum += h * (T::one() / fact);
     }
-    cexp(a * t) * sum * (t * t)
+    let st2 = if s.abs() >= T::one() {
+        (s * t) * t
+    } else {
+        s * (t * t)
+    };
+    cexp(a * t) * sum * st2
 }
 
 /// `f[r, p, q] = (f[r, p] − f[r, q])/(p − q)`, for `(p, q)` the most separated pair.
@@ -371,7 +483,7 @@ mod tests {
         assert!(cabs(divided_difference_2(b, b, b, t) - f(b) * (t * t / 2.0)) < 1e-15);
         // The series and the recurrence agree where they meet (spread·t = 0.5).
         let t = 0.5 / cabs(b - cc);
-        let s = dd2_series(a, b, cc, t);
+        let s = dd2_series(a, b, cc, t, 1.0);
         let r = dd2_recurrence(a, b, cc, t); // (b, cc) is the most separated pair
         // The recurrence divides a difference by the spread: about 1/(spread·t) = 2 times
         // the rounding of its two terms, a few ulp in all.

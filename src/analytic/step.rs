@@ -33,6 +33,8 @@ pub struct StepResponse<T> {
     roots: Roots<T>,
     forced: Forced<T>,
     step: Step<T>,
+    /// `F₀/m` in the normalised units of [`Roots`].
+    drive: T,
 }
 
 impl<T: Real> StepResponse<T> {
@@ -62,6 +64,7 @@ impl<T: Real> StepResponse<T> {
         let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
         Ok(Self {
             forced: roots.forced(T::zero()),
+            drive: roots.acceleration_of(step.amplitude()),
             roots,
             step,
         })
@@ -126,17 +129,18 @@ impl<T: Real> StepResponse<T> {
         if t < self.step.start() {
             return Ok(Motion::zero());
         }
-        let tau = t - self.step.start();
+        let tau = self.roots.time(t - self.step.start());
         let basis = self.roots.basis(tau);
-        let [y, dy, ddy] = self.roots.forced_unit(&self.forced, &basis, tau);
-        let s = self.step.amplitude() / self.roots.m;
-        Motion {
-            x: y.re,
-            v: dy.re,
-            a: ddy.re,
-        }
-        .scaled(s)
-        .checked()
+        let [y, dy, ddy] = self
+            .roots
+            .forced_unit(&self.forced, &basis, tau, self.drive);
+        self.roots
+            .physical(Motion {
+                x: y.re,
+                v: dy.re,
+                a: ddy.re,
+            })
+            .checked()
     }
 }
 
@@ -163,6 +167,8 @@ pub struct ImpulseResponse<T> {
     roots: Roots<T>,
     impulse: T,
     time: T,
+    /// `I/m` in the normalised units of [`Roots`].
+    velocity: T,
 }
 
 impl<T: Real> ImpulseResponse<T> {
@@ -184,9 +190,12 @@ impl<T: Real> ImpulseResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, impulse: T, time: T) -> Result<Self> {
+        let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
+        let impulse = finite("impulse", impulse)?;
         Ok(Self {
-            roots: Roots::new(system.mass(), system.damping(), system.stiffness())?,
-            impulse: finite("impulse", impulse)?,
+            velocity: roots.velocity_of(impulse),
+            roots,
+            impulse,
             time: non_negative("impulse time", time)?,
         })
     }
@@ -215,8 +224,9 @@ impl<T: Real> ImpulseResponse<T> {
         if t < self.time {
             return Ok(Motion::zero());
         }
+        let tau = self.roots.time(t - self.time);
         self.roots
-            .free(T::zero(), self.impulse / self.roots.m, t - self.time)
+            .physical(self.roots.basis(tau).motion(T::zero(), self.velocity))
             .checked()
     }
 }

@@ -1,5 +1,6 @@
-//! Shared numerical kernels, below every model and analysis: error-free discriminants,
-//! overflow-free complex division, scaled dense linear algebra.
+//! Shared numerical kernels, below every model and analysis: exact power-of-two scaling
+//! and overflow-free products, ratios and roots, error-free discriminants, overflow-free
+//! complex division, scaled dense linear algebra.
 //!
 //! The layers read one way: `numerics` → `system` → `analytic` (and the analyses built on
 //! them). Nothing here knows about a model.
@@ -7,6 +8,7 @@
 mod complex;
 mod discriminant;
 pub(crate) mod linalg;
+pub(crate) mod scale;
 
 pub(crate) use complex::cdiv;
 pub(crate) use discriminant::Discriminant;

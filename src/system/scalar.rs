@@ -2,6 +2,7 @@ use super::SecondOrderSystem;
 use crate::Real;
 use crate::error::Result;
 use crate::numerics::Discriminant;
+use crate::numerics::scale::{sqrt_product, sqrt_ratio};
 use crate::units::{Hertz, RadPerSec};
 
 /// The damping regime of a one-degree-of-freedom system, decided from the sign of
@@ -109,7 +110,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequency(&self) -> RadPerSec<T> {
-        RadPerSec((self.stiffness() / self.mass()).sqrt())
+        RadPerSec(sqrt_ratio(self.stiffness(), self.mass()))
     }
 
     /// Undamped natural frequency `f₀ = ω₀ / 2π` in Hz.
@@ -133,10 +134,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn damping_ratio(&self) -> T {
-        if self.damping() == T::zero() {
-            return T::zero();
-        }
-        self.damping() / self.critical_damping()
+        discriminant(self).damping_ratio()
     }
 
     /// Critical damping `c_c = 2√(km)`, in the units of `c`.
@@ -147,7 +145,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn critical_damping(&self) -> T {
-        T::lit(2.0) * (self.stiffness() * self.mass()).sqrt()
+        T::lit(2.0) * sqrt_product(self.stiffness(), self.mass())
     }
 
     /// Exponential decay rate of the envelope `σ = c / 2m`, in 1/s.
@@ -158,7 +156,12 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn decay_rate(&self) -> T {
-        self.damping() / (T::lit(2.0) * self.mass())
+        let (c, m) = (self.damping(), self.mass());
+        if c >= T::lit(2.0) * T::min_positive() {
+            (c * T::lit(0.5)) / m // exact halving: one rounding, and 2m cannot overflow
+        } else {
+            c / (T::lit(2.0) * m)
+        }
     }
 
     /// Damped natural frequency `ω_d = √(k/m − (c/2m)²)` in rad/s, or `None` when the
@@ -175,8 +178,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn damped_natural_frequency(&self) -> Option<RadPerSec<T>> {
-        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness());
-        (d.d < T::zero()).then(|| RadPerSec((-d.gamma_squared()).sqrt()))
+        let d = discriminant(self);
+        (d.d < T::zero()).then(|| RadPerSec(d.gamma()))
     }
 
     /// The damping regime, decided from the sign of `c² − 4km` (computed with
@@ -192,7 +195,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         if self.damping() == T::zero() {
             return DampingRegime::Undamped;
         }
-        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness()).d;
+        let d = discriminant(self).d;
         if d < T::zero() {
             DampingRegime::Underdamped
         } else if d > T::zero() {
@@ -211,10 +214,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn quality_factor(&self) -> T {
-        if self.damping() == T::zero() {
-            return T::one() / T::zero(); // +∞: an undamped resonator
-        }
-        (self.stiffness() * self.mass()).sqrt() / self.damping()
+        discriminant(self).quality_factor()
     }
 
     /// Logarithmic decrement `δ = ln(x_n / x_{n+1}) = 2πζ/√(1 − ζ²) = 2π σ / ω_d`, the
@@ -229,8 +229,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     fn log_decrement(&self) -> Option<T> {
         // 2πσ/ω_d = 2πc/√(4km − c²): scale-free, and accurate as ζ → 1 because the
         // discriminant is evaluated with error-free products.
-        let d = Discriminant::new(self.mass(), self.damping(), self.stiffness());
-        (d.d < T::zero()).then(|| T::two_pi() * d.c / (-d.d).sqrt())
+        let d = discriminant(self);
+        (d.d < T::zero()).then(|| d.log_decrement())
     }
 
     /// The closed-form free response from `x(0) = x0`, `v(0) = v0`; see
@@ -329,6 +329,11 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     {
         crate::analytic::ImpulseResponse::new(self, impulse, time)
     }
+}
+
+/// The scaled discriminant of `m s² + c s + k` of a system.
+fn discriminant<T: Real, S: ScalarSystem<T> + ?Sized>(s: &S) -> Discriminant<T> {
+    Discriminant::new(s.mass(), s.damping(), s.stiffness())
 }
 
 /// Implements [`SecondOrderSystem`] for a type that implements [`ScalarSystem`].
