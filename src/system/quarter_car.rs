@@ -1,8 +1,7 @@
 use super::SecondOrderSystem;
 use crate::Real;
-#[cfg(doc)]
-use crate::error::VibrationError;
-use crate::error::{Result, non_negative, positive};
+use crate::error::{Result, VibrationError, non_negative, positive};
+use crate::numerics::scale::{exponent, ldexp, split};
 use crate::units::RadPerSec;
 use nalgebra::{DMatrix, Vector2};
 use num_complex::Complex;
@@ -231,58 +230,135 @@ impl<T: Real> QuarterCar<T> {
     /// ```
     ///
     /// The last two are formed directly, not as differences of the first two, so small
-    /// travel and deflection keep their relative accuracy.
+    /// travel and deflection keep their relative accuracy. Each part is accurate on its
+    /// own (componentwise), not only the complex value as a whole: the imaginary parts,
+    /// which for a lightly lagging response are far smaller than the real parts, are
+    /// formed from closed expansions without cancellation (without tyre damping,
+    /// `Im(Z_u/Z_r) = −kt cs ms² ω⁵/|D|²`). All six dynamic stiffnesses are scaled by one
+    /// power of two before they are combined, so the result is the same for a car in any
+    /// units (grams, tonnes) and nothing overflows while the answer is representable.
     ///
     /// # Errors
     ///
     /// [`NonFinite`](crate::VibrationError::NonFinite) or
     /// [`Negative`](crate::VibrationError::Negative) for a bad ω;
-    /// [`UndampedResonance`](crate::VibrationError::UndampedResonance) when `D = 0` (an
-    /// undamped car driven exactly at a natural frequency, or a free rigid-body mode at
-    /// ω = 0 with `ks = 0` or `kt = 0`); [`Overflow`](crate::VibrationError::Overflow).
+    /// [`Unbounded`](crate::VibrationError::Unbounded) at ω = 0 with `ks = 0` or `kt = 0`
+    /// (a static road on a rigid-body mode: nothing holds the body or the whole car);
+    /// [`UndampedResonance`](crate::VibrationError::UndampedResonance) when `D = 0` at
+    /// ω > 0 (an undamped car driven exactly at a natural frequency);
+    /// [`Overflow`](crate::VibrationError::Overflow) if a ratio is not representable.
     ///
     /// # Examples
     ///
     /// ```
-    /// use vibration::QuarterCar;
-    /// let car = QuarterCar::new(vibration::QuarterCarParameters {
+    /// use vibration::{QuarterCar, VibrationError};
+    /// let p = vibration::QuarterCarParameters {
     ///     sprung_mass: 300.0_f64,
     ///     unsprung_mass: 40.0,
     ///     suspension_stiffness: 20_000.0,
     ///     suspension_damping: 1_500.0,
     ///     tyre_stiffness: 200_000.0,
     ///     tyre_damping: 0.0,
-    /// })?;
+    /// };
+    /// let car = QuarterCar::new(p)?;
     /// let r = car.road_response(7.8)?; // near body bounce
     /// assert!(r.body.norm() > 2.0); // the body moves more than the road
     /// let diff = r.body - r.wheel - r.suspension_travel;
     /// assert!(diff.norm() < 1e-14);
+    /// // The same car in grams: the same ratios.
+    /// let grams = QuarterCar::new(vibration::QuarterCarParameters {
+    ///     sprung_mass: 300e3,
+    ///     unsprung_mass: 40e3,
+    ///     suspension_stiffness: 20e6,
+    ///     suspension_damping: 1.5e6,
+    ///     tyre_stiffness: 200e6,
+    ///     tyre_damping: 0.0,
+    /// })?;
+    /// assert!((grams.road_response(7.8)?.body - r.body).norm() < 1e-15);
+    /// // No tyre spring: a static road has nothing to push against.
+    /// let floating = QuarterCar::new(vibration::QuarterCarParameters { tyre_stiffness: 0.0, ..p })?;
+    /// assert!(matches!(floating.road_response(0.0), Err(VibrationError::Unbounded { .. })));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn road_response(&self, omega: impl Into<RadPerSec<T>>) -> Result<RoadResponse<T>> {
         let w = non_negative("omega", omega.into().value())?;
-        let w2 = w * w;
-        let s = Complex::new(self.ks, self.cs * w);
-        let t = Complex::new(self.kt, self.ct * w);
-        let msw2 = self.ms * w2;
-        let total = (self.ms + self.mu) * w2;
-        let d = s * (t - Complex::new(total, T::zero()))
-            - (t - Complex::new(self.mu * w2, T::zero())) * msw2;
-        if d.re == T::zero() && d.im == T::zero() {
-            return Err(crate::VibrationError::UndampedResonance { omega: w.to_f64() });
+        let zero = Complex::new(T::zero(), T::zero());
+        let one = Complex::new(T::one(), T::zero());
+        if w == T::zero() {
+            // A static road lifts the whole car; without one of the two springs nothing
+            // holds the car (or the body) in place.
+            if self.ks == T::zero() || self.kt == T::zero() {
+                return Err(VibrationError::Unbounded {
+                    quantity: "road response",
+                });
+            }
+            return Ok(RoadResponse {
+                body: one,
+                wheel: one,
+                suspension_travel: zero,
+                tyre_deflection: zero,
+            });
         }
-        let over_d = |n: Complex<T>| -> Result<Complex<T>> {
-            let q = crate::numerics::cdiv(n, d);
-            crate::error::representable("road response", q.re)?;
-            crate::error::representable("road response", q.im)?;
-            Ok(q)
+        // The six dynamic stiffnesses ks, kt, a = ms ω², b = mu ω², σ = cs ω, τ = ct ω,
+        // scaled by the power of two of the largest (exact): the ratios are unchanged and
+        // nothing over- or underflows.
+        let (mw, ew) = split(w);
+        let mut top = i32::MIN;
+        for (p, e) in [
+            (self.ks, 0),
+            (self.kt, 0),
+            (self.ms, 2 * ew),
+            (self.mu, 2 * ew),
+            (self.cs, ew),
+            (self.ct, ew),
+        ] {
+            if p > T::zero() {
+                top = top.max(exponent(p) + e);
+            }
+        }
+        let w2 = mw * mw;
+        let ks = ldexp(self.ks, -top);
+        let kt = ldexp(self.kt, -top);
+        let a = ldexp(self.ms, 2 * ew - top) * w2;
+        let b = ldexp(self.mu, 2 * ew - top) * w2;
+        let sg = ldexp(self.cs, ew - top) * mw;
+        let ta = ldexp(self.ct, ew - top) * mw;
+        // With s = ks + iσ, t = kt + iτ, q = s − a: D = q (t − b) − s a.
+        let qr = ks - a;
+        let pr = kt - b;
+        let dr = qr * pr - ks * a - sg * ta;
+        let di = qr * ta + sg * (pr - a);
+        if dr == T::zero() && di == T::zero() {
+            return Err(VibrationError::UndampedResonance { omega: w.to_f64() });
+        }
+        let h = dr.hypot(di);
+        // Each ratio N/D = N·D̄/|D|². The real part Nr Dr + Ni Di is formed directly; the
+        // imaginary part Ni Dr − Nr Di would cancel (for a lightly lagging response it is
+        // far smaller than either product), so it is expanded and simplified by hand into
+        // sums of same-sign products of the inputs and their differences ks − a, kt − b,
+        // kt − a − b (exact in τ; for τ = 0 each is one product).
+        let s2 = ks * ks + sg * sg; // |s|²
+        let q2 = qr * qr + sg * sg; // |q|²
+        let rs = ks * qr + sg * sg; // Re(s q̄)
+        let rt = kt * pr + ta * ta; // Re(t (t̄ − b))
+        let rt2 = kt * (pr - a) + ta * ta; // Re(t (t̄ − a − b))
+        let ratio = |nr: T, ni: T, im: T| -> Result<Complex<T>> {
+            let re = (nr * dr + ni * di) / h / h;
+            let im = im / h / h;
+            crate::error::representable("road response", re)?;
+            crate::error::representable("road response", im)?;
+            Ok(Complex::new(re, im))
         };
-        let tyre = (s * (self.ms + self.mu) - Complex::new(self.ms * self.mu * w2, T::zero())) * w2;
+        let wheel_im = -(a * a * kt * sg) - ta * (b * q2 + a * rs);
         Ok(RoadResponse {
-            body: over_d(s * t)?,
-            wheel: over_d((s - Complex::new(msw2, T::zero())) * t)?,
-            suspension_travel: over_d(t * msw2)?,
-            tyre_deflection: over_d(tyre)?,
+            body: ratio(
+                ks * kt - sg * ta,
+                ks * ta + sg * kt,
+                -(a * sg * rt) - ta * (a * s2 + b * rs),
+            )?,
+            wheel: ratio(qr * kt - sg * ta, qr * ta + sg * kt, wheel_im)?,
+            suspension_travel: ratio(a * kt, a * ta, -a * (sg * rt2 + ta * (ks * a + b * qr)))?,
+            tyre_deflection: ratio(ks * (a + b) - a * b, sg * (a + b), wheel_im)?,
         })
     }
 }
@@ -321,7 +397,8 @@ impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
     /// The body-bounce and wheel-hop frequencies in rad/s, in closed form: the roots of
     /// `ms mu ω⁴ − (ms (ks + kt) + mu ks) ω² + ks kt = 0`, evaluated without
     /// cancellation (the discriminant is written as a sum of squares and the smaller
-    /// root as a product quotient).
+    /// root as a product quotient), on masses and stiffnesses scaled by powers of two so
+    /// that no product over- or underflows at any scale.
     ///
     /// ```
     /// use vibration::{QuarterCar, SecondOrderSystem};
@@ -340,7 +417,12 @@ impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
-        let (ms, mu, ks, kt) = (self.ms, self.mu, self.ks, self.kt);
+        // Masses and stiffnesses each scaled by the power of two of the larger (exact):
+        // ω² scales by 2^{ek − em}, and no product below over- or underflows.
+        let em = exponent(self.ms.max(self.mu));
+        let ek = exponent(self.ks.max(self.kt));
+        let (ms, mu) = (ldexp(self.ms, -em), ldexp(self.mu, -em));
+        let (ks, kt) = (ldexp(self.ks, -ek), ldexp(self.kt, -ek));
         let b = ms * (ks + kt) + mu * ks;
         let s = ms * (ks + kt) - mu * ks;
         let disc = s * s + T::lit(4.0) * ms * mu * ks * ks;
@@ -351,9 +433,11 @@ impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
         } else {
             T::zero()
         };
-        let lo = crate::error::representable("natural frequency", w2_lo.sqrt())?;
-        let hi = crate::error::representable("natural frequency", w2_hi.sqrt())?;
-        Ok(vec![RadPerSec(lo), RadPerSec(hi)])
+        let root = |w2: T| {
+            let (w2, e) = crate::numerics::scale::even(w2, ek - em);
+            crate::error::representable("natural frequency", ldexp(w2.sqrt(), e / 2))
+        };
+        Ok(vec![RadPerSec(root(w2_lo)?), RadPerSec(root(w2_hi)?)])
     }
 }
 
