@@ -1,5 +1,6 @@
 //! Scaled dense linear algebra: nothing overflows for any representable input.
 
+use super::scale::{even, ldexp, split};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use nalgebra::DMatrix;
@@ -28,9 +29,13 @@ pub(crate) fn factor_mass<T: Real>(
     }
 }
 
-/// Eigenvalues of `K φ = λ M φ` in ascending order, computed on scaled copies of `M`
-/// and `K` so that no intermediate overflows for any representable input.
-pub(crate) fn generalized_eigenvalues<T: Real>(m: &DMatrix<T>, k: &DMatrix<T>) -> Result<Vec<T>> {
+/// The square roots `ω` of the eigenvalues of `K φ = ω² M φ` in ascending order
+/// (negative eigenvalues, rounding of a semidefinite `K`, give 0), computed on copies of
+/// `M` and `K` divided by their largest entries `s_M`, `s_K` (so the scaled matrices, and
+/// hence the results, are the same bit for bit after a change of units by powers of
+/// two), and rescaled once by `√(s_K/s_M)` formed on mantissas, so that no intermediate
+/// overflows or underflows while the frequencies are representable.
+pub(crate) fn generalized_frequencies<T: Real>(m: &DMatrix<T>, k: &DMatrix<T>) -> Result<Vec<T>> {
     let n = m.nrows();
     let sm = max_abs(m);
     let chol = factor_mass(m, sm)?;
@@ -42,7 +47,7 @@ pub(crate) fn generalized_eigenvalues<T: Real>(m: &DMatrix<T>, k: &DMatrix<T>) -
     let overflow = VibrationError::Overflow {
         quantity: "natural frequencies",
     };
-    // A = L⁻¹ K' L⁻ᵀ with K' = K/sk, by two triangular solves.
+    // A = L⁻¹ K' L⁻ᵀ with K' = K/s_K, by two triangular solves.
     let y = l
         .solve_lower_triangular(&(k / sk))
         .ok_or(overflow.clone())?;
@@ -58,12 +63,16 @@ pub(crate) fn generalized_eigenvalues<T: Real>(m: &DMatrix<T>, k: &DMatrix<T>) -
             what: "symmetric eigenvalue iteration",
         },
     )?;
-    let ratio = sk / sm;
-    let mut w: Vec<T> = eig.eigenvalues.iter().map(|&l| l * ratio).collect();
+    // ω = √(λ'·s_K/s_M) with s_K/s_M = (mk/mm)·2^{ek − em}, the exponent made even.
+    let ((mk, ek), (mm, em)) = (split(sk), split(sm));
+    let (r, e) = even(mk / mm, ek - em);
+    let mut w: Vec<T> = eig
+        .eigenvalues
+        .iter()
+        .map(|&l| ldexp((l.max(T::zero()) * r).sqrt(), e / 2))
+        .collect();
     if !w.iter().all(|x| x.finite()) {
-        return Err(VibrationError::Overflow {
-            quantity: "natural frequencies",
-        });
+        return Err(overflow);
     }
     w.sort_by(|a, b| a.partial_cmp(b).unwrap_or(core::cmp::Ordering::Equal));
     Ok(w)

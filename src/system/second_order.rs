@@ -1,7 +1,7 @@
 use super::Coordinates;
 use crate::Real;
 use crate::error::{Result, VibrationError};
-use crate::numerics::linalg::{factor_mass, generalized_eigenvalues, max_abs};
+use crate::numerics::linalg::{factor_mass, generalized_frequencies, max_abs};
 use crate::units::{Hertz, RadPerSec};
 use nalgebra::DMatrix;
 
@@ -226,7 +226,9 @@ pub trait SecondOrderSystem<T: Real> {
     /// the eigenvalues of the generalized problem `K φ = ω² M φ`.
     ///
     /// The generic implementation factors `M = L Lᵀ` and takes the symmetric eigenvalues
-    /// of `L⁻¹ K L⁻ᵀ`; models with a closed form override it.
+    /// of `L⁻¹ K L⁻ᵀ`, on `M` and `K` scaled by powers of two (exact), so the result does
+    /// not depend on the units beyond its exponent and nothing overflows while the
+    /// frequencies are representable; models with a closed form override it.
     ///
     /// # Errors
     ///
@@ -253,9 +255,9 @@ pub trait SecondOrderSystem<T: Real> {
     /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
         Ok(
-            generalized_eigenvalues(&self.mass_matrix(), &self.stiffness_matrix())?
+            generalized_frequencies(&self.mass_matrix(), &self.stiffness_matrix())?
                 .into_iter()
-                .map(|l| RadPerSec(l.max(T::zero()).sqrt()))
+                .map(RadPerSec)
                 .collect(),
         )
     }
