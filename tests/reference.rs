@@ -3,14 +3,29 @@
 //! (`1e-12·scale + 16u·(S + P)`) for f64.
 //!
 //! f32 is checked against the same rows with the same tolerance model at f32 precision:
-//! `64·u₃₂·scale + 16·u₃₂·(S + P)`, where `scale` and `S + P` are recovered exactly from
-//! the row's two published tolerances (`tol = 1e-9·scale + 64u(S+P)` and
-//! `tol_strict = 1e-12·scale + 16u(S+P)`), plus an absolute floor of the smallest normal
-//! f32 (1.2e-38): many decaying rows hold values near 1e-85, which f32 cannot represent.
+//! `64·u₃₂·scale + 16·u₃₂·(S + P)`, plus an absolute floor of the smallest normal f32
+//! (1.2e-38): many decaying rows hold values near 1e-85, which f32 cannot represent.
+//! `scale` is read from the row's own fields (`scale_x`, `scale_v`, `scale_a`; the
+//! magnitude `|y|` of a frequency-domain value; 1 rad for a phase, as the data README
+//! defines it), and `S + P` from the row's `tol_strict` with that scale. The README's
+//! tolerance model is then checked against the row's other tolerance `tol` (to 1e-12
+//! relative), so data regenerated with other constants fails loudly here instead of
+//! being checked against a wrongly recovered tolerance.
+//!
+//! Complex outputs (receptance, transmissibility, impedance, current, quarter-car
+//! ratios) are also checked **componentwise**, real and imaginary part each against its
+//! own conditioning: `|y_lib − y_ref| ≤ 16·u·(S_c + |y_c|)` (+ the f32 floor), with
+//! `S_c = Σ_p |p ∂y_c/∂p|` over the row's inputs `p`, computed here from the analytic
+//! log-derivatives. `u·S_c` bounds the effect of rounding each input by `u` (so a
+//! result correct for inputs perturbed by a few ulps passes), and `u·|y_c|` a few
+//! roundings of the component itself; 16 leaves room for the handful of operations of
+//! each formula. A normwise tolerance would let a tiny imaginary part be wrong in every
+//! digit.
 //!
 //! Each test prints the worst error per case (as a fraction of the tolerance, and
 //! relative to the row's scale) so that the numbers can be quoted.
 
+use num_complex::Complex;
 use serde_json::Value;
 use std::f64::consts::PI;
 use vibration::forcing::{Harmonic, Step};
@@ -60,6 +75,8 @@ struct Checker {
     worst_rel: (f64, String),
     /// Worst `err / (scale · max(1, cond))`: the error beyond the row's own conditioning.
     worst_conditioned: (f64, String),
+    /// Worst componentwise `err/tol` of a complex output's real or imaginary part.
+    worst_component: (f64, String),
     failures: Vec<String>,
     /// Which subset of the case's rows this is ("" for all).
     label: &'static str,
@@ -76,6 +93,7 @@ impl Checker {
             worst_ratio: (0.0, String::new()),
             worst_rel: (0.0, String::new()),
             worst_conditioned: (0.0, String::new()),
+            worst_component: (0.0, String::new()),
             failures: Vec::new(),
             label: "",
             extra: 0.0,
@@ -88,11 +106,34 @@ impl Checker {
         match self.precision {
             Precision::F64 => strict,
             Precision::F32 => {
-                let loose = row["tol"][key].as_f64().expect("tol");
-                let scale = ((loose - 4.0 * strict) / (1e-9 - 4e-12)).max(0.0);
-                let sp = ((strict - 1e-12 * scale) / (16.0 * U64)).max(0.0);
+                let scale = scale_of(row, key);
+                let sp = strict_sp(row, key, scale);
                 64.0 * U32 * scale + 16.0 * U32 * sp + f32::MIN_POSITIVE as f64
             }
+        }
+    }
+
+    /// Compares one component of a complex output against its own conditioning `s`
+    /// (see the module docs).
+    fn component(&mut self, row: &Value, key: &str, lib: f64, s: f64) {
+        let id = row["id"].as_str().unwrap_or("?").to_string();
+        let reference = num(row, key);
+        let (u, floor) = match self.precision {
+            Precision::F64 => (U64, 0.0),
+            Precision::F32 => (U32, f32::MIN_POSITIVE as f64),
+        };
+        let tol = 16.0 * u * (s + reference.abs()) + floor;
+        let err = (lib - reference).abs();
+        self.checked += 1;
+        let ratio = if err == 0.0 { 0.0 } else { err / tol };
+        if ratio.is_nan() || ratio > 1.0 {
+            self.failures.push(format!(
+                "{id} [{}] {key} (componentwise): lib {lib:e} ref {reference:e} err {err:e} tol {tol:e}",
+                row["tag"].as_str().unwrap_or("")
+            ));
+        }
+        if ratio > self.worst_component.0 || ratio.is_nan() {
+            self.worst_component = (ratio, format!("{id} {key}"));
         }
     }
 
@@ -148,7 +189,7 @@ impl Checker {
         }
         println!(
             "{:>14} {:?}{}: {} values, worst err/tol {:.3e} ({}), worst relative error {:.3e} ({}), \
-             worst relative error / cond {:.3e} ({})",
+             worst relative error / cond {:.3e} ({}){}",
             self.case,
             self.precision,
             if self.label.is_empty() {
@@ -162,7 +203,15 @@ impl Checker {
             self.worst_rel.0,
             self.worst_rel.1,
             self.worst_conditioned.0,
-            self.worst_conditioned.1
+            self.worst_conditioned.1,
+            if self.worst_component.1.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    ", worst componentwise err/tol {:.3e} ({})",
+                    self.worst_component.0, self.worst_component.1
+                )
+            }
         );
         assert!(
             self.failures.is_empty(),
@@ -173,6 +222,64 @@ impl Checker {
             self.failures.join("\n")
         );
     }
+}
+
+/// The README's tolerance model: `tol = 1e-9·scale + 64u(S+P)`,
+/// `tol_strict = 1e-12·scale + 16u(S+P)`.
+const TOL_REL: f64 = 1e-9;
+const STRICT_REL: f64 = 1e-12;
+
+/// `scale_y` of a tolerance key, read from the row's fields as the data README defines
+/// it: the row's scale for time responses, `|y|` for a frequency-domain value, 1 rad for
+/// a phase.
+fn scale_of(row: &Value, key: &str) -> f64 {
+    let field = match key {
+        "x" => "scale_x",
+        "v" => "scale_v",
+        "a" => "scale_a",
+        "Zs_arg" | "Zu_arg" | "Z_arg" | "I_phase" | "H_arg" | "T_arg" | "xss_phase" => {
+            return 1.0;
+        }
+        "Zs" => "Zs_abs",
+        "Zu" => "Zu_abs",
+        "defl" => "defl_abs",
+        "tyre" => "tyre_abs",
+        "Z" => "Z_abs",
+        "I" => "I_amp",
+        "H" => "H_abs",
+        "T" => "T_abs",
+        "rel" => "rel_abs",
+        other => other, // xss_amp, omega_n1, Q, omega_res, …: the value itself
+    };
+    num(row, field).abs()
+}
+
+/// `S + P` of `key` from the row's strict tolerance and its scale, after checking that
+/// the README's model reproduces the row's other tolerance as well.
+fn strict_sp(row: &Value, key: &str, scale: f64) -> f64 {
+    let strict = row["tol_strict"][key].as_f64().expect("tol_strict");
+    let loose = row["tol"][key].as_f64().expect("tol");
+    let sp = ((strict - STRICT_REL * scale) / (16.0 * U64)).max(0.0);
+    let predicted = TOL_REL * scale + 64.0 * U64 * sp;
+    assert!(
+        (predicted - loose).abs() <= 1e-12 * loose,
+        "{} {key}: the tolerance model of the data README does not reproduce tol \
+         ({predicted:e} vs {loose:e}): regenerated data? update TOL_REL/STRICT_REL",
+        row["id"]
+    );
+    sp
+}
+
+/// `(S_re, S_im)`: `Σ_p |Re(p ∂y/∂p)|` and `Σ_p |Im(p ∂y/∂p)|` from the log-derivatives
+/// `p ∂y/∂p` of a complex output over each input `p`.
+fn sensitivity(derivatives: &[Complex<f64>]) -> (f64, f64) {
+    derivatives
+        .iter()
+        .fold((0.0, 0.0), |(a, b), d| (a + d.re.abs(), b + d.im.abs()))
+}
+
+fn c64(re: f64, im: f64) -> Complex<f64> {
+    Complex::new(re, im)
 }
 
 fn f<T: Real>(x: T) -> f64 {
@@ -381,6 +488,49 @@ fn quarter_car<T: Real>(precision: Precision) {
                 true,
             );
         }
+        // Componentwise: with s = ks + i cs ω, a = ms ω², b = mu ω²,
+        // D = s (kt − a − b) − a (kt − b), Zs = s kt/D, Zu = (s − a) kt/D, and
+        // p ∂(N/D)/∂p = (p ∂N/∂p − (N/D) p ∂D/∂p)/D for p = ms, mu, ks, cs, kt, ω.
+        let (ms, mu, ks, cs, kt, w) = (
+            num(&row, "ms"),
+            num(&row, "mu"),
+            num(&row, "ks"),
+            num(&row, "cs"),
+            num(&row, "kt"),
+            num(&row, "omega"),
+        );
+        let (a, b) = (ms * w * w, mu * w * w);
+        let sv = c64(ks, cs * w);
+        let icw = c64(0.0, cs * w);
+        let dd = sv * (kt - a - b) - a * (kt - b);
+        let d_d = [
+            -(sv + kt - b) * a,
+            -(sv - a) * b,
+            c64(ks * (kt - a - b), 0.0),
+            icw * (kt - a - b),
+            (sv - a) * kt,
+            icw * (kt - a - b) - sv * (2.0 * (a + b)) - 2.0 * a * kt + 4.0 * a * b,
+        ];
+        let zero = c64(0.0, 0.0);
+        let n_s = [zero, zero, c64(ks * kt, 0.0), icw * kt, sv * kt, icw * kt];
+        let n_u = [
+            c64(-a * kt, 0.0),
+            zero,
+            c64(ks * kt, 0.0),
+            icw * kt,
+            (sv - a) * kt,
+            (icw - 2.0 * a) * kt,
+        ];
+        for (name, z, n, dn) in [
+            ("Zs", r.body, sv * kt, n_s),
+            ("Zu", r.wheel, (sv - a) * kt, n_u),
+        ] {
+            let q = n / dd;
+            let d: Vec<Complex<f64>> = (0..6).map(|i| (dn[i] - q * d_d[i]) / dd).collect();
+            let (sre, sim) = sensitivity(&d);
+            c.component(&row, &format!("{name}_re"), f(z.re), sre);
+            c.component(&row, &format!("{name}_im"), f(z.im), sim);
+        }
         let defl = f(r.suspension_travel.re).hypot(f(r.suspension_travel.im));
         c.check(&row, "defl_abs", "defl", defl, num(&row, "defl_abs"), false);
         let tyre = f(r.tyre_deflection.re).hypot(f(r.tyre_deflection.im));
@@ -449,6 +599,38 @@ fn rlc<T: Real>(precision: Precision) {
         let r = circuit
             .harmonic_response(drive, T::zero(), T::zero())
             .expect("valid");
+        // Componentwise: Z = R + i(ωL − 1/(ωC)) with p ∂Z/∂p = R; iωL; i/(ωC);
+        // i(ωL + 1/(ωC)) for p = R, L, C, ω; the current I = V0/Z has
+        // p ∂I/∂p = −I·(p ∂Z/∂p)/Z and V0 ∂I/∂V0 = I. The current phasor is iω times the
+        // charge phasor of the steady state: I_re = v_ss(0), I_im = ω x_ss(0).
+        let (rr, ll, cc, v0, w) = (
+            num(&row, "R"),
+            num(&row, "L"),
+            num(&row, "C"),
+            num(&row, "V0"),
+            num(&row, "omega"),
+        );
+        let zz = c64(rr, w * ll - 1.0 / (w * cc));
+        let dz = [
+            c64(rr, 0.0),
+            c64(0.0, w * ll),
+            c64(0.0, 1.0 / (w * cc)),
+            c64(0.0, w * ll + 1.0 / (w * cc)),
+        ];
+        let (_, sim) = sensitivity(&dz);
+        c.component(&row, "Z_re", f(z.re), rr);
+        c.component(&row, "Z_im", f(z.im), sim);
+        let ii = v0 / zz;
+        let mut di: Vec<Complex<f64>> = dz.iter().map(|d| -ii * d / zz).collect();
+        di.push(ii);
+        let (sre, sim) = sensitivity(&di);
+        match r.steady_state(T::zero()) {
+            Ok(ss) => {
+                c.component(&row, "I_re", f(ss.v), sre);
+                c.component(&row, "I_im", f(ss.x) * w, sim);
+            }
+            Err(e) => c.fail(&row, format!("current phasor: {e}")),
+        }
         match (r.steady_amplitude(), r.steady_phase()) {
             (Ok(q), Ok(phase)) => {
                 let i_amp = f(q) * num(&row, "omega");
@@ -493,6 +675,23 @@ fn receptance<T: Real>(precision: Precision) {
         c.check(&row, "H_arg", "H_arg", phase, 1.0, true);
         c.check(&row, "H_re", "H", amp * phase.cos(), habs, false);
         c.check(&row, "H_im", "H", amp * phase.sin(), habs, false);
+        // Componentwise, from the complex amplitude of the steady state: x_ss(0) = Re H,
+        // v_ss(0) = −ω Im H. With B = 1/H = k − mω² + icω, p ∂H/∂p = −H (p ∂B/∂p)/B and
+        // p ∂B/∂p = k; −mω²; icω; −2mω² + icω for p = k, m, c, ω.
+        let (m, cc, k, w) = (num(&row, "m"), num(&row, "c"), num(&row, "k"), num(&row, "omega"));
+        let bb = c64(k - m * w * w, cc * w);
+        let hh = 1.0 / bb;
+        let db = [
+            c64(k, 0.0),
+            c64(-m * w * w, 0.0),
+            c64(0.0, cc * w),
+            c64(-2.0 * m * w * w, cc * w),
+        ];
+        let dh: Vec<Complex<f64>> = db.iter().map(|d| -hh * d / bb).collect();
+        let (sre, sim) = sensitivity(&dh);
+        let ss = r.steady_state(T::zero()).expect("steady state exists");
+        c.component(&row, "H_re", f(ss.x), sre);
+        c.component(&row, "H_im", -f(ss.v) / w, sim);
     }
     c.finish();
 }
@@ -522,6 +721,43 @@ fn base_excitation<T: Real>(precision: Precision) {
         c.check(&row, "T_arg", "T_arg", phase, 1.0, true);
         c.check(&row, "T_re", "T", amp * phase.cos(), tabs, false);
         c.check(&row, "T_im", "T", amp * phase.sin(), tabs, false);
+        // The relative motion z = x − y obeys m z'' + c z' + k z = −m y'' = mω² Y cos ωt,
+        // so its steady state (unit Y) gives rel_abs = |X − Y|/|Y| directly, and
+        // Im T = Im(Z/Y) without the cancellation of Im((k + icω)/(k − mω² + icω)) for a
+        // lightly lagging T. Re T is x_ss(0) of the base-force response itself (1 + Re Z
+        // would cancel where T is small, above resonance).
+        let (m, cc, k, w) = (num(&row, "m"), num(&row, "c"), num(&row, "k"), num(&row, "omega"));
+        let (mt, wt) = (lit::<T>(&row, "m"), lit::<T>(&row, "omega"));
+        let rel = Harmonic::cosine(mt * wt * wt, wt)
+            .and_then(|f| s.harmonic_response(f, T::zero(), T::zero()))
+            .and_then(|r| Ok((r.steady_amplitude()?, r.steady_state(T::zero())?)));
+        match rel {
+            Ok((rel_amp, ss)) => {
+                let rel_ref = num(&row, "rel_abs");
+                c.check(&row, "rel_abs", "rel", f(rel_amp), rel_ref, false);
+                // T = A/B, A = k + icω, B = k − mω² + icω:
+                // p ∂T/∂p = T (p ∂A/∂p / A − p ∂B/∂p / B) for p = k, m, c, ω.
+                let aa = c64(k, cc * w);
+                let bb = c64(k - m * w * w, cc * w);
+                let tt = aa / bb;
+                let da = [c64(k, 0.0), c64(0.0, 0.0), c64(0.0, cc * w), c64(0.0, cc * w)];
+                let db = [
+                    c64(k, 0.0),
+                    c64(-m * w * w, 0.0),
+                    c64(0.0, cc * w),
+                    c64(-2.0 * m * w * w, cc * w),
+                ];
+                let dt: Vec<Complex<f64>> =
+                    (0..4).map(|i| tt * (da[i] / aa - db[i] / bb)).collect();
+                let (sre, sim) = sensitivity(&dt);
+                match r.steady_state(T::zero()) {
+                    Ok(direct) => c.component(&row, "T_re", f(direct.x), sre),
+                    Err(e) => c.fail(&row, format!("steady state: {e}")),
+                }
+                c.component(&row, "T_im", -f(ss.v) / w, sim);
+            }
+            Err(e) => c.fail(&row, format!("relative motion: {e}")),
+        }
     }
     c.finish();
 }
