@@ -678,7 +678,12 @@ fn receptance<T: Real>(precision: Precision) {
         // Componentwise, from the complex amplitude of the steady state: x_ss(0) = Re H,
         // v_ss(0) = −ω Im H. With B = 1/H = k − mω² + icω, p ∂H/∂p = −H (p ∂B/∂p)/B and
         // p ∂B/∂p = k; −mω²; icω; −2mω² + icω for p = k, m, c, ω.
-        let (m, cc, k, w) = (num(&row, "m"), num(&row, "c"), num(&row, "k"), num(&row, "omega"));
+        let (m, cc, k, w) = (
+            num(&row, "m"),
+            num(&row, "c"),
+            num(&row, "k"),
+            num(&row, "omega"),
+        );
         let bb = c64(k - m * w * w, cc * w);
         let hh = 1.0 / bb;
         let db = [
@@ -726,7 +731,12 @@ fn base_excitation<T: Real>(precision: Precision) {
         // Im T = Im(Z/Y) without the cancellation of Im((k + icω)/(k − mω² + icω)) for a
         // lightly lagging T. Re T is x_ss(0) of the base-force response itself (1 + Re Z
         // would cancel where T is small, above resonance).
-        let (m, cc, k, w) = (num(&row, "m"), num(&row, "c"), num(&row, "k"), num(&row, "omega"));
+        let (m, cc, k, w) = (
+            num(&row, "m"),
+            num(&row, "c"),
+            num(&row, "k"),
+            num(&row, "omega"),
+        );
         let (mt, wt) = (lit::<T>(&row, "m"), lit::<T>(&row, "omega"));
         let rel = Harmonic::cosine(mt * wt * wt, wt)
             .and_then(|f| s.harmonic_response(f, T::zero(), T::zero()))
@@ -740,7 +750,12 @@ fn base_excitation<T: Real>(precision: Precision) {
                 let aa = c64(k, cc * w);
                 let bb = c64(k - m * w * w, cc * w);
                 let tt = aa / bb;
-                let da = [c64(k, 0.0), c64(0.0, 0.0), c64(0.0, cc * w), c64(0.0, cc * w)];
+                let da = [
+                    c64(k, 0.0),
+                    c64(0.0, 0.0),
+                    c64(0.0, cc * w),
+                    c64(0.0, cc * w),
+                ];
                 let db = [
                     c64(k, 0.0),
                     c64(-m * w * w, 0.0),
