@@ -5,6 +5,10 @@
 //! which at that precision cancels harmlessly), to within a few ulps times the
 //! conditioning of the answer.
 
+// The exact values are quoted with the 20 digits mpmath printed (rounded to the nearest
+// double by the parser), so that they can be checked against the script's output.
+#![allow(clippy::excessive_precision)]
+
 use vibration::forcing::{Harmonic, Step};
 use vibration::{
     ChainLink, DampingRegime, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,

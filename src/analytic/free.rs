@@ -77,6 +77,9 @@ impl<T: Real> FreeResponse<T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// // ζ = 5e159: c² and the fast rate's square are far beyond f64; x is not.
+    /// let heavy = MassSpringDamper::new(1.0_f64, 1e160, 1.0)?;
+    /// assert_eq!(heavy.free_response(1.0, 0.0)?.at(1.0)?.x, 1.0);
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let m = s.free_response(0.0, 2.0)?.at(1.0)?;
     /// assert!((m.x - 2.0_f64.sin()).abs() < 1e-15);

@@ -239,8 +239,10 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Errors
     ///
     /// [`UndampedResonance`](VibrationError::UndampedResonance) when `c = 0` and
-    /// `k = mω²` (no periodic solution exists);
-    /// [`NonFinite`](VibrationError::NonFinite) for a bad `t`;
+    /// `k = mω²`, ω > 0 (no periodic solution exists);
+    /// [`Unbounded`](VibrationError::Unbounded) for a static load (ω = 0) on a system
+    /// without a spring (`k = 0`, damped or not: the mass drifts for as long as the load
+    /// acts); [`NonFinite`](VibrationError::NonFinite) for a bad `t`;
     /// [`Overflow`](VibrationError::Overflow) if not representable.
     ///
     /// # Examples
@@ -291,21 +293,32 @@ impl<T: Real> HarmonicResponse<T> {
             .checked()
     }
 
-    /// Steady-state amplitude `|H| |F₀|` (units of `x`).
+    /// Steady-state amplitude `|H| |F₀|` (units of `x`), formed on mantissas: an
+    /// amplitude below the range of `T` is returned as the 0 (or subnormal) it rounds
+    /// to, not as an error.
     ///
     /// # Errors
     ///
     /// [`UndampedResonance`](VibrationError::UndampedResonance) when `c = 0` and
-    /// `k = mω²`; [`Overflow`](VibrationError::Overflow) if not representable.
+    /// `k = mω²`, ω > 0; [`Unbounded`](VibrationError::Unbounded) for ω = 0 and `k = 0`;
+    /// [`Overflow`](VibrationError::Overflow) if the amplitude is beyond the range.
     ///
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem, VibrationError};
     /// // Static load: the amplitude is F₀/k.
     /// let r = MassSpringDamper::new(1.0_f64, 0.3, 5.0)?
     ///     .harmonic_response(Harmonic::cosine(2.0, 0.0)?, 0.0, 0.0)?;
     /// assert_eq!(r.steady_amplitude()?, 0.4);
+    /// // A static load on a free (damped) mass has no bounded steady state.
+    /// let free = MassSpringDamper::new(1.0_f64, 0.5, 0.0)?
+    ///     .harmonic_response(Harmonic::cosine(1.0, 0.0)?, 0.0, 0.0)?;
+    /// assert!(matches!(free.steady_amplitude(), Err(VibrationError::Unbounded { .. })));
+    /// // |H| = 1e-600 underflows: the amplitude is 0, a value.
+    /// let stiff = MassSpringDamper::new(1e-10_f64, 1e300, 0.0)?
+    ///     .harmonic_response(Harmonic::cosine(1.0, 1e300)?, 0.0, 0.0)?;
+    /// assert_eq!(stiff.steady_amplitude()?, 0.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn steady_amplitude(&self) -> Result<T> {
@@ -320,10 +333,13 @@ impl<T: Real> HarmonicResponse<T> {
     /// `|H| F₀ cos(ωt + phase)`. `arg H ∈ [−π, 0]` is the lag behind the force (−π/2 at
     /// resonance; −π above resonance for an undamped system). A negative `F₀` adds π.
     ///
+    /// `arg H` is taken from `1/H` scaled by a power of two (exact), so it is right also
+    /// when `mω²` or `cω` is beyond the range of `T`.
+    ///
     /// # Errors
     ///
     /// [`UndampedResonance`](VibrationError::UndampedResonance) when `c = 0` and
-    /// `k = mω²`.
+    /// `k = mω²`, ω > 0; [`Unbounded`](VibrationError::Unbounded) for ω = 0 and `k = 0`.
     ///
     /// # Examples
     ///
@@ -332,6 +348,10 @@ impl<T: Real> HarmonicResponse<T> {
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
     /// let above = s.harmonic_response(Harmonic::cosine(1.0, 3.0)?, 0.0, 0.0)?;
     /// assert_eq!(above.steady_phase()?, std::f64::consts::PI); // −π wrapped to π
+    /// // cω = 1e600 and mω² = 1e590: the lag is π/2 + 1e-10.
+    /// let stiff = MassSpringDamper::new(1e-10_f64, 1e300, 0.0)?
+    ///     .harmonic_response(Harmonic::cosine(1.0, 1e300)?, 0.0, 0.0)?;
+    /// assert!((stiff.steady_phase()? + std::f64::consts::FRAC_PI_2 + 1e-10).abs() < 1e-16);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn steady_phase(&self) -> Result<T> {

@@ -32,8 +32,18 @@
 //!   ω = ω₀;
 //! * **heavy overdamping** (ζ = 50, long t): no `e^{+…}` that overflows before it cancels,
 //!   and the slow root is computed as `−ω₀²/(σ + γ)`;
-//! * **small t**: the forced part is a Taylor series in `t`, so `x ≈ F₀t²/2m` keeps its
-//!   relative accuracy.
+//! * **small t**: the forced part is a Taylor series in `t`, scaled by `F₀/m` before the
+//!   factor `t²` can underflow, so `x ≈ F₀t²/2m` keeps its relative accuracy down to
+//!   where the value itself underflows;
+//! * **any units**: the roots are computed for the system normalised by exact powers of
+//!   two (mass by its binary exponent, time by a power of two near `1/ω₀`), so `k/m`,
+//!   `c²` or `ω₀²` never over- or underflow on the way while the answer is
+//!   representable, and a change of units by powers of two (mass, force, time,
+//!   amplitude) changes the results by exactly the corresponding power of two
+//!   (`tests/scaling.rs`). [`Overflow`](crate::VibrationError::Overflow) means that the
+//!   displacement, velocity or acceleration itself is beyond the range of `T` (or, for
+//!   damping ratios beyond about `1e300`, a rate of the normalised system is); a value
+//!   below the range is returned as the 0 (or subnormal) it rounds to.
 //!
 //! They agree with independent 50-digit reference data within each row's strict
 //! tolerance (see `tests/reference.rs`).

@@ -122,6 +122,9 @@ impl<T: Real> StepResponse<T> {
     /// let r = s.step_response(Step::constant(1.0)?)?;
     /// let m = r.at(1e-6)?;
     /// assert!((m.x / (0.25e-12) - 1.0).abs() < 1e-10); // F₀t²/2m
+    /// // t² = 1e-324 underflows, F₀t²/2m = 5e-295 does not: no digit is lost.
+    /// let big = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.step_response(Step::constant(1e30)?)?;
+    /// assert!((big.at(1e-162)?.x / 5e-295 - 1.0).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {

@@ -13,7 +13,7 @@ use crate::Real;
 #[inline]
 pub(crate) fn exponent<T: Real>(x: T) -> i32 {
     let x = x.to_f64().abs();
-    if !(x > 0.0) || !x.is_finite() {
+    if x.is_nan() || x == 0.0 || x.is_infinite() {
         return 0;
     }
     let bits = x.to_bits();

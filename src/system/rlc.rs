@@ -191,13 +191,16 @@ impl<T: Real> SeriesRlc<T> {
 
     /// Quality factor `Q = (1/R)·√(L/C) = ω_r L / R` (`+∞` for `R = 0`): the same value,
     /// to the bit, as [`ScalarSystem::quality_factor`] (`√(km)/c` with `m = L`, `c = R`,
-    /// `k = 1/C`), which it calls.
+    /// `k = 1/C`), which it calls, so it is right at any scale of R, L and C.
     ///
     /// ```
     /// use vibration::{ScalarSystem, SeriesRlc};
     /// let rlc = SeriesRlc::new(0.5_f64, 1.0, 0.25)?;
     /// assert_eq!(rlc.quality_factor(), 4.0);
     /// assert_eq!(rlc.quality_factor(), ScalarSystem::quality_factor(&rlc));
+    /// // L/C = 1e-400 underflows, Q = 1e100 does not.
+    /// assert_eq!(SeriesRlc::new(1e-300_f64, 1e-200, 1e200)?.quality_factor(), 1e100);
+    /// assert!(SeriesRlc::new(0.0_f64, 5e-324, 1e100)?.quality_factor().is_infinite());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn quality_factor(&self) -> T {
@@ -487,12 +490,14 @@ impl<T: Real> ParallelRlc<T> {
         RadPerSec(inverse_sqrt_product(self.l, self.c))
     }
 
-    /// Quality factor `Q = R √(C/L)` (`+∞` for a lossless tank): the same value, to the
-    /// bit, as [`ScalarSystem::quality_factor`], which it calls.
+    /// Quality factor `Q = R √(C/L)` (`+∞` for a lossless tank, whose conductance is
+    /// 0): the same value, to the bit, as [`ScalarSystem::quality_factor`], which it
+    /// calls, so it is right at any scale of R, L and C.
     ///
     /// ```
     /// let p = vibration::ParallelRlc::new(3.0_f64, 0.25, 1.0)?;
     /// assert_eq!(p.quality_factor(), 6.0);
+    /// assert!(vibration::ParallelRlc::lossless(0.25_f64, 1.0)?.quality_factor().is_infinite());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn quality_factor(&self) -> T {

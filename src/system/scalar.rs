@@ -49,6 +49,13 @@ pub enum DampingRegime {
 /// | quality factor | `Q = √(km)/c = 1/(2ζ)` | 1 |
 /// | logarithmic decrement | `δ = 2πζ/√(1 − ζ²)` | 1 |
 ///
+/// Every derived quantity is right for **every finite input**, in any units: products
+/// such as `km` and `c²` are formed on power-of-two mantissas (exact) with error-free
+/// products where they are compared, so nothing overflows or underflows on the way while
+/// the answer is representable (an answer beyond the range is ±∞ or 0, as IEEE rounding
+/// gives it), and scaling `m`, `c`, `k` by powers of two changes each result by exactly
+/// the corresponding power of two.
+///
 /// # Examples
 ///
 /// ```
@@ -77,7 +84,7 @@ pub enum DampingRegime {
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
-    /// The inertia `m` (mass, inductance, capacitance, … see the [module table](self)).
+    /// The inertia `m` (mass, inductance, capacitance, … see the [module table](crate::system)).
     ///
     /// ```
     /// use vibration::{ScalarSystem, SeriesRlc};
@@ -102,11 +109,15 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// ```
     fn stiffness(&self) -> T;
 
-    /// Undamped natural frequency `ω₀ = √(k/m)` in rad/s.
+    /// Undamped natural frequency `ω₀ = √(k/m)` in rad/s, also when `k/m` itself
+    /// would over- or underflow.
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
     /// assert_eq!(MassSpringDamper::new(2.0_f64, 0.0, 18.0)?.natural_frequency().value(), 3.0);
+    /// // k/m = 1e320 is beyond f64, ω₀ = 1e160 is not.
+    /// let w = MassSpringDamper::new(1e-200_f64, 0.0, 1e120)?.natural_frequency().value();
+    /// assert!((w / 1e160 - 1.0).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequency(&self) -> RadPerSec<T> {
@@ -125,30 +136,36 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         self.natural_frequency().to_hz()
     }
 
-    /// Damping ratio `ζ = c / (2√(km))` (dimensionless). With no spring (`k = 0`) it is
-    /// `+∞` if `c > 0` and 0 if `c = 0`.
+    /// Damping ratio `ζ = c / (2√(km))` (dimensionless), at any scale of the
+    /// parameters. With no spring (`k = 0`) it is `+∞` if `c > 0` and 0 if `c = 0`.
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
     /// assert_eq!(MassSpringDamper::new(1.0_f64, 1.0, 1.0)?.damping_ratio(), 0.5);
+    /// // km = 1e310 overflows, and 1e-320 underflows: ζ does not care.
+    /// assert_eq!(MassSpringDamper::new(1e155_f64, 1e155, 1e155)?.damping_ratio(), 0.5);
+    /// assert_eq!(MassSpringDamper::new(1e-160_f64, 1e-160, 1e-160)?.damping_ratio(), 0.5);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn damping_ratio(&self) -> T {
         discriminant(self).damping_ratio()
     }
 
-    /// Critical damping `c_c = 2√(km)`, in the units of `c`.
+    /// Critical damping `c_c = 2√(km)`, in the units of `c`, also when `km` itself
+    /// would over- or underflow.
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
     /// assert_eq!(MassSpringDamper::new(4.0_f64, 0.0, 9.0)?.critical_damping(), 12.0);
+    /// assert_eq!(MassSpringDamper::new(1e155_f64, 0.0, 1e155)?.critical_damping(), 2e155);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn critical_damping(&self) -> T {
         T::lit(2.0) * sqrt_product(self.stiffness(), self.mass())
     }
 
-    /// Exponential decay rate of the envelope `σ = c / 2m`, in 1/s.
+    /// Exponential decay rate of the envelope `σ = c / 2m`, in 1/s (rounded once, also
+    /// when `2m` would overflow).
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
@@ -167,8 +184,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// Damped natural frequency `ω_d = √(k/m − (c/2m)²)` in rad/s, or `None` when the
     /// system does not oscillate (critical or overdamped).
     ///
-    /// Computed from `4km − c²` evaluated with error-free products, so it stays accurate
-    /// as ζ → 1.
+    /// Computed from `4km − c²` evaluated with error-free products on power-of-two
+    /// mantissas, so it stays accurate as ζ → 1 and at any scale of `m`, `c`, `k`.
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
@@ -182,13 +199,17 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         (d.d < T::zero()).then(|| RadPerSec(d.gamma()))
     }
 
-    /// The damping regime, decided from the sign of `c² − 4km` (computed with
-    /// error-free products, so exactly critical parameters are recognised).
+    /// The damping regime, decided from the exact sign of `c² − 4km` (computed on
+    /// power-of-two mantissas with error-free products, so exactly critical parameters
+    /// are recognised and `c²` or `4km` never overflows, whatever the scale).
     ///
     /// ```
     /// use vibration::{DampingRegime, MassSpringDamper, ScalarSystem};
     /// let s = MassSpringDamper::from_natural_frequency(1.0_f64, 10.0, 1.0)?;
     /// assert_eq!(s.regime(), DampingRegime::Critical);
+    /// // c² = 1e320 is beyond f64, but the system is plainly overdamped.
+    /// let heavy = MassSpringDamper::new(1.0_f64, 1e160, 1.0)?;
+    /// assert_eq!(heavy.regime(), DampingRegime::Overdamped);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn regime(&self) -> DampingRegime {
@@ -205,12 +226,14 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         }
     }
 
-    /// Quality factor `Q = √(km) / c = 1/(2ζ)`; `+∞` for an undamped system.
+    /// Quality factor `Q = √(km) / c = 1/(2ζ)` at any scale of the parameters; `+∞` for
+    /// an undamped system, 0 for a damped one without a spring.
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
     /// assert_eq!(MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.quality_factor(), 4.0);
     /// assert!(MassSpringDamper::new(1.0_f64, 0.0, 4.0)?.quality_factor().is_infinite());
+    /// assert_eq!(MassSpringDamper::new(1e-162_f64, 1e-170, 1e-162)?.quality_factor(), 1e8);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn quality_factor(&self) -> T {

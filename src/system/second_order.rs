@@ -8,11 +8,11 @@ use nalgebra::DMatrix;
 /// A linear second-order system `M x'' + C x' + K x = f(t)`.
 ///
 /// This is the one description of a model that every part of the crate takes: the closed
-/// forms (through [`ScalarSystem`]), frequency responses, modal analysis and time
+/// forms (through [`ScalarSystem`](crate::ScalarSystem)), frequency responses, modal analysis and time
 /// integrators. Implementors supply the three matrices and an allocation-free
 /// [`acceleration`](Self::acceleration); everything else is provided.
 ///
-/// Units are those of the model (see the [module table](self)); for a mechanical system
+/// Units are those of the model (see the [module table](crate::system)); for a mechanical system
 /// `M` is in kg, `C` in N·s/m, `K` in N/m.
 ///
 /// # Examples
