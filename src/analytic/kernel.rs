@@ -419,8 +419,10 @@ fn divided_difference_2(a: Complex<f64>, b: Complex<f64>, c: Complex<f64>, t: f6
 
 /// `s·f[a, b, c] = e^{at} (s t²) Σ_j h_j(B, G)/(j+2)!` with `B = (b−a)t`, `G = (c−a)t` and
 /// `h_j` the complete homogeneous symmetric polynomial of degree j. For `|B|, |G| ≤ 0.5`,
-/// 18 terms reach 1e-21 relative. `s t²` is formed as `(s t) t` for `|s| ≥ 1` and as
-/// `s (t t)` otherwise, so it underflows only when its value does.
+/// 18 terms reach 1e-21 relative. `s t²` is formed as `(s t) t`, never as `s (t t)`: `t²`
+/// underflows for `t < 1e-154` although `s t²` may be a normal number, whereas `s t`
+/// underflows only when `s t²` is below the range as well (for `t ≤ 1`), and one fixed
+/// order keeps the result exactly proportional to `s`.
 fn dd2_series<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T, s: T) -> Complex<T> {
     let bb = (b - a) * t;
     let gg = (c - a) * t;
@@ -434,12 +436,7 @@ fn dd2_series<T: Real>(a: Complex<T>, b: Complex<T>, c: Complex<T>, t: T, s: T) 
         fact *= T::lit((j + 2) as f64);
         sum += h * (T::one() / fact);
     }
-    let st2 = if s.abs() >= T::one() {
-        (s * t) * t
-    } else {
-        s * (t * t)
-    };
-    cexp(a * t) * sum * st2
+    cexp(a * t) * sum * ((s * t) * t)
 }
 
 /// `f[r, p, q] = (f[r, p] − f[r, q])/(p − q)`, for `(p, q)` the most separated pair.
