@@ -61,14 +61,19 @@ impl<T: Real> Envelope<T> {
         if !roots.underdamped() {
             return Ok(None);
         }
+        // `v0` and the rates are in the normalised units of `Roots`; their ratio `b` is
+        // dimensionless, and the rates are turned into 1/s for the envelope.
         let wd = roots.gamma;
         let b = (v0 + roots.sigma * x0) / wd;
         let b = representable("envelope amplitude", b)?;
         let amplitude = representable("envelope amplitude", x0.hypot(b))?;
         Ok(Some(Self {
             amplitude,
-            decay_rate: roots.sigma,
-            damped_frequency: wd,
+            decay_rate: representable("decay rate", roots.physical_rate(roots.sigma))?,
+            damped_frequency: representable(
+                "damped natural frequency",
+                roots.physical_rate(wd),
+            )?,
             phase: b.atan2(x0),
             start,
         }))

@@ -35,6 +35,7 @@ use crate::{Real, ScalarSystem};
 pub struct FreeResponse<T> {
     pub(super) roots: Roots<T>,
     pub(super) x0: T,
+    /// `v₀` in the normalised units of [`Roots`].
     pub(super) v0: T,
 }
 
@@ -56,10 +57,11 @@ impl<T: Real> FreeResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, x0: T, v0: T) -> Result<Self> {
+        let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
         Ok(Self {
-            roots: Roots::new(system.mass(), system.damping(), system.stiffness())?,
             x0: finite("x0", x0)?,
-            v0: finite("v0", v0)?,
+            v0: roots.velocity(finite("v0", v0)?),
+            roots,
         })
     }
 
@@ -75,6 +77,9 @@ impl<T: Real> FreeResponse<T> {
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// // ζ = 5e159: c² and the fast rate's square are far beyond f64; x is not.
+    /// let heavy = MassSpringDamper::new(1.0_f64, 1e160, 1.0)?;
+    /// assert_eq!(heavy.free_response(1.0, 0.0)?.at(1.0)?.x, 1.0);
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let m = s.free_response(0.0, 2.0)?.at(1.0)?;
     /// assert!((m.x - 2.0_f64.sin()).abs() < 1e-15);
@@ -84,6 +89,9 @@ impl<T: Real> FreeResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = check_time(t)?;
-        self.roots.free(self.x0, self.v0, t).checked()
+        let basis = self.roots.basis(self.roots.time(t));
+        self.roots
+            .physical(basis.motion(self.x0, self.v0))
+            .checked()
     }
 }

@@ -33,6 +33,8 @@ pub struct StepResponse<T> {
     pub(super) roots: Roots<T>,
     pub(super) forced: Forced<T>,
     pub(super) step: Step<T>,
+    /// `F₀/m` in the normalised units of [`Roots`].
+    pub(super) drive: T,
 }
 
 impl<T: Real> StepResponse<T> {
@@ -62,6 +64,7 @@ impl<T: Real> StepResponse<T> {
         let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
         Ok(Self {
             forced: roots.forced(T::zero()),
+            drive: roots.acceleration_of(step.amplitude()),
             roots,
             step,
         })
@@ -119,6 +122,9 @@ impl<T: Real> StepResponse<T> {
     /// let r = s.step_response(Step::constant(1.0)?)?;
     /// let m = r.at(1e-6)?;
     /// assert!((m.x / (0.25e-12) - 1.0).abs() < 1e-10); // F₀t²/2m
+    /// // t² = 1e-324 underflows, F₀t²/2m = 5e-295 does not: no digit is lost.
+    /// let big = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.step_response(Step::constant(1e30)?)?;
+    /// assert!((big.at(1e-162)?.x / 5e-295 - 1.0).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
@@ -126,17 +132,18 @@ impl<T: Real> StepResponse<T> {
         if t < self.step.start() {
             return Ok(Motion::zero());
         }
-        let tau = t - self.step.start();
+        let tau = self.roots.time(t - self.step.start());
         let basis = self.roots.basis(tau);
-        let [y, dy, ddy] = self.roots.forced_unit(&self.forced, &basis, tau);
-        let s = self.step.amplitude() / self.roots.m;
-        Motion {
-            x: y.re,
-            v: dy.re,
-            a: ddy.re,
-        }
-        .scaled(s)
-        .checked()
+        let [y, dy, ddy] = self
+            .roots
+            .forced_unit(&self.forced, &basis, tau, self.drive);
+        self.roots
+            .physical(Motion {
+                x: y.re,
+                v: dy.re,
+                a: ddy.re,
+            })
+            .checked()
     }
 }
 
@@ -163,6 +170,8 @@ pub struct ImpulseResponse<T> {
     roots: Roots<T>,
     impulse: T,
     time: T,
+    /// `I/m` in the normalised units of [`Roots`].
+    velocity: T,
 }
 
 impl<T: Real> ImpulseResponse<T> {
@@ -184,9 +193,12 @@ impl<T: Real> ImpulseResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, impulse: T, time: T) -> Result<Self> {
+        let roots = Roots::new(system.mass(), system.damping(), system.stiffness())?;
+        let impulse = finite("impulse", impulse)?;
         Ok(Self {
-            roots: Roots::new(system.mass(), system.damping(), system.stiffness())?,
-            impulse: finite("impulse", impulse)?,
+            velocity: roots.velocity_of(impulse),
+            roots,
+            impulse,
             time: non_negative("impulse time", time)?,
         })
     }
@@ -215,8 +227,9 @@ impl<T: Real> ImpulseResponse<T> {
         if t < self.time {
             return Ok(Motion::zero());
         }
+        let tau = self.roots.time(t - self.time);
         self.roots
-            .free(T::zero(), self.impulse / self.roots.m, t - self.time)
+            .physical(self.roots.basis(tau).motion(T::zero(), self.velocity))
             .checked()
     }
 }

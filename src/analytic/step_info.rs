@@ -401,8 +401,11 @@ impl<T: Real> StepResponse<T> {
         }
         let x_ss = self.static_deflection()?;
         let r = &self.roots;
+        // Everything below is in the normalised time of `Roots` (an exact power of two
+        // times the physical time, so the roots are found at the same bits); the times
+        // are turned back into seconds at the end.
         let fraction = |tau: T| r.step_fraction(&self.forced, tau);
-        let error = |tau: T| r.free(-T::one(), T::zero(), tau).x;
+        let error = |tau: T| r.basis(tau).motion(-T::one(), T::zero()).x;
         let overflow = VibrationError::Overflow {
             quantity: "step metrics",
         };
@@ -471,13 +474,14 @@ impl<T: Real> StepResponse<T> {
             return Err(overflow);
         }
 
+        let seconds = |t: T| r.physical_time(t);
         StepInfo {
-            rise_time,
-            peak_time: underdamped.then_some(half_period),
+            rise_time: rise_time.map(seconds),
+            peak_time: underdamped.then_some(seconds(half_period)),
             peak: x_ss + x_ss * overshoot,
             overshoot: T::lit(100.0) * overshoot,
             undershoot: T::zero(),
-            settling_time,
+            settling_time: settling_time.map(seconds),
             steady_state: x_ss,
         }
         .checked()
