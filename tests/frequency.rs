@@ -567,9 +567,14 @@ fn generic_frf_equals_specific_forms() {
             }
             let (a, b) = (fr.receptance(w).unwrap(), frf.entry(0, 0, w).unwrap());
             let rel = (a - b).norm() / a.norm();
-            worst = worst.max(rel);
+            // The MDOF path forms k − mω² with plain products, the SDOF kernel with one
+            // fused multiply-add: they differ by a rounding of mω², amplified by
+            // (k + mω²)/|k − mω² + icω| next to resonance.
+            let d = Complex::new(k - m * w * w, c * w).norm();
+            let cond = 1.0 + (k + m * w * w) / d;
+            worst = worst.max(rel / cond);
             assert!(
-                rel <= 2.0 * f64::EPSILON,
+                rel <= 2.0 * f64::EPSILON * cond,
                 "(m, c, k) = {:?}, ω = {w}: {a} vs {b}",
                 (m, c, k)
             );
@@ -600,7 +605,7 @@ fn generic_frf_equals_specific_forms() {
         assert!((a.suspension_travel - b.suspension_travel).norm() < 1e-14 * size);
         assert!((a.tyre_deflection - b.tyre_deflection).norm() < 1e-14 * size);
     }
-    println!("1-DOF MDOF vs SDOF receptance: worst relative difference {worst:.2e}");
+    println!("1-DOF MDOF vs SDOF receptance: worst relative difference / conditioning {worst:.2e}");
     println!("quarter car generic vs closed form: worst relative difference {worst_car:.2e}");
 }
 
@@ -780,7 +785,8 @@ fn bad_input_is_a_typed_error() {
         free.receptance(0.0),
         Err(VibrationError::Unbounded { .. })
     ));
-    assert_eq!(free.mobility(0.0).unwrap(), Complex::new(0.0, 0.0));
+    // A free mass on a damper under a constant force moves at constant speed F/c.
+    assert_eq!(free.mobility(0.0).unwrap(), Complex::new(2.0, 0.0));
     assert!(matches!(
         FrequencyGrid::<f64>::linear(0.0, 1.0, 0),
         Err(VibrationError::Empty { .. })

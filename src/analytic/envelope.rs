@@ -70,10 +70,7 @@ impl<T: Real> Envelope<T> {
         Ok(Some(Self {
             amplitude,
             decay_rate: representable("decay rate", roots.physical_rate(roots.sigma))?,
-            damped_frequency: representable(
-                "damped natural frequency",
-                roots.physical_rate(wd),
-            )?,
+            damped_frequency: representable("damped natural frequency", roots.physical_rate(wd))?,
             phase: b.atan2(x0),
             start,
         }))

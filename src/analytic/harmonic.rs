@@ -3,7 +3,8 @@ use super::{Motion, Roots, check_time};
 use crate::error::{Result, VibrationError, finite, representable};
 use crate::forcing::Harmonic;
 use crate::numerics::cdiv;
-use crate::numerics::scale::{exponent, ldexp, split};
+use crate::numerics::dynamic::{Singular, scaled_dynamic_stiffness};
+use crate::numerics::scale::{ldexp, split};
 use crate::{Real, ScalarSystem};
 use num_complex::Complex;
 
@@ -80,9 +81,10 @@ struct Steady<T> {
 }
 
 /// The steady state of `m x'' + c x' + k x = F₀ cos(ωt + φ)`, formed on mantissas and
-/// exponents: `1/H = k − mω² + icω` is scaled by the power of two of its largest term
-/// (exact), so neither the phase nor the amplitude suffers a spurious overflow or
-/// underflow; the amplitude is rescaled once at the end (to 0 if it underflows).
+/// exponents: `1/H = k − mω² + icω` comes scaled by the power of two of its largest term
+/// from the one dynamic-stiffness kernel the frequency module uses too, so neither the
+/// phase nor the amplitude suffers a spurious overflow or underflow; the amplitude is
+/// rescaled once at the end (to 0 if it underflows).
 fn steady_state<T: Real>(
     roots: &Roots<T>,
     f0: T,
@@ -91,38 +93,16 @@ fn steady_state<T: Real>(
     x0: T,
     v0: T,
 ) -> core::result::Result<Steady<T>, NoSteady> {
-    let (m, c, k) = (roots.m, roots.c, roots.k);
+    let (d, top) = scaled_dynamic_stiffness(roots.m, roots.c, roots.k, w).map_err(|e| match e {
+        Singular::Unbounded => NoSteady::Unbounded,
+        Singular::Resonance => NoSteady::Resonance,
+    })?;
+    let (re, im) = (d.re, d.im);
     let (mw, ew) = if w == T::zero() {
         (T::zero(), 0)
     } else {
         split(w)
     };
-    let mut top = i32::MIN;
-    if k > T::zero() {
-        top = exponent(k);
-    }
-    if w > T::zero() {
-        top = top.max(exponent(m) + 2 * ew);
-        if c > T::zero() {
-            top = top.max(exponent(c) + ew);
-        }
-    }
-    if top == i32::MIN {
-        return Err(NoSteady::Unbounded);
-    }
-    // (k − mω² + icω)·2^{−top}, bit for bit the unscaled (−mω)·ω + k (one fma) where
-    // that does not overflow.
-    let (re, im) = if w == T::zero() {
-        (ldexp(k, -top), T::zero())
-    } else {
-        (
-            (-(ldexp(m, 2 * ew - top) * mw)).mul_add(mw, ldexp(k, -top)),
-            ldexp(c, ew - top) * mw,
-        )
-    };
-    if re == T::zero() && im == T::zero() {
-        return Err(NoSteady::Resonance);
-    }
     let (mf, ef) = split(f0);
     let rotor = Complex::new(phi.cos(), phi.sin());
     // Smith's division keeps H F₀ e^{iφ} free of spurious overflow or underflow of |1/H|².

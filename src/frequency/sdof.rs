@@ -3,6 +3,8 @@
 
 use crate::error::{Result, VibrationError, finite, non_negative, positive};
 use crate::numerics::cdiv;
+use crate::numerics::dynamic::{Singular, scaled_dynamic_stiffness};
+use crate::numerics::scale::{exponent, ldexp, split};
 use crate::units::RadPerSec;
 use crate::{Real, ScalarSystem};
 use num_complex::Complex;
@@ -23,11 +25,14 @@ use num_complex::Complex;
 /// (m = L, c = R, k = 1/C, x = charge) the impedance is the electrical `Z = R + i(ωL −
 /// 1/(ωC))` and the mobility the current per volt.
 ///
-/// `k − mω²` is formed backward stably (its rounding is a relative perturbation of `m`
-/// or `ω` of one unit roundoff, inside the problem's own conditioning even next to
-/// resonance), and the division is Smith's and scaled, so each of `Re H` and `Im H` is
-/// accurate to a few ulps of its own sensitivity to the inputs, and nothing overflows or
-/// underflows while the answer is representable.
+/// Every quantity comes from one kernel, shared with the closed forms of
+/// [`analytic`](crate::analytic): `k − mω² + icω` scaled by the power of two of its
+/// largest term (exact), with `k − mω²` in one fused multiply-add, then Smith's division.
+/// So each of the real and imaginary parts is accurate to a few ulps of its own
+/// sensitivity to the inputs, and nothing overflows or underflows anywhere in the
+/// floating-point range while the answer is representable (an answer below the range is
+/// 0). The sweep [`magnitude_phase_into`](Self::magnitude_phase_into) takes a fast path
+/// with plain products where nothing can overflow (see there).
 ///
 /// # Examples
 ///
@@ -100,10 +105,11 @@ impl<T: Real> FrequencyResponse<T> {
     /// ```
     pub fn dynamic_stiffness(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
         let w = check_omega(omega.into().value())?;
-        let d = dynamic_stiffness(self.m, self.c, self.k, w);
-        crate::error::representable("dynamic stiffness", d.re)?;
-        crate::error::representable("dynamic stiffness", d.im)?;
-        Ok(d)
+        match scaled_dynamic_stiffness(self.m, self.c, self.k, w) {
+            Ok((d, top)) => scaled_back("dynamic stiffness", d, top),
+            // k − mω² + icω is exactly 0 here.
+            Err(_) => Ok(Complex::new(T::zero(), T::zero())),
+        }
     }
 
     /// The receptance (compliance) `H = X/F = 1/(k − mω² + icω)` (m/N) at `omega`.
@@ -135,8 +141,10 @@ impl<T: Real> FrequencyResponse<T> {
     ///
     /// # Errors
     ///
-    /// As [`receptance`](Self::receptance), except that ω = 0 gives 0 (a static load
-    /// moves nothing) even with `k = 0` while `c > 0`.
+    /// As [`receptance`](Self::receptance), except that ω = 0 is a value: 0 with a
+    /// spring (a static load moves nothing), `1/c` without one (a damper under a constant
+    /// force moves at constant speed); only a free undamped mass is
+    /// [`Unbounded`](VibrationError::Unbounded).
     ///
     /// # Examples
     ///
@@ -148,17 +156,17 @@ impl<T: Real> FrequencyResponse<T> {
     /// ```
     pub fn mobility(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
         let w = check_omega(omega.into().value())?;
-        if w == T::zero() {
-            return match self.k == T::zero() && self.c == T::zero() {
-                true => Err(VibrationError::Unbounded {
-                    quantity: "mobility of a free mass at ω = 0",
-                }),
-                false => Ok(Complex::new(T::zero(), T::zero())),
-            };
+        if self.k == T::zero() {
+            // iω/(icω − mω²) = 1/(c + imω): finite at ω = 0 (a damper carries a constant
+            // force at constant speed) unless the mass is free and undamped.
+            return inverse_scaled("mobility", Complex::new(self.c, self.m * w));
         }
-        // iω/(k − mω² + icω) = 1/(c + i(mω − k/ω)) = 1/impedance.
-        let z = impedance(self.m, self.c, self.k, w);
-        inverse("mobility", z, w)
+        if w == T::zero() {
+            return Ok(Complex::new(T::zero(), T::zero()));
+        }
+        let (d, top, mw, ew) = self.scaled(w)?;
+        let v = cdiv(Complex::new(T::zero(), mw), d);
+        scaled_back("mobility", v, ew - top)
     }
 
     /// The accelerance (inertance) `A/F = −ω² H` (m/(N·s²)).
@@ -179,15 +187,25 @@ impl<T: Real> FrequencyResponse<T> {
     /// ```
     pub fn accelerance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
         let w = check_omega(omega.into().value())?;
-        if w == T::zero() {
-            return self.mobility(w);
+        if self.k == T::zero() {
+            if self.c == T::zero() {
+                // A free mass: −ω²/(−mω²) = 1/m at every ω.
+                return crate::error::representable("accelerance", T::one() / self.m)
+                    .map(|a| Complex::new(a, T::zero()));
+            }
+            // −ω²/(icω − mω²) = ω/(mω − ic).
+            let z = inverse_scaled("accelerance", Complex::new(self.m * w, -self.c))?;
+            let a = z * w;
+            crate::error::representable("accelerance", a.re)?;
+            crate::error::representable("accelerance", a.im)?;
+            return Ok(a);
         }
-        // −ω²/(k − mω² + icω) = 1/(−m + k/ω² − ic/ω) = iω · mobility.
-        let v = self.mobility(w)?;
-        let a = Complex::new(-w * v.im, w * v.re);
-        crate::error::representable("accelerance", a.re)?;
-        crate::error::representable("accelerance", a.im)?;
-        Ok(a)
+        if w == T::zero() {
+            return Ok(Complex::new(T::zero(), T::zero()));
+        }
+        let (d, top, mw, ew) = self.scaled(w)?;
+        let a = cdiv(Complex::new(-(mw * mw), T::zero()), d);
+        scaled_back("accelerance", a, 2 * ew - top)
     }
 
     /// The mechanical impedance `F/V = 1/(iωH) = c + i(mω − k/ω)` (N·s/m); for a series
@@ -214,24 +232,47 @@ impl<T: Real> FrequencyResponse<T> {
         } else {
             positive("omega", w)?
         };
-        let z = impedance(self.m, self.c, self.k, w);
-        crate::error::representable("impedance", z.im)?;
-        Ok(z)
+        if w == T::zero() {
+            return Ok(Complex::new(self.c, T::zero())); // k = 0 here
+        }
+        // (k − mω² + icω)/(iω) = c + i(mω − k/ω), from the scaled kernel.
+        match scaled_dynamic_stiffness(self.m, self.c, self.k, w) {
+            Ok((d, top)) => {
+                let (mw, ew) = split(w);
+                scaled_back("impedance", Complex::new(d.im / mw, -d.re / mw), top - ew)
+            }
+            Err(_) => Ok(Complex::new(T::zero(), T::zero())),
+        }
     }
 
     /// Receptance at a checked `w ≥ 0`.
     #[inline]
     pub(crate) fn receptance_at(&self, w: T) -> Result<Complex<T>> {
-        let d = dynamic_stiffness(self.m, self.c, self.k, w);
-        if d.re == T::zero() && d.im == T::zero() {
-            return Err(match w == T::zero() {
-                true => VibrationError::Unbounded {
+        let (d, top, _, _) = self.scaled(w)?;
+        scaled_back(
+            "receptance",
+            cdiv(Complex::new(T::one(), T::zero()), d),
+            -top,
+        )
+    }
+
+    /// The scaled kernel `(k − mω² + icω)·2^{−top}`, `top`, and `ω = mw·2^{ew}`, at a
+    /// checked `w ≥ 0`, with the typed error of a singular point.
+    #[inline]
+    pub(crate) fn scaled(&self, w: T) -> Result<(Complex<T>, i32, T, i32)> {
+        let (d, top) =
+            scaled_dynamic_stiffness(self.m, self.c, self.k, w).map_err(|e| match e {
+                Singular::Unbounded => VibrationError::Unbounded {
                     quantity: "receptance at ω = 0",
                 },
-                false => VibrationError::UndampedResonance { omega: w.to_f64() },
-            });
-        }
-        inverse("receptance", d, w)
+                Singular::Resonance => VibrationError::UndampedResonance { omega: w.to_f64() },
+            })?;
+        let (mw, ew) = if w == T::zero() {
+            (T::zero(), 0)
+        } else {
+            split(w)
+        };
+        Ok((d, top, mw, ew))
     }
 
     /// `(m, c, k)`.
@@ -251,70 +292,33 @@ pub(crate) fn check_omega<T: Real>(w: T) -> Result<T> {
     non_negative("omega", w)
 }
 
-/// `k − mω² + icω`, as `k − (mω)ω`: backward stable (each rounding is a relative
-/// perturbation of `m` or `ω` by at most one unit roundoff, which is within the
-/// conditioning of the result even next to resonance, where `k − mω²` is the difference
-/// of two nearly equal numbers). Plain products rather than fused multiply-adds: on the
-/// default x86-64 target `mul_add` is a library call, several times slower than the rest
-/// of a sweep point. Falls back to a form scaled by an exact power of two when an
-/// intermediate overflows.
-#[inline]
-pub(crate) fn dynamic_stiffness<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
-    let re = k - m * w * w;
-    let im = c * w;
-    if re.finite() && im.finite() {
-        return Complex::new(re, im);
-    }
-    // m·ω or m·ω² overflowed: evaluate with (m, c, k) scaled by 2⁻⁶⁰⁰, then scale back
-    // (the result is then ±∞ only if it truly is not representable).
-    let s = T::lit(2.0).powi(-600);
-    let (m, c, k) = (m * s, c * s, k * s);
-    let re = k - m * w * w;
-    let back = T::lit(2.0).powi(300);
-    Complex::new(re * back * back, c * w * back * back)
-}
-
 /// One entry `K_ij − ω² M_ij + iω C_ij` of a dynamic stiffness matrix, where the entries
-/// may be negative (off-diagonal couplings): the same formula, no rescue.
+/// may be negative (off-diagonal couplings), with plain products (backward stable; see
+/// [`FrequencyResponse::magnitude_phase_into`] for why not fused multiply-adds).
 #[inline]
 pub(crate) fn dynamic_stiffness_entry<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
     Complex::new(k - m * w * w, c * w)
 }
 
-/// `c + i(mω − k/ω)` for `ω > 0`, `mω − k/ω` as `(mω² − k)/ω`.
+/// `z·2^{shift}` with a typed error when that is not representable (an underflow to 0
+/// is a value).
 #[inline]
-fn impedance<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
-    if w == T::zero() {
-        return Complex::new(c, T::zero());
-    }
-    let d = dynamic_stiffness(m, c, k, w);
-    let x = -d.re / w;
-    let x = if x.finite() {
-        x
-    } else {
-        -(d.re / T::lit(2.0)) / w * T::lit(2.0)
-    };
-    Complex::new(c, x)
-}
-
-/// `1/z` with a typed error when the result is not representable. `z ≠ 0`.
-#[inline]
-fn inverse<T: Real>(quantity: &'static str, z: Complex<T>, _w: T) -> Result<Complex<T>> {
-    let one = Complex::new(T::one(), T::zero());
-    let mut h = cdiv(one, z);
-    if !(h.re.finite() && h.im.finite()) {
-        // |z| overflowed inside Smith's division or z is tiny: scale z by 2^±e first.
-        let big = z.re.abs().max(z.im.abs());
-        let e = big.log2().floor();
-        let e = if e.finite() { e.to_f64() as i32 } else { 0 };
-        let (s1, s2) = (T::lit(2.0).powi(-(e / 2)), T::lit(2.0).powi(-(e - e / 2)));
-        let zs = Complex::new(z.re * s1 * s2, z.im * s1 * s2);
-        h = cdiv(one, zs);
-        h = Complex::new(h.re * s1 * s2, h.im * s1 * s2);
-    }
-    if h.re.finite() && h.im.finite() {
-        Ok(h)
+fn scaled_back<T: Real>(quantity: &'static str, z: Complex<T>, shift: i32) -> Result<Complex<T>> {
+    let r = Complex::new(ldexp(z.re, shift), ldexp(z.im, shift));
+    if r.re.finite() && r.im.finite() {
+        Ok(r)
     } else {
         Err(VibrationError::Overflow { quantity })
     }
+}
+
+/// `1/z` scaled by the power of two of its larger part.
+fn inverse_scaled<T: Real>(quantity: &'static str, z: Complex<T>) -> Result<Complex<T>> {
+    let big = z.re.abs().max(z.im.abs());
+    if big == T::zero() {
+        return Err(VibrationError::Unbounded { quantity });
+    }
+    let e = exponent(big);
+    let zs = Complex::new(ldexp(z.re, -e), ldexp(z.im, -e));
+    scaled_back(quantity, cdiv(Complex::new(T::one(), T::zero()), zs), -e)
 }

@@ -2,7 +2,7 @@
 //! writes into the caller's buffers.
 
 use super::polar::degrees;
-use super::{FrequencyGrid, FrequencyResponse, Polar, check_omega, dynamic_stiffness};
+use super::{FrequencyGrid, FrequencyResponse, Polar, check_omega};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use num_complex::Complex;
@@ -219,6 +219,13 @@ impl<T: Real> FrequencyResponse<T> {
     /// each `omega[i]` (rad/s), written into `magnitude[i]` and `phase[i]`. No
     /// allocation: this is the kernel of a large sweep.
     ///
+    /// Where `|1/H|²` is a normal number the point takes a fast path with plain products,
+    /// `1/√((k − mω²)² + (cω)²)` and `−atan2(cω, k − mω²)` (as fast as a hand-written loop:
+    /// `mul_add` is a library call on the default x86-64 target); it is backward stable
+    /// (the roundings are relative perturbations of `m` and `ω` of one unit roundoff) and
+    /// agrees with [`receptance`](Self::receptance) to a few ulps times the conditioning
+    /// of `k − mω²`. Every other point goes through the scaled kernel.
+    ///
     /// # Errors
     ///
     /// [`LengthMismatch`](VibrationError::LengthMismatch) if the three slices differ in
@@ -264,7 +271,7 @@ impl<T: Real> FrequencyResponse<T> {
                 *ph = -(im.atan2(re));
             } else {
                 let w = check_omega(w)?;
-                let d = dynamic_stiffness(m, c, k, w);
+                let (d, _, _, _) = self.scaled(w)?;
                 *mag = self.receptance_at(w)?.magnitude();
                 *ph = -(d.im.atan2(d.re));
             }

@@ -3,6 +3,8 @@
 
 use super::{FrequencyResponse, Frf, check_omega};
 use crate::error::Result;
+use crate::numerics::cdiv;
+use crate::numerics::scale::ldexp;
 use crate::system::RoadResponse;
 use crate::units::RadPerSec;
 use crate::{QuarterCar, Real};
@@ -38,8 +40,10 @@ impl<T: Real> FrequencyResponse<T> {
     pub fn transmissibility(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
         let w = check_omega(omega.into().value())?;
         let (_, c, k) = self.parameters();
-        let h = self.receptance_at(w)?;
-        let t = Complex::new(k, c * w) * h;
+        // (k + icω)/(k − mω² + icω) with numerator and denominator scaled alike.
+        let (d, top, mw, ew) = self.scaled(w)?;
+        let num = Complex::new(ldexp(k, -top), ldexp(c, ew - top) * mw);
+        let t = cdiv(num, d);
         crate::error::representable("transmissibility", t.re)?;
         crate::error::representable("transmissibility", t.im)?;
         Ok(t)
@@ -72,8 +76,9 @@ impl<T: Real> FrequencyResponse<T> {
         if w == T::zero() {
             return Ok(Complex::new(T::zero(), T::zero()));
         }
-        let a = self.accelerance(w)?; // −ω²H
-        let r = -(a * m);
+        // mω²/(k − mω² + icω), numerator and denominator scaled alike.
+        let (d, top, mw, ew) = self.scaled(w)?;
+        let r = cdiv(Complex::new(ldexp(m, 2 * ew - top) * mw * mw, T::zero()), d);
         crate::error::representable("unbalance ratio", r.re)?;
         crate::error::representable("unbalance ratio", r.im)?;
         Ok(r)

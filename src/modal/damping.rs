@@ -185,7 +185,11 @@ impl<T: Real> Modes<T> {
                 let phi = self.shapes().column(j);
                 let cj = phi.dot(&(c * phi));
                 if w[j].value() == T::zero() {
-                    if cj == T::zero() { T::zero() } else { T::one() / T::zero() }
+                    if cj == T::zero() {
+                        T::zero()
+                    } else {
+                        T::one() / T::zero()
+                    }
                 } else {
                     cj / (T::lit(2.0) * w[j].value())
                 }
@@ -221,7 +225,9 @@ impl<T: Real> Modes<T> {
 /// assert!(!is_classically_damped(&one_damper)?);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
-pub fn is_classically_damped<T: Real, S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<bool> {
+pub fn is_classically_damped<T: Real, S: SecondOrderSystem<T> + ?Sized>(
+    system: &S,
+) -> Result<bool> {
     let (m, c, k) = (
         system.mass_matrix(),
         system.damping_matrix(),

@@ -15,15 +15,15 @@ pub(crate) fn generalized_eigen<T: Real>(
 ) -> Result<(Vec<T>, DMatrix<T>)> {
     let n = k.nrows();
     let l = chol.l();
-    let overflow = VibrationError::Overflow {
-        quantity: "modes",
-    };
+    let overflow = VibrationError::Overflow { quantity: "modes" };
     let sk = max_abs(k);
     let (values, y) = if sk == T::zero() {
         (vec![T::zero(); n], DMatrix::identity(n, n))
     } else {
         // A = L⁻¹ (K/sk) L⁻ᵀ by two triangular solves, symmetrised.
-        let a = l.solve_lower_triangular(&(k / sk)).ok_or(overflow.clone())?;
+        let a = l
+            .solve_lower_triangular(&(k / sk))
+            .ok_or(overflow.clone())?;
         let a = l
             .solve_lower_triangular(&a.transpose())
             .ok_or(overflow.clone())?;
@@ -38,7 +38,10 @@ pub(crate) fn generalized_eigen<T: Real>(
         )?;
         let ratio = sk / sm;
         (
-            eig.eigenvalues.iter().map(|&v| v * ratio).collect::<Vec<T>>(),
+            eig.eigenvalues
+                .iter()
+                .map(|&v| v * ratio)
+                .collect::<Vec<T>>(),
             eig.eigenvectors,
         )
     };
@@ -69,7 +72,11 @@ pub(crate) fn generalized_eigen<T: Real>(
                 big = r;
             }
         }
-        let sign = if v[big] < T::zero() { -T::one() } else { T::one() };
+        let sign = if v[big] < T::zero() {
+            -T::one()
+        } else {
+            T::one()
+        };
         shapes.set_column(col, &(v * sign));
     }
     Ok((sorted, shapes))

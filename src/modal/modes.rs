@@ -99,7 +99,10 @@ impl<T: Real> Modes<T> {
 
     /// The natural frequencies `fⱼ = ωⱼ/2π` in Hz, ascending.
     pub fn frequencies_hz(&self) -> Vec<Hertz<T>> {
-        self.frequencies().into_iter().map(RadPerSec::to_hz).collect()
+        self.frequencies()
+            .into_iter()
+            .map(RadPerSec::to_hz)
+            .collect()
     }
 
     /// The eigenvalues `ωⱼ²` (rad²/s²): the modal stiffnesses of the mass-normalised
@@ -222,7 +225,9 @@ impl<T: Real> Modes<T> {
     ///
     /// See [`Modes`].
     pub fn cumulative_effective_mass_fraction(&self, iota: &[T]) -> Result<Vec<T>> {
-        let total = self.mass_times(iota)?.dot(&DVector::from_column_slice(iota));
+        let total = self
+            .mass_times(iota)?
+            .dot(&DVector::from_column_slice(iota));
         crate::error::positive("total mass along the influence vector", total)?;
         let mut acc = T::zero();
         Ok(self
@@ -257,7 +262,9 @@ impl<T: Real> Modes<T> {
         let f = self.cumulative_effective_mass_fraction(iota)?;
         // Rounding can leave the full sum a few ulps under 1.
         let target = fraction * (T::one() - T::lit(16.0 * self.len() as f64) * T::epsilon());
-        Ok(f.iter().position(|&x| x >= target).map_or(self.len(), |i| i + 1))
+        Ok(f.iter()
+            .position(|&x| x >= target)
+            .map_or(self.len(), |i| i + 1))
     }
 
     /// The mass matrix the modes were computed with.

@@ -7,6 +7,7 @@
 
 mod complex;
 mod discriminant;
+pub(crate) mod dynamic;
 pub(crate) mod linalg;
 pub(crate) mod scale;
 

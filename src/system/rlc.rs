@@ -270,9 +270,8 @@ impl<T: Real> SeriesRlc<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn impedance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
-        let w = positive("omega", omega.into().value())?;
-        let x = w * self.l - T::one() / (w * self.c);
-        Ok(Complex::new(self.r, representable("reactance", x)?))
+        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (L, R, 1/C): one kernel.
+        crate::frequency::FrequencyResponse::new(self)?.impedance(omega)
     }
 }
 
@@ -533,12 +532,8 @@ impl<T: Real> ParallelRlc<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn admittance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
-        let w = positive("omega", omega.into().value())?;
-        let b = w * self.c - T::one() / (w * self.l);
-        Ok(Complex::new(
-            self.conductance,
-            representable("susceptance", b)?,
-        ))
+        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (C, 1/R, 1/L).
+        crate::frequency::FrequencyResponse::new(self)?.impedance(omega)
     }
 }
 
