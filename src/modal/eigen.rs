@@ -51,7 +51,7 @@ pub(crate) fn generalized_eigen<T: Real>(
         });
     }
     // φ = L⁻ᵀ y / √sm, so that φᵀ M φ = yᵀ y = 1.
-    let phi = l.tr_solve_upper_triangular(&y).ok_or(overflow.clone())? / sm.sqrt();
+    let phi = l.tr_solve_lower_triangular(&y).ok_or(overflow.clone())? / sm.sqrt();
     if !phi.iter().all(|x| x.finite()) {
         return Err(overflow);
     }
