@@ -315,3 +315,205 @@ fn bad_input_is_a_typed_error() {
     assert!(Rayleigh::fit(0.0, 0.05, 1.0, 0.05).is_err());
     assert!(Rayleigh::fit(1.0, f64::NAN, 2.0, 0.05).is_err());
 }
+
+/// A random classically damped system (SPD M, PD K, Rayleigh C) of size n.
+fn random_system(n: usize, seed: u64) -> MdofSystem<f64> {
+    let mut s = seed;
+    let mut next = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+    };
+    let a = DMatrix::from_fn(n, n, |_, _| next());
+    let b = DMatrix::from_fn(n, n, |_, _| next());
+    let m = &a * a.transpose() + DMatrix::identity(n, n) * (n as f64);
+    let k = b.transpose() * &b * 50.0 + DMatrix::identity(n, n);
+    MdofSystem::new(m, DMatrix::zeros(n, n), k)
+        .unwrap()
+        .with_rayleigh_damping(0.05, 0.002)
+        .unwrap()
+}
+
+/// The modal FRF equals the direct FRF of the frequency module to 1e-9 relative under
+/// classical damping (all modes), for random systems up to n = 50 over a frequency range
+/// spanning every mode.
+#[test]
+fn modal_frf_equals_direct_frf() {
+    use vibration::frequency::Frf;
+    let mut worst = 0.0_f64;
+    for (n, seed) in [(2, 1), (5, 2), (12, 3), (30, 4), (50, 5)] {
+        let sys = random_system(n, seed);
+        let modal = vibration::modal::ModalModel::new(&sys).unwrap();
+        assert!(modal.is_classical());
+        let frf = Frf::new(&sys).unwrap();
+        let w = modal.modes().frequencies();
+        let (lo, hi) = (w[0].value() * 0.3, w[n - 1].value() * 2.0);
+        for i in 0..40 {
+            let om = lo * (hi / lo).powf(i as f64 / 39.0);
+            let j = (i * 7) % n;
+            let direct = frf.column(j, om).unwrap();
+            let modal_col = modal.frf_column(j, om, n, false).unwrap();
+            let rel = (&modal_col - &direct).norm() / direct.norm();
+            worst = worst.max(rel);
+            assert!(rel < 1e-9, "n = {n}, ω = {om}: {rel:e}");
+        }
+    }
+    println!("modal vs direct FRF (classical, all modes): worst relative difference {worst:.2e}");
+}
+
+/// Complex modes of a classically damped system are its real modes with their ζ:
+/// `|λ| = ω_j`, `−Re λ/|λ| = ζ_j`, and the complex shape is the real shape (max-1 scaled).
+#[test]
+fn complex_modes_of_classical_damping_are_real_modes() {
+    let sys = random_system(8, 11);
+    let modes = Modes::new(&sys).unwrap();
+    let zeta = modes.damping_ratios(&sys.damping_matrix()).unwrap();
+    let cm = vibration::modal::complex_modes(&sys).unwrap();
+    assert_eq!(cm.len(), 8);
+    for (j, c) in cm.iter().enumerate() {
+        let w = modes.frequencies()[j].value();
+        assert!(
+            (c.natural_frequency().value() - w).abs() <= 1e-12 * w,
+            "mode {j}"
+        );
+        assert!(
+            (c.damping_ratio() - zeta[j]).abs() <= 1e-11,
+            "mode {j}: ζ {} vs {}",
+            c.damping_ratio(),
+            zeta[j]
+        );
+        let phi = modes.shape(j).unwrap();
+        let big = phi
+            .iter()
+            .fold(0.0_f64, |b, &x| if x.abs() > b.abs() { x } else { b });
+        for i in 0..8 {
+            let e = phi[i] / big;
+            assert!(
+                (c.shape()[i].re - e).abs() < 1e-9 && c.shape()[i].im.abs() < 1e-9,
+                "mode {j} dof {i}"
+            );
+        }
+    }
+}
+
+/// A non-classically damped system: the complex eigenvalues satisfy the quadratic
+/// eigenproblem `(λ²M + λC + K)ψ = 0` to rounding.
+#[test]
+fn complex_modes_solve_the_quadratic_eigenproblem() {
+    use vibration::num_complex::Complex;
+    let n = 6;
+    let base = random_system(n, 21);
+    let mut c = DMatrix::zeros(n, n);
+    c[(0, 0)] = 3.0; // one strong damper: far from classical
+    c[(2, 2)] = 0.5;
+    let sys = MdofSystem::new(base.mass().clone(), c, base.stiffness().clone()).unwrap();
+    assert!(!is_classically_damped(&sys).unwrap());
+    let cm = vibration::modal::complex_modes(&sys).unwrap();
+    assert!(!cm.is_empty());
+    let cc = |a: &DMatrix<f64>| a.map(|x| Complex::new(x, 0.0));
+    let (m, cd, k) = (cc(sys.mass()), cc(sys.damping()), cc(sys.stiffness()));
+    for mode in &cm {
+        let l = mode.eigenvalue();
+        let q = &m * (l * l) + &cd * l + &k;
+        let r = &q * mode.shape();
+        let size =
+            (m.norm() * l.norm_sqr() + cd.norm() * l.norm() + k.norm()) * mode.shape().norm();
+        assert!(
+            r.norm() <= 1e-11 * size,
+            "λ = {l}: residual {:e}",
+            r.norm() / size
+        );
+    }
+}
+
+/// Modal time responses against an independent oracle: the matrix exponential of the
+/// state-space system augmented with the harmonic exosystem (the reference data's
+/// method), for a step and a harmonic load with initial conditions.
+#[test]
+fn modal_time_response_matches_state_space_exponential() {
+    use vibration::forcing::Harmonic;
+    let n = 5;
+    let sys = random_system(n, 31);
+    let modal = vibration::modal::ModalModel::new(&sys).unwrap();
+    let p: Vec<f64> = (0..n)
+        .map(|i| if i == n - 1 { 2.0 } else { 0.3 * i as f64 })
+        .collect();
+    let x0: Vec<f64> = (0..n).map(|i| 0.01 * i as f64).collect();
+    let v0: Vec<f64> = (0..n).map(|i| -0.02 * i as f64).collect();
+    let (w, phase) = (1.7, 0.4);
+    let r = modal
+        .harmonic_response(&p, Harmonic::new(1.5, w, phase).unwrap(), &x0, &v0, n)
+        .unwrap();
+    // y' = A y + B·p·1.5·cos(ωt + φ), the cos/sin of the phase as two more states.
+    let a = sys.state_matrix().unwrap();
+    let minv = sys.mass().clone().try_inverse().unwrap();
+    let bp = &minv * vibration::nalgebra::DVector::from_column_slice(&p) * 1.5;
+    let mut aug = DMatrix::zeros(2 * n + 2, 2 * n + 2);
+    aug.view_mut((0, 0), (2 * n, 2 * n)).copy_from(&a);
+    for i in 0..n {
+        aug[(n + i, 2 * n)] = bp[i];
+    }
+    aug[(2 * n, 2 * n + 1)] = -w;
+    aug[(2 * n + 1, 2 * n)] = w;
+    let mut y0 = vibration::nalgebra::DVector::zeros(2 * n + 2);
+    for i in 0..n {
+        y0[i] = x0[i];
+        y0[n + i] = v0[i];
+    }
+    y0[2 * n] = phase.cos();
+    y0[2 * n + 1] = phase.sin();
+    let mut worst = 0.0_f64;
+    for t in [0.0, 0.3, 1.0, 4.0, 11.0] {
+        let y = (&aug * t).exp() * &y0;
+        let x = r.at(t).unwrap();
+        let scale = y.rows(0, n).norm().max(1e-3);
+        for i in 0..n {
+            worst = worst.max((x[i] - y[i]).abs() / scale);
+            assert!(
+                (x[i] - y[i]).abs() <= 1e-10 * scale,
+                "t = {t}, dof {i}: {} vs {}",
+                x[i],
+                y[i]
+            );
+        }
+    }
+    println!("modal harmonic response vs state-space exponential: worst {worst:.2e}");
+}
+
+#[test]
+fn residual_flexibility_improves_truncation() {
+    use vibration::frequency::Frf;
+    let link = ChainLink {
+        mass: 1.0,
+        stiffness: 1000.0,
+        damping: 0.0,
+    };
+    let sys = MdofSystem::chain(&vec![link; 40])
+        .unwrap()
+        .with_rayleigh_damping(0.0, 0.01)
+        .unwrap();
+    let modal = vibration::modal::ModalModel::new(&sys).unwrap();
+    let frf = Frf::new(&sys).unwrap();
+    let w = modal.modes().frequencies()[2].value() * 0.8; // between modes 2 and 3
+    let direct = frf.entry(39, 10, w).unwrap();
+    let plain = modal.frf_entry(39, 10, w, 5, false).unwrap();
+    let corrected = modal.frf_entry(39, 10, w, 5, true).unwrap();
+    let (e_plain, e_corr) = (
+        (plain - direct).norm() / direct.norm(),
+        (corrected - direct).norm() / direct.norm(),
+    );
+    println!(
+        "5 of 40 modes at 0.8 ω₃: error {e_plain:.2e} plain, {e_corr:.2e} with residual flexibility"
+    );
+    // The 35 omitted modes start just above ω₅, so their static flexibility is only part
+    // of their contribution at 0.8 ω₃: a sixfold improvement here (measured 3.0e-2 →
+    // 4.9e-3); it becomes exact as ω → 0.
+    assert!(e_corr < 0.25 * e_plain);
+    // At ω = 0 the corrected sum is exact.
+    let (s0, d0) = (
+        modal.frf_entry(39, 10, 0.0, 5, true).unwrap(),
+        frf.entry(39, 10, 0.0).unwrap(),
+    );
+    assert!((s0 - d0).norm() < 1e-12 * d0.norm());
+}

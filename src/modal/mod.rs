@@ -5,6 +5,8 @@
 //! | what | where |
 //! |---|---|
 //! | natural frequencies (rad/s, Hz), mass-normalised shapes, modal mass and stiffness, participation, effective masses, the 90 % rule | [`Modes`] |
+//! | complex modes of non-classical damping: eigenvalue, natural and damped frequency, damping ratio, complex shape | [`complex_modes`], [`ComplexMode`] |
+//! | modal superposition: FRF entry/column/matrix from N modes with residual flexibility, harmonic and step time responses from modal closed forms, the truncation error | [`ModalModel`], [`ModalResponse`] |
 //! | Rayleigh damping fitted to two ratios, modal damping, modal damping ratios, the classical-damping test | [`Rayleigh`], [`Modes::damping_matrix`], [`MdofSystem::with_modal_damping`](crate::MdofSystem::with_modal_damping), [`is_classically_damped`] |
 //!
 //! # Examples
@@ -24,9 +26,13 @@
 //! # Ok::<(), vibration::VibrationError>(())
 //! ```
 
+mod complex;
 mod damping;
 mod eigen;
 mod modes;
+mod superposition;
 
+pub use complex::{ComplexMode, complex_modes};
 pub use damping::{Rayleigh, is_classically_damped};
 pub use modes::Modes;
+pub use superposition::{ModalModel, ModalResponse};
