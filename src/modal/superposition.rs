@@ -1,6 +1,9 @@
 //! Modal superposition: frequency responses as sums over modes (truncated, with a
 //! residual-flexibility correction) and time responses in decoupled modal coordinates.
 
+// Modes are indexed across several parallel arrays (shapes, eigenvalues, ratios, loads).
+#![allow(clippy::needless_range_loop)]
+
 use super::Modes;
 use crate::analytic::{HarmonicResponse, StepResponse};
 use crate::error::{Result, VibrationError, finite};
