@@ -2,6 +2,9 @@
 //! frequencies, participation, effective masses), against exact chain results, and by
 //! properties over random systems.
 
+// Modes are indexed across parallel arrays (shapes, eigenvalues, reference columns).
+#![allow(clippy::needless_range_loop)]
+
 use serde_json::Value;
 use vibration::modal::{Modes, Rayleigh, is_classically_damped};
 use vibration::nalgebra::DMatrix;
