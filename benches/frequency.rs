@@ -6,7 +6,7 @@
 //! * the quarter car's transmissibility through the generic FRF against its closed form
 //!   `road_response`, 100 000 points;
 //! * one FRF column of the 100-mass chain at 1 000 frequencies: the O(n) banded solve
-//!   against a dense nalgebra LU per frequency.
+//!   and modal superposition (all 100 modes) against a dense nalgebra LU per frequency.
 //!
 //! Quote medians and ratios: the machine is noisy.
 
@@ -111,6 +111,15 @@ fn chain_column(c: &mut Criterion) {
             omega
                 .iter()
                 .map(|&w| frf.column(n - 1, black_box(w)).unwrap()[n - 1].norm())
+                .sum::<f64>()
+        })
+    });
+    let modal = vibration::modal::ModalModel::new(&sys).unwrap();
+    g.bench_function("modal_superposition_all_modes", |b| {
+        b.iter(|| {
+            omega
+                .iter()
+                .map(|&w| modal.frf_column(n - 1, black_box(w), n, false).unwrap()[n - 1].norm())
                 .sum::<f64>()
         })
     });

@@ -1,10 +1,10 @@
 //! Undamped modes `K φ = ω² M φ`: frequencies, mass-normalised shapes, participation and
 //! effective modal mass.
 
-use super::eigen::generalized_eigen_of;
+use super::eigen::{generalized_eigen, generalized_eigen_of};
 use crate::error::{Result, VibrationError};
 use crate::units::{Hertz, RadPerSec};
-use crate::{Real, SecondOrderSystem};
+use crate::{MdofSystem, Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector};
 
 /// The undamped modes of a system: the solutions of the generalized symmetric
@@ -79,6 +79,33 @@ impl<T: Real> Modes<T> {
             omega2,
             shapes,
             mass,
+        })
+    }
+
+    /// The modes of an [`MdofSystem`] from the Cholesky factor of `M` it already holds
+    /// (no second factorisation); the same numbers as [`Modes::new`].
+    ///
+    /// # Errors
+    ///
+    /// As [`Modes::new`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::modal::Modes;
+    /// use vibration::{ChainLink, MdofSystem};
+    /// let link = ChainLink { mass: 2.0_f64, stiffness: 50.0, damping: 0.0 };
+    /// let b = MdofSystem::chain(&[link; 4])?;
+    /// assert_eq!(Modes::of(&b)?, Modes::new(&b)?);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn of(system: &MdofSystem<T>) -> Result<Self> {
+        let (chol, scale) = system.mass_factor();
+        let (omega2, shapes) = generalized_eigen(chol, scale, system.stiffness())?;
+        Ok(Self {
+            omega2: omega2.into_iter().map(|l| l.max(T::zero())).collect(),
+            shapes,
+            mass: system.mass().clone(),
         })
     }
 

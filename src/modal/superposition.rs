@@ -139,9 +139,64 @@ impl<T: Real> ModalModel<T> {
                 len: n,
             });
         }
-        let mut f = vec![T::zero(); n];
-        f[j] = T::one();
-        self.frf_response(&f, omega, n_modes, residual)
+        // A unit load at j: the modal loads are the j-th components of the shapes.
+        let w = crate::frequency::check_omega(omega.into().value())?;
+        self.check_modes(n_modes)?;
+        let phi = self.modes.shapes();
+        let modal_load = |r: usize| phi[(j, r)];
+        let mut x = self.superpose(modal_load, w, n_modes)?;
+        if residual && n_modes < n {
+            let flex = self.flexibility.as_ref().ok_or(VibrationError::Unbounded {
+                quantity: "residual flexibility with a rigid-body mode",
+            })?;
+            let mut rp: DVector<T> = flex.column(j).into_owned();
+            let lam = self.modes.eigenvalues();
+            for r in 0..n_modes {
+                rp.axpy(-phi[(j, r)] / lam[r], &phi.column(r), T::one());
+            }
+            for i in 0..n {
+                x[i].re += rp[i];
+            }
+        }
+        finite_response(x)
+    }
+
+    /// `Σ_{r<N} φᵣ qᵣ` with `qᵣ = pᵣ/(ωᵣ² − ω² + 2iζᵣωᵣω)` for the modal loads `pᵣ`.
+    fn superpose(
+        &self,
+        modal_load: impl Fn(usize) -> T,
+        w: T,
+        n_modes: usize,
+    ) -> Result<DVector<Complex<T>>> {
+        let n = self.modes.len();
+        let phi = self.modes.shapes();
+        let lam = self.modes.eigenvalues();
+        let w2 = w * w;
+        let mut q_re = DVector::zeros(n_modes);
+        let mut q_im = DVector::zeros(n_modes);
+        for r in 0..n_modes {
+            let pr = modal_load(r);
+            let wr = lam[r].sqrt();
+            let d = Complex::new(lam[r] - w2, T::lit(2.0) * self.zeta[r] * wr * w);
+            if d.re == T::zero() && d.im == T::zero() {
+                if pr == T::zero() {
+                    continue;
+                }
+                return Err(if w == T::zero() {
+                    VibrationError::Unbounded {
+                        quantity: "static response of a rigid-body mode",
+                    }
+                } else {
+                    VibrationError::UndampedResonance { omega: w.to_f64() }
+                });
+            }
+            let q = crate::numerics::cdiv(Complex::new(pr, T::zero()), d);
+            q_re[r] = q.re;
+            q_im[r] = q.im;
+        }
+        let basis = phi.columns(0, n_modes);
+        let (x_re, x_im) = (&basis * &q_re, &basis * &q_im);
+        Ok(DVector::from_fn(n, |i, _| Complex::new(x_re[i], x_im[i])))
     }
 
     /// `H_ij(ω)` from the first `n_modes` modes (see [`frf_column`](Self::frf_column)).
@@ -235,52 +290,23 @@ impl<T: Real> ModalModel<T> {
         self.check_modes(n_modes)?;
         let p = self.load(load)?;
         let phi = self.modes.shapes();
-        let lam = self.modes.eigenvalues();
-        let w2 = w * w;
-        let mut q_re = DVector::zeros(n);
-        let mut q_im = DVector::zeros(n);
-        for r in 0..n_modes {
-            let pr = phi.column(r).dot(&p);
-            let wr = lam[r].sqrt();
-            let d = Complex::new(lam[r] - w2, T::lit(2.0) * self.zeta[r] * wr * w);
-            if d.re == T::zero() && d.im == T::zero() {
-                if pr == T::zero() {
-                    continue;
-                }
-                return Err(if w == T::zero() {
-                    VibrationError::Unbounded {
-                        quantity: "static response of a rigid-body mode",
-                    }
-                } else {
-                    VibrationError::UndampedResonance { omega: w.to_f64() }
-                });
-            }
-            let q = crate::numerics::cdiv(Complex::new(pr, T::zero()), d);
-            q_re[r] = q.re;
-            q_im[r] = q.im;
-        }
-        let mut x_re = phi * &q_re;
-        let x_im = phi * &q_im;
+        let modal: Vec<T> = (0..n_modes).map(|r| phi.column(r).dot(&p)).collect();
+        let mut x = self.superpose(|r| modal[r], w, n_modes)?;
         if residual && n_modes < n {
             let flex = self.flexibility.as_ref().ok_or(VibrationError::Unbounded {
                 quantity: "residual flexibility with a rigid-body mode",
             })?;
             // R p = K⁻¹ p − Σ_{r < N} φᵣ (φᵣᵀ p)/ωᵣ².
+            let lam = self.modes.eigenvalues();
             let mut rp = flex * &p;
             for r in 0..n_modes {
-                let pr = phi.column(r).dot(&p);
-                rp.axpy(-pr / lam[r], &phi.column(r), T::one());
+                rp.axpy(-modal[r] / lam[r], &phi.column(r), T::one());
             }
-            x_re += rp;
+            for i in 0..n {
+                x[i].re += rp[i];
+            }
         }
-        let x = DVector::from_fn(n, |i, _| Complex::new(x_re[i], x_im[i]));
-        if x.iter().all(|z| z.re.finite() && z.im.finite()) {
-            Ok(x)
-        } else {
-            Err(VibrationError::Overflow {
-                quantity: "modal frequency response",
-            })
-        }
+        finite_response(x)
     }
 
     /// The relative error of the static response to the load pattern `p` when only the
@@ -496,6 +522,16 @@ impl<T: Real> ModalModel<T> {
             out.2.push(col.dot(&mv));
         }
         Ok(out)
+    }
+}
+
+fn finite_response<T: Real>(x: DVector<Complex<T>>) -> Result<DVector<Complex<T>>> {
+    if x.iter().all(|z| z.re.finite() && z.im.finite()) {
+        Ok(x)
+    } else {
+        Err(VibrationError::Overflow {
+            quantity: "modal frequency response",
+        })
     }
 }
 

@@ -259,6 +259,11 @@ impl<T: Real> MdofSystem<T> {
     pub fn stiffness(&self) -> &DMatrix<T> {
         &self.k
     }
+
+    /// The stored Cholesky factor `L Lᵀ = M / s` and its scale `s = max|Mᵢⱼ|`.
+    pub(crate) fn mass_factor(&self) -> (&Cholesky<T, Dyn>, T) {
+        (&self.chol, self.m_scale)
+    }
 }
 
 /// One link of a [`MdofSystem::chain`]: a mass and the spring and damper that tie it to
