@@ -195,7 +195,7 @@ impl<T: Real> ModalModel<T> {
             q_im[r] = q.im;
         }
         let basis = phi.columns(0, n_modes);
-        let (x_re, x_im) = (&basis * &q_re, &basis * &q_im);
+        let (x_re, x_im) = (basis * &q_re, basis * &q_im);
         Ok(DVector::from_fn(n, |i, _| Complex::new(x_re[i], x_im[i])))
     }
 
