@@ -35,17 +35,19 @@
 //! - Inputs ([`forcing`]): harmonic, step, rectangular pulse, rotating unbalance, sums,
 //!   closures and sampled tables (accelerograms).
 //! - Closed forms ([`analytic`]): free, harmonic (total, transient, steady state), step
-//!   and impulse responses of any [`ScalarSystem`].
+//!   and impulse responses of any [`ScalarSystem`], step-response metrics and envelopes.
 //! - Frequency response ([`frequency`]): receptance and its relatives, the FRF matrix of
 //!   any system, Bode and Nyquist data, resonance metrics, transmissibility, circuit
 //!   transfer functions, periodic forcing.
+//! - Modal analysis ([`modal`]): modes, participation, effective masses, damping
+//!   models, complex modes, modal superposition.
 //! - Units ([`units`]): [`RadPerSec`](units::RadPerSec), [`Hertz`](units::Hertz) and
 //!   [`Rpm`](units::Rpm) never mix silently; every function that takes a frequency
 //!   accepts any of them (a plain number is rad/s).
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].
 //!
-//! Not yet in the crate: time integrators and modal analysis. They are being built on
-//! this trait.
+//! Not yet in the crate: time integrators, structure builders and response spectra.
+//! They are being built on this trait.
 //!
 //! ## Scalars: `f64` by `prelude`, or generic
 //!
