@@ -28,7 +28,6 @@
 
 mod complex;
 mod damping;
-mod eigen;
 mod modes;
 mod superposition;
 

@@ -1,8 +1,8 @@
 //! Undamped modes `K φ = ω² M φ`: frequencies, mass-normalised shapes, participation and
 //! effective modal mass.
 
-use super::eigen::{generalized_eigen, generalized_eigen_of};
 use crate::error::{Result, VibrationError};
+use crate::numerics::linalg::{factor_mass, generalized_eigen, max_abs};
 use crate::units::{Hertz, RadPerSec};
 use crate::{MdofSystem, Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector};
@@ -15,7 +15,9 @@ use nalgebra::{DMatrix, DVector};
 /// ```
 ///
 /// computed as the symmetric eigenproblem of `L⁻¹ K L⁻ᵀ` with `M = L Lᵀ` (both scaled by
-/// exact powers of their largest entries, so nothing overflows). The shapes `φⱼ` are
+/// their largest entries, the frequencies rescaled once on mantissas, so nothing
+/// overflows): the same path, and the same frequencies bit for bit, as
+/// [`SecondOrderSystem::natural_frequencies`]. The shapes `φⱼ` are
 /// **mass-normalised** (`φⱼᵀ M φⱼ = 1`, so the modal mass is 1 and the modal stiffness
 /// `ωⱼ²`) with the sign convention that the component of largest magnitude is positive.
 /// Units: `φ` in (coordinate unit)/√(mass unit), e.g. 1/√kg for displacements in m.
@@ -46,6 +48,8 @@ use nalgebra::{DMatrix, DVector};
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Modes<T: Real> {
+    omega: Vec<T>,
+    /// `ω²` (may be +∞ where ω is representable but its square is not).
     omega2: Vec<T>,
     shapes: DMatrix<T>,
     mass: DMatrix<T>,
@@ -72,10 +76,22 @@ impl<T: Real> Modes<T> {
     /// ```
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
         let mass = system.mass_matrix();
-        let (omega2, shapes) = generalized_eigen_of(&mass, &system.stiffness_matrix())?;
-        // Eigenvalues of a semidefinite K can come out as −(rounding): a rigid-body mode.
-        let omega2 = omega2.into_iter().map(|l| l.max(T::zero())).collect();
+        let sm = max_abs(&mass);
+        let chol = factor_mass(&mass, sm)?;
+        Self::from_factor(&chol, sm, &system.stiffness_matrix(), mass)
+    }
+
+    fn from_factor(
+        chol: &nalgebra::Cholesky<T, nalgebra::Dyn>,
+        sm: T,
+        k: &DMatrix<T>,
+        mass: DMatrix<T>,
+    ) -> Result<Self> {
+        // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
+        let (omega, shapes) = generalized_eigen(chol, sm, k)?;
+        let omega2 = omega.iter().map(|&w| w * w).collect();
         Ok(Self {
+            omega,
             omega2,
             shapes,
             mass,
@@ -101,27 +117,22 @@ impl<T: Real> Modes<T> {
     /// ```
     pub fn of(system: &MdofSystem<T>) -> Result<Self> {
         let (chol, scale) = system.mass_factor();
-        let (omega2, shapes) = generalized_eigen(chol, scale, system.stiffness())?;
-        Ok(Self {
-            omega2: omega2.into_iter().map(|l| l.max(T::zero())).collect(),
-            shapes,
-            mass: system.mass().clone(),
-        })
+        Self::from_factor(chol, scale, system.stiffness(), system.mass().clone())
     }
 
     /// The number of modes (degrees of freedom).
     pub fn len(&self) -> usize {
-        self.omega2.len()
+        self.omega.len()
     }
 
     /// Always `false`: a system has at least one mode.
     pub fn is_empty(&self) -> bool {
-        self.omega2.is_empty()
+        self.omega.is_empty()
     }
 
     /// The natural frequencies `ωⱼ` in rad/s, ascending.
     pub fn frequencies(&self) -> Vec<RadPerSec<T>> {
-        self.omega2.iter().map(|&l| RadPerSec(l.sqrt())).collect()
+        self.omega.iter().map(|&w| RadPerSec(w)).collect()
     }
 
     /// The natural frequencies `fⱼ = ωⱼ/2π` in Hz, ascending.
@@ -133,7 +144,7 @@ impl<T: Real> Modes<T> {
     }
 
     /// The eigenvalues `ωⱼ²` (rad²/s²): the modal stiffnesses of the mass-normalised
-    /// shapes.
+    /// shapes (+∞ where `ωⱼ` is representable and its square is not).
     pub fn eigenvalues(&self) -> &[T] {
         &self.omega2
     }
