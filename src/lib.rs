@@ -39,6 +39,10 @@
 //! - Frequency response ([`frequency`]): receptance and its relatives, the FRF matrix of
 //!   any system, Bode and Nyquist data, resonance metrics, transmissibility, circuit
 //!   transfer functions, periodic forcing.
+//! - Structures ([`structures`]): fixed–fixed chains, shear buildings with their
+//!   ground-motion influence vector, tuned mass dampers with Den Hartog's tuning,
+//!   Euler–Bernoulli beams by finite elements; earthquake response spectra (exact
+//!   Nigam–Jennings stepping of the sampled record) and SRSS/CQC modal combination.
 //! - Units ([`units`]): [`RadPerSec`](units::RadPerSec), [`Hertz`](units::Hertz) and
 //!   [`Rpm`](units::Rpm) never mix silently; every function that takes a frequency
 //!   accepts any of them (a plain number is rad/s).
@@ -95,6 +99,7 @@ mod motion;
 mod numerics;
 pub mod prelude;
 mod real;
+pub mod structures;
 pub mod system;
 pub mod units;
 

@@ -63,3 +63,30 @@ pub type HarmonicResponse = crate::analytic::HarmonicResponse<f64>;
 pub type StepResponse = crate::analytic::StepResponse<f64>;
 /// [`crate::analytic::ImpulseResponse`] in `f64`.
 pub type ImpulseResponse = crate::analytic::ImpulseResponse<f64>;
+/// [`crate::structures::ShearBuilding`] in `f64`.
+pub type ShearBuilding = crate::structures::ShearBuilding<f64>;
+/// [`crate::structures::Storey`] in `f64`.
+pub type Storey = crate::structures::Storey<f64>;
+/// [`crate::structures::BuildingDamping`] in `f64`.
+pub type BuildingDamping = crate::structures::BuildingDamping<f64>;
+/// [`crate::structures::Spring`] in `f64`.
+pub type Spring = crate::structures::Spring<f64>;
+/// [`crate::structures::TunedMassDamper`] in `f64`.
+pub type TunedMassDamper = crate::structures::TunedMassDamper<f64>;
+/// [`crate::structures::DenHartog`] in `f64`.
+pub type DenHartog = crate::structures::DenHartog<f64>;
+/// [`crate::structures::Beam`] in `f64`.
+pub type Beam = crate::structures::Beam<f64>;
+/// [`crate::structures::BeamProperties`] in `f64`.
+pub type BeamProperties = crate::structures::BeamProperties<f64>;
+pub use crate::structures::{BeamSupport, PeakSearch};
+/// [`crate::structures::GroundMotion`] in `f64`.
+pub type GroundMotion = crate::structures::GroundMotion<f64>;
+/// [`crate::structures::NigamJennings`] in `f64`.
+pub type NigamJennings = crate::structures::NigamJennings<f64>;
+/// [`crate::structures::ResponseSpectrum`] in `f64`.
+pub type ResponseSpectrum = crate::structures::ResponseSpectrum<f64>;
+/// [`crate::structures::SpectralOrdinate`] in `f64`.
+pub type SpectralOrdinate = crate::structures::SpectralOrdinate<f64>;
+/// [`crate::structures::ResponseHistory`] in `f64`.
+pub type ResponseHistory = crate::structures::ResponseHistory<f64>;

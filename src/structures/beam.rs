@@ -1,0 +1,361 @@
+//! The Euler–Bernoulli beam by finite elements.
+
+use crate::error::{Result, VibrationError, positive, representable};
+use crate::units::RadPerSec;
+use crate::{MdofSystem, Real};
+use nalgebra::DMatrix;
+
+/// The properties of a uniform Euler–Bernoulli beam (a bridge deck, a floor joist, a
+/// shaft in bending).
+///
+/// # Examples
+///
+/// ```
+/// use vibration::structures::BeamProperties;
+/// // A 30 m footbridge deck: EI = 1.5 GN·m², 2 t per metre.
+/// let p = BeamProperties { length: 30.0_f64, flexural_rigidity: 1.5e9, mass_per_length: 2e3 };
+/// assert_eq!(p.length, 30.0);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BeamProperties<T> {
+    /// The span L (m).
+    pub length: T,
+    /// The flexural rigidity EI (N·m²).
+    pub flexural_rigidity: T,
+    /// The mass per unit length ρA (kg/m).
+    pub mass_per_length: T,
+}
+
+/// How a [`Beam`] is held at its ends (x = 0 and x = L).
+///
+/// `#[non_exhaustive]`: more support conditions may be added.
+#[non_exhaustive]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BeamSupport {
+    /// Pinned at both ends: `w = 0` at x = 0 and x = L (rotations free). `βⱼL = jπ`.
+    SimplySupported,
+    /// Clamped at x = 0 (`w = θ = 0`), free at x = L. `βⱼL` are the roots of
+    /// `cos βL cosh βL = −1`: 1.8751, 4.6941, 7.8548, … → `(2j − 1)π/2`.
+    Cantilever,
+    /// Clamped at both ends. `βⱼL` are the roots of `cos βL cosh βL = 1` (other than
+    /// 0): 4.7300, 7.8532, 10.9956, … → `(2j + 1)π/2`.
+    Clamped,
+}
+
+impl BeamSupport {
+    /// The dimensionless eigenvalue `βⱼL` of mode `j` (`j = 1, 2, …`) of the continuous
+    /// beam: the natural frequencies are `ωⱼ = (βⱼL)² √(EI/(ρA L⁴))`. The transcendental
+    /// roots are found by Newton's method on `cos x ± 1/cosh x` (no overflow), from the
+    /// asymptotic root.
+    ///
+    /// # Errors
+    ///
+    /// [`NonPositive`](VibrationError::NonPositive) (`"mode number"`) for `j = 0`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::structures::BeamSupport;
+    /// let b: f64 = BeamSupport::Cantilever.beta_l(1)?;
+    /// assert!((b - 1.875_104_068_711_961).abs() < 1e-14);
+    /// let s: f64 = BeamSupport::SimplySupported.beta_l(2)?;
+    /// assert_eq!(s, 2.0 * std::f64::consts::PI);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn beta_l<T: Real>(self, j: usize) -> Result<T> {
+        if j == 0 {
+            return Err(VibrationError::NonPositive {
+                name: "mode number",
+                value: 0.0,
+            });
+        }
+        let jf = T::lit(j as f64);
+        let (sign, start) = match self {
+            BeamSupport::SimplySupported => return Ok(jf * T::pi()),
+            BeamSupport::Cantilever => (T::one(), (jf - T::lit(0.5)) * T::pi()),
+            BeamSupport::Clamped => (-T::one(), (jf + T::lit(0.5)) * T::pi()),
+        };
+        // g(x) = cos x + sign / cosh x, g'(x) = −sin x − sign tanh x / cosh x.
+        let mut x = start;
+        for _ in 0..60 {
+            let ch = x.cosh();
+            let g = x.cos() + sign / ch;
+            let dg = -x.sin() - sign * x.tanh() / ch;
+            let dx = g / dg;
+            x -= dx;
+            if dx.abs() <= T::epsilon() * x {
+                break;
+            }
+        }
+        Ok(x)
+    }
+}
+
+/// An Euler–Bernoulli beam `EI w'''' + ρA ẅ = q(x, t)` discretised by `N` equal
+/// Hermite-cubic elements of length `ℓ = L/N` with the **consistent** mass matrix. Each
+/// node `i` (at `xᵢ = iℓ`, `i = 0 … N`) carries a deflection `wᵢ` (m) and a rotation
+/// `θᵢ = ∂w/∂x` (rad); the supported ones are removed. Element matrices, in
+/// `[w₁, θ₁, w₂, θ₂]`:
+///
+/// ```text
+///            [ 12   6ℓ   −12   6ℓ ]               [ 156   22ℓ   54   −13ℓ ]
+/// K = EI/ℓ³  [ 6ℓ  4ℓ²   −6ℓ  2ℓ² ]   M = ρAℓ/420 [ 22ℓ   4ℓ²  13ℓ   −3ℓ² ]
+///            [−12  −6ℓ    12  −6ℓ ]               [ 54    13ℓ  156   −22ℓ ]
+///            [ 6ℓ  2ℓ²   −6ℓ  4ℓ² ]               [−13ℓ  −3ℓ² −22ℓ    4ℓ² ]
+/// ```
+///
+/// (N/m, N, N·m/rad for K; kg, kg·m, kg·m² for M). The element reproduces cubic
+/// deflections exactly; its natural frequencies converge **from above** to the analytic
+/// `ωⱼ = (βⱼL)² √(EI/(ρA L⁴))` ([`BeamSupport::beta_l`]) with relative error
+/// `O(ℓ⁴)` (halving ℓ divides it by about 16), for modes well resolved by the mesh
+/// (`j ≪ N`). Undamped unless [`with_rayleigh_damping`](Self::with_rayleigh_damping).
+///
+/// A `Beam` is a [`SecondOrderSystem`](crate::SecondOrderSystem): the frequency module
+/// and `natural_frequencies` take it directly.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::structures::{Beam, BeamProperties, BeamSupport};
+/// use vibration::SecondOrderSystem;
+///
+/// let deck = BeamProperties { length: 30.0_f64, flexural_rigidity: 1.5e9, mass_per_length: 2e3 };
+/// let beam = Beam::new(deck, BeamSupport::SimplySupported, 20)?;
+/// assert_eq!(beam.dof(), 2 * 21 - 2);
+/// let w = beam.natural_frequencies()?;
+/// let exact = beam.exact_frequencies(3)?;
+/// for j in 0..3 {
+///     let err = w[j].value() / exact[j].value() - 1.0;
+///     assert!(err > 0.0 && err < 1e-4); // from above, O(ℓ⁴)
+/// }
+/// assert_eq!(beam.midspan_dof(), Some(18)); // node 10's deflection
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Beam<T: Real> {
+    system: MdofSystem<T>,
+    properties: BeamProperties<T>,
+    support: BeamSupport,
+    elements: usize,
+    /// Reduced index of each global DOF `[w₀, θ₀, w₁, θ₁, …]`, `None` if supported.
+    map: Vec<Option<usize>>,
+}
+
+impl<T: Real> Beam<T> {
+    /// A beam of `properties` on `support`, meshed with `elements` equal elements.
+    ///
+    /// # Errors
+    ///
+    /// [`NonPositive`](VibrationError::NonPositive) or
+    /// [`NonFinite`](VibrationError::NonFinite) for a bad property;
+    /// [`NonPositive`](VibrationError::NonPositive) (`"elements"`) for 0 elements;
+    /// [`Overflow`](VibrationError::Overflow) if an element matrix overflows; as
+    /// [`MdofSystem::new`] for matrices that rounding left indefinite.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    /// use vibration::VibrationError;
+    /// let p = BeamProperties { length: 2.0_f64, flexural_rigidity: 1.0, mass_per_length: 1.0 };
+    /// assert!(matches!(
+    ///     Beam::new(p, BeamSupport::Cantilever, 0),
+    ///     Err(VibrationError::NonPositive { name: "elements", .. })
+    /// ));
+    /// let bad = BeamProperties { length: -2.0, ..p };
+    /// assert!(matches!(
+    ///     Beam::new(bad, BeamSupport::Cantilever, 4),
+    ///     Err(VibrationError::NonPositive { name: "beam length", .. })
+    /// ));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn new(
+        properties: BeamProperties<T>,
+        support: BeamSupport,
+        elements: usize,
+    ) -> Result<Self> {
+        let len = positive("beam length", properties.length)?;
+        let ei = positive("flexural rigidity", properties.flexural_rigidity)?;
+        let rho_a = positive("mass per length", properties.mass_per_length)?;
+        if elements == 0 {
+            return Err(VibrationError::NonPositive {
+                name: "elements",
+                value: 0.0,
+            });
+        }
+        let nodes = elements + 1;
+        let fixed = |g: usize| -> bool {
+            let (node, rot) = (g / 2, g % 2 == 1);
+            match support {
+                BeamSupport::SimplySupported => !rot && (node == 0 || node == elements),
+                BeamSupport::Cantilever => node == 0,
+                BeamSupport::Clamped => node == 0 || node == elements,
+            }
+        };
+        let mut map = Vec::with_capacity(2 * nodes);
+        let mut next = 0;
+        for g in 0..2 * nodes {
+            if fixed(g) {
+                map.push(None);
+            } else {
+                map.push(Some(next));
+                next += 1;
+            }
+        }
+        let n = next;
+        let l = len / T::lit(elements as f64);
+        let kf = representable("beam stiffness matrix", ei / (l * l * l))?;
+        let mf = representable("beam mass matrix", rho_a * l / T::lit(420.0))?;
+        let ke = [
+            [12.0, 6.0, -12.0, 6.0],
+            [6.0, 4.0, -6.0, 2.0],
+            [-12.0, -6.0, 12.0, -6.0],
+            [6.0, 2.0, -6.0, 4.0],
+        ];
+        let me = [
+            [156.0, 22.0, 54.0, -13.0],
+            [22.0, 4.0, 13.0, -3.0],
+            [54.0, 13.0, 156.0, -22.0],
+            [-13.0, -3.0, -22.0, 4.0],
+        ];
+        // Powers of ℓ carried by entry (a, b): one per rotation index.
+        let lp = |a: usize, b: usize| -> T {
+            let p = (a % 2) + (b % 2);
+            match p {
+                0 => T::one(),
+                1 => l,
+                _ => l * l,
+            }
+        };
+        let mut k = DMatrix::<T>::zeros(n, n);
+        let mut m = DMatrix::<T>::zeros(n, n);
+        for e in 0..elements {
+            let dofs = [2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3];
+            for a in 0..4 {
+                let Some(i) = map[dofs[a]] else { continue };
+                for b in 0..4 {
+                    let Some(j) = map[dofs[b]] else { continue };
+                    k[(i, j)] += kf * T::lit(ke[a][b]) * lp(a, b);
+                    m[(i, j)] += mf * T::lit(me[a][b]) * lp(a, b);
+                }
+            }
+        }
+        if !(k.iter().all(|x| x.finite()) && m.iter().all(|x| x.finite())) {
+            return Err(VibrationError::Overflow {
+                quantity: "beam matrices",
+            });
+        }
+        let system = MdofSystem::new(m, DMatrix::zeros(n, n), k)?;
+        Ok(Self {
+            system,
+            properties,
+            support,
+            elements,
+            map,
+        })
+    }
+
+    /// Returns the beam with Rayleigh damping `C = αM + βK` (`alpha` in 1/s, `beta` in s).
+    ///
+    /// # Errors
+    ///
+    /// As [`MdofSystem::with_rayleigh_damping`].
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    /// let p = BeamProperties { length: 1.0_f64, flexural_rigidity: 1.0, mass_per_length: 1.0 };
+    /// let b = Beam::new(p, BeamSupport::SimplySupported, 4)?.with_rayleigh_damping(0.1, 0.0)?;
+    /// assert_eq!(b.system().damping()[(0, 0)], 0.1 * b.system().mass()[(0, 0)]);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn with_rayleigh_damping(self, alpha: T, beta: T) -> Result<Self> {
+        Ok(Self {
+            system: self.system.with_rayleigh_damping(alpha, beta)?,
+            ..self
+        })
+    }
+
+    /// The system `M x'' + C x' + K x = f` (reduced: supported DOFs removed).
+    pub fn system(&self) -> &MdofSystem<T> {
+        &self.system
+    }
+
+    /// The system, by value.
+    pub fn into_system(self) -> MdofSystem<T> {
+        self.system
+    }
+
+    /// The beam's properties.
+    pub fn properties(&self) -> BeamProperties<T> {
+        self.properties
+    }
+
+    /// The support conditions.
+    pub fn support(&self) -> BeamSupport {
+        self.support
+    }
+
+    /// The number of elements N.
+    pub fn elements(&self) -> usize {
+        self.elements
+    }
+
+    /// The position `xᵢ = i L/N` of node `i` (m).
+    pub fn node_position(&self, node: usize) -> T {
+        self.properties.length * T::lit(node as f64) / T::lit(self.elements as f64)
+    }
+
+    /// The coordinate index of the deflection `w` of node `node`, or `None` for a
+    /// supported deflection or a node beyond `N`.
+    pub fn deflection_dof(&self, node: usize) -> Option<usize> {
+        self.map.get(2 * node).copied().flatten()
+    }
+
+    /// The coordinate index of the rotation `θ` of node `node`, or `None` if it is
+    /// clamped or the node does not exist.
+    pub fn rotation_dof(&self, node: usize) -> Option<usize> {
+        self.map.get(2 * node + 1).copied().flatten()
+    }
+
+    /// The coordinate index of the midspan deflection, if there is a node at midspan
+    /// (`N` even).
+    pub fn midspan_dof(&self) -> Option<usize> {
+        if self.elements % 2 == 0 {
+            self.deflection_dof(self.elements / 2)
+        } else {
+            None
+        }
+    }
+
+    /// The first `count` natural frequencies of the continuous beam,
+    /// `ωⱼ = (βⱼL)² √(EI/(ρA L⁴))` (rad/s), the values the mesh converges to.
+    ///
+    /// # Errors
+    ///
+    /// [`Overflow`](VibrationError::Overflow) if a frequency is not representable.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    /// let p = BeamProperties { length: 1.0_f64, flexural_rigidity: 1.0, mass_per_length: 1.0 };
+    /// let w = Beam::new(p, BeamSupport::SimplySupported, 2)?.exact_frequencies(2)?;
+    /// assert_eq!(w[1].value(), (2.0 * std::f64::consts::PI).powi(2));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn exact_frequencies(&self, count: usize) -> Result<Vec<RadPerSec<T>>> {
+        let p = self.properties;
+        let l2 = p.length * p.length;
+        let scale = (p.flexural_rigidity / p.mass_per_length).sqrt() / l2;
+        (1..=count)
+            .map(|j| {
+                let b: T = self.support.beta_l(j)?;
+                representable("beam natural frequency", b * b * scale).map(RadPerSec)
+            })
+            .collect()
+    }
+}
+
+crate::structures::delegate_second_order!(Beam);

@@ -1,0 +1,116 @@
+//! Builders for common structures, and earthquake response spectra.
+//!
+//! | builder | model | returns |
+//! |---|---|---|
+//! | [`fixed_fixed_chain`], [`uniform_fixed_fixed_chain`] | masses between two walls | [`MdofSystem`] |
+//! | [`MdofSystem::chain`] (in [`system`](crate::system)) | fixed–free chain | [`MdofSystem`] |
+//! | [`ShearBuilding`] ([`Storey`], [`BuildingDamping`]) | n-storey shear building, influence vector ι | wraps an [`MdofSystem`] |
+//! | [`TunedMassDamper`], [`DenHartog`] | absorber on a 1-DOF primary or on a floor, optimal tuning | [`MdofSystem`], [`ShearBuilding`] |
+//! | [`Beam`] ([`BeamProperties`], [`BeamSupport`]) | Euler–Bernoulli beam, Hermite cubic elements, consistent mass | wraps an [`MdofSystem`] |
+//!
+//! [`ShearBuilding`] and [`Beam`] are [`SecondOrderSystem`]s themselves (delegating to
+//! their [`MdofSystem`]), so `natural_frequencies()` and
+//! [`Frf`](crate::frequency::Frf) take them directly.
+//!
+//! | spectra | what |
+//! |---|---|
+//! | [`GroundMotion`] | a uniformly sampled ground acceleration, piecewise linear between samples |
+//! | [`NigamJennings`] | the exact one-step map of an oscillator under that input |
+//! | [`ResponseSpectrum`], [`spectral_ordinate`], [`SpectralOrdinate`] | `S_d`, PSV, PSA, peak absolute acceleration over periods × damping ratios |
+//! | [`response_history`], [`ResponseHistory`] | the time history behind an ordinate |
+//! | [`PeakSearch`] | peaks at the samples (the usual definition) or also between them |
+//! | [`srss`], [`cqc`], [`cqc_correlation`] | modal combination of peak responses |
+//!
+//! # Examples
+//!
+//! A five-storey building, its fundamental period, and the spectral displacement it
+//! would see in a short record:
+//!
+//! ```
+//! use vibration::structures::{BuildingDamping, GroundMotion, ResponseSpectrum, ShearBuilding};
+//! use vibration::SecondOrderSystem;
+//!
+//! let b = ShearBuilding::uniform(5, 2e5_f64, 2e8, BuildingDamping::None)?;
+//! let t1 = 1.0 / b.natural_frequencies_hz()?[0].value(); // s
+//! assert!((t1 - 0.5).abs() < 0.1);
+//! let dt = 0.01;
+//! let a: Vec<f64> = (0..1000).map(|k| 2.0 * (9.0 * k as f64 * dt).sin()).collect();
+//! let g = GroundMotion::new(dt, a)?;
+//! let s = ResponseSpectrum::new(&g, &[t1], &[0.05])?;
+//! assert!(s.get(0, 0).unwrap().sd > 0.0);
+//! # Ok::<(), vibration::VibrationError>(())
+//! ```
+
+mod beam;
+mod chain;
+mod combination;
+mod ground_motion;
+mod nigam_jennings;
+mod shear_building;
+mod spectrum;
+mod tmd;
+
+pub use beam::{Beam, BeamProperties, BeamSupport};
+pub use chain::{Spring, fixed_fixed_chain, uniform_fixed_fixed_chain};
+pub use combination::{cqc, cqc_correlation, srss};
+pub use ground_motion::GroundMotion;
+pub use nigam_jennings::NigamJennings;
+pub use shear_building::{BuildingDamping, ShearBuilding, Storey};
+pub use spectrum::{
+    PeakSearch, ResponseHistory, ResponseSpectrum, SpectralOrdinate, response_history,
+    spectral_ordinate,
+};
+pub use tmd::{DenHartog, TunedMassDamper};
+
+#[cfg(doc)]
+use crate::{MdofSystem, SecondOrderSystem};
+
+/// `SecondOrderSystem` for a wrapper with a `system: MdofSystem<T>` field.
+macro_rules! delegate_second_order {
+    ($ty:ident) => {
+        impl<T: $crate::Real> $crate::SecondOrderSystem<T> for $ty<T> {
+            type Coords = nalgebra::DVector<T>;
+
+            fn dof(&self) -> usize {
+                self.system.dof()
+            }
+
+            fn zero_coords(&self) -> nalgebra::DVector<T> {
+                self.system.zero_coords()
+            }
+
+            fn mass_matrix(&self) -> nalgebra::DMatrix<T> {
+                self.system.mass_matrix()
+            }
+
+            fn damping_matrix(&self) -> nalgebra::DMatrix<T> {
+                self.system.damping_matrix()
+            }
+
+            fn stiffness_matrix(&self) -> nalgebra::DMatrix<T> {
+                self.system.stiffness_matrix()
+            }
+
+            /// As [`MdofSystem`](crate::MdofSystem)'s: no allocation; panics for vectors
+            /// of the wrong length.
+            fn acceleration(
+                &self,
+                x: &nalgebra::DVector<T>,
+                v: &nalgebra::DVector<T>,
+                f: &nalgebra::DVector<T>,
+                a: &mut nalgebra::DVector<T>,
+            ) {
+                self.system.acceleration(x, v, f, a)
+            }
+
+            fn kinetic_energy(&self, v: &nalgebra::DVector<T>) -> T {
+                self.system.kinetic_energy(v)
+            }
+
+            fn potential_energy(&self, x: &nalgebra::DVector<T>) -> T {
+                self.system.potential_energy(x)
+            }
+        }
+    };
+}
+pub(crate) use delegate_second_order;
