@@ -183,7 +183,12 @@ impl<T: Real> Beam<T> {
                 value: 0.0,
             });
         }
-        let nodes = elements + 1;
+        let too_big = VibrationError::Overflow {
+            quantity: "beam matrices",
+        };
+        let nodes = elements.checked_add(1).ok_or(too_big.clone())?;
+        let total = nodes.checked_mul(2).ok_or(too_big.clone())?;
+        total.checked_mul(total).ok_or(too_big)?;
         let fixed = |g: usize| -> bool {
             let (node, rot) = (g / 2, g % 2 == 1);
             match support {
@@ -192,9 +197,9 @@ impl<T: Real> Beam<T> {
                 BeamSupport::Clamped => node == 0 || node == elements,
             }
         };
-        let mut map = Vec::with_capacity(2 * nodes);
+        let mut map = Vec::with_capacity(total);
         let mut next = 0;
-        for g in 0..2 * nodes {
+        for g in 0..total {
             if fixed(g) {
                 map.push(None);
             } else {

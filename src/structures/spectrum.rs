@@ -39,7 +39,7 @@ pub enum PeakSearch {
     #[default]
     Samples,
     /// Peaks over the samples and `factor − 1` exact interior instants per interval
-    /// (`factor ≥ 1`; 1 is [`Samples`](Self::Samples)).
+    /// (`1 ≤ factor ≤` [`MAX_FACTOR`](Self::MAX_FACTOR); 1 is [`Samples`](Self::Samples)).
     Subdivided {
         /// Instants per sample interval.
         factor: usize,
@@ -47,6 +47,9 @@ pub enum PeakSearch {
 }
 
 impl PeakSearch {
+    /// The largest subdivision factor accepted.
+    pub const MAX_FACTOR: usize = 1 << 16;
+
     fn factor(self) -> Result<usize> {
         match self {
             PeakSearch::Samples => Ok(1),
@@ -54,6 +57,13 @@ impl PeakSearch {
                 name: "subdivision factor",
                 value: 0.0,
             }),
+            PeakSearch::Subdivided { factor } if factor > Self::MAX_FACTOR => {
+                Err(VibrationError::OutOfRange {
+                    name: "subdivision factor",
+                    value: factor as f64,
+                    range: "[1, 65536]",
+                })
+            }
             PeakSearch::Subdivided { factor } => Ok(factor),
         }
     }
@@ -179,7 +189,8 @@ impl<T: Real> ResponseSpectrum<T> {
     /// # Errors
     ///
     /// As [`new`](Self::new), and [`NonPositive`](VibrationError::NonPositive)
-    /// (`"subdivision factor"`) for `Subdivided { factor: 0 }`.
+    /// (`"subdivision factor"`) for `Subdivided { factor: 0 }`,
+    /// [`OutOfRange`](VibrationError::OutOfRange) above [`PeakSearch::MAX_FACTOR`].
     ///
     /// # Examples
     ///
@@ -295,6 +306,11 @@ fn steppers<T: Real>(
     let zeta = non_negative("damping ratio", zeta)?;
     let factor = search.factor()?;
     let omega = T::two_pi() / period;
+    if !omega.finite() {
+        return Err(VibrationError::Overflow {
+            quantity: "ω = 2π/T",
+        });
+    }
     let dt = record.dt();
     let full = NigamJennings::new(omega, zeta, dt)?;
     let mut partial = Vec::with_capacity(factor.saturating_sub(1));
@@ -423,7 +439,12 @@ pub fn response_history<T: Real>(
     search: PeakSearch,
 ) -> Result<ResponseHistory<T>> {
     let (full, partial, factor) = steppers(record, period, zeta, search)?;
-    let n = (record.len() - 1) * factor + 1;
+    let n = (record.len() - 1)
+        .checked_mul(factor)
+        .and_then(|n| n.checked_add(1))
+        .ok_or(VibrationError::Overflow {
+            quantity: "response history length",
+        })?;
     let mut h = ResponseHistory {
         dt: record.dt() / T::lit(factor as f64),
         displacement: Vec::with_capacity(n),
