@@ -1,0 +1,92 @@
+//! A footbridge deck swaying under a harmonic load: a simply supported Euler–Bernoulli
+//! beam by finite elements, its natural frequencies against the analytic
+//! `ωⱼ = (jπ)² √(EI/(ρA L⁴))`, and the midspan frequency response to a force at
+//! midspan near the first mode (a crowd walking in step, a gusting wind).
+//!
+//! Run with `cargo run --example bridge`.
+
+use vibration::frequency::Frf;
+use vibration::structures::{Beam, BeamProperties, BeamSupport};
+use vibration::units::Hertz;
+use vibration::{Result, SecondOrderSystem};
+
+fn main() -> Result<()> {
+    // A 30 m steel–concrete footbridge: EI = 1.5 GN·m², 2 t per metre of deck.
+    let deck = BeamProperties {
+        length: 30.0_f64,
+        flexural_rigidity: 1.5e9,
+        mass_per_length: 2.0e3,
+    };
+    let elements = 20;
+    let beam = Beam::new(deck, BeamSupport::SimplySupported, elements)?;
+    let fe = beam.natural_frequencies()?;
+    let exact = beam.exact_frequencies(5)?;
+    println!(
+        "simply supported deck, L = 30 m, {elements} Hermite cubic elements ({} DOFs)",
+        beam.dof()
+    );
+    println!(
+        "{:>5} {:>12} {:>12} {:>12}",
+        "mode", "FE (Hz)", "exact (Hz)", "rel. error"
+    );
+    for j in 0..5 {
+        let (a, b) = (fe[j].to_hz().value(), exact[j].to_hz().value());
+        println!("{:>5} {a:>12.6} {b:>12.6} {:>12.2e}", j + 1, a / b - 1.0);
+    }
+
+    // 1 % damping in modes 1 and 3 (Rayleigh: ζ = α/2ω + βω/2 at both).
+    let (w1, w3) = (fe[0].value(), fe[2].value());
+    let zeta = 0.01;
+    let beta = 2.0 * zeta / (w1 + w3);
+    let alpha = 2.0 * zeta * w1 * w3 / (w1 + w3);
+    let beam = beam.with_rayleigh_damping(alpha, beta)?;
+    let mid = beam.midspan_dof().expect("an even mesh has a midspan node");
+    let frf = Frf::new(&beam)?;
+
+    println!(
+        "\nmidspan receptance per kN at midspan (Rayleigh α = {alpha:.4} 1/s, β = {beta:.3e} s):"
+    );
+    println!("{:>9} {:>14} {:>10}", "f (Hz)", "|x| (mm/kN)", "phase (°)");
+    let f1 = fe[0].to_hz().value();
+    for r in [
+        0.5, 0.8, 0.9, 0.95, 0.98, 0.99, 1.0, 1.01, 1.02, 1.05, 1.1, 1.5, 2.0,
+    ] {
+        let h = frf.entry(mid, mid, Hertz(r * f1))?;
+        println!(
+            "{:>9.4} {:>14.4} {:>10.1}",
+            r * f1,
+            h.norm() * 1e3 * 1e3,
+            h.arg().to_degrees()
+        );
+    }
+    let peaks = frf.peaks(mid, mid, 0.5 * w1, 30.0 * w1, 2000)?;
+    println!("\nmidspan FRF peaks (the even modes have a node at midspan and do not show):");
+    for p in &peaks {
+        let f = p.omega.to_hz().value();
+        let z = p.bandwidth().map(|b| b.value() / (2.0 * p.omega.value()));
+        println!(
+            "  {f:8.4} Hz  |H| = {:.4e} m/N  half-power ζ ≈ {}",
+            p.magnitude,
+            z.map_or("–".to_string(), |z| format!("{z:.4}"))
+        );
+    }
+
+    // A 1 kN load at 0.98 f₁: the steady midspan amplitude, and the static deflection
+    // under the same load, F L³/(48 EI).
+    let h = frf.entry(mid, mid, Hertz(0.98 * f1))?;
+    let static_mid = 1e3 * 30f64.powi(3) / (48.0 * 1.5e9);
+    println!(
+        "\n1 kN at {:.3} Hz: midspan amplitude {:.2} mm ({:.0}× the static {:.3} mm)",
+        0.98 * f1,
+        h.norm() * 1e3 * 1e3,
+        h.norm() * 1e3 / static_mid,
+        static_mid * 1e3
+    );
+    let h0 = frf.entry(mid, mid, 0.0)?;
+    assert!(
+        (h0.re * 1e3 / static_mid - 1.0).abs() < 1e-9,
+        "FE reproduces FL³/48EI"
+    );
+    assert!((fe[0].value() / exact[0].value() - 1.0).abs() < 1e-5);
+    Ok(())
+}
