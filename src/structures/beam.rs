@@ -128,7 +128,7 @@ impl BeamSupport {
 ///     let err = w[j].value() / exact[j].value() - 1.0;
 ///     assert!(err > 0.0 && err < 1e-4); // from above, O(ℓ⁴)
 /// }
-/// assert_eq!(beam.midspan_dof(), Some(18)); // node 10's deflection
+/// assert_eq!(beam.midspan_dof(), Some(19)); // node 10's deflection (θ₀, w₁, θ₁, … before it)
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone)]

@@ -41,7 +41,8 @@ use crate::units::RadPerSec;
 /// ```
 /// use vibration::structures::srss;
 /// assert_eq!(srss(&[3.0_f64, -4.0])?, 5.0);
-/// assert_eq!(srss(&[3e200_f64, 4e200])?, 5e200); // no overflow in the squares
+/// let big = srss(&[3e200_f64, 4e200])?; // no overflow in the squares
+/// assert!((big / 5e200 - 1.0).abs() < 1e-15);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub fn srss<T: Real>(peaks: &[T]) -> Result<T> {

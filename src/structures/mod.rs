@@ -32,7 +32,8 @@
 //!
 //! let b = ShearBuilding::uniform(5, 2e5_f64, 2e8, BuildingDamping::None)?;
 //! let t1 = 1.0 / b.natural_frequencies_hz()?[0].value(); // s
-//! assert!((t1 - 0.5).abs() < 0.1);
+//! // Fixed–free chain: ω₁ = 2√(k/m) sin(π/22) = 9.0 rad/s, T₁ = 0.70 s.
+//! assert!((t1 - 0.698).abs() < 1e-3);
 //! let dt = 0.01;
 //! let a: Vec<f64> = (0..1000).map(|k| 2.0 * (9.0 * k as f64 * dt).sin()).collect();
 //! let g = GroundMotion::new(dt, a)?;

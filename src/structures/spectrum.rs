@@ -196,13 +196,14 @@ impl<T: Real> ResponseSpectrum<T> {
     ///
     /// ```
     /// use vibration::structures::{GroundMotion, PeakSearch, ResponseSpectrum};
-    /// // An acceleration pulse; a period of two samples.
+    /// // A triangular acceleration pulse, and an oscillator whose period is two samples.
     /// let g = GroundMotion::new(0.01_f64, vec![0.0, 1.0, 0.0, 0.0, 0.0, 0.0])?;
     /// let coarse = ResponseSpectrum::new(&g, &[0.02], &[0.0])?;
     /// let fine = ResponseSpectrum::with_peak_search(
     ///     &g, &[0.02], &[0.0], PeakSearch::Subdivided { factor: 50 })?;
-    /// // At T = 2 dt the undamped oscillator is back near 0 at every sample.
-    /// assert!(fine.get(0, 0).unwrap().sd > 10.0 * coarse.get(0, 0).unwrap().sd);
+    /// // The samples see the free vibration at one phase only: 34 % below its amplitude.
+    /// let (c, f) = (coarse.get(0, 0).unwrap().sd, fine.get(0, 0).unwrap().sd);
+    /// assert!(f > 1.5 * c);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn with_peak_search(
@@ -358,10 +359,11 @@ fn drive<T: Real>(
 ///
 /// ```
 /// use vibration::structures::{spectral_ordinate, GroundMotion, PeakSearch};
-/// // A very long period: the mass stays put, S_d is the peak ground displacement.
+/// // A very long period: the mass stays put, S_d is the peak ground displacement
+/// // (to O((ωt)²) = 4e-8 here, undamped).
 /// let g = GroundMotion::new(0.01_f64, (0..300).map(|k| (0.05 * k as f64).sin()).collect())?;
-/// let o = spectral_ordinate(&g, 1e5, 0.05, PeakSearch::Samples)?;
-/// assert!((o.sd / g.peak_displacement() - 1.0).abs() < 1e-9);
+/// let o = spectral_ordinate(&g, 1e5, 0.0, PeakSearch::Samples)?;
+/// assert!((o.sd / g.peak_displacement() - 1.0).abs() < 4e-8);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub fn spectral_ordinate<T: Real>(

@@ -96,7 +96,7 @@ impl<T: Real> DenHartog<T> {
 /// use vibration::{MassSpringDamper, SecondOrderSystem};
 /// // A 1 t primary at 2 Hz with a 5 % Den Hartog damper.
 /// let primary = MassSpringDamper::from_natural_frequency(1e3_f64, vibration::units::Hertz(2.0), 0.0)?;
-/// let tmd = TunedMassDamper::den_hartog(0.05, 1e3, vibration::units::Hertz(2.0))?;
+/// let tmd = TunedMassDamper::den_hartog(0.05_f64, 1e3, vibration::units::Hertz(2.0))?;
 /// assert!((tmd.mass() - 50.0).abs() < 1e-12);
 /// let sys = tmd.attach_to_sdof(&primary)?;
 /// assert_eq!(sys.dof(), 2);
