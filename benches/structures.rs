@@ -29,7 +29,7 @@ fn record() -> GroundMotion<f64> {
         (seed >> 11) as f64 / (1u64 << 53) as f64
     };
     let comps: Vec<(f64, f64)> = (0..30)
-        .map(|_| (0.3 + 12.0 * next(), 6.283 * next()))
+        .map(|_| (0.3 + 12.0 * next(), std::f64::consts::TAU * next()))
         .collect();
     let a = (0..n)
         .map(|k| {
@@ -37,7 +37,7 @@ fn record() -> GroundMotion<f64> {
             let env = (t / 4.0).powi(2) * (2.0 * (1.0 - t / 4.0)).exp();
             env * comps
                 .iter()
-                .map(|&(f, p)| (6.283 * f * t + p).sin())
+                .map(|&(f, p)| (std::f64::consts::TAU * f * t + p).sin())
                 .sum::<f64>()
                 * 0.2
         })

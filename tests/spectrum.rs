@@ -158,14 +158,7 @@ fn every_reference_row_f32() {
 #[test]
 fn step_coefficients_match_closed_forms() {
     let mut worst = 0.0_f64;
-    for &w in &[
-        1e-4_f64,
-        0.01,
-        0.6283185307179586,
-        6.283185307179586,
-        100.0,
-        314.0,
-    ] {
+    for &w in &[1e-4_f64, 0.01, 0.2 * PI, 2.0 * PI, 100.0, 314.0] {
         for &z in &[0.0_f64, 0.02, 0.2, 1.0 - 1e-9, 1.0, 1.0 + 1e-9, 2.0, 50.0] {
             for &h in &[1e-3_f64, 0.01, 0.05] {
                 let s = NigamJennings::new(w, z, h).unwrap();
@@ -365,9 +358,9 @@ fn srss_and_cqc() {
         / ((1.0 - r * r).powi(2) + 4.0 * z * z * r * (1.0 + r).powi(2));
     assert!((rho - hand).abs() < 1e-15);
     // Unequal damping: the general form, by hand.
-    let (zi, zj) = (0.02, 0.1);
+    let (zi, zj) = (0.02_f64, 0.1_f64);
     let rho = cqc_correlation(1.0, r, zi, zj).unwrap();
-    let hand = 8.0 * (zi * zj as f64).sqrt() * (zi + r * zj) * r.powf(1.5)
+    let hand = 8.0 * (zi * zj).sqrt() * (zi + r * zj) * r.powf(1.5)
         / ((1.0 - r * r).powi(2)
             + 4.0 * zi * zj * r * (1.0 + r * r)
             + 4.0 * (zi * zi + zj * zj) * r * r);

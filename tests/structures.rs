@@ -161,6 +161,7 @@ fn beam_errors(support: BeamSupport, meshes: &[usize], modes: usize) -> Vec<Vec<
 /// relative error O(ℓ⁴), so halving ℓ divides the error by 16 (observed order in
 /// [3.8, 4.2] once the mode is resolved, `j ≤ N/4`).
 #[test]
+#[allow(clippy::needless_range_loop)]
 fn beam_converges_at_fourth_order() {
     for support in [
         BeamSupport::SimplySupported,
@@ -170,8 +171,8 @@ fn beam_converges_at_fourth_order() {
         let meshes = [8, 16, 32];
         let e = beam_errors(support, &meshes, 3);
         for j in 0..3 {
-            for i in 0..meshes.len() {
-                assert!(e[i][j] > 0.0, "{support:?} mode {}: from above", j + 1);
+            for ei in &e {
+                assert!(ei[j] > 0.0, "{support:?} mode {}: from above", j + 1);
             }
             let rates: Vec<f64> = (0..meshes.len() - 1)
                 .map(|i| (e[i][j] / e[i + 1][j]).log2())

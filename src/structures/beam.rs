@@ -327,7 +327,7 @@ impl<T: Real> Beam<T> {
     /// The coordinate index of the midspan deflection, if there is a node at midspan
     /// (`N` even).
     pub fn midspan_dof(&self) -> Option<usize> {
-        if self.elements % 2 == 0 {
+        if self.elements.is_multiple_of(2) {
             self.deflection_dof(self.elements / 2)
         } else {
             None

@@ -271,6 +271,7 @@ fn coefficients<T: Real>(omega: T, zeta: T, h: T) -> ([T; 4], [T; 2], [T; 2]) {
 }
 
 #[cfg(test)]
+#[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
 
