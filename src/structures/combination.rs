@@ -65,8 +65,15 @@ pub fn srss<T: Real>(peaks: &[T]) -> Result<T> {
 /// The Der Kiureghian CQC correlation coefficient `ρᵢⱼ` of two modes with natural
 /// frequencies `omega_i`, `omega_j` (plain numbers in **rad/s**, [`RadPerSec`] or
 /// [`Hertz`](crate::units::Hertz); only their ratio matters) and damping ratios
-/// `zeta_i`, `zeta_j` (see the [module](self) for the formula). `ρ = 1` for equal
-/// frequencies and equal damping (also undamped), `0 ≤ ρ ≤ 1`, symmetric in `i, j`.
+/// `zeta_i`, `zeta_j`:
+///
+/// ```text
+/// ρᵢⱼ = 8√(ζᵢζⱼ) (ζᵢ + r ζⱼ) r^{3/2} / ((1 − r²)² + 4ζᵢζⱼ r (1 + r²) + 4(ζᵢ² + ζⱼ²) r²),
+/// r = ωⱼ/ωᵢ    (equal damping: 8ζ²(1 + r) r^{3/2} / ((1 − r²)² + 4ζ² r (1 + r)²))
+/// ```
+///
+/// `ρ = 1` for equal frequencies and equal damping (also undamped), `0 ≤ ρ ≤ 1`,
+/// symmetric in `i, j`.
 ///
 /// # Errors
 ///
