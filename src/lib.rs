@@ -41,13 +41,16 @@
 //!   transfer functions, periodic forcing.
 //! - Modal analysis ([`modal`]): modes, participation, effective masses, damping
 //!   models, complex modes, modal superposition.
+//! - Structures ([`structures`]): fixed–fixed chains, shear buildings with their
+//!   ground-motion influence vector, tuned mass dampers with Den Hartog's tuning,
+//!   Euler–Bernoulli beams by finite elements; earthquake response spectra (exact
+//!   Nigam–Jennings stepping of the sampled record) and SRSS/CQC modal combination.
 //! - Units ([`units`]): [`RadPerSec`](units::RadPerSec), [`Hertz`](units::Hertz) and
 //!   [`Rpm`](units::Rpm) never mix silently; every function that takes a frequency
 //!   accepts any of them (a plain number is rad/s).
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].
 //!
-//! Not yet in the crate: time integrators, structure builders and response spectra.
-//! They are being built on this trait.
+//! Not yet in the crate: time integrators. They are being built on this trait.
 //!
 //! ## Scalars: `f64` by `prelude`, or generic
 //!
@@ -98,6 +101,7 @@ mod motion;
 mod numerics;
 pub mod prelude;
 mod real;
+pub mod structures;
 pub mod system;
 pub mod units;
 
