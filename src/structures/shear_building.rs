@@ -28,14 +28,21 @@ pub struct Storey<T> {
 
 /// The damping of a [`ShearBuilding`].
 ///
-/// `#[non_exhaustive]`: more models (damping by ratio per mode) will be added.
+/// `#[non_exhaustive]`: more models may be added.
 ///
 /// # Examples
 ///
 /// ```
-/// use vibration::structures::BuildingDamping;
+/// use vibration::modal::Modes;
+/// use vibration::structures::{BuildingDamping, ShearBuilding};
+/// use vibration::SecondOrderSystem;
 /// let d = BuildingDamping::Rayleigh { alpha: 0.3_f64, beta: 0.002 };
 /// assert_ne!(d, BuildingDamping::None);
+/// // 5 % in every mode, the usual design assumption:
+/// let b = ShearBuilding::uniform(6, 1e5_f64, 1e8, BuildingDamping::Ratio(0.05))?;
+/// let z = Modes::new(&b)?.damping_ratios(&b.damping_matrix())?;
+/// assert!(z.iter().all(|&z| (z - 0.05).abs() < 1e-12));
+/// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[non_exhaustive]
 #[derive(Debug, Clone, PartialEq)]
@@ -50,6 +57,11 @@ pub enum BuildingDamping<T> {
         /// The stiffness-proportional coefficient β (s).
         beta: T,
     },
+    /// The same damping ratio ζ in every mode (modal damping,
+    /// [`MdofSystem::with_modal_damping`]).
+    Ratio(T),
+    /// A damping ratio per mode, lowest mode first; one for every storey.
+    ModalRatios(Vec<T>),
 }
 
 /// A fixed-base shear building of `n` storeys: rigid floors that move only
@@ -109,8 +121,10 @@ impl<T: Real> ShearBuilding<T> {
     ///
     /// [`Empty`](VibrationError::Empty) for no storeys;
     /// [`NonPositive`](VibrationError::NonPositive) for a mass ≤ 0;
-    /// [`Negative`](VibrationError::Negative) for a negative stiffness or Rayleigh
-    /// coefficient; [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input;
+    /// [`Negative`](VibrationError::Negative) for a negative stiffness, Rayleigh
+    /// coefficient or damping ratio; [`LengthMismatch`](VibrationError::LengthMismatch)
+    /// unless there is one modal ratio per storey;
+    /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input;
     /// [`Overflow`](VibrationError::Overflow) if a matrix entry overflows.
     ///
     /// # Examples
@@ -146,6 +160,11 @@ impl<T: Real> ShearBuilding<T> {
             BuildingDamping::Rayleigh { alpha, beta } => {
                 chain.with_rayleigh_damping(alpha, beta)?
             }
+            BuildingDamping::Ratio(z) => {
+                let n = storeys.len();
+                chain.with_modal_damping(&vec![z; n])?
+            }
+            BuildingDamping::ModalRatios(z) => chain.with_modal_damping(&z)?,
         };
         let n = storeys.len();
         Ok(Self {
