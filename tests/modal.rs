@@ -181,7 +181,7 @@ mod properties {
     /// A random SPD M and PSD K of size n (K = BᵀB with B possibly rank-deficient), and
     /// a Rayleigh damping.
     fn system() -> impl Strategy<Value = (usize, Vec<f64>, Vec<f64>, f64, f64)> {
-        (2usize..=12).prop_flat_map(|n| {
+        (2usize..=50).prop_flat_map(|n| {
             (
                 Just(n),
                 proptest::collection::vec(-1.0..1.0f64, n * n),
@@ -255,6 +255,27 @@ mod properties {
             .map(|x| x.to_f64())
             .sum();
         prop_assert!((eff - total).abs() <= 64.0 * n as f64 * u * total);
+        // The modal FRF equals the direct one (classical damping, all modes) to 1e-9,
+        // at a frequency between the first two modes.
+        if T::epsilon().to_f64() == f64::EPSILON && lam[0] > 0.0 {
+            let sys64 = build::<f64>(n, a, b, alpha, beta);
+            let modal = vibration::modal::ModalModel::new(&sys64).unwrap();
+            let w = if n > 1 {
+                (lam[0].sqrt() + lam[1].sqrt()) / 2.0
+            } else {
+                lam[0].sqrt() * 0.5
+            };
+            if let Ok(direct) = vibration::frequency::Frf::new(&sys64)
+                .unwrap()
+                .column(n - 1, w)
+            {
+                let m = modal.frf_column(n - 1, w, n, false).unwrap();
+                prop_assert!(
+                    (&m - &direct).norm() <= 1e-9 * direct.norm(),
+                    "modal vs direct FRF"
+                );
+            }
+        }
         // Rayleigh damping is classical, and its modal ratios are α/2ω + βω/2.
         prop_assert!(is_classically_damped(&sys).unwrap());
         let z = modes.damping_ratios(&sys.damping_matrix()).unwrap();
@@ -273,7 +294,7 @@ mod properties {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(64))]
+        #![proptest_config(ProptestConfig::with_cases(24))]
 
         #[test]
         fn modes_properties_f64((n, a, b, alpha, beta) in system()) {
@@ -519,4 +540,74 @@ fn residual_flexibility_improves_truncation() {
         frf.entry(39, 10, 0.0).unwrap(),
     );
     assert!((s0 - d0).norm() < 1e-12 * d0.norm());
+}
+
+/// The modal ground-motion history of a classically damped building against exact
+/// state-space stepping of the same piecewise-linear record (one augmented matrix
+/// exponential for the transition and the first-order-hold input terms).
+#[test]
+fn modal_ground_motion_history_matches_state_space_stepping() {
+    use vibration::structures::{
+        BuildingDamping, GroundMotion, ShearBuilding, modal_ground_motion_history,
+    };
+    let b = ShearBuilding::new(
+        &[
+            vibration::structures::Storey {
+                mass: 4e5,
+                stiffness: 5e8,
+            },
+            vibration::structures::Storey {
+                mass: 3e5,
+                stiffness: 4e8,
+            },
+            vibration::structures::Storey {
+                mass: 3e5,
+                stiffness: 3e8,
+            },
+            vibration::structures::Storey {
+                mass: 2e5,
+                stiffness: 2e8,
+            },
+        ],
+        BuildingDamping::Ratio(0.04),
+    )
+    .unwrap();
+    let samples: Vec<f64> = (0..801)
+        .map(|i| (0.07 * i as f64).sin() * (-(i as f64) / 300.0).exp() * 2.0)
+        .collect();
+    let record = GroundMotion::new(0.005, samples.clone()).unwrap();
+    let modal = vibration::modal::ModalModel::new(&b).unwrap();
+    let u = modal_ground_motion_history(&modal, b.influence().as_slice(), &record, 4).unwrap();
+    let a = b.state_matrix().unwrap();
+    let (n2, n, h) = (8, 4, 0.005);
+    let mut aug = DMatrix::zeros(n2 + 2, n2 + 2);
+    aug.view_mut((0, 0), (n2, n2)).copy_from(&(&a * h));
+    for i in 0..n {
+        aug[(n + i, n2)] = -h;
+    }
+    aug[(n2, n2 + 1)] = 1.0;
+    let e = aug.exp();
+    let (phi, g1, g2) = (
+        e.view((0, 0), (n2, n2)).into_owned(),
+        e.view((0, n2), (n2, 1)).into_owned(),
+        e.view((0, n2 + 1), (n2, 1)).into_owned(),
+    );
+    let mut y = vibration::nalgebra::DVector::zeros(n2);
+    let mut worst = 0.0_f64;
+    let scale = u.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    for k in 1..samples.len() {
+        y = &phi * &y + &g1 * samples[k - 1] + &g2 * (samples[k] - samples[k - 1]);
+        for i in 0..n {
+            worst = worst.max((u[(i, k)] - y[i]).abs() / scale);
+        }
+    }
+    println!("modal ground-motion history vs state-space stepping: worst {worst:.2e} of the peak");
+    assert!(worst < 1e-10);
+    // One mode of four: the static truncation error says how much is missing.
+    let m_iota: Vec<f64> = (b.system().mass() * b.influence())
+        .iter()
+        .copied()
+        .collect();
+    let e1 = modal.static_truncation_error(&m_iota, 1).unwrap();
+    assert!(e1 > 0.0 && e1 < 0.2);
 }

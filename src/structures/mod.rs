@@ -20,6 +20,7 @@
 //! | [`response_history`], [`ResponseHistory`] | the time history behind an ordinate |
 //! | [`PeakSearch`] | peaks at the samples (the usual definition) or also between them |
 //! | [`srss`], [`cqc`], [`cqc_correlation`] | modal combination of peak responses |
+//! | [`modal_ground_motion_history`] | a structure's history under a record, every mode stepped exactly |
 //!
 //! # Examples
 //!
@@ -46,6 +47,7 @@ mod beam;
 mod chain;
 mod combination;
 mod ground_motion;
+mod modal_history;
 mod nigam_jennings;
 mod shear_building;
 mod spectrum;
@@ -55,6 +57,7 @@ pub use beam::{Beam, BeamProperties, BeamSupport};
 pub use chain::{Spring, fixed_fixed_chain, uniform_fixed_fixed_chain};
 pub use combination::{cqc, cqc_correlation, srss};
 pub use ground_motion::GroundMotion;
+pub use modal_history::modal_ground_motion_history;
 pub use nigam_jennings::NigamJennings;
 pub use shear_building::{BuildingDamping, ShearBuilding, Storey};
 pub use spectrum::{
