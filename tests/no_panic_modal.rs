@@ -57,6 +57,17 @@ fn modal<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
                 let _ = mm.static_truncation_error(&load, k);
             }
             let _ = mm.frf_matrix(w, n, false);
+            if let Ok(record) =
+                vibration::structures::GroundMotion::new(T::lit(e[2]), vec![T::lit(e[3]); 5])
+            {
+                for k in [0, n, n + 1] {
+                    if let Ok(u) =
+                        vibration::structures::modal_ground_motion_history(&mm, &load, &record, k)
+                    {
+                        prop_assert!(u.iter().all(|x| x.finite()));
+                    }
+                }
+            }
             if let Ok(f) = Harmonic::new(T::lit(e[0]), w, T::zero())
                 && let Ok(r) = mm.harmonic_response(&load, f, &load, &load, n)
             {
