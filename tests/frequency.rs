@@ -18,6 +18,9 @@
 //! factor 64 covers the few roundings of the evaluation and the `(1 + ...)` the input
 //! rounding the row's `cond` measures. Each test prints its worst error / tolerance.
 
+mod common;
+
+use common::reference::{lit, num};
 use serde_json::Value;
 use std::f64::consts::PI;
 use vibration::forcing::Harmonic;
@@ -32,30 +35,15 @@ use vibration::{
     SecondOrderSystem, SeriesRlc, VibrationError,
 };
 
-const U64: f64 = f64::EPSILON / 2.0;
-const U32: f64 = f32::EPSILON as f64 / 2.0;
-
+/// Every row of a 300-row reference file (the count checked: no row skipped).
 fn rows(file: &str) -> Vec<Value> {
-    let path = format!("{}/tests/data/reference/{file}", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let rows: Vec<Value> = text
-        .lines()
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| serde_json::from_str(l).expect("valid JSON line"))
-        .collect();
+    let rows = common::reference::rows(file);
     assert_eq!(rows.len(), 300, "{file}: every row is checked");
     rows
 }
 
-fn num(row: &Value, key: &str) -> f64 {
-    row[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("{}: {key} missing", row["id"]))
-}
-
-fn lit<T: Real>(row: &Value, key: &str) -> T {
-    T::lit(num(row, key))
-}
+const U64: f64 = f64::EPSILON / 2.0;
+const U32: f64 = f32::EPSILON as f64 / 2.0;
 
 /// Collects checks and reports the worst error as a fraction of its tolerance.
 struct Gate {

@@ -5,28 +5,13 @@
 // Modes are indexed across parallel arrays (shapes, eigenvalues, reference columns).
 #![allow(clippy::needless_range_loop)]
 
+mod common;
+
+use common::reference::{list, rows};
 use serde_json::Value;
 use vibration::modal::{Modes, Rayleigh, is_classically_damped};
 use vibration::nalgebra::DMatrix;
 use vibration::{ChainLink, MdofSystem, Real, SecondOrderSystem};
-
-fn rows(file: &str) -> Vec<Value> {
-    let path = format!("{}/tests/data/reference/{file}", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    text.lines()
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| serde_json::from_str(l).expect("valid JSON line"))
-        .collect()
-}
-
-fn list(row: &Value, key: &str) -> Vec<f64> {
-    row[key]
-        .as_array()
-        .unwrap_or_else(|| panic!("{key}"))
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect()
-}
 
 fn building<T: Real>(row: &Value) -> MdofSystem<T> {
     let m = list(row, "floor_masses");

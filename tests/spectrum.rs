@@ -4,7 +4,9 @@
 //! against the crate's SDOF closed forms; the single-harmonic record against the closed
 //! form; the short- and long-period limits; the peak-search refinement; SRSS and CQC.
 
-use serde_json::Value;
+mod common;
+
+use common::reference::{num, rows};
 use std::collections::HashMap;
 use std::f64::consts::PI;
 use vibration::analytic::HarmonicResponse;
@@ -17,21 +19,6 @@ use vibration::{BaseExcited, MassSpringDamper, Real, ScalarSystem};
 
 const U64: f64 = f64::EPSILON / 2.0;
 const U32: f64 = f32::EPSILON as f64 / 2.0;
-
-fn rows(file: &str) -> Vec<Value> {
-    let path = format!("{}/tests/data/reference/{file}", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    text.lines()
-        .filter(|l| !l.trim().is_empty())
-        .map(|l| serde_json::from_str(l).expect("valid JSON line"))
-        .collect()
-}
-
-fn num(row: &Value, key: &str) -> f64 {
-    row[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("{}: {key} missing", row["id"]))
-}
 
 fn records<T: Real>() -> HashMap<String, GroundMotion<T>> {
     rows("ground_motion_records.jsonl")

@@ -4,6 +4,8 @@
 
 use proptest::prelude::*;
 
+pub mod reference;
+
 /// Any f64, with the awkward ones (for f64 and for f32) much more likely than uniform
 /// sampling would make them.
 pub fn wild() -> impl Strategy<Value = f64> {
