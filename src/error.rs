@@ -138,6 +138,25 @@ pub enum VibrationError {
         /// Which algorithm.
         what: &'static str,
     },
+    /// A load does not fit the system: it is made for `got` degrees of freedom, the
+    /// system has `expected`.
+    #[error("the load has {got} entries, the system {expected} degrees of freedom")]
+    LoadSize {
+        /// The system's number of degrees of freedom.
+        expected: usize,
+        /// The load's.
+        got: usize,
+    },
+    /// An index (a degree of freedom, a component) is out of range.
+    #[error("{name} {index} is out of range for length {len}")]
+    IndexOutOfRange {
+        /// Which index.
+        name: &'static str,
+        /// The offending index.
+        index: usize,
+        /// The length it must be below.
+        len: usize,
+    },
     /// A result overflowed or became NaN although every input was valid (for example
     /// parameters near `1e300`).
     #[error("{quantity} is not representable (overflow) for these inputs")]

@@ -23,7 +23,8 @@
 //! One thing Rust does not allow: an integer literal where a float is expected
 //! (`MassSpringDamper::new(20, 2, 80)` is a type error). Write `20.0`.
 
-pub use crate::forcing::Forcing;
+pub use crate::forcing::{Forcing, Load, RoadProfile};
+pub use crate::system::DampingStructure;
 pub use crate::units::{Hertz, RadPerSec, Rpm};
 pub use crate::{DampingRegime, Real, Result, ScalarSystem, SecondOrderSystem, VibrationError};
 
@@ -63,3 +64,14 @@ pub type HarmonicResponse = crate::analytic::HarmonicResponse<f64>;
 pub type StepResponse = crate::analytic::StepResponse<f64>;
 /// [`crate::analytic::ImpulseResponse`] in `f64`.
 pub type ImpulseResponse = crate::analytic::ImpulseResponse<f64>;
+/// [`crate::forcing::Bump`] in `f64`.
+pub type Bump = crate::forcing::Bump<f64>;
+/// [`crate::forcing::HarmonicRoad`] in `f64`.
+pub type HarmonicRoad = crate::forcing::HarmonicRoad<f64>;
+/// [`crate::forcing::SampledRoad`] in `f64`.
+pub type SampledRoad = crate::forcing::SampledRoad<f64>;
+/// [`crate::forcing::RoadInput`] in `f64`.
+pub type RoadInput<R> = crate::forcing::RoadInput<f64, R>;
+/// [`crate::forcing::Influence`] in `f64`.
+pub type Influence<F> = crate::forcing::Influence<f64, F>;
+pub use crate::forcing::{AtDof, BumpShape, LoadSum};

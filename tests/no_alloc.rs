@@ -1,15 +1,36 @@
 //! The one-degree-of-freedom paths allocate nothing per time point: a counting global
 //! allocator watches `at(t)` on every closed form, the scalar `acceleration`, and the
-//! MDOF `acceleration` (which solves with the stored factor in place).
+//! MDOF `acceleration` (which solves with the stored factor in place); the operators
+//! (`M·x`, `C·x`, `K·x`, `M⁻¹·r`), energies and loads of the quarter car and
+//! `MdofSystem` allocate nothing either.
 //!
 //! This file holds a single test so that no other test thread allocates while counting.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use nalgebra::{DMatrix, DVector};
-use vibration::forcing::{Forcing, Harmonic, Sampled, Step};
-use vibration::{MassSpringDamper, MdofSystem, ScalarSystem, SecondOrderSystem};
+use nalgebra::{DMatrix, DVector, Vector2};
+use vibration::forcing::{
+    AtDof, Bump, Forcing, Harmonic, Influence, Load, RoadInput, Sampled, SampledRoad, Step,
+};
+use vibration::{
+    MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, ScalarSystem, SecondOrderSystem,
+};
+
+/// Every operator and the energies, once each.
+fn operators<S: SecondOrderSystem<f64>>(s: &S, x: &S::Coords, out: &mut S::Coords) -> f64 {
+    let mut sum = 0.0;
+    s.mul_mass(x, out);
+    sum += out.as_slice()[0];
+    s.mul_damping(x, out);
+    sum += out.as_slice()[0];
+    s.mul_stiffness(x, out);
+    sum += out.as_slice()[0];
+    s.solve_mass(x, out);
+    sum += out.as_slice()[0];
+    sum + s.energy(x, x) + s.kinetic_energy(x) + s.potential_energy(x)
+}
+use vibration::system::Coordinates;
 
 struct Counting;
 
@@ -92,4 +113,49 @@ fn hot_paths_do_not_allocate() {
     });
     assert_eq!(count, 0, "allocations in MdofSystem::acceleration");
     assert!(a.iter().all(|x: &f64| x.is_finite()));
+
+    // Operators and energies: MdofSystem (dense and Rayleigh), the quarter car, SDOF.
+    let rayleigh = sys.clone().with_rayleigh_damping(0.1, 0.01).unwrap();
+    let car = QuarterCar::new(QuarterCarParameters {
+        sprung_mass: 300.0,
+        unsprung_mass: 40.0,
+        suspension_stiffness: 2e4,
+        suspension_damping: 1.5e3,
+        tyre_stiffness: 2e5,
+        tyre_damping: 10.0,
+    })
+    .unwrap();
+    let sdof = MassSpringDamper::new(2.0, 0.4, 8.0).unwrap();
+    let quake = Influence::ground_acceleration(&sys, &vec![1.0; n], table.clone()).unwrap();
+    let tip = AtDof::new(Harmonic::cosine(1.0, 3.0).unwrap(), n - 1, n).unwrap();
+    let loads = quake.and(tip);
+    let bump = RoadInput::new(&car, Bump::half_sine(0.1, 0.5, 5.0).unwrap());
+    let rough = RoadInput::new(
+        &car,
+        SampledRoad::uniform(0.0, 0.01, vec![0.0, 0.01, -0.005, 0.0]).unwrap(),
+    );
+    let mut out = DVector::zeros(n);
+    let (mut f2, mut out2) = (Vector2::zeros(), Vector2::zeros());
+    let mut fd = DVector::zeros(n);
+    let mut sum = 0.0;
+    let count = allocations_during(|| {
+        for i in 0..100 {
+            let t = i as f64 * 0.003;
+            sum += operators(&sys, &x, &mut out) + operators(&rayleigh, &v, &mut out);
+            sum += operators(&car, &Vector2::new(0.01, t), &mut out2);
+            let mut o = 0.0;
+            sum += operators(&sdof, &t, &mut o);
+            loads.write(t, fd.as_mut_slice());
+            sum += fd[0] + fd[n - 1];
+            bump.write(t, f2.as_mut_slice());
+            rough.add_to(t, f2.as_mut_slice());
+            sum += f2[1];
+            sum += loads.next_discontinuity(t).unwrap_or(0.0);
+            sum += bump.next_discontinuity(t).unwrap_or(0.0);
+            let _ = sys.damping_structure();
+            let _ = car.damping_structure();
+        }
+    });
+    assert_eq!(count, 0, "allocations in the operators, energies or loads");
+    assert!(sum.is_finite());
 }

@@ -1,4 +1,5 @@
-use super::SecondOrderSystem;
+use super::second_order::quadratic_form;
+use super::{DampingStructure, SecondOrderSystem};
 use crate::Real;
 use crate::error::{Result, VibrationError, non_negative, positive};
 use crate::numerics::linalg::{factor_mass, max_abs};
@@ -42,6 +43,8 @@ pub struct MdofSystem<T: Real> {
     chol: Cholesky<T, Dyn>,
     /// `max |Mᵢⱼ|`, so that the factorization never overflows.
     m_scale: T,
+    /// How `C` was built (Rayleigh coefficients are kept).
+    structure: DampingStructure<T>,
 }
 
 impl<T: Real> MdofSystem<T> {
@@ -110,12 +113,18 @@ impl<T: Real> MdofSystem<T> {
         let chol = factor_mass(&m, m_scale)?;
         check_semidefinite("damping matrix", &c)?;
         check_semidefinite("stiffness matrix", &k)?;
+        let structure = if c.iter().all(|x| *x == T::zero()) {
+            DampingStructure::Undamped
+        } else {
+            DampingStructure::General
+        };
         Ok(Self {
             m,
             c,
             k,
             chol,
             m_scale,
+            structure,
         })
     }
 
@@ -185,7 +194,9 @@ impl<T: Real> MdofSystem<T> {
     }
 
     /// Returns a copy with Rayleigh (proportional) damping `C = α M + β K`: `alpha` in
-    /// 1/s, `beta` in s. Mode `j` then has damping ratio `ζⱼ = α/(2ωⱼ) + β ωⱼ/2`.
+    /// 1/s, `beta` in s. Mode `j` then has damping ratio `ζⱼ = α/(2ωⱼ) + β ωⱼ/2`. The
+    /// coefficients are kept: [`damping_structure`](SecondOrderSystem::damping_structure)
+    /// reports them (or `Undamped` for α = β = 0).
     ///
     /// # Errors
     ///
@@ -215,7 +226,16 @@ impl<T: Real> MdofSystem<T> {
                 quantity: "Rayleigh damping matrix",
             });
         }
-        Ok(Self { c, ..self })
+        let structure = if alpha == T::zero() && beta == T::zero() {
+            DampingStructure::Undamped
+        } else {
+            DampingStructure::Rayleigh { alpha, beta }
+        };
+        Ok(Self {
+            c,
+            structure,
+            ..self
+        })
     }
 
     /// The mass matrix `M`.
@@ -258,6 +278,16 @@ impl<T: Real> MdofSystem<T> {
     /// ```
     pub fn stiffness(&self) -> &DMatrix<T> {
         &self.k
+    }
+}
+
+impl<T: Real> MdofSystem<T> {
+    fn check_len(&self, what: &str, a: usize, b: usize) {
+        let n = self.dof();
+        assert!(
+            a == n && b == n,
+            "MdofSystem::{what}: vectors must have {n} entries (got {a} and {b})"
+        );
     }
 }
 
@@ -391,12 +421,41 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
         a.unscale_mut(self.m_scale);
     }
 
-    fn kinetic_energy(&self, v: &DVector<T>) -> T {
-        T::lit(0.5) * v.dot(&(&self.m * v))
+    fn damping_structure(&self) -> DampingStructure<T> {
+        self.structure
     }
 
+    fn mul_mass(&self, x: &DVector<T>, out: &mut DVector<T>) {
+        self.check_len("mul_mass", x.len(), out.len());
+        out.gemv(T::one(), &self.m, x, T::zero());
+    }
+
+    fn mul_damping(&self, v: &DVector<T>, out: &mut DVector<T>) {
+        self.check_len("mul_damping", v.len(), out.len());
+        out.gemv(T::one(), &self.c, v, T::zero());
+    }
+
+    fn mul_stiffness(&self, x: &DVector<T>, out: &mut DVector<T>) {
+        self.check_len("mul_stiffness", x.len(), out.len());
+        out.gemv(T::one(), &self.k, x, T::zero());
+    }
+
+    /// `M⁻¹ r` with the Cholesky factor stored at construction; no allocation.
+    fn solve_mass(&self, r: &DVector<T>, out: &mut DVector<T>) {
+        self.check_len("solve_mass", r.len(), out.len());
+        out.copy_from(r);
+        self.chol.solve_mut(out);
+        out.unscale_mut(self.m_scale);
+    }
+
+    /// `½ vᵀ M v` without allocating.
+    fn kinetic_energy(&self, v: &DVector<T>) -> T {
+        quadratic_form(&self.m, v.as_slice())
+    }
+
+    /// `½ xᵀ K x` without allocating.
     fn potential_energy(&self, x: &DVector<T>) -> T {
-        T::lit(0.5) * x.dot(&(&self.k * x))
+        quadratic_form(&self.k, x.as_slice())
     }
 }
 

@@ -38,4 +38,4 @@ pub use mdof::{ChainLink, MdofSystem};
 pub use quarter_car::{QuarterCar, QuarterCarParameters, RoadResponse};
 pub use rlc::{ParallelRlc, ParallelRlcState, SeriesRlc, SeriesRlcState};
 pub use scalar::{DampingRegime, ScalarSystem};
-pub use second_order::SecondOrderSystem;
+pub use second_order::{DampingStructure, SecondOrderSystem};

@@ -1,4 +1,4 @@
-use super::SecondOrderSystem;
+use super::{DampingStructure, SecondOrderSystem};
 use crate::Real;
 #[cfg(doc)]
 use crate::error::VibrationError;
@@ -316,6 +316,36 @@ impl<T: Real> SecondOrderSystem<T> for QuarterCar<T> {
         let tyre = self.kt * x[1] + self.ct * v[1];
         a[0] = (f[0] - susp) / self.ms;
         a[1] = (f[1] + susp - tyre) / self.mu;
+    }
+
+    fn damping_structure(&self) -> DampingStructure<T> {
+        if self.cs == T::zero() && self.ct == T::zero() {
+            DampingStructure::Undamped
+        } else {
+            DampingStructure::General
+        }
+    }
+
+    #[inline]
+    fn mul_mass(&self, x: &Vector2<T>, out: &mut Vector2<T>) {
+        *out = Vector2::new(self.ms * x[0], self.mu * x[1]);
+    }
+
+    #[inline]
+    fn mul_damping(&self, v: &Vector2<T>, out: &mut Vector2<T>) {
+        let d = self.cs * (v[0] - v[1]);
+        *out = Vector2::new(d, self.ct * v[1] - d);
+    }
+
+    #[inline]
+    fn mul_stiffness(&self, x: &Vector2<T>, out: &mut Vector2<T>) {
+        let d = self.ks * (x[0] - x[1]);
+        *out = Vector2::new(d, self.kt * x[1] - d);
+    }
+
+    #[inline]
+    fn solve_mass(&self, r: &Vector2<T>, out: &mut Vector2<T>) {
+        *out = Vector2::new(r[0] / self.ms, r[1] / self.mu);
     }
 
     /// The body-bounce and wheel-hop frequencies in rad/s, in closed form: the roots of

@@ -78,7 +78,7 @@ pub enum DampingRegime {
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
-    /// The inertia `m` (mass, inductance, capacitance, … see the [module table](self)).
+    /// The inertia `m` (mass, inductance, capacitance, … see the [module table](crate::system)).
     ///
     /// ```
     /// use vibration::{ScalarSystem, SeriesRlc};

@@ -4,7 +4,8 @@
 /// Implements [`SecondOrderSystem`](crate::SecondOrderSystem) for a type that implements
 /// [`ScalarSystem`](crate::ScalarSystem), from its `mass()`, `damping()` and
 /// `stiffness()`: scalar coordinates, 1×1 matrices, the acceleration
-/// `(f − c v − k x)/m`, the energies and the natural frequency. Every model of the crate
+/// `(f − c v − k x)/m`, the operators `m x`, `c v`, `k x`, `r/m`, the damping structure,
+/// the energies and the natural frequency. Every model of the crate
 /// with one degree of freedom uses it.
 ///
 /// Two forms: `impl_second_order_system!(MyModel<T>)` for a type generic over
@@ -111,6 +112,30 @@ macro_rules! __scalar_second_order_body {
                 - $crate::ScalarSystem::damping(self) * *v
                 - $crate::ScalarSystem::stiffness(self) * *x)
                 / $crate::ScalarSystem::mass(self);
+        }
+        #[inline]
+        fn damping_structure(&self) -> $crate::system::DampingStructure<$t> {
+            if $crate::ScalarSystem::damping(self) == <$t as $crate::Real>::lit(0.0) {
+                $crate::system::DampingStructure::Undamped
+            } else {
+                $crate::system::DampingStructure::General
+            }
+        }
+        #[inline]
+        fn mul_mass(&self, x: &$t, out: &mut $t) {
+            *out = $crate::ScalarSystem::mass(self) * *x;
+        }
+        #[inline]
+        fn mul_damping(&self, v: &$t, out: &mut $t) {
+            *out = $crate::ScalarSystem::damping(self) * *v;
+        }
+        #[inline]
+        fn mul_stiffness(&self, x: &$t, out: &mut $t) {
+            *out = $crate::ScalarSystem::stiffness(self) * *x;
+        }
+        #[inline]
+        fn solve_mass(&self, r: &$t, out: &mut $t) {
+            *out = *r / $crate::ScalarSystem::mass(self);
         }
         #[inline]
         fn kinetic_energy(&self, v: &$t) -> $t {

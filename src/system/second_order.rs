@@ -8,14 +8,15 @@ use nalgebra::DMatrix;
 /// A linear second-order system `M x'' + C x' + K x = f(t)`.
 ///
 /// This is the one description of a model that generic code takes: today its natural
-/// frequencies, energies and state-space matrix, and (through [`ScalarSystem`], for one
+/// frequencies, energies, operators (`M·x`, `C·x`, `K·x`, `M⁻¹·r`) and state-space
+/// matrices, and (through [`ScalarSystem`](crate::ScalarSystem), for one
 /// degree of freedom) the closed forms of [`analytic`](crate::analytic). Implementors
 /// supply the three matrices and an allocation-free
 /// [`acceleration`](Self::acceleration); everything else is provided. A one-degree-of-
 /// freedom model can get the whole implementation from its `m`, `c`, `k` with
 /// [`impl_second_order_system!`](crate::impl_second_order_system).
 ///
-/// Units are those of the model (see the [module table](self)); for a mechanical system
+/// Units are those of the model (see the [module table](crate::system)); for a mechanical system
 /// `M` is in kg, `C` in N·s/m, `K` in N/m.
 ///
 /// # Examples
@@ -125,6 +126,129 @@ pub trait SecondOrderSystem<T: Real> {
         a: &mut Self::Coords,
     );
 
+    /// How the damping matrix is built: [`DampingStructure::Undamped`] (`C = 0`),
+    /// [`DampingStructure::Rayleigh`] (`C = α M + β K` with α, β kept) or
+    /// [`DampingStructure::General`].
+    ///
+    /// Integrators ask this to decide whether a method that assumes a
+    /// velocity-independent force (velocity Verlet) may run. The default inspects
+    /// [`damping_matrix`](Self::damping_matrix) once (it allocates; call it at set-up,
+    /// not per step); the models answer from their parameters.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, SecondOrderSystem};
+    /// use vibration::system::DampingStructure;
+    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
+    /// assert_eq!(s.damping_structure(), DampingStructure::Undamped);
+    /// assert!(!s.with_damping(0.1)?.damping_structure().is_undamped());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn damping_structure(&self) -> DampingStructure<T> {
+        if self.damping_matrix().iter().all(|c| *c == T::zero()) {
+            DampingStructure::Undamped
+        } else {
+            DampingStructure::General
+        }
+    }
+
+    /// Writes `M x` into `out`.
+    ///
+    /// The default forms [`mass_matrix`](Self::mass_matrix) (it allocates); every model
+    /// of the crate overrides it with an allocation-free product. Panics only for
+    /// `DVector` coordinates of the wrong length, as [`acceleration`](Self::acceleration).
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, QuarterCarParameters, SecondOrderSystem};
+    /// use nalgebra::Vector2;
+    /// # let car = QuarterCar::new(QuarterCarParameters { sprung_mass: 300.0, unsprung_mass: 40.0, suspension_stiffness: 2e4, suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
+    /// let mut out = Vector2::zeros();
+    /// car.mul_mass(&Vector2::new(1.0, 2.0), &mut out);
+    /// assert_eq!(out, Vector2::new(300.0, 80.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn mul_mass(&self, x: &Self::Coords, out: &mut Self::Coords) {
+        mat_vec(&self.mass_matrix(), x.as_slice(), out.as_mut_slice());
+    }
+
+    /// Writes `C v` into `out` (allocation-free in every model of the crate; the default
+    /// forms [`damping_matrix`](Self::damping_matrix)). Panics as
+    /// [`mul_mass`](Self::mul_mass).
+    ///
+    /// ```
+    /// use vibration::{QuarterCar, QuarterCarParameters, SecondOrderSystem};
+    /// use nalgebra::Vector2;
+    /// # let car = QuarterCar::new(QuarterCarParameters { sprung_mass: 300.0, unsprung_mass: 40.0, suspension_stiffness: 2e4, suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
+    /// let mut out = Vector2::zeros();
+    /// car.mul_damping(&Vector2::new(1.0, 0.0), &mut out);
+    /// assert_eq!(out, Vector2::new(1.5e3, -1.5e3));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn mul_damping(&self, v: &Self::Coords, out: &mut Self::Coords) {
+        mat_vec(&self.damping_matrix(), v.as_slice(), out.as_mut_slice());
+    }
+
+    /// Writes `K x` into `out` (allocation-free in every model of the crate; the default
+    /// forms [`stiffness_matrix`](Self::stiffness_matrix)). Panics as
+    /// [`mul_mass`](Self::mul_mass).
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, SecondOrderSystem};
+    /// let s = MassSpringDamper::new(2.0_f64, 0.5, 8.0)?;
+    /// let mut out = 0.0;
+    /// s.mul_stiffness(&0.25, &mut out);
+    /// assert_eq!(out, 2.0);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn mul_stiffness(&self, x: &Self::Coords, out: &mut Self::Coords) {
+        mat_vec(&self.stiffness_matrix(), x.as_slice(), out.as_mut_slice());
+    }
+
+    /// Writes `M⁻¹ r` into `out`.
+    ///
+    /// The models solve with what they hold (a division for one degree of freedom or a
+    /// diagonal mass, the stored Cholesky factor of [`MdofSystem`](crate::MdofSystem)),
+    /// without allocating. The default factors [`mass_matrix`](Self::mass_matrix) on
+    /// every call (it allocates) and writes NaN if that matrix is not positive definite
+    /// (possible only for an invalid user implementation). Panics as
+    /// [`mul_mass`](Self::mul_mass).
+    ///
+    /// ```
+    /// use vibration::{MdofSystem, SecondOrderSystem};
+    /// use nalgebra::{dmatrix, dvector, DVector};
+    /// let sys = MdofSystem::new(
+    ///     dmatrix![2.0, 1.0; 1.0, 2.0],
+    ///     dmatrix![0.0, 0.0; 0.0, 0.0],
+    ///     dmatrix![1.0, 0.0; 0.0, 1.0],
+    /// )?;
+    /// let mut x = DVector::zeros(2);
+    /// sys.solve_mass(&dvector![3.0, 3.0], &mut x); // M x = r
+    /// assert!((x - dvector![1.0, 1.0]).norm() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn solve_mass(&self, r: &Self::Coords, out: &mut Self::Coords) {
+        let m = self.mass_matrix();
+        let out = out.as_mut_slice();
+        let r = r.as_slice();
+        assert!(
+            r.len() == m.nrows() && out.len() == m.nrows(),
+            "solve_mass: coordinates have {} and {} entries, the system {}",
+            r.len(),
+            out.len(),
+            m.nrows()
+        );
+        let sm = max_abs(&m);
+        match factor_mass(&m, sm) {
+            Ok(chol) => {
+                let mut b = nalgebra::DVector::from_column_slice(r);
+                chol.solve_mut(&mut b);
+                for (o, b) in out.iter_mut().zip(b.iter()) {
+                    *o = *b / sm;
+                }
+            }
+            Err(_) => out.iter_mut().for_each(|o| *o = T::lit(f64::NAN)),
+        }
+    }
+
     /// Kinetic energy `½ vᵀ M v` of a velocity `v` (J for mechanical systems).
     ///
     /// Panics only for `DVector` coordinates of the wrong length, as
@@ -137,7 +261,9 @@ pub trait SecondOrderSystem<T: Real> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn kinetic_energy(&self, v: &Self::Coords) -> T {
-        quadratic_form(&self.mass_matrix(), v.as_slice())
+        let mut mv = self.zero_coords();
+        self.mul_mass(v, &mut mv);
+        T::lit(0.5) * dot(v.as_slice(), mv.as_slice())
     }
 
     /// Potential (strain) energy `½ xᵀ K x` of a displacement `x`.
@@ -152,7 +278,9 @@ pub trait SecondOrderSystem<T: Real> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn potential_energy(&self, x: &Self::Coords) -> T {
-        quadratic_form(&self.stiffness_matrix(), x.as_slice())
+        let mut kx = self.zero_coords();
+        self.mul_stiffness(x, &mut kx);
+        T::lit(0.5) * dot(x.as_slice(), kx.as_slice())
     }
 
     /// Total mechanical energy `½ vᵀ M v + ½ xᵀ K x` of the state `(x, v)`.
@@ -226,6 +354,39 @@ pub trait SecondOrderSystem<T: Real> {
         Ok(a)
     }
 
+    /// The input matrix `B` (2n×n) of `y' = A y + B f` with `y = [x; v]`:
+    /// `B = [0; M⁻¹]`, so that the load `f` enters the velocity rows.
+    ///
+    /// # Errors
+    ///
+    /// As [`state_matrix`](Self::state_matrix).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, SecondOrderSystem};
+    /// let b = MassSpringDamper::new(4.0_f64, 1.0, 8.0)?.input_matrix()?;
+    /// assert_eq!((b.nrows(), b.ncols()), (2, 1));
+    /// assert_eq!((b[(0, 0)], b[(1, 0)]), (0.0, 0.25)); // 1/m
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn input_matrix(&self) -> Result<DMatrix<T>> {
+        let n = self.dof();
+        let m = self.mass_matrix();
+        let sm = max_abs(&m);
+        let chol = factor_mass(&m, sm)?;
+        let mut inv = chol.inverse();
+        inv.unscale_mut(sm);
+        if !inv.iter().all(|v| v.finite()) {
+            return Err(VibrationError::Overflow {
+                quantity: "input matrix",
+            });
+        }
+        let mut b = DMatrix::zeros(2 * n, n);
+        b.view_mut((n, 0), (n, n)).copy_from(&inv);
+        Ok(b)
+    }
+
     /// The undamped natural frequencies `ω₁ ≤ ω₂ ≤ …` in **rad/s**: the square roots of
     /// the eigenvalues of the generalized problem `K φ = ω² M φ`.
     ///
@@ -287,8 +448,31 @@ pub trait SecondOrderSystem<T: Real> {
     }
 }
 
+/// `out = A x` without allocating.
+pub(crate) fn mat_vec<T: Real>(a: &DMatrix<T>, x: &[T], out: &mut [T]) {
+    let n = a.nrows();
+    assert!(
+        a.ncols() == n && x.len() == n && out.len() == n,
+        "operator: coordinates have {} and {} entries, the system {n}",
+        x.len(),
+        out.len()
+    );
+    out.iter_mut().for_each(|o| *o = T::zero());
+    for j in 0..n {
+        let xj = x[j];
+        for i in 0..n {
+            out[i] += a[(i, j)] * xj;
+        }
+    }
+}
+
+/// `xᵀ y`.
+pub(crate) fn dot<T: Real>(x: &[T], y: &[T]) -> T {
+    x.iter().zip(y).fold(T::zero(), |s, (a, b)| s + *a * *b)
+}
+
 /// `½ xᵀ A x` without allocating.
-fn quadratic_form<T: Real>(a: &DMatrix<T>, x: &[T]) -> T {
+pub(crate) fn quadratic_form<T: Real>(a: &DMatrix<T>, x: &[T]) -> T {
     let n = x.len();
     assert!(
         a.nrows() == n && a.ncols() == n,
@@ -304,4 +488,48 @@ fn quadratic_form<T: Real>(a: &DMatrix<T>, x: &[T]) -> T {
         s += col * x[j];
     }
     s * T::lit(0.5)
+}
+
+/// How a system's damping matrix `C` is built, from
+/// [`SecondOrderSystem::damping_structure`].
+///
+/// # Examples
+///
+/// ```
+/// use vibration::system::DampingStructure;
+/// use vibration::{ChainLink, MdofSystem, SecondOrderSystem};
+/// let b = MdofSystem::chain(&[ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.0 }; 3])?;
+/// assert_eq!(b.damping_structure(), DampingStructure::Undamped);
+/// let r = b.with_rayleigh_damping(0.1, 0.002)?;
+/// assert_eq!(r.damping_structure(), DampingStructure::Rayleigh { alpha: 0.1, beta: 0.002 });
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum DampingStructure<T> {
+    /// `C = 0`: the force does not depend on the velocity.
+    Undamped,
+    /// Proportional damping `C = α M + β K` (α in 1/s, β in s); the modes of the
+    /// undamped system decouple it.
+    Rayleigh {
+        /// Mass coefficient α (1/s).
+        alpha: T,
+        /// Stiffness coefficient β (s).
+        beta: T,
+    },
+    /// Any other (nonzero) damping matrix.
+    General,
+}
+
+impl<T> DampingStructure<T> {
+    /// `true` for [`DampingStructure::Undamped`] (`C = 0`).
+    ///
+    /// ```
+    /// use vibration::system::DampingStructure;
+    /// assert!(DampingStructure::<f64>::Undamped.is_undamped());
+    /// assert!(!DampingStructure::<f64>::General.is_undamped());
+    /// ```
+    pub fn is_undamped(&self) -> bool {
+        matches!(self, DampingStructure::Undamped)
+    }
 }

@@ -1,0 +1,332 @@
+//! The trait's in-place operators agree with its matrices for every model (and for the
+//! provided defaults), the damping structure is reported, and the n-DOF loads write what
+//! they document and declare their discontinuities.
+
+use nalgebra::{DMatrix, DVector, Vector2};
+use vibration::forcing::{
+    AtDof, Bump, Forcing, Harmonic, HarmonicRoad, Influence, Load, RectangularPulse, RoadInput,
+    RoadProfile, Sampled, SampledRoad, Step, load_fn,
+};
+use vibration::system::{Coordinates, DampingStructure};
+use vibration::{
+    BaseExcited, ChainLink, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
+    QuarterCarParameters, SecondOrderSystem, SeriesRlc, VibrationError,
+};
+
+fn car(ct: f64) -> QuarterCar<f64> {
+    QuarterCar::new(QuarterCarParameters {
+        sprung_mass: 300.0,
+        unsprung_mass: 40.0,
+        suspension_stiffness: 2e4,
+        suspension_damping: 1.5e3,
+        tyre_stiffness: 2e5,
+        tyre_damping: ct,
+    })
+    .unwrap()
+}
+
+type Op<S> =
+    fn(&S, &<S as SecondOrderSystem<f64>>::Coords, &mut <S as SecondOrderSystem<f64>>::Coords);
+
+/// `M x`, `C x`, `K x`, `M⁻¹ (M x)` against the matrices, energies against `½ xᵀ A x`.
+fn check_operators<S: SecondOrderSystem<f64>>(s: &S) {
+    let n = s.dof();
+    let mut x = s.zero_coords();
+    for (i, xi) in x.as_mut_slice().iter_mut().enumerate() {
+        *xi = 0.3 + 0.7 * i as f64 - 0.05 * (i * i) as f64;
+    }
+    let xd = DVector::from_column_slice(x.as_slice());
+    let mut out = s.zero_coords();
+    let ops: [(&str, Op<S>, DMatrix<f64>); 3] = [
+        ("M", S::mul_mass, s.mass_matrix()),
+        ("C", S::mul_damping, s.damping_matrix()),
+        ("K", S::mul_stiffness, s.stiffness_matrix()),
+    ];
+    for (name, op, m) in ops {
+        op(s, &x, &mut out);
+        let want = &m * &xd;
+        for i in 0..n {
+            let tol = 1e-14 * (m.abs() * xd.abs())[i].max(1e-300);
+            assert!(
+                (out.as_slice()[i] - want[i]).abs() <= tol,
+                "{name}·x entry {i}: {} vs {}",
+                out.as_slice()[i],
+                want[i]
+            );
+        }
+    }
+    let mut mx = s.zero_coords();
+    s.mul_mass(&x, &mut mx);
+    s.solve_mass(&mx, &mut out);
+    for i in 0..n {
+        assert!((out.as_slice()[i] - xd[i]).abs() <= 1e-13 * xd.amax());
+    }
+    let ke = 0.5 * xd.dot(&(s.mass_matrix() * &xd));
+    let pe = 0.5 * xd.dot(&(s.stiffness_matrix() * &xd));
+    assert!((s.kinetic_energy(&x) - ke).abs() <= 1e-14 * ke.abs());
+    assert!((s.potential_energy(&x) - pe).abs() <= 1e-14 * pe.abs());
+}
+
+/// A user system that implements only the required methods: the defaults serve it.
+struct Plain(MdofSystem<f64>);
+
+impl SecondOrderSystem<f64> for Plain {
+    type Coords = DVector<f64>;
+    fn dof(&self) -> usize {
+        self.0.dof()
+    }
+    fn zero_coords(&self) -> DVector<f64> {
+        self.0.zero_coords()
+    }
+    fn mass_matrix(&self) -> DMatrix<f64> {
+        self.0.mass_matrix()
+    }
+    fn damping_matrix(&self) -> DMatrix<f64> {
+        self.0.damping_matrix()
+    }
+    fn stiffness_matrix(&self) -> DMatrix<f64> {
+        self.0.stiffness_matrix()
+    }
+    fn acceleration(
+        &self,
+        x: &DVector<f64>,
+        v: &DVector<f64>,
+        f: &DVector<f64>,
+        a: &mut DVector<f64>,
+    ) {
+        self.0.acceleration(x, v, f, a)
+    }
+}
+
+fn full_mdof() -> MdofSystem<f64> {
+    MdofSystem::new(
+        nalgebra::dmatrix![4.0, 1.0, 0.0; 1.0, 3.0, 0.5; 0.0, 0.5, 2.0],
+        nalgebra::dmatrix![0.3, -0.1, 0.0; -0.1, 0.2, 0.0; 0.0, 0.0, 0.1],
+        nalgebra::dmatrix![50.0, -20.0, 0.0; -20.0, 40.0, -20.0; 0.0, -20.0, 20.0],
+    )
+    .unwrap()
+}
+
+#[test]
+fn operators_match_matrices_for_every_model() {
+    check_operators(&MassSpringDamper::new(2.0, 0.3, 50.0).unwrap());
+    check_operators(&SeriesRlc::new(10.0, 1e-3, 1e-6).unwrap());
+    check_operators(&ParallelRlc::new(10.0, 1e-3, 1e-6).unwrap());
+    check_operators(&BaseExcited::<f64>::new(2.0, 0.3, 50.0).unwrap());
+    check_operators(&car(0.0));
+    check_operators(&car(80.0));
+    check_operators(&full_mdof());
+    check_operators(&Plain(full_mdof()));
+    let chain = MdofSystem::chain(
+        &[ChainLink {
+            mass: 1.5,
+            stiffness: 1e3,
+            damping: 2.0,
+        }; 20],
+    )
+    .unwrap();
+    check_operators(&chain);
+}
+
+#[test]
+fn input_matrix_is_zero_over_inverse_mass() {
+    let s = full_mdof();
+    let b = s.input_matrix().unwrap();
+    assert_eq!((b.nrows(), b.ncols()), (6, 3));
+    assert!(b.view((0, 0), (3, 3)).iter().all(|&x| x == 0.0));
+    let prod = s.mass_matrix() * b.view((3, 0), (3, 3));
+    assert!((prod - DMatrix::identity(3, 3)).amax() < 1e-14);
+    let c = car(0.0).input_matrix().unwrap();
+    assert_eq!(
+        (c[(2, 0)], c[(3, 1)], c[(2, 1)]),
+        (1.0 / 300.0, 1.0 / 40.0, 0.0)
+    );
+}
+
+#[test]
+fn damping_structure_is_reported() {
+    let und = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    assert_eq!(und.damping_structure(), DampingStructure::Undamped);
+    assert_eq!(
+        MassSpringDamper::new(1.0, 0.1, 1.0)
+            .unwrap()
+            .damping_structure(),
+        DampingStructure::General
+    );
+    assert_eq!(
+        SeriesRlc::new(0.0, 1.0, 1.0).unwrap().damping_structure(),
+        DampingStructure::Undamped
+    );
+    let lossless = QuarterCar::new(QuarterCarParameters {
+        suspension_damping: 0.0,
+        ..car(0.0).parameters()
+    })
+    .unwrap();
+    assert!(lossless.damping_structure().is_undamped());
+    assert_eq!(car(0.0).damping_structure(), DampingStructure::General);
+    let chain = MdofSystem::chain(
+        &[ChainLink {
+            mass: 1.0,
+            stiffness: 10.0,
+            damping: 0.0,
+        }; 4],
+    )
+    .unwrap();
+    assert_eq!(chain.damping_structure(), DampingStructure::Undamped);
+    assert_eq!(
+        Plain(chain.clone()).damping_structure(),
+        DampingStructure::Undamped
+    );
+    assert_eq!(
+        Plain(full_mdof()).damping_structure(),
+        DampingStructure::General
+    );
+    let r = chain.clone().with_rayleigh_damping(0.2, 0.01).unwrap();
+    assert_eq!(
+        r.damping_structure(),
+        DampingStructure::Rayleigh {
+            alpha: 0.2,
+            beta: 0.01
+        }
+    );
+    assert!(
+        chain
+            .with_rayleigh_damping(0.0, 0.0)
+            .unwrap()
+            .damping_structure()
+            .is_undamped()
+    );
+    assert_eq!(full_mdof().damping_structure(), DampingStructure::General);
+}
+
+#[test]
+fn scalar_inputs_are_one_dof_loads_with_their_discontinuities() {
+    fn as_load<L: Load<f64>>(l: L, t: f64) -> f64 {
+        let mut f = [0.0];
+        l.write(t, &mut f);
+        f[0]
+    }
+    let h = Harmonic::new(2.0, 3.0, 0.1).unwrap();
+    assert_eq!(as_load(h, 0.7), h.force(0.7));
+    #[allow(clippy::needless_borrows_for_generic_args)] // the impl for references is the point
+    let by_ref = as_load(&h, 0.7);
+    assert_eq!(by_ref, h.force(0.7));
+    let p = RectangularPulse::new(1.0, 1.0, 0.5).unwrap();
+    assert_eq!(Load::next_discontinuity(&p, 0.0), Some(1.0));
+    assert_eq!(Load::next_discontinuity(&p, 1.2), Some(1.5));
+    assert_eq!(Load::next_discontinuity(&p, 1.5), None);
+    let table = Sampled::new(vec![0.0, 0.5, 2.0], vec![1.0, 2.0, 0.0]).unwrap();
+    assert_eq!(Forcing::next_discontinuity(&table, -1.0), Some(0.0));
+    assert_eq!(Forcing::next_discontinuity(&table, 0.0), Some(0.5));
+    assert_eq!(Forcing::next_discontinuity(&table, 0.7), Some(2.0));
+    assert_eq!(Forcing::next_discontinuity(&table, 2.0), None);
+    let sum = Step::new(1.0, 3.0).unwrap().plus(p);
+    assert_eq!(Forcing::next_discontinuity(&sum, 0.0), Some(1.0));
+    assert_eq!(Forcing::next_discontinuity(&sum, 1.5), Some(3.0));
+    assert_eq!(as_load(sum, 3.2), 1.0);
+    assert_eq!(Forcing::next_discontinuity(&h, 0.0), None);
+}
+
+#[test]
+fn n_dof_loads() {
+    let chain = MdofSystem::chain(&[
+        ChainLink {
+            mass: 2.0,
+            stiffness: 10.0,
+            damping: 0.0,
+        },
+        ChainLink {
+            mass: 3.0,
+            stiffness: 10.0,
+            damping: 0.0,
+        },
+    ])
+    .unwrap();
+    let quake =
+        Influence::ground_acceleration(&chain, &[1.0, 1.0], Harmonic::cosine(4.0, 0.0).unwrap())
+            .unwrap();
+    let mut f = [1.0; 2];
+    quake.write(0.3, &mut f);
+    assert_eq!(f, [-8.0, -12.0]);
+    assert_eq!(
+        Influence::ground_acceleration(&chain, &[1.0], Step::constant(1.0).unwrap()),
+        Err(VibrationError::LoadSize {
+            expected: 2,
+            got: 1
+        })
+    );
+    let both = quake
+        .clone()
+        .and(AtDof::new(Step::new(5.0, 1.0).unwrap(), 1, 2).unwrap());
+    both.write(2.0, &mut f);
+    assert_eq!(f, [-8.0, -7.0]);
+    assert_eq!(both.next_discontinuity(0.0), Some(1.0));
+    assert!(both.check_dof(2).is_ok());
+    let bad = quake.and(AtDof::new(Step::constant(1.0).unwrap(), 0, 3).unwrap());
+    assert_eq!(
+        bad.check_dof(2),
+        Err(VibrationError::LoadSize {
+            expected: 2,
+            got: 3
+        })
+    );
+    let closure = load_fn(2, |t: f64, f: &mut [f64]| f[1] += t);
+    closure.write(4.0, &mut f);
+    assert_eq!(f, [0.0, 4.0]);
+}
+
+#[test]
+fn road_input_is_road_force_of_the_profile() {
+    let c = car(75.0);
+    let bump = Bump::half_sine(0.1, 0.5, 5.0)
+        .unwrap()
+        .starting_at(0.2)
+        .unwrap();
+    let road = RoadInput::new(&c, bump);
+    for i in 0..400 {
+        let t = i as f64 * 1e-3;
+        let mut f = [0.0; 2];
+        road.write(t, &mut f);
+        let want = c.road_force(bump.height(t), bump.rate(t));
+        assert_eq!(Vector2::new(f[0], f[1]), want, "t = {t}");
+    }
+    assert_eq!(road.next_discontinuity(0.0), Some(0.2));
+    assert_eq!(road.next_discontinuity(0.2), Some(0.2 + 0.1));
+    assert_eq!(road.next_discontinuity(0.31), None);
+    // Rates are the derivatives of the heights (central differences).
+    let cos = Bump::cosine(0.08, 0.4, 3.0).unwrap();
+    let harm = HarmonicRoad::new(0.02, 9.0, 0.3).unwrap();
+    let d = 1e-6;
+    for i in 1..100 {
+        let t = i as f64 * 1.3e-3;
+        for (name, p) in [
+            ("half-sine", &bump as &dyn RoadProfile<f64>),
+            ("cosine", &cos),
+            ("harmonic", &harm),
+        ] {
+            let fd = (p.height(t + d) - p.height(t - d)) / (2.0 * d);
+            let on_edge = p.next_discontinuity(t - d).is_some_and(|e| e <= t + d);
+            if !on_edge {
+                assert!(
+                    (fd - p.rate(t)).abs() < 1e-7 * (1.0 + p.rate(t).abs()),
+                    "{name} at {t}"
+                );
+            }
+        }
+    }
+    let sampled = SampledRoad::uniform(0.0_f64, 0.1, vec![0.0, 0.01, 0.03]).unwrap();
+    assert!((sampled.rate(0.15) - 0.2).abs() < 1e-12);
+    assert_eq!(sampled.rate(0.25), 0.0);
+    assert_eq!(sampled.next_discontinuity(0.05), Some(0.1));
+}
+
+#[test]
+fn loads_in_f32() {
+    let h = Harmonic::cosine(2.0_f32, 1.0).unwrap();
+    let l = AtDof::new(h, 1, 3).unwrap();
+    let mut f = [0.0_f32; 3];
+    l.write(0.0, &mut f);
+    assert_eq!(f, [0.0, 2.0, 0.0]);
+    let b = Bump::half_sine(0.1_f32, 0.5, 5.0).unwrap();
+    assert!((b.height(0.05) - 0.1).abs() < 1e-6);
+}
