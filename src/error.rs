@@ -157,6 +157,75 @@ pub enum VibrationError {
         /// The length it must be below.
         len: usize,
     },
+    /// A time step is zero, negative, NaN or infinite.
+    #[error("the time step must be positive and finite, got {h}")]
+    InvalidStep {
+        /// The offending step (s).
+        h: f64,
+    },
+    /// The end of an integration span is before its start.
+    #[error("the span ends at {t1} s, before its start {t0} s")]
+    EndBeforeStart {
+        /// Start (s).
+        t0: f64,
+        /// End (s).
+        t1: f64,
+    },
+    /// The step budget of an integration ran out (for a fixed-step method: would run
+    /// out, checked before the first step).
+    #[error("step budget of {steps} steps exhausted at t = {t} s")]
+    MaxStepsExceeded {
+        /// The time reached when the budget ran out (s).
+        t: f64,
+        /// The number of steps taken (the budget).
+        steps: usize,
+    },
+    /// The step size fell below the resolution of the time variable (`t + h == t`), or
+    /// below the minimum step of an adaptive method.
+    #[error("step size {h} s underflows at t = {t} s")]
+    StepSizeUnderflow {
+        /// The time (s).
+        t: f64,
+        /// The step (s).
+        h: f64,
+    },
+    /// A method that assumes a velocity-independent force (velocity Verlet) was given a
+    /// damped system: rather than silently dropping to order 1, it refuses.
+    #[error("{method} needs a velocity-independent force, but the system is damped")]
+    DampingNotSupported {
+        /// The method.
+        method: &'static str,
+    },
+    /// The numerical solution became infinite or NaN (an unstable method or step, such
+    /// as explicit Euler on an undamped system, or ω h beyond a stability limit).
+    #[error("the solution diverged (infinite or NaN) at t = {t} s after {steps} steps")]
+    Diverged {
+        /// The time (s).
+        t: f64,
+        /// Steps taken.
+        steps: usize,
+    },
+    /// An initial state does not have one entry per degree of freedom.
+    #[error("the initial state has {got} entries, the system {expected} degrees of freedom")]
+    StateSize {
+        /// The system's number of degrees of freedom.
+        expected: usize,
+        /// The state's.
+        got: usize,
+    },
+    /// An output time lies outside the integration span.
+    #[error("output time {t} s is outside the span [{t0}, {t1}] s")]
+    OutsideSpan {
+        /// The output time (s).
+        t: f64,
+        /// Start of the span (s).
+        t0: f64,
+        /// End of the span (s).
+        t1: f64,
+    },
+    /// A method name that [`Method`](crate::integrate::Method) does not know.
+    #[error("unknown integration method")]
+    UnknownMethod,
     /// A result overflowed or became NaN although every input was valid (for example
     /// parameters near `1e300`).
     #[error("{quantity} is not representable (overflow) for these inputs")]

@@ -87,6 +87,7 @@
 pub mod analytic;
 mod error;
 pub mod forcing;
+pub mod integrate;
 mod motion;
 mod numerics;
 pub mod prelude;

@@ -183,8 +183,72 @@ fn scalar_models<T: Real>(m: f64, c: f64, k: f64, p: [f64; 6]) -> Result<(), Tes
     Ok(())
 }
 
+/// Integration never panics or hangs on any input: a run returns `Err` (a typed
+/// error) or a trajectory whose every value is finite. The step budget (2000 steps)
+/// bounds the work per case.
+fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
+    use vibration::forcing::{AtDof, Bump, RoadInput};
+    use vibration::integrate::{Control, Method, Simulation};
+    let [m, c, k, h, t0, t1, x0, v0] = p.map(T::lit);
+    let finite_run = |r: vibration::Result<vibration::integrate::Trajectory<T, T>>| {
+        if let Ok(r) = r {
+            for i in 0..r.len() {
+                let s = r.state(i).unwrap();
+                prop_assert!(s.x.finite() && s.v.finite() && s.a.finite() && s.t.finite());
+            }
+        }
+        Ok(())
+    };
+    if let Ok(s) = MassSpringDamper::new(m, c, k)
+        && let Ok(f) = Harmonic::new(x0, v0, T::zero())
+    {
+        if let Ok(sim) = Simulation::new(&s, &f).initial(x0, v0).span(t0, t1) {
+            let mut sim = sim.max_steps(2000);
+            for method in Method::ALL {
+                finite_run(sim.run(&method, h))?;
+                finite_run(sim.run_on_grid(&method, h, &[t0, x0, t1]))?;
+                let _ = sim.run_with(&method, h, |_| Control::Stop);
+            }
+        }
+        // A load of the wrong size is an error, not a panic.
+        let two = AtDof::new(f, 1, 2).unwrap();
+        prop_assert!(Simulation::new(&s, &two).span(T::zero(), T::one()).is_err());
+    }
+    if let Ok(car) = QuarterCar::new(QuarterCarParameters {
+        sprung_mass: m,
+        unsprung_mass: k,
+        suspension_stiffness: c,
+        suspension_damping: v0,
+        tyre_stiffness: k,
+        tyre_damping: c,
+    }) && let Ok(b) = Bump::half_sine(x0, m, k)
+    {
+        let road = RoadInput::new(&car, b);
+        if let Ok(sim) = Simulation::new(&car, &road).span(t0, t1) {
+            let mut sim = sim.max_steps(2000);
+            for method in Method::ALL {
+                if let Ok(r) = sim.run(&method, h) {
+                    let st = r.last();
+                    prop_assert!(st.x.iter().chain(st.v.iter()).all(|x| x.finite()));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn integrators_never_panic_f64(p in proptest::array::uniform8(wild())) {
+        integrators::<f64>(p)?;
+    }
+
+    #[test]
+    fn integrators_never_panic_f32(p in proptest::array::uniform8(wild())) {
+        integrators::<f32>(p)?;
+    }
 
     #[test]
     fn scalar_models_never_panic_f64(m in wild(), c in wild(), k in wild(),

@@ -1,0 +1,562 @@
+//! The driver: from `t0` to `t1`, with output at every step, on a grid, or to an
+//! observer.
+
+use super::dense::hermite;
+use super::{Dynamics, Forced, Integrator, State, Stats, Trajectory};
+use crate::error::{Result, VibrationError};
+use crate::forcing::Load;
+use crate::system::Coordinates;
+use crate::{Real, SecondOrderSystem};
+
+/// What an observer tells the driver after each step.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::Control;
+/// assert_ne!(Control::Continue, Control::Stop);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Control {
+    /// Go on.
+    Continue,
+    /// End the run here (the result reports [`Stats::stopped`]).
+    Stop,
+}
+
+/// Progress of a long run, passed to the callback of
+/// [`Simulation::on_progress`].
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::Progress;
+/// let p = Progress { t: 2.5, t0: 0.0, t1: 10.0, steps: 250 };
+/// assert_eq!(p.fraction(), 0.25);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress<T> {
+    /// Time reached (s).
+    pub t: T,
+    /// Start of the span (s).
+    pub t0: T,
+    /// End of the span (s).
+    pub t1: T,
+    /// Steps taken.
+    pub steps: usize,
+}
+
+impl<T: Real> Progress<T> {
+    /// The fraction of the span done, in `[0, 1]`.
+    pub fn fraction(&self) -> T {
+        if self.t1 > self.t0 {
+            (self.t - self.t0) / (self.t1 - self.t0)
+        } else {
+            T::one()
+        }
+    }
+}
+
+type ProgressFn<'p, T> = Box<dyn FnMut(&Progress<T>) + 'p>;
+
+/// An initial-value problem ready to run on any [`Integrator`]: dynamics, initial state
+/// (at rest unless [`initial`](Self::initial) is given) and span.
+///
+/// # Examples
+///
+/// The same problem on three methods, with the output at every step, on a grid, and to
+/// an observer that stops at the first peak:
+///
+/// ```
+/// use vibration::integrate::{Control, RungeKutta4, SemiImplicitEuler, Simulation};
+/// use vibration::prelude::*;
+/// let s = MassSpringDamper::new(1.0, 0.2, 4.0)?;
+/// let f = Step::constant(4.0)?; // static deflection 1 m
+/// let mut sim = Simulation::new(&s, &f).span(0.0, 20.0)?;
+///
+/// let every = sim.run(&RungeKutta4, 0.01)?;
+/// assert_eq!(every.len(), 2001);
+/// let grid = sim.run_on_grid(&RungeKutta4, 0.01, &[5.0, 10.0, 15.005])?;
+/// let exact = s.step_response(f)?;
+/// // Between steps (15.005 is mid-step), at RK4's own accuracy for h = 0.01.
+/// assert!((grid.displacements()[2] - exact.at(15.005)?.x).abs() < 2e-8);
+///
+/// let mut peak = 0.0;
+/// let out = sim.run_with(&SemiImplicitEuler, 1e-4, |st| {
+///     if st.v < 0.0 { peak = st.x; Control::Stop } else { Control::Continue }
+/// })?;
+/// assert!(out.1.stopped && (peak - exact.at(out.0.t)?.x).abs() < 1e-3);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+pub struct Simulation<'p, T: Real, D: Dynamics<T>> {
+    dynamics: D,
+    check: Result<()>,
+    x0: D::Coords,
+    v0: D::Coords,
+    t0: T,
+    t1: T,
+    max_steps: usize,
+    progress: Option<(usize, ProgressFn<'p, T>)>,
+}
+
+impl<T: Real, D: Dynamics<T> + core::fmt::Debug> core::fmt::Debug for Simulation<'_, T, D> {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("Simulation")
+            .field("dynamics", &self.dynamics)
+            .field("x0", &self.x0)
+            .field("v0", &self.v0)
+            .field("t0", &self.t0)
+            .field("t1", &self.t1)
+            .field("max_steps", &self.max_steps)
+            .finish_non_exhaustive()
+    }
+}
+
+/// The default step budget.
+const MAX_STEPS: usize = 100_000_000;
+
+impl<'a, T: Real, S: SecondOrderSystem<T>, L: Load<T>> Simulation<'a, T, Forced<'a, T, S, L>> {
+    /// `system` under `load`, from rest, over an empty span (set it with
+    /// [`span`](Self::span)).
+    ///
+    /// A load of the wrong size is reported by [`span`](Self::span) and by every run
+    /// ([`LoadSize`](VibrationError::LoadSize)).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::integrate::Simulation;
+    /// use vibration::prelude::*;
+    /// let chain = MdofSystem::chain(&[ChainLink { mass: 1.0, stiffness: 1.0, damping: 0.0 }; 3])?;
+    /// let f = Step::constant(1.0)?; // one entry for three DOF
+    /// let err = Simulation::new(&chain, &f).span(0.0, 1.0).unwrap_err();
+    /// assert_eq!(err, VibrationError::LoadSize { expected: 3, got: 1 });
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn new(system: &'a S, load: &'a L) -> Self {
+        let check = load.check_dof(system.dof());
+        let dynamics = Forced {
+            system,
+            load,
+            f: system.zero_coords(),
+            tf: T::lit(f64::NAN),
+            undamped: system.damping_structure().is_undamped(),
+        };
+        Self::build(dynamics, check)
+    }
+}
+
+impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
+    /// Any [`Dynamics`] (a nonlinear model of your own), from rest, over an empty span.
+    ///
+    /// # Examples
+    ///
+    /// See [`Dynamics`].
+    pub fn from_dynamics(dynamics: D) -> Self {
+        Self::build(dynamics, Ok(()))
+    }
+
+    fn build(dynamics: D, check: Result<()>) -> Self {
+        let z = dynamics.zero_coords();
+        Self {
+            x0: z.clone(),
+            v0: z,
+            dynamics,
+            check,
+            t0: T::zero(),
+            t1: T::zero(),
+            max_steps: MAX_STEPS,
+            progress: None,
+        }
+    }
+
+    /// Sets the initial displacements `x0` and velocities `v0` (validated by the runs:
+    /// finite, one entry per degree of freedom).
+    ///
+    /// ```
+    /// use vibration::integrate::{RungeKutta4, Simulation};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let f = Step::constant(0.0)?;
+    /// let run = Simulation::new(&s, &f).initial(0.0, 1.0).span(0.0, 0.0)?.run(&RungeKutta4, 0.1)?;
+    /// assert_eq!((run.last().x, run.last().v), (0.0, 1.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn initial(mut self, x0: D::Coords, v0: D::Coords) -> Self {
+        self.x0 = x0;
+        self.v0 = v0;
+        self
+    }
+
+    /// Sets the span `[t0, t1]` (s).
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite times,
+    /// [`EndBeforeStart`](VibrationError::EndBeforeStart) for `t1 < t0`, and a load of
+    /// the wrong size ([`LoadSize`](VibrationError::LoadSize)).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::integrate::Simulation;
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let f = Step::constant(0.0)?;
+    /// let err = Simulation::new(&s, &f).span(1.0, 0.0).unwrap_err();
+    /// assert_eq!(err, VibrationError::EndBeforeStart { t0: 1.0, t1: 0.0 });
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn span(mut self, t0: T, t1: T) -> Result<Self> {
+        self.t0 = t0;
+        self.t1 = t1;
+        self.validate_span()?;
+        Ok(self)
+    }
+
+    /// Sets the step budget (default 10⁸).
+    ///
+    /// ```
+    /// use vibration::integrate::{RungeKutta4, Simulation};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let f = Step::constant(0.0)?;
+    /// let err = Simulation::new(&s, &f).span(0.0, 1.0)?.max_steps(10).run(&RungeKutta4, 0.01).unwrap_err();
+    /// assert!(matches!(err, VibrationError::MaxStepsExceeded { steps: 10, .. }));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn max_steps(mut self, n: usize) -> Self {
+        self.max_steps = n;
+        self
+    }
+
+    /// Calls `callback` every `every` steps (at least 1) with the [`Progress`] of the
+    /// run: for a progress bar, a log line, a cancellation check.
+    ///
+    /// ```
+    /// use vibration::integrate::{RungeKutta4, Simulation};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let f = Step::constant(0.0)?;
+    /// let mut seen = Vec::new();
+    /// Simulation::new(&s, &f)
+    ///     .span(0.0, 1.0)?
+    ///     .on_progress(250, |p| seen.push(p.fraction()))
+    ///     .run(&RungeKutta4, 1e-3)?;
+    /// assert_eq!(seen, vec![0.25, 0.5, 0.75, 1.0]);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn on_progress(mut self, every: usize, callback: impl FnMut(&Progress<T>) + 'p) -> Self {
+        self.progress = Some((every.max(1), Box::new(callback)));
+        self
+    }
+
+    /// The dynamics being integrated.
+    pub fn dynamics(&self) -> &D {
+        &self.dynamics
+    }
+
+    fn validate_span(&self) -> Result<()> {
+        self.check.clone()?;
+        crate::error::finite("t0", self.t0)?;
+        crate::error::finite("t1", self.t1)?;
+        if self.t1 < self.t0 {
+            return Err(VibrationError::EndBeforeStart {
+                t0: self.t0.to_f64(),
+                t1: self.t1.to_f64(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Runs `method` with step `h`, recording every step.
+    ///
+    /// # Errors
+    ///
+    /// [`InvalidStep`](VibrationError::InvalidStep) for `h ≤ 0`, NaN or infinite;
+    /// [`StepSizeUnderflow`](VibrationError::StepSizeUnderflow) if `h` is below the
+    /// resolution of `t`; [`MaxStepsExceeded`](VibrationError::MaxStepsExceeded) if the
+    /// span needs more steps than the budget; [`StateSize`](VibrationError::StateSize)
+    /// or [`NonFinite`](VibrationError::NonFinite) for a bad initial state;
+    /// [`Diverged`](VibrationError::Diverged) if the solution becomes infinite; the
+    /// method's own refusal (such as
+    /// [`DampingNotSupported`](VibrationError::DampingNotSupported)); and as
+    /// [`span`](Self::span).
+    ///
+    /// # Examples
+    ///
+    /// See [`Simulation`].
+    pub fn run<I: Integrator<T, D>>(
+        &mut self,
+        method: &I,
+        h: T,
+    ) -> Result<Trajectory<T, D::Coords>> {
+        let n = self.plan(h)?;
+        let mut out = Trajectory::with_capacity(n.saturating_add(1).min(1 << 20));
+        let stats = self.drive(method, h, n, |d, s| {
+            out.push(s, d.energy(&s.x, &s.v));
+            Control::Continue
+        })?;
+        out.stats = stats;
+        Ok(out)
+    }
+
+    /// Runs `method` with step `h`, recording only at the given output `times` (s,
+    /// non-decreasing, within the span), interpolated between steps from `x`, `v`, `a`
+    /// at both ends (a quintic Hermite interpolant: local error `O(h⁶)`, below the
+    /// global error of every fixed-step method).
+    ///
+    /// # Errors
+    ///
+    /// As [`run`](Self::run), [`UnsortedSamples`](VibrationError::UnsortedSamples)
+    /// or [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times, and
+    /// [`Overflow`](VibrationError::Overflow) if an interpolated value overflows.
+    ///
+    /// # Examples
+    ///
+    /// See [`Simulation`].
+    pub fn run_on_grid<I: Integrator<T, D>>(
+        &mut self,
+        method: &I,
+        h: T,
+        times: &[T],
+    ) -> Result<Trajectory<T, D::Coords>> {
+        let n = self.plan(h)?;
+        for (i, &t) in times.iter().enumerate() {
+            crate::error::finite("output time", t)?;
+            if t < self.t0 || t > self.t1 {
+                return Err(VibrationError::OutsideSpan {
+                    t: t.to_f64(),
+                    t0: self.t0.to_f64(),
+                    t1: self.t1.to_f64(),
+                });
+            }
+            if i > 0 && t < times[i - 1] {
+                return Err(VibrationError::UnsortedSamples {
+                    index: i,
+                    value: t.to_f64(),
+                });
+            }
+        }
+        let mut out = Trajectory::with_capacity(times.len());
+        let z = self.dynamics.zero_coords();
+        let blank = || State {
+            t: T::zero(),
+            x: z.clone(),
+            v: z.clone(),
+            a: z.clone(),
+        };
+        let (mut last, mut tmp) = (blank(), blank());
+        let mut next = 0;
+        let mut first = true;
+        let mut overflow = false;
+        let stats = self.drive(method, h, n, |d, s| {
+            if first {
+                first = false;
+            } else {
+                while next < times.len() && times[next] <= s.t {
+                    hermite(&last, s, times[next], &mut tmp);
+                    if !finite(&tmp) {
+                        overflow = true;
+                        return Control::Stop;
+                    }
+                    out.push(&tmp, d.energy(&tmp.x, &tmp.v));
+                    next += 1;
+                }
+            }
+            while next < times.len() && times[next] == s.t {
+                out.push(s, d.energy(&s.x, &s.v));
+                next += 1;
+            }
+            copy_state(s, &mut last);
+            match next < times.len() {
+                true => Control::Continue,
+                false => Control::Stop,
+            }
+        })?;
+        if overflow {
+            return Err(VibrationError::Overflow {
+                quantity: "interpolated output",
+            });
+        }
+        out.stats = Stats {
+            stopped: false,
+            ..stats
+        };
+        Ok(out)
+    }
+
+    /// Runs `method` with step `h`, handing the state after every step (and the initial
+    /// one) to `observer`, which may stop the run; nothing is recorded. Returns the
+    /// last state and the [`Stats`].
+    ///
+    /// # Errors
+    ///
+    /// As [`run`](Self::run).
+    ///
+    /// # Examples
+    ///
+    /// See [`Simulation`].
+    pub fn run_with<I: Integrator<T, D>>(
+        &mut self,
+        method: &I,
+        h: T,
+        mut observer: impl FnMut(&State<T, D::Coords>) -> Control,
+    ) -> Result<(State<T, D::Coords>, Stats)> {
+        let n = self.plan(h)?;
+        let z = self.dynamics.zero_coords();
+        let mut last = State {
+            t: T::zero(),
+            x: z.clone(),
+            v: z.clone(),
+            a: z,
+        };
+        let stats = self.drive(method, h, n, |_, s| {
+            copy_state(s, &mut last);
+            observer(s)
+        })?;
+        Ok((last, stats))
+    }
+
+    /// Validates and returns the number of steps.
+    fn plan(&self, h: T) -> Result<usize> {
+        self.validate_span()?;
+        if !(h.finite() && h > T::zero()) {
+            return Err(VibrationError::InvalidStep { h: h.to_f64() });
+        }
+        let n = self.dynamics.dof();
+        for (name, c) in [
+            ("initial displacement", &self.x0),
+            ("initial velocity", &self.v0),
+        ] {
+            let s = c.as_slice();
+            if s.len() != n {
+                return Err(VibrationError::StateSize {
+                    expected: n,
+                    got: s.len(),
+                });
+            }
+            for &x in s {
+                crate::error::finite(name, x)?;
+            }
+        }
+        let span = self.t1 - self.t0;
+        if span == T::zero() {
+            return Ok(0);
+        }
+        let tmax = self.t0.abs().max(self.t1.abs());
+        if tmax + h == tmax {
+            return Err(VibrationError::StepSizeUnderflow {
+                t: self.t0.to_f64(),
+                h: h.to_f64(),
+            });
+        }
+        let r = (span / h).to_f64();
+        let k = r.round();
+        let steps = if (r - k).abs() <= 1e-9 * k.max(1.0) {
+            k
+        } else {
+            r.ceil()
+        }
+        .max(1.0);
+        if steps > self.max_steps as f64 {
+            return Err(VibrationError::MaxStepsExceeded {
+                t: (self.t0 + h * T::lit(self.max_steps as f64)).to_f64(),
+                steps: self.max_steps,
+            });
+        }
+        Ok(steps as usize)
+    }
+
+    /// The fixed-step loop: `n` steps of `h` on the grid `t0 + k h`, the last one ending
+    /// exactly at `t1`. `sink` sees the initial state and every step.
+    fn drive<I: Integrator<T, D>>(
+        &mut self,
+        method: &I,
+        h: T,
+        n: usize,
+        mut sink: impl FnMut(&D, &State<T, D::Coords>) -> Control,
+    ) -> Result<Stats> {
+        let mut ws = method.workspace(&self.dynamics, h)?;
+        let per_step = method.info().evaluations_per_step as usize;
+        let d = &mut self.dynamics;
+        let mut s = State {
+            t: self.t0,
+            x: self.x0.clone(),
+            v: self.v0.clone(),
+            a: d.zero_coords(),
+        };
+        d.acceleration(s.t, &s.x, &s.v, &mut s.a);
+        let mut stats = Stats {
+            evaluations: 1,
+            ..Stats::default()
+        };
+        if !finite(&s) {
+            return Err(VibrationError::Diverged {
+                t: s.t.to_f64(),
+                steps: 0,
+            });
+        }
+        if sink(d, &s) == Control::Stop {
+            stats.stopped = n > 0;
+            return Ok(stats);
+        }
+        for k in 0..n {
+            let last = k + 1 == n;
+            let hk = if last {
+                let rest = self.t1 - s.t;
+                if (rest - h).abs() <= T::lit(1e-12) * h {
+                    h
+                } else {
+                    rest
+                }
+            } else {
+                h
+            };
+            method.step(d, &mut ws, &mut s, hk);
+            s.t = if last {
+                self.t1
+            } else {
+                self.t0 + h * T::lit((k + 1) as f64)
+            };
+            stats.steps += 1;
+            stats.evaluations += per_step;
+            if !finite(&s) {
+                return Err(VibrationError::Diverged {
+                    t: s.t.to_f64(),
+                    steps: stats.steps,
+                });
+            }
+            if let Some((every, f)) = &mut self.progress
+                && (stats.steps.is_multiple_of(*every) || last)
+            {
+                f(&Progress {
+                    t: s.t,
+                    t0: self.t0,
+                    t1: self.t1,
+                    steps: stats.steps,
+                });
+            }
+            if sink(d, &s) == Control::Stop {
+                stats.stopped = !last;
+                break;
+            }
+        }
+        Ok(stats)
+    }
+}
+
+fn finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> bool {
+    s.x.as_slice()
+        .iter()
+        .chain(s.v.as_slice())
+        .chain(s.a.as_slice())
+        .all(|x| x.finite())
+}
+
+fn copy_state<T: Real, C: Coordinates<T>>(from: &State<T, C>, to: &mut State<T, C>) {
+    to.t = from.t;
+    to.x.as_mut_slice().copy_from_slice(from.x.as_slice());
+    to.v.as_mut_slice().copy_from_slice(from.v.as_slice());
+    to.a.as_mut_slice().copy_from_slice(from.a.as_slice());
+}

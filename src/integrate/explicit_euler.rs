@@ -1,0 +1,65 @@
+//! The explicit (forward) Euler method.
+
+use super::{Dynamics, Integrator, Kind, MethodInfo, State, axpy};
+use crate::Real;
+use crate::error::Result;
+use crate::system::Coordinates;
+
+/// Explicit Euler, order 1: `x ← x + h v`, `v ← v + h a(t, x, v)`.
+///
+/// **For teaching only.** On an undamped oscillator its amplification factor is
+/// `|1 + i ω h| = √(1 + ω²h²) > 1` for every `h`: the amplitude grows without bound,
+/// whatever the step. Use [`SemiImplicitEuler`](super::SemiImplicitEuler) (the same
+/// cost, symplectic) or a higher-order method.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::{ExplicitEuler, Simulation};
+/// use vibration::prelude::*;
+/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let f = Step::constant(0.0)?;
+/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 100.0)?.run(&ExplicitEuler, 0.01)?;
+/// let e = run.energies();
+/// assert!(e[e.len() - 1] > 2.0 * e[0]); // energy grows: the method is unstable here
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct ExplicitEuler;
+
+/// Buffers of [`ExplicitEuler`].
+#[derive(Debug, Clone)]
+pub struct EulerWorkspace<C> {
+    pub(super) x: C,
+}
+
+impl<T: Real, D: Dynamics<T>> Integrator<T, D> for ExplicitEuler {
+    type Workspace = EulerWorkspace<D::Coords>;
+
+    fn info(&self) -> MethodInfo {
+        MethodInfo {
+            name: "explicit Euler",
+            order: 1,
+            kind: Kind::Explicit,
+            symplectic: false,
+            takes_damping: true,
+            evaluations_per_step: 1,
+        }
+    }
+
+    fn workspace(&self, d: &D, _h: T) -> Result<Self::Workspace> {
+        Ok(EulerWorkspace { x: d.zero_coords() })
+    }
+
+    #[inline]
+    fn step(&self, d: &mut D, ws: &mut Self::Workspace, s: &mut State<T, D::Coords>, h: T) {
+        // x_{n+1} = x + h v (old v), v_{n+1} = v + h a.
+        let xn = ws.x.as_mut_slice();
+        xn.copy_from_slice(s.x.as_slice());
+        axpy(xn, h, s.v.as_slice());
+        axpy(s.v.as_mut_slice(), h, s.a.as_slice());
+        core::mem::swap(&mut s.x, &mut ws.x);
+        s.t += h;
+        d.acceleration(s.t, &s.x, &s.v, &mut s.a);
+    }
+}

@@ -1,0 +1,391 @@
+//! Time integration of `x'' = a(t, x, v)`: any [`SecondOrderSystem`] under any
+//! [`Load`], on any method, with the same driver.
+//!
+//! ```
+//! use vibration::integrate::{RungeKutta4, Simulation};
+//! use vibration::prelude::*;
+//!
+//! let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
+//! let f = Harmonic::cosine(2.0, 4.5)?;
+//! let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 10.0)?.run(&RungeKutta4, 1e-3)?;
+//! let exact = s.harmonic_response(f, 0.1, 0.0)?.at(10.0)?;
+//! assert!((run.last().x - exact.x).abs() < 1e-10); // RK4 at h = 1e-3: fourth order
+//! # Ok::<(), vibration::VibrationError>(())
+//! ```
+//!
+//! ## The pieces
+//!
+//! - [`Dynamics`]: what a method steps, `x'' = a(t, x, v)` with an allocation-free
+//!   acceleration. [`Forced`] makes one from a linear system and a load; a nonlinear
+//!   model (a pendulum at large amplitude) implements it directly and runs on every
+//!   explicit method. [`LinearDynamics`] adds what the implicit methods factor (the
+//!   system's matrices and operators, and the load alone).
+//! - [`Integrator`]: one step of one method (one method a file). Each declares its
+//!   [`MethodInfo`] (order, kind, whether it takes damping). The trait is generic over
+//!   the dynamics, so the hot loop is monomorphised; [`Method`] is the run-time choice
+//!   (an enum, the same numbers).
+//! - [`Simulation`]: the driver: from `t0` to `t1` with output at every step
+//!   ([`run`](Simulation::run)), on a grid of output times
+//!   ([`run_on_grid`](Simulation::run_on_grid), interpolated), or through an observer
+//!   that may stop the run ([`run_with`](Simulation::run_with)); progress as a callback.
+//!   The result is a [`Trajectory`].
+//!
+//! ## Methods
+//!
+//! | method | order | kind | damping |
+//! |---|---|---|---|
+//! | [`ExplicitEuler`] | 1 | explicit (unstable for undamped oscillators: teaching only) | yes |
+//! | [`SemiImplicitEuler`] | 1 | explicit, symplectic when undamped | yes |
+//! | [`VelocityVerlet`] | 2 | explicit, symplectic | refuses a damped system ([`DampingNotSupported`](crate::VibrationError::DampingNotSupported)) |
+//! | [`RungeKutta4`] | 4 | explicit | yes |
+//!
+//! ## What "order" means here
+//!
+//! The global error at a fixed end time falls as `h^p`: halving the step divides it by
+//! `2^p`. The tests check this for every method with damping **and** time-dependent
+//! forcing present (`tests/integrate_order.rs`), where a method built for
+//! `x'' = f(x)` would silently drop to order 1.
+//!
+//! Fixed-step methods step on the grid `t₀ + k h` (the last step shortened to end at
+//! `t₁`); they do not stop at a load's discontinuities: choose `h` so that the grid
+//! hits them.
+
+mod dense;
+mod driver;
+mod explicit_euler;
+mod method;
+mod rk4;
+mod semi_implicit_euler;
+mod trajectory;
+mod velocity_verlet;
+
+pub use driver::{Control, Progress, Simulation};
+pub use explicit_euler::ExplicitEuler;
+pub use method::{Method, MethodWorkspace};
+pub use rk4::RungeKutta4;
+pub use semi_implicit_euler::SemiImplicitEuler;
+pub use trajectory::{Stats, Trajectory};
+pub use velocity_verlet::VelocityVerlet;
+
+use crate::error::Result;
+use crate::forcing::Load;
+use crate::system::Coordinates;
+use crate::{Real, SecondOrderSystem};
+
+/// A second-order initial-value problem `x'' = a(t, x, v)`: what an [`Integrator`]
+/// steps.
+///
+/// The explicit methods need nothing but [`acceleration`](Self::acceleration), so a
+/// nonlinear model implements this trait and runs on them as a linear one does.
+/// [`Forced`] is the implementation for a [`SecondOrderSystem`] under a [`Load`].
+///
+/// # Examples
+///
+/// A pendulum at large amplitude, `θ'' = −(g/ℓ) sin θ`:
+///
+/// ```
+/// use vibration::integrate::{Dynamics, RungeKutta4, Simulation};
+///
+/// struct Pendulum { g_over_l: f64 }
+/// impl Dynamics<f64> for Pendulum {
+///     type Coords = f64;
+///     fn dof(&self) -> usize { 1 }
+///     fn zero_coords(&self) -> f64 { 0.0 }
+///     fn acceleration(&mut self, _t: f64, x: &f64, _v: &f64, a: &mut f64) {
+///         *a = -self.g_over_l * x.sin();
+///     }
+///     fn velocity_independent(&self) -> bool { true }
+///     fn energy(&self, x: &f64, v: &f64) -> f64 { 0.5 * v * v + self.g_over_l * (1.0 - x.cos()) }
+/// }
+///
+/// let run = Simulation::from_dynamics(Pendulum { g_over_l: 1.0 })
+///     .initial(2.0, 0.0) // 2 rad: far from linear
+///     .span(0.0, 10.0)?
+///     .run(&RungeKutta4, 1e-3)?;
+/// let e = run.energies();
+/// assert!((e[e.len() - 1] - e[0]).abs() < 1e-10);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+pub trait Dynamics<T: Real> {
+    /// The coordinates (`T`, `SVector<T, N>` or `DVector<T>`).
+    type Coords: Coordinates<T>;
+
+    /// Number of degrees of freedom.
+    fn dof(&self) -> usize;
+
+    /// A coordinate value of the right size, every entry zero.
+    fn zero_coords(&self) -> Self::Coords;
+
+    /// Writes the acceleration `a(t, x, v)` into `a`, without allocating. (`&mut self`
+    /// lets an implementation keep scratch space, such as the load vector.)
+    fn acceleration(&mut self, t: T, x: &Self::Coords, v: &Self::Coords, a: &mut Self::Coords);
+
+    /// `true` if the acceleration does not depend on the velocity (an undamped
+    /// system): what [`VelocityVerlet`] requires.
+    fn velocity_independent(&self) -> bool;
+
+    /// The first time strictly after `after` at which the right-hand side jumps (see
+    /// [`Load::next_discontinuity`]); `None` by default.
+    fn next_discontinuity(&self, after: T) -> Option<T> {
+        let _ = after;
+        None
+    }
+
+    /// The mechanical energy of the state `(x, v)`, recorded in the [`Trajectory`]
+    /// (NaN by default, for models that do not define one).
+    fn energy(&self, x: &Self::Coords, v: &Self::Coords) -> T {
+        let _ = (x, v);
+        T::lit(f64::NAN)
+    }
+}
+
+/// A linear [`Dynamics`] `M x'' + C x' + K x = f(t)`: what the implicit methods (the
+/// Newmark family) need besides the acceleration: the system (its matrices, factored
+/// once per step size, and its operators) and the load alone.
+pub trait LinearDynamics<T: Real>: Dynamics<T> {
+    /// The system.
+    type System: SecondOrderSystem<T, Coords = Self::Coords>;
+    /// The system `M x'' + C x' + K x`.
+    fn system(&self) -> &Self::System;
+    /// Writes the load `f(t)` into `f`.
+    fn load(&mut self, t: T, f: &mut Self::Coords);
+}
+
+/// A [`SecondOrderSystem`] under a [`Load`]: the [`Dynamics`]
+/// `a = M⁻¹ (f(t) − C v − K x)`.
+///
+/// It keeps the load vector of the last time it was asked for, so the stages of a
+/// method that share a time (RK4's two midpoint stages, the end of one step and the
+/// start of the next) evaluate the load once.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::{Dynamics, Forced};
+/// use vibration::prelude::*;
+/// let s = MassSpringDamper::new(2.0, 1.0, 8.0)?;
+/// let f = Step::constant(4.0)?;
+/// let mut d = Forced::new(&s, &f)?;
+/// let mut a = 0.0;
+/// d.acceleration(0.0, &1.0, &2.0, &mut a); // (4 − 1·2 − 8·1)/2
+/// assert_eq!(a, -3.0);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct Forced<'a, T: Real, S: SecondOrderSystem<T>, L> {
+    system: &'a S,
+    load: &'a L,
+    f: S::Coords,
+    /// The time of `f` (NaN: none yet).
+    tf: T,
+    undamped: bool,
+}
+
+impl<'a, T: Real, S: SecondOrderSystem<T>, L: Load<T>> Forced<'a, T, S, L> {
+    /// `system` under `load`.
+    ///
+    /// # Errors
+    ///
+    /// [`LoadSize`](crate::VibrationError::LoadSize) if the load does not have one
+    /// entry per degree of freedom.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::integrate::Forced;
+    /// use vibration::prelude::*;
+    /// let car = QuarterCar::new(QuarterCarParameters { sprung_mass: 300.0, unsprung_mass: 40.0, suspension_stiffness: 2e4, suspension_damping: 1.5e3, tyre_stiffness: 2e5, tyre_damping: 0.0 })?;
+    /// let scalar = Step::constant(1.0)?; // one entry: does not fit two DOF
+    /// assert_eq!(Forced::new(&car, &scalar).unwrap_err(), VibrationError::LoadSize { expected: 2, got: 1 });
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn new(system: &'a S, load: &'a L) -> Result<Self> {
+        load.check_dof(system.dof())?;
+        Ok(Self {
+            system,
+            load,
+            f: system.zero_coords(),
+            tf: T::lit(f64::NAN),
+            undamped: system.damping_structure().is_undamped(),
+        })
+    }
+
+    #[inline]
+    fn refresh(&mut self, t: T) {
+        if t != self.tf {
+            self.load.write(t, self.f.as_mut_slice());
+            self.tf = t;
+        }
+    }
+}
+
+impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> Dynamics<T> for Forced<'_, T, S, L> {
+    type Coords = S::Coords;
+    #[inline]
+    fn dof(&self) -> usize {
+        self.system.dof()
+    }
+    #[inline]
+    fn zero_coords(&self) -> S::Coords {
+        self.system.zero_coords()
+    }
+    #[inline]
+    fn acceleration(&mut self, t: T, x: &S::Coords, v: &S::Coords, a: &mut S::Coords) {
+        self.refresh(t);
+        self.system.acceleration(x, v, &self.f, a);
+    }
+    fn velocity_independent(&self) -> bool {
+        self.undamped
+    }
+    fn next_discontinuity(&self, after: T) -> Option<T> {
+        self.load.next_discontinuity(after)
+    }
+    fn energy(&self, x: &S::Coords, v: &S::Coords) -> T {
+        self.system.energy(x, v)
+    }
+}
+
+impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> LinearDynamics<T> for Forced<'_, T, S, L> {
+    type System = S;
+    fn system(&self) -> &S {
+        self.system
+    }
+    #[inline]
+    fn load(&mut self, t: T, f: &mut S::Coords) {
+        self.refresh(t);
+        f.as_mut_slice().copy_from_slice(self.f.as_slice());
+    }
+}
+
+/// The state of a run at one instant: time `t` (s), displacements `x`, velocities `v`
+/// and the accelerations `a = a(t, x, v)` (for the α-methods, their algorithmic
+/// acceleration, a second-order approximation of it).
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::State;
+/// let s = State { t: 0.0, x: 1.0_f64, v: 0.0, a: -4.0 };
+/// assert_eq!(s.x, 1.0);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct State<T, C> {
+    /// Time (s).
+    pub t: T,
+    /// Displacements.
+    pub x: C,
+    /// Velocities.
+    pub v: C,
+    /// Accelerations.
+    pub a: C,
+}
+
+/// How a method works.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::{Kind, MethodInfo};
+/// let i = MethodInfo { name: "RK4", order: 4, kind: Kind::Explicit, symplectic: false, takes_damping: true, evaluations_per_step: 4 };
+/// assert_eq!(i.kind, Kind::Explicit);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum Kind {
+    /// Needs only the acceleration.
+    Explicit,
+    /// Solves with a matrix factored once per step size.
+    Implicit,
+}
+
+/// What a method declares about itself, from [`Integrator::info`].
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::{Integrator, Forced, RungeKutta4, VelocityVerlet};
+/// use vibration::prelude::*;
+/// type D<'a> = Forced<'a, f64, MassSpringDamper, Harmonic>;
+/// assert_eq!(<RungeKutta4 as Integrator<f64, D>>::info(&RungeKutta4).order, 4);
+/// assert!(!<VelocityVerlet as Integrator<f64, D>>::info(&VelocityVerlet).takes_damping);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct MethodInfo {
+    /// A short name ("RK4", "velocity Verlet", …).
+    pub name: &'static str,
+    /// The order of the global error.
+    pub order: u32,
+    /// Explicit or implicit.
+    pub kind: Kind,
+    /// Symplectic (no energy drift) on an undamped system.
+    pub symplectic: bool,
+    /// Whether it accepts a velocity-dependent (damped) system. A method that does not
+    /// refuses one with [`DampingNotSupported`](crate::VibrationError::DampingNotSupported)
+    /// rather than silently losing order.
+    pub takes_damping: bool,
+    /// Acceleration evaluations per step.
+    pub evaluations_per_step: u32,
+}
+
+/// One step of one integration method, for dynamics `D`.
+///
+/// The trait is generic over the dynamics so that the driver's loop is monomorphised:
+/// no dynamic dispatch per step. Explicit methods implement it for every
+/// [`Dynamics`]; implicit ones for [`LinearDynamics`]. A method is stateless
+/// configuration; what it keeps between steps (stage buffers, the factored matrix)
+/// lives in its [`Workspace`](Self::Workspace), made once per run.
+///
+/// # Examples
+///
+/// Stepping by hand:
+///
+/// ```
+/// use vibration::integrate::{Dynamics, Forced, Integrator, SemiImplicitEuler, State};
+/// use vibration::prelude::*;
+/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let f = Step::constant(0.0)?;
+/// let mut d = Forced::new(&s, &f)?;
+/// let mut ws = SemiImplicitEuler.workspace(&d, 1e-3)?;
+/// let mut st = State { t: 0.0, x: 1.0, v: 0.0, a: -1.0 };
+/// for _ in 0..1000 {
+///     SemiImplicitEuler.step(&mut d, &mut ws, &mut st, 1e-3);
+/// }
+/// assert!((st.x - 1.0_f64.cos()).abs() < 1e-3);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+pub trait Integrator<T: Real, D: Dynamics<T>> {
+    /// The method's buffers (and factored matrices), made once per run.
+    type Workspace;
+
+    /// What the method is and can do.
+    fn info(&self) -> MethodInfo;
+
+    /// Checks that the method can run `dynamics` and makes its workspace for steps of
+    /// size `h` (allocating and factoring here, not in [`step`](Self::step)).
+    ///
+    /// # Errors
+    ///
+    /// [`DampingNotSupported`](crate::VibrationError::DampingNotSupported) for a method
+    /// that needs a velocity-independent force given a damped system; for implicit
+    /// methods, an error from factoring the effective matrix.
+    fn workspace(&self, dynamics: &D, h: T) -> Result<Self::Workspace>;
+
+    /// Advances `state` by `h` (> 0): on return `state` holds `t + h`, `x`, `v` and
+    /// `a = a(t + h, x, v)`. Allocation-free (an implicit method re-factors, once, when
+    /// `h` differs from the step it last factored for).
+    fn step(
+        &self,
+        dynamics: &mut D,
+        ws: &mut Self::Workspace,
+        state: &mut State<T, D::Coords>,
+        h: T,
+    );
+}
+
+/// `y += s x`, entry by entry.
+#[inline(always)]
+pub(crate) fn axpy<T: Real>(y: &mut [T], s: T, x: &[T]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += s * *xi;
+    }
+}
