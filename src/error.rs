@@ -223,6 +223,18 @@ pub enum VibrationError {
         /// End of the span (s).
         t1: f64,
     },
+    /// A parameter lies outside its allowed interval `[min, max]`.
+    #[error("{name} must lie in [{min}, {max}], got {value}")]
+    OutOfRange {
+        /// Which parameter.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+        /// Lower end of the interval.
+        min: f64,
+        /// Upper end of the interval.
+        max: f64,
+    },
     /// A method name that [`Method`](crate::integrate::Method) does not know.
     #[error("unknown integration method")]
     UnknownMethod,

@@ -33,7 +33,9 @@
 //!   their circuit quantities), [`BaseExcited`], the 2-DOF [`QuarterCar`] and the general
 //!   [`MdofSystem`] (or a chain of [`ChainLink`]s).
 //! - Inputs ([`forcing`]): harmonic, step, rectangular pulse, rotating unbalance, sums,
-//!   closures and sampled tables (accelerograms).
+//!   closures and sampled tables (accelerograms); loads for n degrees of freedom (a
+//!   force at one coordinate, influence vectors and ground acceleration, road profiles
+//!   under a quarter car), each declaring its discontinuities.
 //! - Closed forms ([`analytic`]): free, harmonic (total, transient, steady state), step
 //!   and impulse responses of any [`ScalarSystem`].
 //! - Units ([`units`]): [`RadPerSec`](units::RadPerSec), [`Hertz`](units::Hertz) and
@@ -41,8 +43,15 @@
 //!   accepts any of them (a plain number is rad/s).
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].
 //!
+//! - Time integration ([`integrate`]): any system under any [`Load`](forcing::Load) on
+//!   explicit Euler, semi-implicit Euler, velocity Verlet, RK4, Newmark-β, HHT-α and
+//!   generalized-α, statically dispatched or chosen at run time
+//!   ([`Method`](integrate::Method)), with a [`Trajectory`](integrate::Trajectory) of
+//!   displacements, velocities, accelerations and energies.
+//!
 //! Not yet in the crate: a frequency-response module (Bode data, peak search, MDOF
-//! FRFs), time integrators, modal analysis. They are being built on this trait.
+//! FRFs), adaptive and exact time stepping, modal analysis. They are being built on
+//! this trait.
 //!
 //! ## Scalars: `f64` by `prelude`, or generic
 //!

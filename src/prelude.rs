@@ -75,3 +75,19 @@ pub type RoadInput<R> = crate::forcing::RoadInput<f64, R>;
 /// [`crate::forcing::Influence`] in `f64`.
 pub type Influence<F> = crate::forcing::Influence<f64, F>;
 pub use crate::forcing::{AtDof, BumpShape, LoadSum};
+pub use crate::integrate::{
+    Control, Dynamics, ExplicitEuler, Forced, Integrator, LinearDynamics, RungeKutta4,
+    SemiImplicitEuler, Simulation, VelocityVerlet,
+};
+/// [`crate::integrate::Newmark`] in `f64`.
+pub type Newmark = crate::integrate::Newmark<f64>;
+/// [`crate::integrate::HhtAlpha`] in `f64`.
+pub type HhtAlpha = crate::integrate::HhtAlpha<f64>;
+/// [`crate::integrate::GeneralizedAlpha`] in `f64`.
+pub type GeneralizedAlpha = crate::integrate::GeneralizedAlpha<f64>;
+/// [`crate::integrate::Method`] in `f64`.
+pub type Method = crate::integrate::Method<f64>;
+/// [`crate::integrate::Trajectory`] in `f64`.
+pub type Trajectory<C> = crate::integrate::Trajectory<f64, C>;
+/// [`crate::integrate::State`] in `f64`.
+pub type State<C> = crate::integrate::State<f64, C>;

@@ -164,3 +164,23 @@ fn every_row_semi_implicit_euler_at_first_order() {
     );
     assert!((e1 / e2 - 2.0).abs() < 0.2, "ratio {}", e1 / e2);
 }
+
+#[test]
+fn every_row_newmark_family_at_second_order() {
+    // Second order: at h = 5e-5 the observed worst errors (all rows, accelerations
+    // included) were 3.0e3 (Newmark average acceleration), 3.7e3 (HHT-α, α = −0.1) and
+    // 3.2e3 (generalized-α, ρ∞ = 0.8) × tol; at the h = 1e-4 used here, 4× that (about
+    // 6e-5 of the scale). Bounds 2× the expected, and halving h divides the error by 4
+    // (within 10 %) on one car.
+    let cars = cars();
+    for (m, bound) in Method::<f64>::all()
+        .into_iter()
+        .skip(4)
+        .zip([2.4e4, 3e4, 2.6e4])
+    {
+        let w = cars.iter().map(|c| worst(c, &m, 1e-4)).fold(0.0, f64::max);
+        assert!(w <= bound, "{m:?}: worst error {w:.3e} × tol");
+        let (e1, e2) = (worst(&cars[5], &m, 2e-4), worst(&cars[5], &m, 1e-4));
+        assert!((e1 / e2 - 4.0).abs() < 0.4, "{m:?}: ratio {}", e1 / e2);
+    }
+}

@@ -6,8 +6,8 @@
 
 use vibration::forcing::{Harmonic, HarmonicRoad, RoadInput};
 use vibration::integrate::{
-    Control, Dynamics, ExplicitEuler, Forced, Integrator, Method, RungeKutta4, SemiImplicitEuler,
-    Simulation, VelocityVerlet,
+    Control, Dynamics, ExplicitEuler, Forced, GeneralizedAlpha, HhtAlpha, Integrator, Method,
+    Newmark, RungeKutta4, SemiImplicitEuler, Simulation, VelocityVerlet,
 };
 use vibration::{
     MassSpringDamper, QuarterCar, QuarterCarParameters, ScalarSystem, SecondOrderSystem,
@@ -49,7 +49,6 @@ fn check_order<I: for<'a> Integrator<f64, D<'a>>>(method: &I, c: f64, h: f64, bo
         .collect();
     let p = (e[1] / e[2]).log2();
     let name = <I as Integrator<f64, D>>::info(method).name;
-    println!("{name} c={c} h={h}: p = {p:.4}, errors {e:?}");
     assert!(
         (p - declared).abs() <= 0.1 * declared,
         "{name} (c = {c}): observed order {p:.3}, declared {declared}; errors {e:?}"
@@ -75,6 +74,45 @@ fn observed_order_with_damping_and_forcing() {
     // Explicit Euler on the undamped oscillator: first order while the step is small
     // enough that the growth e^{ω²h t/2} is still mild.
     check_order(&ExplicitEuler, 0.0, 2e-5, 6e-4); // 2.7e-4
+}
+
+#[test]
+fn observed_order_newmark_family() {
+    let avg = Newmark::average_acceleration();
+    let lin = Newmark::linear_acceleration();
+    let cd = Newmark::central_difference();
+    let first = Newmark::new(0.3, 0.6).unwrap();
+    let hht = HhtAlpha::new(-0.1).unwrap();
+    let hht_max = HhtAlpha::new(-1.0 / 3.0).unwrap();
+    let ga = GeneralizedAlpha::new(0.8).unwrap();
+    let ga0 = GeneralizedAlpha::new(0.0).unwrap();
+    // (method, h, bound damped, bound undamped): bounds are the observed finest errors
+    // (at h/4) with about 2× headroom.
+    type Check<'a> = &'a dyn Fn(f64, f64, f64) -> f64;
+    let cases: [(Check, f64, f64, f64); 8] = [
+        (&|c, h, b| check_order(&avg, c, h, b), 4e-3, 2.6e-5, 9e-5), // observed 1.3e-5, 4.5e-5
+        (&|c, h, b| check_order(&lin, c, h, b), 4e-3, 1.3e-5, 4.5e-5), // 6.3e-6, 2.2e-5
+        (&|c, h, b| check_order(&cd, c, h, b), 4e-3, 1.4e-5, 4.8e-5), // 7.0e-6, 2.4e-5
+        (
+            &|c, h, b| check_order(&first, c, h, b),
+            4e-4,
+            3.1e-4,
+            1.1e-3,
+        ), // 1.5e-4, 5.5e-4
+        (&|c, h, b| check_order(&hht, c, h, b), 4e-3, 3.2e-5, 1.1e-4), // 1.6e-5, 5.7e-5
+        (
+            &|c, h, b| check_order(&hht_max, c, h, b),
+            4e-3,
+            3.9e-5,
+            1.4e-4,
+        ), // 1.9e-5, 6.8e-5
+        (&|c, h, b| check_order(&ga, c, h, b), 4e-3, 2.7e-5, 9.5e-5), // 1.4e-5, 4.8e-5
+        (&|c, h, b| check_order(&ga0, c, h, b), 4e-3, 1.4e-4, 5e-4), // 7.1e-5, 2.5e-4
+    ];
+    for (check, h, damped, undamped) in cases {
+        check(0.4, h, damped);
+        check(0.0, h, undamped);
+    }
 }
 
 #[test]
@@ -137,6 +175,21 @@ fn static_and_dynamic_dispatch_are_identical() {
     for (a, b) in pairs {
         assert_eq!(a, b);
     }
+    let nm = Newmark::new(0.3, 0.6).unwrap();
+    assert_eq!(
+        sim.run(&nm, 1e-3).unwrap(),
+        sim.run(&Method::Newmark(nm), 1e-3).unwrap()
+    );
+    let hht = HhtAlpha::new(-0.2).unwrap();
+    assert_eq!(
+        sim.run(&hht, 1e-3).unwrap(),
+        sim.run(&Method::HhtAlpha(hht), 1e-3).unwrap()
+    );
+    let ga = GeneralizedAlpha::new(0.5).unwrap();
+    assert_eq!(
+        sim.run(&ga, 1e-3).unwrap(),
+        sim.run(&Method::GeneralizedAlpha(ga), 1e-3).unwrap()
+    );
 }
 
 /// Max relative energy error over the first and the last 10⁵ of 10⁶ steps.

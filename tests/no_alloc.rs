@@ -158,4 +158,53 @@ fn hot_paths_do_not_allocate() {
     });
     assert_eq!(count, 0, "allocations in the operators, energies or loads");
     assert!(sum.is_finite());
+
+    // The integrators: a run allocates its workspace (and the implicit methods their
+    // factor) once; the count does not grow with the number of steps.
+    use vibration::integrate::{Control, Integrator, Method, Simulation};
+    fn per_run<D, I>(sim: &mut Simulation<'_, f64, D>, m: &I, steps: usize) -> usize
+    where
+        D: vibration::integrate::Dynamics<f64>,
+        I: Integrator<f64, D>,
+    {
+        allocations_during(|| {
+            sim.run_with(m, 1e-4, |s| match s.t >= steps as f64 * 1e-4 - 1e-9 {
+                true => Control::Stop,
+                false => Control::Continue,
+            })
+            .unwrap();
+        })
+    }
+    let mut chain_sim = Simulation::new(&rayleigh, &loads).span(0.0, 1.0).unwrap();
+    let mut car_sim = Simulation::new(&car, &bump).span(0.0, 1.0).unwrap();
+    let mut sdof_sim = Simulation::new(&sdof, &table).span(0.0, 1.0).unwrap();
+    let undamped = MassSpringDamper::new(1.0, 0.0, 4.0).unwrap();
+    let mut verlet_sim = Simulation::new(&undamped, &table).span(0.0, 1.0).unwrap();
+    for m in Method::<f64>::all() {
+        if m != Method::VelocityVerlet {
+            let (few, many) = (
+                per_run(&mut chain_sim, &m, 10),
+                per_run(&mut chain_sim, &m, 1000),
+            );
+            assert_eq!(
+                few, many,
+                "{m:?} on MdofSystem: allocations grow with the steps"
+            );
+            let (few, many) = (
+                per_run(&mut car_sim, &m, 10),
+                per_run(&mut car_sim, &m, 1000),
+            );
+            assert_eq!(few, many, "{m:?} on QuarterCar");
+            let (few, many) = (
+                per_run(&mut sdof_sim, &m, 10),
+                per_run(&mut sdof_sim, &m, 1000),
+            );
+            assert_eq!(few, many, "{m:?} on MassSpringDamper");
+        }
+        let (few, many) = (
+            per_run(&mut verlet_sim, &m, 10),
+            per_run(&mut verlet_sim, &m, 1000),
+        );
+        assert_eq!(few, many, "{m:?} on an undamped MassSpringDamper");
+    }
 }

@@ -204,7 +204,7 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
     {
         if let Ok(sim) = Simulation::new(&s, &f).initial(x0, v0).span(t0, t1) {
             let mut sim = sim.max_steps(2000);
-            for method in Method::ALL {
+            for method in Method::all() {
                 finite_run(sim.run(&method, h))?;
                 finite_run(sim.run_on_grid(&method, h, &[t0, x0, t1]))?;
                 let _ = sim.run_with(&method, h, |_| Control::Stop);
@@ -226,7 +226,7 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
         let road = RoadInput::new(&car, b);
         if let Ok(sim) = Simulation::new(&car, &road).span(t0, t1) {
             let mut sim = sim.max_steps(2000);
-            for method in Method::ALL {
+            for method in Method::all() {
                 if let Ok(r) = sim.run(&method, h) {
                     let st = r.last();
                     prop_assert!(st.x.iter().chain(st.v.iter()).all(|x| x.finite()));

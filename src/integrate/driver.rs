@@ -478,7 +478,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         mut sink: impl FnMut(&D, &State<T, D::Coords>) -> Control,
     ) -> Result<Stats> {
         let mut ws = method.workspace(&self.dynamics, h)?;
-        let per_step = method.info().evaluations_per_step as usize;
+        let info = method.info();
+        let per_step =
+            info.evaluations_per_step as usize + usize::from(info.algorithmic_acceleration);
         let d = &mut self.dynamics;
         let mut s = State {
             t: self.t0,
@@ -491,6 +493,8 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             evaluations: 1,
             ..Stats::default()
         };
+        // For the α-methods: the state handed out, with the true acceleration.
+        let mut shown = info.algorithmic_acceleration.then(|| s.clone());
         if !finite(&s) {
             return Err(VibrationError::Diverged {
                 t: s.t.to_f64(),
@@ -537,7 +541,15 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                     steps: stats.steps,
                 });
             }
-            if sink(d, &s) == Control::Stop {
+            let out = match &mut shown {
+                Some(o) => {
+                    copy_state(&s, o);
+                    d.acceleration(o.t, &o.x, &o.v, &mut o.a);
+                    &*o
+                }
+                None => &s,
+            };
+            if sink(d, out) == Control::Stop {
                 stats.stopped = !last;
                 break;
             }

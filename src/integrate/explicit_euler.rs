@@ -44,6 +44,7 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for ExplicitEuler {
             symplectic: false,
             takes_damping: true,
             evaluations_per_step: 1,
+            algorithmic_acceleration: false,
         }
     }
 

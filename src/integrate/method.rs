@@ -1,17 +1,20 @@
 //! The run-time choice of method.
 
+use super::alpha::AlphaWorkspace;
 use super::explicit_euler::EulerWorkspace;
 use super::rk4::Rk4Workspace;
 use super::velocity_verlet::VerletWorkspace;
 use super::{
-    Dynamics, ExplicitEuler, Integrator, MethodInfo, RungeKutta4, SemiImplicitEuler, State,
-    VelocityVerlet,
+    ExplicitEuler, GeneralizedAlpha, HhtAlpha, Integrator, LinearDynamics, MethodInfo, Newmark,
+    RungeKutta4, SemiImplicitEuler, State, VelocityVerlet,
 };
 use crate::Real;
 use crate::error::Result;
 
 /// Any fixed-step method, chosen at run time (from a configuration file, a command
-/// line, a loop over methods).
+/// line, a loop over methods), for a [`LinearDynamics`] (the implicit variants factor
+/// its matrices; for a nonlinear [`Dynamics`](super::Dynamics), use the explicit
+/// method types directly).
 ///
 /// It implements [`Integrator`] by delegating to the chosen method's own code, so it
 /// gives the same numbers, bit for bit, as the static type; the cost is one `match`
@@ -25,18 +28,18 @@ use crate::error::Result;
 /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 /// let f = Harmonic::cosine(2.0, 4.5)?;
 /// let mut sim = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 5.0)?;
-/// let chosen: Method = "RK4".parse()?;
+/// let chosen: Method<f64> = "RK4".parse()?;
 /// let a = sim.run(&chosen, 1e-3)?;
 /// let b = sim.run(&RungeKutta4, 1e-3)?;
 /// assert_eq!(a.last().x, b.last().x); // identical
-/// for m in Method::ALL {
+/// for m in Method::all() {
 ///     let _ = sim.run(&m, 1e-3); // every method (velocity Verlet refuses the damper)
 /// }
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 #[non_exhaustive]
-pub enum Method {
+pub enum Method<T = f64> {
     /// [`ExplicitEuler`].
     ExplicitEuler,
     /// [`SemiImplicitEuler`].
@@ -45,23 +48,43 @@ pub enum Method {
     VelocityVerlet,
     /// [`RungeKutta4`].
     RungeKutta4,
+    /// [`Newmark`] with its β, γ.
+    Newmark(Newmark<T>),
+    /// [`HhtAlpha`].
+    HhtAlpha(HhtAlpha<T>),
+    /// [`GeneralizedAlpha`].
+    GeneralizedAlpha(GeneralizedAlpha<T>),
 }
 
-impl Method {
-    /// Every method, in order of increasing order.
-    pub const ALL: [Method; 4] = [
-        Method::ExplicitEuler,
-        Method::SemiImplicitEuler,
-        Method::VelocityVerlet,
-        Method::RungeKutta4,
-    ];
+impl<T: Real> Method<T> {
+    /// Every method with its default parameters, explicit first: Newmark average
+    /// acceleration, HHT-α with α = −0.1, generalized-α with ρ∞ = 0.8.
+    ///
+    /// ```
+    /// use vibration::integrate::Method;
+    /// assert_eq!(Method::<f64>::all().len(), 7);
+    /// ```
+    pub fn all() -> [Method<T>; 7] {
+        [
+            Method::ExplicitEuler,
+            Method::SemiImplicitEuler,
+            Method::VelocityVerlet,
+            Method::RungeKutta4,
+            Method::Newmark(Newmark::average_acceleration()),
+            Method::HhtAlpha(HhtAlpha::new(T::lit(-0.1)).expect("α = −0.1 is in range")),
+            Method::GeneralizedAlpha(
+                GeneralizedAlpha::new(T::lit(0.8)).expect("ρ∞ = 0.8 is in range"),
+            ),
+        ]
+    }
 
     /// The name the method is parsed from (its [`MethodInfo::name`]).
     ///
     /// ```
     /// use vibration::integrate::Method;
-    /// assert_eq!(Method::VelocityVerlet.name(), "velocity Verlet");
-    /// assert_eq!(Method::VelocityVerlet.name().parse::<Method>()?, Method::VelocityVerlet);
+    /// assert_eq!(Method::<f64>::VelocityVerlet.name(), "velocity Verlet");
+    /// let parsed: Method<f64> = Method::<f64>::VelocityVerlet.name().parse()?;
+    /// assert_eq!(parsed, Method::VelocityVerlet);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn name(&self) -> &'static str {
@@ -70,16 +93,20 @@ impl Method {
             Method::SemiImplicitEuler => "semi-implicit Euler",
             Method::VelocityVerlet => "velocity Verlet",
             Method::RungeKutta4 => "RK4",
+            Method::Newmark(_) => "Newmark",
+            Method::HhtAlpha(_) => "HHT-α",
+            Method::GeneralizedAlpha(_) => "generalized-α",
         }
     }
 }
 
-impl core::str::FromStr for Method {
+impl<T: Real> core::str::FromStr for Method<T> {
     type Err = crate::VibrationError;
 
-    /// Parses a [`Method::name`] (case-insensitive).
+    /// Parses a [`Method::name`] (case-insensitive; the parametrised methods get the
+    /// defaults of [`Method::all`]).
     fn from_str(s: &str) -> Result<Self> {
-        Method::ALL
+        Method::all()
             .into_iter()
             .find(|m| m.name().eq_ignore_ascii_case(s.trim()))
             .ok_or(crate::VibrationError::UnknownMethod)
@@ -89,7 +116,7 @@ impl core::str::FromStr for Method {
 /// The workspace of a [`Method`]: that of the chosen method.
 #[derive(Debug, Clone)]
 #[non_exhaustive]
-pub enum MethodWorkspace<C> {
+pub enum MethodWorkspace<T, C> {
     /// Of [`ExplicitEuler`].
     ExplicitEuler(EulerWorkspace<C>),
     /// Of [`SemiImplicitEuler`].
@@ -98,10 +125,12 @@ pub enum MethodWorkspace<C> {
     VelocityVerlet(VerletWorkspace<C>),
     /// Of [`RungeKutta4`].
     RungeKutta4(Rk4Workspace<C>),
+    /// Of the Newmark family.
+    Alpha(AlphaWorkspace<T, C>),
 }
 
-impl<T: Real, D: Dynamics<T>> Integrator<T, D> for Method {
-    type Workspace = MethodWorkspace<D::Coords>;
+impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Method<T> {
+    type Workspace = MethodWorkspace<T, D::Coords>;
 
     fn info(&self) -> MethodInfo {
         match self {
@@ -111,6 +140,9 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for Method {
             }
             Method::VelocityVerlet => <VelocityVerlet as Integrator<T, D>>::info(&VelocityVerlet),
             Method::RungeKutta4 => <RungeKutta4 as Integrator<T, D>>::info(&RungeKutta4),
+            Method::Newmark(m) => <Newmark<T> as Integrator<T, D>>::info(m),
+            Method::HhtAlpha(m) => <HhtAlpha<T> as Integrator<T, D>>::info(m),
+            Method::GeneralizedAlpha(m) => <GeneralizedAlpha<T> as Integrator<T, D>>::info(m),
         }
     }
 
@@ -125,6 +157,9 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for Method {
                 MethodWorkspace::VelocityVerlet(VelocityVerlet.workspace(d, h)?)
             }
             Method::RungeKutta4 => MethodWorkspace::RungeKutta4(RungeKutta4.workspace(d, h)?),
+            Method::Newmark(m) => MethodWorkspace::Alpha(m.workspace(d, h)?),
+            Method::HhtAlpha(m) => MethodWorkspace::Alpha(m.workspace(d, h)?),
+            Method::GeneralizedAlpha(m) => MethodWorkspace::Alpha(m.workspace(d, h)?),
         })
     }
 
@@ -135,6 +170,8 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for Method {
             MethodWorkspace::SemiImplicitEuler => SemiImplicitEuler.step(d, &mut (), s, h),
             MethodWorkspace::VelocityVerlet(w) => VelocityVerlet.step(d, w, s, h),
             MethodWorkspace::RungeKutta4(w) => RungeKutta4.step(d, w, s, h),
+            // The workspace carries the parameters it was made (and factored) for.
+            MethodWorkspace::Alpha(w) => w.step(d, s, h),
         }
     }
 }

@@ -38,6 +38,13 @@
 //! | [`SemiImplicitEuler`] | 1 | explicit, symplectic when undamped | yes |
 //! | [`VelocityVerlet`] | 2 | explicit, symplectic | refuses a damped system ([`DampingNotSupported`](crate::VibrationError::DampingNotSupported)) |
 //! | [`RungeKutta4`] | 4 | explicit | yes |
+//! | [`Newmark`] (β, γ) | 2 for γ = ½, else 1 | implicit; average acceleration unconditionally stable, energy-conserving | yes |
+//! | [`HhtAlpha`] (α ∈ [−⅓, 0]) | 2 | implicit, unconditionally stable, high-frequency dissipation `ρ∞ = (1+α)/(1−α)` | yes |
+//! | [`GeneralizedAlpha`] (ρ∞ ∈ [0, 1]) | 2 | implicit, unconditionally stable, high-frequency radius ρ∞ | yes |
+//!
+//! The implicit methods factor their effective matrix once per step size (a dense
+//! Cholesky factor, solved in place), never per step, and otherwise use the system's
+//! allocation-free operators `M·x`, `C·x`, `K·x`.
 //!
 //! ## What "order" means here
 //!
@@ -50,10 +57,15 @@
 //! `t₁`); they do not stop at a load's discontinuities: choose `h` so that the grid
 //! hits them.
 
+mod alpha;
 mod dense;
 mod driver;
 mod explicit_euler;
+mod factor;
+mod generalized_alpha;
+mod hht;
 mod method;
+mod newmark;
 mod rk4;
 mod semi_implicit_euler;
 mod trajectory;
@@ -61,7 +73,10 @@ mod velocity_verlet;
 
 pub use driver::{Control, Progress, Simulation};
 pub use explicit_euler::ExplicitEuler;
+pub use generalized_alpha::GeneralizedAlpha;
+pub use hht::HhtAlpha;
 pub use method::{Method, MethodWorkspace};
+pub use newmark::Newmark;
 pub use rk4::RungeKutta4;
 pub use semi_implicit_euler::SemiImplicitEuler;
 pub use trajectory::{Stats, Trajectory};
@@ -258,8 +273,8 @@ impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> LinearDynamics<T> for Forced<
 }
 
 /// The state of a run at one instant: time `t` (s), displacements `x`, velocities `v`
-/// and the accelerations `a = a(t, x, v)` (for the α-methods, their algorithmic
-/// acceleration, a second-order approximation of it).
+/// and the accelerations `a = a(t, x, v)` (inside the α-methods' steps, their
+/// algorithmic acceleration; see [`MethodInfo::algorithmic_acceleration`]).
 ///
 /// # Examples
 ///
@@ -286,7 +301,15 @@ pub struct State<T, C> {
 ///
 /// ```
 /// use vibration::integrate::{Kind, MethodInfo};
-/// let i = MethodInfo { name: "RK4", order: 4, kind: Kind::Explicit, symplectic: false, takes_damping: true, evaluations_per_step: 4 };
+/// let i = MethodInfo {
+///     name: "RK4",
+///     order: 4,
+///     kind: Kind::Explicit,
+///     symplectic: false,
+///     takes_damping: true,
+///     evaluations_per_step: 4,
+///     algorithmic_acceleration: false,
+/// };
 /// assert_eq!(i.kind, Kind::Explicit);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -323,8 +346,15 @@ pub struct MethodInfo {
     /// refuses one with [`DampingNotSupported`](crate::VibrationError::DampingNotSupported)
     /// rather than silently losing order.
     pub takes_damping: bool,
-    /// Acceleration evaluations per step.
+    /// Right-hand-side evaluations per step (of the acceleration; for the implicit
+    /// methods, of the load with the operator products).
     pub evaluations_per_step: u32,
+    /// `true` if the acceleration the method carries from step to step is its own
+    /// algorithmic one (HHT-α, generalized-α: it balances the forces at
+    /// `t_{n+1−α}`, so it is only a first-order approximation of `a(t_{n+1})`). The
+    /// driver then records and interpolates with the true `a(t, x, v)` instead, at one
+    /// evaluation per output.
+    pub algorithmic_acceleration: bool,
 }
 
 /// One step of one integration method, for dynamics `D`.

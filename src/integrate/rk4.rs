@@ -61,6 +61,7 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
             symplectic: false,
             takes_damping: true,
             evaluations_per_step: 4,
+            algorithmic_acceleration: false,
         }
     }
 

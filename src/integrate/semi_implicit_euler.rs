@@ -38,6 +38,7 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for SemiImplicitEuler {
             symplectic: true,
             takes_damping: true,
             evaluations_per_step: 1,
+            algorithmic_acceleration: false,
         }
     }
 

@@ -56,6 +56,7 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for VelocityVerlet {
             symplectic: true,
             takes_damping: false,
             evaluations_per_step: 1,
+            algorithmic_acceleration: false,
         }
     }
 

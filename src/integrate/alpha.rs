@@ -1,0 +1,167 @@
+//! The one-step core of the Newmark family: generalized-α with parameters
+//! `(α_m, α_f, β, γ)`; Newmark is `α_m = α_f = 0`, HHT-α is `α_m = 0`.
+
+use super::factor::SpdFactor;
+use super::{LinearDynamics, State, axpy};
+use crate::error::Result;
+use crate::system::Coordinates;
+use crate::{Real, SecondOrderSystem};
+
+/// The parameters. One step is
+///
+/// ```text
+/// x̃ = x + h v + h² (½ − β) a,   ṽ = v + h (1 − γ) a
+/// M_eff a₁ = f_α − α_m M a − C ((1 − α_f) ṽ + α_f v) − K ((1 − α_f) x̃ + α_f x)
+/// x₁ = x̃ + β h² a₁,   v₁ = ṽ + γ h a₁
+/// ```
+///
+/// with `f_α = (1 − α_f) f(t + h) + α_f f(t)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Alpha<T> {
+    pub(crate) am: T,
+    pub(crate) af: T,
+    pub(crate) beta: T,
+    pub(crate) gamma: T,
+}
+
+/// Buffers and the effective-matrix factor of a Newmark-family method, for the step
+/// `h` it was factored for.
+#[derive(Debug, Clone)]
+pub struct AlphaWorkspace<T, C> {
+    params: Alpha<T>,
+    h: T,
+    factor: SpdFactor<T>,
+    xt: C,
+    vt: C,
+    r: C,
+    tmp: C,
+    out: C,
+}
+
+impl<T: Real> Alpha<T> {
+    /// `M_eff = (1 − α_m) M + (1 − α_f) γ h C + (1 − α_f) β h² K`, factored.
+    fn factor<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<SpdFactor<T>> {
+        let one = T::one();
+        let m = s.mass_matrix() * (one - self.am)
+            + s.damping_matrix() * ((one - self.af) * self.gamma * h)
+            + s.stiffness_matrix() * ((one - self.af) * self.beta * h * h);
+        SpdFactor::new(&m, "effective stiffness matrix")
+    }
+
+    pub(crate) fn workspace<D: LinearDynamics<T>>(
+        &self,
+        d: &D,
+        h: T,
+    ) -> Result<AlphaWorkspace<T, D::Coords>> {
+        let z = d.zero_coords();
+        Ok(AlphaWorkspace {
+            params: *self,
+            h,
+            factor: self.factor(d.system(), h)?,
+            xt: z.clone(),
+            vt: z.clone(),
+            r: z.clone(),
+            tmp: z.clone(),
+            out: z,
+        })
+    }
+}
+
+impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
+    /// One step with the parameters the workspace was made for (see [`Alpha`]).
+    #[inline]
+    pub(crate) fn step<D: LinearDynamics<T, Coords = C>>(
+        &mut self,
+        d: &mut D,
+        s: &mut State<T, C>,
+        h: T,
+    ) {
+        let ws = self;
+        let p = ws.params;
+        if h != ws.h {
+            // A new step size (the shortened last step): factor once for it. A failure
+            // is impossible for a validated system (M_eff is M plus semidefinite terms);
+            // for an invalid user system the NaN it leaves is reported as divergence.
+            match p.factor(d.system(), h) {
+                Ok(f) => ws.factor = f,
+                Err(_) => {
+                    s.x.as_mut_slice()
+                        .iter_mut()
+                        .for_each(|x| *x = T::lit(f64::NAN))
+                }
+            }
+            ws.h = h;
+        }
+        let one = T::one();
+        let (am, af, beta, gamma) = (p.am, p.af, p.beta, p.gamma);
+        let hh = h * h;
+        // Predictors.
+        {
+            let (x, v, a) = (s.x.as_slice(), s.v.as_slice(), s.a.as_slice());
+            let (xt, vt) = (ws.xt.as_mut_slice(), ws.vt.as_mut_slice());
+            let cx = hh * (T::lit(0.5) - beta);
+            let cv = h * (one - gamma);
+            for i in 0..x.len() {
+                xt[i] = x[i] + h * v[i] + cx * a[i];
+                vt[i] = v[i] + cv * a[i];
+            }
+        }
+        // Right-hand side r = f_α − α_m M a − C ṽ_α − K x̃_α.
+        let t1 = s.t + h;
+        if af != T::zero() {
+            // f(t) first: it is the load the previous step ended with, still cached.
+            d.load(s.t, &mut ws.tmp);
+            d.load(t1, &mut ws.r);
+            let r = ws.r.as_mut_slice();
+            for (ri, fi) in r.iter_mut().zip(ws.tmp.as_slice()) {
+                *ri = (one - af) * *ri + af * *fi;
+            }
+        } else {
+            d.load(t1, &mut ws.r);
+        }
+        let sys = d.system();
+        if am != T::zero() {
+            sys.mul_mass(&s.a, &mut ws.out);
+            axpy(ws.r.as_mut_slice(), -am, ws.out.as_slice());
+        }
+        blend(
+            ws.tmp.as_mut_slice(),
+            one - af,
+            ws.vt.as_slice(),
+            af,
+            s.v.as_slice(),
+        );
+        sys.mul_damping(&ws.tmp, &mut ws.out);
+        axpy(ws.r.as_mut_slice(), -one, ws.out.as_slice());
+        blend(
+            ws.tmp.as_mut_slice(),
+            one - af,
+            ws.xt.as_slice(),
+            af,
+            s.x.as_slice(),
+        );
+        sys.mul_stiffness(&ws.tmp, &mut ws.out);
+        axpy(ws.r.as_mut_slice(), -one, ws.out.as_slice());
+        ws.factor.solve(ws.r.as_mut_slice());
+        // Correctors.
+        {
+            let (xt, vt, a1) = (ws.xt.as_slice(), ws.vt.as_slice(), ws.r.as_slice());
+            let (x, v, a) = (s.x.as_mut_slice(), s.v.as_mut_slice(), s.a.as_mut_slice());
+            let (bx, gv) = (beta * hh, gamma * h);
+            for i in 0..x.len() {
+                x[i] = xt[i] + bx * a1[i];
+                v[i] = vt[i] + gv * a1[i];
+                a[i] = a1[i];
+            }
+        }
+        s.t = t1;
+    }
+}
+
+/// `out = p a + q b`.
+#[inline(always)]
+fn blend<T: Real>(out: &mut [T], p: T, a: &[T], q: T, b: &[T]) {
+    for i in 0..out.len() {
+        out[i] = p * a[i] + q * b[i];
+    }
+}
