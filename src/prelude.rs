@@ -85,6 +85,8 @@ pub type Newmark = crate::integrate::Newmark<f64>;
 pub type HhtAlpha = crate::integrate::HhtAlpha<f64>;
 /// [`crate::integrate::GeneralizedAlpha`] in `f64`.
 pub type GeneralizedAlpha = crate::integrate::GeneralizedAlpha<f64>;
+/// [`crate::integrate::StateTransition`] in `f64`.
+pub type StateTransition = crate::integrate::StateTransition<f64>;
 /// [`crate::integrate::Method`] in `f64`.
 pub type Method = crate::integrate::Method<f64>;
 /// [`crate::integrate::Trajectory`] in `f64`.

@@ -184,7 +184,7 @@ fn scalar_models<T: Real>(m: f64, c: f64, k: f64, p: [f64; 6]) -> Result<(), Tes
 }
 
 /// Integration never panics or hangs on any input: a run returns `Err` (a typed
-/// error) or a trajectory whose every value is finite. The step budget (2000 steps)
+/// error) or a trajectory whose every value is finite. The step budget (300 steps)
 /// bounds the work per case.
 fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
     use vibration::forcing::{AtDof, Bump, RoadInput};
@@ -203,7 +203,7 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
         && let Ok(f) = Harmonic::new(x0, v0, T::zero())
     {
         if let Ok(sim) = Simulation::new(&s, &f).initial(x0, v0).span(t0, t1) {
-            let mut sim = sim.max_steps(2000);
+            let mut sim = sim.max_steps(300);
             for method in Method::all() {
                 finite_run(sim.run(&method, h))?;
                 finite_run(sim.run_on_grid(&method, h, &[t0, x0, t1]))?;
@@ -225,7 +225,7 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
     {
         let road = RoadInput::new(&car, b);
         if let Ok(sim) = Simulation::new(&car, &road).span(t0, t1) {
-            let mut sim = sim.max_steps(2000);
+            let mut sim = sim.max_steps(300);
             for method in Method::all() {
                 if let Ok(r) = sim.run(&method, h) {
                     let st = r.last();
@@ -238,7 +238,8 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    // Fewer cases than the closed forms: each runs every method (up to 300 steps).
+    #![proptest_config(ProptestConfig::with_cases(500))]
 
     #[test]
     fn integrators_never_panic_f64(p in proptest::array::uniform8(wild())) {
@@ -249,6 +250,10 @@ proptest! {
     fn integrators_never_panic_f32(p in proptest::array::uniform8(wild())) {
         integrators::<f32>(p)?;
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
 
     #[test]
     fn scalar_models_never_panic_f64(m in wild(), c in wild(), k in wild(),

@@ -1,12 +1,13 @@
 //! The run-time choice of method.
 
 use super::alpha::AlphaWorkspace;
+use super::exact::TransitionWorkspace;
 use super::explicit_euler::EulerWorkspace;
 use super::rk4::Rk4Workspace;
 use super::velocity_verlet::VerletWorkspace;
 use super::{
     ExplicitEuler, GeneralizedAlpha, HhtAlpha, Integrator, LinearDynamics, MethodInfo, Newmark,
-    RungeKutta4, SemiImplicitEuler, State, VelocityVerlet,
+    RungeKutta4, SemiImplicitEuler, State, StateTransition, VelocityVerlet,
 };
 use crate::Real;
 use crate::error::Result;
@@ -54,17 +55,20 @@ pub enum Method<T = f64> {
     HhtAlpha(HhtAlpha<T>),
     /// [`GeneralizedAlpha`].
     GeneralizedAlpha(GeneralizedAlpha<T>),
+    /// [`StateTransition`] (exact stepping) with its hold.
+    StateTransition(StateTransition<T>),
 }
 
 impl<T: Real> Method<T> {
     /// Every method with its default parameters, explicit first: Newmark average
-    /// acceleration, HHT-α with α = −0.1, generalized-α with ρ∞ = 0.8.
+    /// acceleration, HHT-α with α = −0.1, generalized-α with ρ∞ = 0.8, exact stepping
+    /// with a first-order hold.
     ///
     /// ```
     /// use vibration::integrate::Method;
-    /// assert_eq!(Method::<f64>::all().len(), 7);
+    /// assert_eq!(Method::<f64>::all().len(), 8);
     /// ```
-    pub fn all() -> [Method<T>; 7] {
+    pub fn all() -> [Method<T>; 8] {
         [
             Method::ExplicitEuler,
             Method::SemiImplicitEuler,
@@ -75,6 +79,7 @@ impl<T: Real> Method<T> {
             Method::GeneralizedAlpha(
                 GeneralizedAlpha::new(T::lit(0.8)).expect("ρ∞ = 0.8 is in range"),
             ),
+            Method::StateTransition(StateTransition::first_order_hold()),
         ]
     }
 
@@ -96,6 +101,7 @@ impl<T: Real> Method<T> {
             Method::Newmark(_) => "Newmark",
             Method::HhtAlpha(_) => "HHT-α",
             Method::GeneralizedAlpha(_) => "generalized-α",
+            Method::StateTransition(_) => "exact",
         }
     }
 }
@@ -127,6 +133,8 @@ pub enum MethodWorkspace<T, C> {
     RungeKutta4(Rk4Workspace<C>),
     /// Of the Newmark family.
     Alpha(AlphaWorkspace<T, C>),
+    /// Of [`StateTransition`].
+    StateTransition(TransitionWorkspace<T, C>, StateTransition<T>),
 }
 
 impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Method<T> {
@@ -143,6 +151,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Method<T> {
             Method::Newmark(m) => <Newmark<T> as Integrator<T, D>>::info(m),
             Method::HhtAlpha(m) => <HhtAlpha<T> as Integrator<T, D>>::info(m),
             Method::GeneralizedAlpha(m) => <GeneralizedAlpha<T> as Integrator<T, D>>::info(m),
+            Method::StateTransition(m) => <StateTransition<T> as Integrator<T, D>>::info(m),
         }
     }
 
@@ -160,6 +169,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Method<T> {
             Method::Newmark(m) => MethodWorkspace::Alpha(m.workspace(d, h)?),
             Method::HhtAlpha(m) => MethodWorkspace::Alpha(m.workspace(d, h)?),
             Method::GeneralizedAlpha(m) => MethodWorkspace::Alpha(m.workspace(d, h)?),
+            Method::StateTransition(m) => MethodWorkspace::StateTransition(m.workspace(d, h)?, *m),
         })
     }
 
@@ -172,6 +182,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Method<T> {
             MethodWorkspace::RungeKutta4(w) => RungeKutta4.step(d, w, s, h),
             // The workspace carries the parameters it was made (and factored) for.
             MethodWorkspace::Alpha(w) => w.step(d, s, h),
+            MethodWorkspace::StateTransition(w, m) => m.step(d, w, s, h),
         }
     }
 }

@@ -42,6 +42,11 @@
 //! | [`HhtAlpha`] (α ∈ [−⅓, 0]) | 2 | implicit, unconditionally stable, high-frequency dissipation `ρ∞ = (1+α)/(1−α)` | yes |
 //! | [`GeneralizedAlpha`] (ρ∞ ∈ [0, 1]) | 2 | implicit, unconditionally stable, high-frequency radius ρ∞ | yes |
 //!
+//! [`StateTransition`] steps a linear time-invariant system exactly (its
+//! state-transition matrix `e^{A h}`, once per step size) for inputs held constant,
+//! linear or sinusoidal over each step ([`Hold`]): exact at any step size for those
+//! inputs, orders 1, 2 and 2 otherwise.
+//!
 //! The implicit methods factor their effective matrix once per step size (a dense
 //! Cholesky factor, solved in place), never per step, and otherwise use the system's
 //! allocation-free operators `M·x`, `C·x`, `K·x`.
@@ -60,6 +65,7 @@
 mod alpha;
 mod dense;
 mod driver;
+mod exact;
 mod explicit_euler;
 mod factor;
 mod generalized_alpha;
@@ -72,6 +78,7 @@ mod trajectory;
 mod velocity_verlet;
 
 pub use driver::{Control, Progress, Simulation};
+pub use exact::{Hold, StateTransition, TransitionWorkspace};
 pub use explicit_euler::ExplicitEuler;
 pub use generalized_alpha::GeneralizedAlpha;
 pub use hht::HhtAlpha;
@@ -319,6 +326,9 @@ pub enum Kind {
     Explicit,
     /// Solves with a matrix factored once per step size.
     Implicit,
+    /// Exact for a class of inputs (the state-transition matrix of a linear
+    /// time-invariant system).
+    Exact,
 }
 
 /// What a method declares about itself, from [`Integrator::info`].

@@ -1,0 +1,361 @@
+//! Exact stepping of linear time-invariant systems by the state-transition matrix.
+
+use super::{Integrator, Kind, LinearDynamics, MethodInfo, State};
+use crate::error::{Result, VibrationError, finite, positive};
+use crate::system::Coordinates;
+use crate::{Real, SecondOrderSystem};
+use nalgebra::DMatrix;
+
+/// How the load is assumed to vary over a step of [`StateTransition`].
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::Hold;
+/// assert_ne!(Hold::<f64>::Zero, Hold::FirstOrder);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum Hold<T> {
+    /// Zero-order hold: `f(t) = f(tₙ)` over the step. Exact for piecewise-constant
+    /// inputs (steps, pulses, a digital controller's output); first order otherwise.
+    Zero,
+    /// First-order hold: `f` linear between `f(tₙ)` and `f(tₙ₊₁)`. Exact for
+    /// piecewise-linear inputs (a sampled table such as an accelerogram, stepped at
+    /// its sample times); second order otherwise.
+    FirstOrder,
+    /// Harmonic hold at ω (rad/s): `f(tₙ + s) = P cos ωs + Q sin ωs` through `f(tₙ)` and
+    /// `f(tₙ₊₁)`. Exact for inputs that are sinusoids at ω (any amplitude and phase,
+    /// or zero) on every step: a harmonic load, a half-sine bump stepped to its end;
+    /// second order otherwise.
+    Harmonic {
+        /// The angular frequency ω in rad/s.
+        omega: T,
+    },
+}
+
+/// Exact stepping of `y' = A y + B f(t)`, `y = [x; v]`, for a linear time-invariant
+/// system: the state-transition matrix `Φ = e^{A h}` and the input integrals are
+/// computed once per step size, as one exponential of the augmented matrix (Van Loan;
+/// nalgebra's scaling and squaring with a Padé approximant):
+///
+/// ```text
+///           ⎡ A h   B h   0  ⎤          ⎡ Φ  G₀  G₁ ⎤
+/// Z h  =    ⎢  0     0    S  ⎥,  e^{Zh} = ⎢ 0   ·   · ⎥,   y_{n+1} = Φ yₙ + G₀ f(tₙ) + G₁ q
+///           ⎣  0    −S'   0  ⎦          ⎣ 0   ·   · ⎦
+/// ```
+///
+/// with `S = I, S' = 0, q = f(tₙ₊₁) − f(tₙ)` for the first-order hold,
+/// `S = S' = ω h I, q = (f(tₙ₊₁) − f(tₙ) cos ωh)/sin ωh` for the harmonic hold, and no
+/// `G₁` for the zero-order hold (see [`Hold`]). Within its hold's class of inputs the
+/// result is exact to rounding at any step size: the steps need not resolve the
+/// system's frequencies, only the input. It needs `A` and `B` ([`state_matrix`] and
+/// [`input_matrix`]), so it is implemented for [`LinearDynamics`]; a step costs two
+/// dense products (`2n × 2n` and `2n × n`).
+///
+/// [`state_matrix`]: crate::SecondOrderSystem::state_matrix
+/// [`input_matrix`]: crate::SecondOrderSystem::input_matrix
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::{Simulation, StateTransition};
+/// use vibration::prelude::*;
+/// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
+/// let f = Step::constant(2.0)?;
+/// // Steps of 0.5 s (ω h = 2.5): exact for a constant load.
+/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run(&StateTransition::zero_order_hold(), 0.5)?;
+/// let free = s.free_response(0.1, 0.0)?.at(20.0)?.x;
+/// let step = s.step_response(f)?.at(20.0)?.x;
+/// assert!((run.last().x - (free + step)).abs() < 1e-14);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StateTransition<T> {
+    hold: Hold<T>,
+}
+
+impl<T: Real> StateTransition<T> {
+    /// Exact stepping with a zero-order hold ([`Hold::Zero`]).
+    ///
+    /// ```
+    /// use vibration::integrate::{Hold, StateTransition};
+    /// assert_eq!(StateTransition::<f64>::zero_order_hold().hold(), Hold::Zero);
+    /// ```
+    pub fn zero_order_hold() -> Self {
+        Self { hold: Hold::Zero }
+    }
+
+    /// Exact stepping with a first-order hold ([`Hold::FirstOrder`]).
+    ///
+    /// ```
+    /// use vibration::integrate::{Hold, StateTransition};
+    /// assert_eq!(StateTransition::<f64>::first_order_hold().hold(), Hold::FirstOrder);
+    /// ```
+    pub fn first_order_hold() -> Self {
+        Self {
+            hold: Hold::FirstOrder,
+        }
+    }
+
+    /// Exact stepping with a harmonic hold at `omega` ([`Hold::Harmonic`]; a plain
+    /// number in rad/s, or a [`Hertz`](crate::units::Hertz)).
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](VibrationError::NonFinite) or
+    /// [`NonPositive`](VibrationError::NonPositive) for ω; a run reports
+    /// [`InvalidStep`](VibrationError::InvalidStep) if `ω h` is a multiple of π (the
+    /// two samples do not determine the sinusoid).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::integrate::StateTransition;
+    /// assert!(StateTransition::harmonic_hold(0.0_f64).is_err());
+    /// assert!(StateTransition::harmonic_hold(3.0_f64).is_ok());
+    /// ```
+    pub fn harmonic_hold(omega: impl Into<crate::units::RadPerSec<T>>) -> Result<Self> {
+        let omega = positive("hold omega", finite("hold omega", omega.into().value())?)?;
+        Ok(Self {
+            hold: Hold::Harmonic { omega },
+        })
+    }
+
+    /// The hold.
+    pub fn hold(&self) -> Hold<T> {
+        self.hold
+    }
+
+    /// Φ, G₀ and G₁ (row-major) for step `h`.
+    fn matrices<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<Transition<T>> {
+        let n = s.dof();
+        let mut a = s.state_matrix()?;
+        let mut b = s.input_matrix()?;
+        // Balance: y = D y', D = diag(I, w I) with w ≈ the largest frequency, and
+        // f = r f' with r = w² / max|M⁻¹|, so that every block of the augmented matrix
+        // is of size w h. Unbalanced (entries of k/m next to 1/m), its exponential would
+        // lose the small blocks to rounding: in f32, all of them at ω h ≈ 10.
+        let maxabs = |m: nalgebra::DMatrixView<T>| m.iter().fold(T::zero(), |x, y| x.max(y.abs()));
+        let wk = maxabs(a.view((n, 0), (n, n))).sqrt();
+        let wc = maxabs(a.view((n, n), (n, n)));
+        let w = match wk.max(wc) {
+            w if w > T::zero() && w.finite() => w,
+            _ => T::one(),
+        };
+        let minv = maxabs(b.view((n, 0), (n, n)));
+        let r = match w * w / minv {
+            r if r > T::zero() && r.finite() => r,
+            _ => T::one(),
+        };
+        {
+            let (inv_w, rw) = (T::one() / w, r / w);
+            a.view_mut((0, n), (n, n)).iter_mut().for_each(|x| *x *= w);
+            a.view_mut((n, 0), (n, n))
+                .iter_mut()
+                .for_each(|x| *x *= inv_w);
+            b.view_mut((n, 0), (n, n)).iter_mut().for_each(|x| *x *= rw);
+        }
+        let extra = match self.hold {
+            Hold::Zero => 0,
+            _ => n,
+        };
+        let size = 2 * n + n + extra;
+        let mut z = DMatrix::<T>::zeros(size, size);
+        z.view_mut((0, 0), (2 * n, 2 * n)).copy_from(&(a * h));
+        z.view_mut((0, 2 * n), (2 * n, n)).copy_from(&(b * h));
+        let mut sin_cos = (T::zero(), T::one());
+        match self.hold {
+            Hold::Zero => {}
+            Hold::FirstOrder => {
+                for i in 0..n {
+                    z[(2 * n + i, 3 * n + i)] = T::one();
+                }
+            }
+            Hold::Harmonic { omega } => {
+                let wh = omega * h;
+                sin_cos = wh.sin_cos();
+                if sin_cos.0.abs() <= T::lit(1e-8) {
+                    return Err(VibrationError::InvalidStep { h: h.to_f64() });
+                }
+                for i in 0..n {
+                    z[(2 * n + i, 3 * n + i)] = wh;
+                    z[(3 * n + i, 2 * n + i)] = -wh;
+                }
+            }
+        }
+        // Scale so that ‖Z h‖₁ ≤ 16 before nalgebra's exponential and square back here:
+        // nalgebra picks its number of squarings from norms of powers of the matrix (up
+        // to the 10th), which overflow (and then never end) for a large ‖Z h‖, in f32
+        // already at about 10⁴. Below 16 (16¹⁰ ≈ 1e12) it chooses its own, optimal
+        // count; the count here is bounded by the exponent range.
+        let norm = (0..size).fold(T::zero(), |m, i| {
+            m.max(z.column(i).iter().fold(T::zero(), |s, x| s + x.abs()))
+        });
+        if !norm.finite() {
+            return Err(VibrationError::Overflow {
+                quantity: "state-transition matrix",
+            });
+        }
+        let (mut squarings, mut scaled) = (0u32, norm);
+        while scaled > T::lit(16.0) {
+            scaled *= T::lit(0.5);
+            squarings += 1;
+        }
+        let mut e = (z * T::lit(0.5).powi(squarings as i32)).exp();
+        for _ in 0..squarings {
+            e = &e * &e;
+            if !e.iter().all(|x| x.finite()) {
+                break;
+            }
+        }
+        if !e.iter().all(|x| x.finite()) {
+            return Err(VibrationError::Overflow {
+                quantity: "state-transition matrix",
+            });
+        }
+        // Undo the balancing: Φ = D Φ' D⁻¹, G = D G' / r.
+        let row_scale = |i: usize| if i < n { T::one() } else { w };
+        let block = |c0: usize, cols: usize, input: bool| {
+            let mut out = Vec::with_capacity(2 * n * cols);
+            for i in 0..2 * n {
+                for j in 0..cols {
+                    let col_scale = match input {
+                        true => T::one() / r,
+                        false => T::one() / row_scale(j),
+                    };
+                    out.push(e[(i, c0 + j)] * row_scale(i) * col_scale);
+                }
+            }
+            out
+        };
+        Ok(Transition {
+            h,
+            phi: block(0, 2 * n, false),
+            g0: block(2 * n, n, true),
+            g1: if extra > 0 {
+                block(3 * n, n, true)
+            } else {
+                Vec::new()
+            },
+            sin_cos,
+        })
+    }
+}
+
+#[derive(Debug, Clone)]
+struct Transition<T> {
+    h: T,
+    phi: Vec<T>,
+    g0: Vec<T>,
+    g1: Vec<T>,
+    /// `(sin ωh, cos ωh)` for the harmonic hold.
+    sin_cos: (T, T),
+}
+
+/// The matrices and buffers of [`StateTransition`] for the step it was made for.
+#[derive(Debug, Clone)]
+pub struct TransitionWorkspace<T, C> {
+    m: Transition<T>,
+    f0: C,
+    f1: C,
+    y: Vec<T>,
+}
+
+impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
+    type Workspace = TransitionWorkspace<T, D::Coords>;
+
+    fn info(&self) -> MethodInfo {
+        MethodInfo {
+            name: match self.hold {
+                Hold::Zero => "exact (zero-order hold)",
+                Hold::FirstOrder => "exact (first-order hold)",
+                Hold::Harmonic { .. } => "exact (harmonic hold)",
+            },
+            order: match self.hold {
+                Hold::Zero => 1,
+                _ => 2,
+            },
+            kind: Kind::Exact,
+            symplectic: false,
+            takes_damping: true,
+            evaluations_per_step: 1,
+            algorithmic_acceleration: false,
+        }
+    }
+
+    fn workspace(&self, d: &D, h: T) -> Result<Self::Workspace> {
+        let z = d.zero_coords();
+        Ok(TransitionWorkspace {
+            m: self.matrices(d.system(), h)?,
+            f0: z.clone(),
+            f1: z,
+            y: vec![T::zero(); 2 * d.dof()],
+        })
+    }
+
+    #[inline]
+    fn step(&self, d: &mut D, ws: &mut Self::Workspace, s: &mut State<T, D::Coords>, h: T) {
+        if h != ws.m.h {
+            // A new step size (the shortened last step): once. A failure (only for an
+            // invalid user system or ω h a multiple of π) leaves NaN, reported by the
+            // driver as divergence.
+            match self.matrices(d.system(), h) {
+                Ok(m) => ws.m = m,
+                Err(_) => {
+                    ws.m.h = h;
+                    ws.m.phi.iter_mut().for_each(|x| *x = T::lit(f64::NAN));
+                }
+            }
+        }
+        let n = s.x.as_slice().len();
+        let t1 = s.t + h;
+        d.load(s.t, &mut ws.f0);
+        let has_q = !ws.m.g1.is_empty();
+        if has_q {
+            d.load(t1, &mut ws.f1);
+            let (f0, f1) = (ws.f0.as_slice(), ws.f1.as_mut_slice());
+            match self.hold {
+                Hold::Harmonic { .. } => {
+                    let (sn, cs) = ws.m.sin_cos;
+                    for i in 0..n {
+                        f1[i] = (f1[i] - f0[i] * cs) / sn;
+                    }
+                }
+                _ => {
+                    for i in 0..n {
+                        f1[i] -= f0[i];
+                    }
+                }
+            }
+        }
+        {
+            let (x, v) = (s.x.as_slice(), s.v.as_slice());
+            let (f0, q) = (ws.f0.as_slice(), ws.f1.as_slice());
+            let m = &ws.m;
+            let w = 2 * n;
+            for i in 0..w {
+                let row = &m.phi[i * w..(i + 1) * w];
+                let mut acc = T::zero();
+                for j in 0..n {
+                    acc += row[j] * x[j] + row[n + j] * v[j];
+                }
+                let g0 = &m.g0[i * n..(i + 1) * n];
+                for k in 0..n {
+                    acc += g0[k] * f0[k];
+                }
+                if has_q {
+                    let g1 = &m.g1[i * n..(i + 1) * n];
+                    for k in 0..n {
+                        acc += g1[k] * q[k];
+                    }
+                }
+                ws.y[i] = acc;
+            }
+        }
+        s.x.as_mut_slice().copy_from_slice(&ws.y[..n]);
+        s.v.as_mut_slice().copy_from_slice(&ws.y[n..]);
+        s.t = t1;
+        d.acceleration(t1, &s.x, &s.v, &mut s.a);
+    }
+}

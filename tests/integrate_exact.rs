@@ -1,0 +1,285 @@
+//! Exact stepping (the state-transition matrix) against the closed forms over 10⁵
+//! steps, exactness of the first-order hold for a piecewise-linear input, every
+//! `quarter_car_bump` row within its `tol_strict`, and a 100-DOF chain on which the
+//! other methods converge to it.
+
+use nalgebra::{DVector, Vector2};
+use serde_json::Value;
+use vibration::forcing::{AtDof, Bump, Harmonic, RoadInput, RoadProfile, Sampled, Step};
+use vibration::integrate::{Control, Method, Newmark, RungeKutta4, Simulation, StateTransition};
+use vibration::{
+    ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, ScalarSystem,
+};
+
+#[test]
+fn closed_forms_to_1e12_over_1e5_steps() {
+    let s = MassSpringDamper::new(1.0, 0.1, 25.0).unwrap(); // ζ = 0.01: the transient lives
+    let (x0, v0, h, n) = (0.1, 0.3, 1e-3, 100_000);
+    let free = s.free_response(x0, v0).unwrap();
+    // A constant load: the zero- and first-order holds are exact.
+    let f = Step::constant(2.0).unwrap();
+    let step = s.step_response(f).unwrap();
+    for m in [
+        StateTransition::zero_order_hold(),
+        StateTransition::first_order_hold(),
+    ] {
+        let mut worst = 0.0_f64;
+        let (end, stats) = Simulation::new(&s, &f)
+            .initial(x0, v0)
+            .span(0.0, h * n as f64)
+            .unwrap()
+            .run_with(&m, h, |st| {
+                let (a, b) = (free.at(st.t).unwrap(), step.at(st.t).unwrap());
+                worst = worst
+                    .max((st.x - a.x - b.x).abs())
+                    .max((st.v - a.v - b.v).abs() / 5.0);
+                Control::Continue
+            })
+            .unwrap();
+        assert_eq!(stats.steps, n);
+        assert!(end.t == 100.0);
+        // Relative to the response scale (0.1 m): 1e-12.
+        assert!(worst < 1e-13, "{m:?}: worst error {worst:e} (scale 0.1)");
+    }
+    // A harmonic load: the harmonic hold at its frequency is exact.
+    let g = Harmonic::new(2.0, 4.5, 0.3).unwrap();
+    let exact = s.harmonic_response(g, x0, v0).unwrap();
+    let m = StateTransition::harmonic_hold(4.5).unwrap();
+    let mut worst = 0.0_f64;
+    Simulation::new(&s, &g)
+        .initial(x0, v0)
+        .span(0.0, h * n as f64)
+        .unwrap()
+        .run_with(&m, h, |st| {
+            let e = exact.at(st.t).unwrap();
+            worst = worst.max((st.x - e.x).abs()).max((st.v - e.v).abs() / 5.0);
+            Control::Continue
+        })
+        .unwrap();
+    // Scale: the resonant steady amplitude, 2/|25 − 20.25 + 0.45i| ≈ 0.42 m.
+    assert!(worst < 4e-13, "harmonic hold: worst error {worst:e}");
+}
+
+#[test]
+fn static_and_dynamic_dispatch_identical() {
+    let car = QuarterCar::new(QuarterCarParameters {
+        sprung_mass: 300.0,
+        unsprung_mass: 40.0,
+        suspension_stiffness: 2e4,
+        suspension_damping: 1.5e3,
+        tyre_stiffness: 2e5,
+        tyre_damping: 30.0,
+    })
+    .unwrap();
+    let road = RoadInput::new(&car, Bump::cosine(0.05, 0.5, 4.0).unwrap());
+    let mut sim = Simulation::new(&car, &road).span(0.0, 1.0).unwrap();
+    for m in [
+        StateTransition::zero_order_hold(),
+        StateTransition::first_order_hold(),
+        StateTransition::harmonic_hold(3.0).unwrap(),
+    ] {
+        assert_eq!(
+            sim.run(&m, 1e-3).unwrap(),
+            sim.run(&Method::StateTransition(m), 1e-3).unwrap()
+        );
+    }
+    // f32: exact stepping of a constant load at f32 accuracy.
+    let s = MassSpringDamper::<f32>::new(1.0, 0.4, 25.0).unwrap();
+    let f = Step::constant(2.0_f32).unwrap();
+    let run = Simulation::new(&s, &f)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run(&StateTransition::zero_order_hold(), 0.01)
+        .unwrap();
+    let want = s.step_response(f).unwrap().at(10.0).unwrap().x;
+    assert!(
+        (run.last().x - want).abs() < 1e-5 * 0.08,
+        "{} vs {want}",
+        run.last().x
+    );
+}
+
+#[test]
+fn huge_omega_h_neither_hangs_nor_overflows_silently() {
+    // ω h = 10⁵ in f32 and 10⁹ in f64 (nalgebra's exponential alone would loop
+    // forever here: its power-norm estimates overflow).
+    let s = MassSpringDamper::<f32>::new(1.0, 1e5, 1e10).unwrap(); // ζ = 0.5
+    let f = Step::constant(1e10_f32).unwrap();
+    let r = Simulation::new(&s, &f)
+        .span(0.0, 2.0)
+        .unwrap()
+        .run(&StateTransition::first_order_hold(), 1.0);
+    let end = r.unwrap().last();
+    assert!((end.x - 1.0).abs() < 1e-3, "{}", end.x); // damped to the static deflection
+    let s = MassSpringDamper::<f64>::new(1.0, 1e3, 1e18).unwrap();
+    let f = Step::constant(1e18).unwrap();
+    let end = Simulation::new(&s, &f)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run(&StateTransition::zero_order_hold(), 1.0)
+        .unwrap()
+        .last();
+    assert!((end.x - 1.0).abs() < 1e-9, "{}", end.x);
+}
+
+#[test]
+fn first_order_hold_is_exact_for_piecewise_linear_input() {
+    let s = MassSpringDamper::new(2.0, 0.3, 80.0).unwrap();
+    let table = Sampled::uniform(
+        0.0,
+        0.05,
+        vec![0.0, 3.0, -1.0, 2.5, 2.5, 0.0, -4.0, 1.0, 0.0],
+    )
+    .unwrap();
+    let t1 = 0.4; // the record's end
+    let run = |m: &StateTransition<f64>, h: f64| {
+        Simulation::new(&s, &table)
+            .span(0.0, t1)
+            .unwrap()
+            .run(m, h)
+            .unwrap()
+            .last()
+    };
+    let foh = StateTransition::first_order_hold();
+    let (coarse, fine) = (run(&foh, 0.05), run(&foh, 0.05 / 7.0));
+    assert!(
+        (coarse.x - fine.x).abs() < 1e-15 && (coarse.v - fine.v).abs() < 1e-14,
+        "{coarse:?} vs {fine:?}"
+    );
+    // RK4 on the same grid of knots, h = 0.05/500: 4th order on each linear piece.
+    let rk = Simulation::new(&s, &table)
+        .span(0.0, t1)
+        .unwrap()
+        .run(&RungeKutta4, 1e-4)
+        .unwrap()
+        .last();
+    assert!((coarse.x - rk.x).abs() < 1e-13, "{} vs {}", coarse.x, rk.x);
+    // The zero-order hold is not exact here.
+    let zoh = run(&StateTransition::zero_order_hold(), 0.05);
+    assert!((zoh.x - fine.x).abs() > 1e-4);
+}
+
+#[test]
+fn quarter_car_bump_rows_within_tol_strict() {
+    let text = include_str!("data/reference/quarter_car_bump.jsonl");
+    let mut cars: Vec<(Vec<f64>, Vec<Value>)> = Vec::new();
+    for line in text.lines().filter(|l| !l.trim().is_empty()) {
+        let r: Value = serde_json::from_str(line).unwrap();
+        let key: Vec<f64> = ["ms", "mu", "ks", "cs", "kt", "h", "L", "V"]
+            .iter()
+            .map(|k| r[*k].as_f64().unwrap())
+            .collect();
+        match cars.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, rows)) => rows.push(r),
+            None => cars.push((key, vec![r])),
+        }
+    }
+    let mut checked = 0;
+    let mut worst = 0.0_f64;
+    for (k, mut rows) in cars {
+        rows.sort_by(|a, b| {
+            a["t"]
+                .as_f64()
+                .unwrap()
+                .total_cmp(&b["t"].as_f64().unwrap())
+        });
+        let car = QuarterCar::new(QuarterCarParameters {
+            sprung_mass: k[0],
+            unsprung_mass: k[1],
+            suspension_stiffness: k[2],
+            suspension_damping: k[3],
+            tyre_stiffness: k[4],
+            tyre_damping: 0.0,
+        })
+        .unwrap();
+        let bump = Bump::half_sine(k[5], k[6], k[7]).unwrap();
+        let road = RoadInput::new(&car, bump);
+        // The road is a sinusoid at Ω = πV/L on the bump and 0 after it: the harmonic
+        // hold at Ω is exact on every step that does not straddle the bump's end.
+        let exact = StateTransition::harmonic_hold(std::f64::consts::PI * k[7] / k[6]).unwrap();
+        let mut stops: Vec<f64> = rows.iter().map(|r| r["t"].as_f64().unwrap()).collect();
+        stops.push(bump.duration());
+        stops.sort_by(f64::total_cmp);
+        stops.dedup();
+        let (mut x, mut v, mut a, mut t) =
+            (Vector2::zeros(), Vector2::zeros(), Vector2::zeros(), 0.0);
+        for stop in stops {
+            if stop > t {
+                let n = ((stop - t) / 1e-3).ceil();
+                let (end, _) = Simulation::new(&car, &road)
+                    .initial(x, v)
+                    .span(t, stop)
+                    .unwrap()
+                    .run_with(&exact, (stop - t) / n, |_| Control::Continue)
+                    .unwrap();
+                (x, v, a, t) = (end.x, end.v, end.a, stop);
+            }
+            for r in rows.iter().filter(|r| r["t"].as_f64().unwrap() == t) {
+                let g = |key: &str| r[key].as_f64().unwrap();
+                let tol = |key: &str| r["tol_strict"][key].as_f64().unwrap();
+                let got = [
+                    (x[0], "zs", "z"),
+                    (x[1], "zu", "z"),
+                    (v[0], "vs", "v"),
+                    (v[1], "vu", "v"),
+                    (a[0], "acc_s", "a"),
+                    (a[1], "acc_u", "a"),
+                    (x[0] - x[1], "travel", "z"),
+                    (x[1] - bump.height(t), "tyre_defl", "z"),
+                ];
+                for (value, key, kind) in got {
+                    let e = (value - g(key)).abs() / tol(kind);
+                    worst = worst.max(e);
+                    assert!(
+                        e <= 1.0,
+                        "{}: {key} = {value} vs {} (tol_strict {})",
+                        r["id"],
+                        g(key),
+                        tol(kind)
+                    );
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 200);
+    eprintln!("exact stepping, quarter_car_bump: worst error {worst:.3} × tol_strict");
+}
+
+#[test]
+fn chain_of_100_under_a_tip_force_equals_exact_stepping() {
+    let links: Vec<ChainLink<f64>> = (0..100)
+        .map(|i| ChainLink {
+            mass: 1.0 + 0.01 * i as f64,
+            stiffness: 2e3,
+            damping: 1.0,
+        })
+        .collect();
+    let chain = MdofSystem::chain(&links).unwrap();
+    let tip = AtDof::new(Step::constant(10.0).unwrap(), 99, 100).unwrap();
+    let t1 = 1.0;
+    let exact = Simulation::new(&chain, &tip)
+        .span(0.0, t1)
+        .unwrap()
+        .run(&StateTransition::zero_order_hold(), 0.05)
+        .unwrap()
+        .last();
+    let scale = exact.x.amax();
+    assert!(scale > 1e-3);
+    // ω_max ≈ 2√(k/m) ≈ 89 rad/s: RK4 at h = 2e-3 (ω h ≈ 0.18) and Newmark at h = 1e-3.
+    let rk = Simulation::new(&chain, &tip)
+        .span(0.0, t1)
+        .unwrap()
+        .run(&RungeKutta4, 2e-3)
+        .unwrap()
+        .last();
+    let err = |x: &DVector<f64>| (x - &exact.x).amax() / scale;
+    assert!(err(&rk.x) < 1e-7, "RK4: {:e}", err(&rk.x));
+    let nm = Simulation::new(&chain, &tip)
+        .span(0.0, t1)
+        .unwrap()
+        .run(&Newmark::average_acceleration(), 1e-3)
+        .unwrap()
+        .last();
+    assert!(err(&nm.x) < 2e-2, "Newmark: {:e}", err(&nm.x));
+}
