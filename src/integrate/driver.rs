@@ -293,7 +293,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     ) -> Result<Trajectory<T, D::Coords>> {
         let n = self.plan(h)?;
         let mut out = Trajectory::with_capacity(n.saturating_add(1).min(1 << 20));
-        let stats = self.drive(method, h, n, |d, s| {
+        let (stats, _) = self.drive(method, h, n, |d, s| {
             out.push(s, d.energy(&s.x, &s.v));
             Control::Continue
         })?;
@@ -350,7 +350,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         let mut next = 0;
         let mut first = true;
         let mut overflow = false;
-        let stats = self.drive(method, h, n, |d, s| {
+        let (stats, _) = self.drive(method, h, n, |d, s| {
             if first {
                 first = false;
             } else {
@@ -404,17 +404,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         mut observer: impl FnMut(&State<T, D::Coords>) -> Control,
     ) -> Result<(State<T, D::Coords>, Stats)> {
         let n = self.plan(h)?;
-        let z = self.dynamics.zero_coords();
-        let mut last = State {
-            t: T::zero(),
-            x: z.clone(),
-            v: z.clone(),
-            a: z,
-        };
-        let stats = self.drive(method, h, n, |_, s| {
-            copy_state(s, &mut last);
-            observer(s)
-        })?;
+        let (stats, last) = self.drive(method, h, n, |_, s| observer(s))?;
         Ok((last, stats))
     }
 
@@ -476,7 +466,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         h: T,
         n: usize,
         mut sink: impl FnMut(&D, &State<T, D::Coords>) -> Control,
-    ) -> Result<Stats> {
+    ) -> Result<(Stats, State<T, D::Coords>)> {
         let mut ws = method.workspace(&self.dynamics, h)?;
         let info = method.info();
         let per_step =
@@ -503,7 +493,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         }
         if sink(d, &s) == Control::Stop {
             stats.stopped = n > 0;
-            return Ok(stats);
+            return Ok((stats, s));
         }
         for k in 0..n {
             let last = k + 1 == n;
@@ -554,16 +544,13 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 break;
             }
         }
-        Ok(stats)
+        Ok((stats, shown.unwrap_or(s)))
     }
 }
 
 fn finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> bool {
-    s.x.as_slice()
-        .iter()
-        .chain(s.v.as_slice())
-        .chain(s.a.as_slice())
-        .all(|x| x.finite())
+    let ok = |c: &C| c.as_slice().iter().all(|x| x.finite());
+    ok(&s.x) && ok(&s.v) && ok(&s.a)
 }
 
 fn copy_state<T: Real, C: Coordinates<T>>(from: &State<T, C>, to: &mut State<T, C>) {

@@ -329,26 +329,36 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
                 }
             }
         }
+        if n == 1 && ws.m.phi.len() == 4 && ws.m.g0.len() == 2 {
+            // One degree of freedom, the common case: the 2×2 product written out.
+            let (p, g0) = (&ws.m.phi, &ws.m.g0);
+            let (x, v, f0) = (s.x.as_slice()[0], s.v.as_slice()[0], ws.f0.as_slice()[0]);
+            let (mut xn, mut vn) = (
+                p[0] * x + p[1] * v + g0[0] * f0,
+                p[2] * x + p[3] * v + g0[1] * f0,
+            );
+            if let [a, b] = ws.m.g1[..] {
+                let q = ws.f1.as_slice()[0];
+                xn += a * q;
+                vn += b * q;
+            }
+            s.x.as_mut_slice()[0] = xn;
+            s.v.as_mut_slice()[0] = vn;
+            s.t = t1;
+            d.acceleration(t1, &s.x, &s.v, &mut s.a);
+            return;
+        }
         {
             let (x, v) = (s.x.as_slice(), s.v.as_slice());
             let (f0, q) = (ws.f0.as_slice(), ws.f1.as_slice());
             let m = &ws.m;
-            let w = 2 * n;
-            for i in 0..w {
-                let row = &m.phi[i * w..(i + 1) * w];
-                let mut acc = T::zero();
-                for j in 0..n {
-                    acc += row[j] * x[j] + row[n + j] * v[j];
-                }
-                let g0 = &m.g0[i * n..(i + 1) * n];
-                for k in 0..n {
-                    acc += g0[k] * f0[k];
-                }
+            let dot = |a: &[T], b: &[T]| a.iter().zip(b).fold(T::zero(), |s, (p, q)| s + *p * *q);
+            let rows = m.phi.chunks_exact(2 * n).zip(m.g0.chunks_exact(n));
+            for (i, (row, g0)) in rows.enumerate() {
+                let (px, pv) = row.split_at(n);
+                let mut acc = dot(px, x) + dot(pv, v) + dot(g0, f0);
                 if has_q {
-                    let g1 = &m.g1[i * n..(i + 1) * n];
-                    for k in 0..n {
-                        acc += g1[k] * q[k];
-                    }
+                    acc += dot(&m.g1[i * n..(i + 1) * n], q);
                 }
                 ws.y[i] = acc;
             }

@@ -178,7 +178,8 @@ pub trait LinearDynamics<T: Real>: Dynamics<T> {
 ///
 /// It keeps the load vector of the last time it was asked for, so the stages of a
 /// method that share a time (RK4's two midpoint stages, the end of one step and the
-/// start of the next) evaluate the load once.
+/// start of the next, even when their computed times differ by a rounding) evaluate
+/// the load once.
 ///
 /// # Examples
 ///
@@ -232,9 +233,14 @@ impl<'a, T: Real, S: SecondOrderSystem<T>, L: Load<T>> Forced<'a, T, S, L> {
         })
     }
 
+    /// Evaluates the load at `t` unless it holds it for the same instant already: `t`
+    /// itself, or a time within 2 ulps of it (the end of one step, `tₙ + h`, and the
+    /// start of the next, the grid time `t₀ + (n + 1) h`, differ by such a rounding;
+    /// the load changes over it by less than the rounding of its own evaluation).
     #[inline]
     fn refresh(&mut self, t: T) {
-        if t != self.tf {
+        let same = t == self.tf || (t - self.tf).abs() <= T::lit(2.0) * T::epsilon() * t.abs();
+        if !same {
             self.load.write(t, self.f.as_mut_slice());
             self.tf = t;
         }

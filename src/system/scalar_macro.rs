@@ -108,10 +108,15 @@ macro_rules! __scalar_second_order_body {
         }
         #[inline]
         fn acceleration(&self, x: &$t, v: &$t, f: &$t, a: &mut $t) {
+            // Times the reciprocal (within an ulp of the quotient): in an integrator's
+            // loop the reciprocal is loop-invariant and hoisted, and a multiplication
+            // instead of a division on each stage's critical path is what makes RK4 on
+            // one degree of freedom run at the speed of a hand-written loop.
+            let inv_m = <$t as $crate::Real>::lit(1.0) / $crate::ScalarSystem::mass(self);
             *a = (*f
                 - $crate::ScalarSystem::damping(self) * *v
                 - $crate::ScalarSystem::stiffness(self) * *x)
-                / $crate::ScalarSystem::mass(self);
+                * inv_m;
         }
         #[inline]
         fn damping_structure(&self) -> $crate::system::DampingStructure<$t> {

@@ -1,0 +1,268 @@
+//! Time integration speed against hand-written loops and the `ode_solvers` crate, side by
+//! side in one run, on the benchmark problem: m = 1, c = 0.4, k = 25,
+//! F = 2 cos(4.5 t), x0 = 0.1, v0 = 0, t ∈ [0, 200]; and the quarter car on a harmonic
+//! road, 10 s at h = 1e-4, for every fixed-step method. Quote medians and ratios: the
+//! machine is noisy (2 shared cores).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use std::time::Duration;
+use vibration::forcing::{Harmonic, HarmonicRoad, RoadInput};
+use vibration::integrate::{
+    Control, ExplicitEuler, GeneralizedAlpha, HhtAlpha, Integrator, Method, Newmark, RungeKutta4,
+    SemiImplicitEuler, Simulation, StateTransition,
+};
+use vibration::{MassSpringDamper, QuarterCar, QuarterCarParameters};
+
+const M: f64 = 1.0;
+const C: f64 = 0.4;
+const K: f64 = 25.0;
+const F0: f64 = 2.0;
+const W: f64 = 4.5;
+const X0: f64 = 0.1;
+const T1: f64 = 200.0;
+const H: f64 = 1e-3;
+const STEPS: usize = 200_000;
+
+fn problem() -> (MassSpringDamper<f64>, Harmonic<f64>) {
+    (
+        MassSpringDamper::new(M, C, K).unwrap(),
+        Harmonic::cosine(F0, W).unwrap(),
+    )
+}
+
+/// The final displacement of a run on the benchmark problem, nothing recorded.
+fn run_to_end<I>(method: &I, h: f64) -> f64
+where
+    I: for<'a> Integrator<
+            f64,
+            vibration::integrate::Forced<'a, f64, MassSpringDamper<f64>, Harmonic<f64>>,
+        >,
+{
+    let (s, f) = problem();
+    let (end, _) = Simulation::new(&s, &f)
+        .initial(X0, 0.0)
+        .span(0.0, T1)
+        .unwrap()
+        .run_with(method, h, |_| Control::Continue)
+        .unwrap();
+    end.x
+}
+
+/// Plain-f64 RK4 on (x, v), the forcing evaluated once per distinct stage time.
+fn hand_rk4(h: f64, n: usize) -> f64 {
+    let (mut x, mut v) = (X0, 0.0);
+    let acc = |f: f64, x: f64, v: f64| (f - C * v - K * x) / M;
+    for k in 0..n {
+        let t = k as f64 * h;
+        let (f0, fm, f1) = (
+            F0 * (W * t).cos(),
+            F0 * (W * (t + 0.5 * h)).cos(),
+            F0 * (W * (t + h)).cos(),
+        );
+        let a1 = acc(f0, x, v);
+        let (x2, v2) = (x + 0.5 * h * v, v + 0.5 * h * a1);
+        let a2 = acc(fm, x2, v2);
+        let (x3, v3) = (x + 0.5 * h * v2, v + 0.5 * h * a2);
+        let a3 = acc(fm, x3, v3);
+        let (x4, v4) = (x + h * v3, v + h * a3);
+        let a4 = acc(f1, x4, v4);
+        x += h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
+        v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    }
+    x
+}
+
+struct Oscillator;
+
+impl ode_solvers::System<f64, ode_solvers::Vector2<f64>> for Oscillator {
+    fn system(&self, t: f64, y: &ode_solvers::Vector2<f64>, dy: &mut ode_solvers::Vector2<f64>) {
+        dy[0] = y[1];
+        dy[1] = (F0 * (W * t).cos() - C * y[1] - K * y[0]) / M;
+    }
+}
+
+fn ode_solvers_rk4(h: f64) -> f64 {
+    let mut s = ode_solvers::Rk4::new(Oscillator, 0.0, ode_solvers::Vector2::new(X0, 0.0), T1, h);
+    s.integrate().unwrap();
+    s.y_out().last().unwrap()[0]
+}
+
+/// A hand-written 2×2 state-transition loop with the same harmonic hold as
+/// `StateTransition::harmonic_hold` (Φ, G₀, G₁ precomputed; the forcing evaluated once
+/// a step).
+fn hand_exact(h: f64, n: usize, phi: [[f64; 2]; 2], g0: [f64; 2], g1: [f64; 2]) -> f64 {
+    let (sn, cs) = (W * h).sin_cos();
+    let (mut x, mut v, mut f0) = (X0, 0.0, F0);
+    for k in 0..n {
+        let f1 = F0 * (W * ((k + 1) as f64 * h)).cos();
+        let q = (f1 - f0 * cs) / sn;
+        let xn = phi[0][0] * x + phi[0][1] * v + g0[0] * f0 + g1[0] * q;
+        v = phi[1][0] * x + phi[1][1] * v + g0[1] * f0 + g1[1] * q;
+        x = xn;
+        f0 = f1;
+    }
+    x
+}
+
+/// Φ, G₀, G₁ of the harmonic hold for the benchmark problem (Van Loan).
+fn hold_matrices(h: f64) -> ([[f64; 2]; 2], [f64; 2], [f64; 2]) {
+    let z = vibration::nalgebra::Matrix4::new(
+        0.0,
+        h,
+        0.0,
+        0.0,
+        -K / M * h,
+        -C / M * h,
+        h / M,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        W * h,
+        0.0,
+        0.0,
+        -W * h,
+        0.0,
+    );
+    let e = z.exp();
+    (
+        [[e[(0, 0)], e[(0, 1)]], [e[(1, 0)], e[(1, 1)]]],
+        [e[(0, 2)], e[(1, 2)]],
+        [e[(0, 3)], e[(1, 3)]],
+    )
+}
+
+fn configure(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>) {
+    g.sample_size(15);
+    g.warm_up_time(Duration::from_millis(500));
+    g.measurement_time(Duration::from_secs(3));
+}
+
+fn rk4(c: &mut Criterion) {
+    let mut g = c.benchmark_group("rk4_benchmark_problem_200k_steps");
+    configure(&mut g);
+    g.bench_function("vibration_static", |b| {
+        b.iter(|| run_to_end(&RungeKutta4, black_box(H)))
+    });
+    g.bench_function("vibration_method_enum", |b| {
+        b.iter(|| run_to_end(&Method::RungeKutta4, black_box(H)))
+    });
+    g.bench_function("vibration_recorded_every_step", |b| {
+        let (s, f) = problem();
+        b.iter(|| {
+            let run = Simulation::new(&s, &f)
+                .initial(X0, 0.0)
+                .span(0.0, T1)
+                .unwrap()
+                .run(&RungeKutta4, black_box(H))
+                .unwrap();
+            run.last().x
+        })
+    });
+    g.bench_function("hand_loop_f64", |b| {
+        b.iter(|| hand_rk4(black_box(H), STEPS))
+    });
+    g.bench_function("ode_solvers_rk4_recorded", |b| {
+        b.iter(|| ode_solvers_rk4(black_box(H)))
+    });
+    g.finish();
+}
+
+fn exact(c: &mut Criterion) {
+    let mut g = c.benchmark_group("exact_benchmark_problem_200k_steps");
+    configure(&mut g);
+    let m = StateTransition::harmonic_hold(W).unwrap();
+    g.bench_function("vibration_harmonic_hold", |b| {
+        b.iter(|| run_to_end(&m, black_box(H)))
+    });
+    let (phi, g0, g1) = hold_matrices(H);
+    g.bench_function("hand_loop_2x2", |b| {
+        b.iter(|| hand_exact(black_box(H), STEPS, phi, g0, g1))
+    });
+    g.finish();
+}
+
+fn quarter_car(c: &mut Criterion) {
+    let car = QuarterCar::new(QuarterCarParameters {
+        sprung_mass: 300.0,
+        unsprung_mass: 40.0,
+        suspension_stiffness: 2e4,
+        suspension_damping: 1.5e3,
+        tyre_stiffness: 2e5,
+        tyre_damping: 0.0,
+    })
+    .unwrap();
+    let road = RoadInput::new(&car, HarmonicRoad::new(0.01, 12.0, 0.0).unwrap());
+    let mut g = c.benchmark_group("quarter_car_harmonic_road_10s_h1e-4_100k_steps");
+    configure(&mut g);
+    let mut run = |name: &str, m: &Method<f64>| {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let (end, _) = Simulation::new(&car, &road)
+                    .span(0.0, 10.0)
+                    .unwrap()
+                    .run_with(m, black_box(1e-4), |_| Control::Continue)
+                    .unwrap();
+                end.x[0]
+            })
+        });
+    };
+    run("explicit_euler", &Method::ExplicitEuler);
+    run("semi_implicit_euler", &Method::SemiImplicitEuler);
+    run("rk4", &Method::RungeKutta4);
+    run(
+        "newmark_average_acceleration",
+        &Method::Newmark(Newmark::average_acceleration()),
+    );
+    run(
+        "hht_alpha_-0.1",
+        &Method::HhtAlpha(HhtAlpha::new(-0.1).unwrap()),
+    );
+    run(
+        "generalized_alpha_0.8",
+        &Method::GeneralizedAlpha(GeneralizedAlpha::new(0.8).unwrap()),
+    );
+    run(
+        "exact_first_order_hold",
+        &Method::StateTransition(StateTransition::first_order_hold()),
+    );
+    g.finish();
+    // The static types, for the two cheapest, to show the enum costs nothing here.
+    let mut g = c.benchmark_group("quarter_car_static_types");
+    configure(&mut g);
+    g.bench_function("rk4_static", |b| {
+        b.iter(|| {
+            let (end, _) = Simulation::new(&car, &road)
+                .span(0.0, 10.0)
+                .unwrap()
+                .run_with(&RungeKutta4, black_box(1e-4), |_| Control::Continue)
+                .unwrap();
+            end.x[0]
+        })
+    });
+    g.bench_function("semi_implicit_euler_static", |b| {
+        b.iter(|| {
+            let (end, _) = Simulation::new(&car, &road)
+                .span(0.0, 10.0)
+                .unwrap()
+                .run_with(&SemiImplicitEuler, black_box(1e-4), |_| Control::Continue)
+                .unwrap();
+            end.x[0]
+        })
+    });
+    g.bench_function("explicit_euler_static", |b| {
+        b.iter(|| {
+            let (end, _) = Simulation::new(&car, &road)
+                .span(0.0, 10.0)
+                .unwrap()
+                .run_with(&ExplicitEuler, black_box(1e-4), |_| Control::Continue)
+                .unwrap();
+            end.x[0]
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, rk4, exact, quarter_car);
+criterion_main!(benches);
