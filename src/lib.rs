@@ -33,7 +33,9 @@
 //!   their circuit quantities), [`BaseExcited`], the 2-DOF [`QuarterCar`] and the general
 //!   [`MdofSystem`] (or a chain of [`ChainLink`]s).
 //! - Inputs ([`forcing`]): harmonic, step, rectangular pulse, rotating unbalance, sums,
-//!   closures and sampled tables (accelerograms).
+//!   closures and sampled tables (accelerograms); loads for n degrees of freedom (a
+//!   force at one coordinate, influence vectors and ground acceleration, road profiles
+//!   under a quarter car), each declaring its discontinuities.
 //! - Closed forms ([`analytic`]): free, harmonic (total, transient, steady state), step
 //!   and impulse responses of any [`ScalarSystem`], step-response metrics and envelopes.
 //! - Frequency response ([`frequency`]): receptance and its relatives, the FRF matrix of
@@ -48,9 +50,16 @@
 //! - Units ([`units`]): [`RadPerSec`](units::RadPerSec), [`Hertz`](units::Hertz) and
 //!   [`Rpm`](units::Rpm) never mix silently; every function that takes a frequency
 //!   accepts any of them (a plain number is rad/s).
+//! - Time integration ([`integrate`]): any system under any [`Load`](forcing::Load) on
+//!   explicit Euler, semi-implicit Euler, velocity Verlet, RK4, Newmark-β, HHT-α,
+//!   generalized-α and exact state-transition stepping, statically dispatched or chosen
+//!   at run time ([`Method`](integrate::Method)), with a
+//!   [`Trajectory`](integrate::Trajectory) of displacements, velocities, accelerations
+//!   and energies.
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].
 //!
-//! Not yet in the crate: time integrators. They are being built on this trait.
+//! Not yet in the crate: adaptive time stepping (Dormand–Prince) with dense output and
+//! events; it is being built on the same traits.
 //!
 //! ## Scalars: `f64` by `prelude`, or generic
 //!
@@ -96,6 +105,7 @@ pub mod analytic;
 mod error;
 pub mod forcing;
 pub mod frequency;
+pub mod integrate;
 pub mod modal;
 mod motion;
 mod numerics;

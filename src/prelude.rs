@@ -23,7 +23,8 @@
 //! One thing Rust does not allow: an integer literal where a float is expected
 //! (`MassSpringDamper::new(20, 2, 80)` is a type error). Write `20.0`.
 
-pub use crate::forcing::Forcing;
+pub use crate::forcing::{Forcing, Load, RoadProfile};
+pub use crate::system::DampingStructure;
 pub use crate::units::{Hertz, RadPerSec, Rpm};
 pub use crate::{DampingRegime, Real, Result, ScalarSystem, SecondOrderSystem, VibrationError};
 
@@ -90,3 +91,32 @@ pub type ResponseSpectrum = crate::structures::ResponseSpectrum<f64>;
 pub type SpectralOrdinate = crate::structures::SpectralOrdinate<f64>;
 /// [`crate::structures::ResponseHistory`] in `f64`.
 pub type ResponseHistory = crate::structures::ResponseHistory<f64>;
+/// [`crate::forcing::Bump`] in `f64`.
+pub type Bump = crate::forcing::Bump<f64>;
+/// [`crate::forcing::HarmonicRoad`] in `f64`.
+pub type HarmonicRoad = crate::forcing::HarmonicRoad<f64>;
+/// [`crate::forcing::SampledRoad`] in `f64`.
+pub type SampledRoad = crate::forcing::SampledRoad<f64>;
+/// [`crate::forcing::RoadInput`] in `f64`.
+pub type RoadInput<R> = crate::forcing::RoadInput<f64, R>;
+/// [`crate::forcing::Influence`] in `f64`.
+pub type Influence<F> = crate::forcing::Influence<f64, F>;
+pub use crate::forcing::{AtDof, BumpShape, LoadSum};
+pub use crate::integrate::{
+    Control, Dynamics, ExplicitEuler, Forced, Integrator, LinearDynamics, RungeKutta4,
+    SemiImplicitEuler, Simulation, VelocityVerlet,
+};
+/// [`crate::integrate::Newmark`] in `f64`.
+pub type Newmark = crate::integrate::Newmark<f64>;
+/// [`crate::integrate::HhtAlpha`] in `f64`.
+pub type HhtAlpha = crate::integrate::HhtAlpha<f64>;
+/// [`crate::integrate::GeneralizedAlpha`] in `f64`.
+pub type GeneralizedAlpha = crate::integrate::GeneralizedAlpha<f64>;
+/// [`crate::integrate::StateTransition`] in `f64`.
+pub type StateTransition = crate::integrate::StateTransition<f64>;
+/// [`crate::integrate::Method`] in `f64`.
+pub type Method = crate::integrate::Method<f64>;
+/// [`crate::integrate::Trajectory`] in `f64`.
+pub type Trajectory<C> = crate::integrate::Trajectory<f64, C>;
+/// [`crate::integrate::State`] in `f64`.
+pub type State<C> = crate::integrate::State<f64, C>;
