@@ -1029,3 +1029,30 @@ fn displacement_and_force_transmissibility_coincide() {
         );
     }
 }
+
+/// The frequency module against the time domain: a square-wave Fourier series
+/// integrated by RK4 long enough for the transient to die equals the periodic steady
+/// state summed over its harmonics. RK4 at h = 1e-3 on this smooth (truncated) input has
+/// a global error of order (ωh)⁴ ≈ 1e-10 of the response; the transient is down to
+/// e^{−σt} = e^{−24} ≈ 4e-11 at t = 60 s.
+#[test]
+fn periodic_steady_state_matches_time_integration() {
+    use vibration::integrate::{RungeKutta4, Simulation};
+    let s = MassSpringDamper::new(1.0, 0.8, 16.0).unwrap();
+    let sq = FourierSeries::square_wave(1.5, 1.1, 9).unwrap();
+    let steady = PeriodicResponse::new(&s, &sq).unwrap();
+    let run = Simulation::new(&s, &sq)
+        .initial(0.0, 0.0)
+        .span(0.0, 60.0)
+        .unwrap()
+        .run(&RungeKutta4, 1e-3)
+        .unwrap();
+    let x = run.last().x;
+    let e = steady.at(60.0).x;
+    let scale = steady.spectrum().iter().map(|s| s.1).sum::<f64>();
+    println!(
+        "periodic steady state vs RK4 at t = 60 s: {:.2e} of the response",
+        (x - e).abs() / scale
+    );
+    assert!((x - e).abs() < 1e-8 * scale, "{x} vs {e}");
+}

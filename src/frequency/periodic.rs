@@ -16,7 +16,9 @@ use num_complex::Complex;
 /// with complex harmonic amplitudes `Fₙ` (the same phase convention as
 /// [`Harmonic`](crate::forcing::Harmonic): `Fₙ = F₀ e^{iφ}` is `F₀ cos(nωt + φ)`). Build it
 /// from coefficients, from one period of samples, or as a square wave, sawtooth or
-/// rectified sine. It is a [`Forcing`]; [`PeriodicResponse`] gives its steady state.
+/// rectified sine. It is a [`Forcing`] (and so a one-degree-of-freedom
+/// [`Load`](crate::forcing::Load) for the integrators); [`PeriodicResponse`] gives its
+/// steady state.
 ///
 /// # Examples
 ///
