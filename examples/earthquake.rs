@@ -9,15 +9,18 @@
 //!    acceleration of 3 m/s². Peak roof displacement and base shear by (a) the exact
 //!    modal time history (each mode stepped exactly with the piecewise-linear record,
 //!    the Nigam–Jennings recurrence) and (b) the response spectrum with CQC; the building
-//!    with the damper (non-classically damped) by exact state-space stepping.
+//!    with the damper (non-classically damped) by the integrators' exact
+//!    state-transition stepping (first-order hold).
 //! 4. An SVG plot of the roof FRF with and without the damper, `assets/earthquake_roof_frf.svg`.
 //!
 //! Run with `cargo run --example earthquake`.
 
 use plotters::prelude::*;
+use vibration::forcing::Influence;
 use vibration::frequency::{FrequencyGrid, Frf, Polar};
+use vibration::integrate::{Simulation, StateTransition};
 use vibration::modal::Modes;
-use vibration::nalgebra::{DMatrix, DVector};
+use vibration::nalgebra::DVector;
 use vibration::prelude::*;
 use vibration::structures::{
     BuildingDamping, GroundMotion, PeakSearch, ResponseSpectrum, ShearBuilding, TunedMassDamper,
@@ -159,6 +162,7 @@ fn main() -> Run {
         agree
     );
     let _ = first_ss;
+
     assert!(
         agree < 1e-9,
         "state-space and modal histories disagree: {agree:e}"
@@ -217,39 +221,23 @@ fn synthetic_record(n: usize, dt: f64, pga: f64, seed: u64) -> GroundMotion<f64>
     GroundMotion::new(dt, samples).expect("a valid record")
 }
 
-/// Roof and first-floor displacement histories of `M u'' + C u' + K u = −M ι a_g` by exact
-/// stepping of the state `y = [u; u']` with the record linear between samples
-/// (first-order hold): `y₊ = Φ y + Γ₁ a_k + Γ₂ (a_{k+1} − a_k)/h`, all three from one
-/// matrix exponential of the system augmented with the input and its slope.
+/// Roof and first-floor displacement histories of `M u'' + C u' + K u = −M ι a_g` by the
+/// integrators' exact state-transition stepping with a first-order hold: exact for the
+/// record, which is linear between its samples, at the samples' own step.
 fn state_space_history(
     sys: &ShearBuilding<f64>,
     record: &GroundMotion<f64>,
 ) -> std::result::Result<(Vec<f64>, Vec<f64>), Box<dyn std::error::Error>> {
-    let a = sys.state_matrix()?;
-    let n2 = a.nrows();
-    let n = n2 / 2;
-    let h = record.dt();
-    // B: the input a_g enters as −ι (M⁻¹ M ι) in the velocity rows.
-    let mut aug = DMatrix::zeros(n2 + 2, n2 + 2);
-    aug.view_mut((0, 0), (n2, n2)).copy_from(&(&a * h));
-    for i in 0..n {
-        aug[(n + i, n2)] = -sys.influence()[i] * h;
-    }
-    aug[(n2, n2 + 1)] = 1.0;
-    let e = aug.exp();
-    let phi = e.view((0, 0), (n2, n2)).into_owned();
-    let g1 = e.view((0, n2), (n2, 1)).into_owned();
-    let g2 = e.view((0, n2 + 1), (n2, 1)).into_owned();
-    let mut y = DVector::zeros(n2);
-    let samples = record.samples();
+    let ag = Sampled::uniform(0.0, record.dt(), record.samples().to_vec())?;
+    let load = Influence::ground_acceleration(sys, sys.influence().as_slice(), ag)?;
+    let n = sys.dof();
+    let run = Simulation::new(sys, &load)
+        .initial(DVector::zeros(n), DVector::zeros(n))
+        .span(0.0, record.duration())?
+        .run(&StateTransition::first_order_hold(), record.dt())?;
     let roof = STOREYS - 1;
-    let (mut roof_t, mut first_t) = (vec![0.0], vec![0.0]);
-    for k in 0..samples.len() - 1 {
-        let (a0, a1) = (samples[k], samples[k + 1]);
-        y = &phi * &y + &g1 * a0 + &g2 * (a1 - a0);
-        roof_t.push(y[roof]);
-        first_t.push(y[0]);
-    }
+    let roof_t = run.displacements().iter().map(|x| x[roof]).collect();
+    let first_t = run.displacements().iter().map(|x| x[0]).collect();
     Ok((roof_t, first_t))
 }
 

@@ -498,12 +498,13 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         for k in 0..n {
             let last = k + 1 == n;
             let hk = if last {
+                // The last step ends exactly at t1: a method evaluates the load at
+                // `t + h`, and one ulp past the end of a sampled record is outside it
+                // (where the record is silent). `t1 − t` is exact (Sterbenz) and
+                // `t + (t1 − t) = t1`; keep `h` itself when that lands on t1 too, so an
+                // exact stepper need not refactor for a step that differs in the last bit.
                 let rest = self.t1 - s.t;
-                if (rest - h).abs() <= T::lit(1e-12) * h {
-                    h
-                } else {
-                    rest
-                }
+                if s.t + h == self.t1 { h } else { rest }
             } else {
                 h
             };
