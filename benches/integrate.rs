@@ -264,5 +264,65 @@ fn quarter_car(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, rk4, exact, quarter_car);
+/// ode_solvers' Dopri5 with its default parameters, recording every accepted step
+/// (its dense output loops forever with dx = 0 and runs out of memory with dx = T1).
+fn ode_solvers_dopri5(tol: f64) -> f64 {
+    let mut s = ode_solvers::Dopri5::from_param(
+        Oscillator,
+        0.0,
+        T1,
+        0.0,
+        ode_solvers::Vector2::new(X0, 0.0),
+        tol,
+        tol,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        T1,
+        0.0,
+        1_000_000,
+        1000,
+        ode_solvers::OutputType::Sparse,
+    );
+    s.integrate().unwrap();
+    s.y_out().last().unwrap()[0]
+}
+
+fn dopri5(c: &mut Criterion) {
+    let (s, f) = problem();
+    for tol in [1e-8, 1e-10] {
+        let mut g = c.benchmark_group(format!("dopri5_benchmark_problem_tol_{tol:e}"));
+        configure(&mut g);
+        let dp = vibration::integrate::DormandPrince54::new(tol, tol).unwrap();
+        g.bench_function("vibration_final_only", |b| {
+            b.iter(|| {
+                let run = Simulation::new(&s, &f)
+                    .initial(X0, 0.0)
+                    .span(0.0, T1)
+                    .unwrap()
+                    .run_adaptive_on_grid(&dp, &[T1])
+                    .unwrap();
+                run.last().x
+            })
+        });
+        g.bench_function("vibration_recorded_every_step", |b| {
+            b.iter(|| {
+                let run = Simulation::new(&s, &f)
+                    .initial(X0, 0.0)
+                    .span(0.0, T1)
+                    .unwrap()
+                    .run_adaptive(&dp)
+                    .unwrap();
+                run.last().x
+            })
+        });
+        g.bench_function("ode_solvers_dopri5_recorded", |b| {
+            b.iter(|| ode_solvers_dopri5(black_box(tol)))
+        });
+        g.finish();
+    }
+}
+
+criterion_group!(benches, rk4, exact, quarter_car, dopri5);
 criterion_main!(benches);

@@ -60,5 +60,122 @@ fn main() -> Result<(), VibrationError> {
             Err(err) => println!("{:<28} {:>8} {:>9} {err}", info.name, info.order, observed),
         }
     }
+    adaptive(&s, &f)?;
+    Ok(())
+}
+
+struct Oscillator;
+
+impl ode_solvers::System<f64, ode_solvers::Vector2<f64>> for Oscillator {
+    fn system(&self, t: f64, y: &ode_solvers::Vector2<f64>, dy: &mut ode_solvers::Vector2<f64>) {
+        dy[0] = y[1];
+        dy[1] = 2.0 * (4.5 * t).cos() - 0.4 * y[1] - 25.0 * y[0];
+    }
+}
+
+/// Dormand–Prince here and in `ode_solvers` (a dev-dependency, for comparison) at the
+/// same tolerances: accepted steps, evaluations, error at 200 s; and ode_solvers' DOP853.
+fn adaptive(s: &MassSpringDamper, f: &Harmonic) -> Result<(), VibrationError> {
+    use vibration::integrate::DormandPrince54;
+    let exact = s.harmonic_response(*f, 0.1, 0.0)?.at(200.0)?.x;
+    println!();
+    println!(
+        "{:<28} {:>8} {:>9} {:>9} {:>12} {:>10}",
+        "adaptive", "tol", "accepted", "evals", "error@200s", "ns/step"
+    );
+    for tol in [1e-8, 1e-10] {
+        let dp = DormandPrince54::new(tol, tol)?;
+        let start = Instant::now();
+        let run = Simulation::new(s, f)
+            .initial(0.1, 0.0)
+            .span(0.0, 200.0)?
+            .run_adaptive_on_grid(&dp, &[200.0])?;
+        let st = run.stats();
+        let ns = start.elapsed().as_nanos() as f64 / st.steps as f64;
+        println!(
+            "{:<28} {:>8.0e} {:>9} {:>9} {:>12.2e} {:>10.1}",
+            "vibration DormandPrince54",
+            tol,
+            st.steps,
+            st.evaluations,
+            (run.last().x - exact).abs(),
+            ns
+        );
+        let y0 = ode_solvers::Vector2::new(0.1, 0.0);
+        let start = Instant::now();
+        // Its defaults, with the output at every accepted step (its dense output with
+        // dx = 0 never ends, and with dx = 200 it returns a wrong end value).
+        let mut d5 = ode_solvers::Dopri5::from_param(
+            Oscillator,
+            0.0,
+            200.0,
+            0.0,
+            y0,
+            tol,
+            tol,
+            0.9,
+            0.04,
+            0.2,
+            10.0,
+            200.0,
+            0.0,
+            1_000_000,
+            1000,
+            ode_solvers::OutputType::Sparse,
+        );
+        let r5 = d5.integrate();
+        let ns = start.elapsed().as_nanos() as f64;
+        match r5 {
+            Ok(st) => {
+                let e = (d5.y_out().last().map_or(f64::NAN, |y| y[0]) - exact).abs();
+                println!(
+                    "{:<28} {:>8.0e} {:>9} {:>9} {:>12.2e} {:>10.1}",
+                    "ode_solvers Dopri5",
+                    tol,
+                    st.accepted_steps,
+                    st.num_eval,
+                    e,
+                    ns / st.accepted_steps as f64
+                );
+            }
+            Err(e) => println!("ode_solvers Dopri5: {e:?}"),
+        }
+        let start = Instant::now();
+        let mut d8 = ode_solvers::Dop853::from_param(
+            Oscillator,
+            0.0,
+            200.0,
+            0.0,
+            y0,
+            tol,
+            tol,
+            0.9,
+            0.0,
+            0.333,
+            6.0,
+            200.0,
+            0.0,
+            1_000_000,
+            1000,
+            ode_solvers::OutputType::Sparse,
+        );
+        let r8 = d8.integrate();
+        let ns = start.elapsed().as_nanos() as f64;
+        match r8 {
+            Ok(st) => {
+                let e = (d8.y_out().last().map_or(f64::NAN, |y| y[0]) - exact).abs();
+                println!(
+                    "{:<28} {:>8.0e} {:>9} {:>9} {:>12.2e} {:>10.1}",
+                    "ode_solvers Dop853",
+                    tol,
+                    st.accepted_steps,
+                    st.num_eval,
+                    e,
+                    ns / st.accepted_steps as f64
+                );
+            }
+            Err(e) => println!("ode_solvers Dop853: {e:?}"),
+        }
+    }
     Ok(())
 }

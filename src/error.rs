@@ -235,6 +235,14 @@ pub enum VibrationError {
         /// Upper end of the interval.
         max: f64,
     },
+    /// A tolerance of an adaptive method is zero, negative, NaN or infinite.
+    #[error("{name} must be positive and finite, got {value}")]
+    InvalidTolerance {
+        /// Which tolerance.
+        name: &'static str,
+        /// The offending value.
+        value: f64,
+    },
     /// A method name that [`Method`](crate::integrate::Method) does not know.
     #[error("unknown integration method")]
     UnknownMethod,

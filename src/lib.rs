@@ -45,12 +45,13 @@
 //!
 //! - Time integration ([`integrate`]): any system under any [`Load`](forcing::Load) on
 //!   explicit Euler, semi-implicit Euler, velocity Verlet, RK4, Newmark-β, HHT-α,
-//!   generalized-α and exact state-transition stepping, statically dispatched or chosen at run time
+//!   generalized-α, exact state-transition stepping and adaptive Dormand–Prince 5(4)
+//!   with dense output and events, statically dispatched or chosen at run time
 //!   ([`Method`](integrate::Method)), with a [`Trajectory`](integrate::Trajectory) of
 //!   displacements, velocities, accelerations and energies.
 //!
 //! Not yet in the crate: a frequency-response module (Bode data, peak search, MDOF
-//! FRFs), adaptive time stepping, modal analysis. They are being built on
+//! FRFs), DOP853, modal analysis. They are being built on
 //! this trait.
 //!
 //! ## Scalars: `f64` by `prelude`, or generic

@@ -76,7 +76,7 @@ pub type RoadInput<R> = crate::forcing::RoadInput<f64, R>;
 pub type Influence<F> = crate::forcing::Influence<f64, F>;
 pub use crate::forcing::{AtDof, BumpShape, LoadSum};
 pub use crate::integrate::{
-    Control, Dynamics, ExplicitEuler, Forced, Integrator, LinearDynamics, RungeKutta4,
+    Control, Direction, Dynamics, ExplicitEuler, Forced, Integrator, LinearDynamics, RungeKutta4,
     SemiImplicitEuler, Simulation, VelocityVerlet,
 };
 /// [`crate::integrate::Newmark`] in `f64`.
@@ -87,6 +87,10 @@ pub type HhtAlpha = crate::integrate::HhtAlpha<f64>;
 pub type GeneralizedAlpha = crate::integrate::GeneralizedAlpha<f64>;
 /// [`crate::integrate::StateTransition`] in `f64`.
 pub type StateTransition = crate::integrate::StateTransition<f64>;
+/// [`crate::integrate::DormandPrince54`] in `f64`.
+pub type DormandPrince54 = crate::integrate::DormandPrince54<f64>;
+/// [`crate::integrate::Event`] in `f64`.
+pub type Event<'a> = crate::integrate::Event<'a, f64>;
 /// [`crate::integrate::Method`] in `f64`.
 pub type Method = crate::integrate::Method<f64>;
 /// [`crate::integrate::Trajectory`] in `f64`.

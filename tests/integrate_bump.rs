@@ -10,7 +10,8 @@ use nalgebra::Vector2;
 use serde_json::Value;
 use vibration::forcing::{Bump, RoadInput, RoadProfile};
 use vibration::integrate::{
-    Control, Forced, Integrator, Method, RungeKutta4, SemiImplicitEuler, Simulation,
+    Control, DormandPrince54, Forced, Integrator, Method, RungeKutta4, SemiImplicitEuler,
+    Simulation,
 };
 use vibration::{QuarterCar, QuarterCarParameters};
 
@@ -183,4 +184,49 @@ fn every_row_newmark_family_at_second_order() {
         let (e1, e2) = (worst(&cars[5], &m, 2e-4), worst(&cars[5], &m, 1e-4));
         assert!((e1 / e2 - 4.0).abs() < 0.4, "{m:?}: ratio {}", e1 / e2);
     }
+}
+
+#[test]
+fn every_row_dormand_prince_in_one_run() {
+    // One adaptive run per car over the whole span: the bump's end is a declared
+    // discontinuity (the step lands on it), the row times come from the continuous
+    // extension. rtol = 1e-11, atol = 1e-13 (m, m/s): within the rows' `tol`.
+    let dp = DormandPrince54::new(1e-11, 1e-13).unwrap();
+    let mut worst = 0.0_f64;
+    for c in cars() {
+        let road = RoadInput::new(&c.car, c.bump);
+        let times: Vec<f64> = c.rows.iter().map(|r| r.t).collect();
+        let run = Simulation::new(&c.car, &road)
+            .span(0.0, 3.0)
+            .unwrap()
+            .run_adaptive_on_grid(&dp, &times)
+            .unwrap();
+        assert!(
+            run.stats().rejected <= run.stats().steps / 10 + 5,
+            "{:?}",
+            run.stats()
+        );
+        for (i, r) in c.rows.iter().enumerate() {
+            let (x, v, a) = (
+                run.displacements()[i],
+                run.velocities()[i],
+                run.accelerations()[i],
+            );
+            let got = [
+                x[0],
+                x[1],
+                v[0],
+                v[1],
+                a[0],
+                a[1],
+                x[0] - x[1],
+                x[1] - c.bump.height(r.t),
+            ];
+            let tol = [0, 0, 1, 1, 2, 2, 0, 0].map(|k| r.tol[k]);
+            for k in 0..8 {
+                worst = worst.max((got[k] - r.want[k]).abs() / tol[k]);
+            }
+        }
+    }
+    assert!(worst <= 1.0, "Dormand–Prince: worst error {worst:.3} × tol");
 }

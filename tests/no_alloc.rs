@@ -207,4 +207,25 @@ fn hot_paths_do_not_allocate() {
         );
         assert_eq!(few, many, "{m:?} on an undamped MassSpringDamper");
     }
+    // Dormand–Prince: an adaptive run to one output time allocates the same over 0.5 s
+    // as over 3 s (six times the steps).
+    use vibration::integrate::DormandPrince54;
+    let dp = DormandPrince54::new(1e-9, 1e-9).unwrap();
+    let adaptive = |t1: f64| {
+        let mut chain_sim = Simulation::new(&rayleigh, &loads).span(0.0, t1).unwrap();
+        let mut car_sim = Simulation::new(&car, &bump).span(0.0, t1).unwrap();
+        let a = allocations_during(|| {
+            let r = chain_sim.run_adaptive_on_grid(&dp, &[t1]).unwrap();
+            assert!(r.stats().steps > 5);
+        });
+        let b = allocations_during(|| {
+            car_sim.run_adaptive_on_grid(&dp, &[t1]).unwrap();
+        });
+        (a, b)
+    };
+    assert_eq!(
+        adaptive(0.5),
+        adaptive(3.0),
+        "Dormand–Prince allocations grow with the steps"
+    );
 }

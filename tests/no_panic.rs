@@ -210,6 +210,19 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
                 let _ = sim.run_with(&method, h, |_| Control::Stop);
             }
         }
+        // Adaptive: arbitrary tolerances, a small budget.
+        if let Ok(dp) = vibration::integrate::DormandPrince54::new(h, x0.abs()) {
+            let dp = dp.with_max_steps(300);
+            if let Ok(mut sim) = Simulation::new(&s, &f).initial(x0, v0).span(t0, t1) {
+                finite_run(sim.run_adaptive(&dp))?;
+                finite_run(sim.run_adaptive_on_grid(&dp, &[t0, x0, t1]))?;
+                let ev = [vibration::integrate::Event::zero_crossing(
+                    0,
+                    vibration::integrate::Direction::Either,
+                )];
+                let _ = sim.run_adaptive_with_events(&dp, &ev);
+            }
+        }
         // A load of the wrong size is an error, not a panic.
         let two = AtDof::new(f, 1, 2).unwrap();
         prop_assert!(Simulation::new(&s, &two).span(T::zero(), T::one()).is_err());

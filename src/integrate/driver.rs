@@ -89,14 +89,14 @@ type ProgressFn<'p, T> = Box<dyn FnMut(&Progress<T>) + 'p>;
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub struct Simulation<'p, T: Real, D: Dynamics<T>> {
-    dynamics: D,
-    check: Result<()>,
-    x0: D::Coords,
-    v0: D::Coords,
-    t0: T,
-    t1: T,
-    max_steps: usize,
-    progress: Option<(usize, ProgressFn<'p, T>)>,
+    pub(super) dynamics: D,
+    pub(super) check: Result<()>,
+    pub(super) x0: D::Coords,
+    pub(super) v0: D::Coords,
+    pub(super) t0: T,
+    pub(super) t1: T,
+    pub(super) max_steps: usize,
+    pub(super) progress: Option<(usize, ProgressFn<'p, T>)>,
 }
 
 impl<T: Real, D: Dynamics<T> + core::fmt::Debug> core::fmt::Debug for Simulation<'_, T, D> {
@@ -408,12 +408,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         Ok((last, stats))
     }
 
-    /// Validates and returns the number of steps.
-    fn plan(&self, h: T) -> Result<usize> {
+    /// Validates the span and the initial state.
+    pub(super) fn validate_initial(&self) -> Result<()> {
         self.validate_span()?;
-        if !(h.finite() && h > T::zero()) {
-            return Err(VibrationError::InvalidStep { h: h.to_f64() });
-        }
         let n = self.dynamics.dof();
         for (name, c) in [
             ("initial displacement", &self.x0),
@@ -429,6 +426,15 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             for &x in s {
                 crate::error::finite(name, x)?;
             }
+        }
+        Ok(())
+    }
+
+    /// Validates and returns the number of steps.
+    fn plan(&self, h: T) -> Result<usize> {
+        self.validate_initial()?;
+        if !(h.finite() && h > T::zero()) {
+            return Err(VibrationError::InvalidStep { h: h.to_f64() });
         }
         let span = self.t1 - self.t0;
         if span == T::zero() {

@@ -42,6 +42,13 @@
 //! | [`HhtAlpha`] (α ∈ [−⅓, 0]) | 2 | implicit, unconditionally stable, high-frequency dissipation `ρ∞ = (1+α)/(1−α)` | yes |
 //! | [`GeneralizedAlpha`] (ρ∞ ∈ [0, 1]) | 2 | implicit, unconditionally stable, high-frequency radius ρ∞ | yes |
 //!
+//! [`DormandPrince54`] is adaptive (order 5, embedded 4; PI step-size control,
+//! scalar or per-component tolerances, automatic initial step, minimum step, step
+//! budget), steps onto the load's declared discontinuities, and has a continuous
+//! extension: output on any grid ([`Simulation::run_adaptive_on_grid`]) and [`Event`]s
+//! (zero crossings, peaks, thresholds, any `g(t, x, v)`; terminal or not) located on
+//! it to a few ulps of t ([`Simulation::run_adaptive_with_events`]).
+//!
 //! [`StateTransition`] steps a linear time-invariant system exactly (its
 //! state-transition matrix `e^{A h}`, once per step size) for inputs held constant,
 //! linear or sinusoidal over each step ([`Hold`]): exact at any step size for those
@@ -62,9 +69,12 @@
 //! `t₁`); they do not stop at a load's discontinuities: choose `h` so that the grid
 //! hits them.
 
+mod adaptive;
 mod alpha;
 mod dense;
+mod dormand_prince;
 mod driver;
+mod events;
 mod exact;
 mod explicit_euler;
 mod factor;
@@ -77,7 +87,9 @@ mod semi_implicit_euler;
 mod trajectory;
 mod velocity_verlet;
 
+pub use dormand_prince::DormandPrince54;
 pub use driver::{Control, Progress, Simulation};
+pub use events::{Direction, Event, EventHit};
 pub use exact::{Hold, StateTransition, TransitionWorkspace};
 pub use explicit_euler::ExplicitEuler;
 pub use generalized_alpha::GeneralizedAlpha;

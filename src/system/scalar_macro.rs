@@ -112,11 +112,17 @@ macro_rules! __scalar_second_order_body {
             // loop the reciprocal is loop-invariant and hoisted, and a multiplication
             // instead of a division on each stage's critical path is what makes RK4 on
             // one degree of freedom run at the speed of a hand-written loop.
-            let inv_m = <$t as $crate::Real>::lit(1.0) / $crate::ScalarSystem::mass(self);
-            *a = (*f
+            // (A mass so small that 1/m overflows is divided by, as before.)
+            let m = $crate::ScalarSystem::mass(self);
+            let inv_m = <$t as $crate::Real>::lit(1.0) / m;
+            let r = *f
                 - $crate::ScalarSystem::damping(self) * *v
-                - $crate::ScalarSystem::stiffness(self) * *x)
-                * inv_m;
+                - $crate::ScalarSystem::stiffness(self) * *x;
+            *a = if $crate::Real::finite(inv_m) {
+                r * inv_m
+            } else {
+                r / m
+            };
         }
         #[inline]
         fn damping_structure(&self) -> $crate::system::DampingStructure<$t> {

@@ -1,0 +1,355 @@
+//! The adaptive driver: Dormand–Prince steps, discontinuities, dense output, events.
+
+use super::dormand_prince::Dp5Workspace;
+use super::events::{Event, EventHit};
+use super::{Control, DormandPrince54, Dynamics, Simulation, State, Stats, Trajectory};
+use crate::Real;
+use crate::error::{Result, VibrationError};
+use crate::system::Coordinates;
+
+/// A trajectory and the events that happened.
+type EventRun<T, C> = (Trajectory<T, C>, Vec<EventHit<T, C>>);
+/// The counts, the last state and the events of an adaptive run.
+type Finished<T, C> = (Stats, State<T, C>, Vec<EventHit<T, C>>);
+
+impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
+    /// Runs the adaptive [`DormandPrince54`] over the span, recording every accepted
+    /// step. Steps end exactly at the load's discontinuities.
+    ///
+    /// # Errors
+    ///
+    /// [`MaxStepsExceeded`](VibrationError::MaxStepsExceeded) when the step budget runs
+    /// out, [`StepSizeUnderflow`](VibrationError::StepSizeUnderflow) when the step falls
+    /// below the method's minimum or the resolution of `t` (both carry `t` and the
+    /// count), [`Diverged`](VibrationError::Diverged), a bad initial state or span (as
+    /// [`run`](Self::run)), [`StateSize`](VibrationError::StateSize) for per-component
+    /// tolerances of the wrong length.
+    ///
+    /// # Examples
+    ///
+    /// See [`DormandPrince54`].
+    pub fn run_adaptive(
+        &mut self,
+        method: &DormandPrince54<T>,
+    ) -> Result<Trajectory<T, D::Coords>> {
+        let mut out = Trajectory::with_capacity(1024);
+        let (stats, _, _) = self.drive_adaptive(method, &[], |d, _, s| {
+            out.push(s, d.energy(&s.x, &s.v));
+            Control::Continue
+        })?;
+        out.stats = stats;
+        Ok(out)
+    }
+
+    /// Runs the adaptive [`DormandPrince54`], recording at the given output `times`
+    /// (non-decreasing, within the span) from its continuous extension (fourth order;
+    /// accurate to about the tolerance), the acceleration evaluated there.
+    ///
+    /// # Errors
+    ///
+    /// As [`run_adaptive`](Self::run_adaptive), and
+    /// [`UnsortedSamples`](VibrationError::UnsortedSamples) or
+    /// [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::integrate::{DormandPrince54, Simulation};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
+    /// let f = Harmonic::cosine(2.0, 4.5)?;
+    /// let dp = DormandPrince54::new(1e-9, 1e-9)?;
+    /// let times: Vec<f64> = (0..=100).map(|i| 0.1 * i as f64).collect();
+    /// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 10.0)?.run_adaptive_on_grid(&dp, &times)?;
+    /// let exact = s.harmonic_response(f, 0.1, 0.0)?;
+    /// for (t, x) in run.times().iter().zip(run.displacements()) {
+    ///     assert!((x - exact.at(*t)?.x).abs() < 1e-8);
+    /// }
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn run_adaptive_on_grid(
+        &mut self,
+        method: &DormandPrince54<T>,
+        times: &[T],
+    ) -> Result<Trajectory<T, D::Coords>> {
+        self.check_times(times)?;
+        let mut out = Trajectory::with_capacity(times.len());
+        let z = self.dynamics.zero_coords();
+        let mut tmp = State {
+            t: T::zero(),
+            x: z.clone(),
+            v: z.clone(),
+            a: z,
+        };
+        let mut next = 0;
+        let mut first = true;
+        let (stats, _, _) = self.drive_adaptive(method, &[], |d, ws, s| {
+            if !first {
+                while next < times.len() && times[next] < s.t {
+                    DormandPrince54::dense(ws, times[next], &mut tmp.x, &mut tmp.v);
+                    tmp.t = times[next];
+                    d.acceleration(tmp.t, &tmp.x, &tmp.v, &mut tmp.a);
+                    out.push(&tmp, d.energy(&tmp.x, &tmp.v));
+                    next += 1;
+                }
+            }
+            first = false;
+            while next < times.len() && times[next] == s.t {
+                out.push(s, d.energy(&s.x, &s.v));
+                next += 1;
+            }
+            match next < times.len() {
+                true => Control::Continue,
+                false => Control::Stop,
+            }
+        })?;
+        out.stats = Stats {
+            stopped: false,
+            ..stats
+        };
+        Ok(out)
+    }
+
+    /// Runs the adaptive [`DormandPrince54`] with `events`, recording every accepted
+    /// step; returns the trajectory (ending at a terminal event, if one occurs) and the
+    /// events that happened, in time order.
+    ///
+    /// # Errors
+    ///
+    /// As [`run_adaptive`](Self::run_adaptive).
+    ///
+    /// # Examples
+    ///
+    /// See [`Event`].
+    pub fn run_adaptive_with_events(
+        &mut self,
+        method: &DormandPrince54<T>,
+        events: &[Event<'_, T>],
+    ) -> Result<EventRun<T, D::Coords>> {
+        let mut out = Trajectory::with_capacity(1024);
+        let (stats, _, hits) = self.drive_adaptive(method, events, |d, _, s| {
+            out.push(s, d.energy(&s.x, &s.v));
+            Control::Continue
+        })?;
+        out.stats = stats;
+        Ok((out, hits))
+    }
+
+    pub(super) fn check_times(&self, times: &[T]) -> Result<()> {
+        for (i, &t) in times.iter().enumerate() {
+            crate::error::finite("output time", t)?;
+            if t < self.t0 || t > self.t1 {
+                return Err(VibrationError::OutsideSpan {
+                    t: t.to_f64(),
+                    t0: self.t0.to_f64(),
+                    t1: self.t1.to_f64(),
+                });
+            }
+            if i > 0 && t < times[i - 1] {
+                return Err(VibrationError::UnsortedSamples {
+                    index: i,
+                    value: t.to_f64(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The adaptive loop. `sink` sees the initial state and every accepted step (with
+    /// the dense output of that step in the workspace), and an event state that ends
+    /// the run.
+    fn drive_adaptive(
+        &mut self,
+        m: &DormandPrince54<T>,
+        events: &[Event<'_, T>],
+        mut sink: impl FnMut(&mut D, &Dp5Workspace<T, D::Coords>, &State<T, D::Coords>) -> Control,
+    ) -> Result<Finished<T, D::Coords>> {
+        self.validate_initial()?;
+        let mut ws = m.workspace(&self.dynamics)?;
+        let (t0, t1) = (self.t0, self.t1);
+        let d = &mut self.dynamics;
+        let mut s = State {
+            t: t0,
+            x: self.x0.clone(),
+            v: self.v0.clone(),
+            a: d.zero_coords(),
+        };
+        d.acceleration(t0, &s.x, &s.v, &mut s.a);
+        let mut stats = Stats {
+            evaluations: 1,
+            ..Stats::default()
+        };
+        let ok = |c: &D::Coords| c.as_slice().iter().all(|x| x.finite());
+        if !ok(&s.a) {
+            return Err(VibrationError::Diverged {
+                t: t0.to_f64(),
+                steps: 0,
+            });
+        }
+        let mut hits = Vec::new();
+        if sink(d, &ws, &s) == Control::Stop || t1 == t0 {
+            stats.stopped = t1 > t0;
+            return Ok((stats, s, hits));
+        }
+        let mut h = m.initial_step(d, &mut ws, &s, t1 - t0);
+        stats.evaluations += 1;
+        let mut g_old: Vec<T> = events.iter().map(|e| e.value(&s)).collect();
+        let z = d.zero_coords();
+        let mut probe = State {
+            t: t0,
+            x: z.clone(),
+            v: z.clone(),
+            a: z,
+        };
+        while s.t < t1 {
+            if stats.steps + stats.rejected >= m.max_steps {
+                return Err(VibrationError::MaxStepsExceeded {
+                    t: s.t.to_f64(),
+                    steps: stats.steps + stats.rejected,
+                });
+            }
+            // Clip to the end and to the next discontinuity (without leaving a sliver).
+            let mut end = t1;
+            if let Some(td) = d.next_discontinuity(s.t)
+                && td < t1
+            {
+                end = td;
+            }
+            let mut h_try = h;
+            let landing = s.t + h_try * T::lit(1.01) >= end;
+            if landing {
+                h_try = end - s.t;
+            }
+            if h_try < m.h_min && !(landing && end == t1)
+                || s.t + h_try == s.t
+                || h_try.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater)
+            {
+                return Err(VibrationError::StepSizeUnderflow {
+                    t: s.t.to_f64(),
+                    h: h_try.to_f64(),
+                });
+            }
+            let err = m.attempt(d, &mut ws, &s, h_try);
+            stats.evaluations += 6;
+            if err > T::one() {
+                stats.rejected += 1;
+                h = m.next_step(&mut ws, h_try, err, false);
+                continue;
+            }
+            // Accepted.
+            DormandPrince54::prepare_dense(&mut ws, s.x.as_slice(), s.v.as_slice(), s.t, h_try);
+            let t_old = s.t;
+            s.t = if landing { end } else { s.t + h_try };
+            s.x.as_mut_slice().copy_from_slice(ws.xn.as_slice());
+            s.v.as_mut_slice().copy_from_slice(ws.vn.as_slice());
+            s.a.as_mut_slice().copy_from_slice(ws.kv_last());
+            if landing && end < t1 {
+                // Across a jump of the load: restart from its value after the jump.
+                d.acceleration(s.t, &s.x, &s.v, &mut s.a);
+                stats.evaluations += 1;
+            }
+            stats.steps += 1;
+            h = m.next_step(&mut ws, h_try, err, true);
+            if !(ok(&s.x) && ok(&s.v) && ok(&s.a)) {
+                return Err(VibrationError::Diverged {
+                    t: s.t.to_f64(),
+                    steps: stats.steps,
+                });
+            }
+            // Events in (t_old, s.t].
+            let mut terminal: Option<usize> = None;
+            let first_hit = hits.len();
+            for (k, e) in events.iter().enumerate() {
+                let g1 = e.value(&s);
+                if e.crosses(g_old[k], g1) {
+                    let te = locate(e, d, &ws, &mut probe, t_old, s.t, g_old[k], g1);
+                    probe.t = te;
+                    d.acceleration(te, &probe.x, &probe.v, &mut probe.a);
+                    stats.evaluations += 1;
+                    hits.push(EventHit {
+                        index: k,
+                        state: probe.clone(),
+                    });
+                }
+                g_old[k] = g1;
+            }
+            hits[first_hit..].sort_by(|a, b| {
+                a.state
+                    .t
+                    .partial_cmp(&b.state.t)
+                    .unwrap_or(core::cmp::Ordering::Equal)
+            });
+            if let Some(pos) = hits[first_hit..]
+                .iter()
+                .position(|h| events[h.index].terminal)
+            {
+                hits.truncate(first_hit + pos + 1);
+                terminal = Some(first_hit + pos);
+            }
+            if let Some(i) = terminal {
+                s = hits[i].state.clone();
+                let _ = sink(d, &ws, &s);
+                stats.stopped = true;
+                return Ok((stats, s, hits));
+            }
+            if sink(d, &ws, &s) == Control::Stop {
+                stats.stopped = s.t < t1;
+                break;
+            }
+        }
+        Ok((stats, s, hits))
+    }
+}
+
+/// The zero of `e` in `[ta, tb]` (signs differ) by the Illinois method on the dense
+/// output, to 4 ulps of t. Leaves the state at the zero in `probe`.
+#[allow(clippy::too_many_arguments)]
+fn locate<T: Real, D: Dynamics<T>>(
+    e: &Event<'_, T>,
+    _d: &mut D,
+    ws: &Dp5Workspace<T, D::Coords>,
+    probe: &mut State<T, D::Coords>,
+    mut ta: T,
+    mut tb: T,
+    mut ga: T,
+    mut gb: T,
+) -> T {
+    let tol = T::lit(4.0) * T::epsilon() * ta.abs().max(tb.abs()).max(T::min_positive());
+    let mut side = 0i8;
+    let mut t = tb;
+    for _ in 0..200 {
+        if (tb - ta).abs() <= tol || gb == T::zero() {
+            t = tb;
+            break;
+        }
+        // Illinois: regula falsi, halving the weight of an endpoint kept twice.
+        t = (ta * gb - tb * ga) / (gb - ga);
+        if !(t > ta.min(tb) && t < ta.max(tb)) {
+            t = (ta + tb) * T::lit(0.5);
+        }
+        DormandPrince54::dense(ws, t, &mut probe.x, &mut probe.v);
+        probe.t = t;
+        let g = e.value(probe);
+        if g == T::zero() {
+            break;
+        }
+        if (g > T::zero()) == (gb > T::zero()) {
+            tb = t;
+            gb = g;
+            if side == -1 {
+                ga *= T::lit(0.5);
+            }
+            side = -1;
+        } else {
+            ta = t;
+            ga = g;
+            if side == 1 {
+                gb *= T::lit(0.5);
+            }
+            side = 1;
+        }
+        t = tb;
+    }
+    DormandPrince54::dense(ws, t, &mut probe.x, &mut probe.v);
+    t
+}

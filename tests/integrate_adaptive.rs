@@ -1,0 +1,271 @@
+//! Dormand–Prince 5(4) against the closed forms: the error scales with the tolerance
+//! over 1e-4 … 1e-12, the dense output matches between steps, events are located to
+//! 1e-10 in t, declared discontinuities are stepped onto, bad input is a typed error.
+
+use vibration::forcing::{Harmonic, Step, from_fn};
+use vibration::integrate::{Direction, DormandPrince54, Event, Simulation};
+use vibration::{MassSpringDamper, ScalarSystem, VibrationError};
+
+fn benchmark() -> (MassSpringDamper<f64>, Harmonic<f64>) {
+    (
+        MassSpringDamper::new(1.0, 0.4, 25.0).unwrap(),
+        Harmonic::cosine(2.0, 4.5).unwrap(),
+    )
+}
+
+#[test]
+fn error_scales_with_the_tolerance() {
+    let (s, f) = benchmark();
+    let exact = s.harmonic_response(f, 0.1, 0.0).unwrap().at(20.0).unwrap();
+    let mut last = f64::INFINITY;
+    for k in [4, 6, 8, 10, 12] {
+        let tol = 10f64.powi(-k);
+        let dp = DormandPrince54::new(tol, tol).unwrap();
+        let run = Simulation::new(&s, &f)
+            .initial(0.1, 0.0)
+            .span(0.0, 20.0)
+            .unwrap()
+            .run_adaptive(&dp)
+            .unwrap();
+        let e = (run.last().x - exact.x).abs() + (run.last().v - exact.v).abs() / 5.0;
+        // The response is O(0.5 m); the global error stays within 30 tol of it, and
+        // falls by at least 10× for every 100× on the tolerance.
+        assert!(e < 30.0 * tol, "tol {tol:e}: error {e:e}");
+        assert!(e < last / 10.0, "tol {tol:e}: error {e:e} after {last:e}");
+        last = e;
+    }
+}
+
+#[test]
+fn dense_output_between_steps() {
+    let (s, f) = benchmark();
+    let exact = s.harmonic_response(f, 0.1, 0.0).unwrap();
+    for tol in [1e-6, 1e-9] {
+        let dp = DormandPrince54::new(tol, tol).unwrap();
+        let times: Vec<f64> = (0..=2000)
+            .map(|i| 0.01 * i as f64 + 1e-3 * (i % 7) as f64)
+            .filter(|&t| t <= 20.0)
+            .collect();
+        let run = Simulation::new(&s, &f)
+            .initial(0.1, 0.0)
+            .span(0.0, 20.0)
+            .unwrap()
+            .run_adaptive_on_grid(&dp, &times)
+            .unwrap();
+        assert_eq!(run.len(), times.len());
+        if tol == 1e-6 {
+            assert!(
+                run.stats().steps < times.len() / 5,
+                "most outputs fall between steps"
+            );
+        }
+        let worst = run
+            .times()
+            .iter()
+            .zip(run.displacements())
+            .zip(run.velocities())
+            .map(|((&t, x), v)| {
+                let e = exact.at(t).unwrap();
+                (x - e.x).abs().max((v - e.v).abs() / 5.0)
+            })
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 30.0 * tol,
+            "tol {tol:e}: dense output error {worst:e}"
+        );
+    }
+}
+
+#[test]
+fn events_located_to_1e10() {
+    // x = 0.3 cos(2t): zero crossings at (2k + 1)π/4, peaks at kπ.
+    let s = MassSpringDamper::new(1.0, 0.0, 4.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let dp = DormandPrince54::new(1e-11, 1e-12).unwrap();
+    let events = [
+        Event::zero_crossing(0, Direction::Either),
+        Event::peak(0),
+        Event::threshold(0, 0.15, Direction::Rising),
+    ];
+    let (_, hits) = Simulation::new(&s, &f)
+        .initial(0.3, 0.0)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run_adaptive_with_events(&dp, &events)
+        .unwrap();
+    let pi = std::f64::consts::PI;
+    let (mut zeros, mut peaks, mut rises) = (0, 0, 0);
+    for h in &hits {
+        let t = h.state.t;
+        let want = match h.index {
+            0 => {
+                zeros += 1;
+                (2.0 * (zeros as f64) - 1.0) * pi / 4.0
+            }
+            1 => {
+                peaks += 1;
+                peaks as f64 * pi
+            }
+            _ => {
+                rises += 1;
+                (rises as f64) * pi - pi / 6.0
+            } // cos 2t = ½ rising: 2t = 2kπ − π/3
+        };
+        assert!(
+            (t - want).abs() < 1e-10,
+            "event {} at {t}, expected {want}",
+            h.index
+        );
+    }
+    assert_eq!((zeros, peaks, rises), (6, 3, 3));
+    // Terminal: the run ends at the event.
+    let stop = [Event::threshold(0, -0.2, Direction::Falling).terminal()];
+    let (run, hits) = Simulation::new(&s, &f)
+        .initial(0.3, 0.0)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run_adaptive_with_events(&dp, &stop)
+        .unwrap();
+    let want = (-2.0_f64 / 3.0).acos() / 2.0;
+    assert_eq!(hits.len(), 1);
+    assert!((run.last().t - want).abs() < 1e-10 && (run.last().x + 0.2).abs() < 1e-11);
+    assert!(run.stats().stopped);
+}
+
+#[test]
+fn steps_land_on_declared_discontinuities() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let (t_on, f0) = (1.2345_f64, 3.0_f64);
+    let step = Step::new(f0, t_on).unwrap();
+    let dp = DormandPrince54::new(1e-10, 1e-10).unwrap();
+    let run = Simulation::new(&s, &step)
+        .span(0.0, 5.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap();
+    assert!(run.times().contains(&t_on), "a step ends at the switch-on");
+    // The closed form: the response to a step at t_on is the unit step response shifted.
+    let unit = s.step_response(Step::constant(f0).unwrap()).unwrap();
+    let want = unit.at(5.0 - t_on).unwrap().x;
+    assert!(
+        (run.last().x - want).abs() < 1e-9,
+        "{} vs {want}",
+        run.last().x
+    );
+    // The same input as an opaque closure: the integrator must find the jump itself.
+    let blind = from_fn(|t: f64| if t >= t_on { f0 } else { 0.0 });
+    let blind_run = Simulation::new(&s, &blind)
+        .span(0.0, 5.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap();
+    assert!(
+        run.stats().rejected + 3 <= blind_run.stats().rejected,
+        "{:?} vs {:?}",
+        run.stats(),
+        blind_run.stats()
+    );
+}
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    let (s, f) = benchmark();
+    for (r, a) in [
+        (0.0, 1e-6),
+        (1e-6, -1.0),
+        (f64::NAN, 1e-6),
+        (1e-6, f64::INFINITY),
+    ] {
+        assert!(matches!(
+            DormandPrince54::new(r, a),
+            Err(VibrationError::InvalidTolerance { .. })
+        ));
+    }
+    let dp = DormandPrince54::new(1e-12, 1e-12)
+        .unwrap()
+        .with_max_steps(50);
+    let err = Simulation::new(&s, &f)
+        .span(0.0, 100.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap_err();
+    assert!(
+        matches!(err, VibrationError::MaxStepsExceeded { steps: 50, t } if t > 0.0 && t < 100.0)
+    );
+    let dp = DormandPrince54::new(1e-12, 1e-12)
+        .unwrap()
+        .with_step_bounds(0.1, 1.0)
+        .unwrap();
+    let err = Simulation::new(&s, &f)
+        .span(0.0, 100.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap_err();
+    assert!(matches!(err, VibrationError::StepSizeUnderflow { t, .. } if t >= 0.0));
+    let dp = DormandPrince54::new(1e-6, 1e-6)
+        .unwrap()
+        .with_component_atol(vec![1e-6; 3])
+        .unwrap();
+    let err = Simulation::new(&s, &f)
+        .span(0.0, 1.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap_err();
+    assert_eq!(
+        err,
+        VibrationError::StateSize {
+            expected: 2,
+            got: 3
+        }
+    );
+    assert!(matches!(
+        Simulation::new(&s, &f)
+            .span(0.0, 1.0)
+            .unwrap()
+            .run_adaptive_on_grid(&DormandPrince54::new(1e-6, 1e-6).unwrap(), &[2.0]),
+        Err(VibrationError::OutsideSpan { .. })
+    ));
+}
+
+#[test]
+fn f32_and_component_tolerances() {
+    let s = MassSpringDamper::<f32>::new(1.0, 0.4, 25.0).unwrap();
+    let f = Harmonic::cosine(2.0_f32, 4.5).unwrap();
+    let exact = s
+        .harmonic_response(f, 0.1, 0.0)
+        .unwrap()
+        .at(10.0)
+        .unwrap()
+        .x;
+    let dp = DormandPrince54::new(1e-5_f32, 1e-6).unwrap();
+    let run = Simulation::new(&s, &f)
+        .initial(0.1, 0.0)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap();
+    assert!(
+        (run.last().x - exact).abs() < 1e-4,
+        "{} vs {exact}",
+        run.last().x
+    );
+    let (s, f) = benchmark();
+    let loose_v = DormandPrince54::new(1e-9, 1e-9)
+        .unwrap()
+        .with_component_atol(vec![1e-9, 1e-3])
+        .unwrap();
+    let tight = DormandPrince54::new(1e-9, 1e-9).unwrap();
+    let a = Simulation::new(&s, &f)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run_adaptive(&loose_v)
+        .unwrap()
+        .stats();
+    let b = Simulation::new(&s, &f)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run_adaptive(&tight)
+        .unwrap()
+        .stats();
+    assert!(a.steps <= b.steps, "{a:?} vs {b:?}");
+}
