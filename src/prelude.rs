@@ -64,6 +64,10 @@ pub type HarmonicResponse = crate::analytic::HarmonicResponse<f64>;
 pub type StepResponse = crate::analytic::StepResponse<f64>;
 /// [`crate::analytic::ImpulseResponse`] in `f64`.
 pub type ImpulseResponse = crate::analytic::ImpulseResponse<f64>;
+/// [`crate::forcing::Chirp`] in `f64`.
+pub type Chirp = crate::forcing::Chirp<f64>;
+/// [`crate::forcing::RunUp`] in `f64`.
+pub type RunUp = crate::forcing::RunUp<f64>;
 /// [`crate::forcing::Bump`] in `f64`.
 pub type Bump = crate::forcing::Bump<f64>;
 /// [`crate::forcing::HarmonicRoad`] in `f64`.

@@ -353,5 +353,24 @@ proptest! {
         if let Ok(f) = Sampled::uniform(v[0], v[1], samples.clone()) {
             prop_assert!(!f.force(t).is_nan());
         }
+        // Swept and switched inputs, road profiles: no panic (values at finite t are
+        // documented only for moderate parameters; no NaN from valid ones is checked
+        // in the unit tests).
+        use vibration::forcing::{Bump, Chirp, HarmonicRoad, RoadProfile, RunUp, Sweep};
+        for sweep in [Sweep::Linear, Sweep::Exponential] {
+            if let Ok(c) = Chirp::new(sweep, v[0], v[1], v[2], v[3], t) {
+                let _ = (c.force(t), c.omega_at(v[0]), c.phase_at(v[1]));
+                let _ = Forcing::next_discontinuity(&c, t);
+            }
+        }
+        if let Ok(r) = RunUp::linear(v[0], v[1], v[2], v[3], t, v[0]) {
+            let _ = (r.force(t), r.angle_at(v[1]), r.angular_acceleration_at(t));
+        }
+        if let Ok(b) = Bump::half_sine(v[0], v[1], v[2]).and_then(|b| b.starting_at(v[3])) {
+            let _ = (b.height(t), b.rate(t), b.next_discontinuity(t));
+        }
+        if let Ok(r) = HarmonicRoad::new(v[0], v[1], v[2]) {
+            let _ = (r.height(t), r.rate(t));
+        }
     }
 }

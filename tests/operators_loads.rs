@@ -330,3 +330,61 @@ fn loads_in_f32() {
     let b = Bump::half_sine(0.1_f32, 0.5, 5.0).unwrap();
     assert!((b.height(0.05) - 0.1).abs() < 1e-6);
 }
+
+#[test]
+fn swept_inputs_integrate_their_phase_exactly() {
+    use vibration::forcing::{Chirp, RunUp, Sweep};
+    // The phase against a fine Simpson integral of the instantaneous frequency.
+    let simpson = |f: &dyn Fn(f64) -> f64, a: f64, b: f64| {
+        let n = 20_000;
+        let h = (b - a) / n as f64;
+        let mut s = f(a) + f(b);
+        for i in 1..n {
+            s += f(a + i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 };
+        }
+        s * h / 3.0
+    };
+    for sweep in [Sweep::Linear, Sweep::Exponential] {
+        let c = Chirp::new(sweep, 1.5_f64, 2.0, 60.0, 0.5, 8.0).unwrap();
+        for t in [0.5_f64, 1.0, 3.7, 8.5, 10.0] {
+            let want = simpson(&|s| c.omega_at(s), 0.5, t.min(8.5)) + 60.0 * (t - 8.5).max(0.0);
+            assert!(
+                (c.phase_at(t) - want).abs() < 1e-10 * want.max(1.0),
+                "{sweep:?} at {t}: {} vs {want}",
+                c.phase_at(t)
+            );
+        }
+        assert_eq!(Forcing::next_discontinuity(&c, 0.0), Some(0.5));
+        assert_eq!(Forcing::next_discontinuity(&c, 0.5), Some(8.5));
+        assert_eq!(c.force(0.4), 0.0);
+        assert_eq!(c.force(0.5), 1.5);
+        let mut f = [0.0];
+        c.write(3.0, &mut f); // a chirp is a one-DOF load
+        assert_eq!(f[0], c.force(3.0));
+    }
+    // Exponential sweep with r → 1 is the harmonic phase, without cancellation.
+    let flat = Chirp::exponential(1.0_f64, 3.0, 3.0 * (1.0 + 1e-13), 0.0, 1.0).unwrap();
+    // (The frequency rises by 3e-13 over the sweep: the phase exceeds 2.1 by ~7e-14;
+    // the textbook (r^s − 1)/ln r would be off by ~1e-3 here.)
+    assert!((flat.phase_at(0.7) - 2.1).abs() < 2e-13);
+    let drum = RunUp::linear(0.5_f64, 0.25, 10.0, 130.0, 1.0, 12.0).unwrap();
+    for t in [0.0_f64, 1.0, 4.2, 13.0, 20.0] {
+        let want = 10.0 * (t - 1.0).min(0.0) + simpson(&|s| drum.omega_at(s), 1.0, t.max(1.0));
+        assert!(
+            (drum.angle_at(t) - want).abs() < 1e-9 * want.abs().max(1.0),
+            "t = {t}"
+        );
+        // F = mₑ e (ω² cos θ + ω' sin θ): the second derivative of mₑ e cos θ, negated.
+        let d = 1e-4;
+        let x = |s: f64| 0.125 * drum.angle_at(s).cos();
+        let fd = -(x(t + d) - 2.0 * x(t) + x(t - d)) / (d * d);
+        if (t - 1.0).abs() > d && (t - 13.0).abs() > d {
+            assert!(
+                (drum.force(t) - fd).abs() < 1e-3 * drum.force(t).abs().max(1.0),
+                "t = {t}: {} vs {fd}",
+                drum.force(t)
+            );
+        }
+    }
+    assert_eq!(Forcing::next_discontinuity(&drum, 2.0), Some(13.0));
+}

@@ -153,6 +153,8 @@ scalar_load! {
     super::Step<T> => [];
     super::RectangularPulse<T> => [];
     super::RotatingUnbalance<T> => [];
+    super::RunUp<T> => [];
+    super::Chirp<T> => [];
     super::Sampled<T> => [];
     super::Sum<A, B> => [A: Forcing<T>, B: Forcing<T>];
     super::FromFn<G> => [G: Fn(T) -> T];

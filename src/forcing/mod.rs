@@ -1,5 +1,5 @@
-//! Inputs: scalar forcings `F(t)` (harmonic, step, pulse, rotating unbalance, sums,
-//! closures, sampled tables) and loads `f(t)` for n degrees of freedom (a force at one
+//! Inputs: scalar forcings `F(t)` (harmonic, step, pulse, rotating unbalance at constant
+//! speed or running up, swept sines, sums, closures, sampled tables) and loads `f(t)` for n degrees of freedom (a force at one
 //! coordinate, an influence vector, ground acceleration, road profiles under a quarter
 //! car).
 //!
@@ -34,6 +34,7 @@
 
 use crate::Real;
 
+mod chirp;
 mod harmonic;
 mod load;
 mod pulse;
@@ -42,13 +43,14 @@ mod sampled;
 mod step;
 mod unbalance;
 
+pub use chirp::{Chirp, Sweep};
 pub use harmonic::Harmonic;
 pub use load::{AtDof, Influence, Load, LoadFn, LoadSum, load_fn};
 pub use pulse::RectangularPulse;
 pub use road::{Bump, BumpShape, HarmonicRoad, RoadInput, RoadProfile, SampledRoad};
 pub use sampled::Sampled;
 pub use step::Step;
-pub use unbalance::RotatingUnbalance;
+pub use unbalance::{RotatingUnbalance, RunUp};
 
 /// A scalar input `F(t)`, with `t` in s.
 ///

@@ -1,4 +1,4 @@
-//! The force of a rotating unbalance at constant speed.
+//! The force of a rotating unbalance, at constant speed or running up.
 
 use super::{Forcing, Harmonic};
 use crate::Real;
@@ -101,5 +101,129 @@ impl<T: Real> Forcing<T> for RotatingUnbalance<T> {
     #[inline]
     fn force(&self, t: T) -> T {
         self.harmonic.force(t)
+    }
+}
+
+/// The force of a rotating unbalance whose speed ramps linearly (a drum or rotor
+/// running up or down): `ω(t)` goes from `ω₀` to `ω₁` over `start ≤ t ≤ start +
+/// duration`, constant before and after, and with the rotation angle `θ(t) = ∫ω` (exact,
+/// `θ = 0` at `start`)
+///
+/// ```text
+/// F(t) = mₑ e (ω² cos θ + ω' sin θ)
+/// ```
+///
+/// — the inertial reaction of the unbalance `mₑ` at radius `e` along the measured axis,
+/// including the tangential term of the angular acceleration `ω'` (rad/s²). Build the
+/// system with the total vibrating mass (see [`RotatingUnbalance`]). The ends of the
+/// ramp (where `ω'` jumps) are declared discontinuities.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::forcing::{Forcing, RunUp};
+/// use vibration::units::Rpm;
+/// // 0.5 kg at 0.25 m, from 0 to 1200 rpm in 20 s.
+/// let drum = RunUp::linear(0.5_f64, 0.25, 0.0, Rpm(1200.0), 0.0, 20.0)?;
+/// assert!((drum.omega_at(10.0) - 20.0 * std::f64::consts::PI).abs() < 1e-12); // 600 rpm
+/// let w = drum.omega_at(25.0);
+/// assert!((drum.force(25.0).abs() - 0.5 * 0.25 * w * w * drum.angle_at(25.0).cos().abs()).abs() < 1e-9);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunUp<T> {
+    me_e: T,
+    w0: T,
+    w1: T,
+    start: T,
+    duration: T,
+}
+
+impl<T: Real> RunUp<T> {
+    /// An unbalance `unbalance_mass` (kg) at `eccentricity` (m) whose speed ramps from
+    /// `omega_start` to `omega_end` (rad/s, or [`Rpm`]/[`Hertz`]) over `duration` (s)
+    /// from `start` (s).
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](VibrationError::NonFinite), [`Negative`](VibrationError::Negative)
+    /// for a negative mass, radius or speed, [`NonPositive`](VibrationError::NonPositive)
+    /// for a duration ≤ 0, [`Overflow`](VibrationError::Overflow) if `mₑ e ω²` overflows.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::forcing::RunUp;
+    /// assert!(RunUp::linear(0.5_f64, 0.25, 0.0, 100.0, 0.0, 0.0).is_err());
+    /// assert!(RunUp::linear(-0.5_f64, 0.25, 0.0, 100.0, 0.0, 1.0).is_err());
+    /// ```
+    pub fn linear(
+        unbalance_mass: T,
+        eccentricity: T,
+        omega_start: impl Into<RadPerSec<T>>,
+        omega_end: impl Into<RadPerSec<T>>,
+        start: T,
+        duration: T,
+    ) -> Result<Self> {
+        let me = non_negative("unbalance mass", unbalance_mass)?;
+        let e = non_negative("eccentricity", eccentricity)?;
+        let w0 = non_negative("omega start", omega_start.into().value())?;
+        let w1 = non_negative("omega end", omega_end.into().value())?;
+        let wm = w0.max(w1);
+        crate::error::representable("unbalance force", me * e * wm * wm)?;
+        Ok(Self {
+            me_e: me * e,
+            w0,
+            w1,
+            start: crate::error::finite("start time", start)?,
+            duration: crate::error::positive("duration", duration)?,
+        })
+    }
+
+    /// The speed `ω(t)` in rad/s.
+    pub fn omega_at(&self, t: T) -> T {
+        let s = ((t - self.start) / self.duration)
+            .max(T::zero())
+            .min(T::one());
+        self.w0 + (self.w1 - self.w0) * s
+    }
+
+    /// The angular acceleration `ω'(t)` in rad/s² (0 outside the ramp).
+    pub fn angular_acceleration_at(&self, t: T) -> T {
+        let tau = t - self.start;
+        if tau >= T::zero() && tau < self.duration {
+            (self.w1 - self.w0) / self.duration
+        } else {
+            T::zero()
+        }
+    }
+
+    /// The rotation angle `θ(t) = ∫ω dt` in rad, 0 at the start of the ramp (negative
+    /// before it), integrated exactly.
+    pub fn angle_at(&self, t: T) -> T {
+        let tau = t - self.start;
+        if tau <= T::zero() {
+            return self.w0 * tau;
+        }
+        let within = tau.min(self.duration);
+        self.w0 * within
+            + (self.w1 - self.w0) * within * within / (T::lit(2.0) * self.duration)
+            + self.w1 * (tau - within)
+    }
+}
+
+impl<T: Real> Forcing<T> for RunUp<T> {
+    #[inline]
+    fn force(&self, t: T) -> T {
+        let w = self.omega_at(t);
+        let th = self.angle_at(t);
+        let (s, c) = th.sin_cos();
+        self.me_e * (w * w * c + self.angular_acceleration_at(t) * s)
+    }
+
+    /// The two ends of the ramp.
+    fn next_discontinuity(&self, after: T) -> Option<T> {
+        let end = self.start + self.duration;
+        [self.start, end].into_iter().find(|&e| e > after)
     }
 }
