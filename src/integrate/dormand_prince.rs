@@ -248,6 +248,8 @@ pub(super) struct Dp5Workspace<T, C> {
     pub(super) t_old: T,
     pub(super) h_old: T,
     pub(super) err_prev: T,
+    /// `err_prev^β`.
+    pub(super) err_prev_beta: T,
 }
 
 impl<T: Real> DormandPrince54<T> {
@@ -275,6 +277,7 @@ impl<T: Real> DormandPrince54<T> {
             t_old: T::zero(),
             h_old: T::zero(),
             err_prev: T::lit(1e-4),
+            err_prev_beta: T::lit(1e-4).powf(T::lit(0.04)),
         })
     }
 
@@ -358,33 +361,14 @@ impl<T: Real> DormandPrince54<T> {
         let n = s.x.as_slice().len();
         ws.kx[0].as_mut_slice().copy_from_slice(s.v.as_slice());
         ws.kv[0].as_mut_slice().copy_from_slice(s.a.as_slice());
-        for stage in 1..7 {
-            {
-                let (x, v) = (s.x.as_slice(), s.v.as_slice());
-                let (xs, vs) = (ws.xs.as_mut_slice(), ws.vs.as_mut_slice());
-                for i in 0..n {
-                    let (mut sx, mut sv) = (T::zero(), T::zero());
-                    for (j, &aj) in A[stage][..stage].iter().enumerate() {
-                        if aj != 0.0 {
-                            let a = T::lit(aj);
-                            sx += a * ws.kx[j].as_slice()[i];
-                            sv += a * ws.kv[j].as_slice()[i];
-                        }
-                    }
-                    xs[i] = x[i] + h * sx;
-                    vs[i] = v[i] + h * sv;
-                }
-            }
-            ws.kx[stage]
-                .as_mut_slice()
-                .copy_from_slice(ws.vs.as_slice());
-            let ts = if stage >= 5 {
-                s.t + h
-            } else {
-                s.t + T::lit(C[stage]) * h
-            };
-            d.acceleration(ts, &ws.xs, &ws.vs, &mut ws.kv[stage]);
-        }
+        // One call a stage, each with its row of the tableau as constants (fully
+        // unrolled by the compiler).
+        stage::<T, D, 1>(d, ws, s, h);
+        stage::<T, D, 2>(d, ws, s, h);
+        stage::<T, D, 3>(d, ws, s, h);
+        stage::<T, D, 4>(d, ws, s, h);
+        stage::<T, D, 5>(d, ws, s, h);
+        stage::<T, D, 6>(d, ws, s, h);
         ws.xn.as_mut_slice().copy_from_slice(ws.xs.as_slice());
         ws.vn.as_mut_slice().copy_from_slice(ws.vs.as_slice());
         // Error estimate h Σ eⱼ kⱼ, into the stage buffers xs, vs (free now).
@@ -427,13 +411,15 @@ impl<T: Real> DormandPrince54<T> {
     ) -> T {
         let (beta, expo) = (T::lit(0.04), T::lit(0.2 - 0.04 * 0.75));
         let safe = T::lit(0.9);
+        // err^0.17 and (for the next step) err^0.04 from one logarithm.
         let e = err.max(T::lit(1e-10));
-        let fac11 = e.powf(expo);
+        let fac11 = (expo * e.ln()).exp();
         if accepted {
-            let fac = (fac11 / ws.err_prev.powf(beta) / safe)
+            let fac = (fac11 / ws.err_prev_beta / safe)
                 .max(T::lit(0.1))
                 .min(T::lit(5.0));
             ws.err_prev = err.max(T::lit(1e-4));
+            ws.err_prev_beta = (beta * ws.err_prev.ln()).exp();
             (h / fac).min(self.h_max)
         } else {
             h / (fac11 / safe).min(T::lit(5.0))
@@ -494,4 +480,36 @@ impl<T: Real, C: Coordinates<T>> Dp5Workspace<T, C> {
     pub(super) fn kv_last(&self) -> &[T] {
         self.kv[6].as_slice()
     }
+}
+
+/// Stage `S` of a step: `y_S = y + h Σ_{j<S} a_{Sj} k_j`, `k_S = (v_S, a(t + c_S h, y_S))`.
+#[inline(always)]
+fn stage<T: Real, D: Dynamics<T>, const S: usize>(
+    d: &mut D,
+    ws: &mut Dp5Workspace<T, D::Coords>,
+    s: &State<T, D::Coords>,
+    h: T,
+) {
+    {
+        let (x, v) = (s.x.as_slice(), s.v.as_slice());
+        let (xs, vs) = (ws.xs.as_mut_slice(), ws.vs.as_mut_slice());
+        for i in 0..x.len() {
+            let (mut sx, mut sv) = (T::zero(), T::zero());
+            for (j, &aj) in A[S][..S].iter().enumerate() {
+                if aj != 0.0 {
+                    sx += T::lit(aj) * ws.kx[j].as_slice()[i];
+                    sv += T::lit(aj) * ws.kv[j].as_slice()[i];
+                }
+            }
+            xs[i] = x[i] + h * sx;
+            vs[i] = v[i] + h * sv;
+        }
+    }
+    ws.kx[S].as_mut_slice().copy_from_slice(ws.vs.as_slice());
+    let ts = if S >= 5 {
+        s.t + h
+    } else {
+        s.t + T::lit(C[S]) * h
+    };
+    d.acceleration(ts, &ws.xs, &ws.vs, &mut ws.kv[S]);
 }
