@@ -52,14 +52,13 @@
 //!   accepts any of them (a plain number is rad/s).
 //! - Time integration ([`integrate`]): any system under any [`Load`](forcing::Load) on
 //!   explicit Euler, semi-implicit Euler, velocity Verlet, RK4, Newmark-β, HHT-α,
-//!   generalized-α and exact state-transition stepping, statically dispatched or chosen
-//!   at run time ([`Method`](integrate::Method)), with a
-//!   [`Trajectory`](integrate::Trajectory) of displacements, velocities, accelerations
-//!   and energies.
+//!   generalized-α, exact state-transition stepping and adaptive Dormand–Prince 5(4)
+//!   with dense output and events, statically dispatched or chosen at run time
+//!   ([`Method`](integrate::Method)), with a [`Trajectory`](integrate::Trajectory) of
+//!   displacements, velocities, accelerations and energies.
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].
 //!
-//! Not yet in the crate: adaptive time stepping (Dormand–Prince) with dense output and
-//! events; it is being built on the same traits.
+//! Not yet in the crate: DOP853 (the high-order adaptive method).
 //!
 //! ## Scalars: `f64` by `prelude`, or generic
 //!

@@ -91,6 +91,10 @@ pub type ResponseSpectrum = crate::structures::ResponseSpectrum<f64>;
 pub type SpectralOrdinate = crate::structures::SpectralOrdinate<f64>;
 /// [`crate::structures::ResponseHistory`] in `f64`.
 pub type ResponseHistory = crate::structures::ResponseHistory<f64>;
+/// [`crate::forcing::Chirp`] in `f64`.
+pub type Chirp = crate::forcing::Chirp<f64>;
+/// [`crate::forcing::RunUp`] in `f64`.
+pub type RunUp = crate::forcing::RunUp<f64>;
 /// [`crate::forcing::Bump`] in `f64`.
 pub type Bump = crate::forcing::Bump<f64>;
 /// [`crate::forcing::HarmonicRoad`] in `f64`.
@@ -103,7 +107,7 @@ pub type RoadInput<R> = crate::forcing::RoadInput<f64, R>;
 pub type Influence<F> = crate::forcing::Influence<f64, F>;
 pub use crate::forcing::{AtDof, BumpShape, LoadSum};
 pub use crate::integrate::{
-    Control, Dynamics, ExplicitEuler, Forced, Integrator, LinearDynamics, RungeKutta4,
+    Control, Direction, Dynamics, ExplicitEuler, Forced, Integrator, LinearDynamics, RungeKutta4,
     SemiImplicitEuler, Simulation, VelocityVerlet,
 };
 /// [`crate::integrate::Newmark`] in `f64`.
@@ -114,6 +118,10 @@ pub type HhtAlpha = crate::integrate::HhtAlpha<f64>;
 pub type GeneralizedAlpha = crate::integrate::GeneralizedAlpha<f64>;
 /// [`crate::integrate::StateTransition`] in `f64`.
 pub type StateTransition = crate::integrate::StateTransition<f64>;
+/// [`crate::integrate::DormandPrince54`] in `f64`.
+pub type DormandPrince54 = crate::integrate::DormandPrince54<f64>;
+/// [`crate::integrate::Event`] in `f64`.
+pub type Event<'a> = crate::integrate::Event<'a, f64>;
 /// [`crate::integrate::Method`] in `f64`.
 pub type Method = crate::integrate::Method<f64>;
 /// [`crate::integrate::Trajectory`] in `f64`.

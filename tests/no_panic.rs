@@ -263,6 +263,19 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
                 let _ = sim.run_with(&method, h, |_| Control::Stop);
             }
         }
+        // Adaptive: arbitrary tolerances, a small budget.
+        if let Ok(dp) = vibration::integrate::DormandPrince54::new(h, x0.abs()) {
+            let dp = dp.with_max_steps(300);
+            if let Ok(mut sim) = Simulation::new(&s, &f).initial(x0, v0).span(t0, t1) {
+                finite_run(sim.run_adaptive(&dp))?;
+                finite_run(sim.run_adaptive_on_grid(&dp, &[t0, x0, t1]))?;
+                let ev = [vibration::integrate::Event::zero_crossing(
+                    0,
+                    vibration::integrate::Direction::Either,
+                )];
+                let _ = sim.run_adaptive_with_events(&dp, &ev);
+            }
+        }
         // A load of the wrong size is an error, not a panic.
         let two = AtDof::new(f, 1, 2).unwrap();
         prop_assert!(Simulation::new(&s, &two).span(T::zero(), T::one()).is_err());
@@ -415,6 +428,25 @@ proptest! {
         }
         if let Ok(f) = Sampled::uniform(v[0], v[1], samples.clone()) {
             prop_assert!(!f.force(t).is_nan());
+        }
+        // Swept and switched inputs, road profiles: no panic (values at finite t are
+        // documented only for moderate parameters; no NaN from valid ones is checked
+        // in the unit tests).
+        use vibration::forcing::{Bump, Chirp, HarmonicRoad, RoadProfile, RunUp, Sweep};
+        for sweep in [Sweep::Linear, Sweep::Exponential] {
+            if let Ok(c) = Chirp::new(sweep, v[0], v[1], v[2], v[3], t) {
+                let _ = (c.force(t), c.omega_at(v[0]), c.phase_at(v[1]));
+                let _ = Forcing::next_discontinuity(&c, t);
+            }
+        }
+        if let Ok(r) = RunUp::linear(v[0], v[1], v[2], v[3], t, v[0]) {
+            let _ = (r.force(t), r.angle_at(v[1]), r.angular_acceleration_at(t));
+        }
+        if let Ok(b) = Bump::half_sine(v[0], v[1], v[2]).and_then(|b| b.starting_at(v[3])) {
+            let _ = (b.height(t), b.rate(t), b.next_discontinuity(t));
+        }
+        if let Ok(r) = HarmonicRoad::new(v[0], v[1], v[2]) {
+            let _ = (r.height(t), r.rate(t));
         }
     }
 }
