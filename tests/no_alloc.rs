@@ -6,8 +6,10 @@
 //!
 //! This file holds a single test so that no other test thread allocates while counting.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+#[path = "common/counting_alloc.rs"]
+mod counting_alloc;
+
+use counting_alloc::allocations_during;
 
 use nalgebra::{DMatrix, DVector, Vector2};
 use vibration::forcing::{
@@ -31,29 +33,6 @@ fn operators<S: SecondOrderSystem<f64>>(s: &S, x: &S::Coords, out: &mut S::Coord
     sum + s.energy(x, x) + s.kinetic_energy(x) + s.potential_energy(x)
 }
 use vibration::system::Coordinates;
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-}
-
-#[global_allocator]
-static GLOBAL: Counting = Counting;
-
-fn allocations_during(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
-    f();
-    ALLOCATIONS.load(Ordering::SeqCst) - before
-}
 
 #[test]
 fn hot_paths_do_not_allocate() {

@@ -1,17 +1,23 @@
 //! A counting global allocator for the no-allocation tests. Include it with
-//! `#[path = "common/counting_alloc.rs"] mod counting_alloc;` in a test binary that holds
-//! a single test, so that no other test thread allocates while counting.
+//! `#[path = "common/counting_alloc.rs"] mod counting_alloc;`.
+//!
+//! The count is **per thread**: the test harness's own threads (its main thread prints
+//! progress and may allocate at any moment) cannot disturb a measurement, which a global
+//! counter let them do now and then.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 struct Counting;
 
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        // `try_with`: a thread being torn down has no counter any more.
+        let _ = ALLOCATIONS.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -22,9 +28,9 @@ unsafe impl GlobalAlloc for Counting {
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// The number of allocations `f` makes.
+/// The number of allocations `f` makes on this thread.
 pub fn allocations_during(f: impl FnOnce()) -> usize {
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let before = ALLOCATIONS.with(Cell::get);
     f();
-    ALLOCATIONS.load(Ordering::SeqCst) - before
+    ALLOCATIONS.with(Cell::get) - before
 }
