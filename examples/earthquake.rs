@@ -147,7 +147,7 @@ fn main() -> Run {
 
     // With the damper: not classically damped, so exact state-space stepping of the
     // piecewise-linear record instead of modes. Checked on the bare building first.
-    let (roof_ss, first_ss) = state_space_history(&building, &record)?;
+    let (roof_ss, _) = state_space_history(&building, &record)?;
     let agree = roof_ss
         .iter()
         .zip(&roof_t)
@@ -161,7 +161,6 @@ fn main() -> Run {
         k1 * peak(&first_d) / 1e3,
         agree
     );
-    let _ = first_ss;
 
     assert!(
         agree < 1e-9,

@@ -851,7 +851,17 @@ fn dense_and_banded_paths_agree() {
         for w in [0.0, 0.5, 1.1, 2.0, 30.0] {
             let h = frf.matrix(w).unwrap();
             let z = frf.dynamic_stiffness(w).unwrap();
+            // For the banded system this compares the O(n) solve with a dense inverse;
+            // for the full one `matrix` *is* that inverse, so there the independent
+            // checks are Z·H = I and reciprocity below, and the columns from `column`.
             let reference = z.clone().lu().try_inverse().unwrap();
+            for j in 0..3 {
+                let col = frf.column(j, w).unwrap();
+                assert!(
+                    (&col - h.column(j)).norm() <= 1e-13 * reference.norm(),
+                    "ω = {w}"
+                );
+            }
             assert!(
                 (&h - &reference).norm() <= 1e-13 * reference.norm(),
                 "ω = {w}"

@@ -151,12 +151,28 @@ impl<T: Real> Frf<T> {
     pub fn matrix(&self, omega: impl Into<RadPerSec<T>>) -> Result<DMatrix<Complex<T>>> {
         let w = check_omega(omega.into().value())?;
         let n = self.dof();
-        let mut h = DMatrix::from_element(n, n, Complex::new(T::zero(), T::zero()));
-        for j in 0..n {
-            let col = self.column(j, w)?;
-            h.set_column(j, &col);
+        if self.tridiagonal {
+            // n banded solves, O(n) each.
+            let mut h = DMatrix::from_element(n, n, Complex::new(T::zero(), T::zero()));
+            for j in 0..n {
+                let col = self.column(j, w)?;
+                h.set_column(j, &col);
+            }
+            return Ok(h);
         }
-        Ok(h)
+        // Dense: one LU of Z for all n right-hand sides.
+        let z = self.dynamic_stiffness(w)?;
+        let h = z
+            .lu()
+            .try_inverse()
+            .ok_or(VibrationError::UndampedResonance { omega: w.to_f64() })?;
+        if h.iter().all(|v| v.re.finite() && v.im.finite()) {
+            Ok(h)
+        } else {
+            Err(VibrationError::Overflow {
+                quantity: "frequency response",
+            })
+        }
     }
 
     /// Column `j` of `H(ω)`: the displacements of every coordinate per unit force at
@@ -278,13 +294,7 @@ impl<T: Real> Frf<T> {
     /// The dense solve, for any structure (the baseline the banded solve is checked
     /// against).
     pub(crate) fn solve_dense(&self, load: &[Complex<T>], w: T) -> Result<DVector<Complex<T>>> {
-        let n = self.dof();
-        let mut z = DMatrix::from_element(n, n, Complex::new(T::zero(), T::zero()));
-        for j in 0..n {
-            for i in 0..n {
-                z[(i, j)] = self.z_entry(i, j, w)?;
-            }
-        }
+        let z = self.dynamic_stiffness(w)?;
         let b = DVector::from_column_slice(load);
         z.lu()
             .solve(&b)

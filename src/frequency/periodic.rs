@@ -114,7 +114,7 @@ impl<T: Real> FourierSeries<T> {
             });
         }
         let period = positive("period", period)?;
-        if 2 * n_harmonics > n {
+        if n_harmonics > n / 2 {
             return Err(VibrationError::InvalidRange {
                 name: "harmonics (at most N/2 for N samples)",
                 from: n_harmonics as f64,

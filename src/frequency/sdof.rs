@@ -1,7 +1,7 @@
 //! The one-degree-of-freedom frequency response `H(iω) = 1/(k − mω² + icω)` and its
 //! relatives, for any [`ScalarSystem`].
 
-use crate::error::{Result, VibrationError, finite, non_negative, positive};
+use crate::error::{Result, VibrationError, non_negative, positive};
 use crate::numerics::cdiv;
 use crate::numerics::dynamic::{Singular, scaled_dynamic_stiffness};
 use crate::numerics::scale::{exponent, ldexp, split};
@@ -288,8 +288,7 @@ impl<T: Real> FrequencyResponse<T> {
 
 /// Validates an angular frequency: finite and ≥ 0.
 pub(crate) fn check_omega<T: Real>(w: T) -> Result<T> {
-    finite("omega", w)?;
-    non_negative("omega", w)
+    non_negative("omega", w) // NonFinite first, then Negative
 }
 
 /// One entry `K_ij − ω² M_ij + iω C_ij` of a dynamic stiffness matrix, where the entries

@@ -322,22 +322,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         times: &[T],
     ) -> Result<Trajectory<T, D::Coords>> {
         let n = self.plan(h)?;
-        for (i, &t) in times.iter().enumerate() {
-            crate::error::finite("output time", t)?;
-            if t < self.t0 || t > self.t1 {
-                return Err(VibrationError::OutsideSpan {
-                    t: t.to_f64(),
-                    t0: self.t0.to_f64(),
-                    t1: self.t1.to_f64(),
-                });
-            }
-            if i > 0 && t < times[i - 1] {
-                return Err(VibrationError::UnsortedSamples {
-                    index: i,
-                    value: t.to_f64(),
-                });
-            }
-        }
+        self.check_times(times)?;
         let mut out = Trajectory::with_capacity(times.len());
         let z = self.dynamics.zero_coords();
         let blank = || State {

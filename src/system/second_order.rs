@@ -10,10 +10,12 @@ use super::ScalarSystem;
 
 /// A linear second-order system `M x'' + C x' + K x = f(t)`.
 ///
-/// This is the one description of a model that generic code takes: today its natural
+/// This is the one description of a model that every analysis takes: its natural
 /// frequencies, energies, operators (`M·x`, `C·x`, `K·x`, `M⁻¹·r`) and state-space
-/// matrices, and (through [`ScalarSystem`](crate::ScalarSystem), for one
-/// degree of freedom) the closed forms of [`analytic`](crate::analytic). Implementors
+/// matrices feed the frequency response ([`frequency::Frf`](crate::frequency::Frf)),
+/// modal analysis ([`modal`](crate::modal)) and the time integrators
+/// ([`integrate`](crate::integrate)), and (through [`ScalarSystem`](crate::ScalarSystem),
+/// for one degree of freedom) the closed forms of [`analytic`](crate::analytic). Implementors
 /// supply the three matrices and an allocation-free
 /// [`acceleration`](Self::acceleration); everything else is provided. A one-degree-of-
 /// freedom model can get the whole implementation from its `m`, `c`, `k` with
