@@ -37,3 +37,34 @@ fn exact_stepping_reaches_the_last_sample_of_a_record() {
         assert!((a - b).abs() <= 1e-12 * scale, "sample {i}: {a} vs {b}");
     }
 }
+
+/// A step load switched on at a grid time, `6 · 0.1 = 0.6000000000000001`, stepped
+/// exactly with a zero-order hold (exact for a piecewise-constant load whose jumps are
+/// on the grid). Step 5 ends at `0.5 + 0.1 = 0.6`, one ulp before the switch: a method
+/// that evaluated the load at `tₖ + h` saw the load off there, and the load cache (then
+/// tolerant of 2 ulps) handed that value on to the step starting at the grid time, so
+/// the whole step [0.6, 0.7] ran unforced (x(0.7) = 0 instead of 9.66e-3) before the
+/// driver passed the grid time to the step and the cache compared times exactly.
+#[test]
+fn a_jump_on_the_grid_is_seen_by_the_step_that_starts_there() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let h = 0.1;
+    let on = 6.0 * h;
+    assert!(
+        5.0 * h + h < on,
+        "the case needs t₅ + h one ulp short of the switch"
+    );
+    let f = Step::new(2.0, on).unwrap();
+    let run = Simulation::new(&s, &f)
+        .initial(0.0, 0.0)
+        .span(0.0, 3.0)
+        .unwrap()
+        .run(&StateTransition::zero_order_hold(), h)
+        .unwrap();
+    let exact = s.step_response(f).unwrap();
+    let scale = 2.0 / 25.0;
+    for (t, x) in run.times().iter().zip(run.displacements()) {
+        let e = exact.at(*t).unwrap().x;
+        assert!((x - e).abs() <= 1e-13 * scale, "t = {t}: {x} vs {e}");
+    }
+}

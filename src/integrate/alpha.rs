@@ -68,13 +68,15 @@ impl<T: Real> Alpha<T> {
 }
 
 impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
-    /// One step with the parameters the workspace was made for (see [`Alpha`]).
+    /// One step of `h` to `t1` with the parameters the workspace was made for (see
+    /// [`Alpha`]).
     #[inline]
     pub(crate) fn step<D: LinearDynamics<T, Coords = C>>(
         &mut self,
         d: &mut D,
         s: &mut State<T, C>,
         h: T,
+        t1: T,
     ) {
         let ws = self;
         let p = ws.params;
@@ -107,7 +109,6 @@ impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
             }
         }
         // Right-hand side r = f_α − α_m M a − C ṽ_α − K x̃_α.
-        let t1 = s.t + h;
         if af != T::zero() {
             // f(t) first: it is the load the previous step ended with, still cached.
             d.load(s.t, &mut ws.tmp);

@@ -488,23 +488,20 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         }
         for k in 0..n {
             let last = k + 1 == n;
-            let hk = if last {
-                // The last step ends exactly at t1: a method evaluates the load at
-                // `t + h`, and one ulp past the end of a sampled record is outside it
-                // (where the record is silent). `t1 − t` is exact (Sterbenz) and
-                // `t + (t1 − t) = t1`; keep `h` itself when that lands on t1 too, so an
-                // exact stepper need not refactor for a step that differs in the last bit.
+            // Step k ends at the grid time t₀ + (k + 1) h (the last one at t1 exactly),
+            // handed to the method so that it evaluates the load there, not at the
+            // rounded `tₖ + h`: a jump on the grid (a step load's start, a sampled
+            // record's end) is then on the same side for both steps that meet there.
+            let (hk, tk1) = if last {
+                // The shortened last step: `t1 − tₖ` is exact (Sterbenz); keep `h`
+                // itself when it lands on t1 already, so that an exact or implicit
+                // method need not refactor for a step that differs in the last bit.
                 let rest = self.t1 - s.t;
-                if s.t + h == self.t1 { h } else { rest }
+                (if s.t + h == self.t1 { h } else { rest }, self.t1)
             } else {
-                h
+                (h, self.t0 + h * T::lit((k + 1) as f64))
             };
-            method.step(d, &mut ws, &mut s, hk);
-            s.t = if last {
-                self.t1
-            } else {
-                self.t0 + h * T::lit((k + 1) as f64)
-            };
+            method.advance(d, &mut ws, &mut s, hk, tk1);
             stats.steps += 1;
             stats.evaluations += per_step;
             if !finite(&s) {

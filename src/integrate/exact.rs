@@ -295,7 +295,14 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
     }
 
     #[inline]
-    fn step(&self, d: &mut D, ws: &mut Self::Workspace, s: &mut State<T, D::Coords>, h: T) {
+    fn advance(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Workspace,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
         if h != ws.m.h {
             // A new step size (the shortened last step): once. A failure (only for an
             // invalid user system or ω h a multiple of π) leaves NaN, reported by the
@@ -309,7 +316,6 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
             }
         }
         let n = s.x.as_slice().len();
-        let t1 = s.t + h;
         d.load(s.t, &mut ws.f0);
         let has_q = !ws.m.g1.is_empty();
         if has_q {

@@ -53,14 +53,21 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for ExplicitEuler {
     }
 
     #[inline]
-    fn step(&self, d: &mut D, ws: &mut Self::Workspace, s: &mut State<T, D::Coords>, h: T) {
+    fn advance(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Workspace,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
         // x_{n+1} = x + h v (old v), v_{n+1} = v + h a.
         let xn = ws.x.as_mut_slice();
         xn.copy_from_slice(s.x.as_slice());
         axpy(xn, h, s.v.as_slice());
         axpy(s.v.as_mut_slice(), h, s.a.as_slice());
         core::mem::swap(&mut s.x, &mut ws.x);
-        s.t += h;
+        s.t = t1;
         d.acceleration(s.t, &s.x, &s.v, &mut s.a);
     }
 }

@@ -103,7 +103,14 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for HhtAlpha<T> {
     }
 
     #[inline]
-    fn step(&self, d: &mut D, ws: &mut Self::Workspace, s: &mut State<T, D::Coords>, h: T) {
-        ws.step(d, s, h)
+    fn advance(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Workspace,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
+        ws.step(d, s, h, t1)
     }
 }

@@ -174,15 +174,22 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Method<T> {
     }
 
     #[inline]
-    fn step(&self, d: &mut D, ws: &mut Self::Workspace, s: &mut State<T, D::Coords>, h: T) {
+    fn advance(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Workspace,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
         match ws {
-            MethodWorkspace::ExplicitEuler(w) => ExplicitEuler.step(d, w, s, h),
-            MethodWorkspace::SemiImplicitEuler => SemiImplicitEuler.step(d, &mut (), s, h),
-            MethodWorkspace::VelocityVerlet(w) => VelocityVerlet.step(d, w, s, h),
-            MethodWorkspace::RungeKutta4(w) => RungeKutta4.step(d, w, s, h),
+            MethodWorkspace::ExplicitEuler(w) => ExplicitEuler.advance(d, w, s, h, t1),
+            MethodWorkspace::SemiImplicitEuler => SemiImplicitEuler.advance(d, &mut (), s, h, t1),
+            MethodWorkspace::VelocityVerlet(w) => VelocityVerlet.advance(d, w, s, h, t1),
+            MethodWorkspace::RungeKutta4(w) => RungeKutta4.advance(d, w, s, h, t1),
             // The workspace carries the parameters it was made (and factored) for.
-            MethodWorkspace::Alpha(w) => w.step(d, s, h),
-            MethodWorkspace::StateTransition(w, m) => m.step(d, w, s, h),
+            MethodWorkspace::Alpha(w) => w.step(d, s, h, t1),
+            MethodWorkspace::StateTransition(w, m) => m.advance(d, w, s, h, t1),
         }
     }
 }

@@ -245,14 +245,13 @@ impl<'a, T: Real, S: SecondOrderSystem<T>, L: Load<T>> Forced<'a, T, S, L> {
         })
     }
 
-    /// Evaluates the load at `t` unless it holds it for the same instant already: `t`
-    /// itself, or a time within 2 ulps of it (the end of one step, `tₙ + h`, and the
-    /// start of the next, the grid time `t₀ + (n + 1) h`, differ by such a rounding;
-    /// the load changes over it by less than the rounding of its own evaluation).
+    /// Evaluates the load at `t` unless it holds it for that instant already. Only the
+    /// same time counts: a time one ulp away may be on the other side of a jump. (The
+    /// drivers hand a step's end time on as the next step's start, so the stages that
+    /// share a time share it exactly.)
     #[inline]
     fn refresh(&mut self, t: T) {
-        let same = t == self.tf || (t - self.tf).abs() <= T::lit(2.0) * T::epsilon() * t.abs();
-        if !same {
+        if t != self.tf {
             self.load.write(t, self.f.as_mut_slice());
             self.tf = t;
         }
@@ -428,16 +427,36 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
     /// methods, an error from factoring the effective matrix.
     fn workspace(&self, dynamics: &D, h: T) -> Result<Self::Workspace>;
 
-    /// Advances `state` by `h` (> 0): on return `state` holds `t + h`, `x`, `v` and
-    /// `a = a(t + h, x, v)`. Allocation-free (an implicit method re-factors, once, when
-    /// `h` differs from the step it last factored for).
+    /// Advances `state` by a step of `h` (> 0) from `state.t` to `t1`, where `t1` is
+    /// `state.t + h` up to a rounding: on return `state` holds `t1`, `x`, `v` and
+    /// `a = a(t1, x, v)`; the load is evaluated at `t1` itself. Allocation-free (an
+    /// implicit method re-factors, once, when `h` differs from the step it last
+    /// factored for).
+    ///
+    /// The driver passes the grid time `t₀ + (k + 1) h` as `t1`, which `tₖ + h` can
+    /// miss by an ulp: so a load's jump placed on the grid is seen after it, at the
+    /// same instant, by the step that ends there and by the one that starts there.
+    fn advance(
+        &self,
+        dynamics: &mut D,
+        ws: &mut Self::Workspace,
+        state: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    );
+
+    /// Advances `state` by `h` (> 0): [`advance`](Self::advance) to `state.t + h`.
+    #[inline]
     fn step(
         &self,
         dynamics: &mut D,
         ws: &mut Self::Workspace,
         state: &mut State<T, D::Coords>,
         h: T,
-    );
+    ) {
+        let t1 = state.t + h;
+        self.advance(dynamics, ws, state, h, t1);
+    }
 }
 
 /// `y += s x`, entry by entry.

@@ -77,7 +77,14 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
     }
 
     #[inline]
-    fn step(&self, d: &mut D, ws: &mut Self::Workspace, s: &mut State<T, D::Coords>, h: T) {
+    fn advance(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Workspace,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
         let half = T::lit(0.5) * h;
         let two = T::lit(2.0);
         let t = s.t;
@@ -122,7 +129,6 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
                 vs[i] = v[i] + h * a[i];
             }
         }
-        let t1 = t + h;
         d.acceleration(t1, &ws.xs, &ws.vs, &mut ws.a);
         {
             let sixth = h / T::lit(6.0);

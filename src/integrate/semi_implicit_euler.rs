@@ -47,10 +47,10 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for SemiImplicitEuler {
     }
 
     #[inline]
-    fn step(&self, d: &mut D, _ws: &mut (), s: &mut State<T, D::Coords>, h: T) {
+    fn advance(&self, d: &mut D, _ws: &mut (), s: &mut State<T, D::Coords>, h: T, t1: T) {
         axpy(s.v.as_mut_slice(), h, s.a.as_slice());
         axpy(s.x.as_mut_slice(), h, s.v.as_slice());
-        s.t += h;
+        s.t = t1;
         d.acceleration(s.t, &s.x, &s.v, &mut s.a);
     }
 }

@@ -70,12 +70,19 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for VelocityVerlet {
     }
 
     #[inline]
-    fn step(&self, d: &mut D, ws: &mut Self::Workspace, s: &mut State<T, D::Coords>, h: T) {
+    fn advance(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Workspace,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
         let half = T::lit(0.5) * h;
         let x = s.x.as_mut_slice();
         axpy(x, h, s.v.as_slice());
         axpy(x, half * h, s.a.as_slice());
-        s.t += h;
+        s.t = t1;
         d.acceleration(s.t, &s.x, &s.v, &mut ws.a);
         let v = s.v.as_mut_slice();
         axpy(v, half, s.a.as_slice());
