@@ -9,6 +9,7 @@ use vibration::forcing::{AtDof, Bump, Harmonic, RoadInput, RoadProfile, Sampled,
 use vibration::integrate::{Control, Method, Newmark, RungeKutta4, Simulation, StateTransition};
 use vibration::{
     ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, ScalarSystem,
+    VibrationError,
 };
 
 #[test]
@@ -282,4 +283,23 @@ fn chain_of_100_under_a_tip_force_equals_exact_stepping() {
         .unwrap()
         .last();
     assert!(err(&nm.x) < 2e-2, "Newmark: {:e}", err(&nm.x));
+}
+
+/// A shortened last step whose `ω h` is a multiple of π cannot be held harmonically (the
+/// two samples do not determine the sinusoid): the run reports divergence at that step
+/// instead of returning numbers from the previous step size's matrices.
+#[test]
+fn harmonic_hold_refuses_a_last_step_it_cannot_hold() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let w = 10.0 * std::f64::consts::PI;
+    let f = Harmonic::cosine(1.0, w).unwrap();
+    let hold = StateTransition::harmonic_hold(w).unwrap();
+    // Steps of 0.25 s (ω h = 2.5π) and a last one of 0.1 s (ω h = π).
+    let err = Simulation::new(&s, &f)
+        .initial(0.0, 0.0)
+        .span(0.0, 0.6)
+        .unwrap()
+        .run(&hold, 0.25)
+        .unwrap_err();
+    assert_eq!(err, VibrationError::Diverged { t: 0.6, steps: 3 });
 }

@@ -68,3 +68,45 @@ fn a_jump_on_the_grid_is_seen_by_the_step_that_starts_there() {
         assert!((x - e).abs() <= 1e-13 * scale, "t = {t}: {x} vs {e}");
     }
 }
+
+/// The driver checks finiteness in batches of 32 steps (a check on every step's
+/// result cost a third of a one-DOF step) and then finds the first non-finite step by
+/// stepping again from the last checked state: the error names exactly the step a
+/// hand-driven loop sees diverge, here explicit Euler at ω h = 10 (growth ≈ 10 a step).
+#[test]
+fn divergence_is_reported_at_the_exact_step() {
+    use vibration::integrate::{Dynamics, ExplicitEuler, Forced, Integrator, State};
+    let s = MassSpringDamper::new(1.0, 0.0, 1e6).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let h = 0.01;
+    let mut d = Forced::new(&s, &f).unwrap();
+    let mut ws = ExplicitEuler.workspace(&d, h).unwrap();
+    let mut st = State {
+        t: 0.0,
+        x: 1.0,
+        v: 0.0,
+        a: 0.0,
+    };
+    d.acceleration(0.0, &st.x, &st.v, &mut st.a);
+    let mut first = None;
+    for k in 0..10_000 {
+        let t1 = (k + 1) as f64 * h;
+        ExplicitEuler.advance(&mut d, &mut ws, &mut st, h, t1);
+        if !(st.x.is_finite() && st.v.is_finite() && st.a.is_finite()) {
+            first = Some((k + 1, t1));
+            break;
+        }
+    }
+    let (steps, t) = first.unwrap();
+    assert!(
+        steps % 32 != 0,
+        "the case should fall inside a batch: {steps}"
+    );
+    let err = Simulation::new(&s, &f)
+        .initial(1.0, 0.0)
+        .span(0.0, 100.0)
+        .unwrap()
+        .run(&ExplicitEuler, h)
+        .unwrap_err();
+    assert_eq!(err, VibrationError::Diverged { t, steps });
+}

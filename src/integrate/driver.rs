@@ -375,6 +375,10 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// one) to `observer`, which may stop the run; nothing is recorded. Returns the
     /// last state and the [`Stats`].
     ///
+    /// Finiteness is checked every 32 steps (and at the end and at a stop): a run that
+    /// diverges reports the exact first non-finite step, but the observer may have
+    /// been handed up to 31 non-finite states before it.
+    ///
     /// # Errors
     ///
     /// As [`run`](Self::run).
@@ -486,29 +490,34 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             stats.stopped = n > 0;
             return Ok((stats, s));
         }
+        let (t0, t1) = (self.t0, self.t1);
+        // The last state known finite, and the steps taken to it.
+        let mut checkpoint = (0, s.clone());
         for k in 0..n {
             let last = k + 1 == n;
-            // Step k ends at the grid time t₀ + (k + 1) h (the last one at t1 exactly),
-            // handed to the method so that it evaluates the load there, not at the
-            // rounded `tₖ + h`: a jump on the grid (a step load's start, a sampled
-            // record's end) is then on the same side for both steps that meet there.
-            let (hk, tk1) = if last {
-                // The shortened last step: `t1 − tₖ` is exact (Sterbenz); keep `h`
-                // itself when it lands on t1 already, so that an exact or implicit
-                // method need not refactor for a step that differs in the last bit.
-                let rest = self.t1 - s.t;
-                (if s.t + h == self.t1 { h } else { rest }, self.t1)
-            } else {
-                (h, self.t0 + h * T::lit((k + 1) as f64))
-            };
+            let (hk, tk1) = grid(t0, t1, h, k, n, s.t);
             method.advance(d, &mut ws, &mut s, hk, tk1);
             stats.steps += 1;
             stats.evaluations += per_step;
-            if !finite(&s) {
-                return Err(VibrationError::Diverged {
-                    t: s.t.to_f64(),
-                    steps: stats.steps,
-                });
+            // Finiteness is checked every 32 steps, at the end and at a stop, not
+            // after every step: a branch on each step's result held a one-DOF run at
+            // 1.4× a hand-written loop (1.13× without). A non-finite displacement or
+            // velocity stays non-finite (every method's update carries x and v on,
+            // and NaN or ∞ times anything is not finite), so none is missed; the first
+            // non-finite step is then found exactly by stepping again from the last
+            // checked state. (An observer may have seen up to 31 states past it.)
+            if (k & 31 == 31 || last) && !finite(&s) {
+                return Err(replay(
+                    method,
+                    d,
+                    &mut ws,
+                    checkpoint,
+                    (t0, t1, h, n),
+                    (s.t, k + 1),
+                ));
+            } else if k & 31 == 31 {
+                checkpoint.0 = k + 1;
+                copy_state(&s, &mut checkpoint.1);
             }
             if let Some((every, f)) = &mut self.progress
                 && (stats.steps.is_multiple_of(*every) || last)
@@ -529,11 +538,70 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 None => &s,
             };
             if sink(d, out) == Control::Stop {
+                if !finite(&s) {
+                    return Err(replay(
+                        method,
+                        d,
+                        &mut ws,
+                        checkpoint,
+                        (t0, t1, h, n),
+                        (s.t, k + 1),
+                    ));
+                }
                 stats.stopped = !last;
                 break;
             }
         }
         Ok((stats, shown.unwrap_or(s)))
+    }
+}
+
+/// The step `k` of `n` on the grid of `[t0, t1]` with step `h`, from `t` (= tₖ): its
+/// size and its end time.
+///
+/// Step k ends at the grid time t₀ + (k + 1) h (the last one at t1 exactly), handed to
+/// the method so that it evaluates the load there, not at the rounded `tₖ + h`: a jump
+/// on the grid (a step load's start, a sampled record's end) is then on the same side
+/// for both steps that meet there.
+#[inline(always)]
+fn grid<T: Real>(t0: T, t1: T, h: T, k: usize, n: usize, t: T) -> (T, T) {
+    if k + 1 == n {
+        // The shortened last step: `t1 − tₖ` is exact (Sterbenz); keep `h` itself when
+        // it lands on t1 already, so that an exact or implicit method need not
+        // refactor for a step that differs in the last bit.
+        (if t + h == t1 { h } else { t1 - t }, t1)
+    } else {
+        (h, t0 + h * T::lit((k + 1) as f64))
+    }
+}
+
+/// Steps again from the last state known finite, checking every step, and reports the
+/// first one that is not: the steps are deterministic (the load is a function of t),
+/// so this is the step at which the run diverged.
+#[cold]
+fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
+    method: &I,
+    d: &mut D,
+    ws: &mut I::Workspace,
+    (from, mut s): (usize, State<T, D::Coords>),
+    (t0, t1, h, n): (T, T, T, usize),
+    found: (T, usize),
+) -> VibrationError {
+    for k in from..n {
+        let (hk, tk1) = grid(t0, t1, h, k, n, s.t);
+        method.advance(d, ws, &mut s, hk, tk1);
+        if !finite(&s) {
+            return VibrationError::Diverged {
+                t: s.t.to_f64(),
+                steps: k + 1,
+            };
+        }
+    }
+    // Only for dynamics whose acceleration is not a function of (t, x, v) alone: where
+    // the run found the state non-finite.
+    VibrationError::Diverged {
+        t: found.0.to_f64(),
+        steps: found.1,
     }
 }
 

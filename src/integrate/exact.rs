@@ -51,7 +51,9 @@ pub enum Hold<T> {
 /// result is exact to rounding at any step size: the steps need not resolve the
 /// system's frequencies, only the input. It needs `A` and `B` ([`state_matrix`] and
 /// [`input_matrix`]), so it is implemented for [`LinearDynamics`]; a step costs two
-/// dense products (`2n × 2n` and `2n × n`).
+/// dense products (`2n × 2n` and `2n × n`); for one degree of freedom, a written-out
+/// 2×2 product, with the acceleration from the state equations' row
+/// `a = −(k/m) x − (c/m) v + f/m`.
 ///
 /// [`state_matrix`]: crate::SecondOrderSystem::state_matrix
 /// [`input_matrix`]: crate::SecondOrderSystem::input_matrix
@@ -127,11 +129,31 @@ impl<T: Real> StateTransition<T> {
         self.hold
     }
 
+    /// Recomputes the matrices for a new step size (the shortened last step), once. A
+    /// failure (only for an invalid user system or ω h a multiple of π) leaves NaN,
+    /// reported by the driver as divergence. Out of line: the step itself stays small.
+    #[cold]
+    #[inline(never)]
+    fn refactor<S: SecondOrderSystem<T>>(&self, s: &S, m: &mut Transition<T>, h: T) {
+        match self.matrices(s, h) {
+            Ok(new) => *m = new,
+            Err(_) => {
+                m.h = h;
+                m.phi.iter_mut().for_each(|x| *x = T::lit(f64::NAN));
+                if let Some(c) = &mut m.sdof {
+                    *c = [T::lit(f64::NAN); 11];
+                }
+            }
+        }
+    }
+
     /// Φ, G₀ and G₁ (row-major) for step `h`.
     fn matrices<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<Transition<T>> {
         let n = s.dof();
         let mut a = s.state_matrix()?;
         let mut b = s.input_matrix()?;
+        // One DOF: the acceleration row `a = −(k/m) x − (c/m) v + f/m`, before balancing.
+        let accel_row = (n == 1).then(|| [a[(1, 0)], a[(1, 1)], b[(1, 0)]]);
         // Balance: y = D y', D = diag(I, w I) with w ≈ the largest frequency, and
         // f = r f' with r = w² / max|M⁻¹|, so that every block of the augmented matrix
         // is of size w h. Unbalanced (entries of k/m next to 1/m), its exponential would
@@ -229,16 +251,44 @@ impl<T: Real> StateTransition<T> {
             }
             out
         };
+        let phi = block(0, 2 * n, false);
+        let mut g0 = block(2 * n, n, true);
+        let mut g1 = if extra > 0 {
+            block(3 * n, n, true)
+        } else {
+            Vec::new()
+        };
+        // Fold the hold into the input matrices, so that a step is
+        // `y₁ = Φ y₀ + G₀' f(tₙ) + G₁' f(tₙ₊₁)`: with `q = f₁ − f₀` (first order)
+        // G₀' = G₀ − G₁, G₁' = G₁; with `q = (f₁ − f₀ cos ωh)/sin ωh` (harmonic)
+        // G₀' = G₀ − G₁ cot ωh, G₁' = G₁ / sin ωh. The rounding is that of forming q.
+        if extra > 0 {
+            let (sn, cs) = sin_cos;
+            let (c0, c1) = match self.hold {
+                Hold::Harmonic { .. } => (cs / sn, T::one() / sn),
+                _ => (T::one(), T::one()),
+            };
+            for (a, b) in g0.iter_mut().zip(g1.iter_mut()) {
+                *a -= c0 * *b;
+                *b *= c1;
+            }
+        }
+        let sdof = match (phi.as_slice(), g0.as_slice(), g1.as_slice(), accel_row) {
+            (&[p0, p1, p2, p3], &[a, b], g1, Some([ax, av, af])) => {
+                let (c, d) = match g1 {
+                    &[c, d] => (c, d),
+                    _ => (T::zero(), T::zero()),
+                };
+                Some([p0, p1, p2, p3, a, b, c, d, ax, av, af])
+            }
+            _ => None,
+        };
         Ok(Transition {
             h,
-            phi: block(0, 2 * n, false),
-            g0: block(2 * n, n, true),
-            g1: if extra > 0 {
-                block(3 * n, n, true)
-            } else {
-                Vec::new()
-            },
-            sin_cos,
+            phi,
+            g0,
+            g1,
+            sdof,
         })
     }
 }
@@ -246,11 +296,15 @@ impl<T: Real> StateTransition<T> {
 #[derive(Debug, Clone)]
 struct Transition<T> {
     h: T,
+    /// Φ, row-major (2n × 2n).
     phi: Vec<T>,
+    /// G₀' and G₁' (2n × n, row-major; G₁' empty for the zero-order hold), the hold
+    /// folded in.
     g0: Vec<T>,
     g1: Vec<T>,
-    /// `(sin ωh, cos ωh)` for the harmonic hold.
-    sin_cos: (T, T),
+    /// One degree of freedom: Φ, G₀', G₁' (zero for the zero-order hold) and the
+    /// acceleration row (−k/m, −c/m, 1/m) in one array.
+    sdof: Option<[T; 11]>,
 }
 
 /// The matrices and buffers of [`StateTransition`] for the step it was made for.
@@ -304,74 +358,53 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
         t1: T,
     ) {
         if h != ws.m.h {
-            // A new step size (the shortened last step): once. A failure (only for an
-            // invalid user system or ω h a multiple of π) leaves NaN, reported by the
-            // driver as divergence.
-            match self.matrices(d.system(), h) {
-                Ok(m) => ws.m = m,
-                Err(_) => {
-                    ws.m.h = h;
-                    ws.m.phi.iter_mut().for_each(|x| *x = T::lit(f64::NAN));
-                }
-            }
+            self.refactor(d.system(), &mut ws.m, h);
         }
-        let n = s.x.as_slice().len();
         d.load(s.t, &mut ws.f0);
-        let has_q = !ws.m.g1.is_empty();
-        if has_q {
-            d.load(t1, &mut ws.f1);
-            let (f0, f1) = (ws.f0.as_slice(), ws.f1.as_mut_slice());
-            match self.hold {
-                Hold::Harmonic { .. } => {
-                    let (sn, cs) = ws.m.sin_cos;
-                    for i in 0..n {
-                        f1[i] = (f1[i] - f0[i] * cs) / sn;
-                    }
-                }
-                _ => {
-                    for i in 0..n {
-                        f1[i] -= f0[i];
-                    }
-                }
-            }
-        }
-        if n == 1 && ws.m.phi.len() == 4 && ws.m.g0.len() == 2 {
-            // One degree of freedom, the common case: the 2×2 product written out.
-            let (p, g0) = (&ws.m.phi, &ws.m.g0);
-            let (x, v, f0) = (s.x.as_slice()[0], s.v.as_slice()[0], ws.f0.as_slice()[0]);
-            let (mut xn, mut vn) = (
-                p[0] * x + p[1] * v + g0[0] * f0,
-                p[2] * x + p[3] * v + g0[1] * f0,
-            );
-            if let [a, b] = ws.m.g1[..] {
-                let q = ws.f1.as_slice()[0];
-                xn += a * q;
-                vn += b * q;
-            }
-            s.x.as_mut_slice()[0] = xn;
-            s.v.as_mut_slice()[0] = vn;
+        d.load(t1, &mut ws.f1);
+        if let Some([p0, p1, p2, p3, g0x, g0v, g1x, g1v, ax, av, af]) = ws.m.sdof {
+            // One degree of freedom, the common case: the 2×2 product written out, and
+            // the acceleration from its row of the state equations (no division).
+            let (x, v) = (s.x.as_slice()[0], s.v.as_slice()[0]);
+            let (f0, f1) = (ws.f0.as_slice()[0], ws.f1.as_slice()[0]);
+            let x1 = p0 * x + p1 * v + g0x * f0 + g1x * f1;
+            let v1 = p2 * x + p3 * v + g0v * f0 + g1v * f1;
+            s.x.as_mut_slice()[0] = x1;
+            s.v.as_mut_slice()[0] = v1;
+            s.a.as_mut_slice()[0] = ax * x1 + av * v1 + af * f1;
+            s.t = t1;
+        } else {
+            dense_step(ws, &mut s.x, &mut s.v);
             s.t = t1;
             d.acceleration(t1, &s.x, &s.v, &mut s.a);
-            return;
         }
-        {
-            let (x, v) = (s.x.as_slice(), s.v.as_slice());
-            let (f0, q) = (ws.f0.as_slice(), ws.f1.as_slice());
-            let m = &ws.m;
-            let dot = |a: &[T], b: &[T]| a.iter().zip(b).fold(T::zero(), |s, (p, q)| s + *p * *q);
-            let rows = m.phi.chunks_exact(2 * n).zip(m.g0.chunks_exact(n));
-            for (i, (row, g0)) in rows.enumerate() {
-                let (px, pv) = row.split_at(n);
-                let mut acc = dot(px, x) + dot(pv, v) + dot(g0, f0);
-                if has_q {
-                    acc += dot(&m.g1[i * n..(i + 1) * n], q);
-                }
-                ws.y[i] = acc;
-            }
-        }
-        s.x.as_mut_slice().copy_from_slice(&ws.y[..n]);
-        s.v.as_mut_slice().copy_from_slice(&ws.y[n..]);
-        s.t = t1;
-        d.acceleration(t1, &s.x, &s.v, &mut s.a);
     }
+}
+
+/// `y ← Φ y + G₀' f₀ + G₁' f₁` for n degrees of freedom (out of line: the one-DOF step
+/// stays small enough to inline into the driver's loop).
+#[inline(never)]
+fn dense_step<T: Real, C: Coordinates<T>>(
+    ws: &mut TransitionWorkspace<T, C>,
+    x: &mut C,
+    v: &mut C,
+) {
+    let n = x.as_slice().len();
+    {
+        let (x, v) = (x.as_slice(), v.as_slice());
+        let (f0, f1) = (ws.f0.as_slice(), ws.f1.as_slice());
+        let m = &ws.m;
+        let dot = |a: &[T], b: &[T]| a.iter().zip(b).fold(T::zero(), |s, (p, q)| s + *p * *q);
+        let rows = m.phi.chunks_exact(2 * n).zip(m.g0.chunks_exact(n));
+        for (i, (row, g0)) in rows.enumerate() {
+            let (px, pv) = row.split_at(n);
+            let mut acc = dot(px, x) + dot(pv, v) + dot(g0, f0);
+            if !m.g1.is_empty() {
+                acc += dot(&m.g1[i * n..(i + 1) * n], f1);
+            }
+            ws.y[i] = acc;
+        }
+    }
+    x.as_mut_slice().copy_from_slice(&ws.y[..n]);
+    v.as_mut_slice().copy_from_slice(&ws.y[n..]);
 }
