@@ -183,6 +183,49 @@ fn exact(c: &mut Criterion) {
     g.finish();
 }
 
+/// Every fixed-step method on the benchmark problem at h = 1e-3 (velocity Verlet
+/// refuses the damped problem), beside the two hand loops: the ns/step column of the
+/// methods table.
+fn every_method(c: &mut Criterion) {
+    let mut g = c.benchmark_group("every_method_benchmark_problem_200k_steps");
+    configure(&mut g);
+    g.bench_function("explicit_euler", |b| {
+        b.iter(|| run_to_end(&ExplicitEuler, black_box(H)))
+    });
+    g.bench_function("semi_implicit_euler", |b| {
+        b.iter(|| run_to_end(&SemiImplicitEuler, black_box(H)))
+    });
+    g.bench_function("rk4", |b| b.iter(|| run_to_end(&RungeKutta4, black_box(H))));
+    let newmark = Newmark::average_acceleration();
+    g.bench_function("newmark_average_acceleration", |b| {
+        b.iter(|| run_to_end(&newmark, black_box(H)))
+    });
+    let hht = HhtAlpha::new(-0.1).unwrap();
+    g.bench_function("hht_alpha_-0.1", |b| {
+        b.iter(|| run_to_end(&hht, black_box(H)))
+    });
+    let ga = GeneralizedAlpha::new(0.8).unwrap();
+    g.bench_function("generalized_alpha_0.8", |b| {
+        b.iter(|| run_to_end(&ga, black_box(H)))
+    });
+    let foh = StateTransition::first_order_hold();
+    g.bench_function("exact_first_order_hold", |b| {
+        b.iter(|| run_to_end(&foh, black_box(H)))
+    });
+    let harmonic = StateTransition::harmonic_hold(W).unwrap();
+    g.bench_function("exact_harmonic_hold", |b| {
+        b.iter(|| run_to_end(&harmonic, black_box(H)))
+    });
+    g.bench_function("hand_loop_rk4", |b| {
+        b.iter(|| hand_rk4(black_box(H), STEPS))
+    });
+    let (phi, g0, g1) = hold_matrices(H);
+    g.bench_function("hand_loop_2x2_harmonic_hold", |b| {
+        b.iter(|| hand_exact(black_box(H), STEPS, phi, g0, g1))
+    });
+    g.finish();
+}
+
 fn quarter_car(c: &mut Criterion) {
     let car = QuarterCar::new(QuarterCarParameters {
         sprung_mass: 300.0,
@@ -324,5 +367,5 @@ fn dopri5(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, rk4, exact, quarter_car, dopri5);
+criterion_group!(benches, rk4, exact, every_method, quarter_car, dopri5);
 criterion_main!(benches);
