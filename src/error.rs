@@ -269,6 +269,16 @@ pub enum VibrationError {
         /// Which result.
         quantity: &'static str,
     },
+    /// A size asked for (grid points, harmonics, degrees of freedom) needs more memory
+    /// than can be allocated: `requested` entries of `name` (`usize::MAX` if the count
+    /// itself overflows).
+    #[error("{name}: {requested} entries cannot be allocated")]
+    TooLarge {
+        /// What was being made.
+        name: &'static str,
+        /// The number of entries asked for.
+        requested: usize,
+    },
 }
 
 /// `Result` with [`VibrationError`] as its error type.

@@ -39,7 +39,8 @@ impl<T: Real> FrequencyGrid<T> {
     /// [`NonFinite`](VibrationError::NonFinite) for a NaN or infinite end;
     /// [`Negative`](VibrationError::Negative) for `from < 0`;
     /// [`InvalidRange`](VibrationError::InvalidRange) for `to < from`, or `to = from`
-    /// with `n > 1` (an empty range).
+    /// with `n > 1` (an empty range); [`TooLarge`](VibrationError::TooLarge) for more
+    /// points than memory holds.
     ///
     /// # Examples
     ///
@@ -60,17 +61,16 @@ impl<T: Real> FrequencyGrid<T> {
         let (a, b) = range(from.into().value(), to.into().value(), n)?;
         crate::error::non_negative("grid start", a)?;
         let last = T::lit((n.max(2) - 1) as f64);
-        let omega = (0..n)
-            .map(|i| {
-                if i + 1 == n && n > 1 {
-                    return b;
-                }
-                // a + (b − a)·i/(n − 1) written as a convex combination: no overflow of
-                // b − a near the top of the range, exact ends.
-                let w = T::lit(i as f64) / last;
-                a * (T::one() - w) + b * w
-            })
-            .collect();
+        let mut omega = crate::numerics::alloc::with_capacity("frequency grid", n)?;
+        omega.extend((0..n).map(|i| {
+            if i + 1 == n && n > 1 {
+                return b;
+            }
+            // a + (b − a)·i/(n − 1) written as a convex combination: no overflow of
+            // b − a near the top of the range, exact ends.
+            let w = T::lit(i as f64) / last;
+            a * (T::one() - w) + b * w
+        }));
         Ok(Self { omega })
     }
 
@@ -103,18 +103,17 @@ impl<T: Real> FrequencyGrid<T> {
         positive("grid start", a)?;
         let (la, lb) = (a.ln(), b.ln());
         let last = T::lit((n.max(2) - 1) as f64);
-        let omega = (0..n)
-            .map(|i| {
-                if i == 0 {
-                    a
-                } else if i + 1 == n {
-                    b
-                } else {
-                    let w = T::lit(i as f64) / last;
-                    (la * (T::one() - w) + lb * w).exp()
-                }
-            })
-            .collect();
+        let mut omega = crate::numerics::alloc::with_capacity("frequency grid", n)?;
+        omega.extend((0..n).map(|i| {
+            if i == 0 {
+                a
+            } else if i + 1 == n {
+                b
+            } else {
+                let w = T::lit(i as f64) / last;
+                (la * (T::one() - w) + lb * w).exp()
+            }
+        }));
         Ok(Self { omega })
     }
 

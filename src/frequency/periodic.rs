@@ -126,7 +126,7 @@ impl<T: Real> FourierSeries<T> {
         }
         let nn = T::lit(n as f64);
         let mean = samples.iter().fold(T::zero(), |s, &x| s + x) / nn;
-        let mut harmonics = Vec::with_capacity(n_harmonics);
+        let mut harmonics = crate::numerics::alloc::with_capacity("harmonics", n_harmonics)?;
         for h in 1..=n_harmonics {
             let mut acc = Complex::new(T::zero(), T::zero());
             for (j, &x) in samples.iter().enumerate() {
@@ -149,7 +149,8 @@ impl<T: Real> FourierSeries<T> {
     ///
     /// # Errors
     ///
-    /// As [`new`](Self::new).
+    /// As [`new`](Self::new); [`TooLarge`](VibrationError::TooLarge) for more harmonics
+    /// than memory holds.
     ///
     /// # Examples
     ///
@@ -160,15 +161,14 @@ impl<T: Real> FourierSeries<T> {
         n_harmonics: usize,
     ) -> Result<Self> {
         let a = finite("amplitude", amplitude)?;
-        let h = (1..=n_harmonics)
-            .map(|n| {
-                if n % 2 == 1 {
-                    Complex::new(T::zero(), -T::lit(4.0) * a / (T::pi() * T::lit(n as f64)))
-                } else {
-                    Complex::new(T::zero(), T::zero())
-                }
-            })
-            .collect();
+        let mut h = crate::numerics::alloc::with_capacity("harmonics", n_harmonics)?;
+        h.extend((1..=n_harmonics).map(|n| {
+            if n % 2 == 1 {
+                Complex::new(T::zero(), -T::lit(4.0) * a / (T::pi() * T::lit(n as f64)))
+            } else {
+                Complex::new(T::zero(), T::zero())
+            }
+        }));
         Self::new(omega, T::zero(), h)
     }
 
@@ -177,7 +177,8 @@ impl<T: Real> FourierSeries<T> {
     ///
     /// # Errors
     ///
-    /// As [`new`](Self::new).
+    /// As [`new`](Self::new); [`TooLarge`](VibrationError::TooLarge) for more harmonics
+    /// than memory holds.
     ///
     /// # Examples
     ///
@@ -193,15 +194,14 @@ impl<T: Real> FourierSeries<T> {
         n_harmonics: usize,
     ) -> Result<Self> {
         let a = finite("amplitude", amplitude)?;
-        let h = (1..=n_harmonics)
-            .map(|n| {
-                let sign = if n % 2 == 1 { T::one() } else { -T::one() };
-                Complex::new(
-                    T::zero(),
-                    -sign * T::lit(2.0) * a / (T::pi() * T::lit(n as f64)),
-                )
-            })
-            .collect();
+        let mut h = crate::numerics::alloc::with_capacity("harmonics", n_harmonics)?;
+        h.extend((1..=n_harmonics).map(|n| {
+            let sign = if n % 2 == 1 { T::one() } else { -T::one() };
+            Complex::new(
+                T::zero(),
+                -sign * T::lit(2.0) * a / (T::pi() * T::lit(n as f64)),
+            )
+        }));
         Self::new(omega, T::zero(), h)
     }
 
@@ -211,7 +211,8 @@ impl<T: Real> FourierSeries<T> {
     ///
     /// # Errors
     ///
-    /// As [`new`](Self::new).
+    /// As [`new`](Self::new); [`TooLarge`](VibrationError::TooLarge) for more harmonics
+    /// than memory holds.
     ///
     /// # Examples
     ///
@@ -230,15 +231,14 @@ impl<T: Real> FourierSeries<T> {
     ) -> Result<Self> {
         let a = finite("amplitude", amplitude)?;
         let w = positive("omega", omega.into().value())?;
-        let h = (1..=n_harmonics)
-            .map(|n| {
-                let nn = T::lit(n as f64);
-                Complex::new(
-                    -T::lit(4.0) * a / (T::pi() * (T::lit(4.0) * nn * nn - T::one())),
-                    T::zero(),
-                )
-            })
-            .collect();
+        let mut h = crate::numerics::alloc::with_capacity("harmonics", n_harmonics)?;
+        h.extend((1..=n_harmonics).map(|n| {
+            let nn = T::lit(n as f64);
+            Complex::new(
+                -T::lit(4.0) * a / (T::pi() * (T::lit(4.0) * nn * nn - T::one())),
+                T::zero(),
+            )
+        }));
         Self::new(T::lit(2.0) * w, T::lit(2.0) * a / T::pi(), h)
     }
 

@@ -5,6 +5,7 @@
 //! The layers read one way: `numerics` → `system` → `analytic` (and the analyses built on
 //! them). Nothing here knows about a model.
 
+pub(crate) mod alloc;
 mod complex;
 mod discriminant;
 pub(crate) mod dynamic;

@@ -3,7 +3,6 @@
 use crate::error::{Result, VibrationError, positive, representable};
 use crate::units::RadPerSec;
 use crate::{MdofSystem, Real};
-use nalgebra::DMatrix;
 
 /// The properties of a uniform Euler–Bernoulli beam (a bridge deck, a floor joist, a
 /// shaft in bending).
@@ -149,7 +148,8 @@ impl<T: Real> Beam<T> {
     /// [`NonPositive`](VibrationError::NonPositive) or
     /// [`NonFinite`](VibrationError::NonFinite) for a bad property;
     /// [`NonPositive`](VibrationError::NonPositive) (`"elements"`) for 0 elements;
-    /// [`Overflow`](VibrationError::Overflow) if an element matrix overflows; as
+    /// [`Overflow`](VibrationError::Overflow) if an element matrix overflows;
+    /// [`TooLarge`](VibrationError::TooLarge) for more elements than memory holds; as
     /// [`MdofSystem::new`] for matrices that rounding left indefinite.
     ///
     /// # Examples
@@ -183,8 +183,9 @@ impl<T: Real> Beam<T> {
                 value: 0.0,
             });
         }
-        let too_big = VibrationError::Overflow {
-            quantity: "beam matrices",
+        let too_big = VibrationError::TooLarge {
+            name: "beam matrices",
+            requested: usize::MAX,
         };
         let nodes = elements.checked_add(1).ok_or(too_big.clone())?;
         let total = nodes.checked_mul(2).ok_or(too_big.clone())?;
@@ -197,7 +198,7 @@ impl<T: Real> Beam<T> {
                 BeamSupport::Clamped => node == 0 || node == elements,
             }
         };
-        let mut map = Vec::with_capacity(total);
+        let mut map = crate::numerics::alloc::with_capacity("beam degrees of freedom", total)?;
         let mut next = 0;
         for g in 0..total {
             if fixed(g) {
@@ -232,8 +233,8 @@ impl<T: Real> Beam<T> {
                 _ => l * l,
             }
         };
-        let mut k = DMatrix::<T>::zeros(n, n);
-        let mut m = DMatrix::<T>::zeros(n, n);
+        let mut k = crate::numerics::alloc::zeros::<T>("beam stiffness matrix", n, n)?;
+        let mut m = crate::numerics::alloc::zeros::<T>("beam mass matrix", n, n)?;
         for e in 0..elements {
             let dofs = [2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3];
             for a in 0..4 {
@@ -250,7 +251,8 @@ impl<T: Real> Beam<T> {
                 quantity: "beam matrices",
             });
         }
-        let system = MdofSystem::new(m, DMatrix::zeros(n, n), k)?;
+        let c = crate::numerics::alloc::zeros("beam damping matrix", n, n)?;
+        let system = MdofSystem::new(m, c, k)?;
         Ok(Self {
             system,
             properties,

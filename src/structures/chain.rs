@@ -82,7 +82,8 @@ pub fn fixed_fixed_chain<T: Real>(
 ///
 /// # Errors
 ///
-/// [`Empty`](VibrationError::Empty) for `n = 0`; as [`fixed_fixed_chain`].
+/// [`Empty`](VibrationError::Empty) for `n = 0`; as [`fixed_fixed_chain`];
+/// [`TooLarge`](VibrationError::TooLarge) for an `n` that memory cannot hold.
 ///
 /// # Examples
 ///
@@ -105,5 +106,6 @@ pub fn uniform_fixed_fixed_chain<T: Real>(
         stiffness,
         damping,
     };
-    fixed_fixed_chain(&vec![link; n], Spring { stiffness, damping })
+    let links = crate::numerics::alloc::filled("chain links", n, link)?;
+    fixed_fixed_chain(&links, Spring { stiffness, damping })
 }

@@ -180,7 +180,8 @@ impl<T: Real> ShearBuilding<T> {
     ///
     /// # Errors
     ///
-    /// As [`new`](Self::new).
+    /// As [`new`](Self::new); [`TooLarge`](VibrationError::TooLarge) for an `n` that
+    /// memory cannot hold.
     ///
     /// # Examples
     ///
@@ -194,7 +195,8 @@ impl<T: Real> ShearBuilding<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn uniform(n: usize, mass: T, stiffness: T, damping: BuildingDamping<T>) -> Result<Self> {
-        Self::new(&vec![Storey { mass, stiffness }; n], damping)
+        let storeys = crate::numerics::alloc::filled("storeys", n, Storey { mass, stiffness })?;
+        Self::new(&storeys, damping)
     }
 
     /// The building with a [`TunedMassDamper`] on floor `floor` (0 = first floor,

@@ -143,7 +143,9 @@ impl<T: Real> MdofSystem<T> {
     /// [`NonPositive`](VibrationError::NonPositive) for a mass ≤ 0,
     /// [`Negative`](VibrationError::Negative) for a negative stiffness or damping,
     /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input,
-    /// [`Overflow`](VibrationError::Overflow) if a diagonal sum `kᵢ + kᵢ₊₁` overflows.
+    /// [`Overflow`](VibrationError::Overflow) if a diagonal sum `kᵢ + kᵢ₊₁` overflows,
+    /// [`TooLarge`](VibrationError::TooLarge) if the `n × n` matrices cannot be
+    /// allocated.
     ///
     /// # Examples
     ///
@@ -168,7 +170,7 @@ impl<T: Real> MdofSystem<T> {
             non_negative("damping", l.damping)?;
         }
         let tridiagonal = |e: &dyn Fn(&ChainLink<T>) -> T, name| {
-            let mut a = DMatrix::zeros(n, n);
+            let mut a = crate::numerics::alloc::zeros(name, n, n)?;
             for i in 0..n {
                 let next = if i + 1 < n {
                     e(&links[i + 1])
@@ -186,11 +188,15 @@ impl<T: Real> MdofSystem<T> {
                 false => Err(VibrationError::Overflow { quantity: name }),
             }
         };
-        Self::new(
-            DMatrix::from_fn(n, n, |i, j| if i == j { links[i].mass } else { T::zero() }),
-            tridiagonal(&|l| l.damping, "chain damping matrix")?,
-            tridiagonal(&|l| l.stiffness, "chain stiffness matrix")?,
-        )
+        // The n × n matrices through a fallible allocation: a chain of 10⁵ links asks
+        // for 80 GB a matrix, which is an error to report, not an abort.
+        let c = tridiagonal(&|l| l.damping, "chain damping matrix")?;
+        let k = tridiagonal(&|l| l.stiffness, "chain stiffness matrix")?;
+        let mut m = crate::numerics::alloc::zeros("chain mass matrix", n, n)?;
+        for (i, l) in links.iter().enumerate() {
+            m[(i, i)] = l.mass;
+        }
+        Self::new(m, c, k)
     }
 
     /// Returns a copy with Rayleigh (proportional) damping `C = α M + β K`: `alpha` in
