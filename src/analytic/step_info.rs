@@ -16,6 +16,7 @@
 
 use super::StepResponse;
 use crate::error::{Result, finite};
+use crate::numerics::roots::expand;
 use crate::{Real, VibrationError};
 
 /// The settings of the step metrics: the settling band and the rise-time limits.
@@ -488,46 +489,12 @@ impl<T: Real> StepResponse<T> {
     }
 }
 
-/// Enough bisections to reach adjacent floats from any finite bracket of `f64`.
-const MAX_BISECTIONS: usize = 2200;
-
-/// The boundary of `{τ : inside(τ)}` in `[lo, hi]`, given `inside(lo)` and `!inside(hi)`
-/// and a single change in between: bisection to adjacent floating-point numbers (about
-/// `log₂(hi/τ*) + 53` steps in f64). Returns the first point found outside.
-fn boundary<T: Real>(mut lo: T, mut hi: T, inside: impl Fn(T) -> bool) -> T {
-    for _ in 0..MAX_BISECTIONS {
-        let mid = lo + (hi - lo) * T::lit(0.5);
-        if !(mid > lo && mid < hi) {
-            break;
-        }
-        if inside(mid) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    hi
-}
-
-/// A bracket `[lo, hi]` with `inside(lo)` (or `lo = 0`) and `!inside(hi)`, by doubling
-/// from `scale`; `None` if the times overflow first.
-fn expand<T: Real>(scale: T, inside: impl Fn(T) -> bool) -> Option<(T, T)> {
-    if !(scale > T::zero() && scale.finite()) {
-        return None;
-    }
-    let mut lo = T::zero();
-    let mut hi = scale;
-    for _ in 0..MAX_BISECTIONS {
-        if !hi.finite() {
-            return None;
-        }
-        if !inside(hi) {
-            return Some((lo, hi));
-        }
-        lo = hi;
-        hi *= T::lit(2.0);
-    }
-    None
+/// The boundary of `{τ : inside(τ)}` in `[lo, hi]` to adjacent floats
+/// ([`roots::boundary`](crate::numerics::roots::boundary) of an infallible predicate).
+fn boundary<T: Real>(lo: T, hi: T, inside: impl Fn(T) -> bool) -> T {
+    let Ok(t) =
+        crate::numerics::roots::boundary(lo, hi, |t| Ok::<_, core::convert::Infallible>(inside(t)));
+    t
 }
 
 /// Validates a record: non-empty, equal lengths, finite, strictly increasing times.
@@ -778,15 +745,5 @@ mod tests {
         assert_eq!(info.overshoot, 100.0);
         assert_eq!(info.peak, 2.0);
         assert!((info.peak_time.unwrap() - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
-    }
-
-    #[test]
-    fn bisection_reaches_adjacent_floats() {
-        let root = boundary(0.0_f64, 1e300, |t| t < std::f64::consts::E);
-        assert!((root - std::f64::consts::E).abs() <= f64::EPSILON * 3.0);
-        let (lo, hi) = expand(1e-3_f64, |t| t < 5.0).unwrap();
-        assert!(lo < 5.0 && hi >= 5.0);
-        assert_eq!(expand(0.0_f64, |_| true), None);
-        assert_eq!(expand(1.0_f64, |_| true), None); // overflows
     }
 }

@@ -3,6 +3,7 @@
 use super::{FrequencyGrid, Frf, Polar};
 use crate::Real;
 use crate::error::Result;
+use crate::numerics::roots::{boundary, golden_max};
 use crate::units::RadPerSec;
 
 /// A peak of `|H_ij(ω)|`: its frequency, height and half-power (−3 dB) edges.
@@ -97,7 +98,7 @@ impl<T: Real> Frf<T> {
             while m > 0 && mag[m - 1] <= mag[m] {
                 m -= 1;
                 if mag[m] < level {
-                    lower = Some(RadPerSec(bisect(&f, w[m].ln(), s, level)?.exp()));
+                    lower = Some(RadPerSec(crossing(&f, w[m].ln(), s, level)?.exp()));
                     break;
                 }
             }
@@ -106,7 +107,7 @@ impl<T: Real> Frf<T> {
             while m + 1 < w.len() && mag[m + 1] <= mag[m] {
                 m += 1;
                 if mag[m] < level {
-                    upper = Some(RadPerSec(bisect(&f, s, w[m].ln(), level)?.exp()));
+                    upper = Some(RadPerSec(crossing(&f, s, w[m].ln(), level)?.exp()));
                     break;
                 }
             }
@@ -121,50 +122,9 @@ impl<T: Real> Frf<T> {
     }
 }
 
-/// The maximum of a unimodal `f` on `[a, b]` by golden-section search.
-fn golden_max<T: Real>(f: &impl Fn(T) -> Result<T>, mut a: T, mut b: T) -> Result<(T, T)> {
-    let g = T::lit(0.618_033_988_749_894_9);
-    let mut x1 = b - g * (b - a);
-    let mut x2 = a + g * (b - a);
-    let (mut f1, mut f2) = (f(x1)?, f(x2)?);
-    let tol = T::lit(1e-12);
-    for _ in 0..200 {
-        if (b - a).abs() <= tol * (T::one() + a.abs().max(b.abs())) {
-            break;
-        }
-        if f1 < f2 {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = a + g * (b - a);
-            f2 = f(x2)?;
-        } else {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = b - g * (b - a);
-            f1 = f(x1)?;
-        }
-    }
-    let (x, fx) = if f1 > f2 { (x1, f1) } else { (x2, f2) };
-    Ok((x, fx))
-}
-
-/// The crossing of `f = level` in `[a, b]` where `f − level` changes sign, by bisection.
-fn bisect<T: Real>(f: &impl Fn(T) -> Result<T>, mut a: T, mut b: T, level: T) -> Result<T> {
-    let fa = f(a)? - level;
-    let tol = T::lit(1e-12);
-    for _ in 0..200 {
-        let mid = (a + b) * T::lit(0.5);
-        if (b - a).abs() <= tol * (T::one() + a.abs().max(b.abs())) {
-            return Ok(mid);
-        }
-        let fm = f(mid)? - level;
-        if (fm < T::zero()) == (fa < T::zero()) {
-            a = mid;
-        } else {
-            b = mid;
-        }
-    }
-    Ok((a + b) * T::lit(0.5))
+/// The crossing of `f = level` in `[a, b]` where `f − level` changes sign, to adjacent
+/// floats.
+fn crossing<T: Real>(f: &impl Fn(T) -> Result<T>, a: T, b: T, level: T) -> Result<T> {
+    let below = f(a)? < level;
+    boundary(a, b, |x| Ok((f(x)? < level) == below))
 }

@@ -10,6 +10,7 @@ mod complex;
 mod discriminant;
 pub(crate) mod dynamic;
 pub(crate) mod linalg;
+pub(crate) mod roots;
 pub(crate) mod scale;
 
 pub(crate) use complex::cdiv;
