@@ -74,6 +74,40 @@ fn harmonic(c: &mut Criterion) {
     g.finish();
 }
 
+/// The issue-7 benchmark problem: m = 1, c = 0.4, k = 25, F = 2 cos(4.5 t), x₀ = 0.1,
+/// v₀ = 0, at 200 001 points t ∈ [0, 200] (ζ = 0.04, ω/ω₀ = 0.9: well-separated nodes),
+/// against the textbook superposition with its four coefficients computed once.
+fn harmonic_issue7(c: &mut Criterion) {
+    let (m, cc, k, f0, w, x0, v0) = (1.0, 0.4, 25.0, 2.0, 4.5, 0.1, 0.0);
+    let s = MassSpringDamper::new(m, cc, k).unwrap();
+    let r = s
+        .harmonic_response(Harmonic::cosine(f0, w).unwrap(), x0, v0)
+        .unwrap();
+    let ts: Vec<f64> = (0..=200_000).map(|i| i as f64 * 1e-3).collect();
+    let mut g = c.benchmark_group("harmonic_response_200k_points");
+    g.bench_function("vibration", |b| {
+        b.iter(|| sweep(&ts, |t| r.at(t).unwrap().x))
+    });
+    g.bench_function("textbook_superposition_loop", |b| {
+        // x = e^{−σt}(A cos ω_d t + B sin ω_d t) + X cos ωt + Y sin ωt.
+        let sigma = cc / (2.0 * m);
+        let wd = (k / m - sigma * sigma).sqrt();
+        let (re, im) = (k - m * w * w, cc * w);
+        let den = re * re + im * im;
+        let (xc, ys) = (f0 * re / den, f0 * im / den);
+        let a = x0 - xc;
+        let bb = (v0 - w * ys + sigma * a) / wd;
+        b.iter(|| {
+            sweep(&ts, |t| {
+                let (s1, c1) = (w * t).sin_cos();
+                let (s2, c2) = (wd * t).sin_cos();
+                (-sigma * t).exp() * (a * c2 + bb * s2) + xc * c1 + ys * s1
+            })
+        })
+    });
+    g.finish();
+}
+
 fn step(c: &mut Criterion) {
     let s = MassSpringDamper::new(1.0, 2.0 * 20.0 * 1.000_001, 400.0).unwrap();
     let r = s.step_response(Step::constant(1.0).unwrap()).unwrap();
@@ -105,5 +139,5 @@ fn step_info(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, free, harmonic, step, step_info);
+criterion_group!(benches, free, harmonic, harmonic_issue7, step, step_info);
 criterion_main!(benches);

@@ -53,6 +53,145 @@ pub struct HarmonicResponse<T> {
     forced: Forced<T>,
     /// The periodic steady state, or why there is none.
     steady: core::result::Result<Steady<T>, NoSteady>,
+    /// The textbook superposition, for the times where it is as accurate.
+    textbook: Textbook<T>,
+}
+
+/// How far apart the nodes `iω, λ₁, λ₂` must be, in units of `1/t`, for the textbook
+/// superposition to be used (see [`Textbook`]).
+const SEPARATION: f64 = 4.0;
+
+/// The textbook superposition, in the normalised units of [`Roots`] (time `t' = t·2^r`):
+///
+/// `x = X cos ω't' + Y sin ω't' + e^{−σ't'}(A cos ω_d't' + B sin ω_d't')`,
+///
+/// with `X + iY` from the steady state and `(A, B)` from its transient, so that its
+/// velocity and acceleration are the same sums with coefficients formed once.
+///
+/// # When it is used: `t' ≥ from`
+///
+/// The forced response from rest is the divided difference `f[iω, λ₁, λ₂]` of `e^{zt}`,
+/// and the superposition is its partial-fraction expansion
+/// `Σᵢ e^{zᵢt}/Πⱼ(zᵢ − zⱼ)`: its rounding error is `u` times the size of those terms,
+/// whereas the divided difference itself is at most `t²/2` (Hermite–Genocchi) and the
+/// accurate form errs by `u` times that (or times its first differences, each at most
+/// `t`). If every node separation `δ = |zᵢ − zⱼ|` satisfies `δt ≥ θ`, each term is at
+/// most `1/θ` (one close pair, `(t/θ)/δ_far`) or `1/θ²` (two) times the accurate form's
+/// own intermediate sizes, so the superposition errs by at most about as much: the
+/// switch costs no accuracy. Below `θ/δ` the terms grow like `1/(δt)` and `1/(δt)²` over
+/// the response (the near-resonance and near-critical cancellations), and the divided
+/// difference is used. `θ` = [`SEPARATION`]; `from = θ/δ_min` is worked out once, from
+/// the normalised nodes, so the choice is the same bit for bit under a change of units
+/// by powers of two. Only underdamped systems (`γ² < 0`) with a steady state use it; the
+/// nodes are never compared for equality.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Textbook<T> {
+    /// Normalised time from which the superposition is used (NaN: never, as no `t`
+    /// compares `≥` to it).
+    from: T,
+    /// ω', ω_d', σ'.
+    w: T,
+    wd: T,
+    /// Steady state: `x = xc cos + xs sin`, `v' = w(xs cos − xc sin)`, `a' = −w² x`.
+    xc: T,
+    xs: T,
+    /// `w·xc`, `w·xs`, `w²`.
+    wxc: T,
+    wxs: T,
+    w2: T,
+    /// Transient `e^{−σ't'}(cos, sin)` coefficients of x, v' and a'.
+    tx: (T, T),
+    tv: (T, T),
+    ta: (T, T),
+    /// −σ'.
+    neg_sigma: T,
+}
+
+impl<T: Real> Textbook<T> {
+    /// The superposition that is never used.
+    fn never() -> Self {
+        let z = T::zero();
+        Self {
+            from: z / z,
+            w: z,
+            wd: z,
+            xc: z,
+            xs: z,
+            wxc: z,
+            wxs: z,
+            w2: z,
+            tx: (z, z),
+            tv: (z, z),
+            ta: (z, z),
+            neg_sigma: z,
+        }
+    }
+
+    /// The coefficients for `roots`, steady state `steady` and normalised forcing
+    /// frequency `w`, or [`never`](Self::never) where the form does not apply or a
+    /// coefficient is not a comfortably normal number (the scaling identities must
+    /// hold exactly on this path too).
+    fn new(roots: &Roots<T>, steady: &core::result::Result<Steady<T>, NoSteady>, w: T) -> Self {
+        let Ok(st) = steady else {
+            return Self::never();
+        };
+        if !roots.underdamped() {
+            return Self::never();
+        }
+        let (sigma, wd) = (roots.sigma, roots.gamma);
+        let d1 = sigma.hypot(w - wd);
+        let d2 = sigma.hypot(w + wd);
+        let d12 = T::lit(2.0) * wd;
+        let dmin = d1.min(d2).min(d12);
+        let from = T::lit(SEPARATION) / dmin;
+        let p = Complex::new(ldexp(st.amp.re, st.shift), ldexp(st.amp.im, st.shift));
+        let (xc, xs) = (p.re, -p.im);
+        let (a, vt) = st.transient0;
+        let b = (vt + sigma * a) / wd;
+        let rate = |(c, s): (T, T)| (s * wd - sigma * c, -(c * wd) - sigma * s);
+        let tx = (a, b);
+        let tv = rate(tx);
+        let ta = rate(tv);
+        let t = Self {
+            from,
+            w,
+            wd,
+            xc,
+            xs,
+            wxc: w * xc,
+            wxs: w * xs,
+            w2: w * w,
+            tx,
+            tv,
+            ta,
+            neg_sigma: -sigma,
+        };
+        // Every coefficient exactly 0 or a normal number, so that a change of units by
+        // powers of two scales each coefficient exactly (a subnormal or overflowed one
+        // would not).
+        let ok = |x: T| x == T::zero() || (x.finite() && x.abs() >= T::min_positive());
+        let all = [xc, xs, t.wxc, t.wxs, tx.0, tx.1, tv.0, tv.1, ta.0, ta.1];
+        if from.finite() && all.iter().all(|&x| ok(x)) && (t.w2 == T::zero() || ok(t.w2)) {
+            t
+        } else {
+            Self::never()
+        }
+    }
+
+    /// The motion at normalised time `t ≥ from`, in normalised units.
+    #[inline]
+    fn motion(&self, t: T) -> Motion<T> {
+        let (s1, c1) = (self.w * t).sin_cos();
+        let (s2, c2) = (self.wd * t).sin_cos();
+        let e = (self.neg_sigma * t).exp();
+        let x_ss = self.xc * c1 + self.xs * s1;
+        let (ec, es) = (e * c2, e * s2);
+        Motion {
+            x: x_ss + (self.tx.0 * ec + self.tx.1 * es),
+            v: (self.wxs * c1 - self.wxc * s1) + (self.tv.0 * ec + self.tv.1 * es),
+            a: -(self.w2 * x_ss) + (self.ta.0 * ec + self.ta.1 * es),
+        }
+    }
 }
 
 /// Why a harmonic response has no periodic steady state.
@@ -154,11 +293,13 @@ impl<T: Real> HarmonicResponse<T> {
             finite("phase", force.phase())?,
         );
         let (x0, v0) = (finite("x0", x0)?, finite("v0", v0)?);
+        let steady = steady_state(&roots, f0, w, phi, x0, v0);
         Ok(Self {
             forced: roots.forced(w),
             rotor: Complex::new(phi.cos(), phi.sin()),
             drive: roots.acceleration_of(f0),
-            steady: steady_state(&roots, f0, w, phi, x0, v0),
+            textbook: Textbook::new(&roots, &steady, roots.rate(w)),
+            steady,
             x0,
             v0: roots.velocity(v0),
             roots,
@@ -200,6 +341,14 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = self.roots.time(check_time(t)?);
+        if t >= self.textbook.from && t.finite() {
+            return self.roots.physical(self.textbook.motion(t)).checked();
+        }
+        self.accurate(t)
+    }
+
+    /// The divided-difference form at normalised time `t`, accurate for every ω.
+    fn accurate(&self, t: T) -> Result<Motion<T>> {
         let basis = self.roots.basis(t);
         let free = basis.motion(self.x0, self.v0);
         let [y, dy, ddy] = self.roots.forced_unit(&self.forced, &basis, t, self.drive);

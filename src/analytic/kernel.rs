@@ -146,6 +146,12 @@ impl<T: Real> Roots<T> {
         r * self.time
     }
 
+    /// A physical rate (1/s: ω, σ) in normalised units: `r·2^{−r}`.
+    #[inline]
+    pub fn rate(&self, r: T) -> T {
+        r * self.inv_time
+    }
+
     /// A normalised time in physical units, s: `t'·2^{−r}`.
     #[inline]
     pub fn physical_time(&self, t: T) -> T {
@@ -222,7 +228,7 @@ impl<T: Real> Roots<T> {
     /// physical units).
     pub fn forced(&self, omega: T) -> Forced<T> {
         Forced::new(
-            Complex::new(T::zero(), omega * self.inv_time),
+            Complex::new(T::zero(), self.rate(omega)),
             self.lam1,
             self.lam2,
         )
