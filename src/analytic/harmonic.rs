@@ -510,3 +510,154 @@ pub(crate) fn wrap_phase<T: Real>(phase: T) -> T {
     }
     p
 }
+
+#[cfg(test)]
+mod tests {
+    //! The switch between the textbook superposition and the divided difference, against
+    //! the independent 60-digit oracle `tests/data/harmonic_sweep/oracle.jsonl` (see the
+    //! script beside it): 77 underdamped cases, ζ from 1e-6 to 0.99, ω/ω₀ from 0.1 to 10
+    //! with 1 ± 1e-6 and 1 ± 1e-3, 24 times each from 1e-3 to 3000 periods, so every case
+    //! has points on both sides of `from`.
+    //!
+    //! Errors are measured in units of `u·(scale + S)`, the reference data's own model of
+    //! an error that costs no accuracy (their strict gate is 16 of these units), with `scale` the energy norm of the state (`ω₀·` it for v,
+    //! `(k|x| + c|v| + |F|)/m` for a) and `S = Σ_p |p ∂y/∂p|` over the nine inputs (the
+    //! effect of rounding each input by `u`, inherent to any form), both from the
+    //! oracle. Both forms are evaluated at every point. Where it is used, the textbook form
+    //! must stay within 2 units (it reaches 0.9; the divided difference reaches 6.7 at the
+    //! same points), and the divided difference within 16 where it is used. Below the
+    //! switch the textbook error grows like `(from/t)²` (worst per decade of `t/from`,
+    //! f64: 0.23 in `[0.1, 1)`, 1.4·16 in `[0.01, 0.1)`, 1e6·16 at `1e-9`): it must fail
+    //! the 16-unit gate there, or the criterion would not be needed, and a switch 10×
+    //! earlier (θ = 0.4) fails the 2-unit gate.
+    use super::*;
+    use crate::MassSpringDamper;
+    use serde_json::Value;
+
+    fn rows() -> Vec<Value> {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/data/harmonic_sweep/oracle.jsonl"
+        );
+        let text = std::fs::read_to_string(path).expect("oracle data");
+        let rows: Vec<Value> = text
+            .lines()
+            .map(|l| serde_json::from_str(l).expect("JSON line"))
+            .collect();
+        assert_eq!(rows.len(), 7 * 11 * 24);
+        rows
+    }
+
+    fn num(row: &Value, key: &str) -> f64 {
+        row[key].as_f64().expect(key)
+    }
+
+    /// Worst error / gate, with where.
+    #[derive(Default)]
+    struct Worst(f64, String);
+
+    impl Worst {
+        fn add(&mut self, r: f64, at: impl FnOnce() -> String) {
+            if r > self.0 || r.is_nan() {
+                *self = Worst(r, at());
+            }
+        }
+    }
+
+    fn sweep<T: Real>() {
+        let u = T::epsilon().to_f64() / 2.0;
+        let (mut fast, mut slow) = (0, 0);
+        let (mut tb_fast, mut acc_fast) = (Worst::default(), Worst::default());
+        let (mut tb_slow, mut acc_slow) = (Worst::default(), Worst::default());
+        for row in rows() {
+            let p = |k: &str| T::lit(num(&row, k));
+            let s = MassSpringDamper::new(p("m"), p("c"), p("k")).unwrap();
+            let force = Harmonic::new(p("F0"), p("omega"), p("phi")).unwrap();
+            let r = HarmonicResponse::new(&s, force, p("x0"), p("v0")).unwrap();
+            let t = p("t");
+            let tn = r.roots.time(t);
+            assert!(
+                r.textbook.from.finite(),
+                "every case is underdamped and damped"
+            );
+            let acc = r.accurate(tn).unwrap();
+            let tb = r.roots.physical(r.textbook.motion(tn));
+            let on_fast = tn >= r.textbook.from;
+            // `at` dispatches on the criterion, bit for bit.
+            assert_eq!(r.at(t).unwrap(), if on_fast { tb } else { acc });
+            let (x, v, a) = (num(&row, "x"), num(&row, "v"), num(&row, "a"));
+            let (m, c, k) = (num(&row, "m"), num(&row, "c"), num(&row, "k"));
+            let w0 = (k / m).sqrt();
+            let force_now =
+                num(&row, "F0") * (num(&row, "omega") * num(&row, "t") + num(&row, "phi")).cos();
+            let scale = x.hypot(v / w0);
+            let scales = [
+                scale,
+                w0 * scale,
+                (k * x.abs() + c * v.abs() + force_now.abs()) / m,
+            ];
+            let sens = [num(&row, "S_x"), num(&row, "S_v"), num(&row, "S_a")];
+            let exact = [x, v, a];
+            let ratio = |mo: Motion<T>| {
+                let got = [mo.x.to_f64(), mo.v.to_f64(), mo.a.to_f64()];
+                (0..3)
+                    .map(|i| (got[i] - exact[i]).abs() / (u * (scales[i] + sens[i])))
+                    .fold(0.0, f64::max)
+            };
+            let (rt, ra) = (ratio(tb), ratio(acc));
+            let at = || {
+                let dt = r.textbook.from.to_f64();
+                format!(
+                    "ζ {} r {} t {:.4e} (t'/from {:.3e})",
+                    num(&row, "zeta_nom"),
+                    num(&row, "r_nom"),
+                    num(&row, "t"),
+                    tn.to_f64() / dt
+                )
+            };
+            if on_fast {
+                fast += 1;
+                tb_fast.add(rt, at);
+                acc_fast.add(ra, at);
+            } else {
+                slow += 1;
+                tb_slow.add(rt, at);
+                acc_slow.add(ra, at);
+            }
+        }
+        let name = core::any::type_name::<T>();
+        for (what, w) in [
+            ("textbook, where used", &tb_fast),
+            ("divided difference, same points", &acc_fast),
+            ("divided difference, where used", &acc_slow),
+            ("textbook, where not used", &tb_slow),
+        ] {
+            println!(
+                "{name} {what}: worst err/(u(scale + S)) {:.3} at {}",
+                w.0, w.1
+            );
+        }
+        println!("{name}: {fast} points on the textbook side, {slow} on the other");
+        assert!(fast > 300 && slow > 300, "both sides are exercised");
+        assert!(tb_fast.0 <= 2.0, "textbook where used: {}", tb_fast.1);
+        assert!(
+            acc_slow.0 <= 16.0,
+            "divided difference where used: {}",
+            acc_slow.1
+        );
+        assert!(
+            tb_slow.0 > 16.0,
+            "the textbook form never fails below the switch: the criterion is not needed"
+        );
+    }
+
+    #[test]
+    fn textbook_switch_costs_no_accuracy_f64() {
+        sweep::<f64>();
+    }
+
+    #[test]
+    fn textbook_switch_costs_no_accuracy_f32() {
+        sweep::<f32>();
+    }
+}
