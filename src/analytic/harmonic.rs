@@ -112,7 +112,7 @@ impl<T: Real> Textbook<T> {
     fn never() -> Self {
         let z = T::zero();
         Self {
-            from: z / z,
+            from: T::lit(f64::NAN),
             w: z,
             wd: z,
             xc: z,
