@@ -20,9 +20,14 @@ use num_complex::Complex;
 /// * [`steady_amplitude`](Self::steady_amplitude) and
 ///   [`steady_phase`](Self::steady_phase).
 ///
-/// The total response does not subtract the steady state from the transient: it is
-/// evaluated as a divided difference (see [the module](super)), so it stays accurate as
-/// ω → ω₀ for any damping, where `|H|` grows without bound.
+/// Where the forcing node `iω` and the roots are close on the scale of `1/t` (near
+/// resonance, near critical damping, small t), the total response does not add a steady
+/// state to a transient that cancel it: it is evaluated as a divided difference (see
+/// [the module](super)), so it stays accurate as ω → ω₀ for any damping, where `|H|`
+/// grows without bound. Where every node separation `δ` has `δt ≥ 4` (underdamped, with
+/// a steady state) the two parts no longer cancel and the cheaper textbook sum
+/// `X cos ωt + Y sin ωt + e^{−σt}(A cos ω_d t + B sin ω_d t)`, coefficients formed once,
+/// is used instead, at no cost in accuracy.
 ///
 /// # Examples
 ///
