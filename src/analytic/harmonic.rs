@@ -20,9 +20,14 @@ use num_complex::Complex;
 /// * [`steady_amplitude`](Self::steady_amplitude) and
 ///   [`steady_phase`](Self::steady_phase).
 ///
-/// The total response does not subtract the steady state from the transient: it is
-/// evaluated as a divided difference (see [the module](super)), so it stays accurate as
-/// ω → ω₀ for any damping, where `|H|` grows without bound.
+/// Where the forcing node `iω` and the roots are close on the scale of `1/t` (near
+/// resonance, near critical damping, small t), the total response does not add a steady
+/// state to a transient that cancel it: it is evaluated as a divided difference (see
+/// [the module](super)), so it stays accurate as ω → ω₀ for any damping, where `|H|`
+/// grows without bound. Where every node separation `δ` has `δt ≥ 4` (underdamped, with
+/// a steady state) the two parts no longer cancel and the cheaper textbook sum
+/// `X cos ωt + Y sin ωt + e^{−σt}(A cos ω_d t + B sin ω_d t)`, coefficients formed once,
+/// is used instead, at no cost in accuracy.
 ///
 /// # Examples
 ///
@@ -53,6 +58,145 @@ pub struct HarmonicResponse<T> {
     forced: Forced<T>,
     /// The periodic steady state, or why there is none.
     steady: core::result::Result<Steady<T>, NoSteady>,
+    /// The textbook superposition, for the times where it is as accurate.
+    textbook: Textbook<T>,
+}
+
+/// How far apart the nodes `iω, λ₁, λ₂` must be, in units of `1/t`, for the textbook
+/// superposition to be used (see [`Textbook`]).
+const SEPARATION: f64 = 4.0;
+
+/// The textbook superposition, in the normalised units of [`Roots`] (time `t' = t·2^r`):
+///
+/// `x = X cos ω't' + Y sin ω't' + e^{−σ't'}(A cos ω_d't' + B sin ω_d't')`,
+///
+/// with `X + iY` from the steady state and `(A, B)` from its transient, so that its
+/// velocity and acceleration are the same sums with coefficients formed once.
+///
+/// # When it is used: `t' ≥ from`
+///
+/// The forced response from rest is the divided difference `f[iω, λ₁, λ₂]` of `e^{zt}`,
+/// and the superposition is its partial-fraction expansion
+/// `Σᵢ e^{zᵢt}/Πⱼ(zᵢ − zⱼ)`: its rounding error is `u` times the size of those terms,
+/// whereas the divided difference itself is at most `t²/2` (Hermite–Genocchi) and the
+/// accurate form errs by `u` times that (or times its first differences, each at most
+/// `t`). If every node separation `δ = |zᵢ − zⱼ|` satisfies `δt ≥ θ`, each term is at
+/// most `1/θ` (one close pair, `(t/θ)/δ_far`) or `1/θ²` (two) times the accurate form's
+/// own intermediate sizes, so the superposition errs by at most about as much: the
+/// switch costs no accuracy. Below `θ/δ` the terms grow like `1/(δt)` and `1/(δt)²` over
+/// the response (the near-resonance and near-critical cancellations), and the divided
+/// difference is used. `θ` = [`SEPARATION`]; `from = θ/δ_min` is worked out once, from
+/// the normalised nodes, so the choice is the same bit for bit under a change of units
+/// by powers of two. Only underdamped systems (`γ² < 0`) with a steady state use it; the
+/// nodes are never compared for equality.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Textbook<T> {
+    /// Normalised time from which the superposition is used (NaN: never, as no `t`
+    /// compares `≥` to it).
+    from: T,
+    /// ω', ω_d', σ'.
+    w: T,
+    wd: T,
+    /// Steady state: `x = xc cos + xs sin`, `v' = w(xs cos − xc sin)`, `a' = −w² x`.
+    xc: T,
+    xs: T,
+    /// `w·xc`, `w·xs`, `w²`.
+    wxc: T,
+    wxs: T,
+    w2: T,
+    /// Transient `e^{−σ't'}(cos, sin)` coefficients of x, v' and a'.
+    tx: (T, T),
+    tv: (T, T),
+    ta: (T, T),
+    /// −σ'.
+    neg_sigma: T,
+}
+
+impl<T: Real> Textbook<T> {
+    /// The superposition that is never used.
+    fn never() -> Self {
+        let z = T::zero();
+        Self {
+            from: T::lit(f64::NAN),
+            w: z,
+            wd: z,
+            xc: z,
+            xs: z,
+            wxc: z,
+            wxs: z,
+            w2: z,
+            tx: (z, z),
+            tv: (z, z),
+            ta: (z, z),
+            neg_sigma: z,
+        }
+    }
+
+    /// The coefficients for `roots`, steady state `steady` and normalised forcing
+    /// frequency `w`, or [`never`](Self::never) where the form does not apply or a
+    /// coefficient is not a comfortably normal number (the scaling identities must
+    /// hold exactly on this path too).
+    fn new(roots: &Roots<T>, steady: &core::result::Result<Steady<T>, NoSteady>, w: T) -> Self {
+        let Ok(st) = steady else {
+            return Self::never();
+        };
+        if !roots.underdamped() {
+            return Self::never();
+        }
+        let (sigma, wd) = (roots.sigma, roots.gamma);
+        let d1 = sigma.hypot(w - wd);
+        let d2 = sigma.hypot(w + wd);
+        let d12 = T::lit(2.0) * wd;
+        let dmin = d1.min(d2).min(d12);
+        let from = T::lit(SEPARATION) / dmin;
+        let p = Complex::new(ldexp(st.amp.re, st.shift), ldexp(st.amp.im, st.shift));
+        let (xc, xs) = (p.re, -p.im);
+        let (a, vt) = st.transient0;
+        let b = (vt + sigma * a) / wd;
+        let rate = |(c, s): (T, T)| (s * wd - sigma * c, -(c * wd) - sigma * s);
+        let tx = (a, b);
+        let tv = rate(tx);
+        let ta = rate(tv);
+        let t = Self {
+            from,
+            w,
+            wd,
+            xc,
+            xs,
+            wxc: w * xc,
+            wxs: w * xs,
+            w2: w * w,
+            tx,
+            tv,
+            ta,
+            neg_sigma: -sigma,
+        };
+        // Every coefficient exactly 0 or a normal number, so that a change of units by
+        // powers of two scales each coefficient exactly (a subnormal or overflowed one
+        // would not).
+        let ok = |x: T| x == T::zero() || (x.finite() && x.abs() >= T::min_positive());
+        let all = [xc, xs, t.wxc, t.wxs, tx.0, tx.1, tv.0, tv.1, ta.0, ta.1];
+        if from.finite() && all.iter().all(|&x| ok(x)) && (t.w2 == T::zero() || ok(t.w2)) {
+            t
+        } else {
+            Self::never()
+        }
+    }
+
+    /// The motion at normalised time `t ≥ from`, in normalised units.
+    #[inline]
+    fn motion(&self, t: T) -> Motion<T> {
+        let (s1, c1) = (self.w * t).sin_cos();
+        let (s2, c2) = (self.wd * t).sin_cos();
+        let e = (self.neg_sigma * t).exp();
+        let x_ss = self.xc * c1 + self.xs * s1;
+        let (ec, es) = (e * c2, e * s2);
+        Motion {
+            x: x_ss + (self.tx.0 * ec + self.tx.1 * es),
+            v: (self.wxs * c1 - self.wxc * s1) + (self.tv.0 * ec + self.tv.1 * es),
+            a: -(self.w2 * x_ss) + (self.ta.0 * ec + self.ta.1 * es),
+        }
+    }
 }
 
 /// Why a harmonic response has no periodic steady state.
@@ -154,11 +298,13 @@ impl<T: Real> HarmonicResponse<T> {
             finite("phase", force.phase())?,
         );
         let (x0, v0) = (finite("x0", x0)?, finite("v0", v0)?);
+        let steady = steady_state(&roots, f0, w, phi, x0, v0);
         Ok(Self {
             forced: roots.forced(w),
             rotor: Complex::new(phi.cos(), phi.sin()),
             drive: roots.acceleration_of(f0),
-            steady: steady_state(&roots, f0, w, phi, x0, v0),
+            textbook: Textbook::new(&roots, &steady, roots.rate(w)),
+            steady,
             x0,
             v0: roots.velocity(v0),
             roots,
@@ -200,6 +346,14 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = self.roots.time(check_time(t)?);
+        if t >= self.textbook.from && t.finite() {
+            return self.roots.physical(self.textbook.motion(t)).checked();
+        }
+        self.accurate(t)
+    }
+
+    /// The divided-difference form at normalised time `t`, accurate for every ω.
+    fn accurate(&self, t: T) -> Result<Motion<T>> {
         let basis = self.roots.basis(t);
         let free = basis.motion(self.x0, self.v0);
         let [y, dy, ddy] = self.roots.forced_unit(&self.forced, &basis, t, self.drive);
@@ -360,4 +514,155 @@ pub(crate) fn wrap_phase<T: Real>(phase: T) -> T {
         p -= two_pi;
     }
     p
+}
+
+#[cfg(test)]
+mod tests {
+    //! The switch between the textbook superposition and the divided difference, against
+    //! the independent 60-digit oracle `tests/data/harmonic_sweep/oracle.jsonl` (see the
+    //! script beside it): 77 underdamped cases, ζ from 1e-6 to 0.99, ω/ω₀ from 0.1 to 10
+    //! with 1 ± 1e-6 and 1 ± 1e-3, 24 times each from 1e-3 to 3000 periods, so every case
+    //! has points on both sides of `from`.
+    //!
+    //! Errors are measured in units of `u·(scale + S)`, the reference data's own model of
+    //! an error that costs no accuracy (their strict gate is 16 of these units), with `scale` the energy norm of the state (`ω₀·` it for v,
+    //! `(k|x| + c|v| + |F|)/m` for a) and `S = Σ_p |p ∂y/∂p|` over the nine inputs (the
+    //! effect of rounding each input by `u`, inherent to any form), both from the
+    //! oracle. Both forms are evaluated at every point. Where it is used, the textbook form
+    //! must stay within 2 units (it reaches 0.9; the divided difference reaches 6.7 at the
+    //! same points), and the divided difference within 16 where it is used. Below the
+    //! switch the textbook error grows like `(from/t)²` (worst per decade of `t/from`,
+    //! f64: 0.23 in `[0.1, 1)`, 1.4·16 in `[0.01, 0.1)`, 1e6·16 at `1e-9`): it must fail
+    //! the 16-unit gate there, or the criterion would not be needed, and a switch 10×
+    //! earlier (θ = 0.4) fails the 2-unit gate.
+    use super::*;
+    use crate::MassSpringDamper;
+    use serde_json::Value;
+
+    fn rows() -> Vec<Value> {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/data/harmonic_sweep/oracle.jsonl"
+        );
+        let text = std::fs::read_to_string(path).expect("oracle data");
+        let rows: Vec<Value> = text
+            .lines()
+            .map(|l| serde_json::from_str(l).expect("JSON line"))
+            .collect();
+        assert_eq!(rows.len(), 7 * 11 * 24);
+        rows
+    }
+
+    fn num(row: &Value, key: &str) -> f64 {
+        row[key].as_f64().expect(key)
+    }
+
+    /// Worst error / gate, with where.
+    #[derive(Default)]
+    struct Worst(f64, String);
+
+    impl Worst {
+        fn add(&mut self, r: f64, at: impl FnOnce() -> String) {
+            if r > self.0 || r.is_nan() {
+                *self = Worst(r, at());
+            }
+        }
+    }
+
+    fn sweep<T: Real>() {
+        let u = T::epsilon().to_f64() / 2.0;
+        let (mut fast, mut slow) = (0, 0);
+        let (mut tb_fast, mut acc_fast) = (Worst::default(), Worst::default());
+        let (mut tb_slow, mut acc_slow) = (Worst::default(), Worst::default());
+        for row in rows() {
+            let p = |k: &str| T::lit(num(&row, k));
+            let s = MassSpringDamper::new(p("m"), p("c"), p("k")).unwrap();
+            let force = Harmonic::new(p("F0"), p("omega"), p("phi")).unwrap();
+            let r = HarmonicResponse::new(&s, force, p("x0"), p("v0")).unwrap();
+            let t = p("t");
+            let tn = r.roots.time(t);
+            assert!(
+                r.textbook.from.finite(),
+                "every case is underdamped and damped"
+            );
+            let acc = r.accurate(tn).unwrap();
+            let tb = r.roots.physical(r.textbook.motion(tn));
+            let on_fast = tn >= r.textbook.from;
+            // `at` dispatches on the criterion, bit for bit.
+            assert_eq!(r.at(t).unwrap(), if on_fast { tb } else { acc });
+            let (x, v, a) = (num(&row, "x"), num(&row, "v"), num(&row, "a"));
+            let (m, c, k) = (num(&row, "m"), num(&row, "c"), num(&row, "k"));
+            let w0 = (k / m).sqrt();
+            let force_now =
+                num(&row, "F0") * (num(&row, "omega") * num(&row, "t") + num(&row, "phi")).cos();
+            let scale = x.hypot(v / w0);
+            let scales = [
+                scale,
+                w0 * scale,
+                (k * x.abs() + c * v.abs() + force_now.abs()) / m,
+            ];
+            let sens = [num(&row, "S_x"), num(&row, "S_v"), num(&row, "S_a")];
+            let exact = [x, v, a];
+            let ratio = |mo: Motion<T>| {
+                let got = [mo.x.to_f64(), mo.v.to_f64(), mo.a.to_f64()];
+                (0..3)
+                    .map(|i| (got[i] - exact[i]).abs() / (u * (scales[i] + sens[i])))
+                    .fold(0.0, f64::max)
+            };
+            let (rt, ra) = (ratio(tb), ratio(acc));
+            let at = || {
+                let dt = r.textbook.from.to_f64();
+                format!(
+                    "ζ {} r {} t {:.4e} (t'/from {:.3e})",
+                    num(&row, "zeta_nom"),
+                    num(&row, "r_nom"),
+                    num(&row, "t"),
+                    tn.to_f64() / dt
+                )
+            };
+            if on_fast {
+                fast += 1;
+                tb_fast.add(rt, at);
+                acc_fast.add(ra, at);
+            } else {
+                slow += 1;
+                tb_slow.add(rt, at);
+                acc_slow.add(ra, at);
+            }
+        }
+        let name = core::any::type_name::<T>();
+        for (what, w) in [
+            ("textbook, where used", &tb_fast),
+            ("divided difference, same points", &acc_fast),
+            ("divided difference, where used", &acc_slow),
+            ("textbook, where not used", &tb_slow),
+        ] {
+            println!(
+                "{name} {what}: worst err/(u(scale + S)) {:.3} at {}",
+                w.0, w.1
+            );
+        }
+        println!("{name}: {fast} points on the textbook side, {slow} on the other");
+        assert!(fast > 300 && slow > 300, "both sides are exercised");
+        assert!(tb_fast.0 <= 2.0, "textbook where used: {}", tb_fast.1);
+        assert!(
+            acc_slow.0 <= 16.0,
+            "divided difference where used: {}",
+            acc_slow.1
+        );
+        assert!(
+            tb_slow.0 > 16.0,
+            "the textbook form never fails below the switch: the criterion is not needed"
+        );
+    }
+
+    #[test]
+    fn textbook_switch_costs_no_accuracy_f64() {
+        sweep::<f64>();
+    }
+
+    #[test]
+    fn textbook_switch_costs_no_accuracy_f32() {
+        sweep::<f32>();
+    }
 }
