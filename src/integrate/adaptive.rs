@@ -1,8 +1,9 @@
-//! The adaptive driver: Dormand–Prince steps, discontinuities, dense output, events.
+//! The adaptive driver: steps of any [`EmbeddedPair`], discontinuities, dense output,
+//! events.
 
-use super::dormand_prince::Dp5Workspace;
+use super::embedded::EmbeddedPair;
 use super::events::{Event, EventHit};
-use super::{Control, DormandPrince54, Dynamics, Simulation, State, Stats, Trajectory};
+use super::{Adaptive, Control, Dynamics, Simulation, State, Stats, Trajectory};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use crate::system::Coordinates;
@@ -13,8 +14,11 @@ type EventRun<T, C> = (Trajectory<T, C>, Vec<EventHit<T, C>>);
 type Finished<T, C> = (Stats, State<T, C>, Vec<EventHit<T, C>>);
 
 impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
-    /// Runs the adaptive [`DormandPrince54`] over the span, recording every accepted
-    /// step. Steps end exactly at the load's discontinuities.
+    /// Runs an adaptive method ([`DormandPrince54`](super::DormandPrince54),
+    /// [`DormandPrince853`](super::DormandPrince853)) over the span, recording every
+    /// accepted step. Steps end exactly at the load's discontinuities: the stages of such
+    /// a step that sit at its end see the load just before the jump (8 ulps of `t`
+    /// below it), and the next step starts from the acceleration after it.
     ///
     /// # Errors
     ///
@@ -27,10 +31,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     ///
     /// # Examples
     ///
-    /// See [`DormandPrince54`].
-    pub fn run_adaptive(
+    /// See [`DormandPrince54`](super::DormandPrince54) and
+    /// [`DormandPrince853`](super::DormandPrince853).
+    pub fn run_adaptive<P: EmbeddedPair<T>>(
         &mut self,
-        method: &DormandPrince54<T>,
+        method: &Adaptive<T, P>,
     ) -> Result<Trajectory<T, D::Coords>> {
         let mut out = Trajectory::with_capacity(1024);
         let (stats, _, _) = self.drive_adaptive(method, &[], |d, _, s| {
@@ -41,9 +46,10 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         Ok(out)
     }
 
-    /// Runs the adaptive [`DormandPrince54`], recording at the given output `times`
-    /// (non-decreasing, within the span) from its continuous extension (fourth order;
-    /// accurate to about the tolerance), the acceleration evaluated there.
+    /// Runs an adaptive method, recording at the given output `times` (non-decreasing,
+    /// within the span) from its continuous extension (fourth order for DOPRI5, seventh
+    /// for DOP853; accurate to about the tolerance), the acceleration evaluated there.
+    /// The dense output of a step is built only if an output time falls inside it.
     ///
     /// # Errors
     ///
@@ -67,9 +73,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// }
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn run_adaptive_on_grid(
+    pub fn run_adaptive_on_grid<P: EmbeddedPair<T>>(
         &mut self,
-        method: &DormandPrince54<T>,
+        method: &Adaptive<T, P>,
         times: &[T],
     ) -> Result<Trajectory<T, D::Coords>> {
         self.check_times(times)?;
@@ -86,7 +92,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         let (stats, _, _) = self.drive_adaptive(method, &[], |d, ws, s| {
             if !first {
                 while next < times.len() && times[next] < s.t {
-                    DormandPrince54::dense(ws, times[next], &mut tmp.x, &mut tmp.v);
+                    method
+                        .pair
+                        .dense(d, ws, s, times[next], &mut tmp.x, &mut tmp.v);
                     tmp.t = times[next];
                     d.acceleration(tmp.t, &tmp.x, &tmp.v, &mut tmp.a);
                     out.push(&tmp, d.energy(&tmp.x, &tmp.v));
@@ -110,7 +118,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         Ok(out)
     }
 
-    /// Runs the adaptive [`DormandPrince54`] with `events`, recording every accepted
+    /// Runs an adaptive method with `events`, recording every accepted
     /// step; returns the trajectory (ending at a terminal event, if one occurs) and the
     /// events that happened, in time order.
     ///
@@ -121,9 +129,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// # Examples
     ///
     /// See [`Event`].
-    pub fn run_adaptive_with_events(
+    pub fn run_adaptive_with_events<P: EmbeddedPair<T>>(
         &mut self,
-        method: &DormandPrince54<T>,
+        method: &Adaptive<T, P>,
         events: &[Event<'_, T>],
     ) -> Result<EventRun<T, D::Coords>> {
         let mut out = Trajectory::with_capacity(1024);
@@ -156,16 +164,22 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     }
 
     /// The adaptive loop. `sink` sees the initial state and every accepted step (with
-    /// the dense output of that step in the workspace), and an event state that ends
-    /// the run.
-    fn drive_adaptive(
+    /// the dense output of that step available through the workspace), and an event
+    /// state that ends the run.
+    fn drive_adaptive<P: EmbeddedPair<T>>(
         &mut self,
-        m: &DormandPrince54<T>,
+        m: &Adaptive<T, P>,
         events: &[Event<'_, T>],
-        mut sink: impl FnMut(&mut D, &Dp5Workspace<T, D::Coords>, &State<T, D::Coords>) -> Control,
+        mut sink: impl FnMut(&mut D, &mut P::Workspace<D::Coords>, &State<T, D::Coords>) -> Control,
     ) -> Result<Finished<T, D::Coords>> {
         self.validate_initial()?;
-        let mut ws = m.workspace(&self.dynamics)?;
+        let pair = m.pair;
+        let mut ws = pair.workspace(m, &self.dynamics)?;
+        let info = pair.info();
+        let (per_attempt, per_accept) = (
+            info.evaluations_per_rejection as usize,
+            (info.evaluations_per_step - info.evaluations_per_rejection) as usize,
+        );
         let (t0, t1) = (self.t0, self.t1);
         let d = &mut self.dynamics;
         let mut s = State {
@@ -187,11 +201,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             });
         }
         let mut hits = Vec::new();
-        if sink(d, &ws, &s) == Control::Stop || t1 == t0 {
+        if sink(d, &mut ws, &s) == Control::Stop || t1 == t0 {
             stats.stopped = t1 > t0;
             return Ok((stats, s, hits));
         }
-        let mut h = m.initial_step(d, &mut ws, &s, t1 - t0);
+        let mut h = pair.initial_step(m, d, &s, t1 - t0);
         stats.evaluations += 1;
         let mut g_old: Vec<T> = events.iter().map(|e| e.value(&s)).collect();
         let z = d.zero_coords();
@@ -209,11 +223,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 });
             }
             // Clip to the end and to the next discontinuity (without leaving a sliver).
-            let mut end = t1;
+            let (mut end, mut jump) = (t1, false);
             if let Some(td) = d.next_discontinuity(s.t)
                 && td < t1
             {
-                end = td;
+                (end, jump) = (td, true);
             }
             let mut h_try = h;
             let landing = s.t + h_try * T::lit(1.01) >= end;
@@ -229,91 +243,108 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                     h: h_try.to_f64(),
                 });
             }
-            let err = m.attempt(d, &mut ws, &s, h_try);
-            stats.evaluations += 6;
+            let t_new = if landing { end } else { s.t + h_try };
+            // The stages at the end of a step onto a jump integrate the interval before
+            // it: they see the load just below the jump.
+            let t_end = if landing && jump {
+                left_of(end, s.t)
+            } else {
+                t_new
+            };
+            let err = pair.attempt(m, d, &mut ws, &s, h_try, t_end);
+            stats.evaluations += per_attempt;
             if err > T::one() {
                 stats.rejected += 1;
-                h = m.next_step(&mut ws, h_try, err, false);
+                h = pair.next_step(&mut ws, h_try, err, false).min(m.h_max);
                 continue;
             }
             // Accepted.
-            DormandPrince54::prepare_dense(&mut ws, s.x.as_slice(), s.v.as_slice(), s.t, h_try);
+            pair.accept(d, &mut ws, &mut s, h_try, t_end);
+            stats.evaluations += per_accept;
             let t_old = s.t;
-            s.t = if landing { end } else { s.t + h_try };
-            s.x.as_mut_slice().copy_from_slice(ws.xn.as_slice());
-            s.v.as_mut_slice().copy_from_slice(ws.vn.as_slice());
-            s.a.as_mut_slice().copy_from_slice(ws.kv_last());
-            if landing && end < t1 {
+            s.t = t_new;
+            if landing && jump {
                 // Across a jump of the load: restart from its value after the jump.
                 d.acceleration(s.t, &s.x, &s.v, &mut s.a);
                 stats.evaluations += 1;
             }
             stats.steps += 1;
-            h = m.next_step(&mut ws, h_try, err, true);
+            h = pair.next_step(&mut ws, h_try, err, true).min(m.h_max);
             if !(ok(&s.x) && ok(&s.v) && ok(&s.a)) {
                 return Err(VibrationError::Diverged {
                     t: s.t.to_f64(),
                     steps: stats.steps,
                 });
             }
-            // Events in (t_old, s.t].
-            let mut terminal: Option<usize> = None;
-            let first_hit = hits.len();
-            for (k, e) in events.iter().enumerate() {
-                let g1 = e.value(&s);
-                if e.crosses(g_old[k], g1) {
-                    let te = locate(e, d, &ws, &mut probe, t_old, s.t, g_old[k], g1);
-                    probe.t = te;
-                    d.acceleration(te, &probe.x, &probe.v, &mut probe.a);
-                    stats.evaluations += 1;
-                    hits.push(EventHit {
-                        index: k,
-                        state: probe.clone(),
-                    });
+            if !events.is_empty() {
+                // Events in (t_old, s.t].
+                let first_hit = hits.len();
+                for (k, e) in events.iter().enumerate() {
+                    let g1 = e.value(&s);
+                    if e.crosses(g_old[k], g1) {
+                        let te = locate(e, &pair, d, &mut ws, &s, &mut probe, t_old, g_old[k], g1);
+                        probe.t = te;
+                        d.acceleration(te, &probe.x, &probe.v, &mut probe.a);
+                        stats.evaluations += 1;
+                        hits.push(EventHit {
+                            index: k,
+                            state: probe.clone(),
+                        });
+                    }
+                    g_old[k] = g1;
                 }
-                g_old[k] = g1;
+                hits[first_hit..].sort_by(|a, b| {
+                    a.state
+                        .t
+                        .partial_cmp(&b.state.t)
+                        .unwrap_or(core::cmp::Ordering::Equal)
+                });
+                if let Some(pos) = hits[first_hit..]
+                    .iter()
+                    .position(|h| events[h.index].terminal)
+                {
+                    hits.truncate(first_hit + pos + 1);
+                    let end_state = hits[first_hit + pos].state.clone();
+                    // The sink sees the event state (the step's dense output still holds).
+                    stats.evaluations += pair.dense_evaluations_made(&ws);
+                    let _ = sink(d, &mut ws, &end_state);
+                    stats.stopped = true;
+                    return Ok((stats, end_state, hits));
+                }
             }
-            hits[first_hit..].sort_by(|a, b| {
-                a.state
-                    .t
-                    .partial_cmp(&b.state.t)
-                    .unwrap_or(core::cmp::Ordering::Equal)
-            });
-            if let Some(pos) = hits[first_hit..]
-                .iter()
-                .position(|h| events[h.index].terminal)
-            {
-                hits.truncate(first_hit + pos + 1);
-                terminal = Some(first_hit + pos);
-            }
-            if let Some(i) = terminal {
-                s = hits[i].state.clone();
-                let _ = sink(d, &ws, &s);
-                stats.stopped = true;
-                return Ok((stats, s, hits));
-            }
-            if sink(d, &ws, &s) == Control::Stop {
+            if sink(d, &mut ws, &s) == Control::Stop {
                 stats.stopped = s.t < t1;
                 break;
             }
         }
+        stats.evaluations += pair.dense_evaluations_made(&ws);
         Ok((stats, s, hits))
     }
+}
+
+/// A time just below the discontinuity `end` (8 ulps of it, so that no load cache keyed
+/// on nearby times can mistake it for `end`), or `end` itself for a step too short to
+/// hold it.
+fn left_of<T: Real>(end: T, start: T) -> T {
+    let tl = end - (T::lit(8.0) * T::epsilon() * end.abs()).max(T::min_positive());
+    if tl > start { tl } else { end }
 }
 
 /// The zero of `e` in `[ta, tb]` (signs differ) by the Illinois method on the dense
 /// output, to 4 ulps of t. Leaves the state at the zero in `probe`.
 #[allow(clippy::too_many_arguments)]
-fn locate<T: Real, D: Dynamics<T>>(
+fn locate<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(
     e: &Event<'_, T>,
-    _d: &mut D,
-    ws: &Dp5Workspace<T, D::Coords>,
+    pair: &P,
+    d: &mut D,
+    ws: &mut P::Workspace<D::Coords>,
+    end: &State<T, D::Coords>,
     probe: &mut State<T, D::Coords>,
     mut ta: T,
-    mut tb: T,
     mut ga: T,
     mut gb: T,
 ) -> T {
+    let mut tb = end.t;
     let tol = T::lit(4.0) * T::epsilon() * ta.abs().max(tb.abs()).max(T::min_positive());
     let mut side = 0i8;
     let mut t = tb;
@@ -327,7 +358,7 @@ fn locate<T: Real, D: Dynamics<T>>(
         if !(t > ta.min(tb) && t < ta.max(tb)) {
             t = (ta + tb) * T::lit(0.5);
         }
-        DormandPrince54::dense(ws, t, &mut probe.x, &mut probe.v);
+        pair.dense(d, ws, end, t, &mut probe.x, &mut probe.v);
         probe.t = t;
         let g = e.value(probe);
         if g == T::zero() {
@@ -350,6 +381,6 @@ fn locate<T: Real, D: Dynamics<T>>(
         }
         t = tb;
     }
-    DormandPrince54::dense(ws, t, &mut probe.x, &mut probe.v);
+    pair.dense(d, ws, end, t, &mut probe.x, &mut probe.v);
     t
 }

@@ -70,10 +70,13 @@
 //! hits them.
 
 mod adaptive;
+mod adaptive_method;
 mod alpha;
 mod dense;
+mod dop853;
 mod dormand_prince;
 mod driver;
+mod embedded;
 mod events;
 mod exact;
 mod explicit_euler;
@@ -87,8 +90,11 @@ mod semi_implicit_euler;
 mod trajectory;
 mod velocity_verlet;
 
-pub use dormand_prince::DormandPrince54;
+pub use adaptive_method::Adaptive;
+pub use dop853::{Dop853, DormandPrince853};
+pub use dormand_prince::{Dopri5, DormandPrince54};
 pub use driver::{Control, Progress, Simulation};
+pub use embedded::{EmbeddedPair, PairInfo};
 pub use events::{Direction, Event, EventHit};
 pub use exact::{Hold, StateTransition, TransitionWorkspace};
 pub use explicit_euler::ExplicitEuler;
