@@ -266,7 +266,7 @@ fn quarter_car(c: &mut Criterion) {
 
 /// ode_solvers' Dopri5 with its default parameters, recording every accepted step
 /// (its dense output loops forever with dx = 0 and runs out of memory with dx = T1).
-fn ode_solvers_dopri5(tol: f64) -> f64 {
+fn ode_solvers_dopri5(tol: f64) -> (f64, ode_solvers::dop_shared::Stats) {
     let mut s = ode_solvers::Dopri5::from_param(
         Oscillator,
         0.0,
@@ -285,41 +285,111 @@ fn ode_solvers_dopri5(tol: f64) -> f64 {
         1000,
         ode_solvers::OutputType::Sparse,
     );
-    s.integrate().unwrap();
-    s.y_out().last().unwrap()[0]
+    let stats = s.integrate().unwrap();
+    (s.y_out().last().unwrap()[0], stats)
+}
+
+/// ode_solvers' Dop853 with Hairer's defaults, recording every accepted step. Its stage
+/// nodes c₁₂ and c₁₃ are 0 instead of 1, so on this time-dependent forcing its answer is
+/// wrong (error about 2e-5 at tol 1e-8) and it takes ~400× the steps; its stiffness
+/// detection (which then fires) is off here.
+fn ode_solvers_dop853(tol: f64) -> (f64, ode_solvers::dop_shared::Stats) {
+    let mut s = ode_solvers::Dop853::from_param(
+        Oscillator,
+        0.0,
+        T1,
+        0.0,
+        ode_solvers::Vector2::new(X0, 0.0),
+        tol,
+        tol,
+        0.9,
+        0.0,
+        0.333,
+        6.0,
+        T1,
+        0.0,
+        100_000_000,
+        u32::MAX,
+        ode_solvers::OutputType::Sparse,
+    );
+    let stats = s.integrate().unwrap();
+    (s.y_out().last().unwrap()[0], stats)
 }
 
 fn dopri5(c: &mut Criterion) {
+    use vibration::ScalarSystem;
+    use vibration::integrate::{DormandPrince54, DormandPrince853};
     let (s, f) = problem();
+    let exact = s.harmonic_response(f, X0, 0.0).unwrap().at(T1).unwrap().x;
     for tol in [1e-8, 1e-10] {
+        let dp = DormandPrince54::new(tol, tol).unwrap();
+        let dop = DormandPrince853::new(tol, tol).unwrap();
+        // Steps, evaluations and end errors, once, beside the timings.
+        let run = |name: &str, r: vibration::integrate::Trajectory<f64, f64>| {
+            let st = r.stats();
+            eprintln!(
+                "tol {tol:e} {name}: {} steps, {} rejected, {} evaluations, error {:.2e}",
+                st.steps,
+                st.rejected,
+                st.evaluations,
+                (r.last().x - exact).abs()
+            );
+        };
+        let sim = || {
+            Simulation::new(&s, &f)
+                .initial(X0, 0.0)
+                .span(0.0, T1)
+                .unwrap()
+        };
+        run("vibration DP54", sim().run_adaptive(&dp).unwrap());
+        run("vibration DOP853", sim().run_adaptive(&dop).unwrap());
+        let (x, st) = ode_solvers_dopri5(tol);
+        eprintln!(
+            "tol {tol:e} ode_solvers Dopri5: {st:?}, error {:.2e}",
+            (x - exact).abs()
+        );
+        if tol == 1e-8 {
+            let (x, st) = ode_solvers_dop853(tol);
+            eprintln!(
+                "tol {tol:e} ode_solvers Dop853: {st:?}, error {:.2e}",
+                (x - exact).abs()
+            );
+        }
         let mut g = c.benchmark_group(format!("dopri5_benchmark_problem_tol_{tol:e}"));
         configure(&mut g);
-        let dp = vibration::integrate::DormandPrince54::new(tol, tol).unwrap();
         g.bench_function("vibration_final_only", |b| {
             b.iter(|| {
-                let run = Simulation::new(&s, &f)
-                    .initial(X0, 0.0)
-                    .span(0.0, T1)
+                sim()
+                    .run_adaptive_on_grid(black_box(&dp), &[T1])
                     .unwrap()
-                    .run_adaptive_on_grid(&dp, &[T1])
-                    .unwrap();
-                run.last().x
+                    .last()
+                    .x
             })
         });
         g.bench_function("vibration_recorded_every_step", |b| {
-            b.iter(|| {
-                let run = Simulation::new(&s, &f)
-                    .initial(X0, 0.0)
-                    .span(0.0, T1)
-                    .unwrap()
-                    .run_adaptive(&dp)
-                    .unwrap();
-                run.last().x
-            })
+            b.iter(|| sim().run_adaptive(black_box(&dp)).unwrap().last().x)
         });
         g.bench_function("ode_solvers_dopri5_recorded", |b| {
-            b.iter(|| ode_solvers_dopri5(black_box(tol)))
+            b.iter(|| ode_solvers_dopri5(black_box(tol)).0)
         });
+        g.bench_function("vibration_dop853_final_only", |b| {
+            b.iter(|| {
+                sim()
+                    .run_adaptive_on_grid(black_box(&dop), &[T1])
+                    .unwrap()
+                    .last()
+                    .x
+            })
+        });
+        g.bench_function("vibration_dop853_recorded_every_step", |b| {
+            b.iter(|| sim().run_adaptive(black_box(&dop)).unwrap().last().x)
+        });
+        if tol == 1e-8 {
+            // 7 million evaluations a run (72 million at 1e-10: not timed).
+            g.bench_function("ode_solvers_dop853_recorded", |b| {
+                b.iter(|| ode_solvers_dop853(black_box(tol)).0)
+            });
+        }
         g.finish();
     }
 }

@@ -76,10 +76,10 @@ impl<T: Real, P: EmbeddedPair<T>> Adaptive<T, P> {
     ///     DormandPrince54::new(0.0_f64, 1e-8),
     ///     Err(VibrationError::InvalidTolerance { name: "rtol", value: 0.0 })
     /// );
-    /// assert_eq!(
-    ///     DormandPrince853::new(1e-8_f32, f32::NAN).unwrap_err(),
-    ///     VibrationError::InvalidTolerance { name: "atol", value: f64::NAN }
-    /// );
+    /// assert!(matches!(
+    ///     DormandPrince853::new(1e-8_f32, f32::NAN),
+    ///     Err(VibrationError::InvalidTolerance { name: "atol", value }) if value.is_nan()
+    /// ));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new(rtol: T, atol: T) -> Result<Self> {
@@ -197,7 +197,7 @@ impl<T: Real, P: EmbeddedPair<T>> Adaptive<T, P> {
     /// ```
     /// use vibration::integrate::{DormandPrince853, EmbeddedPair};
     /// let dop = DormandPrince853::new(1e-8_f64, 1e-8)?;
-    /// assert_eq!(dop.pair().info().order, 8);
+    /// assert_eq!(EmbeddedPair::<f64>::info(dop.pair()).order, 8);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn pair(&self) -> &P {
