@@ -120,6 +120,8 @@ pub type GeneralizedAlpha = crate::integrate::GeneralizedAlpha<f64>;
 pub type StateTransition = crate::integrate::StateTransition<f64>;
 /// [`crate::integrate::DormandPrince54`] in `f64`.
 pub type DormandPrince54 = crate::integrate::DormandPrince54<f64>;
+/// [`crate::integrate::DormandPrince853`] in `f64`.
+pub type DormandPrince853 = crate::integrate::DormandPrince853<f64>;
 /// [`crate::integrate::Event`] in `f64`.
 pub type Event<'a> = crate::integrate::Event<'a, f64>;
 /// [`crate::integrate::Method`] in `f64`.

@@ -316,11 +316,12 @@ impl<T: Real> Bump<T> {
         self.shape
     }
 
-    /// Time since the start, if on the bump.
+    /// Time since the start, if on the bump: `start ≤ t < start + duration`, the two
+    /// declared discontinuities, so that the profile is right-continuous at both (an
+    /// adaptive step that lands on the end restarts with the rate after it, 0).
     #[inline]
     fn on(&self, t: T) -> Option<T> {
-        let tau = t - self.start;
-        (tau >= T::zero() && tau <= self.duration).then_some(tau)
+        (t >= self.start && t < self.start + self.duration).then_some(t - self.start)
     }
 }
 

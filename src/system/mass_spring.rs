@@ -38,6 +38,8 @@ pub struct MassSpringDamper<T> {
     m: T,
     c: T,
     k: T,
+    /// `1/m`, kept for the acceleration (an integrator's stages multiply by it).
+    inv_m: T,
 }
 
 impl<T: Real> MassSpringDamper<T> {
@@ -64,10 +66,12 @@ impl<T: Real> MassSpringDamper<T> {
     /// ));
     /// ```
     pub fn new(m: T, c: T, k: T) -> Result<Self> {
+        let m = positive("mass", m)?;
         Ok(Self {
-            m: positive("mass", m)?,
+            m,
             c: non_negative("damping", c)?,
             k: non_negative("stiffness", k)?,
+            inv_m: T::one() / m,
         })
     }
 
@@ -165,6 +169,10 @@ impl<T: Real> ScalarSystem<T> for MassSpringDamper<T> {
     #[inline]
     fn stiffness(&self) -> T {
         self.k
+    }
+    #[inline]
+    fn inverse_mass(&self) -> T {
+        self.inv_m
     }
 }
 

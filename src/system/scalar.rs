@@ -111,6 +111,21 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// ```
     fn stiffness(&self) -> T;
 
+    /// `1/m`, by which the acceleration multiplies (`∞` for a mass so small that it
+    /// overflows; the acceleration then divides by `m`). A model may keep it, as
+    /// [`MassSpringDamper`](crate::MassSpringDamper) does, so that an integrator's
+    /// stages need no division.
+    ///
+    /// ```
+    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// assert_eq!(MassSpringDamper::new(4.0, 0.0, 1.0)?.inverse_mass(), 0.25);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    #[inline]
+    fn inverse_mass(&self) -> T {
+        T::one() / self.mass()
+    }
+
     /// Undamped natural frequency `ω₀ = √(k/m)` in rad/s, also when `k/m` itself
     /// would over- or underflow.
     ///

@@ -108,13 +108,13 @@ macro_rules! __scalar_second_order_body {
         }
         #[inline]
         fn acceleration(&self, x: &$t, v: &$t, f: &$t, a: &mut $t) {
-            // Times the reciprocal (within an ulp of the quotient): in an integrator's
-            // loop the reciprocal is loop-invariant and hoisted, and a multiplication
-            // instead of a division on each stage's critical path is what makes RK4 on
-            // one degree of freedom run at the speed of a hand-written loop.
-            // (A mass so small that 1/m overflows is divided by, as before.)
+            // Times the reciprocal (within an ulp of the quotient): kept by the model
+            // or loop-invariant and hoisted, a multiplication instead of a division on
+            // each stage's critical path is what makes RK4 on one degree of freedom run
+            // at the speed of a hand-written loop. (A mass so small that 1/m overflows
+            // is divided by, as before.)
             let m = $crate::ScalarSystem::mass(self);
-            let inv_m = <$t as $crate::Real>::lit(1.0) / m;
+            let inv_m = $crate::ScalarSystem::inverse_mass(self);
             let r = *f
                 - $crate::ScalarSystem::damping(self) * *v
                 - $crate::ScalarSystem::stiffness(self) * *x;
