@@ -7,7 +7,9 @@
 //! Run with `cargo run --release --example methods`.
 
 use std::time::Instant;
-use vibration::integrate::{Control, Forced, Integrator, Method, Simulation, StateTransition};
+use vibration::integrate::{
+    Adaptive, Control, EmbeddedPair, Forced, Integrator, Method, Simulation, StateTransition,
+};
 use vibration::prelude::*;
 
 type D<'a> = Forced<'a, f64, MassSpringDamper, Harmonic>;
@@ -75,8 +77,35 @@ impl ode_solvers::System<f64, ode_solvers::Vector2<f64>> for Oscillator {
 
 /// Dormand–Prince here and in `ode_solvers` (a dev-dependency, for comparison) at the
 /// same tolerances: accepted steps, evaluations, error at 200 s; and ode_solvers' DOP853.
+/// One of the crate's adaptive methods on the benchmark problem: a row of the table.
+fn ours<P: EmbeddedPair<f64>>(
+    s: &MassSpringDamper,
+    f: &Harmonic,
+    name: &str,
+    method: &Adaptive<f64, P>,
+    (tol, exact): (f64, f64),
+) -> Result<(), VibrationError> {
+    let start = Instant::now();
+    let run = Simulation::new(s, f)
+        .initial(0.1, 0.0)
+        .span(0.0, 200.0)?
+        .run_adaptive_on_grid(method, &[200.0])?;
+    let st = run.stats();
+    let ns = start.elapsed().as_nanos() as f64 / st.steps as f64;
+    println!(
+        "{:<28} {:>8.0e} {:>9} {:>9} {:>12.2e} {:>10.1}",
+        name,
+        tol,
+        st.steps,
+        st.evaluations,
+        (run.last().x - exact).abs(),
+        ns
+    );
+    Ok(())
+}
+
 fn adaptive(s: &MassSpringDamper, f: &Harmonic) -> Result<(), VibrationError> {
-    use vibration::integrate::DormandPrince54;
+    use vibration::integrate::{DormandPrince54, DormandPrince853};
     let exact = s.harmonic_response(*f, 0.1, 0.0)?.at(200.0)?.x;
     println!();
     println!(
@@ -84,23 +113,20 @@ fn adaptive(s: &MassSpringDamper, f: &Harmonic) -> Result<(), VibrationError> {
         "adaptive", "tol", "accepted", "evals", "error@200s", "ns/step"
     );
     for tol in [1e-8, 1e-10] {
-        let dp = DormandPrince54::new(tol, tol)?;
-        let start = Instant::now();
-        let run = Simulation::new(s, f)
-            .initial(0.1, 0.0)
-            .span(0.0, 200.0)?
-            .run_adaptive_on_grid(&dp, &[200.0])?;
-        let st = run.stats();
-        let ns = start.elapsed().as_nanos() as f64 / st.steps as f64;
-        println!(
-            "{:<28} {:>8.0e} {:>9} {:>9} {:>12.2e} {:>10.1}",
+        ours(
+            s,
+            f,
             "vibration DormandPrince54",
-            tol,
-            st.steps,
-            st.evaluations,
-            (run.last().x - exact).abs(),
-            ns
-        );
+            &DormandPrince54::new(tol, tol)?,
+            (tol, exact),
+        )?;
+        ours(
+            s,
+            f,
+            "vibration DormandPrince853",
+            &DormandPrince853::new(tol, tol)?,
+            (tol, exact),
+        )?;
         let y0 = ode_solvers::Vector2::new(0.1, 0.0);
         let start = Instant::now();
         // Its defaults, with the output at every accepted step (its dense output with

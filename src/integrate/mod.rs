@@ -48,6 +48,9 @@
 //! extension: output on any grid ([`Simulation::run_adaptive_on_grid`]) and [`Event`]s
 //! (zero crossings, peaks, thresholds, any `g(t, x, v)`; terminal or not) located on
 //! it to a few ulps of t ([`Simulation::run_adaptive_with_events`]).
+//! [`DormandPrince853`] (order 8, a 7th-order continuous extension) runs through the
+//! same runners with the same settings ([`Adaptive`]); at tight tolerances it needs a
+//! fraction of the evaluations. Both are [`EmbeddedPair`]s.
 //!
 //! [`StateTransition`] steps a linear time-invariant system exactly (its
 //! state-transition matrix `e^{A h}`, once per step size) for inputs held constant,
