@@ -66,6 +66,11 @@ pub struct HarmonicResponse<T> {
 /// superposition to be used (see [`Textbook`]).
 const SEPARATION: f64 = 4.0;
 
+/// How much larger than the result (in `|x| + |v| + |a|`, normalised units) the steady
+/// and transient parts may be for the textbook sum to be used (see
+/// [`Textbook::motion`]).
+const CANCELLATION: f64 = 4.0;
+
 /// The textbook superposition, in the normalised units of [`Roots`] (time `t' = t·2^r`):
 ///
 /// `x = X cos ω't' + Y sin ω't' + e^{−σ't'}(A cos ω_d't' + B sin ω_d't')`,
@@ -183,19 +188,40 @@ impl<T: Real> Textbook<T> {
         }
     }
 
-    /// The motion at normalised time `t ≥ from`, in normalised units.
+    /// The motion at normalised time `t ≥ from`, in normalised units, or `None` where
+    /// the steady and transient parts cancel.
+    ///
+    /// The sum's rounding is `u` times the parts' size, and near a beat node of a
+    /// lightly damped, detuned system (`x`, `v` and `a` all small at once, the parts
+    /// not) that is far more than the divided difference loses: the nodes' separation
+    /// cannot see this, the parts can, at the cost of a few absolute values.
     #[inline]
-    fn motion(&self, t: T) -> Motion<T> {
+    fn motion(&self, t: T) -> Option<Motion<T>> {
+        let (m, parts) = self.sum(t);
+        let size = m.x.abs() + m.v.abs() + m.a.abs();
+        (parts <= T::lit(CANCELLATION) * size).then_some(m)
+    }
+
+    /// The superposition at normalised time `t`, and the size of its parts
+    /// (`Σ |steady| + |transient|` over x, v, a).
+    #[inline]
+    fn sum(&self, t: T) -> (Motion<T>, T) {
         let (s1, c1) = (self.w * t).sin_cos();
         let (s2, c2) = (self.wd * t).sin_cos();
         let e = (self.neg_sigma * t).exp();
         let x_ss = self.xc * c1 + self.xs * s1;
         let (ec, es) = (e * c2, e * s2);
-        Motion {
-            x: x_ss + (self.tx.0 * ec + self.tx.1 * es),
-            v: (self.wxs * c1 - self.wxc * s1) + (self.tv.0 * ec + self.tv.1 * es),
-            a: -(self.w2 * x_ss) + (self.ta.0 * ec + self.ta.1 * es),
-        }
+        let (v_ss, a_ss) = (self.wxs * c1 - self.wxc * s1, -(self.w2 * x_ss));
+        let x_tr = self.tx.0 * ec + self.tx.1 * es;
+        let v_tr = self.tv.0 * ec + self.tv.1 * es;
+        let a_tr = self.ta.0 * ec + self.ta.1 * es;
+        let parts = x_ss.abs() + x_tr.abs() + v_ss.abs() + v_tr.abs() + a_ss.abs() + a_tr.abs();
+        let m = Motion {
+            x: x_ss + x_tr,
+            v: v_ss + v_tr,
+            a: a_ss + a_tr,
+        };
+        (m, parts)
     }
 }
 
@@ -346,8 +372,11 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = self.roots.time(check_time(t)?);
-        if t >= self.textbook.from && t.finite() {
-            return self.roots.physical(self.textbook.motion(t)).checked();
+        if t >= self.textbook.from
+            && t.finite()
+            && let Some(m) = self.textbook.motion(t)
+        {
+            return self.roots.physical(m).checked();
         }
         self.accurate(t)
     }
@@ -586,8 +615,8 @@ mod tests {
                 "every case is underdamped and damped"
             );
             let acc = r.accurate(tn).unwrap();
-            let tb = r.roots.physical(r.textbook.motion(tn));
-            let on_fast = tn >= r.textbook.from;
+            let tb = r.roots.physical(r.textbook.sum(tn).0);
+            let on_fast = tn >= r.textbook.from && r.textbook.motion(tn).is_some();
             // `at` dispatches on the criterion, bit for bit.
             assert_eq!(r.at(t).unwrap(), if on_fast { tb } else { acc });
             let (x, v, a) = (num(&row, "x"), num(&row, "v"), num(&row, "a"));
