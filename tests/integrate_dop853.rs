@@ -176,11 +176,15 @@ fn dense_output_between_steps() {
                 "most outputs fall between steps"
             );
         }
-        // The three dense stages only for the steps an output falls in: here all of
-        // them but none of the rejected attempts.
+        // The three dense stages only for the steps an output falls in (here all of
+        // them but none of the rejected attempts), and one acceleration per output time
+        // between steps (every one but those that coincide with a step's end: at most
+        // one a step, and t = 0).
         let base = 2 + 12 * st.steps + 11 * st.rejected;
+        let between = (times.len() - st.steps - 1)..=times.len();
+        let dense = st.evaluations - base;
         assert!(
-            st.evaluations > base && st.evaluations <= base + 3 * st.steps,
+            (1..=3 * st.steps).any(|k| dense.checked_sub(k).is_some_and(|e| between.contains(&e))),
             "{st:?}"
         );
         let worst = run

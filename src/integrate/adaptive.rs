@@ -89,6 +89,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         };
         let mut next = 0;
         let mut first = true;
+        let mut interpolated = 0;
         let (stats, _, _) = self.drive_adaptive(method, &[], |d, ws, s| {
             if !first {
                 while next < times.len() && times[next] < s.t {
@@ -97,6 +98,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                         .dense(d, ws, s, times[next], &mut tmp.x, &mut tmp.v);
                     tmp.t = times[next];
                     d.acceleration(tmp.t, &tmp.x, &tmp.v, &mut tmp.a);
+                    interpolated += 1;
                     out.push(&tmp, d.energy(&tmp.x, &tmp.v));
                     next += 1;
                 }
@@ -113,6 +115,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         })?;
         out.stats = Stats {
             stopped: false,
+            evaluations: stats.evaluations + interpolated,
             ..stats
         };
         Ok(out)
@@ -206,8 +209,14 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             return Ok((stats, s, hits));
         }
         let mut h = pair.initial_step(m, d, &s, t1 - t0);
-        stats.evaluations += 1;
+        stats.evaluations += usize::from(m.h_initial.is_none());
         let mut g_old: Vec<T> = events.iter().map(|e| e.value(&s)).collect();
+        if let Some(g) = g_old.iter().find(|g| !g.finite()) {
+            return Err(VibrationError::NonFinite {
+                name: "event function",
+                value: g.to_f64(),
+            });
+        }
         let z = d.zero_coords();
         let mut probe = State {
             t: t0,
@@ -224,8 +233,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             }
             // Clip to the end and to the next discontinuity (without leaving a sliver).
             let (mut end, mut jump) = (t1, false);
+            // (A jump at t1 itself too: the last step integrates up to it.)
             if let Some(td) = d.next_discontinuity(s.t)
-                && td < t1
+                && td <= t1
             {
                 (end, jump) = (td, true);
             }
@@ -281,6 +291,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 let first_hit = hits.len();
                 for (k, e) in events.iter().enumerate() {
                     let g1 = e.value(&s);
+                    if !g1.finite() {
+                        return Err(VibrationError::NonFinite {
+                            name: "event function",
+                            value: g1.to_f64(),
+                        });
+                    }
                     if e.crosses(g_old[k], g1) {
                         let te = locate(e, &pair, d, &mut ws, &s, &mut probe, t_old, g_old[k], g1);
                         probe.t = te;
@@ -325,7 +341,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
 /// A time just below the discontinuity `end` (8 ulps of it, so that no load cache keyed
 /// on nearby times can mistake it for `end`), or `end` itself for a step too short to
 /// hold it.
-fn left_of<T: Real>(end: T, start: T) -> T {
+pub(super) fn left_of<T: Real>(end: T, start: T) -> T {
     let tl = end - (T::lit(8.0) * T::epsilon() * end.abs()).max(T::min_positive());
     if tl > start { tl } else { end }
 }

@@ -65,26 +65,36 @@ impl<T: Real, P: EmbeddedPair<T>> Adaptive<T, P> {
     /// # Errors
     ///
     /// [`InvalidTolerance`](VibrationError::InvalidTolerance) for a tolerance ≤ 0, NaN
-    /// or infinite.
+    /// or infinite, and for `rtol < 10 ε` of `T` (2.2e-15 in f64, 1.2e-6 in f32): no
+    /// step meets a relative error below the rounding of the sum that forms it, and the
+    /// run would grind through rejected steps to the budget.
     ///
     /// # Examples
     ///
     /// ```
     /// use vibration::{integrate::{DormandPrince54, DormandPrince853}, VibrationError};
     /// assert!(DormandPrince54::new(1e-8_f64, 1e-8).is_ok());
+    /// assert!(DormandPrince853::new(1e-10_f32, 1e-6).is_err()); // below f32's rounding
     /// assert_eq!(
     ///     DormandPrince54::new(0.0_f64, 1e-8),
     ///     Err(VibrationError::InvalidTolerance { name: "rtol", value: 0.0 })
     /// );
     /// assert!(matches!(
-    ///     DormandPrince853::new(1e-8_f32, f32::NAN),
+    ///     DormandPrince853::new(1e-4_f32, f32::NAN),
     ///     Err(VibrationError::InvalidTolerance { name: "atol", value }) if value.is_nan()
     /// ));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new(rtol: T, atol: T) -> Result<Self> {
+        let rtol = tolerance("rtol", rtol)?;
+        if rtol < T::lit(10.0) * T::epsilon() {
+            return Err(VibrationError::InvalidTolerance {
+                name: "rtol",
+                value: rtol.to_f64(),
+            });
+        }
         Ok(Self {
-            rtol: tolerance("rtol", rtol)?,
+            rtol,
             atol: tolerance("atol", atol)?,
             atol_components: None,
             h_min: T::zero(),

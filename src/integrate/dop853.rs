@@ -464,6 +464,9 @@ pub struct Dop853Workspace<T, C> {
     t_old: T,
     h_old: T,
     rejected: bool,
+    /// Spare buffers the start of the step is moved into while the dense stages run
+    /// (made with the workspace, so that building the dense output allocates nothing).
+    spare: Option<(C, C)>,
 }
 
 impl<T: Real> EmbeddedPair<T> for Dop853 {
@@ -502,6 +505,7 @@ impl<T: Real> EmbeddedPair<T> for Dop853 {
             t_old: T::zero(),
             h_old: T::zero(),
             rejected: false,
+            spare: Some((z.clone(), z)),
         })
     }
 
@@ -665,14 +669,26 @@ fn prepare_dense<T: Real, D: Dynamics<T>>(
     end: &State<T, D::Coords>,
 ) {
     let (t, h) = (ws.t_old, ws.h_old);
-    let (x0, v0) = (ws.xn.clone(), ws.vn.clone());
-    let (x, v) = (x0.as_slice(), v0.as_slice());
-    stage::<T, D, 13>(d, ws, x, v, t, h, t + h);
-    stage::<T, D, 14>(d, ws, x, v, t, h, t + h);
-    stage::<T, D, 15>(d, ws, x, v, t, h, t + h);
-    ws.dense_evaluations += 3;
-    fill(&ws.kx, &mut ws.rx, x, end.x.as_slice(), h);
-    fill(&ws.kv, &mut ws.rv, v, end.v.as_slice(), h);
+    // Move the start out of the workspace (into the spare buffers' place) for the
+    // stages, which borrow the workspace, and back after.
+    let (mut x0, mut v0) = match ws.spare.take() {
+        Some(p) => p,
+        None => (ws.xn.clone(), ws.vn.clone()),
+    };
+    core::mem::swap(&mut ws.xn, &mut x0);
+    core::mem::swap(&mut ws.vn, &mut v0);
+    {
+        let (x, v) = (x0.as_slice(), v0.as_slice());
+        stage::<T, D, 13>(d, ws, x, v, t, h, t + h);
+        stage::<T, D, 14>(d, ws, x, v, t, h, t + h);
+        stage::<T, D, 15>(d, ws, x, v, t, h, t + h);
+        ws.dense_evaluations += 3;
+        fill(&ws.kx, &mut ws.rx, x, end.x.as_slice(), h);
+        fill(&ws.kv, &mut ws.rv, v, end.v.as_slice(), h);
+    }
+    core::mem::swap(&mut ws.xn, &mut x0);
+    core::mem::swap(&mut ws.vn, &mut v0);
+    ws.spare = Some((x0, v0));
     ws.dense_ready = true;
 }
 

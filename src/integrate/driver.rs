@@ -493,12 +493,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         let (t0, t1) = (self.t0, self.t1);
         // The last state known finite, and the steps taken to it.
         let mut checkpoint = (0, s.clone());
+        let mut jump = next_jump(d, t0);
         for k in 0..n {
             let last = k + 1 == n;
-            let (hk, tk1) = grid(t0, t1, h, k, n, s.t);
-            method.advance(d, &mut ws, &mut s, hk, tk1);
+            let restarted = step_on_grid(method, d, &mut ws, &mut s, (t0, t1, h, n), k, &mut jump);
             stats.steps += 1;
-            stats.evaluations += per_step;
+            stats.evaluations += per_step + usize::from(restarted);
             // Finiteness is checked every 32 steps, at the end and at a stop, not
             // after every step: a branch on each step's result held a one-DOF run at
             // 1.4× a hand-written loop (1.13× without). A non-finite displacement or
@@ -575,6 +575,66 @@ fn grid<T: Real>(t0: T, t1: T, h: T, k: usize, n: usize, t: T) -> (T, T) {
     }
 }
 
+/// The load's next declared discontinuity after `t` (∞ if none, or if the load
+/// declares one that is not after `t`).
+fn next_jump<T: Real, D: Dynamics<T>>(d: &D, t: T) -> T {
+    match d.next_discontinuity(t) {
+        Some(td) if td > t => td,
+        _ => T::lit(f64::INFINITY),
+    }
+}
+
+/// Step `k` on the grid (see [`grid`]). A declared jump of the load at the step's end
+/// (within 4 ulps of its grid time) is integrated up to, not across: the step's end
+/// stages see the load just before it, and the state at the grid time restarts with
+/// the acceleration after it (returns `true`: one more evaluation). Without this, RK4,
+/// Newmark and the first-order hold dropped to first order on a step load switched on
+/// at a grid time. `jump` is the next declared discontinuity, kept up to date.
+#[inline(always)]
+fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
+    method: &I,
+    d: &mut D,
+    ws: &mut I::Workspace,
+    s: &mut State<T, D::Coords>,
+    (t0, t1, h, n): (T, T, T, usize),
+    k: usize,
+    jump: &mut T,
+) -> bool {
+    let (hk, tk1) = grid(t0, t1, h, k, n, s.t);
+    if *jump > tk1 {
+        method.advance(d, ws, s, hk, tk1);
+        return false;
+    }
+    landing_step(method, d, ws, s, hk, tk1, jump)
+}
+
+/// The step of [`step_on_grid`] that reaches (or passes) the next jump: out of line.
+#[cold]
+#[inline(never)]
+fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
+    method: &I,
+    d: &mut D,
+    ws: &mut I::Workspace,
+    s: &mut State<T, D::Coords>,
+    hk: T,
+    tk1: T,
+    jump: &mut T,
+) -> bool {
+    let at_end = tk1 - *jump <= T::lit(4.0) * T::epsilon() * tk1.abs();
+    if at_end {
+        let before = super::adaptive::left_of(*jump, s.t);
+        method.advance(d, ws, s, hk, before);
+        s.t = tk1;
+        d.acceleration(tk1, &s.x, &s.v, &mut s.a);
+    } else {
+        // Inside the step: a fixed step cannot stop there (choose h so that the grid
+        // hits it).
+        method.advance(d, ws, s, hk, tk1);
+    }
+    *jump = next_jump(d, tk1);
+    at_end
+}
+
 /// Steps again from the last state known finite, checking every step, and reports the
 /// first one that is not: the steps are deterministic (the load is a function of t),
 /// so this is the step at which the run diverged.
@@ -587,9 +647,9 @@ fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     (t0, t1, h, n): (T, T, T, usize),
     found: (T, usize),
 ) -> VibrationError {
+    let mut jump = next_jump(d, s.t);
     for k in from..n {
-        let (hk, tk1) = grid(t0, t1, h, k, n, s.t);
-        method.advance(d, ws, &mut s, hk, tk1);
+        step_on_grid(method, d, ws, &mut s, (t0, t1, h, n), k, &mut jump);
         if !finite(&s) {
             return VibrationError::Diverged {
                 t: s.t.to_f64(),

@@ -102,7 +102,8 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
 
     /// Hairer's automatic initial step from `s` (one explicit Euler step estimates the
     /// second derivative; the step makes the local error of the pair's order about
-    /// `0.01`), at most `cap` (s). One evaluation of the right-hand side.
+    /// `0.01`), or the method's own initial step, kept within its step bounds and at
+    /// most `cap` (s). One evaluation of the right-hand side when it estimates.
     fn initial_step<D: Dynamics<T>>(
         &self,
         method: &super::Adaptive<T, Self>,
@@ -110,10 +111,13 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
         s: &State<T, D::Coords>,
         cap: T,
     ) -> T {
-        if let Some(h) = method.h_initial {
-            return h.min(cap);
-        }
-        initial_step(&method.scale(), self.info().order, dynamics, s, cap).min(method.h_max)
+        let h = match method.h_initial {
+            Some(h) => h,
+            None => initial_step(&method.scale(), self.info().order, dynamics, s, cap),
+        };
+        // Within the step bounds (an estimate below `h_min` is not a reason to fail at
+        // t₀), and within the span.
+        h.max(method.h_min).min(method.h_max).min(cap)
     }
 
     /// Attempts a step of `h` from `s` (with `s.a = a(s.t, s.x, s.v)`), the stages with

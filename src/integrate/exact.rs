@@ -108,7 +108,9 @@ impl<T: Real> StateTransition<T> {
     /// [`NonFinite`](VibrationError::NonFinite) or
     /// [`NonPositive`](VibrationError::NonPositive) for ω; a run reports
     /// [`InvalidStep`](VibrationError::InvalidStep) if `ω h` is a multiple of π (the
-    /// two samples do not determine the sinusoid).
+    /// two samples do not determine the sinusoid); if only the shortened last step's
+    /// `ω h` is, the run ends there with [`Diverged`](VibrationError::Diverged) (its time
+    /// and step count), as the step size first appears inside the run.
     ///
     /// # Examples
     ///
