@@ -69,8 +69,10 @@
 //! `x'' = f(x)` would silently drop to order 1.
 //!
 //! Fixed-step methods step on the grid `t₀ + k h` (the last step shortened to end at
-//! `t₁`); they do not stop at a load's discontinuities: choose `h` so that the grid
-//! hits them.
+//! `t₁`) and cannot stop inside a step: choose `h` so that the grid hits a load's
+//! discontinuities. A declared discontinuity on the grid (within 4 ulps of a grid time)
+//! is integrated up to, not across: the step that ends there sees the load just before
+//! it, and the next starts from the value after it, so the method keeps its order.
 
 mod adaptive;
 mod adaptive_method;
