@@ -353,21 +353,12 @@ fn hostile_spans_and_bounds() {
         DormandPrince54::new(1e-300, 1e-300),
         Err(VibrationError::InvalidTolerance { name: "rtol", .. })
     ));
-    for tol in [1e300] {
-        let t = std::time::Instant::now();
-        let r = sim(0.0, 1.0).unwrap().run_adaptive(&dp_(tol));
-        println!(
-            "tol {tol:e}: {:?} {:?}",
-            r.as_ref().map(|r| (r.last().x, r.stats())),
-            t.elapsed()
-        );
-        let r = sim(0.0, 1.0).unwrap().run_adaptive(&dop_(tol));
-        println!(
-            "DOP853 tol {tol:e}: {:?} {:?}",
-            r.as_ref().map(|r| (r.last().x, r.stats())),
-            t.elapsed()
-        );
-    }
+    // A huge tolerance: a handful of steps to the end, no failure.
+    let tol = 1e300;
+    let r = sim(0.0, 1.0).unwrap().run_adaptive(&dp_(tol)).unwrap();
+    assert!(r.last().t == 1.0 && r.stats().steps < 20, "{:?}", r.stats());
+    let r = sim(0.0, 1.0).unwrap().run_adaptive(&dop_(tol)).unwrap();
+    assert!(r.last().t == 1.0 && r.stats().steps < 20, "{:?}", r.stats());
     let r = sim(0.0, 1.0)
         .unwrap()
         .run_adaptive(&dp_(1e-8).with_component_atol(vec![1e-8]).unwrap());
