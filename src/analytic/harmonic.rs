@@ -115,6 +115,10 @@ struct Textbook<T> {
     ta: (T, T),
     /// −σ'.
     neg_sigma: T,
+    /// Normalised time (≥ `from`) after which the transient's envelope is below 1/8
+    /// of the steady amplitude in x, v and a: no cancellation is possible, the
+    /// cancellation check is skipped (+∞ if the steady state has a zero amplitude).
+    settled: T,
 }
 
 impl<T: Real> Textbook<T> {
@@ -134,6 +138,7 @@ impl<T: Real> Textbook<T> {
             tv: (z, z),
             ta: (z, z),
             neg_sigma: z,
+            settled: T::lit(f64::NAN),
         }
     }
 
@@ -175,6 +180,23 @@ impl<T: Real> Textbook<T> {
             tv,
             ta,
             neg_sigma: -sigma,
+            settled: T::lit(f64::INFINITY),
+        };
+        // |transient| ≤ e^{−σt}·hypot(c, s) exactly; below steady/8 from
+        // t = ln(8·hypot/steady)/σ on.
+        let amp = xc.hypot(xs);
+        let pairs = [
+            (tx.0.hypot(tx.1), amp),
+            (tv.0.hypot(tv.1), w * amp),
+            (ta.0.hypot(ta.1), w * w * amp),
+        ];
+        let mut settled = from;
+        for (tr, ss) in pairs {
+            settled = settled.max((T::lit(8.0) * tr / ss).ln() / sigma);
+        }
+        let t = Self {
+            settled: if settled.finite() { settled } else { t.settled },
+            ..t
         };
         // Every coefficient exactly 0 or a normal number, so that a change of units by
         // powers of two scales each coefficient exactly (a subnormal or overflowed one
@@ -372,6 +394,9 @@ impl<T: Real> HarmonicResponse<T> {
     /// ```
     pub fn at(&self, t: T) -> Result<Motion<T>> {
         let t = self.roots.time(check_time(t)?);
+        if t >= self.textbook.settled && t.finite() {
+            return self.roots.physical(self.textbook.sum(t).0).checked();
+        }
         if t >= self.textbook.from
             && t.finite()
             && let Some(m) = self.textbook.motion(t)
@@ -616,7 +641,8 @@ mod tests {
             );
             let acc = r.accurate(tn).unwrap();
             let tb = r.roots.physical(r.textbook.sum(tn).0);
-            let on_fast = tn >= r.textbook.from && r.textbook.motion(tn).is_some();
+            let on_fast = tn >= r.textbook.settled
+                || (tn >= r.textbook.from && r.textbook.motion(tn).is_some());
             // `at` dispatches on the criterion, bit for bit.
             assert_eq!(r.at(t).unwrap(), if on_fast { tb } else { acc });
             let (x, v, a) = (num(&row, "x"), num(&row, "v"), num(&row, "a"));
