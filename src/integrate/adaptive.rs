@@ -91,27 +91,20 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         let mut first = true;
         let mut interpolated = 0;
         let (stats, _, _) = self.drive_adaptive(method, &[], |d, ws, s| {
-            if !first {
-                while next < times.len() && times[next] < s.t {
-                    method
-                        .pair
-                        .dense(d, ws, s, times[next], &mut tmp.x, &mut tmp.v);
-                    tmp.t = times[next];
-                    d.acceleration(tmp.t, &tmp.x, &tmp.v, &mut tmp.a);
-                    interpolated += 1;
-                    out.push(&tmp, d.energy(&tmp.x, &tmp.v));
-                    next += 1;
-                }
+            // Most steps hold no output time: return at once, without the call below
+            // (a small closure is inlined into the loop, a large one was not).
+            if !first && next < times.len() && times[next] > s.t {
+                return Control::Continue;
             }
-            first = false;
-            while next < times.len() && times[next] == s.t {
-                out.push(s, d.energy(&s.x, &s.v));
-                next += 1;
-            }
-            match next < times.len() {
-                true => Control::Continue,
-                false => Control::Stop,
-            }
+            let mut at = GridOutputs {
+                times,
+                next: &mut next,
+                first: &mut first,
+                interpolated: &mut interpolated,
+                out: &mut out,
+                tmp: &mut tmp,
+            };
+            at.emit(&method.pair, d, ws, s)
         })?;
         out.stats = Stats {
             stopped: false,
@@ -399,4 +392,50 @@ fn locate<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(
     }
     pair.dense(d, ws, end, t, &mut probe.x, &mut probe.v);
     t
+}
+
+/// The output state of [`Simulation::run_adaptive_on_grid`] between the sink's calls.
+struct GridOutputs<'g, T: Real, C> {
+    times: &'g [T],
+    next: &'g mut usize,
+    first: &'g mut bool,
+    interpolated: &'g mut usize,
+    out: &'g mut Trajectory<T, C>,
+    tmp: &'g mut State<T, C>,
+}
+
+impl<T: Real, C: Coordinates<T>> GridOutputs<'_, T, C> {
+    /// Records the output times in the accepted step that ends at `s` (from the dense
+    /// output, the acceleration evaluated there) and those equal to `s.t`; stops the
+    /// run after the last one.
+    #[inline(never)]
+    fn emit<D: Dynamics<T, Coords = C>, P: EmbeddedPair<T>>(
+        &mut self,
+        pair: &P,
+        d: &mut D,
+        ws: &mut P::Workspace<C>,
+        s: &State<T, C>,
+    ) -> Control {
+        let times = self.times;
+        if !*self.first {
+            while *self.next < times.len() && times[*self.next] < s.t {
+                let tmp = &mut *self.tmp;
+                pair.dense(d, ws, s, times[*self.next], &mut tmp.x, &mut tmp.v);
+                tmp.t = times[*self.next];
+                d.acceleration(tmp.t, &tmp.x, &tmp.v, &mut tmp.a);
+                *self.interpolated += 1;
+                self.out.push(tmp, d.energy(&tmp.x, &tmp.v));
+                *self.next += 1;
+            }
+        }
+        *self.first = false;
+        while *self.next < times.len() && times[*self.next] == s.t {
+            self.out.push(s, d.energy(&s.x, &s.v));
+            *self.next += 1;
+        }
+        match *self.next < times.len() {
+            true => Control::Continue,
+            false => Control::Stop,
+        }
+    }
 }
