@@ -205,7 +205,7 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
             let r = e(&ws.kv, i) * w;
             sum += r * r;
         });
-        let err = (sum / T::lit((2 * n) as f64)).sqrt();
+        let err = (sum * T::lit(0.5 / n as f64)).sqrt();
         if err.finite() {
             err
         } else {
@@ -240,17 +240,21 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
         err: T,
         accepted: bool,
     ) -> T {
+        // The new step is on the critical path of the whole run (every stage of the
+        // next step waits for it), so it is formed without a division: h times
+        // `safe · err^{−0.17} · err_prev^{0.04}`, clamped to [0.2, 10] (DOPRI5's
+        // `h / clamp(err^{0.17} err_prev^{−0.04} / safe, 0.1, 5)`, within an ulp).
         let (beta, expo) = (T::lit(0.04), T::lit(0.2 - 0.04 * 0.75));
         let safe = T::lit(0.9);
         let ln_e = err.max(T::lit(1e-10)).ln();
         if accepted {
-            let fac = ((expo * ln_e - beta * ws.ln_err_prev).exp() / safe)
-                .max(T::lit(0.1))
-                .min(T::lit(5.0));
+            let grow = (safe * (beta * ws.ln_err_prev - expo * ln_e).exp())
+                .max(T::lit(0.2))
+                .min(T::lit(10.0));
             ws.ln_err_prev = ln_e.max(T::lit(1e-4_f64.ln()));
-            h / fac
+            h * grow
         } else {
-            h / ((expo * ln_e).exp() / safe).min(T::lit(5.0))
+            h * (safe * (-(expo * ln_e)).exp()).max(T::lit(0.2))
         }
     }
 
