@@ -14,7 +14,8 @@ use vibration::integrate::{
 };
 use vibration::prelude::*;
 
-/// A jump of the load exactly at t1: the last step's c = 1 stages see the load after it.
+/// A jump of the load exactly at t1 is landed on like any other: the last step's c = 1
+/// stages see the load before it (23 rejected steps when they saw it after).
 #[test]
 fn adaptive_jump_exactly_at_t1() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
@@ -64,8 +65,9 @@ fn dop_(t: f64) -> DormandPrince853<f64> {
     DormandPrince853::new(t, t).unwrap()
 }
 
-/// RK4 with a step load whose switch is on the grid: the step ending there evaluates its
-/// last stage after the jump. The module docs say "choose h so that the grid hits them".
+/// RK4 with a step load whose switch is on the grid keeps its fourth order: the step
+/// ending there integrates up to the jump (it fell to first order when its last stage
+/// saw the load after it).
 #[test]
 fn rk4_jump_on_the_grid_keeps_fourth_order() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
@@ -242,7 +244,7 @@ fn stats_evaluations_match_the_calls() {
     assert!(!bad, "{}", report.join("; "));
 }
 
-/// An event function that is NaN is silently never reported.
+/// An event function that is NaN is an error, not silently never reported.
 #[test]
 fn nan_event_function_is_an_error() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
@@ -267,7 +269,8 @@ fn nan_event_function_is_an_error() {
     assert!(r.is_err(), "a NaN event function was silently ignored");
 }
 
-/// A user Load whose next_discontinuity breaks its contract.
+/// A user Load whose next_discontinuity breaks its contract: a typed error or a run
+/// that ignores it, never a hang.
 #[derive(Debug)]
 struct Buggy(fn(f64) -> Option<f64>);
 impl Load<f64> for Buggy {
@@ -307,6 +310,24 @@ fn buggy_next_discontinuity_is_a_typed_error_quickly() {
             r.as_ref().map(|t| t.stats()),
             t.elapsed()
         );
+        // A discontinuity not after the current time is a zero or negative step; NaN is
+        // ignored; one creeping an ulp at a time exhausts the budget.
+        match name {
+            "NaN" => assert!(r.is_ok(), "{name}: {:?}", r.err()),
+            "1 ulp after" => assert!(
+                matches!(
+                    r,
+                    Err(VibrationError::MaxStepsExceeded { steps: 100_000, .. })
+                ),
+                "{name}: {:?}",
+                r.err()
+            ),
+            _ => assert!(
+                matches!(r, Err(VibrationError::StepSizeUnderflow { t: 0.0, .. })),
+                "{name}: {:?}",
+                r.err()
+            ),
+        }
     }
 }
 
@@ -315,38 +336,51 @@ fn hostile_spans_and_bounds() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
     let f = Harmonic::cosine(2.0, 4.5).unwrap();
     let sim = |t0: f64, t1: f64| Simulation::new(&s, &f).initial(0.1, 0.0).span(t0, t1);
-    let t = std::time::Instant::now();
+    // Times near the end of the range: the load cos(ω t) is NaN there (reported as
+    // divergence at the start), or the step budget runs out before a step is taken.
     let r = sim(-f64::MAX, f64::MAX)
         .unwrap()
         .run_adaptive(&dp_(1e-8).with_max_steps(1000));
-    println!(
-        "adaptive [-MAX, MAX]: {:?} {:?}",
-        r.as_ref().err(),
-        t.elapsed()
+    assert!(
+        matches!(r, Err(VibrationError::Diverged { steps: 0, .. })),
+        "{:?}",
+        r.err()
     );
     let r = sim(-f64::MAX, f64::MAX).unwrap().run(&RungeKutta4, 1e300);
-    println!("rk4 [-MAX, MAX] h 1e300: {:?}", r.as_ref().err());
-    let r = sim(1e308, 1.7e308).unwrap().run(&RungeKutta4, 1e307);
-    println!(
-        "rk4 [1e308, 1.7e308] h 1e307: {:?}",
-        r.as_ref().map(|r| (r.len(), r.last().t)).err()
+    assert!(
+        matches!(r, Err(VibrationError::MaxStepsExceeded { .. })),
+        "{:?}",
+        r.err()
     );
-    let r = sim(-5.0, -4.0).unwrap().run_adaptive(&dp_(1e-8));
-    println!("negative t0: {:?}", r.as_ref().map(|r| r.last().t));
-    let r = sim(1.0, 1.0).unwrap().run_adaptive(&dp_(1e-8));
-    println!("t0 = t1: {:?}", r.as_ref().map(|r| (r.len(), r.stats())));
+    let r = sim(1e308, 1.7e308).unwrap().run(&RungeKutta4, 1e307);
+    assert!(
+        matches!(r, Err(VibrationError::Diverged { steps: 0, .. })),
+        "{:?}",
+        r.err()
+    );
+    let r = sim(-5.0, -4.0).unwrap().run_adaptive(&dp_(1e-8)).unwrap();
+    assert_eq!(r.last().t, -4.0);
+    let r = sim(1.0, 1.0).unwrap().run_adaptive(&dp_(1e-8)).unwrap();
+    assert_eq!((r.len(), r.stats().steps), (1, 0));
     for n in [0, 1] {
         let r = sim(0.0, 1.0)
             .unwrap()
             .run_adaptive(&dp_(1e-8).with_max_steps(n));
-        println!("max_steps {n}: {:?}", r.err());
+        assert!(
+            matches!(r, Err(VibrationError::MaxStepsExceeded { steps, .. }) if steps == n),
+            "max_steps {n}: {:?}",
+            r.err()
+        );
     }
+    // h_min above the span: the first step (the whole span) is rejected, and the next
+    // would be below h_min.
     let r = sim(0.0, 1.0)
         .unwrap()
         .run_adaptive(&dp_(1e-8).with_step_bounds(10.0, 100.0).unwrap());
-    println!(
-        "h_min > span: {:?}",
-        r.as_ref().map(|r| (r.last().t, r.stats())).err()
+    assert!(
+        matches!(r, Err(VibrationError::StepSizeUnderflow { t: 0.0, .. })),
+        "{:?}",
+        r.err()
     );
     // A relative tolerance below the rounding of f64 is refused up front.
     assert!(matches!(
@@ -362,11 +396,32 @@ fn hostile_spans_and_bounds() {
     let r = sim(0.0, 1.0)
         .unwrap()
         .run_adaptive(&dp_(1e-8).with_component_atol(vec![1e-8]).unwrap());
-    println!("atol wrong length: {:?}", r.err());
-    for h in [f64::NAN, 0.0, 5e-324, 1e-300, 1e300, f64::INFINITY] {
+    assert_eq!(
+        r.unwrap_err(),
+        VibrationError::StateSize {
+            expected: 2,
+            got: 1
+        }
+    );
+    for h in [f64::NAN, 0.0, f64::INFINITY] {
         let r = sim(0.0, 1.0).unwrap().run(&RungeKutta4, h);
-        println!("rk4 h {h:e}: {:?}", r.as_ref().map(|r| r.len()).err());
+        assert!(
+            matches!(r, Err(VibrationError::InvalidStep { .. })),
+            "h {h:e}: {:?}",
+            r.err()
+        );
     }
+    for h in [5e-324, 1e-300] {
+        let r = sim(0.0, 1.0).unwrap().run(&RungeKutta4, h);
+        assert!(
+            matches!(r, Err(VibrationError::StepSizeUnderflow { .. })),
+            "h {h:e}: {:?}",
+            r.err()
+        );
+    }
+    // A step larger than the span: one step, shortened to end at t1.
+    let r = sim(0.0, 1.0).unwrap().run(&RungeKutta4, 1e300).unwrap();
+    assert_eq!((r.len(), r.last().t), (2, 1.0));
     // f32 at rtol 1e-10 (below its rounding) ground through 106k steps and 1.5M
     // evaluations before; now it is refused, and 1e-5 runs in a few hundred steps.
     assert!(matches!(
@@ -389,14 +444,14 @@ fn hostile_spans_and_bounds() {
         .run_adaptive_on_grid(&dop_(1e-10), &times)
         .unwrap();
     let exact = s.harmonic_response(f, 0.1, 0.0).unwrap();
-    println!("dup grid: {:?}", r.times());
     assert_eq!(r.times(), &times);
     for (t, x) in r.times().iter().zip(r.displacements()) {
         assert!((x - exact.at(*t).unwrap().x).abs() < 1e-9);
     }
 }
 
-/// Two events in one step, one terminal; an event exactly at t1; one at t0.
+/// Two events in one step, one terminal (time order, the run ends there); an event
+/// exactly at t1 (found there); one at t0 (not a crossing).
 #[test]
 fn events_edge_cases() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
@@ -421,14 +476,14 @@ fn events_edge_cases() {
     }
     println!("last t {} stopped {}", run.last().t, run.stats().stopped);
     assert_eq!(hits.iter().map(|h| h.index).collect::<Vec<_>>(), vec![1, 0]);
+    assert!(run.stats().stopped && (run.last().t - 0.50000001).abs() < 1e-12);
     let (_, hits) = sim.run_adaptive_with_events(&dop_(1e-6), &ev[2..]).unwrap();
-    for h in &hits {
-        println!("(no terminal) event {} at {:.17}", h.index, h.state.t);
-    }
+    let found: Vec<_> = hits.iter().map(|h| (h.index, h.state.t)).collect();
+    assert_eq!(found, vec![(0, 1.0)]);
 }
 
-/// The automatic (or given) initial step is not raised to h_min: a run from rest with
-/// h_min = 1e-3 fails at t0 although every step it would take is ≥ h_min.
+/// The automatic (or given) initial step is kept within the step bounds: a run from rest
+/// with h_min = 1e-3 succeeds (it failed at t0 when the estimate was below h_min).
 #[test]
 fn initial_step_below_h_min_fails_at_t0() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();

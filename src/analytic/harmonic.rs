@@ -25,9 +25,11 @@ use num_complex::Complex;
 /// state to a transient that cancel it: it is evaluated as a divided difference (see
 /// [the module](super)), so it stays accurate as ω → ω₀ for any damping, where `|H|`
 /// grows without bound. Where every node separation `δ` has `δt ≥ 4` (underdamped, with
-/// a steady state) the two parts no longer cancel and the cheaper textbook sum
+/// a steady state) the cheaper textbook sum
 /// `X cos ωt + Y sin ωt + e^{−σt}(A cos ω_d t + B sin ω_d t)`, coefficients formed once,
-/// is used instead, at no cost in accuracy.
+/// is used instead, at no cost in accuracy, unless its two parts cancel at that instant
+/// (near a beat node of a lightly damped, detuned system), which it checks until the
+/// transient has decayed below an eighth of the steady state.
 ///
 /// # Examples
 ///
@@ -94,6 +96,13 @@ const CANCELLATION: f64 = 4.0;
 /// the normalised nodes, so the choice is the same bit for bit under a change of units
 /// by powers of two. Only underdamped systems (`γ² < 0`) with a steady state use it; the
 /// nodes are never compared for equality.
+///
+/// The separation bounds the terms by the accurate form's intermediate sizes, not by
+/// the result: where the steady state and the transient cancel at an instant (the beat
+/// nodes of a lightly damped, detuned system) the sum still loses `u` times the parts.
+/// So until `settled`, where the transient's envelope is below an eighth of the steady
+/// amplitude and no such cancellation can happen, [`motion`](Self::motion) compares
+/// the parts with the result and declines.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Textbook<T> {
     /// Normalised time from which the superposition is used (NaN: never, as no `t`

@@ -189,8 +189,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             evaluations: 1,
             ..Stats::default()
         };
-        let ok = |c: &D::Coords| c.as_slice().iter().all(|x| x.finite());
-        if !ok(&s.a) {
+        if !s.a.as_slice().iter().all(|x| x.finite()) {
             return Err(VibrationError::Diverged {
                 t: t0.to_f64(),
                 steps: 0,
@@ -273,7 +272,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             }
             stats.steps += 1;
             h = pair.next_step(&mut ws, h_try, err, true).min(m.h_max);
-            if !(ok(&s.x) && ok(&s.v) && ok(&s.a)) {
+            if !super::driver::finite(&s) {
                 return Err(VibrationError::Diverged {
                     t: s.t.to_f64(),
                     steps: stats.steps,

@@ -500,8 +500,8 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             stats.steps += 1;
             stats.evaluations += per_step + usize::from(restarted);
             // Finiteness is checked every 32 steps, at the end and at a stop, not
-            // after every step: a branch on each step's result held a one-DOF run at
-            // 1.4× a hand-written loop (1.13× without). A non-finite displacement or
+            // after every step: in a standalone one-DOF loop a branch on each step's
+            // result ran at 1.4× a hand-written loop, 1.13× without it. A non-finite displacement or
             // velocity stays non-finite (every method's update carries x and v on,
             // and NaN or ∞ times anything is not finite), so none is missed; the first
             // non-finite step is then found exactly by stepping again from the last
@@ -608,8 +608,10 @@ fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     landing_step(method, d, ws, s, hk, tk1, jump)
 }
 
-/// The step of [`step_on_grid`] that reaches (or passes) the next jump: out of line.
-#[cold]
+/// The step of [`step_on_grid`] that reaches (or passes) the next jump: out of line, to
+/// keep the common step small. Not rare for every load: a sampled record declares each
+/// sample (a kink), so stepped at its samples every step lands here and costs one more
+/// evaluation (the load does not tell a kink, where no restart is needed, from a jump).
 #[inline(never)]
 fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     method: &I,
@@ -665,7 +667,8 @@ fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     }
 }
 
-fn finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> bool {
+/// Whether every entry of the state is finite.
+pub(super) fn finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> bool {
     let ok = |c: &C| c.as_slice().iter().all(|x| x.finite());
     ok(&s.x) && ok(&s.v) && ok(&s.a)
 }

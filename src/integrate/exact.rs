@@ -351,7 +351,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
     }
 
     // Small (the n-DOF product and the refactor are out of line): always inlined into
-    // the driver's loop, where a call and its spills were a fifth of a one-DOF step.
+    // the driver's loop (the call and its spills were 5 % of a one-DOF step).
     #[inline(always)]
     fn advance(
         &self,

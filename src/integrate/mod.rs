@@ -201,8 +201,8 @@ pub trait LinearDynamics<T: Real>: Dynamics<T> {
 ///
 /// It keeps the load vector of the last time it was asked for, so the stages of a
 /// method that share a time (RK4's two midpoint stages, the end of one step and the
-/// start of the next, even when their computed times differ by a rounding) evaluate
-/// the load once.
+/// start of the next: the drivers hand the same value on) evaluate the load once. Only
+/// the same time counts: a time an ulp away may be on the other side of a jump.
 ///
 /// # Examples
 ///
@@ -445,8 +445,32 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
     /// factored for).
     ///
     /// The driver passes the grid time `t₀ + (k + 1) h` as `t1`, which `tₖ + h` can
-    /// miss by an ulp: so a load's jump placed on the grid is seen after it, at the
-    /// same instant, by the step that ends there and by the one that starts there.
+    /// miss by an ulp, so that the load is evaluated at the grid's own times; for a
+    /// step that ends on a declared jump of the load it passes a time just below the
+    /// jump, and the next step starts from the load after it.
+    ///
+    /// # Examples
+    ///
+    /// Ten steps of 0.1 s, each ending exactly on the grid time `k · 0.1` (which adding
+    /// the steps up can miss by an ulp):
+    ///
+    /// ```
+    /// use vibration::integrate::{Dynamics, Forced, Integrator, RungeKutta4, State};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
+    /// let f = Harmonic::cosine(2.0, 4.5)?;
+    /// let mut d = Forced::new(&s, &f)?;
+    /// let mut ws = RungeKutta4.workspace(&d, 0.1)?;
+    /// let mut st = State { t: 0.0, x: 0.1, v: 0.0, a: 0.0 };
+    /// d.acceleration(0.0, &st.x, &st.v, &mut st.a);
+    /// for k in 1..=10 {
+    ///     RungeKutta4.advance(&mut d, &mut ws, &mut st, 0.1, k as f64 * 0.1);
+    ///     assert_eq!(st.t, k as f64 * 0.1);
+    /// }
+    /// let exact = s.harmonic_response(f, 0.1, 0.0)?.at(1.0)?.x;
+    /// assert!((st.x - exact).abs() < 1e-4); // RK4 at ω h = 0.5
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     fn advance(
         &self,
         dynamics: &mut D,
