@@ -141,6 +141,10 @@ macro_rules! scalar_load {
                 f[0] += Forcing::force(self, t);
             }
             #[inline]
+            fn write(&self, t: T, f: &mut [T]) {
+                f[0] = Forcing::force(self, t);
+            }
+            #[inline]
             fn next_discontinuity(&self, after: T) -> Option<T> {
                 Forcing::next_discontinuity(self, after)
             }

@@ -205,7 +205,10 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
             let r = e(&ws.kv, i) * w;
             sum += r * r;
         });
-        let err = (sum * T::lit(0.5 / n as f64)).sqrt();
+        // The squared RMS norm: `err² ≤ 1` accepts the same steps as `err ≤ 1`, and the
+        // controller takes half its logarithm; a square root less on the critical path
+        // (2 % of the run's time).
+        let err = sum * T::lit(0.5 / n as f64);
         if err.finite() {
             err
         } else {
@@ -231,8 +234,9 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
     }
 
     /// Gustafsson's PI controller as DOPRI5: `h · 0.9 · err^{−0.17} · err_prev^{0.04}`,
-    /// from one logarithm and one exponential; for a rejected step (err > 1), a smaller
-    /// one without the integral term.
+    /// from one logarithm and one exponential (`err` comes squared from
+    /// [`attempt`](EmbeddedPair::attempt)); for a rejected step (err > 1), a smaller one
+    /// without the integral term.
     fn next_step<C: Coordinates<T>>(
         &self,
         ws: &mut Dopri5Workspace<T, C>,
@@ -246,7 +250,8 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
         // `h / clamp(err^{0.17} err_prev^{−0.04} / safe, 0.1, 5)`, within an ulp).
         let (beta, expo) = (T::lit(0.04), T::lit(0.2 - 0.04 * 0.75));
         let safe = T::lit(0.9);
-        let ln_e = err.max(T::lit(1e-10)).ln();
+        // ln err from err², floored at ln 1e-10 as before.
+        let ln_e = T::lit(0.5) * err.max(T::lit(1e-20)).ln();
         if accepted {
             let grow = (safe * (beta * ws.ln_err_prev - expo * ln_e).exp())
                 .max(T::lit(0.2))

@@ -214,7 +214,8 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         Ok(self)
     }
 
-    /// Sets the step budget (default 10⁸).
+    /// Sets the step budget (default 10⁸; at most 2⁵³ whatever `n` is, so that every
+    /// grid time `t₀ + k h` has an exact step count `k`).
     ///
     /// ```
     /// use vibration::integrate::{RungeKutta4, Simulation};
@@ -444,10 +445,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             r.ceil()
         }
         .max(1.0);
-        if steps > self.max_steps as f64 {
+        // The budget, and at most 2⁵³ steps (the grid's step count is an exact f64).
+        let budget = self.max_steps.min(1 << 53);
+        if steps > budget as f64 {
             return Err(VibrationError::MaxStepsExceeded {
-                t: (self.t0 + h * T::lit(self.max_steps as f64)).to_f64(),
-                steps: self.max_steps,
+                t: (self.t0 + h * T::lit(budget as f64)).to_f64(),
+                steps: budget,
             });
         }
         Ok(steps as usize)
@@ -462,7 +465,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         n: usize,
         mut sink: impl FnMut(&D, &State<T, D::Coords>) -> Control,
     ) -> Result<(Stats, State<T, D::Coords>)> {
-        let mut ws = method.workspace(&self.dynamics, h)?;
+        let ws = method.workspace(&self.dynamics, h)?;
         let info = method.info();
         let per_step =
             info.evaluations_per_step as usize + usize::from(info.algorithmic_acceleration);
@@ -478,8 +481,6 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             evaluations: 1,
             ..Stats::default()
         };
-        // For the α-methods: the state handed out, with the true acceleration.
-        let mut shown = info.algorithmic_acceleration.then(|| s.clone());
         if !finite(&s) {
             return Err(VibrationError::Diverged {
                 t: s.t.to_f64(),
@@ -491,87 +492,178 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             return Ok((stats, s));
         }
         let (t0, t1) = (self.t0, self.t1);
+        let every = self.progress.as_ref().map_or(usize::MAX, |p| p.0);
         // The last state known finite, and the steps taken to it.
         let mut checkpoint = (0, s.clone());
-        let mut jump = next_jump(d, t0);
-        for k in 0..n {
-            let last = k + 1 == n;
-            let restarted = step_on_grid(method, d, &mut ws, &mut s, (t0, t1, h, n), k, &mut jump);
-            stats.steps += 1;
-            stats.evaluations += per_step + usize::from(restarted);
-            // Finiteness is checked every 32 steps, at the end and at a stop, not
-            // after every step: in a standalone one-DOF loop a branch on each step's
-            // result ran at 1.4× a hand-written loop, 1.13× without it. A non-finite displacement or
-            // velocity stays non-finite (every method's update carries x and v on,
-            // and NaN or ∞ times anything is not finite), so none is missed; the first
-            // non-finite step is then found exactly by stepping again from the last
-            // checked state. (An observer may have seen up to 31 states past it.)
-            if (k & 31 == 31 || last) && !finite(&s) {
-                return Err(replay(
-                    method,
-                    d,
-                    &mut ws,
-                    checkpoint,
-                    (t0, t1, h, n),
-                    (s.t, k + 1),
-                ));
-            } else if k & 31 == 31 {
-                checkpoint.0 = k + 1;
-                copy_state(&s, &mut checkpoint.1);
+        let mut run = Run {
+            method,
+            ws,
+            shown: info.algorithmic_acceleration.then(|| s.clone()),
+            s,
+            grid: (t0, t1, h, n),
+            jump: next_jump(d, t0),
+            restarts: 0,
+        };
+        // The steps run in blocks that end at a finiteness check (every 32 steps), a
+        // progress report or the last step; inside a block a step is the method's step
+        // and the observer, nothing else (see `Run::block`; with the checks in the loop
+        // a one-DOF exact step took 40.2 M instructions for 200,000 steps, in blocks
+        // 35.3 M). Finiteness is checked every 32 steps, at the end and at a stop, not
+        // after every step: in a standalone one-DOF loop a branch on each step's result
+        // ran at 1.4× a hand-written loop, 1.13× without it. A non-finite displacement
+        // or velocity stays non-finite (every method's update carries x and v on, and
+        // NaN or ∞ times anything is not finite), so none is missed; the first
+        // non-finite step is then found exactly by stepping again from the last checked
+        // state. (An observer may have seen up to 31 states past it.)
+        let mut k = 0;
+        while k < n {
+            let (end, stop) = if k + 1 == n {
+                run.block::<true>(d, (k, n), &mut sink)
+            } else {
+                let next_report = (k / every).saturating_add(1).saturating_mul(every);
+                let end = ((k | 31) + 1).min(n - 1).min(next_report);
+                run.block::<false>(d, (k, end), &mut sink)
+            };
+            k = end;
+            stats.steps = k;
+            stats.evaluations = 1 + k * per_step + run.restarts;
+            let last = k == n;
+            let check = stop || last || k & 31 == 0;
+            if check && !finite(&run.s) {
+                let found = (run.s.t, k);
+                return Err(replay(method, d, &mut run.ws, checkpoint, run.grid, found));
+            }
+            if stop {
+                // The observer stopped the run inside the block.
+                stats.stopped = true;
+                break;
+            }
+            if k & 31 == 0 {
+                checkpoint.0 = k;
+                copy_state(&run.s, &mut checkpoint.1);
             }
             if let Some((every, f)) = &mut self.progress
-                && (stats.steps.is_multiple_of(*every) || last)
+                && (k.is_multiple_of(*every) || last)
             {
                 f(&Progress {
-                    t: s.t,
+                    t: run.s.t,
                     t0: self.t0,
                     t1: self.t1,
-                    steps: stats.steps,
+                    steps: k,
                 });
             }
-            let out = match &mut shown {
-                Some(o) => {
-                    copy_state(&s, o);
-                    d.acceleration(o.t, &o.x, &o.v, &mut o.a);
-                    &*o
-                }
-                None => &s,
-            };
+            let out = shown_state(d, &run.s, &mut run.shown);
             if sink(d, out) == Control::Stop {
-                if !finite(&s) {
-                    return Err(replay(
-                        method,
-                        d,
-                        &mut ws,
-                        checkpoint,
-                        (t0, t1, h, n),
-                        (s.t, k + 1),
-                    ));
+                if !finite(&run.s) {
+                    let found = (run.s.t, k);
+                    return Err(replay(method, d, &mut run.ws, checkpoint, run.grid, found));
                 }
                 stats.stopped = !last;
                 break;
             }
         }
-        Ok((stats, shown.unwrap_or(s)))
+        Ok((stats, run.shown.unwrap_or(run.s)))
     }
 }
 
 /// The step `k` of `n` on the grid of `[t0, t1]` with step `h`, from `t` (= tₖ): its
-/// size and its end time.
-///
-/// Step k ends at the grid time t₀ + (k + 1) h (the last one at t1 exactly), handed to
-/// the method so that it evaluates the load there, not at the rounded `tₖ + h`: a jump
-/// on the grid (a step load's start, a sampled record's end) is then on the same side
-/// for both steps that meet there.
+/// size and its end time (see [`interior`] and [`final_step`]).
 #[inline(always)]
 fn grid<T: Real>(t0: T, t1: T, h: T, k: usize, n: usize, t: T) -> (T, T) {
     if k + 1 == n {
-        // The shortened last step: `t1 − tₖ` is exact (Sterbenz); keep `h` itself when
-        // it lands on t1 already, so that an exact or implicit method need not
-        // refactor for a step that differs in the last bit.
-        (if t + h == t1 { h } else { t1 - t }, t1)
+        final_step(t1, h, t)
     } else {
-        (h, t0 + h * T::lit((k + 1) as f64))
+        interior(t0, h, k)
+    }
+}
+
+/// Step k (not the last) ends at the grid time t₀ + (k + 1) h, handed to the method so
+/// that it evaluates the load there, not at the rounded `tₖ + h`: a jump on the grid (a
+/// step load's start, a sampled record's end) is then on the same side for both steps
+/// that meet there. (`k + 1 ≤ 2⁵³`, see `plan`: the conversion is through `i64`, one
+/// instruction on x86-64 where `usize` takes five.)
+#[inline(always)]
+fn interior<T: Real>(t0: T, h: T, k: usize) -> (T, T) {
+    (h, t0 + h * T::lit((k + 1) as i64 as f64))
+}
+
+/// The last step, from `t` to `t1`: `t1 − t` is exact (Sterbenz); `h` itself when it
+/// lands on t1 already, so that an exact or implicit method need not refactor for a
+/// step that differs in the last bit.
+#[inline(always)]
+fn final_step<T: Real>(t1: T, h: T, t: T) -> (T, T) {
+    (if t + h == t1 { h } else { t1 - t }, t1)
+}
+
+/// The moving parts of a fixed-step run, between the blocks of [`Run::block`].
+struct Run<'m, T: Real, D: Dynamics<T>, I: Integrator<T, D>> {
+    method: &'m I,
+    ws: I::Workspace,
+    s: State<T, D::Coords>,
+    /// For the α-methods: the state handed out, with the true acceleration.
+    shown: Option<State<T, D::Coords>>,
+    /// `(t0, t1, h, n)`.
+    grid: (T, T, T, usize),
+    /// The load's next declared discontinuity.
+    jump: T,
+    /// Restarts at jumps (one more evaluation each).
+    restarts: usize,
+}
+
+impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
+    /// The steps `k0..end` (`LAST`: the one last step of the run), the observer after
+    /// each but the block's last (the caller checks finiteness and reports progress
+    /// first). Returns the steps taken and whether the observer stopped the run.
+    #[inline(always)]
+    fn block<const LAST: bool>(
+        &mut self,
+        d: &mut D,
+        (k0, end): (usize, usize),
+        sink: &mut impl FnMut(&D, &State<T, D::Coords>) -> Control,
+    ) -> (usize, bool) {
+        let Run {
+            method,
+            ws,
+            s,
+            shown,
+            grid: (t0, t1, h, _),
+            jump,
+            restarts,
+        } = self;
+        let (t0, t1, h) = (*t0, *t1, *h);
+        let at = |k: usize, t: T| match LAST {
+            true => final_step(t1, h, t),
+            false => interior(t0, h, k),
+        };
+        for k in k0..end - 1 {
+            let step = at(k, s.t);
+            *restarts += usize::from(step_on_grid(*method, d, ws, s, step, jump));
+            let out = shown_state(d, s, shown);
+            if sink(d, out) == Control::Stop {
+                return (k + 1, true);
+            }
+        }
+        let step = at(end - 1, s.t);
+        *restarts += usize::from(step_on_grid(*method, d, ws, s, step, jump));
+        (end, false)
+    }
+}
+
+/// The state handed to the observer: the step's state, or for the α-methods (whose
+/// state carries the algorithmic acceleration) a copy with the true acceleration.
+#[inline(always)]
+fn shown_state<'s, T: Real, D: Dynamics<T>>(
+    d: &mut D,
+    s: &'s State<T, D::Coords>,
+    shown: &'s mut Option<State<T, D::Coords>>,
+) -> &'s State<T, D::Coords> {
+    match shown {
+        Some(o) => {
+            copy_state(s, o);
+            d.acceleration(o.t, &o.x, &o.v, &mut o.a);
+            &*o
+        }
+        None => s,
     }
 }
 
@@ -584,23 +676,22 @@ fn next_jump<T: Real, D: Dynamics<T>>(d: &D, t: T) -> T {
     }
 }
 
-/// Step `k` on the grid (see [`grid`]). A declared jump of the load at the step's end
-/// (within 4 ulps of its grid time) is integrated up to, not across: the step's end
-/// stages see the load just before it, and the state at the grid time restarts with
-/// the acceleration after it (returns `true`: one more evaluation). Without this, RK4,
-/// Newmark and the first-order hold dropped to first order on a step load switched on
-/// at a grid time. `jump` is the next declared discontinuity, kept up to date.
+/// One step of the grid, `(hk, tk1)` from [`grid`]. A declared jump of the load at the
+/// step's end (within 4 ulps of its grid time) is integrated up to, not across: the
+/// step's end stages see the load just before it, and the state at the grid time
+/// restarts with the acceleration after it (returns `true`: one more evaluation).
+/// Without this, RK4, Newmark and the first-order hold dropped to first order on a step
+/// load switched on at a grid time. `jump` is the next declared discontinuity, kept up
+/// to date.
 #[inline(always)]
 fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     method: &I,
     d: &mut D,
     ws: &mut I::Workspace,
     s: &mut State<T, D::Coords>,
-    (t0, t1, h, n): (T, T, T, usize),
-    k: usize,
+    (hk, tk1): (T, T),
     jump: &mut T,
 ) -> bool {
-    let (hk, tk1) = grid(t0, t1, h, k, n, s.t);
     if *jump > tk1 {
         method.advance(d, ws, s, hk, tk1);
         return false;
@@ -651,7 +742,8 @@ fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
 ) -> VibrationError {
     let mut jump = next_jump(d, s.t);
     for k in from..n {
-        step_on_grid(method, d, ws, &mut s, (t0, t1, h, n), k, &mut jump);
+        let step = grid(t0, t1, h, k, n, s.t);
+        step_on_grid(method, d, ws, &mut s, step, &mut jump);
         if !finite(&s) {
             return VibrationError::Diverged {
                 t: s.t.to_f64(),

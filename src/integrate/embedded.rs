@@ -122,8 +122,11 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
 
     /// Attempts a step of `h` from `s` (with `s.a = a(s.t, s.x, s.v)`), the stages with
     /// node `c = 1` evaluated at `t_end` (`s.t + h`, or just below a discontinuity the step
-    /// lands on), and returns the scaled RMS error norm (`+∞` if not finite). The
-    /// candidate end stays in the workspace.
+    /// lands on), and returns the scaled RMS error norm, or for [`Dopri5`](super::Dopri5)
+    /// its square (`+∞` if not finite): the step is accepted if it is ≤ 1, the same
+    /// steps either way, and DOPRI5 keeps a square root off the run's critical path
+    /// (every stage of the next step waits for the controller). The candidate end stays
+    /// in the workspace.
     fn attempt<D: Dynamics<T>>(
         &self,
         method: &super::Adaptive<T, Self>,
@@ -147,8 +150,9 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
         t_end: T,
     );
 
-    /// The step-size controller: the next step after a step of `h` with error norm
-    /// `err`, `accepted` or not (before the method's maximum step is applied).
+    /// The step-size controller: the next step after a step of `h` with error `err` (as
+    /// [`attempt`](Self::attempt) returned it), `accepted` or not (before the method's
+    /// maximum step is applied).
     fn next_step<C: Coordinates<T>>(
         &self,
         ws: &mut Self::Workspace<C>,
