@@ -4,6 +4,9 @@
 //! road, 10 s at h = 1e-4, for every fixed-step method. Quote medians and ratios: the
 //! machine is noisy (2 shared cores).
 
+mod common;
+
+use common::interleaved;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::time::Duration;
@@ -437,5 +440,71 @@ fn dopri5(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, rk4, exact, every_method, quarter_car, dopri5);
+/// The ratios, each timed in alternation with its baseline (see
+/// `common::interleaved`): the ratio printed is the one to quote; the separate groups
+/// above give the absolute times.
+fn ratios(c: &mut Criterion) {
+    use vibration::integrate::DormandPrince54;
+    let mut g = c.benchmark_group("interleaved_ratios");
+    configure(&mut g);
+    interleaved(
+        &mut g,
+        "rk4_vs_hand_loop",
+        || run_to_end(&RungeKutta4, black_box(H)),
+        || hand_rk4(black_box(H), STEPS),
+    );
+    interleaved(
+        &mut g,
+        "rk4_vs_ode_solvers_rk4",
+        || run_to_end(&RungeKutta4, black_box(H)),
+        || ode_solvers_rk4(black_box(H)),
+    );
+    let m = StateTransition::harmonic_hold(W).unwrap();
+    let (phi, g0, g1) = hold_matrices(H);
+    interleaved(
+        &mut g,
+        "exact_harmonic_hold_vs_hand_loop_2x2",
+        || run_to_end(&m, black_box(H)),
+        || hand_exact(black_box(H), STEPS, phi, g0, g1),
+    );
+    let (s, f) = problem();
+    let sim = || {
+        Simulation::new(&s, &f)
+            .initial(X0, 0.0)
+            .span(0.0, T1)
+            .unwrap()
+    };
+    for tol in [1e-8, 1e-10] {
+        let dp = DormandPrince54::new(tol, tol).unwrap();
+        interleaved(
+            &mut g,
+            &format!("dopri5_final_only_vs_ode_solvers_tol_{tol:e}"),
+            || {
+                sim()
+                    .run_adaptive_on_grid(black_box(&dp), &[T1])
+                    .unwrap()
+                    .last()
+                    .x
+            },
+            || ode_solvers_dopri5(black_box(tol)).0,
+        );
+        interleaved(
+            &mut g,
+            &format!("dopri5_recorded_vs_ode_solvers_tol_{tol:e}"),
+            || sim().run_adaptive(black_box(&dp)).unwrap().last().x,
+            || ode_solvers_dopri5(black_box(tol)).0,
+        );
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    rk4,
+    exact,
+    every_method,
+    quarter_car,
+    dopri5,
+    ratios
+);
 criterion_main!(benches);

@@ -203,3 +203,42 @@ fn more_than_two_to_the_53_steps_are_refused() {
         "{err:?}"
     );
 }
+
+/// Exact stepping evaluates the load once a step (each step's end load is the next
+/// step's start), for one DOF and for n: one evaluation at t0 and one per step.
+#[test]
+fn exact_stepping_evaluates_the_load_once_a_step() {
+    use std::cell::Cell;
+    use vibration::forcing::load_fn;
+    use vibration::{ChainLink, MdofSystem};
+    let calls = Cell::new(0usize);
+    let one = system();
+    let f1 = load_fn(1, |t: f64, f: &mut [f64]| {
+        calls.set(calls.get() + 1);
+        f[0] += (4.5 * t).cos();
+    });
+    let exact = StateTransition::first_order_hold();
+    Simulation::new(&one, &f1)
+        .span(0.0, T1)
+        .unwrap()
+        .run_with(&exact, H, |_| Control::Continue)
+        .unwrap();
+    assert_eq!(calls.get(), 1 + STEPS, "one DOF");
+    calls.set(0);
+    let link = ChainLink {
+        mass: 1.0,
+        stiffness: 25.0,
+        damping: 0.4,
+    };
+    let chain = MdofSystem::chain(&[link; 3]).unwrap();
+    let f3 = load_fn(3, |t: f64, f: &mut [f64]| {
+        calls.set(calls.get() + 1);
+        f[2] += (4.5 * t).cos();
+    });
+    Simulation::new(&chain, &f3)
+        .span(0.0, T1)
+        .unwrap()
+        .run_with(&exact, H, |_| Control::Continue)
+        .unwrap();
+    assert_eq!(calls.get(), 1 + STEPS, "three DOF");
+}

@@ -1,7 +1,7 @@
 //! Hairer's DOP853: the Dormand–Prince 8(5,3) pair with its seventh-order continuous
 //! extension.
 
-use super::embedded::{EmbeddedPair, PairInfo, sealed};
+use super::embedded::{EmbeddedPair, PairInfo, combine, sealed};
 use super::{Adaptive, Dynamics, State};
 use crate::Real;
 use crate::system::Coordinates;
@@ -546,16 +546,7 @@ impl<T: Real> EmbeddedPair<T> for Dop853 {
             };
             let (e5, e3) = (ws.xs.as_mut_slice(), ws.vs.as_mut_slice());
             for i in 0..n {
-                let (mut sb, mut s5) = (T::zero(), T::zero());
-                for j in 0..12 {
-                    let kj = k[j].as_slice()[i];
-                    if A[12][j] != 0.0 {
-                        sb += T::lit(A[12][j]) * kj;
-                    }
-                    if ER[j] != 0.0 {
-                        s5 += T::lit(ER[j]) * kj;
-                    }
-                }
+                let (sb, s5) = (combine(&A[12][..12], k, i), combine(&ER[..12], k, i));
                 yn[i] = y[i] + h * sb;
                 e5[i] = s5;
                 e3[i] = sb
@@ -702,13 +693,7 @@ fn fill<T: Real, C: Coordinates<T>>(k: &[C; 16], r: &mut [C; 8], y0: &[T], y1: &
         r[2].as_mut_slice()[i] = bspl;
         r[3].as_mut_slice()[i] = ydiff - h * k[12].as_slice()[i] - bspl;
         for (row, dd) in DD.iter().enumerate() {
-            let mut sum = T::zero();
-            for (j, &dj) in dd.iter().enumerate() {
-                if dj != 0.0 {
-                    sum += T::lit(dj) * k[j].as_slice()[i];
-                }
-            }
-            r[4 + row].as_mut_slice()[i] = h * sum;
+            r[4 + row].as_mut_slice()[i] = h * combine(dd, k, i);
         }
     }
 }
@@ -728,15 +713,8 @@ fn stage<T: Real, D: Dynamics<T>, const S: usize>(
     {
         let (xs, vs) = (ws.xs.as_mut_slice(), ws.vs.as_mut_slice());
         for i in 0..x.len() {
-            let (mut sx, mut sv) = (T::zero(), T::zero());
-            for (j, &aj) in A[S][..S].iter().enumerate() {
-                if aj != 0.0 {
-                    sx += T::lit(aj) * ws.kx[j].as_slice()[i];
-                    sv += T::lit(aj) * ws.kv[j].as_slice()[i];
-                }
-            }
-            xs[i] = x[i] + h * sx;
-            vs[i] = v[i] + h * sv;
+            xs[i] = x[i] + h * combine(&A[S][..S], &ws.kx, i);
+            vs[i] = v[i] + h * combine(&A[S][..S], &ws.kv, i);
         }
     }
     ws.kx[S].as_mut_slice().copy_from_slice(ws.vs.as_slice());

@@ -1,6 +1,6 @@
 //! The Dormand–Prince 5(4) pair (Hairer's DOPRI5) with its continuous extension.
 
-use super::embedded::{EmbeddedPair, PairInfo, sealed};
+use super::embedded::{EmbeddedPair, PairInfo, combine, sealed};
 use super::{Adaptive, Dynamics, State};
 use crate::Real;
 use crate::system::Coordinates;
@@ -186,15 +186,7 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
         ws.xn.as_mut_slice().copy_from_slice(ws.xs.as_slice());
         ws.vn.as_mut_slice().copy_from_slice(ws.vs.as_slice());
         // Error estimate h Σ eⱼ kⱼ, weighted, squared and summed.
-        let e = |k: &[D::Coords; 7], i: usize| {
-            let mut sum = T::zero();
-            for (j, &ej) in E.iter().enumerate() {
-                if ej != 0.0 {
-                    sum += T::lit(ej) * k[j].as_slice()[i];
-                }
-            }
-            h * sum
-        };
+        let e = |k: &[D::Coords; 7], i: usize| h * combine(&E, k, i);
         let scale = method.scale();
         let mut sum = T::zero();
         scale.for_each(0, s.x.as_slice(), ws.xn.as_slice(), |i, w| {
@@ -300,12 +292,7 @@ fn fill<T: Real, C: Coordinates<T>>(k: &[C; 7], r: &mut [C; 5], y0: &[T], y1: &[
     for i in 0..y0.len() {
         let ydiff = y1[i] - y0[i];
         let bspl = h * k[0].as_slice()[i] - ydiff;
-        let mut dsum = T::zero();
-        for j in 0..7 {
-            if D[j] != 0.0 {
-                dsum += T::lit(D[j]) * k[j].as_slice()[i];
-            }
-        }
+        let dsum = combine(&D, k, i);
         r[0].as_mut_slice()[i] = y0[i];
         r[1].as_mut_slice()[i] = ydiff;
         r[2].as_mut_slice()[i] = bspl;
@@ -328,15 +315,8 @@ fn stage<T: Real, D: Dynamics<T>, const S: usize>(
         let (x, v) = (s.x.as_slice(), s.v.as_slice());
         let (xs, vs) = (ws.xs.as_mut_slice(), ws.vs.as_mut_slice());
         for i in 0..x.len() {
-            let (mut sx, mut sv) = (T::zero(), T::zero());
-            for (j, &aj) in A[S][..S].iter().enumerate() {
-                if aj != 0.0 {
-                    sx += T::lit(aj) * ws.kx[j].as_slice()[i];
-                    sv += T::lit(aj) * ws.kv[j].as_slice()[i];
-                }
-            }
-            xs[i] = x[i] + h * sx;
-            vs[i] = v[i] + h * sv;
+            xs[i] = x[i] + h * combine(&A[S][..S], &ws.kx, i);
+            vs[i] = v[i] + h * combine(&A[S][..S], &ws.kv, i);
         }
     }
     ws.kx[S].as_mut_slice().copy_from_slice(ws.vs.as_slice());

@@ -611,11 +611,28 @@ struct Run<'m, T: Real, D: Dynamics<T>, I: Integrator<T, D>> {
 }
 
 impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
+    /// The steps `k0..end` as [`steps`](Self::steps), without a check for the load's
+    /// jumps if none is left (`next_discontinuity` found none after some time: there is
+    /// none later either), as for a harmonic load from the start.
+    #[inline(always)]
+    fn block<const LAST: bool>(
+        &mut self,
+        d: &mut D,
+        range: (usize, usize),
+        sink: &mut impl FnMut(&D, &State<T, D::Coords>) -> Control,
+    ) -> (usize, bool) {
+        match self.jump.finite() {
+            true => self.steps::<LAST, true>(d, range, sink),
+            false => self.steps::<LAST, false>(d, range, sink),
+        }
+    }
+
     /// The steps `k0..end` (`LAST`: the one last step of the run), the observer after
     /// each but the block's last (the caller checks finiteness and reports progress
     /// first). Returns the steps taken and whether the observer stopped the run.
+    /// `JUMPS`: whether a step may reach a jump of the load.
     #[inline(always)]
-    fn block<const LAST: bool>(
+    fn steps<const LAST: bool, const JUMPS: bool>(
         &mut self,
         d: &mut D,
         (k0, end): (usize, usize),
@@ -637,14 +654,14 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         };
         for k in k0..end - 1 {
             let step = at(k, s.t);
-            *restarts += usize::from(step_on_grid(*method, d, ws, s, step, jump));
+            *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
             let out = shown_state(d, s, shown);
             if sink(d, out) == Control::Stop {
                 return (k + 1, true);
             }
         }
         let step = at(end - 1, s.t);
-        *restarts += usize::from(step_on_grid(*method, d, ws, s, step, jump));
+        *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
         (end, false)
     }
 }
@@ -697,6 +714,24 @@ fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
         return false;
     }
     landing_step(method, d, ws, s, hk, tk1, jump)
+}
+
+/// [`step_on_grid`], or without the check for a jump (`JUMPS` false: none is left).
+#[inline(always)]
+fn grid_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>, const JUMPS: bool>(
+    method: &I,
+    d: &mut D,
+    ws: &mut I::Workspace,
+    s: &mut State<T, D::Coords>,
+    (hk, tk1): (T, T),
+    jump: &mut T,
+) -> bool {
+    if JUMPS {
+        step_on_grid(method, d, ws, s, (hk, tk1), jump)
+    } else {
+        method.advance(d, ws, s, hk, tk1);
+        false
+    }
 }
 
 /// The step of [`step_on_grid`] that reaches (or passes) the next jump: out of line, to

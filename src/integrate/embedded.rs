@@ -217,3 +217,22 @@ fn initial_step<T: Real, D: Dynamics<T>>(
     };
     (T::lit(100.0) * h0).min(h1).min(cap)
 }
+
+/// `Σⱼ cⱼ kⱼ[i]` over the nonzero tableau entries `cⱼ` (constants: the loop unrolls and
+/// the zeros drop out), summed from the first term on, not from 0: `0 + x` is not `x`
+/// for `x = −0`, so the compiler keeps a zero start as one more addition on each stage's
+/// critical path. 0 if every `cⱼ` is.
+#[inline(always)]
+pub(super) fn combine<T: Real, C: Coordinates<T>>(c: &[f64], k: &[C], i: usize) -> T {
+    let mut sum = None;
+    for (j, &cj) in c.iter().enumerate() {
+        if cj != 0.0 {
+            let term = T::lit(cj) * k[j].as_slice()[i];
+            sum = Some(match sum {
+                Some(s) => s + term,
+                None => term,
+            });
+        }
+    }
+    sum.unwrap_or(T::zero())
+}

@@ -315,6 +315,8 @@ pub struct TransitionWorkspace<T, C> {
     m: Transition<T>,
     f0: C,
     f1: C,
+    /// The time of `f1` (NaN: none yet).
+    t_f1: T,
     y: Vec<T>,
 }
 
@@ -346,6 +348,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
             m: self.matrices(d.system(), h)?,
             f0: z.clone(),
             f1: z,
+            t_f1: T::lit(f64::NAN),
             y: vec![T::zero(); 2 * d.dof()],
         })
     }
@@ -364,8 +367,15 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
         if h != ws.m.h {
             self.refactor(d.system(), &mut ws.m, h);
         }
-        d.load(s.t, &mut ws.f0);
-        d.load(t1, &mut ws.f1);
+        // The end load of the last step is this step's start load (the driver hands
+        // the end time on as the next start).
+        if s.t == ws.t_f1 {
+            core::mem::swap(&mut ws.f0, &mut ws.f1);
+        } else {
+            d.load(s.t, &mut ws.f0);
+        }
+        d.load_fresh(t1, &mut ws.f1);
+        ws.t_f1 = t1;
         if let Some([p0, p1, p2, p3, g0x, g0v, g1x, g1v, ax, av, af]) = ws.m.sdof {
             // One degree of freedom, the common case: the 2×2 product written out, and
             // the acceleration from its row of the state equations (no division).
@@ -380,7 +390,9 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
         } else {
             dense_step(ws, &mut s.x, &mut s.v);
             s.t = t1;
-            d.acceleration(t1, &s.x, &s.v, &mut s.a);
+            // From the end load already at hand (not `d.acceleration`, which would
+            // evaluate it again).
+            d.system().acceleration(&s.x, &s.v, &ws.f1, &mut s.a);
         }
     }
 }

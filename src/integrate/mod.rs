@@ -194,6 +194,12 @@ pub trait LinearDynamics<T: Real>: Dynamics<T> {
     fn system(&self) -> &Self::System;
     /// Writes the load `f(t)` into `f`.
     fn load(&mut self, t: T, f: &mut Self::Coords);
+    /// Writes the load `f(t)` into `f` for a caller that keeps it itself (exact
+    /// stepping hands a step's end load on as the next step's start): [`Forced`] then
+    /// skips its cache of the last time. [`load`](Self::load) by default.
+    fn load_fresh(&mut self, t: T, f: &mut Self::Coords) {
+        self.load(t, f)
+    }
 }
 
 /// A [`SecondOrderSystem`] under a [`Load`]: the [`Dynamics`]
@@ -304,6 +310,10 @@ impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> LinearDynamics<T> for Forced<
     fn load(&mut self, t: T, f: &mut S::Coords) {
         self.refresh(t);
         f.as_mut_slice().copy_from_slice(self.f.as_slice());
+    }
+    #[inline]
+    fn load_fresh(&mut self, t: T, f: &mut S::Coords) {
+        self.load.write(t, f.as_mut_slice());
     }
 }
 

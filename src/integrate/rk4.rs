@@ -76,7 +76,7 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
         })
     }
 
-    #[inline]
+    #[inline(always)]
     fn advance(
         &self,
         d: &mut D,
