@@ -38,10 +38,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         method: &Adaptive<T, P>,
     ) -> Result<Trajectory<T, D::Coords>> {
         let mut out = Trajectory::with_capacity(1024);
-        let (stats, _, _) = self.drive_adaptive(method, &[], |d, _, s| {
-            out.push(s, d.energy(&s.x, &s.v));
+        let (stats, _, _) = self.drive_adaptive(method, &[], |_, _, s| {
+            out.push_state(s);
             Control::Continue
         })?;
+        out.fill_energies(|x, v| self.dynamics.energy(x, v));
         out.stats = stats;
         Ok(out)
     }
@@ -131,10 +132,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         events: &[Event<'_, T>],
     ) -> Result<EventRun<T, D::Coords>> {
         let mut out = Trajectory::with_capacity(1024);
-        let (stats, _, hits) = self.drive_adaptive(method, events, |d, _, s| {
-            out.push(s, d.energy(&s.x, &s.v));
+        let (stats, _, hits) = self.drive_adaptive(method, events, |_, _, s| {
+            out.push_state(s);
             Control::Continue
         })?;
+        out.fill_energies(|x, v| self.dynamics.energy(x, v));
         out.stats = stats;
         Ok((out, hits))
     }

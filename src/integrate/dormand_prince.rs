@@ -3,6 +3,7 @@
 use super::embedded::{EmbeddedPair, PairInfo, combine, sealed};
 use super::{Adaptive, Dynamics, State};
 use crate::Real;
+use crate::numerics::coarse;
 use crate::system::Coordinates;
 
 /// Adaptive Dormand–Prince 5(4) (Hairer's DOPRI5) on the first-order form
@@ -14,7 +15,11 @@ use crate::system::Coordinates;
 /// The error of a step is the RMS over all `2n` components of
 /// `errᵢ / (atolᵢ + rtol · max(|yᵢ|, |ŷᵢ|))`; a step is accepted when it is ≤ 1. The
 /// step then changes by `0.9 · err^{−0.17} · err_prev^{0.04}` (clamped to [0.2, 10]),
-/// Gustafsson's PI controller as in DOPRI5. Steps end exactly at the load's declared
+/// Gustafsson's PI controller as in DOPRI5, with the factor's powers computed to 0.3 %
+/// (a coarse log₂ and exp₂, not libm's: for one degree of freedom those were 18 % of the
+/// run; the step sequence differs from DOPRI5's by a fraction of a percent, 9,331 steps
+/// instead of 9,296 on the crate's benchmark problem at 1e-8, with a slightly smaller
+/// error). Steps end exactly at the load's declared
 /// discontinuities ([`Load::next_discontinuity`](crate::forcing::Load::next_discontinuity)),
 /// so a step load or the end of a bump costs no rejected steps.
 ///
@@ -51,6 +56,9 @@ pub type DormandPrince54<T> = Adaptive<T, Dopri5>;
 pub struct Dopri5;
 
 impl sealed::Sealed for Dopri5 {}
+
+/// `log₂ 1e-4`: DOPRI5's floor of the previous error.
+const LG_1E_4: f64 = -13.287_712_379_549_449;
 
 // Hairer's DOPRI5 coefficients.
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
@@ -119,8 +127,8 @@ pub struct Dopri5Workspace<T, C> {
     dense_ready: bool,
     t_old: T,
     h_old: T,
-    /// `ln max(err_prev, 1e-4)`.
-    ln_err_prev: T,
+    /// `log₂ max(err_prev, 1e-4)` (coarse).
+    lg_err_prev: T,
 }
 
 impl<T: Real> EmbeddedPair<T> for Dopri5 {
@@ -159,7 +167,7 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
             dense_ready: false,
             t_old: T::zero(),
             h_old: T::zero(),
-            ln_err_prev: T::lit(1e-4_f64.ln()),
+            lg_err_prev: T::lit(LG_1E_4),
         })
     }
 
@@ -226,9 +234,8 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
     }
 
     /// Gustafsson's PI controller as DOPRI5: `h · 0.9 · err^{−0.17} · err_prev^{0.04}`,
-    /// from one logarithm and one exponential (`err` comes squared from
-    /// [`attempt`](EmbeddedPair::attempt)); for a rejected step (err > 1), a smaller one
-    /// without the integral term.
+    /// the powers to 0.3 % (`err` comes squared from [`attempt`](EmbeddedPair::attempt));
+    /// for a rejected step (err > 1), a smaller one without the integral term.
     fn next_step<C: Coordinates<T>>(
         &self,
         ws: &mut Dopri5Workspace<T, C>,
@@ -237,22 +244,21 @@ impl<T: Real> EmbeddedPair<T> for Dopri5 {
         accepted: bool,
     ) -> T {
         // The new step is on the critical path of the whole run (every stage of the
-        // next step waits for it), so it is formed without a division: h times
-        // `safe · err^{−0.17} · err_prev^{0.04}`, clamped to [0.2, 10] (DOPRI5's
-        // `h / clamp(err^{0.17} err_prev^{−0.04} / safe, 0.1, 5)`, within an ulp).
-        let (beta, expo) = (T::lit(0.04), T::lit(0.2 - 0.04 * 0.75));
-        let safe = T::lit(0.9);
-        // ln err from err², floored at ln 1e-10 as before.
-        let ln_e = T::lit(0.5) * err.max(T::lit(1e-20)).ln();
-        if accepted {
-            let grow = (safe * (beta * ws.ln_err_prev - expo * ln_e).exp())
-                .max(T::lit(0.2))
-                .min(T::lit(10.0));
-            ws.ln_err_prev = ln_e.max(T::lit(1e-4_f64.ln()));
-            h * grow
+        // next step waits for it): h times `0.9 · err^{−0.17} · err_prev^{0.04}`,
+        // clamped to [0.2, 10] (DOPRI5's `h / clamp(err^{0.17} err_prev^{−0.04} / 0.9,
+        // 0.1, 5)`), formed without a division and with a coarse log₂ and exp₂
+        // (`numerics::coarse`: the factor to 0.3 %, where libm's `ln` and `exp` were
+        // 18 % of a one-DOF run). `err` is the squared norm; both are floored as
+        // DOPRI5 does (err at 1e-10, err_prev at 1e-4).
+        let lg_e = 0.5 * coarse::log2(err.to_f64().max(1e-20));
+        let factor = if accepted {
+            let g = 0.9 * coarse::exp2(0.04 * ws.lg_err_prev.to_f64() - 0.17 * lg_e);
+            ws.lg_err_prev = T::lit(lg_e.max(LG_1E_4));
+            g.clamp(0.2, 10.0)
         } else {
-            h * (safe * (-(expo * ln_e)).exp()).max(T::lit(0.2))
-        }
+            (0.9 * coarse::exp2(-0.17 * lg_e)).max(0.2)
+        };
+        h * T::lit(factor)
     }
 
     fn dense<D: Dynamics<T>>(

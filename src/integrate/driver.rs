@@ -294,10 +294,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     ) -> Result<Trajectory<T, D::Coords>> {
         let n = self.plan(h)?;
         let mut out = Trajectory::with_capacity(n.saturating_add(1).min(1 << 20));
-        let (stats, _) = self.drive(method, h, n, |d, s| {
-            out.push(s, d.energy(&s.x, &s.v));
+        let (stats, _) = self.drive(method, h, n, |_, s| {
+            out.push_state(s);
             Control::Continue
         })?;
+        out.fill_energies(|x, v| self.dynamics.energy(x, v));
         out.stats = stats;
         Ok(out)
     }

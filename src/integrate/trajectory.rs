@@ -73,6 +73,24 @@ impl<T: Real, C: Clone> Trajectory<T, C> {
         }
     }
 
+    /// Records a state without its energy, which [`fill_energies`](Self::fill_energies)
+    /// then computes for every state at once, out of the run's loop.
+    #[inline]
+    pub(super) fn push_state(&mut self, s: &State<T, C>) {
+        self.t.push(s.t);
+        self.x.push(s.x.clone());
+        self.v.push(s.v.clone());
+        self.a.push(s.a.clone());
+    }
+
+    /// The energies of the states recorded by [`push_state`](Self::push_state).
+    pub(super) fn fill_energies(&mut self, energy: impl Fn(&C, &C) -> T) {
+        self.energy.clear();
+        self.energy.reserve_exact(self.x.len());
+        let e = self.x.iter().zip(&self.v).map(|(x, v)| energy(x, v));
+        self.energy.extend(e);
+    }
+
     pub(super) fn push(&mut self, s: &State<T, C>, energy: T) {
         self.t.push(s.t);
         self.x.push(s.x.clone());

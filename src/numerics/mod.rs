@@ -1,11 +1,13 @@
 //! Shared numerical kernels, below every model and analysis: exact power-of-two scaling
 //! and overflow-free products, ratios and roots, error-free discriminants, overflow-free
-//! complex division, scaled dense linear algebra.
+//! complex division, scaled dense linear algebra, a coarse log₂/exp₂ for step-size
+//! controllers.
 //!
 //! The layers read one way: `numerics` → `system` → `analytic` (and the analyses built on
 //! them). Nothing here knows about a model.
 
 pub(crate) mod alloc;
+pub(crate) mod coarse;
 mod complex;
 mod discriminant;
 pub(crate) mod dynamic;
