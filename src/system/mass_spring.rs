@@ -38,8 +38,9 @@ pub struct MassSpringDamper<T> {
     m: T,
     c: T,
     k: T,
-    /// `1/m`, kept for the acceleration (an integrator's stages multiply by it).
-    inv_m: T,
+    /// `[1/m, k/m, c/m]`, kept for the acceleration (an integrator's stages multiply
+    /// by it; see [`ScalarSystem::acceleration_row`]).
+    row: Option<[T; 3]>,
 }
 
 impl<T: Real> MassSpringDamper<T> {
@@ -67,11 +68,12 @@ impl<T: Real> MassSpringDamper<T> {
     /// ```
     pub fn new(m: T, c: T, k: T) -> Result<Self> {
         let m = positive("mass", m)?;
+        let (c, k) = (non_negative("damping", c)?, non_negative("stiffness", k)?);
         Ok(Self {
             m,
-            c: non_negative("damping", c)?,
-            k: non_negative("stiffness", k)?,
-            inv_m: T::one() / m,
+            c,
+            k,
+            row: super::scalar::acceleration_row(m, c, k),
         })
     }
 
@@ -171,8 +173,8 @@ impl<T: Real> ScalarSystem<T> for MassSpringDamper<T> {
         self.k
     }
     #[inline]
-    fn inverse_mass(&self) -> T {
-        self.inv_m
+    fn acceleration_row(&self) -> Option<[T; 3]> {
+        self.row
     }
 }
 

@@ -108,20 +108,16 @@ macro_rules! __scalar_second_order_body {
         }
         #[inline]
         fn acceleration(&self, x: &$t, v: &$t, f: &$t, a: &mut $t) {
-            // Times the reciprocal (within an ulp of the quotient): kept by the model
-            // or loop-invariant and hoisted, a multiplication instead of a division on
-            // each stage's critical path is what makes RK4 on one degree of freedom run
-            // at the speed of a hand-written loop. (A mass so small that 1/m overflows
-            // is divided by, as before.)
-            let m = $crate::ScalarSystem::mass(self);
-            let inv_m = $crate::ScalarSystem::inverse_mass(self);
-            let r = *f
-                - $crate::ScalarSystem::damping(self) * *v
-                - $crate::ScalarSystem::stiffness(self) * *x;
-            *a = if $crate::Real::finite(inv_m) {
-                r * inv_m
-            } else {
-                r / m
+            // By the state equations' row (see `ScalarSystem::acceleration_row`): no
+            // division, and the velocity, which an integrator's stage has last, last.
+            // (Where the row over- or underflows, by the division as before.)
+            *a = match $crate::ScalarSystem::acceleration_row(self) {
+                Some([inv_m, k_m, c_m]) => (*f * inv_m - k_m * *x) - c_m * *v,
+                None => {
+                    (*f - $crate::ScalarSystem::damping(self) * *v
+                        - $crate::ScalarSystem::stiffness(self) * *x)
+                        / $crate::ScalarSystem::mass(self)
+                }
             };
         }
         #[inline]
