@@ -181,7 +181,11 @@ fn ode<T: Real>(
 /// and the three systems differ by exactly ±h (no input rounding enters the difference).
 /// The exact second difference is `δ² x_ζζ`; x is analytic in ζ (a function of σ and γ²)
 /// with `|x_ζζ| ≲ (1 + τ)⁴ · scale`, so for `δ ≤ 1e-8` (f64) and `τ ≤ 10` it is below
-/// 2e-12. The rounding part is a few ε per evaluation. A formula that loses
+/// 2e-12. The rounding part is a few ε per evaluation of the superposed terms, so the
+/// scale includes them, `e^{−τ}(1 + τ)(|x₀| + |v₀|/ω₀)`, not only the state itself: the
+/// terms `x₀(1 + σt)` and `v₀ t` can cancel (a regression case: x(t) is 20× smaller
+/// than the terms, 115 ulps of x(t) are 6 ulps of the terms, and the problem's
+/// condition number there is about 370). A formula that loses
 /// `log10(1/√|ζ² − 1|)` digits (the two-exponential form) fails this by orders of
 /// magnitude.
 fn continuity_zeta<T: Real>(
@@ -206,7 +210,8 @@ fn continuity_zeta<T: Real>(
             .unwrap()
     };
     let (lo, mid, hi) = (at(lo_c), at(c0), at(hi_c));
-    let scale = mid.x.to_f64().abs() + mid.v.to_f64().abs() / p.w0 + 1e-300;
+    let terms = (-tau).exp() * (1.0 + tau) * (x0.abs() + v0.abs() / p.w0);
+    let scale = mid.x.to_f64().abs() + mid.v.to_f64().abs() / p.w0 + terms + 1e-300;
     let second = (hi.x.to_f64() - 2.0 * mid.x.to_f64() + lo.x.to_f64()).abs() / scale;
     let allowed = 64.0 * eps::<T>() + delta * delta * (1.0 + tau).powi(4);
     prop_assert!(
