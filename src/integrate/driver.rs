@@ -622,18 +622,21 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         range: (usize, usize),
         sink: &mut impl FnMut(&D, &State<T, D::Coords>) -> Control,
     ) -> (usize, bool) {
-        match self.jump.finite() {
-            true => self.steps::<LAST, true>(d, range, sink),
-            false => self.steps::<LAST, false>(d, range, sink),
+        match (self.jump.finite(), self.shown.is_some()) {
+            (true, true) => self.steps::<LAST, true, true>(d, range, sink),
+            (true, false) => self.steps::<LAST, true, false>(d, range, sink),
+            (false, true) => self.steps::<LAST, false, true>(d, range, sink),
+            (false, false) => self.steps::<LAST, false, false>(d, range, sink),
         }
     }
 
     /// The steps `k0..end` (`LAST`: the one last step of the run), the observer after
     /// each but the block's last (the caller checks finiteness and reports progress
     /// first). Returns the steps taken and whether the observer stopped the run.
-    /// `JUMPS`: whether a step may reach a jump of the load.
+    /// `JUMPS`: whether a step may reach a jump of the load; `SHOWN`: whether the
+    /// observer is handed a copy with the true acceleration (the α-methods).
     #[inline(always)]
-    fn steps<const LAST: bool, const JUMPS: bool>(
+    fn steps<const LAST: bool, const JUMPS: bool, const SHOWN: bool>(
         &mut self,
         d: &mut D,
         (k0, end): (usize, usize),
@@ -656,7 +659,10 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         for k in k0..end - 1 {
             let step = at(k, s.t);
             *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
-            let out = shown_state(d, s, shown);
+            let out = match SHOWN {
+                true => shown_state(d, s, shown),
+                false => &*s,
+            };
             if sink(d, out) == Control::Stop {
                 return (k + 1, true);
             }

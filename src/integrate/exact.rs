@@ -142,9 +142,7 @@ impl<T: Real> StateTransition<T> {
             Err(_) => {
                 m.h = h;
                 m.phi.iter_mut().for_each(|x| *x = T::lit(f64::NAN));
-                if let Some(c) = &mut m.sdof {
-                    *c = [T::lit(f64::NAN); 11];
-                }
+                m.sdof = [T::lit(f64::NAN); 11];
             }
         }
     }
@@ -281,9 +279,9 @@ impl<T: Real> StateTransition<T> {
                     &[c, d] => (c, d),
                     _ => (T::zero(), T::zero()),
                 };
-                Some([p0, p1, p2, p3, a, b, c, d, ax, av, af])
+                [p0, p1, p2, p3, a, b, c, d, ax, av, af]
             }
-            _ => None,
+            _ => [T::lit(f64::NAN); 11],
         };
         Ok(Transition {
             h,
@@ -305,8 +303,9 @@ struct Transition<T> {
     g0: Vec<T>,
     g1: Vec<T>,
     /// One degree of freedom: Φ, G₀', G₁' (zero for the zero-order hold) and the
-    /// acceleration row (−k/m, −c/m, 1/m) in one array.
-    sdof: Option<[T; 11]>,
+    /// acceleration row (−k/m, −c/m, 1/m) in one array (NaN for more degrees of
+    /// freedom).
+    sdof: [T; 11],
 }
 
 /// The matrices and buffers of [`StateTransition`] for the step it was made for.
@@ -368,19 +367,24 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
             self.refactor(d.system(), &mut ws.m, h);
         }
         // The end load of the last step is this step's start load (the driver hands
-        // the end time on as the next start).
-        if s.t == ws.t_f1 {
-            core::mem::swap(&mut ws.f0, &mut ws.f1);
-        } else {
-            d.load(s.t, &mut ws.f0);
-        }
-        d.load_fresh(t1, &mut ws.f1);
-        ws.t_f1 = t1;
-        if let Some([p0, p1, p2, p3, g0x, g0v, g1x, g1v, ax, av, af]) = ws.m.sdof {
-            // One degree of freedom, the common case: the 2×2 product written out, and
-            // the acceleration from its row of the state equations (no division).
+        // the end time on as the next start): evaluated once a step.
+        let carried = s.t == ws.t_f1;
+        if <D::Coords as Coordinates<T>>::LEN == Some(1) {
+            // One degree of freedom (known from the type, no branch), the common case:
+            // the 2×2 product written out, and the acceleration from its row of the
+            // state equations (no division).
+            let f0 = if carried {
+                ws.f1.as_slice()[0]
+            } else {
+                d.load(s.t, &mut ws.f0);
+                ws.f0.as_slice()[0]
+            };
+            d.load_fresh(t1, &mut ws.f1);
+            ws.t_f1 = t1;
+            let f1 = ws.f1.as_slice()[0];
+            // (Read after the load: read before, they would be kept across its call.)
+            let [p0, p1, p2, p3, g0x, g0v, g1x, g1v, ax, av, af] = ws.m.sdof;
             let (x, v) = (s.x.as_slice()[0], s.v.as_slice()[0]);
-            let (f0, f1) = (ws.f0.as_slice()[0], ws.f1.as_slice()[0]);
             let x1 = p0 * x + p1 * v + g0x * f0 + g1x * f1;
             let v1 = p2 * x + p3 * v + g0v * f0 + g1v * f1;
             s.x.as_mut_slice()[0] = x1;
@@ -388,6 +392,13 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
             s.a.as_mut_slice()[0] = ax * x1 + av * v1 + af * f1;
             s.t = t1;
         } else {
+            if carried {
+                core::mem::swap(&mut ws.f0, &mut ws.f1);
+            } else {
+                d.load(s.t, &mut ws.f0);
+            }
+            d.load_fresh(t1, &mut ws.f1);
+            ws.t_f1 = t1;
             dense_step(ws, &mut s.x, &mut s.v);
             s.t = t1;
             // From the end load already at hand (not `d.acceleration`, which would

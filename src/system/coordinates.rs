@@ -20,6 +20,19 @@ use nalgebra::{DVector, SVector};
 /// assert_eq!(Coordinates::<f64>::as_slice(&3.0_f64), &[3.0]);
 /// ```
 pub trait Coordinates<T>: Clone + core::fmt::Debug {
+    /// The number of coordinates, where the type fixes it (`Some(1)` for a scalar,
+    /// `Some(N)` for `SVector<T, N>`), `None` where a value decides (`DVector<T>`, and
+    /// by default). Generic code may pick a path by it at compile time; every value's
+    /// slice must then have this length.
+    ///
+    /// ```
+    /// use vibration::system::Coordinates;
+    /// assert_eq!(<f64 as Coordinates<f64>>::LEN, Some(1));
+    /// assert_eq!(<nalgebra::Vector2<f64> as Coordinates<f64>>::LEN, Some(2));
+    /// assert_eq!(<nalgebra::DVector<f64> as Coordinates<f64>>::LEN, None);
+    /// ```
+    const LEN: Option<usize> = None;
+
     /// The coordinates as a slice, one entry per degree of freedom.
     ///
     /// ```
@@ -40,6 +53,7 @@ pub trait Coordinates<T>: Clone + core::fmt::Debug {
 }
 
 impl<T: Real> Coordinates<T> for T {
+    const LEN: Option<usize> = Some(1);
     #[inline]
     fn as_slice(&self) -> &[T] {
         core::slice::from_ref(self)
@@ -51,6 +65,7 @@ impl<T: Real> Coordinates<T> for T {
 }
 
 impl<T: Real, const N: usize> Coordinates<T> for SVector<T, N> {
+    const LEN: Option<usize> = Some(N);
     #[inline]
     fn as_slice(&self) -> &[T] {
         nalgebra::Matrix::as_slice(self)
