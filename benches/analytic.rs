@@ -4,6 +4,8 @@
 //! not accurate near ζ = 1 or ω = ω₀, which is the point of the crate's forms, so the
 //! ratio is the price of that accuracy. Quote medians and ratios: the machine is noisy.
 
+mod common;
+
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use vibration::forcing::{Harmonic, Step};
@@ -78,33 +80,34 @@ fn harmonic(c: &mut Criterion) {
 /// v₀ = 0, at 200 001 points t ∈ [0, 200] (ζ = 0.04, ω/ω₀ = 0.9: well-separated nodes),
 /// against the textbook superposition with its four coefficients computed once.
 fn harmonic_issue7(c: &mut Criterion) {
-    let (m, cc, k, f0, w, x0, v0) = (1.0, 0.4, 25.0, 2.0, 4.5, 0.1, 0.0);
+    let (m, cc, k, f0, w, x0, v0): (f64, f64, f64, f64, f64, f64, f64) =
+        (1.0, 0.4, 25.0, 2.0, 4.5, 0.1, 0.0);
     let s = MassSpringDamper::new(m, cc, k).unwrap();
     let r = s
         .harmonic_response(Harmonic::cosine(f0, w).unwrap(), x0, v0)
         .unwrap();
     let ts: Vec<f64> = (0..=200_000).map(|i| i as f64 * 1e-3).collect();
-    let mut g = c.benchmark_group("harmonic_response_200k_points");
-    g.bench_function("vibration", |b| {
-        b.iter(|| sweep(&ts, |t| r.at(t).unwrap().x))
-    });
-    g.bench_function("textbook_superposition_loop", |b| {
-        // x = e^{−σt}(A cos ω_d t + B sin ω_d t) + X cos ωt + Y sin ωt.
-        let sigma = cc / (2.0 * m);
-        let wd = (k / m - sigma * sigma).sqrt();
-        let (re, im) = (k - m * w * w, cc * w);
-        let den = re * re + im * im;
-        let (xc, ys) = (f0 * re / den, f0 * im / den);
-        let a = x0 - xc;
-        let bb = (v0 - w * ys + sigma * a) / wd;
-        b.iter(|| {
-            sweep(&ts, |t| {
-                let (s1, c1) = (w * t).sin_cos();
-                let (s2, c2) = (wd * t).sin_cos();
-                (-sigma * t).exp() * (a * c2 + bb * s2) + xc * c1 + ys * s1
-            })
+    // x = e^{−σt}(A cos ω_d t + B sin ω_d t) + X cos ωt + Y sin ωt.
+    let sigma = cc / (2.0 * m);
+    let wd = (k / m - sigma * sigma).sqrt();
+    let (re, im) = (k - m * w * w, cc * w);
+    let den = re * re + im * im;
+    let (xc, ys) = (f0 * re / den, f0 * im / den);
+    let a = x0 - xc;
+    let bb = (v0 - w * ys + sigma * a) / wd;
+    let textbook = || {
+        sweep(&ts, |t| {
+            let (s1, c1) = (w * t).sin_cos();
+            let (s2, c2) = (wd * t).sin_cos();
+            (-sigma * t).exp() * (a * c2 + bb * s2) + xc * c1 + ys * s1
         })
-    });
+    };
+    let ours = || sweep(&ts, |t| r.at(t).unwrap().x);
+    let mut g = c.benchmark_group("harmonic_response_200k_points");
+    g.bench_function("vibration", |b| b.iter(ours));
+    g.bench_function("textbook_superposition_loop", |b| b.iter(textbook));
+    // The ratio to quote: both timed in alternation (see `common::interleaved`).
+    common::interleaved(&mut g, "vibration_vs_textbook_interleaved", ours, textbook);
     g.finish();
 }
 
