@@ -1,6 +1,7 @@
 //! Reproducers from the review of 01c1ef8..223132e. Each test asserts the behaviour of
-//! the parent commit 01c1ef8 (where it passes) and fails at 223132e; they are ignored so
-//! that the suite stays green: run them with
+//! the parent commit 01c1ef8 (where it passes) and failed at 223132e. The two on
+//! `acceleration_row` pass with the fix committed after them; the carried-load ones
+//! still fail and are ignored so that the suite stays green: run them with
 //! `cargo test --release --test review_findings -- --ignored`.
 
 use vibration::forcing::Step;
@@ -15,7 +16,6 @@ use vibration::{MassSpringDamper, ScalarSystem, SecondOrderSystem};
 /// spring drops out of the acceleration. The division `(f − c v − k x)/m` (the parent's
 /// `r · (1/m)`) gives the exact `−2⁻⁹⁰⁰` here.
 #[test]
-#[ignore = "reproducer: fails at 223132e"]
 fn a_ratio_that_underflows_to_zero_is_not_a_row_entry() {
     let (m, k) = (2f64.powi(600), 2f64.powi(-500)); // both normal, k/m = 2^-1100
     let s = MassSpringDamper::new(m, 0.0, k).unwrap();
@@ -40,7 +40,6 @@ fn a_ratio_that_underflows_to_zero_is_not_a_row_entry() {
 /// a period goes from x₀ to −x₀ (the closed form says so too); RK4 at 223132e sees no
 /// spring and leaves x at x₀.
 #[test]
-#[ignore = "reproducer: fails at 223132e"]
 fn a_slow_heavy_oscillator_still_oscillates() {
     let (m, k) = (2f64.powi(600), 2f64.powi(-500));
     let s = MassSpringDamper::new(m, 0.0, k).unwrap();

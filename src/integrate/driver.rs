@@ -447,7 +447,8 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         }
         .max(1.0);
         // The budget, and at most 2⁵³ steps (the grid's step count is an exact f64).
-        let budget = self.max_steps.min(1 << 53);
+        // (Through u64: `1 << 53` does not fit a 32-bit usize.)
+        let budget = (self.max_steps as u64).min(1 << 53) as usize;
         if steps > budget as f64 {
             return Err(VibrationError::MaxStepsExceeded {
                 t: (self.t0 + h * T::lit(budget as f64)).to_f64(),

@@ -113,8 +113,9 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
 
     /// The row of the state equations `a = f/m − (k/m) x − (c/m) v` as
     /// `[1/m, k/m, c/m]`, by which the acceleration multiplies; `None` where one of them
-    /// overflows or is subnormal (the acceleration then divides by `m`). A model may keep
-    /// it, as [`MassSpringDamper`](crate::MassSpringDamper) does: an integrator's stages
+    /// overflows or underflows (subnormal, or 0 from a nonzero `k` or `c`; the
+    /// acceleration then divides by `m`). A model may keep it, as
+    /// [`MassSpringDamper`](crate::MassSpringDamper) does: an integrator's stages
     /// then need no division, and the velocity, which each stage has last, meets one
     /// multiplication and one subtraction (`(f/m − (k/m) x) − (c/m) v`) instead of four
     /// operations (`(f − c v − k x) / m`): RK4 on one degree of freedom runs 10 % faster.
@@ -124,6 +125,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// assert_eq!(MassSpringDamper::new(4.0, 2.0, 1.0)?.acceleration_row(), Some([0.25, 0.25, 0.5]));
     /// // k/m = 1e320 overflows: divide instead.
     /// assert_eq!(MassSpringDamper::new(1e-200, 0.0, 1e120)?.acceleration_row(), None);
+    /// // k/m = 1e-330 underflows to 0 (though k > 0): divide instead.
+    /// assert_eq!(MassSpringDamper::new(1e300, 0.0, 1e-30)?.acceleration_row(), None);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     #[inline]
@@ -382,10 +385,17 @@ fn discriminant<T: Real, S: ScalarSystem<T> + ?Sized>(s: &S) -> Discriminant<T> 
 }
 
 /// `[1/m, k/m, c/m]` for [`ScalarSystem::acceleration_row`], `None` if one of them is
-/// infinite, NaN or subnormal (the last would lose digits the division keeps).
+/// infinite, NaN, subnormal or 0 from a nonzero `k` or `c` (an underflow: those would
+/// lose digits, or the whole term, that the division keeps).
 pub(crate) fn acceleration_row<T: Real>(m: T, c: T, k: T) -> Option<[T; 3]> {
     let inv_m = T::one() / m;
     let row = [inv_m, k * inv_m, c * inv_m];
-    let fine = |x: T| x == T::zero() || (x.finite() && x.abs() >= T::min_positive());
-    row.iter().all(|&x| fine(x)).then_some(row)
+    let fine = |x: T, of: T| {
+        (x == T::zero() && of == T::zero()) || (x.finite() && x.abs() >= T::min_positive())
+    };
+    let of = [T::one(), k, c];
+    row.iter()
+        .zip(of)
+        .all(|(&x, of)| fine(x, of))
+        .then_some(row)
 }
