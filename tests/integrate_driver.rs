@@ -199,7 +199,7 @@ fn more_than_two_to_the_53_steps_are_refused() {
         .run(&RungeKutta4, 1e-6)
         .unwrap_err();
     assert!(
-        matches!(err, VibrationError::MaxStepsExceeded { steps, .. } if steps == 1 << 53),
+        matches!(err, VibrationError::MaxStepsExceeded { steps, .. } if steps as u64 == 1 << 53),
         "{err:?}"
     );
 }

@@ -183,9 +183,12 @@ fn ode<T: Real>(
 /// with `|x_ζζ| ≲ (1 + τ)⁴ · scale`, so for `δ ≤ 1e-8` (f64) and `τ ≤ 10` it is below
 /// 2e-12. The rounding part is a few ε per evaluation of the superposed terms, so the
 /// scale includes them, `e^{−τ}(1 + τ)(|x₀| + |v₀|/ω₀)`, not only the state itself: the
-/// terms `x₀(1 + σt)` and `v₀ t` can cancel (a regression case: x(t) is 20× smaller
-/// than the terms, 115 ulps of x(t) are 6 ulps of the terms, and the problem's
-/// condition number there is about 370). A formula that loses
+/// terms `x₀(1 + σt)` and `v₀ t` can cancel (a regression case, checked with mpmath:
+/// x(t) = −3.2e-5 from terms of ±5.8e-3, a 180-fold cancellation; the errors of 44–128
+/// ulps of x(t) are about one ulp of the terms, and the problem's condition number there
+/// is about 370). On that case the scale grows 175-fold (7.1e-5 to 1.24e-2): the bound
+/// is the terms' rounding, not a tighter one that the state alone would suggest. A
+/// formula that loses
 /// `log10(1/√|ζ² − 1|)` digits (the two-exponential form) fails this by orders of
 /// magnitude.
 fn continuity_zeta<T: Real>(

@@ -1,8 +1,8 @@
 //! Reproducers from the review of 01c1ef8..223132e. Each test asserts the behaviour of
-//! the parent commit 01c1ef8 (where it passes) and failed at 223132e. The two on
-//! `acceleration_row` pass with the fix committed after them; the carried-load ones
-//! still fail and are ignored so that the suite stays green: run them with
-//! `cargo test --release --test review_findings -- --ignored`.
+//! the parent commit 01c1ef8 (where it passes) and failed at 223132e: the two on
+//! `acceleration_row` until it refused a ratio that underflowed to 0, the two on exact
+//! stepping's carried end load until only `Integrator::advance_in_run` (the drivers'
+//! call) carries it and `advance` (stepping by hand) evaluates both loads.
 
 use vibration::forcing::Step;
 use vibration::integrate::{
@@ -99,7 +99,6 @@ impl LinearDynamics<f64> for Plant<'_> {
 }
 
 #[test]
-#[ignore = "reproducer: fails at 223132e"]
 fn a_held_command_acts_on_the_step_it_is_set_for() {
     let s = MassSpringDamper::new(1.0, 0.2, 4.0).unwrap();
     let zoh = StateTransition::zero_order_hold();
@@ -145,7 +144,6 @@ fn a_held_command_acts_on_the_step_it_is_set_for() {
 /// does not depend on the load). At 223132e the first step of the second phase starts
 /// from the first phase's end load (0), not from the second load's value at 0.5.
 #[test]
-#[ignore = "reproducer: fails at 223132e"]
 fn a_workspace_does_not_carry_a_load_across_dynamics() {
     let s = MassSpringDamper::new(1.0, 0.2, 4.0).unwrap();
     let (off, on) = (Step::constant(0.0).unwrap(), Step::constant(4.0).unwrap());

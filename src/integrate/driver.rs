@@ -718,7 +718,7 @@ fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     jump: &mut T,
 ) -> bool {
     if *jump > tk1 {
-        method.advance(d, ws, s, hk, tk1);
+        method.advance_in_run(d, ws, s, hk, tk1);
         return false;
     }
     landing_step(method, d, ws, s, hk, tk1, jump)
@@ -737,7 +737,7 @@ fn grid_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>, const JUMPS: bool>(
     if JUMPS {
         step_on_grid(method, d, ws, s, (hk, tk1), jump)
     } else {
-        method.advance(d, ws, s, hk, tk1);
+        method.advance_in_run(d, ws, s, hk, tk1);
         false
     }
 }
@@ -759,13 +759,13 @@ fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     let at_end = tk1 - *jump <= T::lit(4.0) * T::epsilon() * tk1.abs();
     if at_end {
         let before = super::adaptive::left_of(*jump, s.t);
-        method.advance(d, ws, s, hk, before);
+        method.advance_in_run(d, ws, s, hk, before);
         s.t = tk1;
         d.acceleration(tk1, &s.x, &s.v, &mut s.a);
     } else {
         // Inside the step: a fixed step cannot stop there (choose h so that the grid
         // hits it).
-        method.advance(d, ws, s, hk, tk1);
+        method.advance_in_run(d, ws, s, hk, tk1);
     }
     *jump = next_jump(d, tk1);
     at_end

@@ -51,9 +51,14 @@ pub enum Hold<T> {
 /// result is exact to rounding at any step size: the steps need not resolve the
 /// system's frequencies, only the input. It needs `A` and `B` ([`state_matrix`] and
 /// [`input_matrix`]), so it is implemented for [`LinearDynamics`]; a step costs two
-/// dense products (`2n × 2n` and `2n × n`); for one degree of freedom, a written-out
-/// 2×2 product, with the acceleration from the state equations' row
-/// `a = −(k/m) x − (c/m) v + f/m`.
+/// dense products (`2n × 2n` and `2n × n`); for one degree of freedom in scalar (or
+/// `SVector<T, 1>`) coordinates, a written-out 2×2 product, with the acceleration from
+/// the state equations' row `a = −(k/m) x − (c/m) v + f/m` (a one-DOF system in
+/// `DVector` coordinates takes the dense path). The load is evaluated once a step in a
+/// run (the end load is the next step's start; see
+/// [`Integrator::advance_in_run`]), twice a step by hand through
+/// [`advance`](Integrator::advance), where [`Forced`](super::Forced)'s cache makes it
+/// once again.
 ///
 /// [`state_matrix`]: crate::SecondOrderSystem::state_matrix
 /// [`input_matrix`]: crate::SecondOrderSystem::input_matrix
@@ -363,12 +368,44 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
         h: T,
         t1: T,
     ) {
+        self.step::<D, false>(d, ws, s, h, t1);
+    }
+
+    /// Keeps the end load for the next step (see [`Integrator::advance_in_run`]).
+    #[inline(always)]
+    fn advance_in_run(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Workspace,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
+        self.step::<D, true>(d, ws, s, h, t1);
+    }
+}
+
+impl<T: Real> StateTransition<T> {
+    /// A step of [`Integrator::advance`] (`IN_RUN` false: both loads from the dynamics,
+    /// through `Forced`'s cache) or of [`Integrator::advance_in_run`] (the start load
+    /// carried from the last step's end when it is that step's end time, the end load
+    /// evaluated without the cache).
+    #[inline(always)]
+    fn step<D: LinearDynamics<T>, const IN_RUN: bool>(
+        &self,
+        d: &mut D,
+        ws: &mut TransitionWorkspace<T, D::Coords>,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
         if h != ws.m.h {
             self.refactor(d.system(), &mut ws.m, h);
         }
-        // The end load of the last step is this step's start load (the driver hands
-        // the end time on as the next start): evaluated once a step.
-        let carried = s.t == ws.t_f1;
+        // In a run, the end load of the last step is this step's start load (the
+        // driver hands the end time on as the next start): evaluated once a step.
+        let carried = IN_RUN && s.t == ws.t_f1;
+
         if <D::Coords as Coordinates<T>>::LEN == Some(1) {
             // One degree of freedom (known from the type, no branch), the common case:
             // the 2×2 product written out, and the acceleration from its row of the
@@ -379,7 +416,10 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
                 d.load(s.t, &mut ws.f0);
                 ws.f0.as_slice()[0]
             };
-            d.load_fresh(t1, &mut ws.f1);
+            match IN_RUN {
+                true => d.load_fresh(t1, &mut ws.f1),
+                false => d.load(t1, &mut ws.f1),
+            }
             ws.t_f1 = t1;
             let f1 = ws.f1.as_slice()[0];
             // (Read after the load: read before, they would be kept across its call.)
@@ -397,7 +437,10 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
             } else {
                 d.load(s.t, &mut ws.f0);
             }
-            d.load_fresh(t1, &mut ws.f1);
+            match IN_RUN {
+                true => d.load_fresh(t1, &mut ws.f1),
+                false => d.load(t1, &mut ws.f1),
+            }
             ws.t_f1 = t1;
             dense_step(ws, &mut s.x, &mut s.v);
             s.t = t1;

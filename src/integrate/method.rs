@@ -192,4 +192,18 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Method<T> {
             MethodWorkspace::StateTransition(w, m) => m.advance(d, w, s, h, t1),
         }
     }
+
+    fn advance_in_run(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Workspace,
+        s: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
+        match ws {
+            MethodWorkspace::StateTransition(w, m) => m.advance_in_run(d, w, s, h, t1),
+            _ => self.advance(d, ws, s, h, t1),
+        }
+    }
 }

@@ -192,7 +192,11 @@ pub trait LinearDynamics<T: Real>: Dynamics<T> {
     type System: SecondOrderSystem<T, Coords = Self::Coords>;
     /// The system `M x'' + C x' + K x`.
     fn system(&self) -> &Self::System;
-    /// Writes the load `f(t)` into `f`.
+    /// Writes the load `f(t)` into `f`. Within a run it must be a function of `t` (the
+    /// drivers assume it: a diverged run is stepped again to find the first non-finite
+    /// step, and exact stepping keeps a step's end load for the next); a load that
+    /// changes between steps (a controller's command) is stepped by hand with
+    /// [`Integrator::advance`].
     fn load(&mut self, t: T, f: &mut Self::Coords);
     /// Writes the load `f(t)` into `f` for a caller that keeps it itself (exact
     /// stepping hands a step's end load on as the next step's start): [`Forced`] then
@@ -489,6 +493,47 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
         h: T,
         t1: T,
     );
+
+    /// [`advance`](Self::advance) as the drivers call it, for the consecutive steps of
+    /// one run: `state` and `ws` are what the previous call left (or fresh), nothing
+    /// else changed them, and the load is a function of `t`. A method may then keep a
+    /// value from one step for the next: exact stepping keeps its end load `f(t₁)` as the
+    /// next step's start load, one evaluation a step. By default `advance`.
+    ///
+    /// Stepping by hand, call [`advance`](Self::advance): it assumes nothing between
+    /// calls (a digital controller's command may change the load before each step).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::integrate::{Dynamics, Forced, Integrator, State, StateTransition};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
+    /// let f = Harmonic::cosine(2.0, 4.5)?;
+    /// let exact = StateTransition::harmonic_hold(4.5)?;
+    /// let (mut d1, mut d2) = (Forced::new(&s, &f)?, Forced::new(&s, &f)?);
+    /// let (mut w1, mut w2) = (exact.workspace(&d1, 0.1)?, exact.workspace(&d2, 0.1)?);
+    /// let mut a = State { t: 0.0, x: 0.1, v: 0.0, a: 0.0 };
+    /// d1.acceleration(0.0, &a.x, &a.v, &mut a.a);
+    /// let mut b = a.clone();
+    /// for k in 1..=10 {
+    ///     exact.advance(&mut d1, &mut w1, &mut a, 0.1, k as f64 * 0.1);
+    ///     exact.advance_in_run(&mut d2, &mut w2, &mut b, 0.1, k as f64 * 0.1);
+    /// }
+    /// assert_eq!(a, b); // the same steps, the second with one load evaluation a step
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    #[inline(always)]
+    fn advance_in_run(
+        &self,
+        dynamics: &mut D,
+        ws: &mut Self::Workspace,
+        state: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
+        self.advance(dynamics, ws, state, h, t1);
+    }
 
     /// Advances `state` by `h` (> 0): [`advance`](Self::advance) to `state.t + h`.
     #[inline]

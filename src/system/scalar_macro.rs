@@ -4,7 +4,8 @@
 /// Implements [`SecondOrderSystem`](crate::SecondOrderSystem) for a type that implements
 /// [`ScalarSystem`](crate::ScalarSystem), from its `mass()`, `damping()` and
 /// `stiffness()`: scalar coordinates, 1×1 matrices, the acceleration
-/// `(f − c v − k x)/m`, the operators `m x`, `c v`, `k x`, `r/m`, the damping structure,
+/// `(f/m − (k/m) x) − (c/m) v` from [`ScalarSystem::acceleration_row`](crate::ScalarSystem::acceleration_row)
+/// (`(f − c v − k x)/m` where the row over- or underflows), the operators `m x`, `c v`, `k x`, `r/m`, the damping structure,
 /// the energies and the natural frequency. Every model of the crate
 /// with one degree of freedom uses it.
 ///
