@@ -701,8 +701,9 @@ fn next_jump<T: Real, D: Dynamics<T>>(d: &D, t: T) -> T {
     }
 }
 
-/// One step of the grid, `(hk, tk1)` from [`grid`]. A declared jump of the load at the
-/// step's end (within 4 ulps of its grid time) is integrated up to, not across: the
+/// One step of the grid, `(hk, tk1)` from [`grid`] (or [`interior`] and [`final_step`]).
+/// A declared jump of the load at the step's end (within 4 ulps of its grid time) is
+/// integrated up to, not across: the
 /// step's end stages see the load just before it, and the state at the grid time
 /// restarts with the acceleration after it (returns `true`: one more evaluation).
 /// Without this, RK4, Newmark and the first-order hold dropped to first order on a step

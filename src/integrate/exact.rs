@@ -405,11 +405,12 @@ impl<T: Real> StateTransition<T> {
         // In a run, the end load of the last step is this step's start load (the
         // driver hands the end time on as the next start): evaluated once a step.
         let carried = IN_RUN && s.t == ws.t_f1;
-
         if <D::Coords as Coordinates<T>>::LEN == Some(1) {
             // One degree of freedom (known from the type, no branch), the common case:
             // the 2×2 product written out, and the acceleration from its row of the
-            // state equations (no division).
+            // state equations (no division). The start load is read from the carried
+            // one rather than swapped in as below: the swap's stores cost 1.5 % here
+            // (1.19 of the hand loop instead of 1.175).
             let f0 = if carried {
                 ws.f1.as_slice()[0]
             } else {

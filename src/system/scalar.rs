@@ -118,7 +118,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// [`MassSpringDamper`](crate::MassSpringDamper) does: an integrator's stages
     /// then need no division, and the velocity, which each stage has last, meets one
     /// multiplication and one subtraction (`(f/m − (k/m) x) − (c/m) v`) instead of four
-    /// operations (`(f − c v − k x) / m`): RK4 on one degree of freedom runs 10 % faster.
+    /// operations (`(f − c v − k x) / m`): RK4 on one degree of freedom runs about 15 %
+    /// faster.
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
