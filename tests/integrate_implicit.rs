@@ -118,3 +118,118 @@ fn average_acceleration_bounded_at_omega_h_100() {
     assert!(worst < 1e-10, "energy error {worst:e}");
     assert!(run.displacements().iter().all(|x| x.abs() < 0.02));
 }
+
+/// The generalized-α recurrence (Chung–Hulbert) on one DOF, written out: with
+/// `a₀ = (F₀ − c v₀ − k x₀)/m` once at the start and, every step,
+/// `m((1−α_m) a₁ + α_m a₀) + c((1−α_f) v₁ + α_f v₀) + k((1−α_f) x₁ + α_f x₀) = (1−α_f) F₁ + α_f F₀`,
+/// `x₁ = x₀ + h v₀ + h²((½−β) a₀ + β a₁)`, `v₁ = v₀ + h((1−γ) a₀ + γ a₁)`. Newmark is
+/// `α_m = α_f = 0`, HHT-α is `α_m = 0, α_f = −α`. The algorithmic acceleration is
+/// carried from step to step, never recomputed from equilibrium.
+#[allow(clippy::too_many_arguments)]
+fn recurrence(
+    (m, c, k): (f64, f64, f64),
+    (am, af, beta, gamma): (f64, f64, f64, f64),
+    force: impl Fn(f64) -> f64,
+    h: f64,
+    steps: usize,
+) -> Vec<(f64, f64)> {
+    let (mut x, mut v) = (0.0, 0.0);
+    let mut a = force(0.0) / m;
+    let mut out = vec![(x, v)];
+    for n in 0..steps {
+        let (t0, t1) = (n as f64 * h, (n + 1) as f64 * h);
+        let xp = x + h * v + h * h * (0.5 - beta) * a;
+        let vp = v + h * (1.0 - gamma) * a;
+        let rhs = (1.0 - af) * force(t1) + af * force(t0)
+            - m * am * a
+            - c * ((1.0 - af) * vp + af * v)
+            - k * ((1.0 - af) * xp + af * x);
+        let a1 =
+            rhs / (m * (1.0 - am) + c * (1.0 - af) * gamma * h + k * (1.0 - af) * beta * h * h);
+        x = xp + beta * h * h * a1;
+        v = vp + gamma * h * a1;
+        a = a1;
+        out.push((x, v));
+    }
+    out
+}
+
+/// A sampled record's samples are kinks, not jumps: the α-methods run their own
+/// recurrence across them (the driver once restarted them at every sample, 1.4 % of the
+/// peak off for HHT-α with α = −0.1 on this record).
+#[test]
+fn alpha_methods_on_a_sampled_record_follow_their_recurrences() {
+    use vibration::forcing::{Forcing, Sampled};
+    let mut samples = vec![1.0; 21];
+    samples[0] = 0.0;
+    // Ground acceleration on m = 1: F = −m a_g.
+    let f: Vec<f64> = samples.iter().map(|a| -a).collect();
+    let rec = Sampled::uniform(0.0, 0.05, f).unwrap();
+    let hht = HhtAlpha::new(-0.1).unwrap();
+    let ga = GeneralizedAlpha::new(0.8).unwrap();
+    let nm = Newmark::average_acceleration();
+    let tp = 4.0 * std::f64::consts::PI * std::f64::consts::PI;
+    for (m, c, k) in [(1.0, 0.0, tp), (1.0, 0.3, tp), (2.0, 1.0, 50.0)] {
+        let sys = MassSpringDamper::new(m, c, k).unwrap();
+        // At the record's own step and at half of it (between samples).
+        for (h, steps) in [(0.05, 20), (0.025, 40)] {
+            let mut sim = Simulation::new(&sys, &rec).span(0.0, 1.0).unwrap();
+            let p = |a: f64| {
+                let (am, af) = (0.0, -a);
+                (am, af, (1.0 - a) * (1.0 - a) / 4.0, 0.5 - a)
+            };
+            let runs = [
+                (sim.run(&hht, h).unwrap(), p(-0.1), "HHT-α"),
+                (sim.run(&ga, h).unwrap(), ga.parameters(), "generalized-α"),
+                (sim.run(&nm, h).unwrap(), (0.0, 0.0, 0.25, 0.5), "Newmark"),
+            ];
+            for (run, params, name) in runs {
+                let want = recurrence((m, c, k), params, |t| rec.force(t), h, steps);
+                assert_eq!(run.len(), want.len(), "{name}");
+                let peak = want.iter().fold(0.0_f64, |p, w| p.max(w.0.abs()));
+                let vpeak = want.iter().fold(0.0_f64, |p, w| p.max(w.1.abs()));
+                for (i, w) in want.iter().enumerate() {
+                    let (x, v) = (run.displacements()[i], run.velocities()[i]);
+                    assert!(
+                        (x - w.0).abs() <= 1e-12 * peak && (v - w.1).abs() <= 1e-12 * vpeak,
+                        "{name} (m, c, k) = ({m}, {c}, {k}), h = {h}, step {i}: x {x} vs {}, v {v} vs {}",
+                        w.0,
+                        w.1
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The same in f32, to its own precision.
+#[test]
+fn hht_on_a_sampled_record_in_f32() {
+    use vibration::forcing::{Forcing, Sampled};
+    let mut f = vec![-1.0_f32; 21];
+    f[0] = 0.0;
+    let rec = Sampled::uniform(0.0_f32, 0.05, f).unwrap();
+    let sys = MassSpringDamper::<f32>::new(1.0, 0.0, 39.478_418).unwrap();
+    let run = Simulation::new(&sys, &rec)
+        .span(0.0, 1.0)
+        .unwrap()
+        .run(&HhtAlpha::new(-0.1_f32).unwrap(), 0.05)
+        .unwrap();
+    let a = -0.1_f64;
+    let p = (0.0, -a, (1.0 - a) * (1.0 - a) / 4.0, 0.5 - a);
+    let want = recurrence(
+        (1.0, 0.0, 39.478_418),
+        p,
+        |t| rec.force(t as f32) as f64,
+        0.05,
+        20,
+    );
+    let peak = want.iter().fold(0.0_f64, |p, w| p.max(w.0.abs()));
+    for (i, w) in want.iter().enumerate() {
+        // 20 steps of f32 arithmetic: a few hundred ulps of the peak.
+        assert!(
+            (run.displacements()[i] as f64 - w.0).abs() <= 1e-5 * peak,
+            "step {i}"
+        );
+    }
+}

@@ -388,3 +388,49 @@ fn swept_inputs_integrate_their_phase_exactly() {
     }
     assert_eq!(Forcing::next_discontinuity(&drum, 2.0), Some(13.0));
 }
+
+/// Which declared discontinuities are jumps of the load (where integrators restart) and
+/// which are kinks, through every wrapper.
+#[test]
+fn loads_tell_jumps_from_kinks() {
+    use vibration::forcing::{AtDof, Bump, Forcing, Load, RoadInput, Sampled, SampledRoad, Step};
+    use vibration::{QuarterCar, QuarterCarParameters};
+    // A record that does not start at 0: a jump at its first sample and its last.
+    let rec = Sampled::new(vec![1.0_f64, 2.0, 3.0], vec![4.0, 5.0, 6.0]).unwrap();
+    assert_eq!(Forcing::next_jump(&rec, 0.0), Some(1.0));
+    assert_eq!(Forcing::next_jump(&rec, 1.0), Some(3.0));
+    assert_eq!(Forcing::next_jump(&rec, 3.0), None);
+    assert_eq!(Forcing::next_discontinuity(&rec, 1.0), Some(2.0));
+    // Sums: the earliest jump of either part; a smooth or kinked part adds none.
+    let sum = rec.clone().plus(Step::new(1.0, 2.5).unwrap());
+    assert_eq!(Forcing::next_jump(&sum, 1.0), Some(2.5));
+    let at = AtDof::new(rec.clone(), 1, 2).unwrap();
+    let both = at
+        .clone()
+        .and(AtDof::new(Step::new(1.0, 2.5).unwrap(), 0, 2).unwrap());
+    assert_eq!(Load::next_jump(&at, 1.0), Some(3.0));
+    assert_eq!(both.next_jump(1.0), Some(2.5));
+    assert_eq!((&both).next_jump(1.0), Some(2.5));
+    // A quarter car: the bump's and the sampled road's knots are kinks of k_t z_r; with
+    // tyre damping, c_t z_r' jumps at the half-sine's edges and the road's knots.
+    let p = |ct: f64| QuarterCarParameters {
+        sprung_mass: 300.0,
+        unsprung_mass: 40.0,
+        suspension_stiffness: 2e4,
+        suspension_damping: 1.5e3,
+        tyre_stiffness: 2e5,
+        tyre_damping: ct,
+    };
+    let (dry, damped) = (
+        QuarterCar::new(p(0.0)).unwrap(),
+        QuarterCar::new(p(50.0)).unwrap(),
+    );
+    let bump = Bump::half_sine(0.05, 0.5, 5.0).unwrap();
+    assert_eq!(RoadInput::new(&dry, bump).next_jump(-1.0), None);
+    assert_eq!(RoadInput::new(&damped, bump).next_jump(-1.0), Some(0.0));
+    let cos = Bump::cosine(0.05, 0.5, 5.0).unwrap();
+    assert_eq!(RoadInput::new(&damped, cos).next_jump(-1.0), None);
+    let road = SampledRoad::new(vec![0.0, 0.1, 0.2], vec![0.0, 0.01, 0.0]).unwrap();
+    assert_eq!(RoadInput::new(&dry, road.clone()).next_jump(0.0), None);
+    assert_eq!(RoadInput::new(&damped, road).next_jump(0.0), Some(0.1));
+}

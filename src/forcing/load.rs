@@ -84,6 +84,24 @@ pub trait Load<T: Real> {
         None
     }
 
+    /// The first time strictly after `after` (s) at which the load's value jumps: one of
+    /// the [`next_discontinuity`](Self::next_discontinuity) times, the others being
+    /// kinks (see [`Forcing::next_jump`]). Integrators restart their state only here.
+    /// By default every declared discontinuity is a jump.
+    ///
+    /// ```
+    /// use vibration::forcing::{Influence, Load, Sampled};
+    /// // A ground acceleration record on two storeys: its samples are kinks.
+    /// let ag = Sampled::new(vec![0.0_f64, 0.5, 1.0], vec![0.0, 2.0, 0.0])?;
+    /// let f = Influence::new(vec![-1.0, -1.0], ag)?;
+    /// assert_eq!(f.next_discontinuity(0.0), Some(0.5));
+    /// assert_eq!(f.next_jump(0.0), None); // it starts and ends at 0
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn next_jump(&self, after: T) -> Option<T> {
+        self.next_discontinuity(after)
+    }
+
     /// Checks that the load fits a system with `n` degrees of freedom.
     ///
     /// # Errors
@@ -148,6 +166,10 @@ macro_rules! scalar_load {
             fn next_discontinuity(&self, after: T) -> Option<T> {
                 Forcing::next_discontinuity(self, after)
             }
+            #[inline]
+            fn next_jump(&self, after: T) -> Option<T> {
+                Forcing::next_jump(self, after)
+            }
         }
     )*};
 }
@@ -177,6 +199,10 @@ impl<T: Real, L: Load<T> + ?Sized> Load<T> for &L {
     #[inline]
     fn next_discontinuity(&self, after: T) -> Option<T> {
         (**self).next_discontinuity(after)
+    }
+    #[inline]
+    fn next_jump(&self, after: T) -> Option<T> {
+        (**self).next_jump(after)
     }
     fn check_dof(&self, n: usize) -> Result<()> {
         (**self).check_dof(n)
@@ -267,6 +293,9 @@ impl<T: Real, F: Forcing<T>> Load<T> for AtDof<F> {
     }
     fn next_discontinuity(&self, after: T) -> Option<T> {
         self.forcing.next_discontinuity(after)
+    }
+    fn next_jump(&self, after: T) -> Option<T> {
+        self.forcing.next_jump(after)
     }
 }
 
@@ -402,6 +431,9 @@ impl<T: Real, F: Forcing<T>> Load<T> for Influence<T, F> {
     fn next_discontinuity(&self, after: T) -> Option<T> {
         self.forcing.next_discontinuity(after)
     }
+    fn next_jump(&self, after: T) -> Option<T> {
+        self.forcing.next_jump(after)
+    }
 }
 
 /// The sum of two loads, made by [`Load::and`]: `f = f₁ + f₂`. Both must fit the system
@@ -434,6 +466,9 @@ impl<T: Real, A: Load<T>, B: Load<T>> Load<T> for LoadSum<A, B> {
             self.0.next_discontinuity(after),
             self.1.next_discontinuity(after),
         )
+    }
+    fn next_jump(&self, after: T) -> Option<T> {
+        earliest(self.0.next_jump(after), self.1.next_jump(after))
     }
     fn check_dof(&self, n: usize) -> Result<()> {
         self.0.check_dof(n)?;

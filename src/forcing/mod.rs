@@ -98,6 +98,32 @@ pub trait Forcing<T: Real> {
         None
     }
 
+    /// The first time strictly after `after` (s) at which the input's **value** jumps
+    /// (its left and right limits differ): one of the
+    /// [`next_discontinuity`](Self::next_discontinuity) times, or `None`.
+    ///
+    /// The other declared times are kinks: the value is continuous and only a
+    /// derivative jumps (the interior knots of a [`Sampled`] table). An integrator
+    /// restarts its state only at a jump; across a kink a method's state carries on
+    /// unchanged (restarting HHT-α at every sample of a record would make it another
+    /// method). By default every declared discontinuity is a jump, which is right for
+    /// a step, a pulse, the ends of a sweep; override it for an input with kinks.
+    ///
+    /// ```
+    /// use vibration::forcing::{Forcing, Sampled, Step};
+    /// // A record from 0 to 2 s: its knots are kinks, its end drops to 0 (a jump).
+    /// let rec = Sampled::new(vec![0.0_f64, 1.0, 2.0], vec![0.0, 3.0, 1.0])?;
+    /// assert_eq!(rec.next_discontinuity(0.0), Some(1.0));
+    /// assert_eq!(rec.next_jump(0.0), Some(2.0));
+    /// // Every declared time of a step is a jump.
+    /// let s = Step::new(1.0_f64, 0.5)?;
+    /// assert_eq!(s.next_jump(0.0), s.next_discontinuity(0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn next_jump(&self, after: T) -> Option<T> {
+        self.next_discontinuity(after)
+    }
+
     /// The sum `self + other`.
     ///
     /// ```
@@ -122,6 +148,10 @@ impl<T: Real, F: Forcing<T> + ?Sized> Forcing<T> for &F {
     #[inline]
     fn next_discontinuity(&self, after: T) -> Option<T> {
         (**self).next_discontinuity(after)
+    }
+    #[inline]
+    fn next_jump(&self, after: T) -> Option<T> {
+        (**self).next_jump(after)
     }
 }
 
@@ -149,6 +179,10 @@ impl<T: Real, A: Forcing<T>, B: Forcing<T>> Forcing<T> for Sum<A, B> {
             self.0.next_discontinuity(after),
             self.1.next_discontinuity(after),
         )
+    }
+
+    fn next_jump(&self, after: T) -> Option<T> {
+        earliest(self.0.next_jump(after), self.1.next_jump(after))
     }
 }
 

@@ -51,6 +51,33 @@ pub trait RoadProfile<T: Real> {
         let _ = after;
         None
     }
+    /// The first of the [`next_discontinuity`](Self::next_discontinuity) times after
+    /// `after` at which the height itself jumps (a step in the road); the others are
+    /// kinks of the height. By default every declared time.
+    ///
+    /// ```
+    /// use vibration::forcing::{Bump, RoadProfile};
+    /// let b = Bump::half_sine(0.1_f64, 0.5, 5.0)?;
+    /// assert_eq!(b.next_jump(-1.0), None); // the height is continuous at both edges
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn next_jump(&self, after: T) -> Option<T> {
+        self.next_discontinuity(after)
+    }
+    /// The first of the [`next_discontinuity`](Self::next_discontinuity) times after
+    /// `after` at which the height or the rate `z_r'` jumps (what a damped tyre feels as
+    /// a jump of its force). By default every declared time.
+    ///
+    /// ```
+    /// use vibration::forcing::{Bump, RoadProfile};
+    /// let b = Bump::half_sine(0.1_f64, 0.5, 5.0)?;
+    /// assert_eq!(b.next_rate_jump(-1.0), Some(0.0)); // the slope jumps at the edges
+    /// assert_eq!(Bump::cosine(0.1_f64, 0.5, 5.0)?.next_rate_jump(-1.0), None);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn next_rate_jump(&self, after: T) -> Option<T> {
+        self.next_discontinuity(after)
+    }
 }
 
 /// A harmonic road `z_r(t) = Z cos(ω t + φ)`: amplitude `Z` in m, ω in **rad/s**, φ in
@@ -352,6 +379,17 @@ impl<T: Real> RoadProfile<T> for Bump<T> {
         let end = self.start + self.duration;
         [self.start, end].into_iter().find(|&e| e > after)
     }
+    /// None: both shapes start and end at height 0.
+    fn next_jump(&self, _after: T) -> Option<T> {
+        None
+    }
+    /// The edges of a half-sine (its slope jumps there); none for the cosine shape.
+    fn next_rate_jump(&self, after: T) -> Option<T> {
+        match self.shape {
+            BumpShape::HalfSine => self.next_discontinuity(after),
+            BumpShape::Cosine => None,
+        }
+    }
 }
 
 /// A measured road profile: heights `z_r` (m) sampled in time, interpolated linearly
@@ -426,6 +464,10 @@ impl<T: Real> RoadProfile<T> for SampledRoad<T> {
     }
     fn next_discontinuity(&self, after: T) -> Option<T> {
         super::Forcing::next_discontinuity(&self.table, after)
+    }
+    /// The ends of the record where its height is not 0.
+    fn next_jump(&self, after: T) -> Option<T> {
+        super::Forcing::next_jump(&self.table, after)
     }
 }
 
@@ -504,5 +546,13 @@ impl<T: Real, R: RoadProfile<T>> Load<T> for RoadInput<T, R> {
     }
     fn next_discontinuity(&self, after: T) -> Option<T> {
         self.profile.next_discontinuity(after)
+    }
+    /// Where the height jumps, and with tyre damping also where the rate jumps.
+    fn next_jump(&self, after: T) -> Option<T> {
+        if self.ct == T::zero() {
+            self.profile.next_jump(after)
+        } else {
+            self.profile.next_rate_jump(after)
+        }
     }
 }

@@ -141,6 +141,19 @@ impl<T: Real> Forcing<T> for Sampled<T> {
         self.times.get(i).copied()
     }
 
+    /// The ends of the record where its value is not 0: the table is continuous at its
+    /// interior samples (kinks) and drops to 0 outside `[t_first, t_last]`.
+    fn next_jump(&self, after: T) -> Option<T> {
+        let n = self.times.len();
+        let ends = [
+            (self.times[0], self.values[0]),
+            (self.times[n - 1], self.values[n - 1]),
+        ];
+        ends.into_iter()
+            .find(|&(t, v)| t > after && v != T::zero())
+            .map(|(t, _)| t)
+    }
+
     fn force(&self, t: T) -> T {
         let n = self.times.len();
         // `t` is NaN, or outside the record.

@@ -225,13 +225,16 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                     steps: stats.steps + stats.rejected,
                 });
             }
-            // Clip to the end and to the next discontinuity (without leaving a sliver).
+            // Clip to the end and to the next discontinuity (without leaving a sliver):
+            // a step lands on every kink and jump of the load, and restarts only at a
+            // jump. (A jump at t1 itself too: the last step integrates up to it.)
             let (mut end, mut jump) = (t1, false);
-            // (A jump at t1 itself too: the last step integrates up to it.)
-            if let Some(td) = d.next_discontinuity(s.t)
+            let next_jump = d.next_jump(s.t);
+            let td = crate::forcing::earliest(d.next_discontinuity(s.t), next_jump);
+            if let Some(td) = td
                 && td <= t1
             {
-                (end, jump) = (td, true);
+                (end, jump) = (td, next_jump == Some(td));
             }
             let mut h_try = h;
             let landing = s.t + h_try * T::lit(1.01) >= end;

@@ -21,7 +21,9 @@ use crate::system::Coordinates;
 /// instead of 9,296 on the crate's benchmark problem at 1e-8, with a slightly smaller
 /// error). Steps end exactly at the load's declared
 /// discontinuities ([`Load::next_discontinuity`](crate::forcing::Load::next_discontinuity)),
-/// so a step load or the end of a bump costs no rejected steps.
+/// so a step load or the end of a bump costs no rejected steps, and restart (the
+/// acceleration evaluated after it) only at a jump
+/// ([`Load::next_jump`](crate::forcing::Load::next_jump)), not at a kink.
 ///
 /// The settings (tolerances, step bounds, budget) are those of every [`Adaptive`]
 /// method; the pair is [`Dopri5`]. Runs through

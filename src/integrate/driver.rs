@@ -614,8 +614,8 @@ struct Run<'m, T: Real, D: Dynamics<T>, I: Integrator<T, D>> {
 
 impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
     /// The steps `k0..end` as [`steps`](Self::steps), without a check for the load's
-    /// jumps if none is left (`next_discontinuity` found none after some time: there is
-    /// none later either), as for a harmonic load from the start.
+    /// jumps if none is left (`next_jump` found none after some time: there is none
+    /// later either), as for a harmonic load from the start.
     #[inline(always)]
     fn block<const LAST: bool>(
         &mut self,
@@ -692,10 +692,11 @@ fn shown_state<'s, T: Real, D: Dynamics<T>>(
     }
 }
 
-/// The load's next declared discontinuity after `t` (∞ if none, or if the load
-/// declares one that is not after `t`).
+/// The load's next declared jump after `t` (∞ if none, or if the load declares one
+/// that is not after `t`). A fixed step passes over kinks as over any other time: it
+/// cannot end at one unless the grid does, and the state carries across it.
 fn next_jump<T: Real, D: Dynamics<T>>(d: &D, t: T) -> T {
-    match d.next_discontinuity(t) {
+    match d.next_jump(t) {
         Some(td) if td > t => td,
         _ => T::lit(f64::INFINITY),
     }
@@ -744,9 +745,8 @@ fn grid_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>, const JUMPS: bool>(
 }
 
 /// The step of [`step_on_grid`] that reaches (or passes) the next jump: out of line, to
-/// keep the common step small. Not rare for every load: a sampled record declares each
-/// sample (a kink), so stepped at its samples every step lands here and costs one more
-/// evaluation (the load does not tell a kink, where no restart is needed, from a jump).
+/// keep the common step small (jumps are rare: a sampled record's samples are kinks,
+/// not jumps, and never come here).
 #[inline(never)]
 fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     method: &I,

@@ -70,9 +70,12 @@
 //!
 //! Fixed-step methods step on the grid `t₀ + k h` (the last step shortened to end at
 //! `t₁`) and cannot stop inside a step: choose `h` so that the grid hits a load's
-//! discontinuities. A declared discontinuity on the grid (within 4 ulps of a grid time)
-//! is integrated up to, not across: the step that ends there sees the load just before
-//! it, and the next starts from the value after it, so the method keeps its order.
+//! discontinuities. A declared jump on the grid (within 4 ulps of a grid time) is
+//! integrated up to, not across: the step that ends there sees the load just before
+//! it, and the next starts from the value after it, so the method keeps its order. A
+//! kink (a sampled record's samples: the value is continuous, a derivative jumps, see
+//! [`Load::next_jump`]) needs no restart: every method's state, HHT-α's and
+//! generalized-α's algorithmic acceleration too, carries across it unchanged.
 
 mod adaptive;
 mod adaptive_method;
@@ -174,6 +177,14 @@ pub trait Dynamics<T: Real> {
     fn next_discontinuity(&self, after: T) -> Option<T> {
         let _ = after;
         None
+    }
+
+    /// The first of the [`next_discontinuity`](Self::next_discontinuity) times after
+    /// `after` at which the right-hand side's value jumps (see [`Load::next_jump`]); the
+    /// others are kinks, across which a method's state carries on unchanged. By default
+    /// every declared discontinuity.
+    fn next_jump(&self, after: T) -> Option<T> {
+        self.next_discontinuity(after)
     }
 
     /// The mechanical energy of the state `(x, v)`, recorded in the [`Trajectory`]
@@ -299,6 +310,9 @@ impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> Dynamics<T> for Forced<'_, T,
     }
     fn next_discontinuity(&self, after: T) -> Option<T> {
         self.load.next_discontinuity(after)
+    }
+    fn next_jump(&self, after: T) -> Option<T> {
+        self.load.next_jump(after)
     }
     fn energy(&self, x: &S::Coords, v: &S::Coords) -> T {
         self.system.energy(x, v)
