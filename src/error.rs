@@ -224,6 +224,27 @@ pub enum VibrationError {
         /// The method.
         method: &'static str,
     },
+    /// A fixed step past the method's stability limit for the system's highest mode
+    /// (checked before the first step, see
+    /// [`Integrator::stable_step`](crate::integrate::Integrator::stable_step)): the run
+    /// would grow without bound. Take `h` below `limit`, or an unconditionally stable
+    /// method (Newmark's average acceleration, HHT-α, generalized-α, exact stepping).
+    #[error(
+        "{method} is unstable at h = {h} s for the mode ω = {omega} rad/s (damping rate {damping_rate} 1/s): its stable step is h ≤ {limit} s; take a smaller step or an unconditionally stable method (Newmark average acceleration, HHT-α, generalized-α)"
+    )]
+    UnstableStep {
+        /// The method.
+        method: &'static str,
+        /// The step asked for (s).
+        h: f64,
+        /// The largest stable step for that mode (s).
+        limit: f64,
+        /// The mode's undamped natural frequency (rad/s), an estimate of the system's
+        /// highest.
+        omega: f64,
+        /// The mode's damping rate `c/m = 2 ζ ω` (1/s).
+        damping_rate: f64,
+    },
     /// The numerical solution became infinite or NaN (an unstable method or step, such
     /// as explicit Euler on an undamped system, or ω h beyond a stability limit).
     #[error("the solution diverged (infinite or NaN) at t = {t} s after {steps} steps")]

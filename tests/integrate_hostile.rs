@@ -352,9 +352,10 @@ fn hostile_spans_and_bounds() {
         "{:?}",
         r.err()
     );
+    // (ω h = 5e307: past RK4's stability limit, refused before the load is evaluated.)
     let r = sim(1e308, 1.7e308).unwrap().run(&RungeKutta4, 1e307);
     assert!(
-        matches!(r, Err(VibrationError::Diverged { steps: 0, .. })),
+        matches!(r, Err(VibrationError::UnstableStep { .. })),
         "{:?}",
         r.err()
     );
@@ -419,9 +420,15 @@ fn hostile_spans_and_bounds() {
             r.err()
         );
     }
-    // A step larger than the span: one step, shortened to end at t1.
-    let r = sim(0.0, 1.0).unwrap().run(&RungeKutta4, 1e300).unwrap();
-    assert_eq!((r.len(), r.last().t), (2, 1.0));
+    // A step larger than the span: one step, shortened to end at t1 (and checked for
+    // stability at that length: ω h = 0.5 here, 5 over [0, 1], which RK4 refuses).
+    let r = sim(0.0, 0.1).unwrap().run(&RungeKutta4, 1e300).unwrap();
+    assert_eq!((r.len(), r.last().t), (2, 0.1));
+    let r = sim(0.0, 1.0).unwrap().run(&RungeKutta4, 1e300);
+    assert!(
+        matches!(r, Err(VibrationError::UnstableStep { h: 1.0, .. })),
+        "{r:?}"
+    );
     // f32 at rtol 1e-10 (below its rounding) ground through 106k steps and 1.5M
     // evaluations before; now it is refused, and 1e-5 runs in a few hundred steps.
     assert!(matches!(
@@ -529,5 +536,296 @@ fn harmonic_hold_last_step_multiple_of_pi() {
     assert_eq!(
         r.unwrap_err(),
         VibrationError::Diverged { t: 0.85, steps: 4 }
+    );
+}
+
+/// The stiff chain: 100 unit masses, 1e6 N/m springs from the ground (fixed–free,
+/// ω_max ≈ 2000 rad/s), x₀ = i/n, from rest.
+fn stiff_chain() -> MdofSystem {
+    let link = ChainLink {
+        mass: 1.0,
+        stiffness: 1e6,
+        damping: 0.0,
+    };
+    MdofSystem::chain(&[link; 100]).unwrap()
+}
+
+/// The exact free response of an undamped system with M = I: `V cos(√Λ t) Vᵀ x₀`.
+fn free_identity_mass(
+    sys: &MdofSystem,
+    x0: &nalgebra::DVector<f64>,
+    t: f64,
+) -> nalgebra::DVector<f64> {
+    let e = sys.stiffness_matrix().symmetric_eigen();
+    let c = e.eigenvectors.transpose() * x0;
+    let c = nalgebra::DVector::from_fn(c.len(), |i, _| c[i] * (e.eigenvalues[i].sqrt() * t).cos());
+    &e.eigenvectors * c
+}
+
+/// An explicit run past its stability limit is refused before its first step
+/// (`UnstableStep`, naming ω_max, h and the limit); every run it accepts stays within
+/// 1e-3 of the exact state and keeps its energy bounded. (Before the check, 12 of
+/// these 16 runs returned `Ok` with |x| between 1e9 and 1e255.)
+#[test]
+fn explicit_runs_past_their_stability_limit_are_refused() {
+    use vibration::integrate::{ExplicitEuler, Integrator, SemiImplicitEuler, VelocityVerlet};
+    let sys = stiff_chain();
+    let n = 100;
+    let x0 = nalgebra::DVector::from_fn(n, |i, _| (i + 1) as f64 / n as f64);
+    let zero = fc::Influence::new(vec![0.0; n], Step::constant(0.0).unwrap()).unwrap();
+    let exact = free_identity_mass(&sys, &x0, 0.1);
+    let e0 = sys.energy(&x0, &nalgebra::DVector::zeros(n));
+    let w_max = sys
+        .stiffness_matrix()
+        .symmetric_eigen()
+        .eigenvalues
+        .max()
+        .sqrt();
+    assert!((w_max - 2000.0).abs() < 1.0);
+    type D<'a> = Forced<'a, f64, MdofSystem, fc::Influence<f64, Step>>;
+    fn run<I: for<'a> Integrator<f64, D<'a>>>(
+        sys: &MdofSystem,
+        load: &fc::Influence<f64, Step>,
+        x0: &nalgebra::DVector<f64>,
+        m: &I,
+        h: f64,
+    ) -> Result<vibration::integrate::Trajectory<f64, nalgebra::DVector<f64>>, VibrationError> {
+        Simulation::new(sys, load)
+            .initial(x0.clone(), nalgebra::DVector::zeros(x0.len()))
+            .span(0.0, 0.1)?
+            .run(m, h)
+    }
+    // The undamped limits: explicit Euler never, semi-implicit Euler and Verlet ω h ≤ 2,
+    // RK4 ω h ≤ 2√2.
+    let limits = [
+        ("explicit Euler", 0.0),
+        ("semi-implicit Euler", 2.0 / w_max),
+        ("velocity Verlet", 2.0 / w_max),
+        ("RK4", 8f64.sqrt() / w_max),
+    ];
+    let mut refused = 0;
+    for h in [0.01, 0.002, 0.0011, 0.0005] {
+        let results = [
+            run(&sys, &zero, &x0, &ExplicitEuler, h),
+            run(&sys, &zero, &x0, &SemiImplicitEuler, h),
+            run(&sys, &zero, &x0, &VelocityVerlet, h),
+            run(&sys, &zero, &x0, &RungeKutta4, h),
+        ];
+        for (r, (name, limit)) in results.into_iter().zip(limits) {
+            match r {
+                Err(VibrationError::UnstableStep {
+                    method,
+                    h: hh,
+                    limit: l,
+                    omega,
+                    ..
+                }) => {
+                    assert_eq!((method, hh), (name, h));
+                    assert!(h > limit, "{name} refused h = {h} below its limit {limit}");
+                    // The estimate of ω_max is from above, within 1e-4 here.
+                    assert!(
+                        omega >= w_max * (1.0 - 1e-12) && omega < w_max * 1.0001,
+                        "{omega} vs {w_max}"
+                    );
+                    assert!(
+                        l <= limit * (1.0 + 1e-12) && l >= limit * 0.9999,
+                        "{l} vs {limit}"
+                    );
+                    refused += 1;
+                }
+                Err(e) => panic!("{name} at h = {h}: {e}"),
+                Ok(run) => {
+                    assert!(h <= limit, "{name} ran at h = {h} past its limit {limit}");
+                    let x = run.last().x;
+                    let err = (&x - &exact).norm() / exact.norm();
+                    let emax = run.energies().iter().fold(0.0_f64, |m, &e| m.max(e));
+                    assert!(
+                        err < 1e-3 || emax < 2.0 * e0,
+                        "{name} at h = {h}: error {err}, energy {emax} vs {e0}"
+                    );
+                }
+            }
+        }
+    }
+    assert_eq!(refused, 4 + 3 + 3 + 2);
+}
+
+/// The limits themselves, one DOF: exact values of ω and c from the system.
+#[test]
+fn stability_limits_on_one_dof() {
+    use vibration::integrate::{ExplicitEuler, Integrator, SemiImplicitEuler};
+    let f = Step::constant(1.0).unwrap();
+    // ω = 10, c/m = 0.4 (ζ = 0.02): explicit Euler h ≤ c/ω² = 0.004.
+    let s = MassSpringDamper::new(2.0, 0.8, 200.0).unwrap();
+    let mut sim = Simulation::new(&s, &f).span(0.0, 1.0).unwrap();
+    assert!(sim.run(&ExplicitEuler, 0.0039).is_ok());
+    match sim.run(&ExplicitEuler, 0.0041) {
+        Err(VibrationError::UnstableStep {
+            limit,
+            omega,
+            damping_rate,
+            ..
+        }) => {
+            assert!((limit - 0.004).abs() < 1e-15 && (omega - 10.0).abs() < 1e-13);
+            assert!((damping_rate - 0.4).abs() < 1e-15);
+        }
+        r => panic!("{r:?}"),
+    }
+    // Semi-implicit Euler: h ≤ 4/(c + √(c² + 4ω²)).
+    let lim = 4.0 / (0.4 + (0.16_f64 + 400.0).sqrt());
+    assert!(sim.run(&SemiImplicitEuler, lim * 0.999).is_ok());
+    assert!(matches!(
+        sim.run(&SemiImplicitEuler, lim * 1.001),
+        Err(VibrationError::UnstableStep { .. })
+    ));
+    // A heavily overdamped one (c/m = 1e4, ω = 1): RK4 is limited by the damping rate,
+    // h ≤ 2.785/1e4.
+    let od = MassSpringDamper::new(1.0, 1e4, 1.0).unwrap();
+    let mut sim = Simulation::new(&od, &f).span(0.0, 0.01).unwrap();
+    assert!(sim.run(&RungeKutta4, 2.7e-4).is_ok());
+    assert!(matches!(
+        sim.run(&RungeKutta4, 2.9e-4),
+        Err(VibrationError::UnstableStep { .. })
+    ));
+    // Central difference (Newmark β = 0, γ = ½): ω h ≤ 2 whatever the damping.
+    let cd = vibration::integrate::Newmark::central_difference();
+    let mut sim = Simulation::new(&s, &f).span(0.0, 1.0).unwrap();
+    assert!(sim.run(&cd, 0.199).is_ok());
+    assert!(matches!(
+        sim.run(&cd, 0.201),
+        Err(VibrationError::UnstableStep { .. })
+    ));
+    // Unconditionally stable methods are never refused.
+    assert!(
+        sim.run(&vibration::integrate::Newmark::average_acceleration(), 10.0)
+            .is_ok()
+    );
+    // In f32 too.
+    let s32 = vibration::MassSpringDamper::<f32>::new(1.0, 0.0, 100.0).unwrap();
+    let f32s = fc::Step::constant(1.0_f32).unwrap();
+    let mut sim = Simulation::new(&s32, &f32s).span(0.0, 1.0).unwrap();
+    assert!(sim.run(&RungeKutta4, 0.28).is_ok());
+    assert!(matches!(
+        sim.run(&RungeKutta4, 0.29),
+        Err(VibrationError::UnstableStep { .. })
+    ));
+    let _ = <RungeKutta4 as Integrator<f64, Forced<'_, f64, MassSpringDamper, Step>>>::stable_step;
+}
+
+/// Dynamics that hide the system's modes (as a nonlinear model does, so no stability
+/// check runs) but keep its energy.
+struct NoModes<D>(D);
+
+impl<D: Dynamics<f64>> Dynamics<f64> for NoModes<D> {
+    type Coords = D::Coords;
+    fn dof(&self) -> usize {
+        self.0.dof()
+    }
+    fn zero_coords(&self) -> D::Coords {
+        self.0.zero_coords()
+    }
+    fn acceleration(&mut self, t: f64, x: &D::Coords, v: &D::Coords, a: &mut D::Coords) {
+        self.0.acceleration(t, x, v, a)
+    }
+    fn velocity_independent(&self) -> bool {
+        self.0.velocity_independent()
+    }
+    fn energy(&self, x: &D::Coords, v: &D::Coords) -> f64 {
+        self.0.energy(x, v)
+    }
+}
+
+/// A run whose energy overflows while the state stays finite is `Diverged`, not `Ok`
+/// with ∞ in its energies (the semi-implicit Euler and Verlet runs of the stiff
+/// chain to t₁ = 1, stepped here without the stability check that now refuses them).
+#[test]
+fn infinite_energies_are_divergence() {
+    use vibration::integrate::{SemiImplicitEuler, VelocityVerlet};
+    let sys = stiff_chain();
+    let n = 100;
+    let x0 = nalgebra::DVector::from_fn(n, |i, _| (i + 1) as f64 / n as f64);
+    let zero = fc::Influence::new(vec![0.0; n], Step::constant(0.0).unwrap()).unwrap();
+    let sim = || {
+        Simulation::from_dynamics(NoModes(Forced::new(&sys, &zero).unwrap()))
+            .initial(x0.clone(), nalgebra::DVector::zeros(n))
+            .span(0.0, 1.0)
+            .unwrap()
+    };
+    for h in [0.0011, 0.002] {
+        for r in [
+            sim().run(&SemiImplicitEuler, h),
+            sim().run(&VelocityVerlet, h),
+        ] {
+            match r {
+                Err(VibrationError::Diverged { steps, .. }) => assert!(steps > 0),
+                Err(e) => panic!("h = {h}: {e}"),
+                Ok(run) => panic!(
+                    "h = {h}: Ok, last energy {:e}",
+                    run.energies()[run.len() - 1]
+                ),
+            }
+        }
+    }
+    // An initial state whose energy is not representable: ½ k x² = ½ 1e300 · 1e20.
+    let big = MassSpringDamper::new(1e300, 0.0, 1e300).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let r = Simulation::new(&big, &f)
+        .initial(1e10, 0.0)
+        .span(0.0, 1.0)
+        .unwrap()
+        .run(&RungeKutta4, 0.01);
+    assert_eq!(
+        r.unwrap_err(),
+        VibrationError::Overflow { quantity: "energy" }
+    );
+}
+
+/// A record that memory cannot hold is refused before the first step (it grew until
+/// the allocation aborted).
+#[test]
+fn a_trajectory_too_large_for_memory_is_refused() {
+    use vibration::integrate::Newmark;
+    let link = ChainLink {
+        mass: 1.0,
+        stiffness: 1.0,
+        damping: 0.0,
+    };
+    let chain = MdofSystem::chain(&[link; 10]).unwrap();
+    let zero = fc::Influence::new(vec![0.0; 10], Step::constant(0.0).unwrap()).unwrap();
+    // 2⁵² steps of 10 DOF: 2⁵² · (16 + 3 · 104) bytes, more than any address space.
+    let start = std::time::Instant::now();
+    let r = Simulation::new(&chain, &zero)
+        .span(0.0, 2f64.powi(52) * 0.01)
+        .unwrap()
+        .max_steps(usize::MAX)
+        .run(&Newmark::average_acceleration(), 0.01);
+    assert!(
+        matches!(
+            r,
+            Err(VibrationError::TooLarge {
+                name: "trajectory",
+                ..
+            })
+        ),
+        "{r:?}"
+    );
+    assert!(start.elapsed().as_secs_f64() < 5.0);
+    // The same for one DOF (no heap coordinates) and on an output grid.
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let r = Simulation::new(&s, &f)
+        .span(0.0, 2f64.powi(52) * 0.01)
+        .unwrap()
+        .max_steps(usize::MAX)
+        .run(&Newmark::average_acceleration(), 0.01);
+    assert!(
+        matches!(
+            r,
+            Err(VibrationError::TooLarge {
+                name: "trajectory",
+                ..
+            })
+        ),
+        "{r:?}"
     );
 }

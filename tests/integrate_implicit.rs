@@ -160,7 +160,7 @@ fn recurrence(
 #[test]
 fn alpha_methods_on_a_sampled_record_follow_their_recurrences() {
     use vibration::forcing::{Forcing, Sampled};
-    let mut samples = vec![1.0; 21];
+    let mut samples = [1.0; 21];
     samples[0] = 0.0;
     // Ground acceleration on m = 1: F = −m a_g.
     let f: Vec<f64> = samples.iter().map(|a| -a).collect();

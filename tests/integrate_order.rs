@@ -71,9 +71,17 @@ fn observed_order_with_damping_and_forcing() {
     check_order(&SemiImplicitEuler, 0.0, 2e-3, 4e-4); // 1.9e-4
     check_order(&VelocityVerlet, 0.0, 1e-2, 3e-4); // 1.5e-4
     check_order(&RungeKutta4, 0.0, 1e-2, 1e-8); // 4.5e-9
-    // Explicit Euler on the undamped oscillator: first order while the step is small
-    // enough that the growth e^{ω²h t/2} is still mild.
-    check_order(&ExplicitEuler, 0.0, 2e-5, 6e-4); // 2.7e-4
+    // Explicit Euler on the undamped oscillator grows at every step size (by
+    // e^{ω²h t/2}): the driver refuses it.
+    let (s, f) = problem(0.0);
+    let r = Simulation::new(&s, &f)
+        .span(0.0, T_END)
+        .unwrap()
+        .run(&ExplicitEuler, 2e-5);
+    assert!(
+        matches!(r, Err(VibrationError::UnstableStep { limit: 0.0, .. })),
+        "{r:?}"
+    );
 }
 
 #[test]

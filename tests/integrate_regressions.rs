@@ -102,11 +102,42 @@ fn divergence_is_reported_at_the_exact_step() {
         steps % 32 != 0,
         "the case should fall inside a batch: {steps}"
     );
-    let err = Simulation::new(&s, &f)
-        .initial(1.0, 0.0)
-        .span(0.0, 100.0)
-        .unwrap()
+    // The run refuses this step outright (explicit Euler is unstable on an undamped
+    // mode at any h); through dynamics that declare no modes (as a nonlinear model's)
+    // it is stepped, and its divergence found at the exact step.
+    let sim = |d| {
+        Simulation::from_dynamics(d)
+            .initial(1.0, 0.0)
+            .span(0.0, 100.0)
+            .unwrap()
+    };
+    let err = sim(NoModes(Forced::new(&s, &f).unwrap()))
         .run(&ExplicitEuler, h)
         .unwrap_err();
     assert_eq!(err, VibrationError::Diverged { t, steps });
+    let err = Simulation::new(&s, &f)
+        .span(0.0, 100.0)
+        .unwrap()
+        .run(&ExplicitEuler, h);
+    assert!(matches!(err, Err(VibrationError::UnstableStep { .. })));
+}
+
+/// Dynamics that hide the system's modes (as a nonlinear model does): no stability
+/// check.
+struct NoModes<D>(D);
+
+impl<D: vibration::integrate::Dynamics<f64>> vibration::integrate::Dynamics<f64> for NoModes<D> {
+    type Coords = D::Coords;
+    fn dof(&self) -> usize {
+        self.0.dof()
+    }
+    fn zero_coords(&self) -> D::Coords {
+        self.0.zero_coords()
+    }
+    fn acceleration(&mut self, t: f64, x: &D::Coords, v: &D::Coords, a: &mut D::Coords) {
+        self.0.acceleration(t, x, v, a)
+    }
+    fn velocity_independent(&self) -> bool {
+        self.0.velocity_independent()
+    }
 }

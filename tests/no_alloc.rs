@@ -180,6 +180,10 @@ fn hot_paths_do_not_allocate() {
             );
             assert_eq!(few, many, "{m:?} on MassSpringDamper");
         }
+        // (Explicit Euler is refused on an undamped system: unstable at every step.)
+        if m == Method::ExplicitEuler {
+            continue;
+        }
         let (few, many) = (
             per_run(&mut verlet_sim, &m, 10),
             per_run(&mut verlet_sim, &m, 1000),

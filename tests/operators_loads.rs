@@ -410,7 +410,7 @@ fn loads_tell_jumps_from_kinks() {
         .and(AtDof::new(Step::new(1.0, 2.5).unwrap(), 0, 2).unwrap());
     assert_eq!(Load::next_jump(&at, 1.0), Some(3.0));
     assert_eq!(both.next_jump(1.0), Some(2.5));
-    assert_eq!((&both).next_jump(1.0), Some(2.5));
+    assert_eq!(Load::next_jump(&&both, 1.0), Some(2.5)); // through a reference
     // A quarter car: the bump's and the sampled road's knots are kinks of k_t z_r; with
     // tyre damping, c_t z_r' jumps at the half-sine's edges and the road's knots.
     let p = |ct: f64| QuarterCarParameters {

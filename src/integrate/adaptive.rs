@@ -37,12 +37,24 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         &mut self,
         method: &Adaptive<T, P>,
     ) -> Result<Trajectory<T, D::Coords>> {
-        let mut out = Trajectory::with_capacity(1024);
+        let mut out = Trajectory::with_capacity(0);
+        let mut full = false;
         let (stats, _, _) = self.drive_adaptive(method, &[], |_, _, s| {
+            if !out.grow() {
+                full = true;
+                return Control::Stop;
+            }
             out.push_state(s);
             Control::Continue
         })?;
+        if full {
+            return Err(VibrationError::TooLarge {
+                name: "trajectory",
+                requested: out.len().saturating_add(1),
+            });
+        }
         out.fill_energies(|x, v| self.dynamics.energy(x, v));
+        out.check_energies()?;
         out.stats = stats;
         Ok(out)
     }
@@ -80,7 +92,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         times: &[T],
     ) -> Result<Trajectory<T, D::Coords>> {
         self.check_times(times)?;
-        let mut out = Trajectory::with_capacity(times.len());
+        let mut out = Trajectory::try_with_capacity(times.len(), self.dynamics.dof())?;
         let z = self.dynamics.zero_coords();
         let mut tmp = State {
             t: T::zero(),
@@ -107,6 +119,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             };
             at.emit(&method.pair, d, ws, s)
         })?;
+        out.check_energies()?;
         out.stats = Stats {
             stopped: false,
             evaluations: stats.evaluations + interpolated,
@@ -131,12 +144,24 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         method: &Adaptive<T, P>,
         events: &[Event<'_, T>],
     ) -> Result<EventRun<T, D::Coords>> {
-        let mut out = Trajectory::with_capacity(1024);
+        let mut out = Trajectory::with_capacity(0);
+        let mut full = false;
         let (stats, _, hits) = self.drive_adaptive(method, events, |_, _, s| {
+            if !out.grow() {
+                full = true;
+                return Control::Stop;
+            }
             out.push_state(s);
             Control::Continue
         })?;
+        if full {
+            return Err(VibrationError::TooLarge {
+                name: "trajectory",
+                requested: out.len().saturating_add(1),
+            });
+        }
         out.fill_energies(|x, v| self.dynamics.energy(x, v));
+        out.check_energies()?;
         out.stats = stats;
         Ok((out, hits))
     }

@@ -279,8 +279,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// resolution of `t`; [`MaxStepsExceeded`](VibrationError::MaxStepsExceeded) if the
     /// span needs more steps than the budget; [`StateSize`](VibrationError::StateSize)
     /// or [`NonFinite`](VibrationError::NonFinite) for a bad initial state;
-    /// [`Diverged`](VibrationError::Diverged) if the solution becomes infinite; the
-    /// method's own refusal (such as
+    /// [`UnstableStep`](VibrationError::UnstableStep) if `h` is past the method's
+    /// stability limit for the system's highest mode
+    /// ([`Integrator::stable_step`]), checked before the first step;
+    /// [`Diverged`](VibrationError::Diverged) if the state or its energy becomes
+    /// infinite; [`TooLarge`](VibrationError::TooLarge) if memory cannot hold the
+    /// recorded trajectory; the method's own refusal (such as
     /// [`DampingNotSupported`](VibrationError::DampingNotSupported)); and as
     /// [`span`](Self::span).
     ///
@@ -293,12 +297,17 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         h: T,
     ) -> Result<Trajectory<T, D::Coords>> {
         let n = self.plan(h)?;
-        let mut out = Trajectory::with_capacity(n.saturating_add(1).min(1 << 20));
+        let len = n.checked_add(1).ok_or(VibrationError::TooLarge {
+            name: "trajectory",
+            requested: usize::MAX,
+        })?;
+        let mut out = Trajectory::try_with_capacity(len, self.dynamics.dof())?;
         let (stats, _) = self.drive(method, h, n, |_, s| {
             out.push_state(s);
             Control::Continue
         })?;
         out.fill_energies(|x, v| self.dynamics.energy(x, v));
+        out.check_energies()?;
         out.stats = stats;
         Ok(out)
     }
@@ -325,7 +334,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     ) -> Result<Trajectory<T, D::Coords>> {
         let n = self.plan(h)?;
         self.check_times(times)?;
-        let mut out = Trajectory::with_capacity(times.len());
+        let mut out = Trajectory::try_with_capacity(times.len(), self.dynamics.dof())?;
         let z = self.dynamics.zero_coords();
         let blank = || State {
             t: T::zero(),
@@ -366,6 +375,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 quantity: "interpolated output",
             });
         }
+        out.check_energies()?;
         out.stats = Stats {
             stopped: false,
             ..stats
@@ -467,7 +477,13 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         n: usize,
         mut sink: impl FnMut(&D, &State<T, D::Coords>) -> Control,
     ) -> Result<(Stats, State<T, D::Coords>)> {
-        let ws = method.workspace(&self.dynamics, h)?;
+        // A step longer than the span is one step of the span's length.
+        let span = self.t1 - self.t0;
+        let h_first = if n == 1 { h.min(span) } else { h };
+        if n > 0 {
+            super::stability::check(method, &self.dynamics, h_first)?;
+        }
+        let ws = method.workspace(&self.dynamics, h_first)?;
         let info = method.info();
         let per_step =
             info.evaluations_per_step as usize + usize::from(info.algorithmic_acceleration);

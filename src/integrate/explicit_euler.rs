@@ -48,6 +48,21 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for ExplicitEuler {
         }
     }
 
+    /// `|1 + h λ| ≤ 1` for both eigenvalues λ of the mode: `h ≤ c/ω²` when
+    /// underdamped, never on an undamped mode.
+    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
+        let (w, c) = (omega, damping_rate);
+        let disc = c * c - T::lit(4.0) * w * w;
+        if disc < T::zero() {
+            // |1 + h λ|² = 1 − h c + h² ω².
+            Some(c / (w * w))
+        } else {
+            // Real λ: h |λ|max ≤ 2.
+            let d = c + disc.sqrt();
+            (d > T::zero()).then(|| T::lit(4.0) / d)
+        }
+    }
+
     fn workspace(&self, d: &D, _h: T) -> Result<Self::Workspace> {
         Ok(EulerWorkspace { x: d.zero_coords() })
     }

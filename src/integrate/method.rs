@@ -155,6 +155,21 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Method<T> {
         }
     }
 
+    fn stable_step(&self, omega: T, c: T) -> Option<T> {
+        match self {
+            Method::ExplicitEuler => Integrator::<T, D>::stable_step(&ExplicitEuler, omega, c),
+            Method::SemiImplicitEuler => {
+                Integrator::<T, D>::stable_step(&SemiImplicitEuler, omega, c)
+            }
+            Method::VelocityVerlet => Integrator::<T, D>::stable_step(&VelocityVerlet, omega, c),
+            Method::RungeKutta4 => Integrator::<T, D>::stable_step(&RungeKutta4, omega, c),
+            Method::Newmark(m) => Integrator::<T, D>::stable_step(m, omega, c),
+            Method::HhtAlpha(m) => Integrator::<T, D>::stable_step(m, omega, c),
+            Method::GeneralizedAlpha(m) => Integrator::<T, D>::stable_step(m, omega, c),
+            Method::StateTransition(m) => Integrator::<T, D>::stable_step(m, omega, c),
+        }
+    }
+
     fn workspace(&self, d: &D, h: T) -> Result<Self::Workspace> {
         Ok(match self {
             Method::ExplicitEuler => MethodWorkspace::ExplicitEuler(ExplicitEuler.workspace(d, h)?),

@@ -95,6 +95,7 @@ mod method;
 mod newmark;
 mod rk4;
 mod semi_implicit_euler;
+mod stability;
 mod trajectory;
 mod velocity_verlet;
 
@@ -112,6 +113,7 @@ pub use method::{Method, MethodWorkspace};
 pub use newmark::Newmark;
 pub use rk4::RungeKutta4;
 pub use semi_implicit_euler::SemiImplicitEuler;
+pub use stability::ModeBound;
 pub use trajectory::{Stats, Trajectory};
 pub use velocity_verlet::VelocityVerlet;
 
@@ -185,6 +187,14 @@ pub trait Dynamics<T: Real> {
     /// every declared discontinuity.
     fn next_jump(&self, after: T) -> Option<T> {
         self.next_discontinuity(after)
+    }
+
+    /// The highest mode of the linearised dynamics (see [`ModeBound`]), for the
+    /// stability check of the conditionally stable methods
+    /// ([`Integrator::stable_step`]); `None` (no check) by default, as for a nonlinear
+    /// model. [`Forced`] estimates it from the system's operators.
+    fn mode_bound(&self) -> Option<ModeBound<T>> {
+        None
     }
 
     /// The mechanical energy of the state `(x, v)`, recorded in the [`Trajectory`]
@@ -313,6 +323,9 @@ impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> Dynamics<T> for Forced<'_, T,
     }
     fn next_jump(&self, after: T) -> Option<T> {
         self.load.next_jump(after)
+    }
+    fn mode_bound(&self) -> Option<ModeBound<T>> {
+        stability::mode_bound(self.system)
     }
     fn energy(&self, x: &S::Coords, v: &S::Coords) -> T {
         self.system.energy(x, v)
@@ -455,6 +468,40 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
 
     /// What the method is and can do.
     fn info(&self) -> MethodInfo;
+
+    /// The largest stable step (s) on a linear mode `x'' + c x' + ω² x = 0` of
+    /// undamped natural frequency `omega` (rad/s) and damping rate `damping_rate`
+    /// (`c = 2 ζ ω`, 1/s): past it the method's solution of that mode grows without
+    /// bound. `None` if the method is stable at every step (the default).
+    ///
+    /// Every run of [`Simulation`] checks it against the system's highest mode
+    /// ([`Dynamics::mode_bound`]) before the first step and refuses a step past it
+    /// with [`UnstableStep`](crate::VibrationError::UnstableStep). (Stepping by hand
+    /// with [`advance`](Self::advance) is not checked: the spectral radius of a
+    /// method past its limit is for you to study.)
+    ///
+    /// | method | stable step |
+    /// |---|---|
+    /// | explicit Euler | `h ≤ c/ω²` for `c < 2ω` (never on an undamped mode) |
+    /// | semi-implicit Euler | `h ≤ 4/(c + √(c² + 4ω²))` (`2/ω` undamped) |
+    /// | velocity Verlet, central difference | `h ≤ 2/ω` |
+    /// | RK4 | `\|R(hλ)\| ≤ 1` for `λ = (−c ± √(c² − 4ω²))/2`: `2√2/ω` undamped, `2.785/c` on the real axis |
+    /// | Newmark, `β < γ/2` | `Ω_crit/ω` with `Ω_crit = (ζ(γ − ½) + √(γ/2 − β + ζ²(γ − ½)²))/(γ/2 − β)` |
+    /// | Newmark `2β ≥ γ ≥ ½`, HHT-α, generalized-α, exact stepping | none |
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::integrate::{Forced, Integrator, RungeKutta4};
+    /// use vibration::prelude::*;
+    /// type D<'a> = Forced<'a, f64, MassSpringDamper, Step>;
+    /// let h = <RungeKutta4 as Integrator<f64, D>>::stable_step(&RungeKutta4, 100.0, 0.0).unwrap();
+    /// assert!((h - 8f64.sqrt() / 100.0).abs() < 1e-15); // ω h < 2√2
+    /// ```
+    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
+        let _ = (omega, damping_rate);
+        None
+    }
 
     /// Checks that the method can run `dynamics` and makes its workspace for steps of
     /// size `h` (allocating and factoring here, not in [`step`](Self::step)).

@@ -65,6 +65,13 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
         }
     }
 
+    /// `|R(h λ)| ≤ 1`, `R(z) = 1 + z + z²/2 + z³/6 + z⁴/24`, for both eigenvalues λ of
+    /// the mode: `ω h ≤ 2√2` undamped, `c h ≤ 2.785` on the real axis.
+    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
+        let p = [1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0];
+        super::stability::runge_kutta_step(&p, omega, damping_rate)
+    }
+
     fn workspace(&self, d: &D, _h: T) -> Result<Self::Workspace> {
         let z = d.zero_coords();
         Ok(Rk4Workspace {

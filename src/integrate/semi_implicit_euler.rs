@@ -42,6 +42,15 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for SemiImplicitEuler {
         }
     }
 
+    /// `h ≤ 4/(c + √(c² + 4ω²))`: where the one-step matrix of the mode (trace
+    /// `2 − h²ω² − h c`, determinant `1 − h c`) keeps both eigenvalues in the unit
+    /// disc; `2/ω` undamped.
+    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
+        let (w, c) = (omega, damping_rate);
+        let d = c + (c * c + T::lit(4.0) * w * w).sqrt();
+        (d > T::zero()).then(|| T::lit(4.0) / d)
+    }
+
     fn workspace(&self, _d: &D, _h: T) -> Result<()> {
         Ok(())
     }

@@ -2,6 +2,7 @@
 
 use super::State;
 use crate::Real;
+use crate::error::{Result, VibrationError};
 
 /// Counts of a run.
 ///
@@ -70,6 +71,70 @@ impl<T: Real, C: Clone> Trajectory<T, C> {
             a: Vec::with_capacity(n),
             energy: Vec::with_capacity(n),
             stats: Stats::default(),
+        }
+    }
+
+    /// An empty trajectory with room for `n` states of `dof` coordinates each, or
+    /// [`TooLarge`](VibrationError::TooLarge) if memory cannot hold them: the bytes of
+    /// the whole record (the coordinates' heap storage included) are asked for once
+    /// and the five columns reserved, so that a run whose record cannot fit fails
+    /// before its first step rather than aborting in
+    /// the middle (as far as the allocator can tell: the whole record's size is asked
+    /// for once).
+    pub(super) fn try_with_capacity(n: usize, dof: usize) -> Result<Self> {
+        let too_large = || VibrationError::TooLarge {
+            name: "trajectory",
+            requested: n,
+        };
+        let (t, c) = (core::mem::size_of::<T>(), core::mem::size_of::<C>());
+        // Bytes a state takes: t and the energy, x, v and a, and the coordinates' heap
+        // storage where `C` does not hold them inline (a `DVector`).
+        let heap = if dof * t > c { 3 * dof * t } else { 0 };
+        let total = n.checked_mul(2 * t + 3 * c + heap).ok_or_else(too_large)?;
+        let mut probe: Vec<u8> = Vec::new();
+        probe.try_reserve_exact(total).map_err(|_| too_large())?;
+        drop(probe);
+        let mut out = Self::with_capacity(0);
+        out.reserve(n).map_err(|_| too_large())?;
+        Ok(out)
+    }
+
+    /// Room for `more` states beyond the current length, or an error (nothing is
+    /// aborted).
+    pub(super) fn reserve(&mut self, more: usize) -> core::result::Result<(), ()> {
+        let e = |_| ();
+        self.t.try_reserve_exact(more).map_err(e)?;
+        self.x.try_reserve_exact(more).map_err(e)?;
+        self.v.try_reserve_exact(more).map_err(e)?;
+        self.a.try_reserve_exact(more).map_err(e)?;
+        self.energy.try_reserve_exact(more).map_err(e)
+    }
+
+    /// Makes room for one more state, doubling the columns when full (for runs whose
+    /// length is not known in advance); `false` if memory cannot hold them.
+    pub(super) fn grow(&mut self) -> bool {
+        let len = self.t.len();
+        len < self.t.capacity() || self.reserve(len.max(64)).is_ok()
+    }
+
+    /// The first recorded state whose energy is not finite, as
+    /// [`Diverged`](VibrationError::Diverged) ([`Overflow`](VibrationError::Overflow)
+    /// for the initial state's): the state itself may stay finite while
+    /// the energy `½ vᵀ M v + ½ xᵀ K x` overflows (at |x| near the square root of the
+    /// largest float). A model that defines no energy (NaN from the start, the default
+    /// of [`Dynamics::energy`](super::Dynamics::energy)) is not checked.
+    pub(super) fn check_energies(&self) -> Result<()> {
+        if self.energy.first().is_none_or(|e| e.to_f64().is_nan()) {
+            return Ok(());
+        }
+        match self.energy.iter().position(|e| !e.finite()) {
+            // The initial state's energy: not representable, nothing diverged.
+            Some(0) => Err(VibrationError::Overflow { quantity: "energy" }),
+            Some(i) => Err(VibrationError::Diverged {
+                t: self.t[i].to_f64(),
+                steps: i,
+            }),
+            None => Ok(()),
         }
     }
 

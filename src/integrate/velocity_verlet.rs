@@ -60,6 +60,11 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for VelocityVerlet {
         }
     }
 
+    /// `ω h ≤ 2` (the method takes no damping).
+    fn stable_step(&self, omega: T, _damping_rate: T) -> Option<T> {
+        (omega > T::zero()).then(|| T::lit(2.0) / omega)
+    }
+
     fn workspace(&self, d: &D, _h: T) -> Result<Self::Workspace> {
         if !d.velocity_independent() {
             return Err(VibrationError::DampingNotSupported {

@@ -1,0 +1,384 @@
+//! Stability limits of the conditionally stable methods, checked before the first step.
+//!
+//! For a linear system every mode `x'' + c x' + ω² x = 0` is stepped by a method's
+//! amplification matrix, which grows without bound once `h` passes a limit that depends
+//! on the method, `ω` and `c` alone. The highest mode sets the limit: its frequency is
+//! estimated from the system's operators by Lanczos iteration on the pencil `(K, M)`
+//! (and the fastest damping rate on `(C, M)`), and a step past the limit is refused with
+//! [`UnstableStep`](VibrationError::UnstableStep) instead of being run into a blown-up
+//! state that stays finite for a long time.
+
+use super::{Dynamics, Integrator};
+use crate::error::{Result, VibrationError};
+use crate::system::Coordinates;
+use crate::{Real, SecondOrderSystem};
+use num_complex::Complex;
+
+/// What bounds the stable step of an explicit method on a linear system: its highest
+/// mode, from [`Dynamics::mode_bound`].
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::{Dynamics, Forced};
+/// use vibration::prelude::*;
+/// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
+/// let f = Step::constant(0.0)?;
+/// let b = Forced::new(&s, &f)?.mode_bound().unwrap();
+/// assert!((b.omega - 5.0).abs() < 1e-14); // rad/s
+/// assert!((b.damping_rate - 0.4).abs() < 1e-14); // c/m, 1/s
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeBound<T> {
+    /// The highest undamped natural frequency `ω_max` (rad/s): the largest eigenvalue
+    /// of `K φ = ω² M φ`, estimated from above (the Lanczos value plus its residual
+    /// bound; exact for one degree of freedom).
+    pub omega: T,
+    /// The damping rate `φᵀ C φ / φᵀ M φ = 2 ζ ω` of that mode (1/s).
+    pub damping_rate: T,
+    /// The largest damping rate, the largest eigenvalue of `C φ = γ M φ` (1/s): what
+    /// limits an explicit method on a heavily damped system.
+    pub max_damping_rate: T,
+}
+
+/// The highest modes of a linear system (see [`ModeBound`]), from its operators
+/// `K·x`, `C·x`, `M·x` and `M⁻¹·r`: `O(m)` operator calls for `m = min(n, 40)` Lanczos
+/// steps. `None` if the system's operators give a non-finite value.
+pub(crate) fn mode_bound<T: Real, S: SecondOrderSystem<T>>(s: &S) -> Option<ModeBound<T>> {
+    let (w2, phi) = top(s, |s, x, out| s.mul_stiffness(x, out))?;
+    let mut cphi = s.zero_coords();
+    let mut mphi = s.zero_coords();
+    s.mul_damping(&phi, &mut cphi);
+    s.mul_mass(&phi, &mut mphi);
+    let damping_rate = dot(&phi, &cphi) / dot(&phi, &mphi);
+    let max_damping_rate = if s.damping_structure().is_undamped() {
+        T::zero()
+    } else {
+        top(s, |s, x, out| s.mul_damping(x, out))?.0
+    };
+    let b = ModeBound {
+        omega: w2.max(T::zero()).sqrt(),
+        damping_rate: damping_rate.max(T::zero()),
+        max_damping_rate: max_damping_rate.max(T::zero()),
+    };
+    (b.omega.finite() && b.damping_rate.finite() && b.max_damping_rate.finite()).then_some(b)
+}
+
+/// Refuses `h` if it is past `method`'s stability limit for the highest mode of
+/// `dynamics` (when the method has a limit and the dynamics know their modes).
+pub(crate) fn check<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
+    method: &I,
+    dynamics: &D,
+    h: T,
+) -> Result<()> {
+    // Unconditionally stable methods (and nonlinear dynamics) need no estimate.
+    if method.stable_step(T::one(), T::one()).is_none() {
+        return Ok(());
+    }
+    let Some(b) = dynamics.mode_bound() else {
+        return Ok(());
+    };
+    for (omega, c) in [(b.omega, b.damping_rate), (T::zero(), b.max_damping_rate)] {
+        if let Some(limit) = method.stable_step(omega, c)
+            && h > limit
+        {
+            return Err(VibrationError::UnstableStep {
+                method: method.info().name,
+                h: h.to_f64(),
+                limit: limit.to_f64(),
+                omega: omega.to_f64(),
+                damping_rate: c.to_f64(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The largest stable step of an explicit Runge–Kutta method with stability
+/// polynomial `R(z) = Σ coefficients[k] zᵏ` on the mode `x'' + c x' + ω² x = 0`,
+/// whose first-order eigenvalues are `λ = (−c ± √(c² − 4ω²))/2`: the smallest
+/// `h` at which `|R(h λ)|` passes 1 for either. `None` for a mode at rest (`ω = c = 0`).
+pub(crate) fn runge_kutta_step<T: Real>(coefficients: &[f64], omega: T, c: T) -> Option<T> {
+    let (w, c) = (omega.to_f64(), c.to_f64());
+    let disc = Complex::new(c * c - 4.0 * w * w, 0.0).sqrt();
+    let lambdas = [(-c + disc) * 0.5, (-c - disc) * 0.5];
+    let mut limit = f64::INFINITY;
+    for l in lambdas {
+        let r = l.norm();
+        if r > 0.0 {
+            limit = limit.min(ray_radius(coefficients, l / r) / r);
+        }
+    }
+    limit.is_finite().then(|| T::lit(limit))
+}
+
+/// The distance from 0 along the unit direction `u` to the first point where
+/// `|R(z)| > 1`: scanned in steps of 1/64, then bisected to adjacent floats.
+fn ray_radius(coefficients: &[f64], u: Complex<f64>) -> f64 {
+    let grows = |r: f64| {
+        let z = u * r;
+        let mut p = Complex::new(0.0, 0.0);
+        for &a in coefficients.iter().rev() {
+            p = p * z + a;
+        }
+        p.norm_sqr() > 1.0
+    };
+    let step = 1.0 / 64.0;
+    let (mut lo, mut hi) = (0.0, step);
+    while !grows(hi) {
+        if hi > 16.0 {
+            return f64::INFINITY;
+        }
+        lo = hi;
+        hi += step;
+    }
+    loop {
+        let mid = lo + (hi - lo) * 0.5;
+        if mid <= lo || mid >= hi {
+            return lo;
+        }
+        if grows(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+}
+
+/// `xᵀ y`.
+fn dot<T: Real, C: Coordinates<T>>(x: &C, y: &C) -> T {
+    x.as_slice()
+        .iter()
+        .zip(y.as_slice())
+        .fold(T::zero(), |s, (&a, &b)| s + a * b)
+}
+
+/// `y += s x`.
+fn axpy<T: Real, C: Coordinates<T>>(y: &mut C, s: T, x: &C) {
+    super::axpy(y.as_mut_slice(), s, x.as_slice());
+}
+
+/// The largest eigenvalue of `A φ = μ M φ` (`A` = K or C, applied by `apply`), by
+/// Lanczos in the M-inner product with full reorthogonalisation, until the residual
+/// bound of the largest Ritz value is within 1e-4 of it (or the Krylov space is
+/// invariant, or `MAX_STEPS`): that Ritz value plus its residual bound `|β_m s_m|`
+/// (an upper estimate of the eigenvalue it approximates; exact when the space is
+/// invariant, as it is for `n ≤ MAX_STEPS`), and its Ritz vector.
+fn top<T: Real, S: SecondOrderSystem<T>>(
+    s: &S,
+    apply: impl Fn(&S, &S::Coords, &mut S::Coords),
+) -> Option<(T, S::Coords)> {
+    let n = s.dof();
+    let max = n.min(MAX_STEPS);
+    let mut q: Vec<S::Coords> = Vec::with_capacity(max);
+    let mut mq: Vec<S::Coords> = Vec::with_capacity(max);
+    // A start with every sign pattern present: a fixed pseudo-random vector.
+    let mut next = s.zero_coords();
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    for x in next.as_mut_slice() {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        *x = T::lit((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+    }
+    let (mut w, mut aw) = (s.zero_coords(), s.zero_coords());
+    let (mut alpha, mut beta): (Vec<T>, Vec<T>) = (Vec::new(), Vec::new());
+    // The M-norm of the direction after the last basis vector.
+    let residual = loop {
+        // Orthogonalised twice against the basis (full reorthogonalisation), then
+        // normalised in M.
+        for _ in 0..2 {
+            for (qi, mqi) in q.iter().zip(&mq) {
+                let c = dot(mqi, &next);
+                axpy(&mut next, -c, qi);
+            }
+        }
+        s.mul_mass(&next, &mut w);
+        let norm = dot(&next, &w).sqrt();
+        if !norm.finite() {
+            return None;
+        }
+        if alpha.is_empty() {
+            if norm == T::zero() {
+                return None;
+            }
+        } else {
+            let scale = alpha.iter().fold(T::zero(), |m, a| m.max(a.abs()));
+            if norm <= T::lit(64.0) * T::epsilon() * scale || alpha.len() == n {
+                // An invariant space (or the whole space): the Ritz values are exact.
+                break T::zero();
+            }
+            let test = alpha.len() >= MIN_STEPS && alpha.len().is_multiple_of(8);
+            if alpha.len() == max || test && converged(&alpha, &beta, norm) {
+                break norm;
+            }
+            beta.push(norm);
+        }
+        let inv = T::one() / norm;
+        next.as_mut_slice().iter_mut().for_each(|x| *x *= inv);
+        w.as_mut_slice().iter_mut().for_each(|x| *x *= inv);
+        apply(s, &next, &mut aw);
+        alpha.push(dot(&next, &aw));
+        // The next direction is M⁻¹ A q (the reorthogonalisation removes α q, β q_prev
+        // and the rest).
+        let mut d = s.zero_coords();
+        s.solve_mass(&aw, &mut d);
+        q.push(core::mem::replace(&mut next, d));
+        mq.push(w.clone());
+    };
+    let (_, sv, bound) = ritz(&alpha, &beta, residual);
+    let mut phi = s.zero_coords();
+    for (i, qi) in q.iter().enumerate() {
+        axpy(&mut phi, sv[i], qi);
+    }
+    bound.finite().then_some((bound, phi))
+}
+
+/// Lanczos steps: at most (the Krylov space is the whole space for `n ≤ 200`), and at
+/// least before the convergence test.
+const MAX_STEPS: usize = 200;
+const MIN_STEPS: usize = 16;
+
+/// The largest eigenvalue `θ` of the Lanczos matrix `T` (diagonal `alpha`,
+/// off-diagonal `beta`), its unit eigenvector `s`, and the upper estimate
+/// `θ + |β_m s_m|` for the residual norm `β_m` of the next direction. `θ` by Sturm
+/// bisection to adjacent floats, `s` by inverse iteration with the shift just above
+/// `θ` (where `σ I − T` is positive definite, so elimination without pivoting is
+/// stable): `O(m)` work a bisection step.
+fn ritz<T: Real>(alpha: &[T], beta: &[T], residual: T) -> (T, Vec<T>, T) {
+    let m = alpha.len();
+    let off = |i: usize| {
+        if i < beta.len() {
+            beta[i].abs()
+        } else {
+            T::zero()
+        }
+    };
+    let (mut lo, mut hi) = (T::lit(f64::INFINITY), T::lit(f64::NEG_INFINITY));
+    for (i, &a) in alpha.iter().enumerate() {
+        let r = off(i) + if i > 0 { off(i - 1) } else { T::zero() };
+        lo = lo.min(a - r);
+        hi = hi.max(a + r);
+    }
+    // The number of eigenvalues below x (Sturm sequence of T − x I).
+    let below = |x: T| {
+        let mut count = 0;
+        let mut d = T::one();
+        for i in 0..m {
+            let b2 = if i > 0 {
+                beta[i - 1] * beta[i - 1]
+            } else {
+                T::zero()
+            };
+            d = alpha[i] - x - if i > 0 { b2 / d } else { T::zero() };
+            if d == T::zero() {
+                d = -T::epsilon() * (x.abs() + T::min_positive());
+            }
+            if d < T::zero() {
+                count += 1;
+            }
+        }
+        count
+    };
+    loop {
+        let mid = lo + (hi - lo) * T::lit(0.5);
+        if mid <= lo || mid >= hi {
+            break;
+        }
+        if below(mid) == m {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let theta = hi;
+    // Inverse iteration on σ I − T, σ a little above θ.
+    let sigma = theta + T::lit(8.0) * T::epsilon() * (hi.abs().max(lo.abs()) + T::min_positive());
+    let mut v = vec![T::one(); m];
+    let (mut diag, mut rhs) = (vec![T::zero(); m], vec![T::zero(); m]);
+    for _ in 0..3 {
+        // Forward elimination of (σ I − T) y = v, then back substitution.
+        for i in 0..m {
+            let b = if i > 0 { -beta[i - 1] } else { T::zero() };
+            let (dp, rp) = if i > 0 {
+                (diag[i - 1], rhs[i - 1])
+            } else {
+                (T::one(), T::zero())
+            };
+            let l = if i > 0 { b / dp } else { T::zero() };
+            diag[i] = sigma - alpha[i] - l * b;
+            rhs[i] = v[i] - l * rp;
+        }
+        for i in (0..m).rev() {
+            let next = if i + 1 < m {
+                -beta[i] * v[i + 1]
+            } else {
+                T::zero()
+            };
+            v[i] = (rhs[i] - next) / diag[i];
+        }
+        let norm = v.iter().fold(T::zero(), |s, &x| s + x * x).sqrt();
+        if !(norm.finite() && norm > T::zero()) {
+            // σ I − T singular to working precision: v is then the eigenvector already.
+            v.iter_mut().for_each(|x| *x = T::zero());
+            v[m - 1] = T::one();
+            break;
+        }
+        v.iter_mut().for_each(|x| *x /= norm);
+    }
+    let bound = theta + (residual * v[m - 1]).abs();
+    (theta, v, bound)
+}
+
+/// Whether the largest Ritz value's residual bound, for the residual norm `norm` of
+/// the next direction, is within 1e-4 of it (relative; 5e-5 on ω).
+fn converged<T: Real>(alpha: &[T], beta: &[T], norm: T) -> bool {
+    let (theta, _, bound) = ritz(alpha, beta, norm);
+    bound - theta <= T::lit(1e-4) * theta.abs()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RK4: [f64; 5] = [1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0];
+
+    #[test]
+    fn ritz_of_the_second_difference_matrix() {
+        // tridiag(−1, 2, −1) of size m: λ_j = 2 − 2 cos(jπ/(m+1)), eigenvectors
+        // √(2/(m+1)) sin(k j π/(m+1)).
+        for m in [1usize, 2, 7, 40] {
+            let (alpha, beta) = (vec![2.0_f64; m], vec![-1.0; m - 1]);
+            let (theta, v, bound) = ritz(&alpha, &beta, 0.5);
+            let a = core::f64::consts::PI * m as f64 / (m + 1) as f64;
+            assert!(
+                (theta - (2.0 - 2.0 * a.cos())).abs() < 4e-16 * 4.0,
+                "{m}: {theta}"
+            );
+            let last = (2.0 / (m + 1) as f64).sqrt() * (a * m as f64).sin();
+            assert!(
+                (v[m - 1].abs() - last.abs()).abs() < 1e-13,
+                "{m}: {} vs {last}",
+                v[m - 1]
+            );
+            assert!((bound - theta - 0.5 * last.abs()).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn runge_kutta_limits() {
+        // RK4 on an undamped mode: ω h < 2√2, to the last digits.
+        let h = runge_kutta_step(&RK4, 1.0_f64, 0.0).unwrap();
+        assert!((h - 8f64.sqrt()).abs() < 1e-14, "{h}");
+        // On the real axis (c ≫ ω): |h λ| < 2.785 29.
+        let h = runge_kutta_step(&RK4, 0.0_f64, 1.0).unwrap();
+        assert!((h - 2.785_293_563_405_282).abs() < 1e-12, "{h}");
+        // Explicit Euler's polynomial: h < c/ω² for an underdamped mode (the closed form
+        // its `stable_step` uses).
+        let ee = [1.0, 1.0];
+        let h = runge_kutta_step(&ee, 10.0_f64, 0.4).unwrap();
+        assert!((h - 0.004).abs() < 1e-15, "{h}");
+        assert_eq!(runge_kutta_step(&ee, 0.0_f64, 0.0), None);
+    }
+}
