@@ -9,19 +9,25 @@ use crate::system::Coordinates;
 ///
 /// **For teaching only.** On an undamped oscillator its amplification factor is
 /// `|1 + i ω h| = √(1 + ω²h²) > 1` for every `h`: the amplitude grows without bound,
-/// whatever the step. Use [`SemiImplicitEuler`](super::SemiImplicitEuler) (the same
-/// cost, symplectic) or a higher-order method.
+/// whatever the step, and a run refuses it
+/// ([`UnstableStep`](crate::VibrationError::UnstableStep)). With damping it is stable
+/// for `h ≤ c/ω²` (per unit mass). Use [`SemiImplicitEuler`](super::SemiImplicitEuler)
+/// (the same cost, symplectic) or a higher-order method.
 ///
 /// # Examples
 ///
 /// ```
 /// use vibration::integrate::{ExplicitEuler, Simulation};
 /// use vibration::prelude::*;
-/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
 /// let f = Step::constant(0.0)?;
-/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 100.0)?.run(&ExplicitEuler, 0.01)?;
-/// let e = run.energies();
-/// assert!(e[e.len() - 1] > 2.0 * e[0]); // energy grows: the method is unstable here
+/// let undamped = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let r = Simulation::new(&undamped, &f).initial(1.0, 0.0).span(0.0, 100.0)?.run(&ExplicitEuler, 0.01);
+/// assert!(matches!(r, Err(VibrationError::UnstableStep { limit: 0.0, .. })));
+/// // ζ = 0.05, ω = 1: stable for h ≤ c/ω² = 0.1, and first order.
+/// let s = MassSpringDamper::new(1.0, 0.1, 1.0)?;
+/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 10.0)?.run(&ExplicitEuler, 1e-3)?;
+/// let exact = s.free_response(1.0, 0.0)?.at(10.0)?.x;
+/// assert!((run.last().x - exact).abs() < 3e-3);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
