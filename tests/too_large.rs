@@ -1,10 +1,12 @@
 //! Sizes that cannot be allocated are typed errors, not aborts: a grid of `usize::MAX`
 //! points, as many harmonics, a building or a chain of `usize::MAX` storeys, a beam
-//! whose matrices would not fit in the address space.
+//! whose matrices would not fit in the address space, response spectra and histories
+//! over more instants than memory holds, more exact beam frequencies than it holds.
 
 use vibration::frequency::{FourierSeries, FrequencyGrid, Frf};
 use vibration::structures::{
-    Beam, BeamProperties, BeamSupport, BuildingDamping, ShearBuilding, uniform_fixed_fixed_chain,
+    Beam, BeamProperties, BeamSupport, BuildingDamping, GroundMotion, PeakSearch,
+    ResponseSpectrum, ShearBuilding, response_history, uniform_fixed_fixed_chain,
 };
 use vibration::{MassSpringDamper, VibrationError};
 
@@ -64,4 +66,76 @@ fn structures() {
             requested: usize::MAX
         }
     );
+}
+
+// The sizes below are counts of entries that fit in a 64-bit `usize` but whose bytes no
+// machine holds (hundreds of GB to TB); each call must refuse them before any stepping.
+
+#[test]
+#[cfg(target_pointer_width = "64")]
+fn response_history_of_too_many_instants() {
+    // (2²⁰ − 1)·65536 + 1 ≈ 6.9·10¹⁰ instants: three vectors of 550 GB (f64), 275 GB (f32).
+    let n = 1 << 20;
+    let requested = (n - 1) * PeakSearch::MAX_FACTOR + 1;
+    let search = PeakSearch::Subdivided {
+        factor: PeakSearch::MAX_FACTOR,
+    };
+    let g = GroundMotion::new(0.01_f64, vec![0.0; n]).unwrap();
+    assert_eq!(
+        response_history(&g, 1.0, 0.05, search).unwrap_err(),
+        VibrationError::TooLarge {
+            name: "response history",
+            requested
+        }
+    );
+    let g = GroundMotion::new(0.01_f32, vec![0.0; n]).unwrap();
+    assert_eq!(
+        response_history(&g, 1.0, 0.05, search).unwrap_err(),
+        VibrationError::TooLarge {
+            name: "response history",
+            requested
+        }
+    );
+}
+
+#[test]
+#[cfg(target_pointer_width = "64")]
+fn spectrum_of_too_many_ordinates() {
+    // 10⁵ periods × 10⁵ damping ratios = 10¹⁰ ordinates of 64 bytes (f64): 640 GB.
+    let g = GroundMotion::new(0.01_f64, vec![0.0, 1.0, 0.0]).unwrap();
+    let periods = vec![1.0_f64; 100_000];
+    let ratios = vec![0.05_f64; 100_000];
+    assert_eq!(
+        ResponseSpectrum::new(&g, &periods, &ratios).unwrap_err(),
+        VibrationError::TooLarge {
+            name: "spectral ordinates",
+            requested: 10_000_000_000
+        }
+    );
+}
+
+#[test]
+#[cfg(target_pointer_width = "64")]
+fn too_many_exact_beam_frequencies() {
+    let p = BeamProperties {
+        length: 1.0_f64,
+        flexural_rigidity: 1.0,
+        mass_per_length: 1.0,
+    };
+    let beam = Beam::new(p, BeamSupport::Cantilever, 2).unwrap();
+    // 10¹² frequencies of 8 bytes: 8 TB.
+    assert_eq!(
+        beam.exact_frequencies(1_000_000_000_000).unwrap_err(),
+        VibrationError::TooLarge {
+            name: "beam natural frequencies",
+            requested: 1_000_000_000_000
+        }
+    );
+    let p = BeamProperties {
+        length: 1.0_f32,
+        flexural_rigidity: 1.0,
+        mass_per_length: 1.0,
+    };
+    let beam = Beam::new(p, BeamSupport::SimplySupported, 2).unwrap();
+    assert!(too_large(beam.exact_frequencies(usize::MAX)));
 }

@@ -24,12 +24,18 @@ pub(crate) fn filled<E: Clone>(name: &'static str, len: usize, value: E) -> Resu
     Ok(v)
 }
 
-/// A `rows × cols` matrix of zeros.
-pub(crate) fn zeros<T: Real>(name: &'static str, rows: usize, cols: usize) -> Result<DMatrix<T>> {
-    let len = rows.checked_mul(cols).ok_or(VibrationError::TooLarge {
+/// The number of entries `rows · cols` of a table of `name`; `TooLarge` with
+/// `requested: usize::MAX` if the product overflows `usize`.
+pub(crate) fn count(name: &'static str, rows: usize, cols: usize) -> Result<usize> {
+    rows.checked_mul(cols).ok_or(VibrationError::TooLarge {
         name,
         requested: usize::MAX,
-    })?;
+    })
+}
+
+/// A `rows × cols` matrix of zeros.
+pub(crate) fn zeros<T: Real>(name: &'static str, rows: usize, cols: usize) -> Result<DMatrix<T>> {
+    let len = count(name, rows, cols)?;
     Ok(DMatrix::from_vec(rows, cols, filled(name, len, T::zero())?))
 }
 
@@ -56,6 +62,14 @@ mod tests {
             }
         );
         assert!(zeros::<f64>("m", 1 << 25, 1 << 25).is_err());
+        assert_eq!(count("c", 1 << 20, 3), Ok(3 << 20));
+        assert_eq!(
+            count("c", usize::MAX / 2 + 1, 2),
+            Err(VibrationError::TooLarge {
+                name: "c",
+                requested: usize::MAX
+            })
+        );
         let m = zeros::<f64>("m", 2, 3).unwrap();
         assert_eq!((m.nrows(), m.ncols()), (2, 3));
         assert!(m.iter().all(|&x| x == 0.0));

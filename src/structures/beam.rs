@@ -341,27 +341,35 @@ impl<T: Real> Beam<T> {
     ///
     /// # Errors
     ///
-    /// [`Overflow`](VibrationError::Overflow) if a frequency is not representable.
+    /// [`Overflow`](VibrationError::Overflow) if a frequency is not representable;
+    /// [`TooLarge`](VibrationError::TooLarge) (`"beam natural frequencies"`) for a
+    /// `count` that memory cannot hold, before any is computed.
     ///
     /// # Examples
     ///
     /// ```
     /// use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    /// use vibration::VibrationError;
     /// let p = BeamProperties { length: 1.0_f64, flexural_rigidity: 1.0, mass_per_length: 1.0 };
-    /// let w = Beam::new(p, BeamSupport::SimplySupported, 2)?.exact_frequencies(2)?;
+    /// let beam = Beam::new(p, BeamSupport::SimplySupported, 2)?;
+    /// let w = beam.exact_frequencies(2)?;
     /// assert_eq!(w[1].value(), (2.0 * std::f64::consts::PI).powi(2));
+    /// assert!(matches!(
+    ///     beam.exact_frequencies(usize::MAX),
+    ///     Err(VibrationError::TooLarge { name: "beam natural frequencies", .. })
+    /// ));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn exact_frequencies(&self, count: usize) -> Result<Vec<RadPerSec<T>>> {
         let p = self.properties;
         let l2 = p.length * p.length;
         let scale = (p.flexural_rigidity / p.mass_per_length).sqrt() / l2;
-        (1..=count)
-            .map(|j| {
-                let b: T = self.support.beta_l(j)?;
-                representable("beam natural frequency", b * b * scale).map(RadPerSec)
-            })
-            .collect()
+        let mut w = crate::numerics::alloc::with_capacity("beam natural frequencies", count)?;
+        for j in 1..=count {
+            let b: T = self.support.beta_l(j)?;
+            w.push(representable("beam natural frequency", b * b * scale).map(RadPerSec)?);
+        }
+        Ok(w)
     }
 }
 

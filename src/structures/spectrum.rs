@@ -3,6 +3,7 @@
 use super::{GroundMotion, NigamJennings};
 use crate::Real;
 use crate::error::{Result, VibrationError, non_negative, positive};
+use crate::numerics::alloc;
 
 /// Where the peaks of a response are looked for.
 ///
@@ -162,7 +163,9 @@ impl<T: Real> ResponseSpectrum<T> {
     /// [`NonFinite`](VibrationError::NonFinite) (`"period"`) for a bad period;
     /// [`Negative`](VibrationError::Negative) or `NonFinite` (`"damping ratio"`);
     /// [`Overflow`](VibrationError::Overflow) for a period so short that `(2π/T)²`
-    /// overflows.
+    /// overflows; [`TooLarge`](VibrationError::TooLarge) (`"spectral ordinates"`) for
+    /// more periods × damping ratios than memory holds (`requested: usize::MAX` if the
+    /// product overflows), before any ordinate is computed.
     ///
     /// # Examples
     ///
@@ -213,7 +216,8 @@ impl<T: Real> ResponseSpectrum<T> {
         search: PeakSearch,
     ) -> Result<Self> {
         check_lists(periods, damping_ratios)?;
-        let mut ordinates = Vec::with_capacity(periods.len() * damping_ratios.len());
+        let count = alloc::count("spectral ordinates", periods.len(), damping_ratios.len())?;
+        let mut ordinates = alloc::with_capacity("spectral ordinates", count)?;
         for &t in periods {
             for &z in damping_ratios {
                 ordinates.push(spectral_ordinate(record, t, z, search)?);
@@ -295,14 +299,9 @@ fn check_lists<T: Real>(periods: &[T], damping_ratios: &[T]) -> Result<()> {
     Ok(())
 }
 
-/// The steppers for one oscillator: the full interval, and the partial ones
-/// `j·dt/factor`, `j = 1 … factor−1`.
-fn steppers<T: Real>(
-    record: &GroundMotion<T>,
-    period: T,
-    zeta: T,
-    search: PeakSearch,
-) -> Result<(NigamJennings<T>, Vec<NigamJennings<T>>, usize)> {
+/// The validated oscillator `(ω, ζ)` of `period` and `zeta`, and the subdivision factor
+/// of `search`.
+fn oscillator<T: Real>(period: T, zeta: T, search: PeakSearch) -> Result<(T, T, usize)> {
     let period = positive("period", period)?;
     let zeta = non_negative("damping ratio", zeta)?;
     let factor = search.factor()?;
@@ -312,9 +311,21 @@ fn steppers<T: Real>(
             quantity: "ω = 2π/T",
         });
     }
+    Ok((omega, zeta, factor))
+}
+
+/// The steppers for one oscillator: the full interval, and the partial ones
+/// `j·dt/factor`, `j = 1 … factor−1`.
+fn steppers<T: Real>(
+    record: &GroundMotion<T>,
+    period: T,
+    zeta: T,
+    search: PeakSearch,
+) -> Result<(NigamJennings<T>, Vec<NigamJennings<T>>, usize)> {
+    let (omega, zeta, factor) = oscillator(period, zeta, search)?;
     let dt = record.dt();
     let full = NigamJennings::new(omega, zeta, dt)?;
-    let mut partial = Vec::with_capacity(factor.saturating_sub(1));
+    let mut partial = alloc::with_capacity("subdivision steppers", factor - 1)?;
     for j in 1..factor {
         let h = dt * T::lit(j as f64) / T::lit(factor as f64);
         partial.push(NigamJennings::new(omega, zeta, h)?);
@@ -420,7 +431,9 @@ pub fn spectral_ordinate<T: Real>(
 /// # Errors
 ///
 /// As [`spectral_ordinate`]; [`Overflow`](VibrationError::Overflow) if the response is
-/// not representable.
+/// not representable; [`TooLarge`](VibrationError::TooLarge) (`"response history"`)
+/// for more instants `(N − 1)·factor + 1` than memory holds (`requested: usize::MAX`
+/// if the count overflows), before any step.
 ///
 /// # Examples
 ///
@@ -440,19 +453,21 @@ pub fn response_history<T: Real>(
     zeta: T,
     search: PeakSearch,
 ) -> Result<ResponseHistory<T>> {
-    let (full, partial, factor) = steppers(record, period, zeta, search)?;
-    let n = (record.len() - 1)
-        .checked_mul(factor)
-        .and_then(|n| n.checked_add(1))
-        .ok_or(VibrationError::Overflow {
-            quantity: "response history length",
+    let (_, _, factor) = oscillator(period, zeta, search)?;
+    let name = "response history";
+    let n = alloc::count(name, record.len() - 1, factor)?
+        .checked_add(1)
+        .ok_or(VibrationError::TooLarge {
+            name,
+            requested: usize::MAX,
         })?;
     let mut h = ResponseHistory {
         dt: record.dt() / T::lit(factor as f64),
-        displacement: Vec::with_capacity(n),
-        velocity: Vec::with_capacity(n),
-        absolute_acceleration: Vec::with_capacity(n),
+        displacement: alloc::with_capacity(name, n)?,
+        velocity: alloc::with_capacity(name, n)?,
+        absolute_acceleration: alloc::with_capacity(name, n)?,
     };
+    let (full, partial, _) = steppers(record, period, zeta, search)?;
     drive(record, &full, &partial, |_, u, v| {
         h.displacement.push(u);
         h.velocity.push(v);
