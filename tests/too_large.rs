@@ -6,7 +6,8 @@
 use vibration::frequency::{FourierSeries, FrequencyGrid, Frf};
 use vibration::structures::{
     Beam, BeamProperties, BeamSupport, BuildingDamping, GroundMotion, PeakSearch,
-    ResponseSpectrum, ShearBuilding, response_history, uniform_fixed_fixed_chain,
+    ResponseSpectrum, ShearBuilding, modal_ground_motion_history, response_history,
+    uniform_fixed_fixed_chain,
 };
 use vibration::{MassSpringDamper, VibrationError};
 
@@ -138,4 +139,22 @@ fn too_many_exact_beam_frequencies() {
     };
     let beam = Beam::new(p, BeamSupport::SimplySupported, 2).unwrap();
     assert!(too_large(beam.exact_frequencies(usize::MAX)));
+}
+
+#[test]
+#[cfg(target_pointer_width = "64")]
+#[ignore = "the 400-DOF modal model takes about a minute in a debug build"]
+fn modal_history_of_too_many_entries() {
+    // 400 coordinates × 2²⁴ samples = 6.7·10⁹ displacements of 8 bytes: 54 GB.
+    let b = ShearBuilding::uniform(400, 1.0_f64, 1e4, BuildingDamping::Ratio(0.05)).unwrap();
+    let model = vibration::modal::ModalModel::new(&b).unwrap();
+    let n = 1 << 24;
+    let g = GroundMotion::new(0.01_f64, vec![0.0; n]).unwrap();
+    assert_eq!(
+        modal_ground_motion_history(&model, b.influence().as_slice(), &g, 1).unwrap_err(),
+        VibrationError::TooLarge {
+            name: "modal ground-motion history",
+            requested: 400 * n
+        }
+    );
 }

@@ -25,7 +25,9 @@ use nalgebra::DMatrix;
 /// [`LengthMismatch`](VibrationError::LengthMismatch) for an influence vector of the
 /// wrong size; [`IndexOutOfRange`](VibrationError::IndexOutOfRange) for more modes
 /// than the system has; [`NonPositive`](VibrationError::NonPositive) for a rigid-body
-/// mode (ω = 0) among those kept; as [`NigamJennings::new`].
+/// mode (ω = 0) among those kept; as [`NigamJennings::new`];
+/// [`TooLarge`](VibrationError::TooLarge) (`"modal ground-motion history"`) for more
+/// coordinates × samples than memory holds, before any step.
 ///
 /// # Examples
 ///
@@ -62,7 +64,7 @@ pub fn modal_ground_motion_history<T: Real>(
     let zeta = model.damping_ratios();
     let phi = modes.shapes();
     let a = record.samples();
-    let mut u = DMatrix::zeros(n, a.len());
+    let mut u = crate::numerics::alloc::zeros("modal ground-motion history", n, a.len())?;
     for r in 0..n_modes {
         crate::error::positive("modal natural frequency", omega[r].value())?;
         let step = NigamJennings::new(omega[r], zeta[r], record.dt())?;
