@@ -8,8 +8,10 @@ use crate::error::{Result, VibrationError, finite};
 /// earthquake accelerogram turned into the effective force `−m·a_g(t)`.
 ///
 /// Between samples the value is interpolated linearly; before the first sample and after
-/// the last one it is 0 (the record is silent outside its window). Lookup is a binary
-/// search: O(log n), no allocation.
+/// the last one it is 0 (the record is silent outside its window). Lookup starts at the
+/// sample a uniform spacing predicts and widens from there by doubling steps: O(1) for
+/// uniformly spaced samples ([`uniform`](Self::uniform), a
+/// [`GroundMotion`](crate::structures::GroundMotion)), O(log n) at worst, no allocation.
 ///
 /// # Examples
 ///
@@ -131,6 +133,50 @@ impl<T: Real> Sampled<T> {
     pub fn values(&self) -> &[T] {
         &self.values
     }
+
+    /// The index of the first sample time after `t`, `times.partition_point(|&s| s <= t)`,
+    /// searched from the index `(n − 1)(t − t₀)/(t_last − t₀)` that uniform spacing
+    /// predicts, widening by doubling steps to a bracket, then bisecting it.
+    fn locate(&self, t: T) -> usize {
+        let ts = &self.times;
+        let n = ts.len();
+        let x = (t - ts[0]) / (ts[n - 1] - ts[0]) * T::lit((n - 1) as f64);
+        // One sample (0/0), `t` before the record or NaN, or a span that overflows.
+        if !(x >= T::zero() && x.finite()) {
+            return ts.partition_point(|&s| s <= t);
+        }
+        let guess = (x.to_f64() as usize).min(n - 1);
+        let mut step = 1;
+        if ts[guess] <= t {
+            // Every time up to `lo` is ≤ t.
+            let mut lo = guess + 1;
+            loop {
+                let probe = lo + step - 1;
+                if probe >= n {
+                    return lo + ts[lo..].partition_point(|&s| s <= t);
+                }
+                if ts[probe] > t {
+                    return lo + ts[lo..probe].partition_point(|&s| s <= t);
+                }
+                lo = probe + 1;
+                step *= 2;
+            }
+        } else {
+            // Every time from `hi` on is > t.
+            let mut hi = guess;
+            loop {
+                if step > hi {
+                    return ts[..hi].partition_point(|&s| s <= t);
+                }
+                let probe = hi - step;
+                if ts[probe] <= t {
+                    return probe + 1 + ts[probe + 1..hi].partition_point(|&s| s <= t);
+                }
+                hi = probe;
+                step *= 2;
+            }
+        }
+    }
 }
 
 impl<T: Real> Forcing<T> for Sampled<T> {
@@ -148,7 +194,7 @@ impl<T: Real> Forcing<T> for Sampled<T> {
             return T::zero();
         }
         // First index whose time is > t; 1 ≤ i ≤ n here.
-        let i = self.times.partition_point(|&s| s <= t);
+        let i = self.locate(t);
         if i == n {
             return self.values[n - 1];
         }
@@ -196,6 +242,50 @@ mod tests {
         for i in 0..=200 {
             let t = i as f64 * 0.01;
             assert!((s.force(t) - 10.0 * t).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn locate_is_the_partition_point() {
+        let geometric: Vec<f64> = (0..300).map(|i| 1.05_f64.powi(i) - 1.0).collect();
+        let clustered: Vec<f64> = (0..300)
+            .map(|i| {
+                if i < 290 {
+                    i as f64 * 1e-6
+                } else {
+                    (i - 289) as f64
+                }
+            })
+            .collect();
+        let tables = [
+            Sampled::uniform(0.0, 0.01, vec![1.0; 1000]).unwrap(),
+            Sampled::uniform(-3.0, 0.37, vec![1.0; 7]).unwrap(),
+            Sampled::new(geometric.clone(), vec![0.0; 300]).unwrap(),
+            Sampled::new(geometric.iter().map(|t| -t).rev().collect(), vec![0.0; 300]).unwrap(),
+            Sampled::new(clustered, vec![0.0; 300]).unwrap(),
+            Sampled::new(vec![2.0], vec![1.0]).unwrap(),
+            Sampled::new(vec![-f64::MAX, 0.0, f64::MAX], vec![0.0; 3]).unwrap(),
+        ];
+        for s in &tables {
+            let ts = s.times();
+            let (a, b) = (ts[0], ts[ts.len() - 1]);
+            let mut probes: Vec<f64> = ts.to_vec();
+            probes.extend(ts.iter().map(|&t| t.next_up()));
+            probes.extend(ts.iter().map(|&t| t.next_down()));
+            probes.extend((0..=997).map(|i| a + (b - a) * (i as f64 / 997.0)));
+            for t in probes.into_iter().filter(|t| *t >= a && *t <= b) {
+                assert_eq!(
+                    s.locate(t),
+                    ts.partition_point(|&x| x <= t),
+                    "t = {t:e} in {a:e}..{b:e}"
+                );
+            }
+        }
+        let f32_table = Sampled::uniform(0.0_f32, 0.1, vec![1.0; 50]).unwrap();
+        for i in 0..=490 {
+            let t = i as f32 * 0.01;
+            let ts = f32_table.times();
+            assert_eq!(f32_table.locate(t), ts.partition_point(|&x| x <= t));
         }
     }
 
