@@ -2,7 +2,8 @@
 //! data (`tests/data/reference/`, sections I and J of its README) within its strict
 //! tolerance in f64 and within a stated f32 tolerance; the exact step coefficients
 //! against the crate's SDOF closed forms; the single-harmonic record against the closed
-//! form; the short- and long-period limits; the peak-search refinement; SRSS and CQC.
+//! form; the short- and long-period limits; the peak-search refinement; SRSS and CQC;
+//! one record as the input of the spectrum and of the integrators.
 
 mod common;
 
@@ -10,10 +11,12 @@ use common::reference::{num, rows};
 use std::collections::HashMap;
 use std::f64::consts::PI;
 use vibration::analytic::HarmonicResponse;
-use vibration::forcing::{Harmonic, Step};
+use vibration::forcing::{Forcing, Harmonic, Influence, Sampled, Step};
+use vibration::integrate::{RungeKutta4, Simulation, StateTransition};
+use vibration::modal::ModalModel;
 use vibration::structures::{
-    GroundMotion, NigamJennings, PeakSearch, ResponseSpectrum, cqc, cqc_correlation,
-    response_history, spectral_ordinate, srss,
+    BuildingDamping, GroundMotion, NigamJennings, PeakSearch, ResponseSpectrum, ShearBuilding, cqc,
+    cqc_correlation, modal_ground_motion_history, response_history, spectral_ordinate, srss,
 };
 use vibration::{BaseExcited, MassSpringDamper, Real, ScalarSystem};
 
@@ -371,4 +374,122 @@ fn srss_and_cqc() {
         cqc(&peaks, &wr, &zs).unwrap(),
         cqc(&peaks, &w, &zs).unwrap()
     );
+}
+
+/// A record of 600 samples, dt = 0.01 s: two sines, 0.3 g peak.
+fn two_sines<T: Real>() -> GroundMotion<T> {
+    let dt = 0.01;
+    let a = (0..600)
+        .map(|k| {
+            let t = k as f64 * dt;
+            T::lit(2.0 * (9.0 * t).sin() + 1.0 * (23.0 * t + 0.4).cos())
+        })
+        .collect();
+    GroundMotion::new(T::lit(dt), a).unwrap()
+}
+
+fn record_is_a_forcing<T: Real>() {
+    let g = two_sines::<T>();
+    let a = g.samples();
+    let dt = g.dt();
+    // Linear between the samples, the samples at the samples, 0 outside the record.
+    for k in [0, 1, 17, 300, 598] {
+        let tk = dt * T::lit(k as f64);
+        assert_eq!(g.force(tk), a[k]);
+        for theta in [0.25, 0.5, 0.9] {
+            let th = T::lit(theta);
+            let want = a[k] + (a[k + 1] - a[k]) * th;
+            let got = g.force(tk + dt * th);
+            // The time t_k + θ·dt rounds (one ulp of t), and w = (t − t_k)/dt with it.
+            let tol =
+                T::lit(8.0) * T::epsilon() * (a[k].abs() + a[k + 1].abs()) * T::lit(k as f64 + 1.0);
+            assert!(
+                (got - want).abs() <= tol,
+                "k {k} θ {theta}: {got:?} vs {want:?}"
+            );
+        }
+        assert_eq!(g.next_discontinuity(tk), Some(dt * T::lit((k + 1) as f64)));
+    }
+    assert_eq!(g.force(g.duration()), a[599]);
+    assert_eq!(g.force(g.duration() * T::lit(1.01)), T::zero());
+    assert_eq!(g.force(-dt), T::zero());
+    assert_eq!(g.next_discontinuity(g.duration()), None);
+    // The table it is kept as, and back.
+    let table = Sampled::uniform(T::zero(), dt, a.to_vec()).unwrap();
+    assert_eq!(g.as_sampled(), &table);
+    assert_eq!(Sampled::from(g.clone()), table);
+    assert_eq!(g.times(), table.times());
+}
+
+#[test]
+fn ground_motion_is_a_forcing() {
+    record_is_a_forcing::<f64>();
+    record_is_a_forcing::<f32>();
+}
+
+#[test]
+fn one_record_drives_the_spectrum_and_the_integrators() {
+    let g = two_sines::<f64>();
+    let dt = g.dt();
+    // One oscillator: the spectrum's exact history against exact state-transition
+    // stepping of u'' + 2ζω u' + ω² u = −a_g (m = 1) under the same record.
+    let (period, zeta) = (0.7, 0.05);
+    let w = 2.0 * PI / period;
+    let s = MassSpringDamper::new(1.0, 2.0 * zeta * w, w * w).unwrap();
+    let load = Influence::ground_acceleration(&s, &[1.0], &g).unwrap();
+    let run = Simulation::new(&s, &load)
+        .span(0.0, g.duration())
+        .unwrap()
+        .run(&StateTransition::first_order_hold(), dt)
+        .unwrap();
+    let h = response_history(&g, period, zeta, PeakSearch::Samples).unwrap();
+    let peak = h.displacement.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
+    assert_eq!(run.displacements().len(), g.len());
+    let err = run
+        .displacements()
+        .iter()
+        .zip(&h.displacement)
+        .fold(0.0_f64, |m, (x, u)| m.max((x - u).abs()));
+    eprintln!("SDOF exact vs Nigam-Jennings: {:e} of the peak", err / peak);
+    assert!(err <= 1e-12 * peak, "{err:e} vs peak {peak:e}");
+    // RK4 at dt/10 stops on every sample (the declared kinks); the bound is its own
+    // truncation error at ωh ≈ 0.09, fourth order on each linear piece, not rounding.
+    let rk = Simulation::new(&s, &load)
+        .span(0.0, g.duration())
+        .unwrap()
+        .run(&RungeKutta4, dt / 10.0)
+        .unwrap();
+    let last = rk.last().x;
+    let rel = (last - h.displacement[599]).abs() / peak;
+    eprintln!("SDOF RK4 dt/10 vs Nigam-Jennings at the end: {rel:e} of the peak");
+    assert!(rel < 1e-8, "{rel:e}");
+
+    // A three-storey building, classically damped: the integrators' exact stepping of
+    // −M ι a_g(t) against the modal history with every mode stepped exactly.
+    let b = ShearBuilding::uniform(3, 1e5_f64, 1e8, BuildingDamping::Ratio(0.05)).unwrap();
+    let iota = b.influence().as_slice().to_vec();
+    let load = Influence::ground_acceleration(&b, &iota, &g).unwrap();
+    let run = Simulation::new(&b, &load)
+        .initial(
+            vibration::nalgebra::DVector::zeros(3),
+            vibration::nalgebra::DVector::zeros(3),
+        )
+        .span(0.0, g.duration())
+        .unwrap()
+        .run(&StateTransition::first_order_hold(), dt)
+        .unwrap();
+    let modal = ModalModel::new(&b).unwrap();
+    let u = modal_ground_motion_history(&modal, &iota, &g, 3).unwrap();
+    let peak = u.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let mut err = 0.0_f64;
+    for (k, x) in run.displacements().iter().enumerate() {
+        for i in 0..3 {
+            err = err.max((x[i] - u[(i, k)]).abs());
+        }
+    }
+    eprintln!(
+        "MDOF exact vs modal Nigam-Jennings: {:e} of the peak",
+        err / peak
+    );
+    assert!(err <= 1e-12 * peak, "{err:e} vs peak {peak:e}");
 }

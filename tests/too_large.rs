@@ -5,9 +5,8 @@
 
 use vibration::frequency::{FourierSeries, FrequencyGrid, Frf};
 use vibration::structures::{
-    Beam, BeamProperties, BeamSupport, BuildingDamping, GroundMotion, PeakSearch,
-    ResponseSpectrum, ShearBuilding, modal_ground_motion_history, response_history,
-    uniform_fixed_fixed_chain,
+    Beam, BeamProperties, BeamSupport, BuildingDamping, GroundMotion, PeakSearch, ResponseSpectrum,
+    ShearBuilding, modal_ground_motion_history, response_history, uniform_fixed_fixed_chain,
 };
 use vibration::{MassSpringDamper, VibrationError};
 

@@ -2,11 +2,21 @@
 
 use crate::Real;
 use crate::error::{Result, VibrationError, finite, positive};
+use crate::forcing::{Forcing, Sampled};
 
 /// A ground acceleration `a_g(t)` (m/s²) sampled at `t_k = k·dt`, `k = 0 … N−1`, and
 /// **piecewise linear between the samples** (first-order hold): the input definition
 /// of every response spectrum in this crate, and the one the exact
 /// [`NigamJennings`](super::NigamJennings) stepping integrates without error.
+///
+/// The samples are kept as a uniformly sampled [`Sampled`] table
+/// ([`as_sampled`](Self::as_sampled), [`Sampled::from`]), and the record is a
+/// [`Forcing`]: `a_g(t)` at any `t`, linear between the samples and 0 outside
+/// `[0, (N−1)·dt]`, with every sample declared as a
+/// [`next_discontinuity`](Forcing::next_discontinuity) (a kink of the hold). So the
+/// same value drives the spectra and every integrator, through
+/// [`Influence::ground_acceleration`](crate::forcing::Influence::ground_acceleration)
+/// (`f = −M ι a_g(t)`) or any other load wrapper.
 ///
 /// The ground velocity and displacement from rest follow from the same hold, exactly:
 ///
@@ -28,10 +38,45 @@ use crate::error::{Result, VibrationError, finite, positive};
 /// assert_eq!(g.peak_displacement(), 2.0);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
+///
+/// One record for the spectrum and for a time integration: the oscillator of the
+/// spectral ordinate `T = 0.5 s`, `ζ = 5 %` (`m = 1`, `u'' + 2ζω u' + ω² u = −a_g`),
+/// stepped exactly with a first-order hold, gives the [`response_history`] at every
+/// sample.
+///
+/// [`response_history`]: super::response_history
+///
+/// ```
+/// use vibration::forcing::{Forcing, Influence};
+/// use vibration::integrate::{Simulation, StateTransition};
+/// use vibration::structures::{response_history, GroundMotion, PeakSearch};
+/// use vibration::MassSpringDamper;
+///
+/// let dt = 0.01_f64;
+/// let a: Vec<f64> = (0..400).map(|k| 2.0 * (9.0 * k as f64 * dt).sin()).collect();
+/// let g = GroundMotion::new(dt, a)?;
+/// assert_eq!(g.force(0.015), 0.5 * (g.samples()[1] + g.samples()[2])); // between samples
+///
+/// let (period, zeta) = (0.5, 0.05);
+/// let w = std::f64::consts::TAU / period;
+/// let s = MassSpringDamper::new(1.0, 2.0 * zeta * w, w * w)?;
+/// let load = Influence::ground_acceleration(&s, &[1.0], &g)?; // −m a_g(t)
+/// let run = Simulation::new(&s, &load)
+///     .span(0.0, g.duration())?
+///     .run(&StateTransition::first_order_hold(), dt)?;
+/// let h = response_history(&g, period, zeta, PeakSearch::Samples)?;
+/// let peak = h.displacement.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
+/// assert_eq!(run.displacements().len(), h.displacement.len());
+/// for (x, u) in run.displacements().iter().zip(&h.displacement) {
+///     assert!((x - u).abs() < 1e-12 * peak);
+/// }
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct GroundMotion<T> {
     dt: T,
-    samples: Vec<T>,
+    /// The samples at `k·dt` (`Sampled::uniform` from 0).
+    record: Sampled<T>,
 }
 
 impl<T: Real> GroundMotion<T> {
@@ -45,7 +90,9 @@ impl<T: Real> GroundMotion<T> {
     /// [`Empty`](VibrationError::Empty) for no samples;
     /// [`NonFinite`](VibrationError::NonFinite) (`name: "ground acceleration"`) for a NaN
     /// or infinite sample; [`Overflow`](VibrationError::Overflow) if the duration
-    /// `(N−1)·dt` is not representable.
+    /// `(N−1)·dt` is not representable;
+    /// [`UnsortedSamples`](VibrationError::UnsortedSamples) if two sample times `k·dt`
+    /// round to the same value (more than 2²⁴ samples in `f32`).
     ///
     /// # Examples
     ///
@@ -71,9 +118,9 @@ impl<T: Real> GroundMotion<T> {
         for &a in &samples {
             finite("ground acceleration", a)?;
         }
-        let g = Self { dt, samples };
-        crate::error::representable("record duration", g.duration())?;
-        Ok(g)
+        crate::error::representable("record duration", dt * T::lit((samples.len() - 1) as f64))?;
+        let record = Sampled::uniform(T::zero(), dt, samples)?;
+        Ok(Self { dt, record })
     }
 
     /// The sample interval (s).
@@ -83,12 +130,26 @@ impl<T: Real> GroundMotion<T> {
 
     /// The samples `a_g(t_k)` (m/s²).
     pub fn samples(&self) -> &[T] {
-        &self.samples
+        self.record.values()
+    }
+
+    /// The record as a sampled table: times `k·dt` (s), values `a_g(t_k)` (m/s²).
+    ///
+    /// ```
+    /// use vibration::forcing::Sampled;
+    /// use vibration::structures::GroundMotion;
+    /// let g = GroundMotion::new(0.5_f64, vec![0.0, 1.0, -1.0])?;
+    /// assert_eq!(g.as_sampled().times(), &[0.0, 0.5, 1.0]);
+    /// assert_eq!(g.as_sampled(), &Sampled::uniform(0.0, 0.5, vec![0.0, 1.0, -1.0])?);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn as_sampled(&self) -> &Sampled<T> {
+        &self.record
     }
 
     /// The number of samples N.
     pub fn len(&self) -> usize {
-        self.samples.len()
+        self.samples().len()
     }
 
     /// Always `false`: a record has at least one sample.
@@ -98,20 +159,18 @@ impl<T: Real> GroundMotion<T> {
 
     /// The duration `(N−1)·dt` (s).
     pub fn duration(&self) -> T {
-        self.dt * T::lit((self.samples.len() - 1) as f64)
+        self.record.duration()
     }
 
     /// The sample times `t_k = k·dt` (s).
     pub fn times(&self) -> Vec<T> {
-        (0..self.samples.len())
-            .map(|k| self.dt * T::lit(k as f64))
-            .collect()
+        self.record.times().to_vec()
     }
 
     /// The peak ground acceleration `max_k |a_g(t_k)|` (PGA, m/s²); with the
     /// first-order hold this is also the peak over all t.
     pub fn peak_acceleration(&self) -> T {
-        self.samples.iter().fold(T::zero(), |m, a| m.max(a.abs()))
+        self.samples().iter().fold(T::zero(), |m, a| m.max(a.abs()))
     }
 
     /// The ground velocity at the samples (m/s), from rest, exact for the hold.
@@ -147,13 +206,13 @@ impl<T: Real> GroundMotion<T> {
     }
 
     fn integrate(&self) -> (Vec<T>, Vec<T>) {
-        let n = self.samples.len();
+        let n = self.len();
         let h = self.dt;
         let (mut v, mut d) = (Vec::with_capacity(n), Vec::with_capacity(n));
         let (mut vk, mut dk) = (T::zero(), T::zero());
         v.push(vk);
         d.push(dk);
-        for w in self.samples.windows(2) {
+        for w in self.samples().windows(2) {
             let (a0, a1) = (w[0], w[1]);
             dk += h * vk + h * h * (T::lit(2.0) * a0 + a1) / T::lit(6.0);
             vk += h * (a0 + a1) * T::lit(0.5);
@@ -161,5 +220,44 @@ impl<T: Real> GroundMotion<T> {
             d.push(dk);
         }
         (v, d)
+    }
+}
+
+/// `a_g(t)` (m/s²), linear between the samples and 0 outside the record, as the
+/// [`Sampled`] table it is kept as.
+impl<T: Real> Forcing<T> for GroundMotion<T> {
+    /// ```
+    /// use vibration::forcing::Forcing;
+    /// use vibration::structures::GroundMotion;
+    /// let g = GroundMotion::new(0.1_f64, vec![0.0, 2.0, -2.0])?;
+    /// assert!((g.force(0.05) - 1.0).abs() < 1e-15);
+    /// assert_eq!(g.force(0.2), -2.0);
+    /// assert_eq!(g.force(0.3), 0.0); // after the record
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    #[inline]
+    fn force(&self, t: T) -> T {
+        self.record.force(t)
+    }
+
+    /// The next sample time after `after`, as the [`Sampled`] table declares it.
+    ///
+    /// ```
+    /// use vibration::forcing::Forcing;
+    /// use vibration::structures::GroundMotion;
+    /// let g = GroundMotion::new(0.5_f64, vec![0.0, 1.0, 0.0])?;
+    /// assert_eq!(g.next_discontinuity(0.2), Some(0.5));
+    /// assert_eq!(g.next_discontinuity(1.0), None);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn next_discontinuity(&self, after: T) -> Option<T> {
+        self.record.next_discontinuity(after)
+    }
+}
+
+impl<T> From<GroundMotion<T>> for Sampled<T> {
+    /// The record's table: times `k·dt` (s), values `a_g(t_k)` (m/s²).
+    fn from(g: GroundMotion<T>) -> Self {
+        g.record
     }
 }
