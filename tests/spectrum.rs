@@ -12,7 +12,7 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 use vibration::analytic::HarmonicResponse;
 use vibration::forcing::{Forcing, Harmonic, Influence, Sampled, Step};
-use vibration::integrate::{RungeKutta4, Simulation, StateTransition};
+use vibration::integrate::{HhtAlpha, RungeKutta4, Simulation, StateTransition};
 use vibration::modal::ModalModel;
 use vibration::structures::{
     BuildingDamping, GroundMotion, NigamJennings, PeakSearch, ResponseSpectrum, ShearBuilding, cqc,
@@ -492,4 +492,34 @@ fn one_record_drives_the_spectrum_and_the_integrators() {
         err / peak
     );
     assert!(err <= 1e-12 * peak, "{err:e} vs peak {peak:e}");
+}
+
+#[test]
+fn record_and_its_table_are_the_same_input() {
+    // Declared knots, kinks and jumps included: a method that restarts its state at a
+    // jump (HHT-α) follows the record and its table step for step.
+    let g = two_sines::<f64>();
+    let s = MassSpringDamper::new(1.0, 0.4, 80.0).unwrap();
+    let hht = HhtAlpha::new(-0.1).unwrap();
+    let record = Influence::ground_acceleration(&s, &[1.0], &g).unwrap();
+    let table = Influence::ground_acceleration(&s, &[1.0], g.as_sampled()).unwrap();
+    let by_record = Simulation::new(&s, &record)
+        .span(0.0, g.duration())
+        .unwrap()
+        .run(&hht, 0.003)
+        .unwrap();
+    let by_table = Simulation::new(&s, &table)
+        .span(0.0, g.duration())
+        .unwrap()
+        .run(&hht, 0.003)
+        .unwrap();
+    assert_eq!(by_record.displacements(), by_table.displacements());
+    assert_eq!(by_record.velocities(), by_table.velocities());
+    for t in g.times() {
+        let after = t - 0.001;
+        assert_eq!(
+            g.next_discontinuity(after),
+            g.as_sampled().next_discontinuity(after)
+        );
+    }
 }

@@ -10,8 +10,8 @@ use crate::error::{Result, VibrationError, finite};
 /// Between samples the value is interpolated linearly; before the first sample and after
 /// the last one it is 0 (the record is silent outside its window). Lookup starts at the
 /// sample a uniform spacing predicts and widens from there by doubling steps: O(1) for
-/// uniformly spaced samples ([`uniform`](Self::uniform), a
-/// [`GroundMotion`](crate::structures::GroundMotion)), O(log n) at worst, no allocation.
+/// uniformly spaced samples (as from [`uniform`](Self::uniform)), O(log n) at worst, no
+/// allocation.
 ///
 /// # Examples
 ///

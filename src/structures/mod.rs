@@ -14,7 +14,7 @@
 //!
 //! | spectra | what |
 //! |---|---|
-//! | [`GroundMotion`] | a uniformly sampled ground acceleration, piecewise linear between samples |
+//! | [`GroundMotion`] | a uniformly sampled ground acceleration, piecewise linear between samples; a [`Forcing`](crate::forcing::Forcing) kept as a [`Sampled`](crate::forcing::Sampled) table |
 //! | [`NigamJennings`] | the exact one-step map of an oscillator under that input |
 //! | [`ResponseSpectrum`], [`spectral_ordinate`], [`SpectralOrdinate`] | `S_d`, PSV, PSA, peak absolute acceleration over periods × damping ratios |
 //! | [`response_history`], [`ResponseHistory`] | the time history behind an ordinate |
