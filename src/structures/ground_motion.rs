@@ -253,6 +253,19 @@ impl<T: Real> Forcing<T> for GroundMotion<T> {
     fn next_discontinuity(&self, after: T) -> Option<T> {
         self.record.next_discontinuity(after)
     }
+
+    /// The ends of the record where it is not 0 (its samples are kinks).
+    ///
+    /// ```
+    /// use vibration::forcing::Forcing;
+    /// use vibration::structures::GroundMotion;
+    /// let g = GroundMotion::new(0.5_f64, vec![0.0, 1.0, 2.0])?;
+    /// assert_eq!(g.next_jump(0.0), Some(1.0)); // it ends at 2 m/s²
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn next_jump(&self, after: T) -> Option<T> {
+        self.record.next_jump(after)
+    }
 }
 
 impl<T> From<GroundMotion<T>> for Sampled<T> {
