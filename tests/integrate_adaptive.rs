@@ -269,3 +269,64 @@ fn f32_and_component_tolerances() {
         .stats();
     assert!(a.steps <= b.steps, "{a:?} vs {b:?}");
 }
+
+/// A sign change that comes and goes within one step is found: `sin(200 t)` on a slow
+/// system has 63 zeros in (0, 1], each located to a few ulps of t, by both pairs (the
+/// step's ends alone found 1 of them); the default 10 points find more than the ends.
+#[test]
+fn events_between_the_ends_of_a_step() {
+    use vibration::integrate::{Direction, DormandPrince853, Event};
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    // The steps here are about 0.1 s long, the zeros 0.0157 s apart: 100 interior
+    // points check every 1 ms.
+    let fast = |dir| {
+        Event::new(|t: f64, _: &[f64], _: &[f64]| (200.0 * t).sin(), dir).with_interior_points(100)
+    };
+    let mut sim = Simulation::new(&s, &f)
+        .initial(1.0, 0.0)
+        .span(0.0, 1.0)
+        .unwrap();
+    let dp = DormandPrince54::new(1e-8, 1e-8).unwrap();
+    let dop = DormandPrince853::new(1e-8, 1e-8).unwrap();
+    let runs = [
+        sim.run_adaptive_with_events(&dp, &[fast(Direction::Either), fast(Direction::Rising)]),
+        sim.run_adaptive_with_events(&dop, &[fast(Direction::Either), fast(Direction::Rising)]),
+    ];
+    for r in runs {
+        let (run, hits) = r.unwrap();
+        assert!(run.stats().steps < 40, "steps {}", run.stats().steps);
+        let either: Vec<f64> = hits
+            .iter()
+            .filter(|h| h.index == 0)
+            .map(|h| h.state.t)
+            .collect();
+        let rising: Vec<f64> = hits
+            .iter()
+            .filter(|h| h.index == 1)
+            .map(|h| h.state.t)
+            .collect();
+        assert_eq!(either.len(), 63);
+        for (k, t) in either.iter().enumerate() {
+            let want = (k + 1) as f64 * std::f64::consts::PI / 200.0;
+            assert!((t - want).abs() < 1e-14, "zero {k}: {t} vs {want}");
+        }
+        // Rising: sin(200 t) rises through 0 at t = 2kπ/200.
+        assert_eq!(rising.len(), 31);
+        assert!(
+            rising
+                .iter()
+                .zip(either.iter().skip(1).step_by(2))
+                .all(|(a, b)| a == b)
+        );
+        // In time order.
+        assert!(hits.windows(2).all(|w| w[0].state.t <= w[1].state.t));
+    }
+    let g = |t: f64, _: &[f64], _: &[f64]| (200.0 * t).sin();
+    let mut count = |e: Event<'_, f64>| sim.run_adaptive_with_events(&dp, &[e]).unwrap().1.len();
+    let (ends, default) = (
+        count(Event::new(g, Direction::Either).with_interior_points(0)),
+        count(Event::new(g, Direction::Either)),
+    );
+    assert!(ends < 15 && default > ends, "{ends} {default}");
+}

@@ -319,15 +319,39 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                             value: g1.to_f64(),
                         });
                     }
-                    if e.crosses(g_old[k], g1) {
-                        let te = locate(e, &pair, d, &mut ws, &s, &mut probe, t_old, g_old[k], g1);
-                        probe.t = te;
-                        d.acceleration(te, &probe.x, &probe.v, &mut probe.a);
-                        stats.evaluations += 1;
-                        hits.push(EventHit {
-                            index: k,
-                            state: probe.clone(),
-                        });
+                    // The sign at the step's interior points and its end, in order:
+                    // every sign change between two of them is located.
+                    let (mut ta, mut ga) = (t_old, g_old[k]);
+                    let m = e.interior;
+                    for j in 1..=m + 1 {
+                        let (tb, gb) = if j == m + 1 {
+                            (s.t, g1)
+                        } else {
+                            let frac = T::lit(j as f64 / (m + 1) as f64);
+                            let tb = t_old + (s.t - t_old) * frac;
+                            pair.dense(d, &mut ws, &s, tb, &mut probe.x, &mut probe.v);
+                            probe.t = tb;
+                            let gb = e.value(&probe);
+                            if !gb.finite() {
+                                return Err(VibrationError::NonFinite {
+                                    name: "event function",
+                                    value: gb.to_f64(),
+                                });
+                            }
+                            (tb, gb)
+                        };
+                        if e.crosses(ga, gb) {
+                            let te =
+                                locate(e, &pair, d, &mut ws, &s, &mut probe, (ta, ga), (tb, gb));
+                            probe.t = te;
+                            d.acceleration(te, &probe.x, &probe.v, &mut probe.a);
+                            stats.evaluations += 1;
+                            hits.push(EventHit {
+                                index: k,
+                                state: probe.clone(),
+                            });
+                        }
+                        (ta, ga) = (tb, gb);
                     }
                     g_old[k] = g1;
                 }
@@ -368,8 +392,9 @@ pub(super) fn left_of<T: Real>(end: T, start: T) -> T {
     if tl > start { tl } else { end }
 }
 
-/// The zero of `e` in `[ta, tb]` (signs differ) by the Illinois method on the dense
-/// output, to 4 ulps of t. Leaves the state at the zero in `probe`.
+/// The zero of `e` in `[ta, tb]` (inside the step that ends at `end`; `ga` and `gb`
+/// differ in sign) by the Illinois method on the dense output, to 4 ulps of t. Leaves
+/// the state at the zero in `probe`.
 #[allow(clippy::too_many_arguments)]
 fn locate<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(
     e: &Event<'_, T>,
@@ -378,11 +403,9 @@ fn locate<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(
     ws: &mut P::Workspace<D::Coords>,
     end: &State<T, D::Coords>,
     probe: &mut State<T, D::Coords>,
-    mut ta: T,
-    mut ga: T,
-    mut gb: T,
+    (mut ta, mut ga): (T, T),
+    (mut tb, mut gb): (T, T),
 ) -> T {
-    let mut tb = end.t;
     let tol = T::lit(4.0) * T::epsilon() * ta.abs().max(tb.abs()).max(T::min_positive());
     let mut side = 0i8;
     let mut t = tb;

@@ -52,13 +52,18 @@ pub struct Event<'a, T> {
     pub(super) g: EventFn<'a, T>,
     pub(super) direction: Direction,
     pub(super) terminal: bool,
+    pub(super) interior: usize,
 }
+
+/// The interior points of a step at which an event's sign is checked by default.
+const INTERIOR_POINTS: usize = 10;
 
 impl<T> core::fmt::Debug for Event<'_, T> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         f.debug_struct("Event")
             .field("direction", &self.direction)
             .field("terminal", &self.terminal)
+            .field("interior", &self.interior)
             .finish_non_exhaustive()
     }
 }
@@ -77,7 +82,40 @@ impl<'a, T: Real> Event<'a, T> {
             g: Box::new(g),
             direction,
             terminal: false,
+            interior: INTERIOR_POINTS,
         }
+    }
+
+    /// Returns a copy that checks the sign of `g` at `n` equally spaced interior points
+    /// of every step (on the dense output) as well as at its ends; 10 by default, as
+    /// DifferentialEquations.jl's `interp_points`.
+    ///
+    /// Every sign change between two consecutive checked points is found and located;
+    /// two zeros closer together than the spacing `h/(n + 1)` (a sign change that comes
+    /// and goes between two checked points) can be missed, and `n = 0` checks the
+    /// step's ends only (SciPy's `solve_ivp` does that). Each point costs one
+    /// evaluation of the dense output and one of `g` (DOP853 builds its continuous
+    /// extension once per step, three more evaluations of the dynamics).
+    ///
+    /// ```
+    /// use vibration::integrate::{Direction, DormandPrince54, Event, Simulation};
+    /// use vibration::prelude::*;
+    /// // A slow system (steps of about 0.1 s) and a fast event: sin(200 t) has 63
+    /// // zeros in (0, 1], 0.0157 s apart.
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let f = Step::constant(0.0)?;
+    /// let dp = DormandPrince54::new(1e-8, 1e-8)?;
+    /// let fast = |n| Event::new(|t: f64, _: &[f64], _: &[f64]| (200.0 * t).sin(), Direction::Either).with_interior_points(n);
+    /// let mut sim = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?;
+    /// let (_, hits) = sim.run_adaptive_with_events(&dp, &[fast(100)])?;
+    /// assert_eq!(hits.len(), 63);
+    /// let (_, ends_only) = sim.run_adaptive_with_events(&dp, &[fast(0)])?;
+    /// assert!(ends_only.len() < 63); // most zeros come and go within a step
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn with_interior_points(mut self, n: usize) -> Self {
+        self.interior = n;
+        self
     }
 
     /// Returns a copy that ends the run at its first occurrence.
