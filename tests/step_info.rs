@@ -17,7 +17,7 @@ use std::f64::consts::PI;
 use proptest::prelude::*;
 use vibration::analytic::{StepInfo, StepInfoSettings, StepResponse};
 use vibration::forcing::Step;
-use vibration::{MassSpringDamper, Real, ScalarSystem};
+use vibration::{DampingRegime, MassSpringDamper, Real, ScalarSystem};
 
 /// The system `m = 2^a`, `ω₀ = 2^b`, damping ratio `ζ` (exact in `T`).
 fn sys<T: Real>(a: i32, b: i32, zeta: T) -> MassSpringDamper<T> {
@@ -74,7 +74,9 @@ fn closed_forms<T: Real>(tol: f64) {
         for &z in &underdamped_grid() {
             let zt = T::lit(z);
             let zeta = zt.to_f64(); // the ratio the system really has
-            if zeta >= 1.0 {
+            // Within 2ε of 1 the system is critical within rounding (no peak; see
+            // `critical_within_rounding`).
+            if zeta >= 1.0 - 2.0 * eps {
                 continue;
             }
             let s = sys::<T>(a, b, zt);
@@ -181,6 +183,68 @@ fn no_overshoot_from_critical_damping_on() {
             }
         }
     }
+}
+
+/// The neighbouring floats of `c > 0` (one ulp down and up).
+fn neighbours<T: Real>(c: T) -> [T; 3] {
+    let e = c.to_f64().log2().floor();
+    let ulp = T::lit(e.exp2()) * T::epsilon();
+    let down = if c == T::lit(e.exp2()) {
+        ulp * T::lit(0.5)
+    } else {
+        ulp
+    };
+    [c - down, c, c + ulp]
+}
+
+/// Critical damping as the scalar type can hold it: `from_natural_frequency(m, ω₀, 1)`
+/// (where `c² = 4mk` holds when evaluated in `T`, but the exact `c² − 4mk` has the sign
+/// of the rounding of `c` and `k`) and the neighbouring floats of its `c`. The regime is
+/// `Critical` and the step metrics are those of critical damping: no overshoot, no
+/// peak, and the settling time of `1 − (1 + ω₀t)e^{−ω₀t}`.
+fn critical_within_rounding<T: Real>() {
+    let eps = T::epsilon().to_f64();
+    let mut worst = 0.0_f64;
+    for w0 in [0.7, 1.0, 2.0, 3.0, 2.0 * PI, 10.0] {
+        let base =
+            MassSpringDamper::from_natural_frequency(T::one(), T::lit(w0), T::one()).unwrap();
+        let (m, k) = (base.mass(), base.stiffness());
+        for c in neighbours(base.damping()) {
+            let s = MassSpringDamper::new(m, c, k).unwrap();
+            let what = format!("{}: ω₀ = {w0}, c = {c:e}", std::any::type_name::<T>());
+            assert_eq!(s.regime(), DampingRegime::Critical, "{what}");
+            assert_eq!(s.damped_natural_frequency(), None, "{what}");
+            assert_eq!(s.log_decrement(), None, "{what}");
+            let r = step(&s, 1.0, 0.0);
+            assert_eq!(r.transient_envelope().unwrap(), None, "{what}");
+            let info = r.info().unwrap();
+            assert_eq!(info.peak_time, None, "{what}");
+            assert_eq!(info.overshoot, T::zero(), "{what}");
+            assert_eq!(info.peak, info.steady_state, "{what}");
+            // Settled where (1 + u)e^{−u} = 0.02, u = ω₀t (u ≈ 5.8). A relative error r
+            // of u (the rounding of ω₀ and t, and |ζ − 1| ≤ 2ε) moves the residual by
+            // r·u²e^{−u}; the residual itself is rounded to ε·0.02. Allowed: 4ε of each.
+            let u = s.natural_frequency().value().to_f64() * info.settling_time.unwrap().to_f64();
+            let res = (1.0 + u) * (-u).exp() - 0.02;
+            let tol = 4.0 * eps * (0.02 + u * u * (-u).exp());
+            assert!(res.abs() <= tol, "{what}: settling residual {res:e}");
+            worst = worst.max(res.abs() / (eps * (0.02 + u * u * (-u).exp())));
+        }
+    }
+    eprintln!(
+        "{}: critical within rounding, worst settling residual {worst:.2} ε (per unit of 0.02 + u²e^(−u))",
+        std::any::type_name::<T>()
+    );
+}
+
+#[test]
+fn critical_within_rounding_f64() {
+    critical_within_rounding::<f64>();
+}
+
+#[test]
+fn critical_within_rounding_f32() {
+    critical_within_rounding::<f32>();
 }
 
 /// Rise and settling times are continuous through ζ = 1: the critically damped values

@@ -58,7 +58,7 @@ impl<T: Real> Envelope<T> {
     /// The envelope of the free motion from `(x0, v0)` at `start`, or `None` unless
     /// underdamped.
     fn new(roots: &Roots<T>, x0: T, v0: T, start: T) -> Result<Option<Self>> {
-        if !roots.underdamped() {
+        if !roots.oscillates() {
             return Ok(None);
         }
         // `v0` and the rates are in the normalised units of `Roots`; their ratio `b` is
@@ -204,7 +204,7 @@ impl<T: Real> StepResponse<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn transient_envelope(&self) -> Result<Option<Envelope<T>>> {
-        if !self.roots.underdamped() {
+        if !self.roots.oscillates() {
             return Ok(None);
         }
         // Underdamped implies k > 0, so x_ss exists (or overflows).

@@ -65,6 +65,8 @@ pub(crate) struct Roots<T> {
     pub(super) gamma: T,
     /// `±γ'` with the sign of γ'²: `γ'² = signed_gamma·γ'` without overflow.
     signed_gamma: T,
+    /// Underdamped beyond the rounding of `m`, `c`, `k` (not critical within rounding).
+    oscillates: bool,
     /// Roots: λ₁ = −σ + iγ, λ₂ = −σ − iγ (underdamped), or slow and fast real roots.
     pub lam1: Complex<T>,
     pub lam2: Complex<T>,
@@ -127,6 +129,7 @@ impl<T: Real> Roots<T> {
             gamma2,
             gamma,
             signed_gamma,
+            oscillates: disc.oscillates(),
             lam1,
             lam2,
             rho_fast,
@@ -134,10 +137,20 @@ impl<T: Real> Roots<T> {
         })
     }
 
-    /// `true` if the system oscillates (`γ² < 0`: 0 ≤ ζ < 1).
+    /// `true` if `γ² < 0` exactly (0 ≤ ζ < 1): the choice of formulas.
     #[inline]
     pub fn underdamped(&self) -> bool {
         self.gamma2 < T::zero()
+    }
+
+    /// `true` if the system oscillates beyond the rounding of its parameters (its
+    /// [`regime`](crate::ScalarSystem::regime) is undamped or underdamped): the
+    /// classification of the metrics (peak, envelope). A system critical within
+    /// rounding is [`underdamped`](Self::underdamped) by the exact sign but does not
+    /// oscillate: its `ω_d` is the rounding of `m`, `c`, `k`.
+    #[inline]
+    pub fn oscillates(&self) -> bool {
+        self.oscillates
     }
 
     /// A normalised rate (1/time: σ', γ', a root) in physical units, 1/s: `r·2^r`.

@@ -195,7 +195,10 @@ impl<T: Real> StepInfoSettings<T> {
 /// The same functions of `τ` are evaluated on both sides of ζ = 1 (`y` by the step
 /// response's divided difference, accurate for small `τ`; `e` as a free response, accurate
 /// for large `τ`), so the rise and settling times are continuous through critical
-/// damping; the peak time, which tends to infinity as ζ → 1⁻, is `None` from ζ = 1 on.
+/// damping; the peak time, which tends to infinity as ζ → 1⁻, is `None` from ζ = 1 on,
+/// where ζ = 1 means critical to within the rounding of `m`, `c`, `k`, as for
+/// [`regime`](crate::ScalarSystem::regime) (`|ζ − 1| ≲ 2ε`; the sign of `c² − 4km` there
+/// is that of the rounding, and so would be a peak at `π/ω_d`).
 /// The settling time is ill-conditioned only where the band equals a peak height
 /// `e^{−nδ}` exactly: there it jumps by half a period, as the definition says it must.
 ///
@@ -413,7 +416,9 @@ impl<T: Real> StepResponse<T> {
         if !(r.sigma.finite() && r.w0sq.finite() && r.gamma2.finite() && r.gamma.finite()) {
             return Err(overflow);
         }
-        let underdamped = r.underdamped();
+        // Critical within rounding counts as critical: its exact γ'² < 0 is the rounding
+        // of m, c, k, and its "peak" (at π/ω_d, of height e^{−σπ/ω_d}) is that rounding's.
+        let underdamped = r.oscillates();
         // The peak (underdamped) or the slow time constant: the scale of every bracket.
         let (half_period, overshoot, slow) = if underdamped {
             let half = T::pi() / r.gamma;

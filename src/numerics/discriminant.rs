@@ -22,6 +22,9 @@ pub(crate) struct Discriminant<T> {
     pub d: T,
     /// The exponent of `d` (see above).
     pub e: i32,
+    /// `|c² − 4km| ≤ 2ε(c² + 4km)`: a relative change of at most one ε in each of `m`,
+    /// `c`, `k` makes the system exactly critical (see [`critical`](Self::critical)).
+    critical: bool,
     /// `c = mc·2^{ec}`.
     mc: T,
     ec: i32,
@@ -43,6 +46,7 @@ impl<T: Real> Discriminant<T> {
             return Self {
                 d: mc * mc,
                 e: ec,
+                critical: false,
                 mc,
                 ec,
                 mm,
@@ -57,12 +61,14 @@ impl<T: Real> Discriminant<T> {
         let root = (mm2 * mk).sqrt();
         let k4 = T::lit(4.0) * mk;
         let delta = ec - h;
+        let mut critical = false;
         let d = if c == T::zero() || delta < -digits {
             -(k4 * mm2)
         } else if delta > digits {
             return Self {
                 d: mc * mc,
                 e: ec,
+                critical: false,
                 mc,
                 ec,
                 mm,
@@ -76,11 +82,14 @@ impl<T: Real> Discriminant<T> {
             let e1 = c1.mul_add(c1, -p1);
             let p2 = k4 * mm2;
             let e2 = k4.mul_add(mm2, -p2);
-            (p1 - p2) + (e1 - e2)
+            let d = (p1 - p2) + (e1 - e2);
+            critical = d.abs() <= T::lit(2.0) * T::epsilon() * (p1 + p2);
+            d
         };
         Self {
             d,
             e: h,
+            critical,
             mc,
             ec,
             mm,
@@ -88,6 +97,20 @@ impl<T: Real> Discriminant<T> {
             root,
             h,
         }
+    }
+
+    /// `true` if the system is critically damped to within the rounding of its
+    /// parameters: `|c² − 4km| ≤ 2ε(c² + 4km)` (ε of `T`), so that a relative change of
+    /// at most ε in each of `m`, `c` and `k` makes `c² = 4km` exact; then `|ζ − 1| ≲ 2ε`.
+    /// The exact sign of `d` there is the sign of the rounding of the parameters.
+    pub fn critical(&self) -> bool {
+        self.critical
+    }
+
+    /// `true` if the system oscillates beyond the rounding of its parameters: `d < 0`
+    /// and not [`critical`](Self::critical).
+    pub fn oscillates(&self) -> bool {
+        self.d < T::zero() && !self.critical
     }
 
     /// `γ = √|c² − 4km| / 2m` (the damped natural frequency when `d < 0`, the hyperbolic

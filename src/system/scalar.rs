@@ -6,7 +6,7 @@ use crate::numerics::scale::{sqrt_product, sqrt_ratio};
 use crate::units::{Hertz, RadPerSec};
 
 /// The damping regime of a one-degree-of-freedom system, decided from the sign of
-/// `c² − 4 k m`.
+/// `c² − 4 k m` (critical within the rounding of the parameters).
 ///
 /// # Examples
 ///
@@ -22,9 +22,10 @@ use crate::units::{Hertz, RadPerSec};
 pub enum DampingRegime {
     /// `c = 0`: the system oscillates forever at ω₀.
     Undamped,
-    /// `0 < c² < 4km` (0 < ζ < 1): decaying oscillation at ω_d.
+    /// `0 < c² < 4km` (0 < ζ < 1) beyond rounding: decaying oscillation at ω_d.
     Underdamped,
-    /// `c² = 4km` exactly (ζ = 1): fastest return without oscillation.
+    /// `c² = 4km` to within the rounding of `m`, `c`, `k` (ζ = 1; see
+    /// [`ScalarSystem::regime`]): fastest return without oscillation.
     Critical,
     /// `c² > 4km` (ζ > 1): return without oscillation, two real decay rates.
     Overdamped,
@@ -208,7 +209,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     }
 
     /// Damped natural frequency `ω_d = √(k/m − (c/2m)²)` in rad/s, or `None` when the
-    /// system does not oscillate (critical or overdamped).
+    /// system does not oscillate (critical, also within rounding, or overdamped: see
+    /// [`regime`](Self::regime)).
     ///
     /// Computed from `4km − c²` evaluated with error-free products on power-of-two
     /// mantissas, so it stays accurate as ζ → 1 and at any scale of `m`, `c`, `k`.
@@ -222,17 +224,25 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// ```
     fn damped_natural_frequency(&self) -> Option<RadPerSec<T>> {
         let d = discriminant(self);
-        (d.d < T::zero()).then(|| RadPerSec(d.gamma()))
+        d.oscillates().then(|| RadPerSec(d.gamma()))
     }
 
-    /// The damping regime, decided from the exact sign of `c² − 4km` (computed on
-    /// power-of-two mantissas with error-free products, so exactly critical parameters
-    /// are recognised and `c²` or `4km` never overflows, whatever the scale).
+    /// The damping regime, decided from `c² − 4km` computed on power-of-two mantissas
+    /// with error-free products (so `c²` or `4km` never overflows, whatever the scale).
+    /// It is [`Critical`](DampingRegime::Critical) when `|c² − 4km| ≤ 2ε(c² + 4km)` (ε of
+    /// `T`, that is `|ζ − 1| ≲ 2ε`): a relative change of at most ε in each of `m`, `c`,
+    /// `k` makes the system exactly critical, so the sign of `c² − 4km` there is the sign
+    /// of the rounding of the parameters (`from_natural_frequency(m, ω₀, 1.0)` is
+    /// critical for every ω₀).
     ///
     /// ```
     /// use vibration::{DampingRegime, MassSpringDamper, ScalarSystem};
     /// let s = MassSpringDamper::from_natural_frequency(1.0_f64, 10.0, 1.0)?;
     /// assert_eq!(s.regime(), DampingRegime::Critical);
+    /// // c = 4π and k = 4π² rounded: c² − 4mk < 0 exactly, but only by their rounding.
+    /// let s = MassSpringDamper::from_natural_frequency(1.0_f64, std::f64::consts::TAU, 1.0)?;
+    /// assert_eq!(s.regime(), DampingRegime::Critical);
+    /// assert!(s.damped_natural_frequency().is_none());
     /// // c² = 1e320 is beyond f64, but the system is plainly overdamped.
     /// let heavy = MassSpringDamper::new(1.0_f64, 1e160, 1.0)?;
     /// assert_eq!(heavy.regime(), DampingRegime::Overdamped);
@@ -242,13 +252,13 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         if self.damping() == T::zero() {
             return DampingRegime::Undamped;
         }
-        let d = discriminant(self).d;
-        if d < T::zero() {
-            DampingRegime::Underdamped
-        } else if d > T::zero() {
-            DampingRegime::Overdamped
-        } else {
+        let d = discriminant(self);
+        if d.critical() {
             DampingRegime::Critical
+        } else if d.d < T::zero() {
+            DampingRegime::Underdamped
+        } else {
+            DampingRegime::Overdamped
         }
     }
 
@@ -267,7 +277,8 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     }
 
     /// Logarithmic decrement `δ = ln(x_n / x_{n+1}) = 2πζ/√(1 − ζ²) = 2π σ / ω_d`, the
-    /// log of the ratio of successive peaks; `None` when the system does not oscillate.
+    /// log of the ratio of successive peaks; `None` when the system does not oscillate
+    /// (as for [`damped_natural_frequency`](Self::damped_natural_frequency)).
     ///
     /// ```
     /// use vibration::{MassSpringDamper, ScalarSystem};
@@ -279,7 +290,7 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         // 2πσ/ω_d = 2πc/√(4km − c²): scale-free, and accurate as ζ → 1 because the
         // discriminant is evaluated with error-free products.
         let d = discriminant(self);
-        (d.d < T::zero()).then(|| d.log_decrement())
+        d.oscillates().then(|| d.log_decrement())
     }
 
     /// The closed-form free response from `x(0) = x0`, `v(0) = v0`; see
