@@ -1066,3 +1066,81 @@ fn periodic_steady_state_matches_time_integration() {
     );
     assert!((x - e).abs() < 1e-8 * scale, "{x} vs {e}");
 }
+
+/// Issue 14 item 11: far above resonance the velocity and acceleration of the periodic
+/// steady state are those of the mobility `iωH` and the accelerance `−ω²H`, also where
+/// `H` underflows to 0 and `ω²` overflows (before: `a = 0·∞ = NaN`). Checked against
+/// `FrequencyResponse::{mobility, accelerance}` at the same phase `nωt`, to rounding of
+/// the final sum (a few ulps of each term).
+#[test]
+fn periodic_motion_far_above_resonance() {
+    let s = MassSpringDamper::new(1.0, 0.1, 4.0).unwrap();
+    let h = FrequencyResponse::new(&s).unwrap();
+    for (w, n) in [(1e200, 1), (1e170, 3), (1e100, 2), (3.0, 4)] {
+        let coeffs: Vec<_> = (0..n).map(|i| Complex::new(1.0, 0.5 * i as f64)).collect();
+        let f = FourierSeries::new(w, 0.0, coeffs.clone()).unwrap();
+        let p = PeriodicResponse::new(&s, &f).unwrap();
+        for t in [0.0, 1.0, 0.3] {
+            let m = p.at(t);
+            let (mut x, mut v, mut a) = (0.0, 0.0, 0.0);
+            let (mut sx, mut sv, mut sa) = (0.0, 0.0, 0.0);
+            for (i, c) in coeffs.iter().enumerate() {
+                let wn = (i + 1) as f64 * w;
+                let (sn, cs) = (wn * t).sin_cos();
+                let z = Complex::new(cs, sn) * *c;
+                let (hx, hv, ha) = (
+                    h.receptance(wn).unwrap() * z,
+                    h.mobility(wn).unwrap() * z,
+                    h.accelerance(wn).unwrap() * z,
+                );
+                x += hx.re;
+                v += hv.re;
+                a += ha.re;
+                sx += hx.norm();
+                sv += hv.norm();
+                sa += ha.norm();
+            }
+            let what = format!("ω = {w:e}, {n} harmonics, t = {t}");
+            assert!(
+                m.x.is_finite() && m.v.is_finite() && m.a.is_finite(),
+                "{what}: {m:?}"
+            );
+            let tol = |s: f64| 8.0 * f64::EPSILON * s;
+            assert!((m.x - x).abs() <= tol(sx), "{what}: x {} vs {x}", m.x);
+            assert!((m.v - v).abs() <= tol(sv), "{what}: v {} vs {v}", m.v);
+            assert!((m.a - a).abs() <= tol(sa), "{what}: a {} vs {a}", m.a);
+        }
+    }
+    // The mass alone counts far above resonance: a = F/m cos ωt to O(k/(mω²)).
+    let f = FourierSeries::new(1e200, 0.0, vec![Complex::new(1.0, 0.0)]).unwrap();
+    let a = PeriodicResponse::new(&s, &f).unwrap().at(1.0).a;
+    assert!(
+        (a - (1e200_f64).cos()).abs() <= 2.0 * f64::EPSILON,
+        "a = {a}"
+    );
+}
+
+/// A steady state whose acceleration (or displacement, velocity) is not representable
+/// is a typed error at construction, not an `at` that returns infinities.
+#[test]
+fn periodic_response_overflow_is_typed() {
+    let s = MassSpringDamper::new(1e-10, 0.0, 1.0).unwrap();
+    // |A| ≈ F/m = 1e310 far above resonance.
+    let f = FourierSeries::new(1e10, 0.0, vec![Complex::new(1e300, 0.0)]).unwrap();
+    assert!(matches!(
+        PeriodicResponse::new(&s, &f),
+        Err(VibrationError::Overflow { .. })
+    ));
+    // Each term representable, their sum is not: 1e308 + 1e308.
+    let s = MassSpringDamper::new(1e-300, 0.0, 1e-300).unwrap(); // ω₀ = 1 rad/s
+    let f = FourierSeries::new(
+        1e10,
+        0.0,
+        vec![Complex::new(1e8, 0.0), Complex::new(1e8, 0.0)],
+    )
+    .unwrap();
+    assert!(matches!(
+        PeriodicResponse::new(&s, &f),
+        Err(VibrationError::Overflow { .. })
+    ));
+}

@@ -1,7 +1,7 @@
 //! Periodic forcing as a Fourier series, and its steady state as a sum over harmonics.
 
 use super::FrequencyResponse;
-use crate::error::{Result, VibrationError, finite, positive};
+use crate::error::{Result, VibrationError, finite, positive, representable};
 use crate::forcing::Forcing;
 use crate::units::RadPerSec;
 use crate::{Motion, Real, ScalarSystem};
@@ -312,8 +312,9 @@ impl<T: Real> Forcing<T> for FourierSeries<T> {
 pub struct PeriodicResponse<T> {
     omega: T,
     mean: T,
-    /// `X_n = H(nω) Fₙ`.
-    amplitudes: Vec<Complex<T>>,
+    /// `[Xₙ, Vₙ, Aₙ] = [H(nω), iω H(nω), −ω² H(nω)]·Fₙ`, each from its own kernel (so
+    /// that `Vₙ` and `Aₙ` are right also where `H` underflows or `ω²` overflows).
+    amplitudes: Vec<[Complex<T>; 3]>,
 }
 
 impl<T: Real> PeriodicResponse<T> {
@@ -323,16 +324,30 @@ impl<T: Real> PeriodicResponse<T> {
     ///
     /// [`Unbounded`](VibrationError::Unbounded) for a non-zero mean on a system without
     /// spring; [`UndampedResonance`](VibrationError::UndampedResonance) if an undamped
-    /// system's ω₀ is exactly a harmonic with a non-zero amplitude.
+    /// system's ω₀ is exactly a harmonic with a non-zero amplitude;
+    /// [`NonFinite`](VibrationError::NonFinite) if a harmonic `nω` overflows;
+    /// [`Overflow`](VibrationError::Overflow) if the displacement, velocity or
+    /// acceleration is not representable: when the sum of the amplitudes `|F̄/k| +
+    /// Σ|Xₙ|` (or `Σ|Vₙ|`, `Σ|Aₙ|`, a bound of `|x(t)|`, `|v(t)|`, `|a(t)|`) exceeds half
+    /// the largest finite value, so that [`at`](Self::at) never overflows;
+    /// [`TooLarge`](VibrationError::TooLarge) if the amplitudes cannot be allocated.
     ///
     /// # Examples
     ///
     /// ```
     /// use vibration::frequency::{FourierSeries, PeriodicResponse};
+    /// use vibration::num_complex::Complex;
     /// use vibration::MassSpringDamper;
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let f = FourierSeries::square_wave(1.0, 2.0, 3)?; // harmonic 1 at ω₀
     /// assert!(PeriodicResponse::new(&s, &f).is_err());
+    /// // Far above resonance only the mass counts: a = F/m cos ωt, although H(ω) ≈
+    /// // −1/(mω²) = −1e-400 underflows to 0 and ω² = 1e400 overflows.
+    /// let s = MassSpringDamper::new(1.0_f64, 0.1, 4.0)?;
+    /// let f = FourierSeries::new(1e200, 0.0, vec![Complex::new(1.0, 0.0)])?;
+    /// let x = PeriodicResponse::new(&s, &f)?.at(1.0);
+    /// assert_eq!(x.x, 0.0);
+    /// assert!((x.a - 1e200_f64.cos()).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, input: &FourierSeries<T>) -> Result<Self> {
@@ -340,17 +355,37 @@ impl<T: Real> PeriodicResponse<T> {
         let mean = if input.mean == T::zero() {
             T::zero()
         } else {
-            h.receptance(T::zero())?.re * input.mean
+            representable(
+                "mean displacement",
+                h.receptance(T::zero())?.re * input.mean,
+            )?
         };
-        let mut amplitudes = Vec::with_capacity(input.harmonics.len());
+        let zero = Complex::new(T::zero(), T::zero());
+        let mut amplitudes =
+            crate::numerics::alloc::with_capacity("harmonics", input.harmonics.len())?;
+        // Σ(|re| + |im|) of each of X, V, A: bounds of |x(t) − F̄/k|, |v(t)|, |a(t)|.
+        let mut bound = [T::zero(); 3];
         for (i, f) in input.harmonics.iter().enumerate() {
             if f.re == T::zero() && f.im == T::zero() {
-                amplitudes.push(Complex::new(T::zero(), T::zero()));
+                amplitudes.push([zero; 3]);
                 continue;
             }
             let w = T::lit((i + 1) as f64) * input.omega;
-            amplitudes.push(h.receptance(w)? * *f);
+            let term = [
+                h.receptance(w)? * *f,
+                h.mobility(w)? * *f,
+                h.accelerance(w)? * *f,
+            ];
+            for (b, z) in bound.iter_mut().zip(&term) {
+                *b += z.re.abs() + z.im.abs();
+            }
+            amplitudes.push(term);
         }
+        // Every partial sum of `at` is within (1 + ε)^{N+2} < 2 of these bounds.
+        let two = T::lit(2.0);
+        representable("periodic displacement", two * (bound[0] + mean.abs()))?;
+        representable("periodic velocity", two * bound[1])?;
+        representable("periodic acceleration", two * bound[2])?;
         Ok(Self {
             omega: input.omega,
             mean,
@@ -358,7 +393,8 @@ impl<T: Real> PeriodicResponse<T> {
         })
     }
 
-    /// The steady motion at time `t` (s): the sum of the harmonic steady states.
+    /// The steady motion at time `t` (s): the sum of the harmonic steady states,
+    /// `x = F̄/k + Σ Re(Xₙ e^{inωt})`, `v = Σ Re(Vₙ e^{inωt})`, `a = Σ Re(Aₙ e^{inωt})`.
     ///
     /// ```
     /// use vibration::frequency::{FourierSeries, PeriodicResponse};
@@ -368,6 +404,7 @@ impl<T: Real> PeriodicResponse<T> {
     /// let f = FourierSeries::new(1.0, 8.0, vec![Complex::new(3.0, 0.0)])?; // 8 + 3 cos t
     /// let x = PeriodicResponse::new(&s, &f)?.at(0.0);
     /// assert_eq!(x.x, 2.0 + 1.0); // 8/k + 3/(k − ω²)
+    /// assert_eq!(x.a, -1.0); // −ω² · 3/(k − ω²)
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn at(&self, t: T) -> Motion<T> {
@@ -376,13 +413,13 @@ impl<T: Real> PeriodicResponse<T> {
             v: T::zero(),
             a: T::zero(),
         };
-        for (i, x) in self.amplitudes.iter().enumerate() {
+        for (i, [x, v, a]) in self.amplitudes.iter().enumerate() {
             let w = T::lit((i + 1) as f64) * self.omega;
             let (s, c) = (w * t).sin_cos();
-            let z = *x * Complex::new(c, s);
-            m.x += z.re;
-            m.v -= w * z.im;
-            m.a -= w * w * z.re;
+            let z = Complex::new(c, s);
+            m.x += (*x * z).re;
+            m.v += (*v * z).re;
+            m.a += (*a * z).re;
         }
         m
     }
@@ -393,7 +430,7 @@ impl<T: Real> PeriodicResponse<T> {
         self.amplitudes
             .iter()
             .enumerate()
-            .map(|(i, x)| {
+            .map(|(i, [x, ..])| {
                 (
                     T::lit((i + 1) as f64) * self.omega,
                     x.re.hypot(x.im),
