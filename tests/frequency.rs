@@ -1144,3 +1144,40 @@ fn periodic_response_overflow_is_typed() {
         Err(VibrationError::Overflow { .. })
     ));
 }
+
+/// Issue 14 item 18: the relative-motion transmissibility `(X − Y)/Y = mω²/(k − mω² +
+/// icω)` of base excitation against 50-digit values (mpmath, printed to 20 digits:
+/// `z = M*W**2/(K - M*W**2 + 1j*C*W)` at `mp.dps = 50` on the f64 inputs below), near
+/// `|T| = 1` (at `√2 ω₀`, and as `ω → 0`, where `T → 1` and `T − 1` cancels), at
+/// resonance and far above. Normwise within 4ε of `|Z/Y|`; `T − 1` is shown to lose
+/// digits where `T ≈ 1`.
+#[test]
+fn relative_transmissibility_against_50_digits() {
+    #[rustfmt::skip]
+    let rows: [(f64, f64, f64, f64, f64, f64); 7] = [
+        (1.0, 0.3, 1.0, 1.4142135623730951, -1.694915254237288029, -0.7190916418846243818), // |T| = 1
+        (2.0, 0.01, 50.0, 7.0710678118654755, -1.9999960000079998362, -0.0028284214679032538273), // |T| = 1
+        (1.0, 0.3, 1.0, 1e-06, 1.0000000000009099095e-12, -3.0000000000057294817e-19), // |T| = 1
+        (3.0, 0.05, 7.0, 0.001, 4.2857161222311077694e-7, -3.0612271135481258753e-12), // |T| = 1
+        (1.0, 0.3, 1.0, 1.0, 0.0, -3.3333333333333334567), // |T| = 3.48
+        (60.5, 300.0, 40000.0, 125.66, -1.0419331217902193873, -0.04291257344994729175), // |T| = 0.06
+        (1.0, 0.3, 1.0, 1000.0, -1.0000009100007381005, -0.00030000057300079441984), // |T| = 3e-4
+    ];
+    let mut worst = 0.0_f64;
+    for (m, c, k, w, re, im) in rows {
+        let h = FrequencyResponse::new(&MassSpringDamper::new(m, c, k).unwrap()).unwrap();
+        let z = h.relative_transmissibility(w).unwrap();
+        let exact = Complex::new(re, im);
+        let err = (z - exact).norm() / exact.norm() / f64::EPSILON;
+        assert!(err <= 4.0, "ω = {w}: {z} vs {exact} ({err:.2} ε)");
+        worst = worst.max(err);
+        // The same number as the unbalance ratio, bit for bit.
+        assert_eq!(z, h.unbalance_ratio(w).unwrap());
+    }
+    // Where T ≈ 1, T − 1 has lost most digits (here 1e-12 of 1 are left).
+    let h = FrequencyResponse::new(&MassSpringDamper::new(1.0, 0.3, 1.0).unwrap()).unwrap();
+    let naive = h.transmissibility(1e-6).unwrap() - Complex::new(1.0, 0.0);
+    let exact = Complex::new(1.0000000000009099095e-12, -3.0000000000057294817e-19);
+    assert!((naive - exact).norm() / exact.norm() > 1e-6);
+    println!("relative transmissibility vs 50 digits: worst {worst:.2} ε");
+}

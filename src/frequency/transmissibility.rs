@@ -1,5 +1,6 @@
-//! Transmissibility: base excitation, force to the foundation, rotating unbalance, and the
-//! quarter car's road response through the generic FRF.
+//! Transmissibility: base excitation (absolute and relative motion), force to the
+//! foundation, rotating unbalance, and the quarter car's road response through the
+//! generic FRF.
 
 use super::{FrequencyResponse, Frf, check_omega};
 use crate::error::Result;
@@ -49,17 +50,62 @@ impl<T: Real> FrequencyResponse<T> {
         Ok(t)
     }
 
+    /// The **relative-motion transmissibility** of base excitation,
+    ///
+    /// ```text
+    /// Z/Y = (X − Y)/Y = mω²/(k − mω² + icω) = mω² H(ω)     (dimensionless)
+    /// ```
+    ///
+    /// for a base moving as `Y e^{iωt}` and the mass as `X e^{iωt}`: the deflection
+    /// `Z = X − Y` of spring and damper (the rattle space of a mount, the stroke of a
+    /// seat suspension), `m z'' + c z' + k z = −m y''`. Its magnitude is
+    /// `r²/√((1 − r²)² + (2ζr)²)` with `r = ω/ω₀`: `≈ r²` well below resonance, `1/(2ζ)` at
+    /// `ω₀`, → 1 far above (the mass stands still, the base moves under it).
+    ///
+    /// It is `T − 1` ([`transmissibility`](Self::transmissibility)), computed here
+    /// directly as `mω²H`: where `T ≈ 1` (ω ≪ ω₀, `|T| → 1`) forming `T − 1` would cancel
+    /// all but `|Z/Y|` of the digits. The same complex number is the dimensionless
+    /// unbalance response [`unbalance_ratio`](Self::unbalance_ratio).
+    ///
+    /// # Errors
+    ///
+    /// As [`receptance`](Self::receptance), except that ω = 0 gives 0;
+    /// [`Overflow`](crate::VibrationError::Overflow) if not representable.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{frequency::FrequencyResponse, MassSpringDamper};
+    /// let h = FrequencyResponse::new(&MassSpringDamper::new(1.0_f64, 0.3, 1.0)?)?;
+    /// // Well below resonance the mount barely deflects: |Z/Y| ≈ r² = 1e-12.
+    /// let z = h.relative_transmissibility(1e-6)?;
+    /// assert!((z.norm() - 1.0000000000009099e-12).abs() < 1e-27);
+    /// // T − 1 keeps only 1e-12 of its digits there.
+    /// let naive = h.transmissibility(1e-6)? - 1.0;
+    /// assert!((naive.norm() - z.norm()).abs() > 1e-20);
+    /// assert_eq!(h.relative_transmissibility(1.0)?.im, -1.0 / 0.3); // 1/(2ζ) at ω₀
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn relative_transmissibility(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        self.inertial_ratio(
+            check_omega(omega.into().value())?,
+            "relative transmissibility",
+        )
+    }
+
     /// The response to a rotating unbalance `mₑ e ω² cos ωt` as the dimensionless ratio
     /// `m X/(mₑ e) = mω² H` (complex; its magnitude is `r²/√((1 − r²)² + (2ζr)²)` with
     /// `r = ω/ω₀`), where `m` is the total mass of the machine including `mₑ` (see
     /// [`RotatingUnbalance`](crate::forcing::RotatingUnbalance)). It tends to 1 far above
     /// resonance: the frame then whirls opposite the unbalance about their common centre
     /// of mass. The force sent through the mounts is `mₑ e ω² |T(ω)|`, with
-    /// [`transmissibility`](Self::transmissibility).
+    /// [`transmissibility`](Self::transmissibility). The same number is the
+    /// relative-motion transmissibility of base excitation,
+    /// [`relative_transmissibility`](Self::relative_transmissibility).
     ///
     /// # Errors
     ///
-    /// As [`receptance`](Self::receptance).
+    /// As [`relative_transmissibility`](Self::relative_transmissibility).
     ///
     /// # Examples
     ///
@@ -68,19 +114,24 @@ impl<T: Real> FrequencyResponse<T> {
     /// let drum = FrequencyResponse::new(&MassSpringDamper::new(60.5_f64, 300.0, 40e3)?)?;
     /// let fast = drum.unbalance_ratio(125.66)?; // 1200 rpm, far above resonance
     /// assert!((fast.norm() - 1.0).abs() < 0.05);
+    /// assert_eq!(fast, drum.relative_transmissibility(125.66)?);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn unbalance_ratio(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
-        let w = check_omega(omega.into().value())?;
+        self.inertial_ratio(check_omega(omega.into().value())?, "unbalance ratio")
+    }
+
+    /// `mω²/(k − mω² + icω)` at a checked `w ≥ 0`, numerator and denominator scaled
+    /// alike (no `T − 1`, no overflow of `mω²`).
+    fn inertial_ratio(&self, w: T, quantity: &'static str) -> Result<Complex<T>> {
         let (m, _, _) = self.parameters();
         if w == T::zero() {
             return Ok(Complex::new(T::zero(), T::zero()));
         }
-        // mω²/(k − mω² + icω), numerator and denominator scaled alike.
         let (d, top, mw, ew) = self.scaled(w)?;
         let r = cdiv(Complex::new(ldexp(m, 2 * ew - top) * mw * mw, T::zero()), d);
-        crate::error::representable("unbalance ratio", r.re)?;
-        crate::error::representable("unbalance ratio", r.im)?;
+        crate::error::representable(quantity, r.re)?;
+        crate::error::representable(quantity, r.im)?;
         Ok(r)
     }
 }
