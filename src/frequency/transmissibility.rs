@@ -79,7 +79,7 @@ impl<T: Real> FrequencyResponse<T> {
     /// let h = FrequencyResponse::new(&MassSpringDamper::new(1.0_f64, 0.3, 1.0)?)?;
     /// // Well below resonance the mount barely deflects: |Z/Y| ≈ r² = 1e-12.
     /// let z = h.relative_transmissibility(1e-6)?;
-    /// assert!((z.norm() - 1.0000000000009099e-12).abs() < 1e-27);
+    /// assert!((z.re - 1.0000000000009099e-12).abs() < 1e-27);
     /// // T − 1 keeps only 1e-12 of its digits there.
     /// let naive = h.transmissibility(1e-6)? - 1.0;
     /// assert!((naive.norm() - z.norm()).abs() > 1e-20);
