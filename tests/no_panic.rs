@@ -407,9 +407,8 @@ proptest! {
         if let Ok(f) = Sampled::uniform(v[0], v[1], samples.clone()) {
             prop_assert!(!f.force(t).is_nan());
         }
-        // Swept and switched inputs, road profiles: no panic (values at finite t are
-        // documented only for moderate parameters; no NaN from valid ones is checked
-        // in the unit tests).
+        // Swept and switched inputs, road profiles: no panic (finite values at every
+        // finite t: `constructed_inputs_are_finite_*`).
         use vibration::forcing::{Bump, Chirp, HarmonicRoad, RoadProfile, RunUp, Sweep};
         for sweep in [Sweep::Linear, Sweep::Exponential] {
             if let Ok(c) = Chirp::new(sweep, v[0], v[1], v[2], v[3], t) {
@@ -426,5 +425,124 @@ proptest! {
         if let Ok(r) = HarmonicRoad::new(v[0], v[1], v[2]) {
             let _ = (r.height(t), r.rate(t));
         }
+    }
+}
+
+/// Any f64 of either sign, log-uniform over the whole range (subnormals included), or 0.
+fn wide() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        1 => Just(0.0),
+        2 => wild(),
+        8 => (any::<bool>(), -323.0..308.25f64)
+            .prop_map(|(neg, e)| if neg { -(10f64.powf(e)) } else { 10f64.powf(e) }),
+    ]
+}
+
+/// Issue 14 item 12: an input that a constructor accepts has a finite force (height,
+/// rate) at every finite t: its derived quantities (phase, angular acceleration,
+/// segment slopes, end time) are validated at construction, and phases that leave the
+/// range of `T` far from the start are reduced modulo 2π.
+fn constructed_inputs_are_finite<T: Real>(v: [f64; 6], t: f64) -> Result<(), TestCaseError> {
+    use vibration::forcing::{Bump, Chirp, HarmonicRoad, RoadProfile, RunUp, SampledRoad, Sweep};
+    let [a, b, c, d, e, f] = v.map(T::lit);
+    let t = T::lit(t);
+    let times = |start: T, duration: T| {
+        let h = T::lit(0.5);
+        [
+            t,
+            start,
+            start + duration * h,
+            start + duration * T::lit(0.999),
+            start + duration,
+            T::lit(1e300),
+            T::lit(-1e300),
+            T::lit(3e38),
+            T::lit(-3e38),
+            T::zero(),
+        ]
+        .into_iter()
+        .filter(|s| s.finite())
+    };
+    for sweep in [Sweep::Linear, Sweep::Exponential] {
+        if let Ok(ch) = Chirp::new(sweep, a, b, c, d, e) {
+            for s in times(d, e) {
+                prop_assert!(
+                    ch.force(s).finite(),
+                    "{sweep:?} chirp {v:?} at {s}: {}",
+                    ch.force(s)
+                );
+                prop_assert!(ch.omega_at(s).finite());
+            }
+            if let Some(end) = Forcing::next_discontinuity(&ch, d) {
+                prop_assert!(end.finite());
+            }
+        }
+    }
+    if let Ok(r) = RunUp::linear(a, b, c, d, e, f) {
+        for s in times(e, f) {
+            prop_assert!(r.force(s).finite(), "run-up {v:?} at {s}: {}", r.force(s));
+            prop_assert!(r.omega_at(s).finite() && r.angular_acceleration_at(s).finite());
+        }
+        if let Some(end) = Forcing::next_discontinuity(&r, e) {
+            prop_assert!(end.finite());
+        }
+    }
+    if let Ok(h) = Harmonic::new(a, b, c) {
+        for s in times(d, e) {
+            prop_assert!(h.force(s).finite(), "harmonic {v:?} at {s}: {}", h.force(s));
+        }
+    }
+    if let Ok(u) = RotatingUnbalance::new(a, b, c, d) {
+        for s in times(e, f) {
+            prop_assert!(u.force(s).finite());
+        }
+    }
+    if let Ok(r) = HarmonicRoad::new(a, b, c) {
+        for s in times(d, e) {
+            prop_assert!(
+                r.height(s).finite() && r.rate(s).finite(),
+                "harmonic road {v:?} at {s}"
+            );
+        }
+    }
+    if let Ok(bump) = Bump::half_sine(a, b, c).and_then(|bump| bump.starting_at(d)) {
+        for s in times(d, bump.duration()) {
+            prop_assert!(
+                bump.height(s).finite() && bump.rate(s).finite(),
+                "bump {v:?} at {s}"
+            );
+        }
+        if let Some(end) = bump.next_discontinuity(d) {
+            prop_assert!(end.finite());
+        }
+    }
+    if let Ok(road) = SampledRoad::uniform(a, b, vec![c, d, e, f]) {
+        for s in times(a, b * T::lit(3.0)) {
+            prop_assert!(
+                road.height(s).finite() && road.rate(s).finite(),
+                "road {v:?} at {s}"
+            );
+        }
+    }
+    if let Ok(road) = SampledRoad::new(vec![a, b, c], vec![d, e, f]) {
+        for s in times(a, c - a) {
+            prop_assert!(
+                road.height(s).finite() && road.rate(s).finite(),
+                "road {v:?} at {s}"
+            );
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #[test]
+    fn constructed_inputs_are_finite_f64(v in proptest::array::uniform6(wide()), t in wide()) {
+        constructed_inputs_are_finite::<f64>(v, t)?;
+    }
+
+    #[test]
+    fn constructed_inputs_are_finite_f32(v in proptest::array::uniform6(wide()), t in wide()) {
+        constructed_inputs_are_finite::<f32>(v, t)?;
     }
 }

@@ -388,3 +388,79 @@ fn swept_inputs_integrate_their_phase_exactly() {
     }
     assert_eq!(Forcing::next_discontinuity(&drum, 2.0), Some(13.0));
 }
+
+/// Issue 14 item 12: constructors refuse inputs whose derived quantities are not
+/// representable (before: accepted, then an infinite phase, rate or force).
+#[test]
+fn swept_and_road_inputs_validate_derived_quantities() {
+    use vibration::forcing::{Chirp, RunUp};
+    let overflow =
+        |r: Result<(), VibrationError>| matches!(r, Err(VibrationError::Overflow { .. }));
+    // The phase (ω₀ + ω₁)T/2 = 5e599 of this sweep (phase_at(1e300) = ∞, force NaN).
+    assert!(overflow(
+        Chirp::linear(1.0_f64, 0.0, 1e300, 0.0, 1e300).map(|_| ())
+    ));
+    assert!(overflow(
+        Chirp::exponential(1.0_f64, 1.0, 1e300, 0.0, 1e300).map(|_| ())
+    ));
+    // The end time start + T = 2e308.
+    assert!(overflow(
+        Chirp::linear(1.0_f64, 0.0, 1.0, 1e308, 1e308).map(|_| ())
+    ));
+    // ω' = 1e150/5e-324 = ∞.
+    assert!(overflow(
+        RunUp::linear(1.0_f64, 1.0, 0.0, 1e150, 0.0, 5e-324).map(|_| ())
+    ));
+    // The angle over the ramp, (ω₀ + ω₁)T/2 = 1e310.
+    assert!(overflow(
+        RunUp::linear(1.0_f64, 1.0, 1e10, 1e10, 0.0, 1e300).map(|_| ())
+    ));
+    // A segment 5e-324 s long rising by 1 m: rate ∞.
+    assert!(overflow(
+        SampledRoad::new(vec![0.0_f64, 5e-324], vec![0.0, 1.0]).map(|_| ())
+    ));
+    assert!(overflow(
+        SampledRoad::uniform(0.0_f64, 5e-324, vec![0.0, 1.0]).map(|_| ())
+    ));
+    // Height differences beyond the range: 1e308 − (−1e308).
+    assert!(overflow(
+        SampledRoad::uniform(0.0_f64, 1.0, vec![1e308, -1e308]).map(|_| ())
+    ));
+    // A bump whose rate amplitude hπV/L overflows, or whose end time does.
+    assert!(overflow(Bump::half_sine(1e300_f64, 1e-10, 1.0).map(|_| ())));
+    assert!(overflow(
+        Bump::half_sine(0.1_f64, 1e308, 1.0)
+            .and_then(|b| b.starting_at(1e308))
+            .map(|_| ())
+    ));
+    // A harmonic road whose rate amplitude Zω overflows.
+    assert!(overflow(
+        HarmonicRoad::new(1e300_f64, 1e10, 0.0).map(|_| ())
+    ));
+    // Ordinary inputs are unchanged.
+    assert!(Chirp::linear(1.0_f64, 0.0, 100.0, 0.0, 10.0).is_ok());
+    assert!(RunUp::linear(0.5_f64, 0.25, 0.0, 130.0, 1.0, 12.0).is_ok());
+    assert!(SampledRoad::uniform(0.0_f64, 1e-3, vec![0.0, 0.01, 0.0]).is_ok());
+}
+
+/// Far from the start the phase of a harmonic or swept input leaves the range of `T`;
+/// the force is then that of the phase reduced modulo 2π (before: cos(∞) = NaN).
+#[test]
+fn phases_beyond_the_range_are_reduced() {
+    use vibration::forcing::RunUp;
+    let h = Harmonic::new(2.0_f64, 10.0, 0.3).unwrap();
+    let f = h.force(1e308);
+    assert!(f.is_finite() && f.abs() <= 2.0, "{f}");
+    let r = RunUp::linear(0.5_f64, 0.25, 10.0, 20.0, 0.0, 1.0).unwrap();
+    for t in [1e308, -1e308] {
+        let f = r.force(t);
+        assert!(
+            f.is_finite() && f.abs() <= 0.125 * 400.0 * (1.0 + 1e-15),
+            "{t}: {f}"
+        );
+    }
+    let road = HarmonicRoad::new(0.01_f64, 10.0, 0.0).unwrap();
+    assert!(road.height(1e308).is_finite() && road.rate(-1e308).is_finite());
+    // Where the phase is representable, the values are those of cos(ωt + φ) as before.
+    assert_eq!(h.force(0.7), 2.0 * (10.0_f64 * 0.7 + 0.3).cos());
+}

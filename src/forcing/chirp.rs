@@ -2,7 +2,7 @@
 
 use super::Forcing;
 use crate::Real;
-use crate::error::{Result, finite, non_negative, positive};
+use crate::error::{Result, finite, non_negative, positive, representable};
 use crate::units::RadPerSec;
 
 /// How the frequency of a [`Chirp`] moves from its start to its end value.
@@ -67,7 +67,11 @@ impl<T: Real> Chirp<T> {
     ///
     /// [`NonFinite`](VibrationError::NonFinite), [`Negative`](VibrationError::Negative)
     /// for a negative frequency, [`NonPositive`](VibrationError::NonPositive) for a
-    /// duration ≤ 0 or, for the exponential sweep, a frequency of 0.
+    /// duration ≤ 0 or, for the exponential sweep, a frequency of 0;
+    /// [`Overflow`](VibrationError::Overflow) if the ratio `ln(ω₁/ω₀)`, the end time
+    /// `start + duration` or the phase over the sweep `φ(T)` is not representable (the
+    /// phase: beyond half the largest finite value), so that the force is finite at
+    /// every finite `t`.
     ///
     /// # Examples
     ///
@@ -75,6 +79,8 @@ impl<T: Real> Chirp<T> {
     /// use vibration::forcing::{Chirp, Sweep};
     /// assert!(Chirp::new(Sweep::Exponential, 1.0_f64, 0.0, 10.0, 0.0, 1.0).is_err());
     /// assert!(Chirp::new(Sweep::Linear, 1.0_f64, 0.0, 10.0, 0.0, 0.0).is_err());
+    /// // A phase of (ω₀ + ω₁)T/2 = 5e599 rad over the sweep is not representable.
+    /// assert!(Chirp::new(Sweep::Linear, 1.0_f64, 0.0, 1e300, 0.0, 1e300).is_err());
     /// ```
     pub fn new(
         sweep: Sweep,
@@ -100,15 +106,22 @@ impl<T: Real> Chirp<T> {
             Sweep::Exponential => (w1 / w0).ln(),
         };
         crate::error::representable("sweep ratio", log_ratio)?;
-        Ok(Self {
+        let start = finite("start time", start)?;
+        let duration = positive("duration", duration)?;
+        representable("sweep end time", start + duration)?;
+        let chirp = Self {
             sweep,
             amplitude,
             w0,
             w1,
-            start: finite("start time", start)?,
-            duration: positive("duration", duration)?,
+            start,
+            duration,
             log_ratio,
-        })
+        };
+        // φ(τ) increases with τ: the phase at the end bounds every phase of the sweep,
+        // and half the range leaves room for the rounding of each evaluation.
+        representable("sweep phase", T::lit(2.0) * chirp.sweep_phase(duration))?;
+        Ok(chirp)
     }
 
     /// A linear sweep (see [`new`](Self::new)).
@@ -191,12 +204,17 @@ impl<T: Real> Chirp<T> {
         let s = self.progress(t);
         match self.sweep {
             Sweep::Linear => self.w0 + (self.w1 - self.w0) * s,
-            Sweep::Exponential => self.w0 * (self.log_ratio * s).exp(),
+            // Between ω₀ and ω₁ also where the rounding of exp would leave that interval
+            // (an end frequency next to the largest finite value).
+            Sweep::Exponential => (self.w0 * (self.log_ratio * s).exp())
+                .max(self.w0.min(self.w1))
+                .min(self.w0.max(self.w1)),
         }
     }
 
     /// The phase `φ(t)` in rad (0 at the start; see the type's formulas; continued at
-    /// the end frequency after the sweep).
+    /// the end frequency after the sweep, where it grows as `ω₁(t − t_end)` without
+    /// bound: +∞ once that leaves the range of `T`; the force is 0 there).
     ///
     /// ```
     /// use vibration::forcing::Chirp;
@@ -208,25 +226,41 @@ impl<T: Real> Chirp<T> {
         let tau = (t - self.start).max(T::zero());
         let within = tau.min(self.duration);
         let after = tau - within;
-        let sweep = match self.sweep {
-            Sweep::Linear => {
-                self.w0 * within
-                    + (self.w1 - self.w0) * within * within / (T::lit(2.0) * self.duration)
-            }
+        // ω₁ = 0 adds no phase after the sweep, however long after (also for an
+        // infinite `after`, where 0·∞ would be NaN).
+        let continued = if self.w1 == T::zero() {
+            T::zero()
+        } else {
+            self.w1 * after
+        };
+        self.sweep_phase(within) + continued
+    }
+
+    /// The phase `φ(τ)` at `0 ≤ τ ≤ T` into the sweep, formed so that no intermediate
+    /// exceeds `max(φ(τ), τ)`: representable whenever `φ(T)` is.
+    fn sweep_phase(&self, tau: T) -> T {
+        let s = tau / self.duration;
+        match self.sweep {
+            // τ times the mean frequency over [0, τ], ω₀ + (ω₁ − ω₀) s/2.
+            Sweep::Linear => tau * (self.w0 + (self.w1 - self.w0) * (s * T::lit(0.5))),
             Sweep::Exponential => {
-                // ω₀ T (e^{λ s} − 1)/λ with λ = ln r, s = τ/T, as ω₀ τ · expm1(x)/x with
-                // x = λ s: accurate for every x (expm1 has no cancellation; x = 0 is the
-                // removable singularity, value 1).
-                let x = self.log_ratio * within / self.duration;
+                // ω₀ T (e^{λ s} − 1)/λ with λ = ln r, as ω₀ τ · expm1(x)/x with x = λ s:
+                // accurate for every x (expm1 has no cancellation; x = 0 is the removable
+                // singularity, value 1). The product is ordered so that its partial
+                // product stays below φ(τ) (g > 1) or τ (g ≤ 1).
+                let x = self.log_ratio * s;
                 let g = if x == T::zero() {
                     T::one()
                 } else {
                     x.exp_m1() / x
                 };
-                self.w0 * within * g
+                if g > T::one() {
+                    self.w0 * tau * g
+                } else {
+                    self.w0 * (tau * g)
+                }
             }
-        };
-        sweep + self.w1 * after
+        }
     }
 }
 

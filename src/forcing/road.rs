@@ -1,10 +1,11 @@
 //! Road profiles `z_r(t)` and the load they put on a [`QuarterCar`] through its tyre.
 
+use super::harmonic::phase_sin_cos;
 use super::{Load, Sampled};
 #[cfg(doc)]
 use crate::VibrationError;
-use crate::error::{Result, finite, non_negative, positive};
-use crate::units::RadPerSec;
+use crate::error::{Result, finite, non_negative, positive, representable};
+use crate::units::{Hertz, RadPerSec};
 use crate::{QuarterCar, Real};
 
 /// A road height under the tyre as a function of time: `z_r(t)` (m) and its rate
@@ -79,18 +80,23 @@ impl<T: Real> HarmonicRoad<T> {
     /// # Errors
     ///
     /// [`NonFinite`](VibrationError::NonFinite), [`Negative`](VibrationError::Negative)
-    /// for ω < 0.
+    /// for ω < 0, [`Overflow`](VibrationError::Overflow) if the rate amplitude `Zω` is
+    /// not representable.
     ///
     /// # Examples
     ///
     /// ```
     /// use vibration::forcing::HarmonicRoad;
     /// assert!(HarmonicRoad::new(0.01_f64, -1.0, 0.0).is_err());
+    /// assert!(HarmonicRoad::new(1e300_f64, 1e10, 0.0).is_err()); // Zω = 1e310 m/s
     /// ```
     pub fn new(amplitude: T, omega: impl Into<RadPerSec<T>>, phase: T) -> Result<Self> {
+        let amplitude = finite("road amplitude", amplitude)?;
+        let omega = non_negative("omega", omega.into().value())?;
+        representable("road rate amplitude", amplitude * omega)?;
         Ok(Self {
-            amplitude: finite("road amplitude", amplitude)?,
-            omega: non_negative("omega", omega.into().value())?,
+            amplitude,
+            omega,
             phase: finite("phase", phase)?,
         })
     }
@@ -142,11 +148,11 @@ impl<T: Real> HarmonicRoad<T> {
 impl<T: Real> RoadProfile<T> for HarmonicRoad<T> {
     #[inline]
     fn height(&self, t: T) -> T {
-        self.amplitude * (self.omega * t + self.phase).cos()
+        self.amplitude * phase_sin_cos(self.omega, t, T::zero(), self.phase).1
     }
     #[inline]
     fn rate(&self, t: T) -> T {
-        -self.amplitude * self.omega * (self.omega * t + self.phase).sin()
+        -self.amplitude * self.omega * phase_sin_cos(self.omega, t, T::zero(), self.phase).0
     }
 }
 
@@ -207,7 +213,8 @@ impl<T: Real> Bump<T> {
     ///
     /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input,
     /// [`NonPositive`](VibrationError::NonPositive) for a length or speed ≤ 0,
-    /// [`Overflow`](VibrationError::Overflow) if `L/V` is not representable.
+    /// [`Overflow`](VibrationError::Overflow) if `L/V`, `πV/L` or the rate amplitude
+    /// `hπV/L` is not representable (or `L/V` or `πV/L` underflows to 0).
     ///
     /// # Examples
     ///
@@ -220,13 +227,15 @@ impl<T: Real> Bump<T> {
         let height = finite("bump height", height)?;
         let length = positive("bump length", length)?;
         let speed = positive("speed", speed)?;
-        let duration = crate::error::representable("bump duration", length / speed)?;
-        let omega = crate::error::representable("bump frequency", T::pi() * speed / length)?;
+        let duration = representable("bump duration", length / speed)?;
+        let omega = representable("bump frequency", T::pi() * speed / length)?;
         if duration == T::zero() || omega == T::zero() {
             return Err(crate::VibrationError::Overflow {
                 quantity: "bump duration",
             });
         }
+        // The rate is at most hω (half-sine) or hω (cosine: hω sin 2ωτ).
+        representable("bump rate amplitude", height * omega)?;
         Ok(Self {
             height,
             duration,
@@ -277,7 +286,9 @@ impl<T: Real> Bump<T> {
     ///
     /// # Errors
     ///
-    /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite `start`.
+    /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite `start`,
+    /// [`Overflow`](VibrationError::Overflow) if the end time `start + L/V` is not
+    /// representable.
     ///
     /// # Examples
     ///
@@ -288,10 +299,9 @@ impl<T: Real> Bump<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn starting_at(self, start: T) -> Result<Self> {
-        Ok(Self {
-            start: finite("bump start", start)?,
-            ..self
-        })
+        let start = finite("bump start", start)?;
+        representable("bump end time", start + self.duration)?;
+        Ok(Self { start, ..self })
     }
 
     /// Time `L/V` (s) the tyre takes to cross the bump.
@@ -303,6 +313,33 @@ impl<T: Real> Bump<T> {
     /// ```
     pub fn duration(&self) -> T {
         self.duration
+    }
+
+    /// The angular frequency `ω = π/T = πV/L` (rad/s) of the bump's half sine: the
+    /// half-sine bump is `h sin(ωτ)`, the cosine bump `h sin²(ωτ) = h(1 − cos 2ωτ)/2`,
+    /// `0 ≤ τ ≤ T` (the cosine bump's profile oscillates at `2ω`).
+    ///
+    /// ```
+    /// use vibration::forcing::Bump;
+    /// let b = Bump::half_sine(0.1_f64, 0.5, 10.0)?; // T = 0.05 s
+    /// assert!((b.omega() - std::f64::consts::PI / 0.05).abs() < 1e-12); // 20π rad/s
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn omega(&self) -> T {
+        self.omega
+    }
+
+    /// The frequency of the bump's half sine in Hz, `f = ω/2π = V/(2L) = 1/(2T)`
+    /// (see [`omega`](Self::omega)).
+    ///
+    /// ```
+    /// use vibration::forcing::Bump;
+    /// let b = Bump::half_sine(0.1_f64, 0.5, 10.0)?; // T = 0.05 s
+    /// assert!((b.hz().value() - 10.0).abs() < 1e-12);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn hz(&self) -> Hertz<T> {
+        RadPerSec(self.omega).to_hz()
     }
 
     /// The shape.
@@ -378,7 +415,8 @@ impl<T: Real> SampledRoad<T> {
     ///
     /// # Errors
     ///
-    /// As [`Sampled::new`].
+    /// As [`Sampled::new`]; [`Overflow`](VibrationError::Overflow) if the slope (the
+    /// rate, m/s) of a segment is not representable.
     ///
     /// # Examples
     ///
@@ -387,28 +425,42 @@ impl<T: Real> SampledRoad<T> {
     /// assert!(SampledRoad::new(vec![0.0_f64, 0.0], vec![0.0, 1.0]).is_err());
     /// ```
     pub fn new(times: Vec<T>, heights: Vec<T>) -> Result<Self> {
-        Ok(Self {
-            table: Sampled::new(times, heights)?,
-        })
+        Self::checked(Sampled::new(times, heights)?)
     }
 
     /// A profile of `heights` (m) sampled every `dt` s from `start`.
     ///
     /// # Errors
     ///
-    /// As [`Sampled::uniform`].
+    /// As [`Sampled::uniform`]; [`Overflow`](VibrationError::Overflow) if the slope (the
+    /// rate, m/s) of a segment is not representable.
     ///
     /// # Examples
     ///
     /// ```
     /// use vibration::forcing::SampledRoad;
     /// assert!(SampledRoad::uniform(0.0_f64, -0.1, vec![0.0, 1.0]).is_err());
+    /// assert!(SampledRoad::uniform(0.0_f64, 5e-324, vec![0.0, 1.0]).is_err()); // 2e323 m/s
     /// ```
     pub fn uniform(start: T, dt: T, heights: Vec<T>) -> Result<Self> {
-        Ok(Self {
-            table: Sampled::uniform(start, dt, heights)?,
-        })
+        Self::checked(Sampled::uniform(start, dt, heights)?)
     }
+
+    /// The profile of a validated table whose every segment slope (the rate) is
+    /// representable.
+    fn checked(table: Sampled<T>) -> Result<Self> {
+        let (ts, zs) = (table.times(), table.values());
+        for i in 1..ts.len() {
+            representable("road rate", slope(ts, zs, i))?;
+        }
+        Ok(Self { table })
+    }
+}
+
+/// The slope of segment `i` (from sample `i − 1` to `i`).
+#[inline]
+fn slope<T: Real>(ts: &[T], zs: &[T], i: usize) -> T {
+    (zs[i] - zs[i - 1]) / (ts[i] - ts[i - 1])
 }
 
 impl<T: Real> RoadProfile<T> for SampledRoad<T> {
@@ -422,7 +474,7 @@ impl<T: Real> RoadProfile<T> for SampledRoad<T> {
             return T::zero();
         }
         let i = ts.partition_point(|&s| s <= t);
-        (zs[i] - zs[i - 1]) / (ts[i] - ts[i - 1])
+        slope(ts, zs, i)
     }
     fn next_discontinuity(&self, after: T) -> Option<T> {
         super::Forcing::next_discontinuity(&self.table, after)

@@ -1,8 +1,9 @@
 //! The force of a rotating unbalance, at constant speed or running up.
 
+use super::harmonic::phase_sin_cos;
 use super::{Forcing, Harmonic};
 use crate::Real;
-use crate::error::{Result, non_negative};
+use crate::error::{Result, non_negative, representable};
 use crate::units::RadPerSec;
 #[cfg(doc)]
 use crate::{
@@ -148,7 +149,11 @@ impl<T: Real> RunUp<T> {
     ///
     /// [`NonFinite`](VibrationError::NonFinite), [`Negative`](VibrationError::Negative)
     /// for a negative mass, radius or speed, [`NonPositive`](VibrationError::NonPositive)
-    /// for a duration ≤ 0, [`Overflow`](VibrationError::Overflow) if `mₑ e ω²` overflows.
+    /// for a duration ≤ 0, [`Overflow`](VibrationError::Overflow) if `mₑ e`, the angular
+    /// acceleration `(ω₁ − ω₀)/T`, the end time `start + duration`, the force bound
+    /// `mₑ e (max ω² + |ω'|)` or the angle over the ramp `(ω₀ + ω₁)T/2` is not
+    /// representable (the last two: beyond half the largest finite value), so that the
+    /// force is finite at every finite `t`.
     ///
     /// # Examples
     ///
@@ -156,6 +161,8 @@ impl<T: Real> RunUp<T> {
     /// use vibration::forcing::RunUp;
     /// assert!(RunUp::linear(0.5_f64, 0.25, 0.0, 100.0, 0.0, 0.0).is_err());
     /// assert!(RunUp::linear(-0.5_f64, 0.25, 0.0, 100.0, 0.0, 1.0).is_err());
+    /// // ω' = 1e150 / 5e-324 s is not representable.
+    /// assert!(RunUp::linear(1.0_f64, 1.0, 0.0, 1e150, 0.0, 5e-324).is_err());
     /// ```
     pub fn linear(
         unbalance_mass: T,
@@ -169,15 +176,25 @@ impl<T: Real> RunUp<T> {
         let e = non_negative("eccentricity", eccentricity)?;
         let w0 = non_negative("omega start", omega_start.into().value())?;
         let w1 = non_negative("omega end", omega_end.into().value())?;
+        let start = crate::error::finite("start time", start)?;
+        let duration = crate::error::positive("duration", duration)?;
+        let me_e = representable("unbalance moment", me * e)?;
+        let alpha = representable("angular acceleration", (w1 - w0) / duration)?;
         let wm = w0.max(w1);
-        crate::error::representable("unbalance force", me * e * wm * wm)?;
-        Ok(Self {
-            me_e: me * e,
+        // |F| ≤ mₑe(ω² + |ω'|); half the range leaves room for the rounding of `force`.
+        let two = T::lit(2.0);
+        representable("unbalance force", two * (me_e * (wm * wm + alpha.abs())))?;
+        representable("ramp end time", start + duration)?;
+        let run_up = Self {
+            me_e,
             w0,
             w1,
-            start: crate::error::finite("start time", start)?,
-            duration: crate::error::positive("duration", duration)?,
-        })
+            start,
+            duration,
+        };
+        // θ increases over the ramp: its value at the end bounds the angle on the ramp.
+        representable("run-up angle", two * run_up.ramp_angle(duration))?;
+        Ok(run_up)
     }
 
     /// The speed `ω(t)` in rad/s.
@@ -199,16 +216,42 @@ impl<T: Real> RunUp<T> {
     }
 
     /// The rotation angle `θ(t) = ∫ω dt` in rad, 0 at the start of the ramp (negative
-    /// before it), integrated exactly.
+    /// before it), integrated exactly. Before and after the ramp it grows as `ω₀τ` and
+    /// `ω₁(τ − T)` without bound: ±∞ once that leaves the range of `T` (the
+    /// [`force`](Forcing::force) reduces the angle modulo 2π and stays finite).
     pub fn angle_at(&self, t: T) -> T {
         let tau = t - self.start;
         if tau <= T::zero() {
             return self.w0 * tau;
         }
         let within = tau.min(self.duration);
-        self.w0 * within
-            + (self.w1 - self.w0) * within * within / (T::lit(2.0) * self.duration)
-            + self.w1 * (tau - within)
+        let after = if self.w1 == T::zero() {
+            T::zero()
+        } else {
+            self.w1 * (tau - within)
+        };
+        self.ramp_angle(within) + after
+    }
+
+    /// The angle `θ(τ)` at `0 ≤ τ ≤ T` into the ramp, `τ` times the mean speed over
+    /// `[0, τ]`: no intermediate exceeds `θ(τ)`.
+    fn ramp_angle(&self, tau: T) -> T {
+        let s = tau / self.duration;
+        tau * (self.w0 + (self.w1 - self.w0) * (s * T::lit(0.5)))
+    }
+
+    /// `(sin θ, cos θ)` at `t`, with the constant-speed parts reduced modulo 2π where
+    /// their angle leaves the range of `T`.
+    fn angle_sin_cos(&self, t: T) -> (T, T) {
+        let end = self.start + self.duration;
+        if t <= self.start {
+            phase_sin_cos(self.w0, t, self.start, T::zero())
+        } else if t <= end {
+            self.ramp_angle(t - self.start).sin_cos()
+        } else {
+            let at_end = self.ramp_angle(self.duration) % T::two_pi();
+            phase_sin_cos(self.w1, t, end, at_end)
+        }
     }
 }
 
@@ -216,8 +259,7 @@ impl<T: Real> Forcing<T> for RunUp<T> {
     #[inline]
     fn force(&self, t: T) -> T {
         let w = self.omega_at(t);
-        let th = self.angle_at(t);
-        let (s, c) = th.sin_cos();
+        let (s, c) = self.angle_sin_cos(t);
         self.me_e * (w * w * c + self.angular_acceleration_at(t) * s)
     }
 
