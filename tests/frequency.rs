@@ -1181,3 +1181,68 @@ fn relative_transmissibility_against_50_digits() {
     assert!((naive - exact).norm() / exact.norm() > 1e-6);
     println!("relative transmissibility vs 50 digits: worst {worst:.2} ε");
 }
+
+/// The harmonic steady state has the mechanism of issue 14 item 11 too: `v = −ω Im(X z)`
+/// and `a = −ω² Re(X z)` from an `X = H F` that underflows while `ω²` overflows (before:
+/// `a = NaN` at ω = 1e200). Now from the mobility and accelerance, as for
+/// `PeriodicResponse`; and at a time so late that `ωt` overflows, the phase is reduced
+/// modulo 2π (before: NaN), for both.
+#[test]
+fn harmonic_steady_state_far_above_resonance_and_late() {
+    let s = MassSpringDamper::new(1.0, 0.1, 4.0).unwrap();
+    let h = FrequencyResponse::new(&s).unwrap();
+    for w in [1e200_f64, 1e170, 3.0] {
+        let f = Harmonic::new(1.0, w, 0.25).unwrap();
+        let st = SteadyState::new(&s, &f).unwrap();
+        let z = Complex::new(0.25_f64.cos(), 0.25_f64.sin());
+        for t in [0.0_f64, 1.0] {
+            let m = st.at(t);
+            let e = Complex::new((w * t).cos(), (w * t).sin()) * z;
+            let (x, v, a) = (
+                (h.receptance(w).unwrap() * e).re,
+                (h.mobility(w).unwrap() * e).re,
+                (h.accelerance(w).unwrap() * e).re,
+            );
+            let tol = |q: Complex<f64>| 4.0 * f64::EPSILON * q.norm();
+            assert!(
+                (m.x - x).abs() <= tol(h.receptance(w).unwrap()),
+                "ω = {w:e}: x {m:?}"
+            );
+            assert!(
+                (m.v - v).abs() <= tol(h.mobility(w).unwrap()),
+                "ω = {w:e}: v {m:?}"
+            );
+            assert!(
+                (m.a - a).abs() <= tol(h.accelerance(w).unwrap()),
+                "ω = {w:e}: a {m:?}"
+            );
+        }
+    }
+    let f = Harmonic::new(1.0, 10.0, 0.0).unwrap();
+    let m = SteadyState::new(&s, &f).unwrap().at(1e308);
+    assert!(
+        m.x.is_finite() && m.v.is_finite() && m.a.is_finite(),
+        "{m:?}"
+    );
+    let sq = FourierSeries::square_wave(1.0, 10.0, 5).unwrap();
+    let m = PeriodicResponse::new(&s, &sq).unwrap().at(1e308);
+    assert!(
+        m.x.is_finite() && m.v.is_finite() && m.a.is_finite(),
+        "{m:?}"
+    );
+    use vibration::forcing::Forcing;
+    assert!(sq.force(1e308).is_finite() && sq.force(-1e308).is_finite());
+    // A series whose highest harmonic Nω overflows is refused (its force would be NaN
+    // where the recurrence is renormalised at n = 64).
+    let many = vec![Complex::new(1.0, 0.0); 64];
+    assert!(matches!(
+        FourierSeries::new(1e307, 0.0, many.clone()),
+        Err(VibrationError::Overflow { .. })
+    ));
+    assert!(
+        FourierSeries::new(1e300_f64, 0.0, many)
+            .unwrap()
+            .force(1e-300)
+            .is_finite()
+    );
+}

@@ -3,6 +3,7 @@
 use super::Forcing;
 use crate::Real;
 use crate::error::{Result, finite, non_negative};
+use crate::numerics::scale::phase_sin_cos;
 use crate::units::RadPerSec;
 #[cfg(doc)]
 use crate::{
@@ -132,28 +133,4 @@ impl<T: Real> Forcing<T> for Harmonic<T> {
     fn force(&self, t: T) -> T {
         self.amplitude * phase_sin_cos(self.omega, t, T::zero(), self.phase).1
     }
-}
-
-/// `(sin θ, cos θ)` of the phase `θ = ω(t − t₀) + φ` of a constant frequency `ω ≥ 0`
-/// (finite `ω`, `t`, `t₀`, `φ`).
-///
-/// Where `θ` is representable it is formed as written. Where it is not (`ω(t − t₀)`
-/// beyond the range of `T`, far from `t₀`), `t` and `t₀` are reduced modulo the period
-/// `P = 2π/ω` (exactly, by `%`) and `φ` modulo 2π before the sum: the same angle modulo
-/// 2π (up to the rounding of `P`, an error of the order `ε·|ω(t − t₀)|` that rounding
-/// `θ` itself would make), so the sine and cosine stay finite for every finite input.
-#[inline]
-pub(crate) fn phase_sin_cos<T: Real>(omega: T, t: T, t0: T, phi: T) -> (T, T) {
-    let theta = omega * (t - t0) + phi;
-    if theta.finite() {
-        return theta.sin_cos();
-    }
-    let period = T::two_pi() / omega;
-    // ω < 2π/MAX (an infinite period) keeps ωt and ωt₀ below 2π·(1 + ε) each.
-    let (t, t0) = if period.finite() {
-        (t % period, t0 % period)
-    } else {
-        (t, t0)
-    };
-    (omega * t - omega * t0 + phi % T::two_pi()).sin_cos()
 }

@@ -1,10 +1,10 @@
 //! Road profiles `z_r(t)` and the load they put on a [`QuarterCar`] through its tyre.
 
-use super::harmonic::phase_sin_cos;
 use super::{Load, Sampled};
 #[cfg(doc)]
 use crate::VibrationError;
 use crate::error::{Result, finite, non_negative, positive, representable};
+use crate::numerics::scale::phase_sin_cos;
 use crate::units::{Hertz, RadPerSec};
 use crate::{QuarterCar, Real};
 

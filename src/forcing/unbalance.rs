@@ -1,9 +1,9 @@
 //! The force of a rotating unbalance, at constant speed or running up.
 
-use super::harmonic::phase_sin_cos;
 use super::{Forcing, Harmonic};
 use crate::Real;
 use crate::error::{Result, non_negative, representable};
+use crate::numerics::scale::phase_sin_cos;
 use crate::units::RadPerSec;
 #[cfg(doc)]
 use crate::{

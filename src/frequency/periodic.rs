@@ -3,6 +3,7 @@
 use super::FrequencyResponse;
 use crate::error::{Result, VibrationError, finite, positive, representable};
 use crate::forcing::Forcing;
+use crate::numerics::scale::phase_sin_cos;
 use crate::units::RadPerSec;
 use crate::{Motion, Real, ScalarSystem};
 use num_complex::Complex;
@@ -48,7 +49,9 @@ impl<T: Real> FourierSeries<T> {
     /// # Errors
     ///
     /// [`NonPositive`](VibrationError::NonPositive) for ω ≤ 0,
-    /// [`NonFinite`](VibrationError::NonFinite) for a NaN or infinite value.
+    /// [`NonFinite`](VibrationError::NonFinite) for a NaN or infinite value,
+    /// [`Overflow`](VibrationError::Overflow) if the highest harmonic `Nω` is not
+    /// representable.
     ///
     /// # Examples
     ///
@@ -67,6 +70,10 @@ impl<T: Real> FourierSeries<T> {
         harmonics: Vec<Complex<T>>,
     ) -> Result<Self> {
         let omega = positive("fundamental frequency", omega.into().value())?;
+        representable(
+            "highest harmonic frequency",
+            T::lit(harmonics.len() as f64) * omega,
+        )?;
         finite("mean", mean)?;
         for h in &harmonics {
             finite("harmonic amplitude", h.re)?;
@@ -267,14 +274,14 @@ impl<T: Real> Forcing<T> for FourierSeries<T> {
     fn force(&self, t: T) -> T {
         // e^{inωt} by the recurrence e^{i(n+1)ωt} = e^{inωt} e^{iωt}, renormalised every
         // 64 steps from a direct evaluation so rounding does not accumulate.
-        let (s, c) = (self.omega * t).sin_cos();
+        let (s, c) = phase_sin_cos(self.omega, t, T::zero(), T::zero());
         let step = Complex::new(c, s);
         let mut z = step;
         let mut sum = self.mean;
         for (i, h) in self.harmonics.iter().enumerate() {
             let n = i + 1;
             if n % 64 == 0 {
-                let (s, c) = (T::lit(n as f64) * self.omega * t).sin_cos();
+                let (s, c) = phase_sin_cos(T::lit(n as f64) * self.omega, t, T::zero(), T::zero());
                 z = Complex::new(c, s);
             }
             sum += h.re * z.re - h.im * z.im;
@@ -394,7 +401,8 @@ impl<T: Real> PeriodicResponse<T> {
     }
 
     /// The steady motion at time `t` (s): the sum of the harmonic steady states,
-    /// `x = F̄/k + Σ Re(Xₙ e^{inωt})`, `v = Σ Re(Vₙ e^{inωt})`, `a = Σ Re(Aₙ e^{inωt})`.
+    /// `x = F̄/k + Σ Re(Xₙ e^{inωt})`, `v = Σ Re(Vₙ e^{inωt})`, `a = Σ Re(Aₙ e^{inωt})`
+    /// (each phase `nωt` reduced modulo 2π where it is beyond the range of `T`).
     ///
     /// ```
     /// use vibration::frequency::{FourierSeries, PeriodicResponse};
@@ -415,7 +423,7 @@ impl<T: Real> PeriodicResponse<T> {
         };
         for (i, [x, v, a]) in self.amplitudes.iter().enumerate() {
             let w = T::lit((i + 1) as f64) * self.omega;
-            let (s, c) = (w * t).sin_cos();
+            let (s, c) = phase_sin_cos(w, t, T::zero(), T::zero());
             let z = Complex::new(c, s);
             m.x += (*x * z).re;
             m.v += (*v * z).re;

@@ -2,8 +2,9 @@
 //! coefficients.
 
 use super::FrequencyResponse;
-use crate::error::Result;
+use crate::error::{Result, representable};
 use crate::forcing::Harmonic;
+use crate::numerics::scale::phase_sin_cos;
 use crate::{Motion, Real, ScalarSystem};
 use num_complex::Complex;
 
@@ -47,6 +48,9 @@ use num_complex::Complex;
 pub struct SteadyState<T> {
     /// `A − iB`, so that `x_ss = Re((A − iB) e^{iωt})`.
     amp: Complex<T>,
+    /// `[iωH, −ω²H]·F₀e^{iφ}`, each from its own kernel (right also where `H`
+    /// underflows or `ω²` overflows).
+    rates: [Complex<T>; 2],
     omega: T,
 }
 
@@ -57,7 +61,8 @@ impl<T: Real> SteadyState<T> {
     ///
     /// [`UndampedResonance`](crate::VibrationError::UndampedResonance) for `c = 0` at
     /// `ω = ω₀`; [`Unbounded`](crate::VibrationError::Unbounded) for a static load on a
-    /// system without spring; [`Overflow`](crate::VibrationError::Overflow).
+    /// system without spring; [`Overflow`](crate::VibrationError::Overflow) if the
+    /// displacement, velocity or acceleration amplitude is not representable.
     ///
     /// # Examples
     ///
@@ -69,15 +74,25 @@ impl<T: Real> SteadyState<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: ScalarSystem<T> + ?Sized>(system: &S, force: &Harmonic<T>) -> Result<Self> {
-        let h = FrequencyResponse::new(system)?.receptance(force.omega())?;
+        let fr = FrequencyResponse::new(system)?;
+        let w = force.omega();
+        let h = fr.receptance(w)?;
         let phi = force.phase();
         let f = Complex::new(phi.cos(), phi.sin()) * force.amplitude();
-        let amp = h * f;
-        crate::error::representable("steady-state amplitude", amp.re)?;
-        crate::error::representable("steady-state amplitude", amp.im)?;
+        let checked = |quantity: &'static str, z: Complex<T>| -> Result<Complex<T>> {
+            representable(quantity, z.re)?;
+            representable(quantity, z.im)?;
+            Ok(z)
+        };
+        let amp = checked("steady-state amplitude", h * f)?;
+        let rates = [
+            checked("steady-state velocity", fr.mobility(w)? * f)?,
+            checked("steady-state acceleration", fr.accelerance(w)? * f)?,
+        ];
         Ok(Self {
             amp,
-            omega: force.omega(),
+            rates,
+            omega: w,
         })
     }
 
@@ -106,22 +121,30 @@ impl<T: Real> SteadyState<T> {
         self.amp
     }
 
-    /// The steady motion at time `t` (s): `x`, `v = x'`, `a = −ω² x`.
+    /// The steady motion at time `t` (s): `x = Re(X e^{iωt})`, `v = x' = Re(iωX e^{iωt})`,
+    /// `a = −ω² x`, with `iωX` and `−ω²X` from the mobility and accelerance (so `v` and
+    /// `a` are right also where `X` underflows, far above resonance). Where `ωt` is
+    /// beyond the range of `T`, the phase is reduced modulo 2π.
     ///
     /// ```
     /// use vibration::{forcing::Harmonic, frequency::SteadyState, MassSpringDamper};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let ss = SteadyState::new(&s, &Harmonic::cosine(3.0, 1.0)?)?;
     /// assert_eq!(ss.at(0.0).x, 1.0); // F₀/(k − mω²)
+    /// assert_eq!(ss.at(0.0).a, -1.0); // −ω² x
+    /// // Far above resonance only the mass counts: a = F₀/m cos ωt, though X underflows.
+    /// let far = SteadyState::new(&s, &Harmonic::cosine(3.0, 1e200)?)?;
+    /// assert_eq!(far.at(0.0).x, 0.0);
+    /// assert!((far.at(0.0).a - 3.0).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn at(&self, t: T) -> Motion<T> {
-        let (s, c) = (self.omega * t).sin_cos();
-        let z = self.amp * Complex::new(c, s);
+        let (s, c) = phase_sin_cos(self.omega, t, T::zero(), T::zero());
+        let z = Complex::new(c, s);
         Motion {
-            x: z.re,
-            v: -self.omega * z.im,
-            a: -self.omega * self.omega * z.re,
+            x: (self.amp * z).re,
+            v: (self.rates[0] * z).re,
+            a: (self.rates[1] * z).re,
         }
     }
 }
