@@ -336,13 +336,14 @@ fn hostile_spans_and_bounds() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
     let f = Harmonic::cosine(2.0, 4.5).unwrap();
     let sim = |t0: f64, t1: f64| Simulation::new(&s, &f).initial(0.1, 0.0).span(t0, t1);
-    // Times near the end of the range: the load cos(ω t) is NaN there (reported as
-    // divergence at the start), or the step budget runs out before a step is taken.
+    // Times near the end of the range: the load cos(ω t) is finite there (its phase is
+    // reduced modulo 2π), but a step of the adaptive size does not move t = −MAX, or
+    // the step budget runs out before a step is taken.
     let r = sim(-f64::MAX, f64::MAX)
         .unwrap()
         .run_adaptive(&dp_(1e-8).with_max_steps(1000));
     assert!(
-        matches!(r, Err(VibrationError::Diverged { steps: 0, .. })),
+        matches!(r, Err(VibrationError::StepSizeUnderflow { t, .. }) if t == -f64::MAX),
         "{:?}",
         r.err()
     );
@@ -352,9 +353,10 @@ fn hostile_spans_and_bounds() {
         "{:?}",
         r.err()
     );
+    // RK4 at ω₀h = 5e307 (far beyond its stability limit) diverges on its first step.
     let r = sim(1e308, 1.7e308).unwrap().run(&RungeKutta4, 1e307);
     assert!(
-        matches!(r, Err(VibrationError::Diverged { steps: 0, .. })),
+        matches!(r, Err(VibrationError::Diverged { steps: 1, .. })),
         "{:?}",
         r.err()
     );
