@@ -232,8 +232,9 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// It is [`Critical`](DampingRegime::Critical) when `|c² − 4km| ≤ 2ε(c² + 4km)` (ε of
     /// `T`, that is `|ζ − 1| ≲ 2ε`): a relative change of at most ε in each of `m`, `c`,
     /// `k` makes the system exactly critical, so the sign of `c² − 4km` there is the sign
-    /// of the rounding of the parameters (`from_natural_frequency(m, ω₀, 1.0)` is
-    /// critical for every ω₀).
+    /// of the rounding of the parameters (`from_natural_frequency(m, ω₀, 1.0)`, whose
+    /// `c` and `k` are each within two roundings of exact, is critical wherever they are
+    /// normal numbers).
     ///
     /// ```
     /// use vibration::{DampingRegime, MassSpringDamper, ScalarSystem};
