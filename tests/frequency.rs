@@ -1066,3 +1066,184 @@ fn periodic_steady_state_matches_time_integration() {
     );
     assert!((x - e).abs() < 1e-8 * scale, "{x} vs {e}");
 }
+
+/// Issue 14 item 11: far above resonance the velocity and acceleration of the periodic
+/// steady state are those of the mobility `iωH` and the accelerance `−ω²H`, also where
+/// `H` underflows to 0 and `ω²` overflows (before: `a = 0·∞ = NaN`). Checked against
+/// `FrequencyResponse::{mobility, accelerance}` at the same phase `nωt`, to rounding of
+/// the final sum (a few ulps of each term).
+#[test]
+fn periodic_motion_far_above_resonance() {
+    let s = MassSpringDamper::new(1.0, 0.1, 4.0).unwrap();
+    let h = FrequencyResponse::new(&s).unwrap();
+    for (w, n) in [(1e200, 1), (1e170, 3), (1e100, 2), (3.0, 4)] {
+        let coeffs: Vec<_> = (0..n).map(|i| Complex::new(1.0, 0.5 * i as f64)).collect();
+        let f = FourierSeries::new(w, 0.0, coeffs.clone()).unwrap();
+        let p = PeriodicResponse::new(&s, &f).unwrap();
+        for t in [0.0, 1.0, 0.3] {
+            let m = p.at(t);
+            let (mut x, mut v, mut a) = (0.0, 0.0, 0.0);
+            let (mut sx, mut sv, mut sa) = (0.0, 0.0, 0.0);
+            for (i, c) in coeffs.iter().enumerate() {
+                let wn = (i + 1) as f64 * w;
+                let (sn, cs) = (wn * t).sin_cos();
+                let z = Complex::new(cs, sn) * *c;
+                let (hx, hv, ha) = (
+                    h.receptance(wn).unwrap() * z,
+                    h.mobility(wn).unwrap() * z,
+                    h.accelerance(wn).unwrap() * z,
+                );
+                x += hx.re;
+                v += hv.re;
+                a += ha.re;
+                sx += hx.norm();
+                sv += hv.norm();
+                sa += ha.norm();
+            }
+            let what = format!("ω = {w:e}, {n} harmonics, t = {t}");
+            assert!(
+                m.x.is_finite() && m.v.is_finite() && m.a.is_finite(),
+                "{what}: {m:?}"
+            );
+            let tol = |s: f64| 8.0 * f64::EPSILON * s;
+            assert!((m.x - x).abs() <= tol(sx), "{what}: x {} vs {x}", m.x);
+            assert!((m.v - v).abs() <= tol(sv), "{what}: v {} vs {v}", m.v);
+            assert!((m.a - a).abs() <= tol(sa), "{what}: a {} vs {a}", m.a);
+        }
+    }
+    // The mass alone counts far above resonance: a = F/m cos ωt to O(k/(mω²)).
+    let f = FourierSeries::new(1e200, 0.0, vec![Complex::new(1.0, 0.0)]).unwrap();
+    let a = PeriodicResponse::new(&s, &f).unwrap().at(1.0).a;
+    assert!(
+        (a - (1e200_f64).cos()).abs() <= 2.0 * f64::EPSILON,
+        "a = {a}"
+    );
+}
+
+/// A steady state whose acceleration (or displacement, velocity) is not representable
+/// is a typed error at construction, not an `at` that returns infinities.
+#[test]
+fn periodic_response_overflow_is_typed() {
+    let s = MassSpringDamper::new(1e-10, 0.0, 1.0).unwrap();
+    // |A| ≈ F/m = 1e310 far above resonance.
+    let f = FourierSeries::new(1e10, 0.0, vec![Complex::new(1e300, 0.0)]).unwrap();
+    assert!(matches!(
+        PeriodicResponse::new(&s, &f),
+        Err(VibrationError::Overflow { .. })
+    ));
+    // Each term representable, their sum is not: 1e308 + 1e308.
+    let s = MassSpringDamper::new(1e-300, 0.0, 1e-300).unwrap(); // ω₀ = 1 rad/s
+    let f = FourierSeries::new(
+        1e10,
+        0.0,
+        vec![Complex::new(1e8, 0.0), Complex::new(1e8, 0.0)],
+    )
+    .unwrap();
+    assert!(matches!(
+        PeriodicResponse::new(&s, &f),
+        Err(VibrationError::Overflow { .. })
+    ));
+}
+
+/// Issue 14 item 18: the relative-motion transmissibility `(X − Y)/Y = mω²/(k − mω² +
+/// icω)` of base excitation against 50-digit values (mpmath, printed to 20 digits:
+/// `z = M*W**2/(K - M*W**2 + 1j*C*W)` at `mp.dps = 50` on the f64 inputs below), near
+/// `|T| = 1` (at `√2 ω₀`, and as `ω → 0`, where `T → 1` and `T − 1` cancels), at
+/// resonance and far above. Normwise within 4ε of `|Z/Y|`; `T − 1` is shown to lose
+/// digits where `T ≈ 1`.
+#[test]
+#[allow(clippy::excessive_precision)] // the reference values keep their 20 digits
+fn relative_transmissibility_against_50_digits() {
+    #[rustfmt::skip]
+    let rows: [(f64, f64, f64, f64, f64, f64); 7] = [
+        (1.0, 0.3, 1.0, std::f64::consts::SQRT_2, -1.694915254237288029, -0.7190916418846243818), // |T| = 1
+        (2.0, 0.01, 50.0, 5.0 * std::f64::consts::SQRT_2, -1.9999960000079998362, -0.0028284214679032538273), // |T| = 1
+        (1.0, 0.3, 1.0, 1e-06, 1.0000000000009099095e-12, -3.0000000000057294817e-19), // |T| = 1
+        (3.0, 0.05, 7.0, 0.001, 4.2857161222311077694e-7, -3.0612271135481258753e-12), // |T| = 1
+        (1.0, 0.3, 1.0, 1.0, 0.0, -3.3333333333333334567), // |T| = 3.48
+        (60.5, 300.0, 40000.0, 125.66, -1.0419331217902193873, -0.04291257344994729175), // |T| = 0.06
+        (1.0, 0.3, 1.0, 1000.0, -1.0000009100007381005, -0.00030000057300079441984), // |T| = 3e-4
+    ];
+    let mut worst = 0.0_f64;
+    for (m, c, k, w, re, im) in rows {
+        let h = FrequencyResponse::new(&MassSpringDamper::new(m, c, k).unwrap()).unwrap();
+        let z = h.relative_transmissibility(w).unwrap();
+        let exact = Complex::new(re, im);
+        let err = (z - exact).norm() / exact.norm() / f64::EPSILON;
+        assert!(err <= 4.0, "ω = {w}: {z} vs {exact} ({err:.2} ε)");
+        worst = worst.max(err);
+        // The same number as the unbalance ratio, bit for bit.
+        assert_eq!(z, h.unbalance_ratio(w).unwrap());
+    }
+    // Where T ≈ 1, T − 1 has lost most digits (here 1e-12 of 1 are left).
+    let h = FrequencyResponse::new(&MassSpringDamper::new(1.0, 0.3, 1.0).unwrap()).unwrap();
+    let naive = h.transmissibility(1e-6).unwrap() - Complex::new(1.0, 0.0);
+    let exact = Complex::new(1.0000000000009099095e-12, -3.0000000000057294817e-19);
+    assert!((naive - exact).norm() / exact.norm() > 1e-6);
+    println!("relative transmissibility vs 50 digits: worst {worst:.2} ε");
+}
+
+/// The harmonic steady state has the mechanism of issue 14 item 11 too: `v = −ω Im(X z)`
+/// and `a = −ω² Re(X z)` from an `X = H F` that underflows while `ω²` overflows (before:
+/// `a = NaN` at ω = 1e200). Now from the mobility and accelerance, as for
+/// `PeriodicResponse`; and at a time so late that `ωt` overflows, the phase is reduced
+/// modulo 2π (before: NaN), for both.
+#[test]
+fn harmonic_steady_state_far_above_resonance_and_late() {
+    let s = MassSpringDamper::new(1.0, 0.1, 4.0).unwrap();
+    let h = FrequencyResponse::new(&s).unwrap();
+    for w in [1e200_f64, 1e170, 3.0] {
+        let f = Harmonic::new(1.0, w, 0.25).unwrap();
+        let st = SteadyState::new(&s, &f).unwrap();
+        let z = Complex::new(0.25_f64.cos(), 0.25_f64.sin());
+        for t in [0.0_f64, 1.0] {
+            let m = st.at(t);
+            let e = Complex::new((w * t).cos(), (w * t).sin()) * z;
+            let (x, v, a) = (
+                (h.receptance(w).unwrap() * e).re,
+                (h.mobility(w).unwrap() * e).re,
+                (h.accelerance(w).unwrap() * e).re,
+            );
+            let tol = |q: Complex<f64>| 4.0 * f64::EPSILON * q.norm();
+            assert!(
+                (m.x - x).abs() <= tol(h.receptance(w).unwrap()),
+                "ω = {w:e}: x {m:?}"
+            );
+            assert!(
+                (m.v - v).abs() <= tol(h.mobility(w).unwrap()),
+                "ω = {w:e}: v {m:?}"
+            );
+            assert!(
+                (m.a - a).abs() <= tol(h.accelerance(w).unwrap()),
+                "ω = {w:e}: a {m:?}"
+            );
+        }
+    }
+    let f = Harmonic::new(1.0, 10.0, 0.0).unwrap();
+    let m = SteadyState::new(&s, &f).unwrap().at(1e308);
+    assert!(
+        m.x.is_finite() && m.v.is_finite() && m.a.is_finite(),
+        "{m:?}"
+    );
+    let sq = FourierSeries::square_wave(1.0, 10.0, 5).unwrap();
+    let m = PeriodicResponse::new(&s, &sq).unwrap().at(1e308);
+    assert!(
+        m.x.is_finite() && m.v.is_finite() && m.a.is_finite(),
+        "{m:?}"
+    );
+    use vibration::forcing::Forcing;
+    assert!(sq.force(1e308).is_finite() && sq.force(-1e308).is_finite());
+    // A series whose highest harmonic Nω overflows is refused (its force would be NaN
+    // where the recurrence is renormalised at n = 64).
+    let many = vec![Complex::new(1.0, 0.0); 64];
+    assert!(matches!(
+        FourierSeries::new(1e307, 0.0, many.clone()),
+        Err(VibrationError::Overflow { .. })
+    ));
+    assert!(
+        FourierSeries::new(1e300_f64, 0.0, many)
+            .unwrap()
+            .force(1e-300)
+            .is_finite()
+    );
+}

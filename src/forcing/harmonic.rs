@@ -3,6 +3,7 @@
 use super::Forcing;
 use crate::Real;
 use crate::error::{Result, finite, non_negative};
+use crate::numerics::scale::phase_sin_cos;
 use crate::units::RadPerSec;
 #[cfg(doc)]
 use crate::{
@@ -130,6 +131,6 @@ impl<T: Real> Harmonic<T> {
 impl<T: Real> Forcing<T> for Harmonic<T> {
     #[inline]
     fn force(&self, t: T) -> T {
-        self.amplitude * (self.omega * t + self.phase).cos()
+        self.amplitude * phase_sin_cos(self.omega, t, T::zero(), self.phase).1
     }
 }
