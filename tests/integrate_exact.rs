@@ -285,21 +285,129 @@ fn chain_of_100_under_a_tip_force_equals_exact_stepping() {
     assert!(err(&nm.x) < 2e-2, "Newmark: {:e}", err(&nm.x));
 }
 
-/// A shortened last step whose `ω h` is a multiple of π cannot be held harmonically (the
-/// two samples do not determine the sinusoid): the run reports divergence at that step
-/// instead of returning numbers from the previous step size's matrices.
-#[test]
-fn harmonic_hold_refuses_a_last_step_it_cannot_hold() {
-    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
-    let w = 10.0 * std::f64::consts::PI;
-    let f = Harmonic::cosine(1.0, w).unwrap();
-    let hold = StateTransition::harmonic_hold(w).unwrap();
-    // Steps of 0.25 s (ω h = 2.5π) and a last one of 0.1 s (ω h = π).
-    let err = Simulation::new(&s, &f)
-        .initial(0.0, 0.0)
-        .span(0.0, 0.6)
+/// The worst error of a harmonic-hold run (every step, x and v/ω₀) against the closed
+/// form, relative to the response's scale (its largest |x| and |v|/ω₀).
+fn harmonic_hold_error(w: f64, h: f64, t1: f64) -> Result<f64, VibrationError> {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap(); // ω₀ = 5, ζ = 0.04
+    let f = Harmonic::new(2.0, w, 0.3).unwrap();
+    let exact = s.harmonic_response(f, 0.1, -0.2).unwrap();
+    let run = Simulation::new(&s, &f)
+        .initial(0.1, -0.2)
+        .span(0.0, t1)
         .unwrap()
-        .run(&hold, 0.25)
-        .unwrap_err();
-    assert_eq!(err, VibrationError::Diverged { t: 0.6, steps: 3 });
+        .run(&StateTransition::harmonic_hold(w).unwrap(), h)?;
+    let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+    for i in 0..run.len() {
+        let st = run.state(i).unwrap();
+        let e = exact.at(st.t).unwrap();
+        scale = scale.max(e.x.abs()).max(e.v.abs() / 5.0);
+        worst = worst.max((st.x - e.x).abs()).max((st.v - e.v).abs() / 5.0);
+    }
+    assert!(run.last().t == t1);
+    Ok(worst / scale)
+}
+
+/// The harmonic hold is exact at every step size: through ω h → π, at ω h = π and 2π
+/// exactly (in floating point), just past π, and on a shortened last step of 5e-9 s
+/// (ω h = 7.5e-9).
+#[test]
+fn harmonic_hold_exact_through_multiples_of_pi() {
+    let pi = std::f64::consts::PI;
+    let mut errors = Vec::new();
+    for (w, theta, steps) in [
+        (3.0, pi - 2e-8, 20),
+        (pi, pi, 20),
+        (3.0, pi + 1e-9, 20),
+        (2.0 * pi, 2.0 * pi, 20),
+        (3.0, 0.3, 20),
+    ] {
+        let h = theta / w;
+        errors.push((theta, harmonic_hold_error(w, h, h * steps as f64)));
+    }
+    // A last step of 5e-9 s after ten of 0.1 s (ω h = 0.15): 7.5e-9 rad.
+    errors.push((7.5e-9, harmonic_hold_error(1.5, 0.1, 1.0 + 5e-9)));
+    for (theta, err) in errors {
+        // 20 steps (11 for the last case), each exact to rounding.
+        assert!(
+            matches!(err, Ok(e) if e < 1e-13),
+            "ω h = {theta}: relative error {err:?}"
+        );
+    }
+}
+
+/// The dense (n-DOF) path of the harmonic hold, on two uncoupled oscillators under the
+/// same sinusoid (each one's closed form is the oracle), through ω h = π, and in f32.
+#[test]
+fn harmonic_hold_exact_through_pi_on_the_dense_path_and_in_f32() {
+    use nalgebra::DMatrix;
+    use vibration::forcing::Load;
+    let pi = std::f64::consts::PI;
+    let (m, c, k) = ([1.0, 2.0], [0.4, 0.3], [25.0, 8.0]);
+    let diag = |d: [f64; 2]| DMatrix::from_diagonal(&DVector::from_column_slice(&d));
+    let sys = MdofSystem::new(diag(m), diag(c), diag(k)).unwrap();
+    let w = 3.0;
+    let f = Harmonic::new(2.0, w, 0.3).unwrap();
+    let load = AtDof::new(f, 0, 2)
+        .unwrap()
+        .and(AtDof::new(f, 1, 2).unwrap());
+    let hold = StateTransition::harmonic_hold(w).unwrap();
+    let (x0, v0) = (
+        DVector::from_vec(vec![0.1, -0.05]),
+        DVector::from_vec(vec![-0.2, 0.1]),
+    );
+    for theta in [pi - 2e-8, pi, pi + 1e-9, 2.0 * pi, 0.3] {
+        let h = theta / w;
+        let run = Simulation::new(&sys, &load)
+            .initial(x0.clone(), v0.clone())
+            .span(0.0, 20.0 * h)
+            .unwrap()
+            .run(&hold, h)
+            .unwrap();
+        for j in 0..2 {
+            let one = MassSpringDamper::new(m[j], c[j], k[j]).unwrap();
+            let exact = one.harmonic_response(f, x0[j], v0[j]).unwrap();
+            let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+            for i in 0..run.len() {
+                let st = run.state(i).unwrap();
+                let e = exact.at(st.t).unwrap();
+                scale = scale.max(e.x.abs());
+                worst = worst.max((st.x[j] - e.x).abs());
+            }
+            // 20 steps, each exact to rounding.
+            assert!(
+                worst < 1e-13 * scale,
+                "ω h = {theta}, DOF {j}: {:e}",
+                worst / scale
+            );
+        }
+    }
+    // f32 at ω h = π (f32's π) and on a short last step, against the f64 closed form of
+    // the same (f32-rounded) problem.
+    let s = MassSpringDamper::<f32>::new(1.0, 0.4, 25.0).unwrap();
+    let w32 = std::f32::consts::PI;
+    let f = Harmonic::new(2.0_f32, w32, 0.3).unwrap();
+    let s64 = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f64_load = Harmonic::new(2.0, w32 as f64, 0.3_f32 as f64).unwrap();
+    let exact = s64
+        .harmonic_response(f64_load, 0.1_f32 as f64, -0.2_f32 as f64)
+        .unwrap();
+    let hold = StateTransition::harmonic_hold(w32).unwrap();
+    for (h, t1) in [(1.0_f32, 20.0_f32), (0.1, 2.0 + 1e-4)] {
+        let run = Simulation::new(&s, &f)
+            .initial(0.1, -0.2)
+            .span(0.0, t1)
+            .unwrap()
+            .run(&hold, h)
+            .unwrap();
+        let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+        for i in 0..run.len() {
+            let st = run.state(i).unwrap();
+            let e = exact.at(st.t as f64).unwrap();
+            scale = scale.max(e.x.abs());
+            worst = worst.max((st.x as f64 - e.x).abs());
+        }
+        // f32: the load's own phase ω t (up to 63 rad) is rounded by up to 4e-6 rad, and
+        // each of up to 21 steps adds a few ulps (1.2e-7).
+        assert!(worst < 1e-5 * scale, "f32, h = {h}: {:e}", worst / scale);
+    }
 }

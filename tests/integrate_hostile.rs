@@ -513,8 +513,7 @@ fn initial_step_below_h_min_fails_at_t0() {
 }
 
 /// Harmonic hold: ω h_last a multiple of π on the shortened last step (0.85 = 3·0.25 +
-/// 0.1, ω·0.1 = π): the run ends there with `Diverged`, as `harmonic_hold` documents
-/// (the step size first appears inside the run).
+/// 0.1, ω·0.1 = π): the hold is exact there too (it used to end with `Diverged`).
 #[test]
 fn harmonic_hold_last_step_multiple_of_pi() {
     use vibration::integrate::StateTransition;
@@ -525,9 +524,12 @@ fn harmonic_hold_last_step_multiple_of_pi() {
     let r = Simulation::new(&s, &f)
         .span(0.0, 0.85)
         .unwrap()
-        .run(&st, 0.25);
-    assert_eq!(
-        r.unwrap_err(),
-        VibrationError::Diverged { t: 0.85, steps: 4 }
+        .run(&st, 0.25)
+        .unwrap()
+        .last();
+    let exact = s.harmonic_response(f, 0.0, 0.0).unwrap().at(0.85).unwrap();
+    assert!(
+        r.t == 0.85 && (r.x - exact.x).abs() < 1e-15,
+        "{r:?} vs {exact:?}"
     );
 }

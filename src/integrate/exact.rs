@@ -4,7 +4,8 @@ use super::{Integrator, Kind, LinearDynamics, MethodInfo, State};
 use crate::error::{Result, VibrationError, finite, positive};
 use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
-use nalgebra::DMatrix;
+use nalgebra::allocator::Allocator;
+use nalgebra::{Const, DefaultAllocator, Dim, DimMin, DimMinimum, Dyn, OMatrix};
 
 /// How the load is assumed to vary over a step of [`StateTransition`].
 ///
@@ -24,10 +25,13 @@ pub enum Hold<T> {
     /// piecewise-linear inputs (a sampled table such as an accelerogram, stepped at
     /// its sample times); second order otherwise.
     FirstOrder,
-    /// Harmonic hold at ω (rad/s): `f(tₙ + s) = P cos ωs + Q sin ωs` through `f(tₙ)` and
-    /// `f(tₙ₊₁)`. Exact for inputs that are sinusoids at ω (any amplitude and phase,
-    /// or zero) on every step: a harmonic load, a half-sine bump stepped to its end;
-    /// second order otherwise.
+    /// Harmonic hold at ω (rad/s): `f(tₙ + s) = P cos ωs + Q sin ωs` with `P = f(tₙ)`,
+    /// and `Q` from `f(tₙ₊₁)` on a step with `ω h ≤ π/2`, or `Q = f(tₙ + π/(2ω))` (the
+    /// load a quarter period into the step, one more evaluation a step) on a longer
+    /// one, so that the two samples determine the sinusoid well at every step size
+    /// (`ω h` a multiple of π included). Exact for inputs that are sinusoids at ω (any
+    /// amplitude and phase, or zero) on every step: a harmonic load, a half-sine bump
+    /// stepped to its end; second order otherwise.
     Harmonic {
         /// The angular frequency ω in rad/s.
         omega: T,
@@ -45,9 +49,12 @@ pub enum Hold<T> {
 ///           ⎣  0    −S'   0  ⎦          ⎣ 0   ·   · ⎦
 /// ```
 ///
-/// with `S = I, S' = 0, q = f(tₙ₊₁) − f(tₙ)` for the first-order hold,
-/// `S = S' = ω h I, q = (f(tₙ₊₁) − f(tₙ) cos ωh)/sin ωh` for the harmonic hold, and no
-/// `G₁` for the zero-order hold (see [`Hold`]). Within its hold's class of inputs the
+/// with `S = I, S' = 0, q = f(tₙ₊₁) − f(tₙ)` for the first-order hold; for the harmonic
+/// hold with `θ = ω h ≤ π/2`, `S = I, S' = θ² I, q = (f(tₙ₊₁) − f(tₙ) cos θ)/sinc θ`
+/// (`sinc θ = sin θ/θ ∈ [2/π, 1]`: `G₁` integrates against `sin(ωs)/θ`, the first-order
+/// hold's `s/h` at θ = 0), and for `θ > π/2`, `S = S' = θ I, q = f(tₙ + π/(2ω))`; no `G₁`
+/// for the zero-order hold (see [`Hold`]). No factor grows as `ω h` nears a multiple of
+/// π: the harmonic hold is exact at every step size. Within its hold's class of inputs the
 /// result is exact to rounding at any step size: the steps need not resolve the
 /// system's frequencies, only the input. It needs `A` and `B` ([`state_matrix`] and
 /// [`input_matrix`]), so it is implemented for [`LinearDynamics`]; a step costs two
@@ -58,7 +65,9 @@ pub enum Hold<T> {
 /// run (the end load is the next step's start; see
 /// [`Integrator::advance_in_run`]), twice a step by hand through
 /// [`advance`](Integrator::advance), where [`Forced`](super::Forced)'s cache makes it
-/// once again.
+/// once again; the harmonic hold on a step longer than a quarter period evaluates it
+/// once more, a quarter period into the step (which
+/// [`MethodInfo::evaluations_per_step`] and the run's statistics do not count).
 ///
 /// [`state_matrix`]: crate::SecondOrderSystem::state_matrix
 /// [`input_matrix`]: crate::SecondOrderSystem::input_matrix
@@ -111,11 +120,7 @@ impl<T: Real> StateTransition<T> {
     /// # Errors
     ///
     /// [`NonFinite`](VibrationError::NonFinite) or
-    /// [`NonPositive`](VibrationError::NonPositive) for ω; a run reports
-    /// [`InvalidStep`](VibrationError::InvalidStep) if `ω h` is a multiple of π (the
-    /// two samples do not determine the sinusoid); if only the shortened last step's
-    /// `ω h` is, the run ends there with [`Diverged`](VibrationError::Diverged) (its time
-    /// and step count), as the step size first appears inside the run.
+    /// [`NonPositive`](VibrationError::NonPositive) for ω.
     ///
     /// # Examples
     ///
@@ -137,8 +142,8 @@ impl<T: Real> StateTransition<T> {
     }
 
     /// Recomputes the matrices for a new step size (the shortened last step), once. A
-    /// failure (only for an invalid user system or ω h a multiple of π) leaves NaN,
-    /// reported by the driver as divergence. Out of line: the step itself stays small.
+    /// failure (only for an invalid user system, or an overflow) leaves NaN, reported by
+    /// the driver as divergence. Out of line: the step itself stays small.
     #[cold]
     #[inline(never)]
     fn refactor<S: SecondOrderSystem<T>>(&self, s: &S, m: &mut Transition<T>, h: T) {
@@ -152,62 +157,113 @@ impl<T: Real> StateTransition<T> {
         }
     }
 
-    /// Φ, G₀ and G₁ (row-major) for step `h`.
+    /// Φ, G₀' and G₁' (row-major) for step `h`: for one degree of freedom through a
+    /// 4 × 4 exponential on the stack, otherwise through a dense one.
     fn matrices<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<Transition<T>> {
         let n = s.dof();
-        let mut a = s.state_matrix()?;
-        let mut b = s.input_matrix()?;
-        // One DOF: the acceleration row `a = −(k/m) x − (c/m) v + f/m`, before balancing.
-        let accel_row = (n == 1).then(|| [a[(1, 0)], a[(1, 1)], b[(1, 0)]]);
+        let a = s.state_matrix()?;
+        let b = s.input_matrix()?;
+        let (ea, eb) = (|i, j| a[(i, j)], |i, j| b[(i, j)]);
+        if n == 1 {
+            // The acceleration row `a = −(k/m) x − (c/m) v + f/m`, before balancing.
+            let row = [a[(1, 0)], a[(1, 1)], b[(1, 0)]];
+            let e = self.exponential(Const::<4>, 1, ea, eb, h)?;
+            return Ok(e.transition(self.hold, h, true, row));
+        }
+        let size = match self.hold {
+            Hold::Zero => 3 * n,
+            _ => 4 * n,
+        };
+        let e = self.exponential(Dyn(size), n, ea, eb, h)?;
+        Ok(e.transition(self.hold, h, true, [T::lit(f64::NAN); 3]))
+    }
+
+    /// The exponential of the augmented matrix `Z h` (see [`StateTransition`]) of the
+    /// system `y' = A y + B f` (entries `a(i, j)` of the `2n × 2n` A, `b(i, j)` of the
+    /// `2n × n` B) for step `h`, balanced, with the hold's oscillator block: for the
+    /// first-order hold and the harmonic hold with `θ = ω h ≤ π/2`, `p' = q, q' = −θ² p`
+    /// (the columns are the integrals against `cos ωs` and `sin(ωs)/θ`, the first-order
+    /// hold's `1` and `s/h` at θ = 0); for `θ > π/2`, `p' = θ q, q' = −θ p` (against
+    /// `cos ωs` and `sin ωs`).
+    fn exponential<D>(
+        &self,
+        dim: D,
+        n: usize,
+        a: impl Fn(usize, usize) -> T,
+        b: impl Fn(usize, usize) -> T,
+        h: T,
+    ) -> Result<Exponential<T, D>>
+    where
+        D: DimMin<D, Output = D>,
+        DefaultAllocator: Allocator<D, D> + Allocator<DimMinimum<D, D>> + Allocator<D>,
+    {
         // Balance: y = D y', D = diag(I, w I) with w ≈ the largest frequency, and
         // f = r f' with r = w² / max|M⁻¹|, so that every block of the augmented matrix
         // is of size w h. Unbalanced (entries of k/m next to 1/m), its exponential would
         // lose the small blocks to rounding: in f32, all of them at ω h ≈ 10.
-        let maxabs = |m: nalgebra::DMatrixView<T>| m.iter().fold(T::zero(), |x, y| x.max(y.abs()));
-        let wk = maxabs(a.view((n, 0), (n, n))).sqrt();
-        let wc = maxabs(a.view((n, n), (n, n)));
+        let maxabs = |f: &dyn Fn(usize, usize) -> T, r0: usize, c0: usize| {
+            let mut m = T::zero();
+            for i in r0..r0 + n {
+                for j in c0..c0 + n {
+                    m = m.max(f(i, j).abs());
+                }
+            }
+            m
+        };
+        let wk = maxabs(&a, n, 0).sqrt();
+        let wc = maxabs(&a, n, n);
         let w = match wk.max(wc) {
             w if w > T::zero() && w.finite() => w,
             _ => T::one(),
         };
-        let minv = maxabs(b.view((n, 0), (n, n)));
+        let minv = maxabs(&b, n, 0);
         let r = match w * w / minv {
             r if r > T::zero() && r.finite() => r,
             _ => T::one(),
         };
-        {
-            let (inv_w, rw) = (T::one() / w, r / w);
-            a.view_mut((0, n), (n, n)).iter_mut().for_each(|x| *x *= w);
-            a.view_mut((n, 0), (n, n))
-                .iter_mut()
-                .for_each(|x| *x *= inv_w);
-            b.view_mut((n, 0), (n, n)).iter_mut().for_each(|x| *x *= rw);
+        let row_scale = |i: usize| if i < n { T::one() } else { w };
+        let mut z = OMatrix::<T, D, D>::zeros_generic(dim, dim);
+        for i in 0..2 * n {
+            for j in 0..2 * n {
+                z[(i, j)] = a(i, j) * row_scale(j) / row_scale(i) * h;
+            }
+            for j in 0..n {
+                z[(i, 2 * n + j)] = b(i, j) * r / row_scale(i) * h;
+            }
         }
-        let extra = match self.hold {
-            Hold::Zero => 0,
-            _ => n,
-        };
-        let size = 2 * n + n + extra;
-        let mut z = DMatrix::<T>::zeros(size, size);
-        z.view_mut((0, 0), (2 * n, 2 * n)).copy_from(&(a * h));
-        z.view_mut((0, 2 * n), (2 * n, n)).copy_from(&(b * h));
-        let mut sin_cos = (T::zero(), T::one());
+        let (p, q) = (2 * n, 3 * n);
+        let (mut fold, mut quarter) = ((T::zero(), T::zero()), T::lit(f64::NAN));
         match self.hold {
             Hold::Zero => {}
             Hold::FirstOrder => {
+                fold = (T::one(), T::one());
                 for i in 0..n {
-                    z[(2 * n + i, 3 * n + i)] = T::one();
+                    z[(p + i, q + i)] = T::one();
                 }
             }
             Hold::Harmonic { omega } => {
-                let wh = omega * h;
-                sin_cos = wh.sin_cos();
-                if sin_cos.0.abs() <= T::lit(1e-8) {
-                    return Err(VibrationError::InvalidStep { h: h.to_f64() });
-                }
-                for i in 0..n {
-                    z[(2 * n + i, 3 * n + i)] = wh;
-                    z[(3 * n + i, 2 * n + i)] = -wh;
+                let theta = omega * h;
+                if theta <= T::lit(core::f64::consts::FRAC_PI_2) {
+                    // f(tₙ + s) = f₀ cos ωs + Q' sin(ωs)/θ through f₀ and f₁:
+                    // Q' = (f₁ − f₀ cos θ)/sinc θ, with sinc θ = sin θ/θ ∈ [2/π, 1].
+                    let (sn, cs) = theta.sin_cos();
+                    let sinc = match theta > T::zero() {
+                        true => sn / theta,
+                        false => T::one(),
+                    };
+                    fold = (cs / sinc, T::one() / sinc);
+                    for i in 0..n {
+                        z[(p + i, q + i)] = T::one();
+                        z[(q + i, p + i)] = -theta * theta;
+                    }
+                } else {
+                    // f(tₙ + s) = f₀ cos ωs + f(tₙ + π/2ω) sin ωs.
+                    fold = (T::zero(), T::one());
+                    quarter = T::lit(core::f64::consts::FRAC_PI_2) / omega;
+                    for i in 0..n {
+                        z[(p + i, q + i)] = theta;
+                        z[(q + i, p + i)] = -theta;
+                    }
                 }
             }
         }
@@ -216,6 +272,7 @@ impl<T: Real> StateTransition<T> {
         // to the 10th), which overflow (and then never end) for a large ‖Z h‖, in f32
         // already at about 10⁴. Below 16 (16¹⁰ ≈ 1e12) it chooses its own, optimal
         // count; the count here is bounded by the exponent range.
+        let size = z.nrows();
         let norm = (0..size).fold(T::zero(), |m, i| {
             m.max(z.column(i).iter().fold(T::zero(), |s, x| s + x.abs()))
         });
@@ -241,60 +298,110 @@ impl<T: Real> StateTransition<T> {
                 quantity: "state-transition matrix",
             });
         }
-        // Undo the balancing: Φ = D Φ' D⁻¹, G = D G' / r.
-        let row_scale = |i: usize| if i < n { T::one() } else { w };
-        let block = |c0: usize, cols: usize, input: bool| {
+        Ok(Exponential {
+            e,
+            n,
+            w,
+            r,
+            fold,
+            quarter,
+        })
+    }
+}
+
+/// The exponential of the balanced augmented matrix, with what undoes the balancing
+/// and folds the hold in.
+struct Exponential<T: Real, D: Dim>
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    e: OMatrix<T, D, D>,
+    n: usize,
+    /// The balancing: `y = diag(I, w I) y'`, `f = r f'`.
+    w: T,
+    r: T,
+    /// `(c₀, c₁)`: `G₀' = G₀ − c₀ G₁`, `G₁' = c₁ G₁`.
+    fold: (T, T),
+    /// The quarter period `π/(2ω)` whose load G₁' multiplies (NaN: G₁' multiplies the
+    /// end load).
+    quarter: T,
+}
+
+impl<T: Real, D: Dim> Exponential<T, D>
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    /// Entry `(i, j)` of Φ (`block` 0), G₀' (1) or G₁' (2), unbalanced: `Φ = D Φ' D⁻¹`,
+    /// `G = D G' / r`, with the hold folded in so that a step is
+    /// `y₁ = Φ y₀ + G₀' f(tₙ) + G₁' f₁` (`f₁` the end load, or the load a quarter period
+    /// into the step): with `q = f₁ − f₀` (first order) `G₀' = G₀ − G₁`, `G₁' = G₁`;
+    /// with `Q' = (f₁ − f₀ cos θ)/sinc θ` (harmonic, θ ≤ π/2) `G₀' = G₀ − G₁ cos θ/sinc θ`,
+    /// `G₁' = G₁/sinc θ`; for θ > π/2, `G₀' = G₀`, `G₁' = G₁`.
+    fn entry(&self, block: usize, i: usize, j: usize) -> T {
+        let n = self.n;
+        let rs = |i: usize| if i < n { T::one() } else { self.w };
+        let (c0, c1) = self.fold;
+        let g1 = || match c1 == T::zero() {
+            true => T::zero(),
+            false => self.e[(i, 3 * n + j)],
+        };
+        match block {
+            0 => self.e[(i, j)] * rs(i) / rs(j),
+            1 => (self.e[(i, 2 * n + j)] - c0 * g1()) * rs(i) / self.r,
+            _ => c1 * g1() * rs(i) / self.r,
+        }
+    }
+
+    /// The transition for step `h` (`dense`: with the row-major matrices of the n-DOF
+    /// step; without, only the one-DOF array, allocation-free); `accel`: the one-DOF
+    /// acceleration row (−k/m, −c/m, 1/m).
+    fn transition(&self, hold: Hold<T>, h: T, dense: bool, accel: [T; 3]) -> Transition<T> {
+        let n = self.n;
+        let has_g1 = hold != Hold::Zero;
+        let block = |k: usize, cols: usize| {
             let mut out = Vec::with_capacity(2 * n * cols);
             for i in 0..2 * n {
                 for j in 0..cols {
-                    let col_scale = match input {
-                        true => T::one() / r,
-                        false => T::one() / row_scale(j),
-                    };
-                    out.push(e[(i, c0 + j)] * row_scale(i) * col_scale);
+                    out.push(self.entry(k, i, j));
                 }
             }
             out
         };
-        let phi = block(0, 2 * n, false);
-        let mut g0 = block(2 * n, n, true);
-        let mut g1 = if extra > 0 {
-            block(3 * n, n, true)
-        } else {
-            Vec::new()
+        let (phi, g0, g1) = match dense {
+            true => (
+                block(0, 2 * n),
+                block(1, n),
+                if has_g1 { block(2, n) } else { Vec::new() },
+            ),
+            false => (Vec::new(), Vec::new(), Vec::new()),
         };
-        // Fold the hold into the input matrices, so that a step is
-        // `y₁ = Φ y₀ + G₀' f(tₙ) + G₁' f(tₙ₊₁)`: with `q = f₁ − f₀` (first order)
-        // G₀' = G₀ − G₁, G₁' = G₁; with `q = (f₁ − f₀ cos ωh)/sin ωh` (harmonic)
-        // G₀' = G₀ − G₁ cot ωh, G₁' = G₁ / sin ωh. The rounding is that of forming q.
-        if extra > 0 {
-            let (sn, cs) = sin_cos;
-            let (c0, c1) = match self.hold {
-                Hold::Harmonic { .. } => (cs / sn, T::one() / sn),
-                _ => (T::one(), T::one()),
-            };
-            for (a, b) in g0.iter_mut().zip(g1.iter_mut()) {
-                *a -= c0 * *b;
-                *b *= c1;
-            }
-        }
-        let sdof = match (phi.as_slice(), g0.as_slice(), g1.as_slice(), accel_row) {
-            (&[p0, p1, p2, p3], &[a, b], g1, Some([ax, av, af])) => {
-                let (c, d) = match g1 {
-                    &[c, d] => (c, d),
-                    _ => (T::zero(), T::zero()),
-                };
-                [p0, p1, p2, p3, a, b, c, d, ax, av, af]
+        let sdof = match n {
+            1 => {
+                let e = |k, i, j| self.entry(k, i, j);
+                [
+                    e(0, 0, 0),
+                    e(0, 0, 1),
+                    e(0, 1, 0),
+                    e(0, 1, 1),
+                    e(1, 0, 0),
+                    e(1, 1, 0),
+                    e(2, 0, 0),
+                    e(2, 1, 0),
+                    accel[0],
+                    accel[1],
+                    accel[2],
+                ]
             }
             _ => [T::lit(f64::NAN); 11],
         };
-        Ok(Transition {
+        Transition {
             h,
             phi,
             g0,
             g1,
             sdof,
-        })
+            quarter: self.quarter,
+        }
     }
 }
 
@@ -311,6 +418,9 @@ struct Transition<T> {
     /// acceleration row (−k/m, −c/m, 1/m) in one array (NaN for more degrees of
     /// freedom).
     sdof: [T; 11],
+    /// The harmonic hold on a step longer than a quarter period: the offset `π/(2ω)` of
+    /// the load that G₁' multiplies (NaN otherwise: G₁' multiplies the end load).
+    quarter: T,
 }
 
 /// The matrices and buffers of [`StateTransition`] for the step it was made for.
@@ -319,6 +429,8 @@ pub struct TransitionWorkspace<T, C> {
     m: Transition<T>,
     f0: C,
     f1: C,
+    /// The load a quarter period into the step (see `Transition::quarter`).
+    fq: C,
     /// The time of `f1` (NaN: none yet).
     t_f1: T,
     y: Vec<T>,
@@ -351,7 +463,8 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
         Ok(TransitionWorkspace {
             m: self.matrices(d.system(), h)?,
             f0: z.clone(),
-            f1: z,
+            f1: z.clone(),
+            fq: z,
             t_f1: T::lit(f64::NAN),
             y: vec![T::zero(); 2 * d.dof()],
         })
@@ -423,11 +536,20 @@ impl<T: Real> StateTransition<T> {
             }
             ws.t_f1 = t1;
             let f1 = ws.f1.as_slice()[0];
+            // The load that G₁' multiplies: the end load, or the load a quarter period
+            // into a long step of the harmonic hold.
+            let fg = match ws.m.quarter.finite() {
+                false => f1,
+                true => {
+                    d.load_fresh(s.t + ws.m.quarter, &mut ws.fq);
+                    ws.fq.as_slice()[0]
+                }
+            };
             // (Read after the load: read before, they would be kept across its call.)
             let [p0, p1, p2, p3, g0x, g0v, g1x, g1v, ax, av, af] = ws.m.sdof;
             let (x, v) = (s.x.as_slice()[0], s.v.as_slice()[0]);
-            let x1 = p0 * x + p1 * v + g0x * f0 + g1x * f1;
-            let v1 = p2 * x + p3 * v + g0v * f0 + g1v * f1;
+            let x1 = p0 * x + p1 * v + g0x * f0 + g1x * fg;
+            let v1 = p2 * x + p3 * v + g0v * f0 + g1v * fg;
             s.x.as_mut_slice()[0] = x1;
             s.v.as_mut_slice()[0] = v1;
             s.a.as_mut_slice()[0] = ax * x1 + av * v1 + af * f1;
@@ -443,7 +565,11 @@ impl<T: Real> StateTransition<T> {
                 false => d.load(t1, &mut ws.f1),
             }
             ws.t_f1 = t1;
-            dense_step(ws, &mut s.x, &mut s.v);
+            let quarter = ws.m.quarter.finite();
+            if quarter {
+                d.load_fresh(s.t + ws.m.quarter, &mut ws.fq);
+            }
+            dense_step(ws, quarter, &mut s.x, &mut s.v);
             s.t = t1;
             // From the end load already at hand (not `d.acceleration`, which would
             // evaluate it again).
@@ -452,18 +578,25 @@ impl<T: Real> StateTransition<T> {
     }
 }
 
-/// `y ← Φ y + G₀' f₀ + G₁' f₁` for n degrees of freedom (out of line: the one-DOF step
+/// `y ← Φ y + G₀' f₀ + G₁' f₁` (`f₁` the end load, or with `quarter` the load a quarter
+/// period into the step) for n degrees of freedom (out of line: the one-DOF step
 /// stays small enough to inline into the driver's loop).
 #[inline(never)]
 fn dense_step<T: Real, C: Coordinates<T>>(
     ws: &mut TransitionWorkspace<T, C>,
+    quarter: bool,
     x: &mut C,
     v: &mut C,
 ) {
     let n = x.as_slice().len();
     {
         let (x, v) = (x.as_slice(), v.as_slice());
-        let (f0, f1) = (ws.f0.as_slice(), ws.f1.as_slice());
+        let f0 = ws.f0.as_slice();
+        // What G₁' multiplies (see `Transition::quarter`).
+        let f1 = match quarter {
+            true => ws.fq.as_slice(),
+            false => ws.f1.as_slice(),
+        };
         let m = &ws.m;
         let dot = |a: &[T], b: &[T]| a.iter().zip(b).fold(T::zero(), |s, (p, q)| s + *p * *q);
         let rows = m.phi.chunks_exact(2 * n).zip(m.g0.chunks_exact(n));
