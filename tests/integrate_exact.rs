@@ -411,3 +411,161 @@ fn harmonic_hold_exact_through_pi_on_the_dense_path_and_in_f32() {
         assert!(worst < 1e-5 * scale, "f32, h = {h}: {:e}", worst / scale);
     }
 }
+
+/// `run_on_grid` with exact stepping: an output time between two steps is an exact
+/// partial step, so that arbitrary output times agree with the closed forms as the
+/// steps do; the steps are those of `run` (an output at a step time is that step's state,
+/// bit for bit, before and after outputs between steps).
+#[test]
+fn run_on_grid_exact_between_steps() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap(); // ω₀ = 5
+    let (x0, v0) = (0.1, -0.2);
+    // Output times off the step grid, two inside one step, and step times.
+    let times = [0.0, 0.13, 0.5, 0.77, 0.91, 2.0, 3.3337, 7.25, 9.999, 10.0];
+    let max_err = |got: &vibration::integrate::Trajectory<f64, f64>,
+                   want: &dyn Fn(f64) -> (f64, f64)| {
+        let mut worst = 0.0_f64;
+        for i in 0..got.len() {
+            let st = got.state(i).unwrap();
+            let (x, v) = want(st.t);
+            worst = worst.max((st.x - x).abs()).max((st.v - v).abs() / 5.0);
+        }
+        worst
+    };
+    // A constant load with both polynomial holds, at ω₀ h = 2.5.
+    let f = Step::constant(2.0).unwrap();
+    let (free, step) = (
+        s.free_response(x0, v0).unwrap(),
+        s.step_response(f).unwrap(),
+    );
+    let want = |t: f64| {
+        let (a, b) = (free.at(t).unwrap(), step.at(t).unwrap());
+        (a.x + b.x, a.v + b.v)
+    };
+    let mut sim = Simulation::new(&s, &f)
+        .initial(x0, v0)
+        .span(0.0, 10.0)
+        .unwrap();
+    for m in [
+        StateTransition::zero_order_hold(),
+        StateTransition::first_order_hold(),
+    ] {
+        let grid = sim.run_on_grid(&m, 0.5, &times).unwrap();
+        assert_eq!(grid.times(), &times);
+        let err = max_err(&grid, &want);
+        // Relative to the response's scale (0.1 m).
+        assert!(err < 1e-14, "{m:?}: {err:e}");
+        // The steps are those of `run`.
+        let every = sim.run(&m, 0.5).unwrap();
+        for (i, &t) in times.iter().enumerate() {
+            if let Some(k) = every.times().iter().position(|&s| s == t) {
+                assert_eq!(grid.state(i), every.state(k), "{m:?} at {t}");
+            }
+        }
+    }
+    // A harmonic load: the harmonic hold on long steps (ω h = 1.8 > π/2, the quarter
+    // sample) and short ones (ω h = 0.45).
+    let g = Harmonic::new(2.0, 4.5, 0.3).unwrap();
+    let exact = s.harmonic_response(g, x0, v0).unwrap();
+    let want = |t: f64| {
+        let e = exact.at(t).unwrap();
+        (e.x, e.v)
+    };
+    let hold = StateTransition::harmonic_hold(4.5).unwrap();
+    let mut sim = Simulation::new(&s, &g)
+        .initial(x0, v0)
+        .span(0.0, 10.0)
+        .unwrap();
+    for h in [0.4, 0.1] {
+        let grid = sim.run_on_grid(&hold, h, &times).unwrap();
+        let err = max_err(&grid, &want);
+        // Scale: the resonant amplitude ≈ 0.42 m.
+        assert!(err < 1e-14, "harmonic hold, h = {h}: {err:e}");
+    }
+    // A sampled record with the first-order hold stepped at its samples: the oracle is
+    // the same run split by hand at each output time.
+    let table = Sampled::uniform(
+        0.0,
+        0.05,
+        vec![0.0, 3.0, -1.0, 2.5, 2.5, 0.0, -4.0, 1.0, 0.0],
+    )
+    .unwrap();
+    let foh = StateTransition::first_order_hold();
+    let out = [0.013, 0.05, 0.0731, 0.2, 0.2999, 0.37];
+    let grid = Simulation::new(&s, &table)
+        .initial(x0, v0)
+        .span(0.0, 0.4)
+        .unwrap()
+        .run_on_grid(&foh, 0.05, &out)
+        .unwrap();
+    for (i, &t) in out.iter().enumerate() {
+        let knot = (t / 0.05).floor() * 0.05;
+        let before = Simulation::new(&s, &table)
+            .initial(x0, v0)
+            .span(0.0, knot)
+            .unwrap()
+            .run(&foh, 0.05)
+            .unwrap()
+            .last();
+        let split = Simulation::new(&s, &table)
+            .initial(before.x, before.v)
+            .span(knot, t)
+            .unwrap()
+            .run(&foh, 0.05)
+            .unwrap()
+            .last();
+        let got = grid.state(i).unwrap();
+        assert!(
+            (got.x - split.x).abs() < 1e-15 && (got.v - split.v).abs() < 1e-13,
+            "t = {t}: {got:?} vs {split:?}"
+        );
+    }
+}
+
+/// The dense path of the partial step: two uncoupled oscillators under one sinusoid,
+/// each against its closed form at output times between long steps.
+#[test]
+fn run_on_grid_exact_between_steps_on_the_dense_path() {
+    use nalgebra::DMatrix;
+    use vibration::forcing::Load;
+    let (m, c, k) = ([1.0, 2.0], [0.4, 0.3], [25.0, 8.0]);
+    let diag = |d: [f64; 2]| DMatrix::from_diagonal(&DVector::from_column_slice(&d));
+    let sys = MdofSystem::new(diag(m), diag(c), diag(k)).unwrap();
+    let f = Harmonic::new(2.0, 3.0, 0.3).unwrap();
+    let load = AtDof::new(f, 0, 2)
+        .unwrap()
+        .and(AtDof::new(f, 1, 2).unwrap());
+    let (x0, v0) = (
+        DVector::from_vec(vec![0.1, -0.05]),
+        DVector::from_vec(vec![-0.2, 0.1]),
+    );
+    let times = [0.13, 0.77, 3.3337, 7.25, 9.999];
+    for hold in [
+        StateTransition::harmonic_hold(3.0).unwrap(),
+        StateTransition::zero_order_hold(),
+    ] {
+        let grid = Simulation::new(&sys, &load)
+            .initial(x0.clone(), v0.clone())
+            .span(0.0, 10.0)
+            .unwrap()
+            .run_on_grid(&hold, 0.7, &times) // ω h = 2.1
+            .unwrap();
+        for j in 0..2 {
+            let one = MassSpringDamper::new(m[j], c[j], k[j]).unwrap();
+            let exact = one.harmonic_response(f, x0[j], v0[j]).unwrap();
+            let mut worst = 0.0_f64;
+            for i in 0..grid.len() {
+                let st = grid.state(i).unwrap();
+                worst = worst.max((st.x[j] - exact.at(st.t).unwrap().x).abs());
+            }
+            match hold.hold() {
+                // Scale: the amplitudes, about 0.1 m.
+                vibration::integrate::Hold::Harmonic { .. } => {
+                    assert!(worst < 1e-14, "DOF {j}: {worst:e}")
+                }
+                // Not exact for a sinusoid: the check can fail.
+                _ => assert!(worst > 1e-3, "DOF {j}: {worst:e}"),
+            }
+        }
+    }
+}

@@ -2,7 +2,7 @@
 //! allocator watches `at(t)` on every closed form, the scalar `acceleration`, and the
 //! MDOF `acceleration` (which solves with the stored factor in place); the operators
 //! (`M·x`, `C·x`, `K·x`, `M⁻¹·r`), energies and loads of the quarter car and
-//! `MdofSystem` allocate nothing either.
+//! `MdofSystem` allocate nothing either; nor do exact stepping's outputs between steps.
 //!
 //! This file holds a single test so that no other test thread allocates while counting.
 
@@ -185,6 +185,29 @@ fn hot_paths_do_not_allocate() {
             per_run(&mut verlet_sim, &m, 1000),
         );
         assert_eq!(few, many, "{m:?} on an undamped MassSpringDamper");
+    }
+    // Exact stepping on a grid of output times: each output between steps is an exact
+    // partial step with its own (stack) transition; the count does not grow with the
+    // number of output times (long harmonic-hold steps use the quarter-period sample).
+    use vibration::integrate::StateTransition;
+    let harmonic = Harmonic::new(1.0, 3.0, 0.2).unwrap();
+    let mut grid_sim = Simulation::new(&sdof, &harmonic).span(0.0, 3.0).unwrap();
+    for (m, h) in [
+        (StateTransition::zero_order_hold(), 0.1),
+        (StateTransition::first_order_hold(), 0.1),
+        (StateTransition::harmonic_hold(3.0).unwrap(), 0.1),
+        (StateTransition::harmonic_hold(3.0).unwrap(), 0.6),
+    ] {
+        let grid = |k: usize| -> Vec<f64> { (1..=k).map(|i| i as f64 * 2.99 / k as f64).collect() };
+        let (few, many) = (grid(10), grid(1000));
+        let mut count = |times: &[f64]| {
+            allocations_during(|| {
+                let r = grid_sim.run_on_grid(&m, h, times).unwrap();
+                assert_eq!(r.len(), times.len());
+            })
+        };
+        let (a, b) = (count(&few), count(&many));
+        assert_eq!(a, b, "{m:?}, h = {h}: run_on_grid");
     }
     // Dormand–Prince: an adaptive run to one output time allocates the same over 0.5 s
     // as over 3 s (six times the steps).

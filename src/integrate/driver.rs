@@ -1,7 +1,6 @@
 //! The driver: from `t0` to `t1`, with output at every step, on a grid, or to an
 //! observer.
 
-use super::dense::hermite;
 use super::{Dynamics, Forced, Integrator, State, Stats, Trajectory};
 use crate::error::{Result, VibrationError};
 use crate::forcing::Load;
@@ -304,15 +303,20 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     }
 
     /// Runs `method` with step `h`, recording only at the given output `times` (s,
-    /// non-decreasing, within the span), interpolated between steps from `x`, `v`, `a`
-    /// at both ends (a quintic Hermite interpolant: local error `O(h⁶)`, below the
-    /// global error of every fixed-step method).
+    /// non-decreasing, within the span). The steps are those of [`run`](Self::run); an
+    /// output time between two steps is the method's
+    /// [`dense_output`](Integrator::dense_output) there: a quintic Hermite interpolant
+    /// from `x`, `v`, `a` at both ends (local error `O(h⁶)`, below the global error of
+    /// every fixed-step method), and for [`StateTransition`](super::StateTransition) an
+    /// exact partial step from the state before it (exact, as its steps are, for its
+    /// hold's class of inputs).
     ///
     /// # Errors
     ///
     /// As [`run`](Self::run), [`UnsortedSamples`](VibrationError::UnsortedSamples)
-    /// or [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times, and
-    /// [`Overflow`](VibrationError::Overflow) if an interpolated value overflows.
+    /// or [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times, an error of
+    /// the method's [`dense_output`](Integrator::dense_output), and
+    /// [`Overflow`](VibrationError::Overflow) if an output between steps overflows.
     ///
     /// # Examples
     ///
@@ -325,51 +329,67 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     ) -> Result<Trajectory<T, D::Coords>> {
         let n = self.plan(h)?;
         self.check_times(times)?;
-        let mut out = Trajectory::with_capacity(times.len());
-        let z = self.dynamics.zero_coords();
-        let blank = || State {
-            t: T::zero(),
-            x: z.clone(),
-            v: z.clone(),
-            a: z.clone(),
-        };
-        let (mut last, mut tmp) = (blank(), blank());
-        let mut next = 0;
-        let mut first = true;
-        let mut overflow = false;
-        let (stats, _) = self.drive(method, h, n, |d, s| {
-            if first {
-                first = false;
-            } else {
-                while next < times.len() && times[next] <= s.t {
-                    hermite(&last, s, times[next], &mut tmp);
-                    if !finite(&tmp) {
-                        overflow = true;
-                        return Control::Stop;
-                    }
-                    out.push(&tmp, d.energy(&tmp.x, &tmp.v));
-                    next += 1;
+        // The run records the states the outputs need (for each output time, the state
+        // there or the two around it); the outputs between steps are made after it,
+        // when the method can evaluate the load (`dense_output` takes the dynamics).
+        let len = times.len();
+        let mut states: Vec<State<T, D::Coords>> =
+            crate::numerics::alloc::with_capacity("output states", len.saturating_mul(2))?;
+        // Per output time: the index in `states` of its state, or of the one before it
+        // (`true`: between that state and the next).
+        let mut at: Vec<(usize, bool)> =
+            crate::numerics::alloc::with_capacity("output times", len)?;
+        let mut last: Option<State<T, D::Coords>> = None;
+        let (stats, _) = self.drive(method, h, n, |_, s| {
+            if let Some(p) = &last
+                && at.len() < len
+                && times[at.len()] < s.t
+            {
+                states.push(p.clone());
+                states.push(s.clone());
+                while at.len() < len && times[at.len()] < s.t {
+                    at.push((states.len() - 2, true));
                 }
             }
-            while next < times.len() && times[next] == s.t {
-                out.push(s, d.energy(&s.x, &s.v));
-                next += 1;
+            if at.len() < len && times[at.len()] == s.t {
+                states.push(s.clone());
+                while at.len() < len && times[at.len()] == s.t {
+                    at.push((states.len() - 1, false));
+                }
             }
-            copy_state(s, &mut last);
-            match next < times.len() {
+            match &mut last {
+                Some(p) => copy_state(s, p),
+                None => last = Some(s.clone()),
+            }
+            match at.len() < len {
                 true => Control::Continue,
                 false => Control::Stop,
             }
         })?;
-        if overflow {
-            return Err(VibrationError::Overflow {
-                quantity: "interpolated output",
-            });
-        }
+        let mut out = Trajectory::with_capacity(len);
         out.stats = Stats {
             stopped: false,
             ..stats
         };
+        let Some(mut tmp) = states.first().cloned() else {
+            return Ok(out);
+        };
+        for (&(i, between), &t) in at.iter().zip(times) {
+            let st = match between {
+                false => &states[i],
+                true => {
+                    let d = &mut self.dynamics;
+                    method.dense_output(d, &states[i], &states[i + 1], t, &mut tmp)?;
+                    if !finite(&tmp) {
+                        return Err(VibrationError::Overflow {
+                            quantity: "output between steps",
+                        });
+                    }
+                    &tmp
+                }
+            };
+            out.push(st, self.dynamics.energy(&st.x, &st.v));
+        }
         Ok(out)
     }
 

@@ -496,6 +496,27 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
     ) {
         self.step::<D, true>(d, ws, s, h, t1);
     }
+
+    /// An exact partial step of `t − p.t` from `p`, with the hold over that step: exact,
+    /// as the steps are, for the hold's class of inputs. It needs its own transition
+    /// (the workspace's, for the run's step, is not touched): for one degree of freedom
+    /// in scalar (or `SVector<T, 1>`) coordinates a 4 × 4 exponential on the stack, with
+    /// no allocation; for n degrees of freedom the `3n`- or `4n`-square exponential of a
+    /// step, `O(n³)` for each output time.
+    ///
+    /// # Errors
+    ///
+    /// As [`workspace`](Integrator::workspace) for a step of `t − p.t`.
+    fn dense_output(
+        &self,
+        d: &mut D,
+        p: &State<T, D::Coords>,
+        _q: &State<T, D::Coords>,
+        t: T,
+        out: &mut State<T, D::Coords>,
+    ) -> Result<()> {
+        self.partial_step(d, p, t, out)
+    }
 }
 
 impl<T: Real> StateTransition<T> {
@@ -546,13 +567,11 @@ impl<T: Real> StateTransition<T> {
                 }
             };
             // (Read after the load: read before, they would be kept across its call.)
-            let [p0, p1, p2, p3, g0x, g0v, g1x, g1v, ax, av, af] = ws.m.sdof;
             let (x, v) = (s.x.as_slice()[0], s.v.as_slice()[0]);
-            let x1 = p0 * x + p1 * v + g0x * f0 + g1x * fg;
-            let v1 = p2 * x + p3 * v + g0v * f0 + g1v * fg;
+            let (x1, v1, a1) = sdof_update(&ws.m.sdof, x, v, f0, fg, f1);
             s.x.as_mut_slice()[0] = x1;
             s.v.as_mut_slice()[0] = v1;
-            s.a.as_mut_slice()[0] = ax * x1 + av * v1 + af * f1;
+            s.a.as_mut_slice()[0] = a1;
             s.t = t1;
         } else {
             if carried {
@@ -576,6 +595,102 @@ impl<T: Real> StateTransition<T> {
             d.system().acceleration(&s.x, &s.v, &ws.f1, &mut s.a);
         }
     }
+}
+
+impl<T: Real> StateTransition<T> {
+    /// The exact step from `p` to `t` (see [`Integrator::dense_output`]), evaluating the
+    /// load without `Forced`'s cache.
+    fn partial_step<D: LinearDynamics<T>>(
+        &self,
+        d: &mut D,
+        p: &State<T, D::Coords>,
+        t: T,
+        out: &mut State<T, D::Coords>,
+    ) -> Result<()> {
+        let tau = t - p.t;
+        out.t = t;
+        out.x.as_mut_slice().copy_from_slice(p.x.as_slice());
+        out.v.as_mut_slice().copy_from_slice(p.v.as_slice());
+        if <D::Coords as Coordinates<T>>::LEN == Some(1) {
+            // The acceleration row (−k/m, −c/m, 1/m) from the system's operator at unit
+            // x, v and f (allocation-free, where `state_matrix` is not).
+            let sys = d.system();
+            let unit = |one: bool| {
+                let mut c = sys.zero_coords();
+                c.as_mut_slice()[0] = if one { T::one() } else { T::zero() };
+                c
+            };
+            let mut acc = sys.zero_coords();
+            let mut row = [T::zero(); 3];
+            for (k, r) in row.iter_mut().enumerate() {
+                sys.acceleration(&unit(k == 0), &unit(k == 1), &unit(k == 2), &mut acc);
+                *r = acc.as_slice()[0];
+            }
+            let [ax, av, af] = row;
+            let a = |i: usize, j: usize| match (i, j) {
+                (0, 1) => T::one(),
+                (1, 0) => ax,
+                (1, 1) => av,
+                _ => T::zero(),
+            };
+            let b = |i: usize, _: usize| if i == 1 { af } else { T::zero() };
+            let m = self
+                .exponential(Const::<4>, 1, a, b, tau)?
+                .transition(self.hold, tau, false, row);
+            let (mut f0, mut f1) = (sys.zero_coords(), sys.zero_coords());
+            d.load_fresh(p.t, &mut f0);
+            d.load_fresh(t, &mut f1);
+            let (f0, f1) = (f0.as_slice()[0], f1.as_slice()[0]);
+            let fg = match m.quarter.finite() {
+                false => f1,
+                true => {
+                    let mut fq = d.zero_coords();
+                    d.load_fresh(p.t + m.quarter, &mut fq);
+                    fq.as_slice()[0]
+                }
+            };
+            let (x1, v1, a1) = sdof_update(
+                &m.sdof,
+                out.x.as_slice()[0],
+                out.v.as_slice()[0],
+                f0,
+                fg,
+                f1,
+            );
+            out.x.as_mut_slice()[0] = x1;
+            out.v.as_mut_slice()[0] = v1;
+            out.a.as_mut_slice()[0] = a1;
+        } else {
+            let z = d.zero_coords();
+            let mut ws = TransitionWorkspace {
+                m: self.matrices(d.system(), tau)?,
+                f0: z.clone(),
+                f1: z.clone(),
+                fq: z,
+                t_f1: T::lit(f64::NAN),
+                y: vec![T::zero(); 2 * d.dof()],
+            };
+            d.load_fresh(p.t, &mut ws.f0);
+            d.load_fresh(t, &mut ws.f1);
+            let quarter = ws.m.quarter.finite();
+            if quarter {
+                d.load_fresh(p.t + ws.m.quarter, &mut ws.fq);
+            }
+            dense_step(&mut ws, quarter, &mut out.x, &mut out.v);
+            d.system().acceleration(&out.x, &out.v, &ws.f1, &mut out.a);
+        }
+        Ok(())
+    }
+}
+
+/// The one-DOF step from `(x, v)` with the array of `Transition::sdof`: the start load
+/// `f0`, the load `fg` that G₁' multiplies and the end load `f1` (for the acceleration).
+#[inline(always)]
+fn sdof_update<T: Real>(m: &[T; 11], x: T, v: T, f0: T, fg: T, f1: T) -> (T, T, T) {
+    let [p0, p1, p2, p3, g0x, g0v, g1x, g1v, ax, av, af] = *m;
+    let x1 = p0 * x + p1 * v + g0x * f0 + g1x * fg;
+    let v1 = p2 * x + p3 * v + g0v * f0 + g1v * fg;
+    (x1, v1, ax * x1 + av * v1 + af * f1)
 }
 
 /// `y ← Φ y + G₀' f₀ + G₁' f₁` (`f₁` the end load, or with `quarter` the load a quarter

@@ -547,6 +547,46 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
         let t1 = state.t + h;
         self.advance(dynamics, ws, state, h, t1);
     }
+
+    /// Writes into `out` the state at `t` strictly between two consecutive states `p`
+    /// and `q` of a run of this method (`p.t < t < q.t`): the output of
+    /// [`Simulation::run_on_grid`] between steps. By default the quintic Hermite
+    /// interpolant of `x`, `v`, `a` at both ends (local error `O(h⁶)` in `x`, `O(h⁵)` in
+    /// `v`); [`StateTransition`] replaces it with an exact partial step of `t − p.t` from
+    /// `p`, which leaves `q` unused.
+    ///
+    /// # Errors
+    ///
+    /// None by default; a method that steps (exact stepping) reports what its step would.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::integrate::{Dynamics, Forced, Integrator, RungeKutta4, State};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let f = Step::constant(0.0)?;
+    /// let mut d = Forced::new(&s, &f)?;
+    /// // x = t² on [0, 1] (x'' = 2): the interpolant is exact for it.
+    /// let p = State { t: 0.0, x: 0.0, v: 0.0, a: 2.0 };
+    /// let q = State { t: 1.0, x: 1.0, v: 2.0, a: 2.0 };
+    /// let mut out = p.clone();
+    /// RungeKutta4.dense_output(&mut d, &p, &q, 0.5, &mut out)?;
+    /// assert_eq!((out.t, out.x, out.v), (0.5, 0.25, 1.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn dense_output(
+        &self,
+        dynamics: &mut D,
+        p: &State<T, D::Coords>,
+        q: &State<T, D::Coords>,
+        t: T,
+        out: &mut State<T, D::Coords>,
+    ) -> Result<()> {
+        let _ = dynamics;
+        dense::hermite(p, q, t, out);
+        Ok(())
+    }
 }
 
 /// `y += s x`, entry by entry.
