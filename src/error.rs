@@ -224,6 +224,22 @@ pub enum VibrationError {
         /// The method.
         method: &'static str,
     },
+    /// A system too large for a method to handle in reasonable time: exact stepping
+    /// ([`StateTransition`](crate::integrate::StateTransition)) exponentiates a dense
+    /// matrix of `3n` or `4n` rows, `O(n³)`, and refuses more than
+    /// [`StateTransition::MAX_DOF`](crate::integrate::StateTransition::MAX_DOF)
+    /// degrees of freedom.
+    #[error("{method} handles at most {limit} degrees of freedom, got {dof}: use {instead}")]
+    TooManyDegreesOfFreedom {
+        /// The method.
+        method: &'static str,
+        /// The system's number of degrees of freedom.
+        dof: usize,
+        /// The most the method accepts.
+        limit: usize,
+        /// What to use instead.
+        instead: &'static str,
+    },
     /// The numerical solution became infinite or NaN (an unstable method or step, such
     /// as explicit Euler on an undamped system, or ω h beyond a stability limit).
     #[error("the solution diverged (infinite or NaN) at t = {t} s after {steps} steps")]

@@ -569,3 +569,72 @@ fn run_on_grid_exact_between_steps_on_the_dense_path() {
         }
     }
 }
+
+/// `n` unit oscillators (`x'' = f − x`), without the set-up checks of `MdofSystem`
+/// (its eigen-decompositions of a 1000-DOF chain take minutes unoptimised).
+struct Oscillators(usize);
+
+impl vibration::SecondOrderSystem<f64> for Oscillators {
+    type Coords = DVector<f64>;
+    fn dof(&self) -> usize {
+        self.0
+    }
+    fn zero_coords(&self) -> DVector<f64> {
+        DVector::zeros(self.0)
+    }
+    fn mass_matrix(&self) -> nalgebra::DMatrix<f64> {
+        nalgebra::DMatrix::identity(self.0, self.0)
+    }
+    fn damping_matrix(&self) -> nalgebra::DMatrix<f64> {
+        nalgebra::DMatrix::identity(self.0, self.0) * 0.1
+    }
+    fn stiffness_matrix(&self) -> nalgebra::DMatrix<f64> {
+        nalgebra::DMatrix::identity(self.0, self.0)
+    }
+    fn acceleration(
+        &self,
+        x: &DVector<f64>,
+        v: &DVector<f64>,
+        f: &DVector<f64>,
+        a: &mut DVector<f64>,
+    ) {
+        for i in 0..self.0 {
+            a[i] = f[i] - 0.1 * v[i] - x[i];
+        }
+    }
+}
+
+/// Exact stepping refuses, at once and with a typed error naming the alternatives, a
+/// system whose transition it cannot compute in reasonable time (the issue's
+/// reproducer: 10 steps of a 1000-DOF chain took 285 s).
+#[test]
+fn exact_stepping_refuses_systems_beyond_its_limit() {
+    let limit = StateTransition::<f64>::MAX_DOF;
+    for n in [1000, limit + 1] {
+        let sys = Oscillators(n);
+        let tip = AtDof::new(Step::constant(10.0).unwrap(), n - 1, n).unwrap();
+        let mut sim = Simulation::new(&sys, &tip).span(0.0, 0.5).unwrap();
+        let start = std::time::Instant::now();
+        for m in [
+            StateTransition::zero_order_hold(),
+            StateTransition::first_order_hold(),
+            StateTransition::harmonic_hold(3.0).unwrap(),
+        ] {
+            for r in [
+                sim.run(&m, 0.05),
+                sim.run(&Method::StateTransition(m), 0.05),
+            ] {
+                let e = r.unwrap_err();
+                assert!(e.to_string().contains("Newmark"), "{e}");
+                match e {
+                    VibrationError::TooManyDegreesOfFreedom { dof, limit: l, .. } => {
+                        assert_eq!((dof, l), (n, limit))
+                    }
+                    e => panic!("{e:?}"),
+                }
+            }
+        }
+        // Refused before any work.
+        assert!(start.elapsed().as_secs_f64() < 1.0, "{:?}", start.elapsed());
+    }
+}

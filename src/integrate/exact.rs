@@ -69,6 +69,9 @@ pub enum Hold<T> {
 /// once more, a quarter period into the step (which
 /// [`MethodInfo::evaluations_per_step`] and the run's statistics do not count).
 ///
+/// The set-up is `O(n³)`: systems of more than [`MAX_DOF`](Self::MAX_DOF) degrees of
+/// freedom are refused.
+///
 /// [`state_matrix`]: crate::SecondOrderSystem::state_matrix
 /// [`input_matrix`]: crate::SecondOrderSystem::input_matrix
 ///
@@ -92,6 +95,23 @@ pub struct StateTransition<T> {
 }
 
 impl<T: Real> StateTransition<T> {
+    /// The most degrees of freedom exact stepping accepts. Its set-up exponentiates a
+    /// dense matrix of `3n` (zero-order hold) or `4n` rows (the other holds) for a
+    /// system of `n` degrees of freedom, `O(n³)` in time and `O(n²)` in memory, once per
+    /// step size (again for a shortened last step, and in
+    /// [`run_on_grid`](super::Simulation::run_on_grid) for each output time between
+    /// steps); a larger system is refused with
+    /// [`TooManyDegreesOfFreedom`](VibrationError::TooManyDegreesOfFreedom). For one, use
+    /// an implicit method ([`Newmark`](super::Newmark), [`HhtAlpha`](super::HhtAlpha)),
+    /// which factors an `n × n` matrix, or modal superposition
+    /// ([`ModalModel`](crate::modal::ModalModel)).
+    ///
+    /// ```
+    /// use vibration::integrate::StateTransition;
+    /// assert_eq!(StateTransition::<f64>::MAX_DOF, 400);
+    /// ```
+    pub const MAX_DOF: usize = 400;
+
     /// Exact stepping with a zero-order hold ([`Hold::Zero`]).
     ///
     /// ```
@@ -141,6 +161,15 @@ impl<T: Real> StateTransition<T> {
         self.hold
     }
 
+    /// The method's name, by its hold.
+    fn name(&self) -> &'static str {
+        match self.hold {
+            Hold::Zero => "exact (zero-order hold)",
+            Hold::FirstOrder => "exact (first-order hold)",
+            Hold::Harmonic { .. } => "exact (harmonic hold)",
+        }
+    }
+
     /// Recomputes the matrices for a new step size (the shortened last step), once. A
     /// failure (only for an invalid user system, or an overflow) leaves NaN, reported by
     /// the driver as divergence. Out of line: the step itself stays small.
@@ -161,6 +190,14 @@ impl<T: Real> StateTransition<T> {
     /// 4 × 4 exponential on the stack, otherwise through a dense one.
     fn matrices<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<Transition<T>> {
         let n = s.dof();
+        if n > Self::MAX_DOF {
+            return Err(VibrationError::TooManyDegreesOfFreedom {
+                method: self.name(),
+                dof: n,
+                limit: Self::MAX_DOF,
+                instead: "an implicit method (Newmark, HHT-α) or modal superposition (ModalModel)",
+            });
+        }
         let a = s.state_matrix()?;
         let b = s.input_matrix()?;
         let (ea, eb) = (|i, j| a[(i, j)], |i, j| b[(i, j)]);
@@ -441,11 +478,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
 
     fn info(&self) -> MethodInfo {
         MethodInfo {
-            name: match self.hold {
-                Hold::Zero => "exact (zero-order hold)",
-                Hold::FirstOrder => "exact (first-order hold)",
-                Hold::Harmonic { .. } => "exact (harmonic hold)",
-            },
+            name: self.name(),
             order: match self.hold {
                 Hold::Zero => 1,
                 _ => 2,
@@ -458,6 +491,15 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
         }
     }
 
+    /// The transition for steps of `h` and the load buffers.
+    ///
+    /// # Errors
+    ///
+    /// [`TooManyDegreesOfFreedom`](VibrationError::TooManyDegreesOfFreedom) for more
+    /// than [`MAX_DOF`](StateTransition::MAX_DOF) degrees of freedom (before any work);
+    /// [`Overflow`](VibrationError::Overflow) if the transition is not representable;
+    /// an error of the system's [`state_matrix`](crate::SecondOrderSystem::state_matrix)
+    /// or [`input_matrix`](crate::SecondOrderSystem::input_matrix).
     fn workspace(&self, d: &D, h: T) -> Result<Self::Workspace> {
         let z = d.zero_coords();
         Ok(TransitionWorkspace {
