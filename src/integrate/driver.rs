@@ -315,8 +315,10 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     ///
     /// As [`run`](Self::run), [`UnsortedSamples`](VibrationError::UnsortedSamples)
     /// or [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times, an error of
-    /// the method's [`dense_output`](Integrator::dense_output), and
-    /// [`Overflow`](VibrationError::Overflow) if an output between steps overflows.
+    /// the method's [`dense_output`](Integrator::dense_output),
+    /// [`Overflow`](VibrationError::Overflow) if an output between steps overflows, and
+    /// [`TooLarge`](VibrationError::TooLarge) if the states the outputs need (two per
+    /// output time at most) cannot be allocated.
     ///
     /// # Examples
     ///

@@ -513,7 +513,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
     }
 
     // Small (the n-DOF product and the refactor are out of line): always inlined into
-    // the driver's loop (the call and its spills were 5 % of a one-DOF step).
+    // the driver's loop, so that a one-DOF step has no call and no spills.
     #[inline(always)]
     fn advance(
         &self,
@@ -585,8 +585,8 @@ impl<T: Real> StateTransition<T> {
             // One degree of freedom (known from the type, no branch), the common case:
             // the 2×2 product written out, and the acceleration from its row of the
             // state equations (no division). The start load is read from the carried
-            // one rather than swapped in as below: the swap's stores cost 1.5 % here
-            // (1.19 of the hand loop instead of 1.175).
+            // one rather than swapped in as below, which would add the swap's stores to
+            // the step.
             let f0 = if carried {
                 ws.f1.as_slice()[0]
             } else {

@@ -26,7 +26,8 @@
 //!   (an enum, the same numbers).
 //! - [`Simulation`]: the driver: from `t0` to `t1` with output at every step
 //!   ([`run`](Simulation::run)), on a grid of output times
-//!   ([`run_on_grid`](Simulation::run_on_grid), interpolated), or through an observer
+//!   ([`run_on_grid`](Simulation::run_on_grid), interpolated, or exact partial steps for
+//!   [`StateTransition`]), or through an observer
 //!   that may stop the run ([`run_with`](Simulation::run_with)); progress as a callback.
 //!   The result is a [`Trajectory`].
 //!
