@@ -285,21 +285,356 @@ fn chain_of_100_under_a_tip_force_equals_exact_stepping() {
     assert!(err(&nm.x) < 2e-2, "Newmark: {:e}", err(&nm.x));
 }
 
-/// A shortened last step whose `ω h` is a multiple of π cannot be held harmonically (the
-/// two samples do not determine the sinusoid): the run reports divergence at that step
-/// instead of returning numbers from the previous step size's matrices.
-#[test]
-fn harmonic_hold_refuses_a_last_step_it_cannot_hold() {
-    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
-    let w = 10.0 * std::f64::consts::PI;
-    let f = Harmonic::cosine(1.0, w).unwrap();
-    let hold = StateTransition::harmonic_hold(w).unwrap();
-    // Steps of 0.25 s (ω h = 2.5π) and a last one of 0.1 s (ω h = π).
-    let err = Simulation::new(&s, &f)
-        .initial(0.0, 0.0)
-        .span(0.0, 0.6)
+/// The worst error of a harmonic-hold run (every step, x and v/ω₀) against the closed
+/// form, relative to the response's scale (its largest |x| and |v|/ω₀).
+fn harmonic_hold_error(w: f64, h: f64, t1: f64) -> Result<f64, VibrationError> {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap(); // ω₀ = 5, ζ = 0.04
+    let f = Harmonic::new(2.0, w, 0.3).unwrap();
+    let exact = s.harmonic_response(f, 0.1, -0.2).unwrap();
+    let run = Simulation::new(&s, &f)
+        .initial(0.1, -0.2)
+        .span(0.0, t1)
         .unwrap()
-        .run(&hold, 0.25)
-        .unwrap_err();
-    assert_eq!(err, VibrationError::Diverged { t: 0.6, steps: 3 });
+        .run(&StateTransition::harmonic_hold(w).unwrap(), h)?;
+    let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+    for i in 0..run.len() {
+        let st = run.state(i).unwrap();
+        let e = exact.at(st.t).unwrap();
+        scale = scale.max(e.x.abs()).max(e.v.abs() / 5.0);
+        worst = worst.max((st.x - e.x).abs()).max((st.v - e.v).abs() / 5.0);
+    }
+    assert!(run.last().t == t1);
+    Ok(worst / scale)
+}
+
+/// The harmonic hold is exact at every step size: through ω h → π, at ω h = π and 2π
+/// exactly (in floating point), just past π, and on a shortened last step of 5e-9 s
+/// (ω h = 7.5e-9).
+#[test]
+fn harmonic_hold_exact_through_multiples_of_pi() {
+    let pi = std::f64::consts::PI;
+    let mut errors = Vec::new();
+    for (w, theta, steps) in [
+        (3.0, pi - 2e-8, 20),
+        (pi, pi, 20),
+        (3.0, pi + 1e-9, 20),
+        (2.0 * pi, 2.0 * pi, 20),
+        (3.0, 0.3, 20),
+    ] {
+        let h = theta / w;
+        errors.push((theta, harmonic_hold_error(w, h, h * steps as f64)));
+    }
+    // A last step of 5e-9 s after ten of 0.1 s (ω h = 0.15): 7.5e-9 rad.
+    errors.push((7.5e-9, harmonic_hold_error(1.5, 0.1, 1.0 + 5e-9)));
+    for (theta, err) in errors {
+        // 20 steps (11 for the last case), each exact to rounding.
+        assert!(
+            matches!(err, Ok(e) if e < 1e-13),
+            "ω h = {theta}: relative error {err:?}"
+        );
+    }
+}
+
+/// The dense (n-DOF) path of the harmonic hold, on two uncoupled oscillators under the
+/// same sinusoid (each one's closed form is the oracle), through ω h = π, and in f32.
+#[test]
+fn harmonic_hold_exact_through_pi_on_the_dense_path_and_in_f32() {
+    use nalgebra::DMatrix;
+    use vibration::forcing::Load;
+    let pi = std::f64::consts::PI;
+    let (m, c, k) = ([1.0, 2.0], [0.4, 0.3], [25.0, 8.0]);
+    let diag = |d: [f64; 2]| DMatrix::from_diagonal(&DVector::from_column_slice(&d));
+    let sys = MdofSystem::new(diag(m), diag(c), diag(k)).unwrap();
+    let w = 3.0;
+    let f = Harmonic::new(2.0, w, 0.3).unwrap();
+    let load = AtDof::new(f, 0, 2)
+        .unwrap()
+        .and(AtDof::new(f, 1, 2).unwrap());
+    let hold = StateTransition::harmonic_hold(w).unwrap();
+    let (x0, v0) = (
+        DVector::from_vec(vec![0.1, -0.05]),
+        DVector::from_vec(vec![-0.2, 0.1]),
+    );
+    for theta in [pi - 2e-8, pi, pi + 1e-9, 2.0 * pi, 0.3] {
+        let h = theta / w;
+        let run = Simulation::new(&sys, &load)
+            .initial(x0.clone(), v0.clone())
+            .span(0.0, 20.0 * h)
+            .unwrap()
+            .run(&hold, h)
+            .unwrap();
+        for j in 0..2 {
+            let one = MassSpringDamper::new(m[j], c[j], k[j]).unwrap();
+            let exact = one.harmonic_response(f, x0[j], v0[j]).unwrap();
+            let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+            for i in 0..run.len() {
+                let st = run.state(i).unwrap();
+                let e = exact.at(st.t).unwrap();
+                scale = scale.max(e.x.abs());
+                worst = worst.max((st.x[j] - e.x).abs());
+            }
+            // 20 steps, each exact to rounding.
+            assert!(
+                worst < 1e-13 * scale,
+                "ω h = {theta}, DOF {j}: {:e}",
+                worst / scale
+            );
+        }
+    }
+    // f32 at ω h = π (f32's π) and on a short last step, against the f64 closed form of
+    // the same (f32-rounded) problem.
+    let s = MassSpringDamper::<f32>::new(1.0, 0.4, 25.0).unwrap();
+    let w32 = std::f32::consts::PI;
+    let f = Harmonic::new(2.0_f32, w32, 0.3).unwrap();
+    let s64 = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f64_load = Harmonic::new(2.0, w32 as f64, 0.3_f32 as f64).unwrap();
+    let exact = s64
+        .harmonic_response(f64_load, 0.1_f32 as f64, -0.2_f32 as f64)
+        .unwrap();
+    let hold = StateTransition::harmonic_hold(w32).unwrap();
+    for (h, t1) in [(1.0_f32, 20.0_f32), (0.1, 2.0 + 1e-4)] {
+        let run = Simulation::new(&s, &f)
+            .initial(0.1, -0.2)
+            .span(0.0, t1)
+            .unwrap()
+            .run(&hold, h)
+            .unwrap();
+        let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
+        for i in 0..run.len() {
+            let st = run.state(i).unwrap();
+            let e = exact.at(st.t as f64).unwrap();
+            scale = scale.max(e.x.abs());
+            worst = worst.max((st.x as f64 - e.x).abs());
+        }
+        // f32: the load's own phase ω t (up to 63 rad) is rounded by up to 4e-6 rad, and
+        // each of up to 21 steps adds a few ulps (1.2e-7).
+        assert!(worst < 1e-5 * scale, "f32, h = {h}: {:e}", worst / scale);
+    }
+}
+
+/// `run_on_grid` with exact stepping: an output time between two steps is an exact
+/// partial step, so that arbitrary output times agree with the closed forms as the
+/// steps do; the steps are those of `run` (an output at a step time is that step's state,
+/// bit for bit, before and after outputs between steps).
+#[test]
+fn run_on_grid_exact_between_steps() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap(); // ω₀ = 5
+    let (x0, v0) = (0.1, -0.2);
+    // Output times off the step grid, two inside one step, and step times.
+    let times = [0.0, 0.13, 0.5, 0.77, 0.91, 2.0, 3.3337, 7.25, 9.999, 10.0];
+    let max_err = |got: &vibration::integrate::Trajectory<f64, f64>,
+                   want: &dyn Fn(f64) -> (f64, f64)| {
+        let mut worst = 0.0_f64;
+        for i in 0..got.len() {
+            let st = got.state(i).unwrap();
+            let (x, v) = want(st.t);
+            worst = worst.max((st.x - x).abs()).max((st.v - v).abs() / 5.0);
+        }
+        worst
+    };
+    // A constant load with both polynomial holds, at ω₀ h = 2.5.
+    let f = Step::constant(2.0).unwrap();
+    let (free, step) = (
+        s.free_response(x0, v0).unwrap(),
+        s.step_response(f).unwrap(),
+    );
+    let want = |t: f64| {
+        let (a, b) = (free.at(t).unwrap(), step.at(t).unwrap());
+        (a.x + b.x, a.v + b.v)
+    };
+    let mut sim = Simulation::new(&s, &f)
+        .initial(x0, v0)
+        .span(0.0, 10.0)
+        .unwrap();
+    for m in [
+        StateTransition::zero_order_hold(),
+        StateTransition::first_order_hold(),
+    ] {
+        let grid = sim.run_on_grid(&m, 0.5, &times).unwrap();
+        assert_eq!(grid.times(), &times);
+        let err = max_err(&grid, &want);
+        // Relative to the response's scale (0.1 m).
+        assert!(err < 1e-14, "{m:?}: {err:e}");
+        // The steps are those of `run`.
+        let every = sim.run(&m, 0.5).unwrap();
+        for (i, &t) in times.iter().enumerate() {
+            if let Some(k) = every.times().iter().position(|&s| s == t) {
+                assert_eq!(grid.state(i), every.state(k), "{m:?} at {t}");
+            }
+        }
+    }
+    // A harmonic load: the harmonic hold on long steps (ω h = 1.8 > π/2, the quarter
+    // sample) and short ones (ω h = 0.45).
+    let g = Harmonic::new(2.0, 4.5, 0.3).unwrap();
+    let exact = s.harmonic_response(g, x0, v0).unwrap();
+    let want = |t: f64| {
+        let e = exact.at(t).unwrap();
+        (e.x, e.v)
+    };
+    let hold = StateTransition::harmonic_hold(4.5).unwrap();
+    let mut sim = Simulation::new(&s, &g)
+        .initial(x0, v0)
+        .span(0.0, 10.0)
+        .unwrap();
+    for h in [0.4, 0.1] {
+        let grid = sim.run_on_grid(&hold, h, &times).unwrap();
+        let err = max_err(&grid, &want);
+        // Scale: the resonant amplitude ≈ 0.42 m.
+        assert!(err < 1e-14, "harmonic hold, h = {h}: {err:e}");
+    }
+    // A sampled record with the first-order hold stepped at its samples: the oracle is
+    // the same run split by hand at each output time.
+    let table = Sampled::uniform(
+        0.0,
+        0.05,
+        vec![0.0, 3.0, -1.0, 2.5, 2.5, 0.0, -4.0, 1.0, 0.0],
+    )
+    .unwrap();
+    let foh = StateTransition::first_order_hold();
+    let out = [0.013, 0.05, 0.0731, 0.2, 0.2999, 0.37];
+    let grid = Simulation::new(&s, &table)
+        .initial(x0, v0)
+        .span(0.0, 0.4)
+        .unwrap()
+        .run_on_grid(&foh, 0.05, &out)
+        .unwrap();
+    for (i, &t) in out.iter().enumerate() {
+        let knot = (t / 0.05).floor() * 0.05;
+        let before = Simulation::new(&s, &table)
+            .initial(x0, v0)
+            .span(0.0, knot)
+            .unwrap()
+            .run(&foh, 0.05)
+            .unwrap()
+            .last();
+        let split = Simulation::new(&s, &table)
+            .initial(before.x, before.v)
+            .span(knot, t)
+            .unwrap()
+            .run(&foh, 0.05)
+            .unwrap()
+            .last();
+        let got = grid.state(i).unwrap();
+        assert!(
+            (got.x - split.x).abs() < 1e-15 && (got.v - split.v).abs() < 1e-13,
+            "t = {t}: {got:?} vs {split:?}"
+        );
+    }
+}
+
+/// The dense path of the partial step: two uncoupled oscillators under one sinusoid,
+/// each against its closed form at output times between long steps.
+#[test]
+fn run_on_grid_exact_between_steps_on_the_dense_path() {
+    use nalgebra::DMatrix;
+    use vibration::forcing::Load;
+    let (m, c, k) = ([1.0, 2.0], [0.4, 0.3], [25.0, 8.0]);
+    let diag = |d: [f64; 2]| DMatrix::from_diagonal(&DVector::from_column_slice(&d));
+    let sys = MdofSystem::new(diag(m), diag(c), diag(k)).unwrap();
+    let f = Harmonic::new(2.0, 3.0, 0.3).unwrap();
+    let load = AtDof::new(f, 0, 2)
+        .unwrap()
+        .and(AtDof::new(f, 1, 2).unwrap());
+    let (x0, v0) = (
+        DVector::from_vec(vec![0.1, -0.05]),
+        DVector::from_vec(vec![-0.2, 0.1]),
+    );
+    let times = [0.13, 0.77, 3.3337, 7.25, 9.999];
+    for hold in [
+        StateTransition::harmonic_hold(3.0).unwrap(),
+        StateTransition::zero_order_hold(),
+    ] {
+        let grid = Simulation::new(&sys, &load)
+            .initial(x0.clone(), v0.clone())
+            .span(0.0, 10.0)
+            .unwrap()
+            .run_on_grid(&hold, 0.7, &times) // ω h = 2.1
+            .unwrap();
+        for j in 0..2 {
+            let one = MassSpringDamper::new(m[j], c[j], k[j]).unwrap();
+            let exact = one.harmonic_response(f, x0[j], v0[j]).unwrap();
+            let mut worst = 0.0_f64;
+            for i in 0..grid.len() {
+                let st = grid.state(i).unwrap();
+                worst = worst.max((st.x[j] - exact.at(st.t).unwrap().x).abs());
+            }
+            match hold.hold() {
+                // Scale: the amplitudes, about 0.1 m.
+                vibration::integrate::Hold::Harmonic { .. } => {
+                    assert!(worst < 1e-14, "DOF {j}: {worst:e}")
+                }
+                // Not exact for a sinusoid: the check can fail.
+                _ => assert!(worst > 1e-3, "DOF {j}: {worst:e}"),
+            }
+        }
+    }
+}
+
+/// `n` unit oscillators (`x'' = f − x`), without the set-up checks of `MdofSystem`
+/// (its eigen-decompositions of a 1000-DOF chain take minutes unoptimised).
+struct Oscillators(usize);
+
+impl vibration::SecondOrderSystem<f64> for Oscillators {
+    type Coords = DVector<f64>;
+    fn dof(&self) -> usize {
+        self.0
+    }
+    fn zero_coords(&self) -> DVector<f64> {
+        DVector::zeros(self.0)
+    }
+    fn mass_matrix(&self) -> nalgebra::DMatrix<f64> {
+        nalgebra::DMatrix::identity(self.0, self.0)
+    }
+    fn damping_matrix(&self) -> nalgebra::DMatrix<f64> {
+        nalgebra::DMatrix::identity(self.0, self.0) * 0.1
+    }
+    fn stiffness_matrix(&self) -> nalgebra::DMatrix<f64> {
+        nalgebra::DMatrix::identity(self.0, self.0)
+    }
+    fn acceleration(
+        &self,
+        x: &DVector<f64>,
+        v: &DVector<f64>,
+        f: &DVector<f64>,
+        a: &mut DVector<f64>,
+    ) {
+        for i in 0..self.0 {
+            a[i] = f[i] - 0.1 * v[i] - x[i];
+        }
+    }
+}
+
+/// Exact stepping refuses, at once and with a typed error naming the alternatives, a
+/// system whose transition it cannot compute in reasonable time (the issue's
+/// reproducer: 10 steps of a 1000-DOF chain took 285 s).
+#[test]
+fn exact_stepping_refuses_systems_beyond_its_limit() {
+    let limit = StateTransition::<f64>::MAX_DOF;
+    for n in [1000, limit + 1] {
+        let sys = Oscillators(n);
+        let tip = AtDof::new(Step::constant(10.0).unwrap(), n - 1, n).unwrap();
+        let mut sim = Simulation::new(&sys, &tip).span(0.0, 0.5).unwrap();
+        let start = std::time::Instant::now();
+        for m in [
+            StateTransition::zero_order_hold(),
+            StateTransition::first_order_hold(),
+            StateTransition::harmonic_hold(3.0).unwrap(),
+        ] {
+            for r in [
+                sim.run(&m, 0.05),
+                sim.run(&Method::StateTransition(m), 0.05),
+            ] {
+                let e = r.unwrap_err();
+                assert!(e.to_string().contains("Newmark"), "{e}");
+                match e {
+                    VibrationError::TooManyDegreesOfFreedom { dof, limit: l, .. } => {
+                        assert_eq!((dof, l), (n, limit))
+                    }
+                    e => panic!("{e:?}"),
+                }
+            }
+        }
+        // Refused before any work.
+        assert!(start.elapsed().as_secs_f64() < 1.0, "{:?}", start.elapsed());
+    }
 }
