@@ -52,13 +52,13 @@
 //!   accepts any of them (a plain number is rad/s).
 //! - Time integration ([`integrate`]): any system under any [`Load`](forcing::Load) on
 //!   explicit Euler, semi-implicit Euler, velocity Verlet, RK4, Newmark-β, HHT-α,
-//!   generalized-α, exact state-transition stepping and adaptive Dormand–Prince 5(4)
-//!   with dense output and events, statically dispatched or chosen at run time
-//!   ([`Method`](integrate::Method)), with a [`Trajectory`](integrate::Trajectory) of
-//!   displacements, velocities, accelerations and energies.
+//!   generalized-α, exact state-transition stepping and the adaptive Dormand–Prince
+//!   pairs 5(4) and 8(5,3) with dense output and events, statically dispatched or
+//!   chosen at run time ([`Method`](integrate::Method)), with a
+//!   [`Trajectory`](integrate::Trajectory) of displacements, velocities, accelerations
+//!   and energies; a step past a method's stability limit is refused before the run,
+//!   and the module docs say which method suits which problem.
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].
-//!
-//! Not yet in the crate: DOP853 (the high-order adaptive method).
 //!
 //! ## Scalars: `f64` by `prelude`, or generic
 //!

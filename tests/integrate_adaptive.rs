@@ -4,7 +4,7 @@
 
 use vibration::forcing::{Harmonic, Step, from_fn};
 use vibration::integrate::{Direction, DormandPrince54, Event, Simulation};
-use vibration::{MassSpringDamper, ScalarSystem, VibrationError};
+use vibration::{ChainLink, MassSpringDamper, MdofSystem, ScalarSystem, VibrationError};
 
 fn benchmark() -> (MassSpringDamper<f64>, Harmonic<f64>) {
     (
@@ -329,4 +329,62 @@ fn events_between_the_ends_of_a_step() {
         count(Event::new(g, Direction::Either)),
     );
     assert!(ends < 15 && default > ends, "{ends} {default}");
+}
+
+/// The pairs' stable steps from their stability polynomials, and a stiff run flagged
+/// in its stats (a 1000 rad/s mode the load barely excites pins DP5(4) at its limit).
+#[test]
+fn stiff_runs_are_flagged() {
+    use vibration::integrate::{Dop853, Dopri5, DormandPrince853, EmbeddedPair};
+    let dp_w = <Dopri5 as EmbeddedPair<f64>>::stable_step(&Dopri5, 1.0, 0.0).unwrap();
+    let dp_c = <Dopri5 as EmbeddedPair<f64>>::stable_step(&Dopri5, 0.0, 1.0).unwrap();
+    let dop_w = <Dop853 as EmbeddedPair<f64>>::stable_step(&Dop853, 1.0, 0.0).unwrap();
+    let dop_c = <Dop853 as EmbeddedPair<f64>>::stable_step(&Dop853, 0.0, 1.0).unwrap();
+    // DOPRI5 (R(z) = Σ_{k≤5} zᵏ/k! + z⁶/600): −3.3066 on the real axis; on the
+    // imaginary axis |R(iy)| passes 1 at y = 0.9972 (|R(i)| − 1 = 1.4e-6, numpy).
+    // DOP853: −6.39 on the real axis, ±5.96 on the imaginary one.
+    assert!(
+        (dp_c - 3.306_568).abs() < 1e-6 && (dp_w - 0.997_189).abs() < 1e-6,
+        "{dp_w} {dp_c}"
+    );
+    assert!(
+        (dop_c - 6.3937).abs() < 1e-3 && (dop_w - 5.9604).abs() < 1e-3,
+        "{dop_w} {dop_c}"
+    );
+    let links = [
+        ChainLink {
+            mass: 1.0,
+            stiffness: 1.0,
+            damping: 0.0,
+        },
+        ChainLink {
+            mass: 0.01,
+            stiffness: 1e4,
+            damping: 0.0,
+        },
+    ];
+    let chain = MdofSystem::chain(&links).unwrap();
+    let f = vibration::forcing::AtDof::new(Harmonic::cosine(1.0, 0.5).unwrap(), 0, 2).unwrap();
+    let mut sim = Simulation::new(&chain, &f).span(0.0, 5.0).unwrap();
+    for run in [
+        sim.run_adaptive(&DormandPrince54::new(1e-5, 1e-5).unwrap())
+            .unwrap(),
+        sim.run_adaptive(&DormandPrince853::new(1e-5, 1e-5).unwrap())
+            .unwrap(),
+    ] {
+        let st = run.stats();
+        assert!(
+            st.stiff() && st.stability_limited > st.steps * 3 / 4,
+            "{st:?}"
+        );
+    }
+    // A non-stiff run is not flagged.
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let g = Harmonic::cosine(2.0, 4.5).unwrap();
+    let run = Simulation::new(&s, &g)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run_adaptive(&DormandPrince54::new(1e-8, 1e-8).unwrap())
+        .unwrap();
+    assert_eq!(run.stats().stability_limited, 0);
 }

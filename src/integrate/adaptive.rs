@@ -216,6 +216,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             evaluations: 1,
             ..Stats::default()
         };
+        // Half the pair's stable step on the highest mode: longer accepted steps are
+        // counted as limited by stability.
+        let half_stable = d
+            .mode_bound()
+            .and_then(|b| pair.stable_step(b.omega, b.damping_rate))
+            .map_or(T::lit(f64::INFINITY), |h| h * T::lit(0.5));
         if !s.a.as_slice().iter().all(|x| x.finite()) {
             return Err(VibrationError::Diverged {
                 t: t0.to_f64(),
@@ -301,6 +307,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 stats.evaluations += 1;
             }
             stats.steps += 1;
+            stats.stability_limited += usize::from(h_try >= half_stable);
             h = pair.next_step(&mut ws, h_try, err, true).min(m.h_max);
             if !super::driver::finite(&s) {
                 return Err(VibrationError::Diverged {

@@ -472,6 +472,14 @@ pub struct Dop853Workspace<T, C> {
 impl<T: Real> EmbeddedPair<T> for Dop853 {
     type Workspace<C: Coordinates<T>> = Dop853Workspace<T, C>;
 
+    /// From the stability polynomial of the twelve stages (row 13 of `A` holds the
+    /// weights): `c h ≤ 6.39` on the real axis, `ω h ≤ 5.96` on an undamped mode.
+    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
+        use coefficients::A;
+        let p = super::stability::explicit_polynomial(12, |i, j| A[i][j], |j| A[12][j]);
+        super::stability::runge_kutta_step(&p, omega, damping_rate)
+    }
+
     fn info(&self) -> PairInfo {
         PairInfo {
             name: "DOP853",

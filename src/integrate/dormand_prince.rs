@@ -136,6 +136,14 @@ pub struct Dopri5Workspace<T, C> {
 impl<T: Real> EmbeddedPair<T> for Dopri5 {
     type Workspace<C: Coordinates<T>> = Dopri5Workspace<T, C>;
 
+    /// From the stability polynomial of the six stages (row 7 of `A` holds the
+    /// weights): `c h ≤ 3.307` on the real axis, `ω h ≤ 0.997` on an undamped mode
+    /// (the region leaves the imaginary axis there).
+    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
+        let p = super::stability::explicit_polynomial(6, |i, j| A[i][j], |j| A[6][j]);
+        super::stability::runge_kutta_step(&p, omega, damping_rate)
+    }
+
     fn info(&self) -> PairInfo {
         PairInfo {
             name: "DOPRI5",

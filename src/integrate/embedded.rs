@@ -88,6 +88,17 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
     /// What the pair is and what it costs.
     fn info(&self) -> PairInfo;
 
+    /// The largest stable step (s) of the pair's propagated solution on a linear mode
+    /// of undamped natural frequency `omega` (rad/s) and damping rate `damping_rate`
+    /// (1/s), as [`Integrator::stable_step`](super::Integrator::stable_step): where the
+    /// step controller of a stiff run ends up, whatever the tolerance
+    /// ([`Stats::stability_limited`](super::Stats::stability_limited) counts such
+    /// steps). `None` by default.
+    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
+        let _ = (omega, damping_rate);
+        None
+    }
+
     /// A workspace for `dynamics` under the settings of `method`.
     ///
     /// # Errors

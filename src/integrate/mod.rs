@@ -33,22 +33,33 @@
 //!
 //! ## Methods
 //!
-//! | method | order | kind | damping |
-//! |---|---|---|---|
-//! | [`ExplicitEuler`] | 1 | explicit (unstable for undamped oscillators: teaching only) | yes |
-//! | [`SemiImplicitEuler`] | 1 | explicit, symplectic when undamped | yes |
-//! | [`VelocityVerlet`] | 2 | explicit, symplectic | refuses a damped system ([`DampingNotSupported`](crate::VibrationError::DampingNotSupported)) |
-//! | [`RungeKutta4`] | 4 | explicit | yes |
-//! | [`Newmark`] (β, γ) | 2 for γ = ½, else 1 | implicit; average acceleration unconditionally stable, energy-conserving | yes |
-//! | [`HhtAlpha`] (α ∈ [−⅓, 0]) | 2 | implicit, unconditionally stable, high-frequency dissipation `ρ∞ = (1+α)/(1−α)` | yes |
-//! | [`GeneralizedAlpha`] (ρ∞ ∈ [0, 1]) | 2 | implicit, unconditionally stable, high-frequency radius ρ∞ | yes |
+//! | method | order | kind | stable step (highest mode ω, damping rate c) | damping |
+//! |---|---|---|---|---|
+//! | [`ExplicitEuler`] | 1 | explicit: teaching only | `h ≤ c/ω²`; never undamped | yes |
+//! | [`SemiImplicitEuler`] | 1 | explicit, symplectic when undamped | `h ≤ 4/(c + √(c² + 4ω²))` | yes |
+//! | [`VelocityVerlet`] | 2 | explicit, symplectic | `ω h ≤ 2` | refuses a damped system ([`DampingNotSupported`](crate::VibrationError::DampingNotSupported)) |
+//! | [`RungeKutta4`] | 4 | explicit | `ω h ≤ 2√2` undamped, `c h ≤ 2.785` | yes |
+//! | [`Newmark`] (β, γ) | 2 for γ = ½, else 1 | implicit; average acceleration energy-conserving | any for `2β ≥ γ ≥ ½`; central difference `ω h ≤ 2` | yes |
+//! | [`HhtAlpha`] (α ∈ [−⅓, 0]) | 2 | implicit, high-frequency dissipation `ρ∞ = (1+α)/(1−α)` | any | yes |
+//! | [`GeneralizedAlpha`] (ρ∞ ∈ [0, 1]) | 2 | implicit, high-frequency radius ρ∞ | any | yes |
+//! | [`StateTransition`] ([`Hold`]) | exact for held inputs; else 1, 2, 2 | exact (`e^{A h}`), at most [`StateTransition::MAX_DOF`] DOF | any | yes |
+//! | [`DormandPrince54`] | 5 (4) | adaptive explicit, dense output, events | `c h ≤ 3.31`, `ω h ≤ 0.997` undamped | yes |
+//! | [`DormandPrince853`] | 8 (5, 3) | adaptive explicit, dense output, events | `c h ≤ 6.39`, `ω h ≤ 5.96` undamped | yes |
+//!
+//! Every fixed-step run checks its step against the method's stable step on the
+//! system's highest mode before the first step ([`Integrator::stable_step`],
+//! estimated by [`Dynamics::mode_bound`]) and refuses one past it
+//! ([`UnstableStep`](crate::VibrationError::UnstableStep)). An adaptive run counts its
+//! steps pinned near its pair's stable step ([`Stats::stability_limited`],
+//! [`Stats::stiff`]).
 //!
 //! [`DormandPrince54`] is adaptive (order 5, embedded 4; PI step-size control,
 //! scalar or per-component tolerances, automatic initial step, minimum step, step
 //! budget), steps onto the load's declared discontinuities, and has a continuous
 //! extension: output on any grid ([`Simulation::run_adaptive_on_grid`]) and [`Event`]s
-//! (zero crossings, peaks, thresholds, any `g(t, x, v)`; terminal or not) located on
-//! it to a few ulps of t ([`Simulation::run_adaptive_with_events`]).
+//! (zero crossings, peaks, thresholds, any `g(t, x, v)`; terminal or not) checked at
+//! interior points of every step and located on it to a few ulps of t
+//! ([`Simulation::run_adaptive_with_events`]).
 //! [`DormandPrince853`] (order 8, a 7th-order continuous extension) runs through the
 //! same runners with the same settings ([`Adaptive`]); at tight tolerances it needs a
 //! fraction of the evaluations. Both are [`EmbeddedPair`]s.
@@ -56,7 +67,18 @@
 //! [`StateTransition`] steps a linear time-invariant system exactly (its
 //! state-transition matrix `e^{A h}`, once per step size) for inputs held constant,
 //! linear or sinusoidal over each step ([`Hold`]): exact at any step size for those
-//! inputs, orders 1, 2 and 2 otherwise.
+//! inputs, orders 1, 2 and 2 otherwise; on an output grid it lands on every output time
+//! with an exact partial step.
+//!
+//! ## Which method for which problem
+//!
+//! | problem | method | why |
+//! |---|---|---|
+//! | a linear system under a sampled record (an accelerogram), a step, a pulse or a harmonic load | [`StateTransition`] (first-order, zero-order or harmonic hold) | exact at any step for those inputs; up to a few hundred DOF |
+//! | a finite-element model (beams, frames, a fine chain): stiff, its highest modes far above those of interest | [`Newmark::average_acceleration`], [`HhtAlpha`] or [`GeneralizedAlpha`], `h` set by the modes you read | unconditionally stable: the step follows the physics, not ω_max (an explicit method needs `h < 2/ω_max`, and DP5(4) took 648,726 steps for 0.01 s of an 80-DOF cantilever where Newmark took 0.29 s for 0.5 s); HHT-α and generalized-α damp the spurious high modes |
+//! | a smooth, non-stiff problem, to a tolerance, with events or dense output | [`DormandPrince54`]; [`DormandPrince853`] for tolerances below about 1e-8 | error control, events located to ulps; check [`Stats::stiff`] afterwards |
+//! | a long undamped run where energy must not drift | [`VelocityVerlet`], [`SemiImplicitEuler`] or [`Newmark::average_acceleration`] | symplectic or energy-conserving: bounded energy error over any number of periods |
+//! | a nonlinear model ([`Dynamics`] of your own) | [`RungeKutta4`] at a small step, or an adaptive pair | the implicit methods need a linear system; no stability check is made for dynamics that declare no [`mode_bound`](Dynamics::mode_bound) |
 //!
 //! The implicit methods factor their effective matrix once per step size (a dense
 //! Cholesky factor, solved in place), never per step, and otherwise use the system's

@@ -113,6 +113,25 @@ pub(crate) fn runge_kutta_step<T: Real>(coefficients: &[f64], omega: T, c: T) ->
     limit.is_finite().then(|| T::lit(limit))
 }
 
+/// The stability polynomial `R(z) = 1 + Σₖ (bᵀ A^{k−1} 1) zᵏ` of an explicit
+/// Runge–Kutta method of `stages` stages, coupling coefficients `a(i, j)` (`j < i`)
+/// and weights `b(j)`: its coefficients, constant term first.
+pub(crate) fn explicit_polynomial(
+    stages: usize,
+    a: impl Fn(usize, usize) -> f64,
+    b: impl Fn(usize) -> f64,
+) -> Vec<f64> {
+    let mut coefficients = vec![1.0];
+    let mut v = vec![1.0; stages];
+    for _ in 0..stages {
+        coefficients.push((0..stages).map(|j| b(j) * v[j]).sum());
+        v = (0..stages)
+            .map(|i| (0..i).map(|j| a(i, j) * v[j]).sum())
+            .collect();
+    }
+    coefficients
+}
+
 /// The distance from 0 along the unit direction `u` to the first point where
 /// `|R(z)| > 1`: scanned in steps of 1/64, then bisected to adjacent floats.
 fn ray_radius(coefficients: &[f64], u: Complex<f64>) -> f64 {
@@ -363,6 +382,21 @@ mod tests {
                 v[m - 1]
             );
             assert!((bound - theta - 0.5 * last.abs()).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn polynomial_of_rk4_from_its_tableau() {
+        let a = [
+            [0.0; 4],
+            [0.5, 0.0, 0.0, 0.0],
+            [0.0, 0.5, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+        ];
+        let b = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
+        let p = explicit_polynomial(4, |i, j| a[i][j], |j| b[j]);
+        for (x, y) in p.iter().zip(RK4) {
+            assert!((x - y).abs() < 1e-16, "{p:?}");
         }
     }
 

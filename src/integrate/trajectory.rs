@@ -28,6 +28,35 @@ pub struct Stats {
     pub evaluations: usize,
     /// Whether an observer stopped the run before the end of the span.
     pub stopped: bool,
+    /// Accepted steps of an adaptive method at least half as long as the pair's stable
+    /// step on the system's highest mode ([`EmbeddedPair::stable_step`](super::EmbeddedPair::stable_step)):
+    /// where stability, not accuracy, sets the step. When most steps are (see
+    /// [`stiff`](Self::stiff)) the problem is stiff for an explicit method: an implicit
+    /// one (Newmark, HHT-α) at a step set by accuracy takes far fewer. 0 for fixed steps
+    /// and for dynamics that declare no modes.
+    pub stability_limited: usize,
+}
+
+impl Stats {
+    /// Whether most accepted steps were limited by stability rather than accuracy
+    /// (see [`stability_limited`](Self::stability_limited)): the run was stiff.
+    ///
+    /// ```
+    /// use vibration::integrate::{DormandPrince54, Simulation};
+    /// use vibration::prelude::*;
+    /// // A slow mode driven gently and a fast, well-damped one: DP5(4) at its stability
+    /// // limit on the fast mode for the whole run.
+    /// let links = [ChainLink { mass: 1.0, stiffness: 1.0, damping: 0.0 }, ChainLink { mass: 0.01, stiffness: 1e4, damping: 0.0 }];
+    /// let chain = MdofSystem::chain(&links)?; // ω ≈ 0.7 and 1000 rad/s
+    /// let f = vibration::forcing::AtDof::new(Harmonic::cosine(1.0, 0.5)?, 0, 2)?;
+    /// let dp = DormandPrince54::new(1e-5, 1e-5)?;
+    /// let run = Simulation::new(&chain, &f).span(0.0, 5.0)?.run_adaptive(&dp)?;
+    /// assert!(run.stats().stiff());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn stiff(&self) -> bool {
+        self.steps > 0 && 2 * self.stability_limited > self.steps
+    }
 }
 
 /// A recorded run: times (s), displacements, velocities, accelerations and energies at
