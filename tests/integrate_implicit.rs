@@ -233,3 +233,109 @@ fn hht_on_a_sampled_record_in_f32() {
         );
     }
 }
+
+/// A 5-storey Rayleigh-damped shear building under each reference ground-motion record
+/// (`−M ι a_g`), stepped at the record's own interval: HHT-α and generalized-α follow
+/// the matrix form of their recurrence (solved here with nalgebra's LU) to 1e-12 of
+/// the peak storey displacement (the driver's restarts once put HHT-α 1.8–2.7 % of the
+/// peak off on recorded earthquakes).
+#[test]
+fn alpha_methods_on_recorded_ground_motion_follow_their_recurrences() {
+    use nalgebra::{DMatrix, DVector};
+    use vibration::SecondOrderSystem;
+    use vibration::forcing::{Forcing, Influence, Sampled};
+    use vibration::structures::{BuildingDamping, ShearBuilding};
+    let path = format!(
+        "{}/tests/data/reference/ground_motion_records.jsonl",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let text = std::fs::read_to_string(path).unwrap();
+    let building = ShearBuilding::uniform(
+        5,
+        2e5,
+        1.5e8,
+        BuildingDamping::Rayleigh {
+            alpha: 0.4,
+            beta: 2e-3,
+        },
+    )
+    .unwrap();
+    let sys = building.system();
+    let (m, c, k) = (
+        sys.mass_matrix(),
+        sys.damping_matrix(),
+        sys.stiffness_matrix(),
+    );
+    let iota = building.influence().clone();
+    let mut checked = 0;
+    for line in text.lines().filter(|l| !l.trim().is_empty()).take(3) {
+        let row: serde_json::Value = serde_json::from_str(line).unwrap();
+        let dt = row["dt"].as_f64().unwrap();
+        let ag: Vec<f64> = row["samples"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .take(400)
+            .collect();
+        let rec = Sampled::uniform(0.0, dt, ag.clone()).unwrap();
+        let load = Influence::ground_acceleration(sys, iota.as_slice(), rec.clone()).unwrap();
+        let f = |t: f64| -(&m * &iota) * rec.force(t);
+        let span = dt * (ag.len() - 1) as f64;
+        let a = -0.1;
+        let hht = HhtAlpha::new(a).unwrap();
+        let ga = GeneralizedAlpha::new(0.7).unwrap();
+        let cases = [
+            (
+                Simulation::new(sys, &load)
+                    .span(0.0, span)
+                    .unwrap()
+                    .run(&hht, dt)
+                    .unwrap(),
+                (0.0, -a, (1.0 - a) * (1.0 - a) / 4.0, 0.5 - a),
+            ),
+            (
+                Simulation::new(sys, &load)
+                    .span(0.0, span)
+                    .unwrap()
+                    .run(&ga, dt)
+                    .unwrap(),
+                ga.parameters(),
+            ),
+        ];
+        for (run, (am, af, beta, gamma)) in cases {
+            let h = dt;
+            let n = 5;
+            let (mut x, mut v) = (DVector::zeros(n), DVector::zeros(n));
+            let mut acc = m.clone().lu().solve(&f(0.0)).unwrap();
+            let meff =
+                &m * (1.0 - am) + &c * ((1.0 - af) * gamma * h) + &k * ((1.0 - af) * beta * h * h);
+            let lu = meff.lu();
+            let peak = (0..run.len())
+                .map(|i| run.displacements()[i].amax())
+                .fold(0.0, f64::max);
+            for step in 0..ag.len() - 1 {
+                let (t0, t1) = (step as f64 * h, (step + 1) as f64 * h);
+                let xp = &x + &v * h + &acc * (h * h * (0.5 - beta));
+                let vp = &v + &acc * (h * (1.0 - gamma));
+                let rhs: DVector<f64> = f(t1) * (1.0 - af) + f(t0) * af
+                    - &m * &acc * am
+                    - &c * (&vp * (1.0 - af) + &v * af)
+                    - &k * (&xp * (1.0 - af) + &x * af);
+                let a1 = lu.solve(&rhs).unwrap();
+                x = &xp + &a1 * (beta * h * h);
+                v = &vp + &a1 * (gamma * h);
+                acc = a1;
+                let got = &run.displacements()[step + 1];
+                let err = (got - &x).amax();
+                assert!(
+                    err <= 1e-12 * peak,
+                    "{} step {step}: {err:e} of peak {peak:e}",
+                    row["id"]
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 2);
+}
