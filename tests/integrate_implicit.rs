@@ -241,7 +241,7 @@ fn hht_on_a_sampled_record_in_f32() {
 /// peak off on recorded earthquakes).
 #[test]
 fn alpha_methods_on_recorded_ground_motion_follow_their_recurrences() {
-    use nalgebra::{DMatrix, DVector};
+    use nalgebra::DVector;
     use vibration::SecondOrderSystem;
     use vibration::forcing::{Forcing, Influence, Sampled};
     use vibration::structures::{BuildingDamping, ShearBuilding};
