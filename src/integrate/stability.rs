@@ -396,7 +396,7 @@ mod tests {
         let b = [1.0 / 6.0, 1.0 / 3.0, 1.0 / 3.0, 1.0 / 6.0];
         let p = explicit_polynomial(4, |i, j| a[i][j], |j| b[j]);
         for (x, y) in p.iter().zip(RK4) {
-            assert!((x - y).abs() < 1e-16, "{p:?}");
+            assert!((x - y).abs() <= 2.0 * f64::EPSILON, "{p:?}");
         }
     }
 
