@@ -596,3 +596,25 @@ fn modal_ground_motion_history_matches_state_space_stepping() {
     let e1 = modal.static_truncation_error(&m_iota, 1).unwrap();
     assert!(e1 > 0.0 && e1 < 0.2);
 }
+
+/// Issue 14 item 4: the fit of two frequencies 1e355 apart. `(ω₂ − ω₁)(ω₂ + ω₁)`
+/// overflowed and both coefficients came back as 0. The exact coefficients are
+/// `α = 2ω₁(ζ₁ − ζ₂ r)/(1 − r²)`, `β = 2(ζ₂ − ζ₁ r)/(ω₂(1 − r²))` with `r = ω₁/ω₂`,
+/// which underflows to 0 here, so `α = 2ζ₁ω₁` and `β = 2ζ₂/ω₂` to rounding.
+#[test]
+fn rayleigh_fit_of_frequencies_far_apart() {
+    for (w1, w2) in [(1e-200_f64, 1e155), (1e-300, 1e300), (1e155, 1e-200)] {
+        let r = Rayleigh::fit(w1, 0.05, w2, 0.05).unwrap();
+        let (lo, hi) = (w1.min(w2), w1.max(w2));
+        assert!((r.alpha / (0.1 * lo) - 1.0).abs() < 1e-15, "{w1} {w2}: {r:?}");
+        assert!((r.beta / (0.1 / hi) - 1.0).abs() < 1e-15, "{w1} {w2}: {r:?}");
+        assert!((r.damping_ratio(w1) / 0.05 - 1.0).abs() < 1e-15);
+        assert!((r.damping_ratio(w2) / 0.05 - 1.0).abs() < 1e-15);
+    }
+    // f32: 1e-20 and 1e20 (the squares overflow f32 too).
+    let r = Rayleigh::fit(1e-20_f32, 0.05, 1e20, 0.05).unwrap();
+    assert!((r.alpha / 1e-21 - 1.0).abs() < 1e-6 && (r.beta / 1e-21 - 1.0).abs() < 1e-6);
+    // A target needing α < 0 is refused even when r underflows: ζ₁ = 0, ζ₂ > 0.
+    assert!(Rayleigh::fit(1e-300, 0.0, 1e300, 0.05).is_err());
+    assert!(Rayleigh::fit(1e-300, 0.05, 1e300, 0.0).is_err());
+}

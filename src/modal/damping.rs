@@ -4,6 +4,7 @@
 use super::Modes;
 use crate::error::{Result, VibrationError, non_negative, positive};
 use crate::numerics::linalg::max_abs;
+use crate::numerics::scale::split;
 use crate::units::RadPerSec;
 use crate::{MdofSystem, Real, SecondOrderSystem};
 use nalgebra::DMatrix;
@@ -38,6 +39,10 @@ impl<T: Real> Rayleigh<T> {
     /// α = 2ω₁ω₂ (ζ₁ω₂ − ζ₂ω₁)/(ω₂² − ω₁²),    β = 2 (ζ₂ω₂ − ζ₁ω₁)/(ω₂² − ω₁²)
     /// ```
     ///
+    /// evaluated in terms of `r = ω₁/ω₂` (the squares are never formed), so any two
+    /// representable frequencies whose α and β are representable give them, e.g.
+    /// `ω = 1e-300` and `1e300` rad/s.
+    ///
     /// # Errors
     ///
     /// [`NonPositive`](VibrationError::NonPositive) for a frequency ≤ 0,
@@ -71,17 +76,41 @@ impl<T: Real> Rayleigh<T> {
                 to: w2.to_f64(),
             });
         }
-        // (ω₂² − ω₁²) as (ω₂ − ω₁)(ω₂ + ω₁): no cancellation of the squares.
-        let d = (w2 - w1) * (w2 + w1);
+        // With ω₁ < ω₂ (the formulas are symmetric in the two targets) and r = ω₁/ω₂,
+        // ω₂² − ω₁² = ω₂² (1 − r)(1 + r) cancels against the ω₂ factors of the numerators:
+        // α = 2ω₁(ζ₁ − ζ₂r)/((1 − r)(1 + r)), β = 2(ζ₂ − ζ₁r)/((1 − r)(1 + r))/ω₂, so no
+        // intermediate overflows or underflows while α and β are representable.
+        // 1 − r = (ω₂ − ω₁)/ω₂ keeps the exact difference of close frequencies.
+        let (w1, z1, w2, z2) = if w1 < w2 {
+            (w1, z1, w2, z2)
+        } else {
+            (w2, z2, w1, z1)
+        };
+        let r = w1 / w2;
+        let d = ((w2 - w1) / w2) * (T::one() + r);
         let two = T::lit(2.0);
-        let alpha = two * w1 * w2 * (z1 * w2 - z2 * w1) / d;
-        let beta = two * (z2 * w2 - z1 * w1) / d;
+        // The signs of ζ₁ω₂ − ζ₂ω₁ and ζ₂ω₂ − ζ₁ω₁ from the exact products (r may have
+        // underflowed): a target that needs a negative coefficient is refused.
+        let needs_negative = |name: &'static str, value: T| {
+            Err(VibrationError::Negative {
+                name,
+                value: value.to_f64(),
+            })
+        };
+        let mut alpha = w1 * (two * (z1 - z2 * r) / d);
+        let mut beta = two * (z2 - z1 * r) / d / w2;
+        if product_less(z1, w2, z2, w1) {
+            return needs_negative("Rayleigh alpha", alpha.min(-T::min_positive()));
+        }
+        if product_less(z2, w2, z1, w1) {
+            return needs_negative("Rayleigh beta", beta.min(-T::min_positive()));
+        }
+        alpha = alpha.max(T::zero());
+        beta = beta.max(T::zero());
         let r = Self {
             alpha: crate::error::representable("Rayleigh alpha", alpha)?,
             beta: crate::error::representable("Rayleigh beta", beta)?,
         };
-        non_negative("Rayleigh alpha", r.alpha)?;
-        non_negative("Rayleigh beta", r.beta)?;
         Ok(r)
     }
 
@@ -90,6 +119,27 @@ impl<T: Real> Rayleigh<T> {
         let w = omega.into().value();
         self.alpha / (T::lit(2.0) * w) + self.beta * w * T::lit(0.5)
     }
+}
+
+/// `a·b < c·d` for finite `a, b, c, d ≥ 0`, from mantissas and exponents (no product
+/// overflows or underflows).
+fn product_less<T: Real>(a: T, b: T, c: T, d: T) -> bool {
+    if c == T::zero() || d == T::zero() {
+        return false;
+    }
+    if a == T::zero() || b == T::zero() {
+        return true;
+    }
+    let normal = |x: T, y: T| {
+        let ((mx, ex), (my, ey)) = (split(x), split(y));
+        let m = mx * my;
+        if m >= T::lit(2.0) {
+            (ex + ey + 1, m * T::lit(0.5))
+        } else {
+            (ex + ey, m)
+        }
+    };
+    normal(a, b) < normal(c, d)
 }
 
 impl<T: Real> Modes<T> {
