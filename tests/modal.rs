@@ -606,8 +606,14 @@ fn rayleigh_fit_of_frequencies_far_apart() {
     for (w1, w2) in [(1e-200_f64, 1e155), (1e-300, 1e300), (1e155, 1e-200)] {
         let r = Rayleigh::fit(w1, 0.05, w2, 0.05).unwrap();
         let (lo, hi) = (w1.min(w2), w1.max(w2));
-        assert!((r.alpha / (0.1 * lo) - 1.0).abs() < 1e-15, "{w1} {w2}: {r:?}");
-        assert!((r.beta / (0.1 / hi) - 1.0).abs() < 1e-15, "{w1} {w2}: {r:?}");
+        assert!(
+            (r.alpha / (0.1 * lo) - 1.0).abs() < 1e-15,
+            "{w1} {w2}: {r:?}"
+        );
+        assert!(
+            (r.beta / (0.1 / hi) - 1.0).abs() < 1e-15,
+            "{w1} {w2}: {r:?}"
+        );
         assert!((r.damping_ratio(w1) / 0.05 - 1.0).abs() < 1e-15);
         assert!((r.damping_ratio(w2) / 0.05 - 1.0).abs() < 1e-15);
     }
@@ -617,4 +623,328 @@ fn rayleigh_fit_of_frequencies_far_apart() {
     // A target needing α < 0 is refused even when r underflows: ζ₁ = 0, ζ₂ > 0.
     assert!(Rayleigh::fit(1e-300, 0.0, 1e300, 0.05).is_err());
     assert!(Rayleigh::fit(1e-300, 0.05, 1e300, 0.0).is_err());
+}
+
+/// Ten unit masses on unit springs whose ground spring is `k₁` (issue 14 item 9).
+fn graded_chain(k1: f64) -> MdofSystem<f64> {
+    let links: Vec<ChainLink<f64>> = (0..10)
+        .map(|i| ChainLink {
+            mass: 1.0,
+            stiffness: if i == 0 { k1 } else { 1.0 },
+            damping: 0.0,
+        })
+        .collect();
+    MdofSystem::chain(&links).unwrap()
+}
+
+/// `ω_j` and `Γ_j²` (ι = ones) of [`graded_chain`], computed with mpmath at 50 digits
+/// (`mp.eigsy` of `M^{-1/2} K M^{-1/2}` assembled from the exact link stiffnesses),
+/// rounded to 20 digits.
+const GRADED_CHAINS: [(f64, [f64; 10], [f64; 10]); 3] = [
+    (
+        1e-16,
+        [
+            3.1622776601683788483e-9,
+            0.3128689300804617692,
+            0.61803398874989486284,
+            0.90798099947909359186,
+            1.1755705045849462639,
+            1.4142135623730950523,
+            1.6180339887498948503,
+            1.7820130483767357259,
+            1.9021130325903071447,
+            1.9753766811902754525,
+        ],
+        [
+            10.0,
+            2.0361984462251339273e-31,
+            1.2399186938124420826e-32,
+            2.3360639191954180224e-33,
+            6.8541019662496847298e-34,
+            2.5000000000000000955e-34,
+            1.0081306187557833932e-34,
+            4.0877093314045647047e-35,
+            1.4589803375031546259e-35,
+            3.2143649770524733569e-36,
+        ],
+    ),
+    (
+        1e-12,
+        [
+            3.1622776601638730545e-7,
+            0.31286893008077353896,
+            0.61803398875004120075,
+            0.90798099947918101806,
+            1.1755705045850019342,
+            1.4142135623731304041,
+            1.6180339887499162008,
+            1.7820130483767472907,
+            1.9021130325903121645,
+            1.9753766811902766912,
+        ],
+        [
+            10.0,
+            2.0361984462168720014e-23,
+            1.2399186938121209566e-24,
+            2.3360639191964540136e-25,
+            6.8541019662544012386e-26,
+            2.5000000000019998994e-26,
+            1.0081306187566493095e-26,
+            4.087709331408212823e-27,
+            1.4589803375044847984e-27,
+            3.214364977055436274e-28,
+        ],
+    ),
+    (
+        1e-8,
+        [
+            0.000031622776151059233239,
+            0.3128689331984710996,
+            0.61803399021342034307,
+            0.90798100035344296875,
+            1.1755705051417044429,
+            1.4142135627266484409,
+            1.6180339889634203407,
+            1.782013048492395582,
+            1.9021130326405099984,
+            1.975376681202663845,
+        ],
+        [
+            9.9999999999999978055,
+            2.0361983635975819724e-15,
+            1.239918690600841815e-16,
+            2.3360639295563286351e-17,
+            6.8541020134193815248e-18,
+            2.5000000200000001627e-18,
+            1.0081306274157967741e-18,
+            4.0877093678893318442e-19,
+            1.4589803508061870083e-19,
+            3.214365006684556603e-20,
+        ],
+    ),
+];
+
+/// Issue 14 item 9: a soft ground spring below stiff ones. The assembled `K` rounds
+/// `k₁ + 1` (to 1 for k₁ = 1e-16: ω₁ came back exactly 0; k₁ = 1e-12 lost 3.7e-5 and
+/// k₁ = 1e-8 7.3e-8 on ω₁). From the chain's factor every `ω_j` is within 64 n ε of the
+/// 50-digit value and every effective mass within 64 n ε of its own value (the smallest
+/// is 3e-37 of the total).
+#[test]
+fn graded_chain_modes_are_relatively_accurate() {
+    let tol = 64.0 * 10.0 * f64::EPSILON;
+    let mut worst = (0.0_f64, 0.0_f64);
+    for (k1, omega, eff) in GRADED_CHAINS {
+        let sys = graded_chain(k1);
+        let modes = Modes::new(&sys).unwrap();
+        let w = modes.frequencies();
+        let natural = sys.natural_frequencies().unwrap();
+        let e = modes.effective_mass(&[1.0; 10]).unwrap();
+        let frac = modes.effective_mass_fraction(&[1.0; 10]).unwrap();
+        for j in 0..10 {
+            assert_eq!(w[j], natural[j], "k₁ = {k1}: Modes and natural_frequencies");
+            let ew = (w[j].value() - omega[j]).abs() / omega[j];
+            let ee = (e[j] - eff[j]).abs() / eff[j];
+            let ef = (frac[j] - eff[j] / 10.0).abs() / (eff[j] / 10.0);
+            worst = (worst.0.max(ew), worst.1.max(ee).max(ef));
+            assert!(
+                ew <= tol,
+                "k₁ = {k1} mode {j}: ω {} vs {}",
+                w[j].value(),
+                omega[j]
+            );
+            assert!(
+                ee <= tol && ef <= tol,
+                "k₁ = {k1} mode {j}: Γ² {} vs {}",
+                e[j],
+                eff[j]
+            );
+        }
+    }
+    println!(
+        "graded chains: worst ω rel {:.2e}, worst Γ² rel {:.2e}",
+        worst.0, worst.1
+    );
+}
+
+/// The 40-element cantilever of [`Beam`](vibration::structures::Beam) (L = EI = ρA = 1):
+/// `ω₁..ω₄` of its assembled matrices, from mpmath at 50 digits (`mp.eigsy` of
+/// `L⁻¹ K L⁻ᵀ`, `M = L Lᵀ` by `mp.cholesky`, the matrices assembled in Python in the same
+/// floating-point operations as `Beam::new`), rounded to 20 digits; `λmax/λmin ≈ 7.4e8`.
+const CANTILEVER_40: [f64; 4] = [
+    3.516015280289178609,
+    22.034494463398377533,
+    61.697277974198162727,
+    120.90239360261237629,
+];
+
+fn cantilever<T: Real>(elements: usize) -> MdofSystem<T> {
+    use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    let p = BeamProperties {
+        length: T::one(),
+        flexural_rigidity: T::one(),
+        mass_per_length: T::one(),
+    };
+    Beam::new(p, BeamSupport::Cantilever, elements)
+        .unwrap()
+        .into_system()
+}
+
+/// Issue 14 item 9: the low modes of a fine mesh. The tridiagonal QR solver's error is
+/// `ε ω_max²`, 7.4e8 times `ε ω₁²` here (mode 1 lost ~1e-9); now each of the first four
+/// is within 64 n ε relative. f32: a 16-element cantilever (1.3 % off on ω₁ before)
+/// against the f64 modes of the same f32 matrices.
+#[test]
+fn cantilever_low_modes_are_relatively_accurate() {
+    let sys = cantilever::<f64>(40);
+    let w = Modes::new(&sys).unwrap().frequencies();
+    let tol = 64.0 * 80.0 * f64::EPSILON;
+    for j in 0..4 {
+        let e = (w[j].value() - CANTILEVER_40[j]).abs() / CANTILEVER_40[j];
+        println!("cantilever 40 mode {j}: rel err {e:.2e}");
+        assert!(
+            e <= tol,
+            "mode {j}: ω {} vs {}",
+            w[j].value(),
+            CANTILEVER_40[j]
+        );
+    }
+    let s32 = cantilever::<f32>(16);
+    let w32 = Modes::new(&s32).unwrap().frequencies();
+    let s64 = MdofSystem::new(
+        s32.mass().map(|x| x as f64),
+        DMatrix::zeros(32, 32),
+        s32.stiffness().map(|x| x as f64),
+    )
+    .unwrap();
+    let w64 = Modes::new(&s64).unwrap().frequencies();
+    for j in 0..4 {
+        let e = (w32[j].value() as f64 - w64[j].value()).abs() / w64[j].value();
+        println!("cantilever 16 f32 mode {j}: rel err {e:.2e}");
+        assert!(e <= 64.0 * 32.0 * f32::EPSILON as f64, "f32 mode {j}");
+    }
+}
+
+/// Issue 14 item 9: each effective mass (and the new per-mode fraction) relative to its
+/// own 50-digit value on every shear-building row, not only relative to the total mass
+/// (a mode with 1.5e-12 of the total lost 3.5e-10 of itself). The bound is what the
+/// shapes allow: `8 n ε · max(1, max|φⱼ|/|φⱼ(ground floor)|) / min(1, relgapⱼ)`, with
+/// `Γⱼ = φⱼ(0) k₁/ωⱼ²` for a high mode (its error the ground-floor component's, which is
+/// normwise) and an eigenvector's error growing as `1/relgap`; measured ≤ 1.8 of
+/// `n ε ·` that factor over the 40 rows, whose smallest fraction is 6e-19.
+#[test]
+fn effective_masses_are_accurate_relative_to_themselves() {
+    let mut worst = 0.0_f64;
+    for row in &rows("shear_building.jsonl") {
+        let n = row["n"].as_u64().unwrap() as usize;
+        let modes = Modes::new(&building::<f64>(row)).unwrap();
+        let iota = vec![1.0; n];
+        let eff = modes.effective_mass(&iota).unwrap();
+        let frac = modes.effective_mass_fraction(&iota).unwrap();
+        let (re, rf) = (
+            list(row, "effective_mass"),
+            list(row, "effective_mass_fraction"),
+        );
+        let w: Vec<f64> = modes.frequencies().iter().map(|w| w.value()).collect();
+        for j in 0..n {
+            let phi = modes.shape(j).unwrap();
+            let spread = (phi.amax() / phi[0].abs()).max(1.0);
+            let below = if j > 0 { w[j] / w[j - 1] - 1.0 } else { 1.0 };
+            let above = if j + 1 < n {
+                w[j + 1] / w[j] - 1.0
+            } else {
+                1.0
+            };
+            let scale = n as f64 * f64::EPSILON * spread / below.min(above).min(1.0);
+            let (ee, ef) = (
+                (eff[j] - re[j]).abs() / re[j],
+                (frac[j] - rf[j]).abs() / rf[j],
+            );
+            worst = worst.max(ee / scale).max(ef / scale);
+            assert!(
+                ee <= 8.0 * scale && ef <= 8.0 * scale,
+                "{} mode {j}: Γ² {} vs {} ({ee:.2e}, bound {:.2e})",
+                row["id"],
+                eff[j],
+                re[j],
+                8.0 * scale
+            );
+        }
+    }
+    println!("shear buildings: worst Γ² error relative to itself, over n ε·factor: {worst:.2}");
+}
+
+/// A free–free chain of three masses (no ground spring) at the scale (m, k), with mass-
+/// proportional damping `C = αM`.
+fn free_free(m: f64, k: f64, alpha: f64) -> MdofSystem<f64> {
+    let links: Vec<ChainLink<f64>> = (0..3)
+        .map(|i| ChainLink {
+            mass: m,
+            stiffness: if i == 0 { 0.0 } else { k },
+            damping: 0.0,
+        })
+        .collect();
+    MdofSystem::chain(&links)
+        .unwrap()
+        .with_rayleigh_damping(alpha, 0.0)
+        .unwrap()
+}
+
+/// Issue 14 item 6: the rigid-body mode of a free–free system. Undamped, the state
+/// matrix has the double eigenvalue 0 (`x = a + bt`), which the Schur iteration returned
+/// as ±1.1e-16: one "mode" with ζ = −1, an unstable one. Now both are classified as
+/// rigid-body (λ = 0 exactly, ζ = 0) at every scale, the elastic modes are not, and no
+/// mode has ζ < 0. Damped (`C = αM`), the rigid-body mode is λ = 0 beside the decay
+/// λ = −α of its velocity, an elastic (overdamped, ζ = 1) root. The undamped `Modes`
+/// flag the same mode.
+#[test]
+fn rigid_body_modes_are_classified() {
+    use vibration::modal::complex_modes;
+    for (m, k) in [(1.0, 1.0), (1e3, 2e6), (1.0, 1e-6), (1e-2, 1e5), (7.0, 3.0)] {
+        let cm = complex_modes(&free_free(m, k, 0.0)).unwrap();
+        let rigid: Vec<_> = cm.iter().filter(|c| c.is_rigid_body()).collect();
+        assert_eq!(rigid.len(), 2, "(m, k) = ({m}, {k}): {cm:?}");
+        for c in &rigid {
+            assert_eq!(c.eigenvalue().norm(), 0.0);
+            assert_eq!(c.damping_ratio(), 0.0);
+            // The shape is the rigid translation.
+            for z in c.shape().iter() {
+                assert!(
+                    (z.re - 1.0).abs() < 1e-6 && z.im.abs() < 1e-6,
+                    "{:?}",
+                    c.shape()
+                );
+            }
+        }
+        let elastic: Vec<_> = cm.iter().filter(|c| !c.is_rigid_body()).collect();
+        assert_eq!(elastic.len(), 2, "(m, k) = ({m}, {k})");
+        for c in &elastic {
+            // An undamped elastic mode's Re λ is rounding of either sign, |ζ| a multiple
+            // of ε‖A‖/|λ|²; only a rigid-body mode was −1.
+            assert!(
+                c.damping_ratio().abs() <= 1e-12,
+                "(m, k) = ({m}, {k}): {c:?}"
+            );
+        }
+        let w = (k / m).sqrt();
+        // A sanity check: the state-space Schur iteration is accurate in absolute terms
+        // of its unbalanced A only (ω₁ measured 2e-10 off at (1e-2, 1e5), ‖A‖ = 2e7).
+        let e = (elastic[0].natural_frequency().value() / w - 1.0).abs();
+        assert!(e < 1e-8, "(m, k) = ({m}, {k}): {e:e}");
+        let modes = Modes::new(&free_free(m, k, 0.0)).unwrap();
+        assert!(modes.is_rigid_body(0).unwrap());
+        assert!(!modes.is_rigid_body(1).unwrap() && !modes.is_rigid_body(2).unwrap());
+        assert!(modes.is_rigid_body(3).is_err());
+        // Damped: the rigid-body λ = 0 and the velocity decay λ = −α.
+        let alpha = 0.1 * w;
+        let cm = complex_modes(&free_free(m, k, alpha)).unwrap();
+        assert_eq!(cm.iter().filter(|c| c.is_rigid_body()).count(), 1, "{cm:?}");
+        assert!(cm.iter().all(|c| c.damping_ratio() >= -1e-12), "{cm:?}");
+        assert!(
+            cm.iter()
+                .any(|c| (c.eigenvalue().re / -alpha - 1.0).abs() < 1e-8 && !c.is_rigid_body())
+        );
+    }
+    // A chain whose soft spring is 1e-16 of the others is not rigid: ω₁ = 3.16e-9.
+    let modes = Modes::new(&graded_chain(1e-16)).unwrap();
+    assert!(!modes.is_rigid_body(0).unwrap());
 }

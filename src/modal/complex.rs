@@ -21,6 +21,17 @@ use num_complex::Complex;
 /// the phases of the other components are relative to it. Under classical damping every
 /// component has the same phase and `ψ` is the real mode shape.
 ///
+/// **Rigid-body modes.** A mode is rigid-body ([`is_rigid_body`](Self::is_rigid_body))
+/// when its eigenvalue is zero up to the rounding of the eigen solver at the system's
+/// scale: `|λ|² ≤ 128 n ε ‖A‖_max`. An undamped rigid-body motion `x = a + bt` is a
+/// double (defective) eigenvalue 0 of `A`, which rounding splits into a pair of size
+/// `√(ε‖A‖)` (real or complex; one of them "unstable"); such eigenvalues are reported as
+/// exactly `λ = 0` (so `ζ = 0`, `ωₙ = 0`), each member of the pair once, so an undamped
+/// rigid-body mode appears twice and a damped one once (its velocity's decay
+/// `λ = −c/m` is a separate, real and elastic, root). An elastic mode with
+/// `ωₙ² ≲ ε ‖A‖` cannot be told from a rigid-body one in the state matrix;
+/// [`Modes`](super::Modes) resolves it when `K` is positive definite.
+///
 /// # Examples
 ///
 /// ```
@@ -44,10 +55,25 @@ use num_complex::Complex;
 /// assert!(psi[1].im.abs() > 1e-3); // the two masses move out of phase by a bit
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
+///
+/// A free–free pair of masses: the rigid-body mode (twice, undamped) and one elastic mode.
+///
+/// ```
+/// use vibration::modal::complex_modes;
+/// use vibration::{ChainLink, MdofSystem};
+/// let link = |k| ChainLink { mass: 1.0_f64, stiffness: k, damping: 0.0 };
+/// let modes = complex_modes(&MdofSystem::chain(&[link(0.0), link(1.0)])?)?;
+/// assert_eq!(modes.iter().filter(|c| c.is_rigid_body()).count(), 2);
+/// assert!(modes.iter().all(|c| c.damping_ratio() >= 0.0));
+/// let elastic = modes.iter().find(|c| !c.is_rigid_body()).unwrap();
+/// assert!((elastic.natural_frequency().value() - 2f64.sqrt()).abs() < 1e-14);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ComplexMode<T: Real> {
     eigenvalue: Complex<T>,
     shape: DVector<Complex<T>>,
+    rigid: bool,
 }
 
 impl<T: Real> ComplexMode<T> {
@@ -74,6 +100,12 @@ impl<T: Real> ComplexMode<T> {
         } else {
             -self.eigenvalue.re / n
         }
+    }
+
+    /// Whether this is a rigid-body mode: `λ = 0` up to rounding (see [`ComplexMode`]);
+    /// its eigenvalue is then reported as exactly 0.
+    pub fn is_rigid_body(&self) -> bool {
+        self.rigid
     }
 
     /// The displacement shape `ψ`, largest component 1.
@@ -105,13 +137,33 @@ pub fn complex_modes<T: Real, S: SecondOrderSystem<T> + ?Sized>(
             what: "Schur iteration of the state matrix",
         },
     )?;
-    let mut lambdas: Vec<Complex<T>> = schur
+    // Rigid-body eigenvalues: zero to the rounding of the Schur iteration, whose error
+    // for the defective double 0 of x = a + bt is √(ε‖A‖); each is kept, as exactly 0.
+    let zero = Complex::new(T::zero(), T::zero());
+    let rigid_tol = T::lit(128.0 * n as f64) * T::epsilon() * scale.max(T::min_positive());
+    let rigid = |l: &Complex<T>| {
+        let (a, b) = (l.re.abs(), l.im.abs());
+        let big = a.max(b);
+        // |λ|² ≤ tol without overflow: big² (1 + (small/big)²).
+        big == T::zero() || {
+            let r = a.min(b) / big;
+            big <= rigid_tol.sqrt() && big * big * (T::one() + r * r) <= rigid_tol
+        }
+    };
+    let mut lambdas: Vec<(Complex<T>, bool)> = schur
         .complex_eigenvalues()
         .iter()
-        .copied()
-        .filter(|l| l.im >= T::zero())
+        .filter_map(|l| {
+            if rigid(l) {
+                Some((zero, true))
+            } else if l.im >= T::zero() {
+                Some((*l, false))
+            } else {
+                None
+            }
+        })
         .collect();
-    lambdas.sort_by(|x, y| {
+    lambdas.sort_by(|(x, _), (y, _)| {
         let (ax, ay) = (x.re.hypot(x.im), y.re.hypot(y.im));
         ax.partial_cmp(&ay)
             .unwrap_or(core::cmp::Ordering::Equal)
@@ -120,10 +172,9 @@ pub fn complex_modes<T: Real, S: SecondOrderSystem<T> + ?Sized>(
                     .unwrap_or(core::cmp::Ordering::Equal),
             )
     });
-    let zero = Complex::new(T::zero(), T::zero());
     let ac = a.map(|x| Complex::new(x, T::zero()));
     let mut out = Vec::with_capacity(lambdas.len());
-    for lam in lambdas {
+    for (lam, rigid) in lambdas {
         // Inverse iteration with a shift a hair off λ, so A − μI is invertible.
         let off = (scale + lam.re.hypot(lam.im)) * T::lit(64.0) * T::epsilon();
         let mu = lam + Complex::new(off, off);
@@ -170,6 +221,7 @@ pub fn complex_modes<T: Real, S: SecondOrderSystem<T> + ?Sized>(
         out.push(ComplexMode {
             eigenvalue: lam,
             shape: psi,
+            rigid,
         });
     }
     Ok(out)

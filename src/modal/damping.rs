@@ -321,6 +321,6 @@ impl<T: Real> MdofSystem<T> {
     /// ```
     pub fn with_modal_damping(self, zetas: &[T]) -> Result<Self> {
         let c = Modes::new(&self)?.damping_matrix(zetas)?;
-        MdofSystem::new(self.mass().clone(), c, self.stiffness().clone())
+        self.with_damping_matrix(c)
     }
 }

@@ -4,8 +4,8 @@
 //!
 //! | what | where |
 //! |---|---|
-//! | natural frequencies (rad/s, Hz), mass-normalised shapes, modal mass and stiffness, participation, effective masses, the 90 % rule | [`Modes`] |
-//! | complex modes of non-classical damping: eigenvalue, natural and damped frequency, damping ratio, complex shape | [`complex_modes`], [`ComplexMode`] |
+//! | natural frequencies (rad/s, Hz; each relatively accurate when `K` is positive definite), mass-normalised shapes, modal mass and stiffness, participation, effective masses and their per-mode and cumulative fractions, the 90 % rule, rigid-body modes | [`Modes`] |
+//! | complex modes of non-classical damping: eigenvalue, natural and damped frequency, damping ratio, complex shape, rigid-body classification | [`complex_modes`], [`ComplexMode`] |
 //! | modal superposition: FRF entry/column/matrix from N modes with residual flexibility, harmonic and step time responses from modal closed forms, the truncation error | [`ModalModel`], [`ModalResponse`] |
 //! | Rayleigh damping fitted to two ratios, modal damping, modal damping ratios, the classical-damping test | [`Rayleigh`], [`Modes::damping_matrix`], [`MdofSystem::with_modal_damping`](crate::MdofSystem::with_modal_damping), [`is_classically_damped`] |
 //!

@@ -2,6 +2,7 @@
 //! effective modal mass.
 
 use crate::error::{Result, VibrationError};
+use crate::numerics::jacobi::dot2;
 use crate::numerics::linalg::{factor_mass, generalized_eigen, max_abs};
 use crate::units::{Hertz, RadPerSec};
 use crate::{MdofSystem, Real, SecondOrderSystem};
@@ -14,10 +15,27 @@ use nalgebra::{DMatrix, DVector};
 /// K φⱼ = ωⱼ² M φⱼ,    ω₁ ≤ ω₂ ≤ … (rad/s),    Φᵀ M Φ = I,    Φᵀ K Φ = diag(ωⱼ²)
 /// ```
 ///
-/// computed as the symmetric eigenproblem of `L⁻¹ K L⁻ᵀ` with `M = L Lᵀ` (both scaled by
-/// their largest entries, the frequencies rescaled once on mantissas, so nothing
-/// overflows): the same path, and the same frequencies bit for bit, as
-/// [`SecondOrderSystem::natural_frequencies`]. The shapes `φⱼ` are
+/// computed as the symmetric eigenproblem of `L⁻¹ K L⁻ᵀ` with `M = L Lᵀ` (both scaled,
+/// the frequencies rescaled once on mantissas, so nothing overflows): the same path, and
+/// the same frequencies bit for bit, as [`SecondOrderSystem::natural_frequencies`].
+///
+/// # Accuracy
+///
+/// - **`K` positive definite** (no rigid-body mode): the eigenvalues come from one-sided
+///   Jacobi on `L⁻¹ G`, `K = G Gᵀ`, with `G` the model's
+///   [`stiffness_factor`](SecondOrderSystem::stiffness_factor) (a chain's springs) or
+///   else the Cholesky factor of `K`, followed in the latter case by the Rayleigh quotient
+///   `φᵀKφ/φᵀMφ` of the stored matrices in compensated arithmetic. Each `ωⱼ` is then
+///   accurate relative to itself, not to `ω_max`: within 64 n ε of the 50-digit values
+///   for every mode of a chain whose ground spring is 1e-16 of the others, and for the
+///   first modes of a 40-element cantilever (`ω_max²/ω₁² ≈ 7e8`; a dense QR solver's
+///   error there is `ε ω_max²`). In f32 a 16-element cantilever's `ω₁` is within 1.5e-4
+///   of the f64 modes of the same matrices (`64 n ε₃₂` is the bound tested).
+/// - **`K` singular** (rigid-body modes): the tridiagonal QR eigen solver, accurate to a
+///   multiple of `ε ω_max²` in `ω²`; [`is_rigid_body`](Self::is_rigid_body) tells which
+///   modes are zero to that rounding.
+///
+/// The shapes `φⱼ` are
 /// **mass-normalised** (`φⱼᵀ M φⱼ = 1`, so the modal mass is 1 and the modal stiffness
 /// `ωⱼ²`) with the sign convention that the component of largest magnitude is positive.
 /// Units: `φ` in (coordinate unit)/√(mass unit), e.g. 1/√kg for displacements in m.
@@ -53,6 +71,11 @@ pub struct Modes<T: Real> {
     omega2: Vec<T>,
     shapes: DMatrix<T>,
     mass: DMatrix<T>,
+    /// Whether the frequencies are relatively accurate (`K` positive definite).
+    relative: bool,
+    stiffness: DMatrix<T>,
+    /// The model's stiffness factor `G`, `K = G Gᵀ`, if it gives one.
+    factor: Option<DMatrix<T>>,
 }
 
 impl<T: Real> Modes<T> {
@@ -78,23 +101,33 @@ impl<T: Real> Modes<T> {
         let mass = system.mass_matrix();
         let sm = max_abs(&mass);
         let chol = factor_mass(&mass, sm)?;
-        Self::from_factor(&chol, sm, &system.stiffness_matrix(), mass)
+        Self::from_factor(
+            &chol,
+            sm,
+            system.stiffness_matrix(),
+            system.stiffness_factor(),
+            mass,
+        )
     }
 
     fn from_factor(
         chol: &nalgebra::Cholesky<T, nalgebra::Dyn>,
         sm: T,
-        k: &DMatrix<T>,
+        stiffness: DMatrix<T>,
+        factor: Option<DMatrix<T>>,
         mass: DMatrix<T>,
     ) -> Result<Self> {
         // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
-        let (omega, shapes) = generalized_eigen(chol, sm, k)?;
-        let omega2 = omega.iter().map(|&w| w * w).collect();
+        let eig = generalized_eigen(chol, sm, &mass, &stiffness, factor.as_ref())?;
+        let omega2 = eig.omega.iter().map(|&w| w * w).collect();
         Ok(Self {
-            omega,
+            omega: eig.omega,
             omega2,
-            shapes,
+            shapes: eig.shapes,
             mass,
+            relative: eig.relative,
+            stiffness,
+            factor,
         })
     }
 
@@ -117,7 +150,13 @@ impl<T: Real> Modes<T> {
     /// ```
     pub fn of(system: &MdofSystem<T>) -> Result<Self> {
         let (chol, scale) = system.mass_factor();
-        Self::from_factor(chol, scale, system.stiffness(), system.mass().clone())
+        Self::from_factor(
+            chol,
+            scale,
+            system.stiffness().clone(),
+            system.stiffness_factor(),
+            system.mass().clone(),
+        )
     }
 
     /// The number of modes (degrees of freedom).
@@ -141,6 +180,39 @@ impl<T: Real> Modes<T> {
             .into_iter()
             .map(RadPerSec::to_hz)
             .collect()
+    }
+
+    /// Whether mode `j` (0-based) is a rigid-body mode: `ωⱼ = 0` up to the rounding of
+    /// the eigen solver, i.e. `K` is singular (no positive definite factorisation) and
+    /// `ωⱼ² ≤ 64 n ε ω_max²`. When `K` is positive definite no mode is rigid-body, however
+    /// small its frequency (each is then accurate relative to itself, see [`Modes`]).
+    ///
+    /// # Errors
+    ///
+    /// [`IndexOutOfRange`](VibrationError::IndexOutOfRange) for `j ≥ n`.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{modal::Modes, ChainLink, MdofSystem};
+    /// let link = |k| ChainLink { mass: 1.0_f64, stiffness: k, damping: 0.0 };
+    /// // Free–free: a rigid-body mode and ω = √2.
+    /// let free = Modes::new(&MdofSystem::chain(&[link(0.0), link(1.0)])?)?;
+    /// assert!(free.is_rigid_body(0)? && !free.is_rigid_body(1)?);
+    /// // A ground spring 1e-16 of the other: ω₁ ≈ 7.1e-9 rad/s, elastic.
+    /// let soft = Modes::new(&MdofSystem::chain(&[link(1e-16), link(1.0)])?)?;
+    /// assert!(!soft.is_rigid_body(0)?);
+    /// assert!((soft.frequencies()[0].value() / 0.5e-16_f64.sqrt() - 1.0).abs() < 1e-8);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn is_rigid_body(&self, j: usize) -> Result<bool> {
+        self.check(j)?;
+        if self.relative {
+            return Ok(false);
+        }
+        let top = self.omega.iter().fold(T::zero(), |a, &b| a.max(b));
+        let tol = (T::lit(64.0 * self.len() as f64) * T::epsilon()).sqrt();
+        Ok(self.omega[j] <= tol * top)
     }
 
     /// The eigenvalues `ωⱼ²` (rad²/s²): the modal stiffnesses of the mass-normalised
@@ -204,6 +276,15 @@ impl<T: Real> Modes<T> {
     /// The participation factors `Γⱼ = φⱼᵀ M ι` (√(mass unit)) for the influence vector
     /// `iota`.
     ///
+    /// Each is accurate relative to itself where the shapes allow it, not only relative
+    /// to `√(ιᵀMι)`: a high mode's `φⱼᵀ M ι` is a sum that cancels to a tiny value, so for
+    /// the modes above the `|Γ|`-weighted mean eigenvalue `λ̄ = Σ λᵣ|Γᵣ| / Σ|Γᵣ|` it is
+    /// computed as `φⱼᵀ (K ι) / ωⱼ²` (the same number in exact arithmetic, since
+    /// `K φⱼ = ωⱼ² M φⱼ`), whose error from the other modes' content in `φⱼ` is weighted by
+    /// `ωᵣ²/ωⱼ²` instead of 1. `K ι` comes from the model's
+    /// [`stiffness_factor`](SecondOrderSystem::stiffness_factor) if it has one (a shear
+    /// building's `K ι = k₁ e₁` exactly), and every sum is compensated.
+    ///
     /// # Errors
     ///
     /// [`LengthMismatch`](VibrationError::LengthMismatch) if `iota` does not have `n`
@@ -219,8 +300,40 @@ impl<T: Real> Modes<T> {
     /// ```
     pub fn participation(&self, iota: &[T]) -> Result<Vec<T>> {
         let mi = self.mass_times(iota)?;
-        Ok((0..self.len())
-            .map(|j| self.shapes.column(j).dot(&mi))
+        let n = self.len();
+        let phi = &self.shapes;
+        let along = |v: &[T], j: usize| dot2((0..n).map(|i| (phi[(i, j)], v[i])));
+        let by_mass: Vec<T> = (0..n).map(|j| along(mi.as_slice(), j)).collect();
+        // K ι, from the factor (Gᵀι, then G(Gᵀι)) or the stored K.
+        let ki: Vec<T> = match &self.factor {
+            Some(g) => {
+                let gi: Vec<T> = (0..g.ncols())
+                    .map(|c| dot2((0..n).map(|r| (g[(r, c)], iota[r]))))
+                    .collect();
+                (0..n)
+                    .map(|r| dot2((0..g.ncols()).map(|c| (g[(r, c)], gi[c]))))
+                    .collect()
+            }
+            None => (0..n)
+                .map(|r| dot2((0..n).map(|c| (self.stiffness[(r, c)], iota[c]))))
+                .collect(),
+        };
+        let (mut num, mut den) = (T::zero(), T::zero());
+        for (g, &l) in by_mass.iter().zip(&self.omega2) {
+            num += l * g.abs();
+            den += g.abs();
+        }
+        let mean = num / den;
+        Ok((0..n)
+            .map(|j| {
+                let l = self.omega2[j];
+                let by_stiffness = along(&ki, j) / l;
+                if l > mean && l.finite() && by_stiffness.finite() && mean.finite() {
+                    by_stiffness
+                } else {
+                    by_mass[j]
+                }
+            })
             .collect())
     }
 
@@ -250,6 +363,35 @@ impl<T: Real> Modes<T> {
             .collect())
     }
 
+    /// The effective-mass fraction of each mode, `Γⱼ² / (ιᵀ M ι)` (dimensionless; they
+    /// sum to 1), each accurate relative to itself as [`participation`](Self::participation).
+    ///
+    /// # Errors
+    ///
+    /// As [`cumulative_effective_mass_fraction`](Self::cumulative_effective_mass_fraction).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{modal::Modes, ChainLink, MdofSystem};
+    /// let storey = ChainLink { mass: 1e3_f64, stiffness: 2e6, damping: 0.0 };
+    /// let modes = Modes::new(&MdofSystem::chain(&[storey; 3])?)?;
+    /// let f = modes.effective_mass_fraction(&[1.0; 3])?;
+    /// assert!(f[0] > 0.9 && f[2] < 0.02);
+    /// assert!((f.iter().sum::<f64>() - 1.0).abs() < 1e-14);
+    /// let cumulative = modes.cumulative_effective_mass_fraction(&[1.0; 3])?;
+    /// assert!((cumulative[1] - (f[0] + f[1])).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn effective_mass_fraction(&self, iota: &[T]) -> Result<Vec<T>> {
+        let total = self.total_mass(iota)?;
+        Ok(self
+            .effective_mass(iota)?
+            .into_iter()
+            .map(|e| e / total)
+            .collect())
+    }
+
     /// The cumulative effective-mass fractions `Σ_{r ≤ j} Γᵣ² / (ιᵀ M ι)`, ascending to 1:
     /// the "90 % rule" of building codes asks for enough modes to pass 0.9.
     ///
@@ -263,10 +405,7 @@ impl<T: Real> Modes<T> {
     ///
     /// See [`Modes`].
     pub fn cumulative_effective_mass_fraction(&self, iota: &[T]) -> Result<Vec<T>> {
-        let total = self
-            .mass_times(iota)?
-            .dot(&DVector::from_column_slice(iota));
-        crate::error::positive("total mass along the influence vector", total)?;
+        let total = self.total_mass(iota)?;
         let mut acc = T::zero();
         Ok(self
             .effective_mass(iota)?
@@ -322,6 +461,13 @@ impl<T: Real> Modes<T> {
         }
     }
 
+    /// `ιᵀ M ι`, checked positive.
+    fn total_mass(&self, iota: &[T]) -> Result<T> {
+        let mi = self.mass_times(iota)?;
+        let total = dot2(iota.iter().copied().zip(mi.iter().copied()));
+        crate::error::positive("total mass along the influence vector", total)
+    }
+
     fn mass_times(&self, iota: &[T]) -> Result<DVector<T>> {
         if iota.len() != self.len() {
             return Err(VibrationError::LengthMismatch {
@@ -333,6 +479,9 @@ impl<T: Real> Modes<T> {
         for &x in iota {
             crate::error::finite("influence vector", x)?;
         }
-        Ok(&self.mass * DVector::from_column_slice(iota))
+        let n = self.len();
+        Ok(DVector::from_fn(n, |r, _| {
+            dot2((0..n).map(|c| (self.mass[(r, c)], iota[c])))
+        }))
     }
 }

@@ -29,66 +29,104 @@ pub(crate) fn factor_mass<T: Real>(
     }
 }
 
-/// The square roots `ω` of the eigenvalues of `K φ = ω² M φ` in ascending order
-/// (negative eigenvalues, rounding of a semidefinite `K`, give 0), computed on copies of
-/// `M` and `K` divided by their largest entries `s_M`, `s_K` (so the scaled matrices, and
-/// hence the results, are the same bit for bit after a change of units by powers of
-/// two), and rescaled once by `√(s_K/s_M)` formed on mantissas, so that no intermediate
-/// overflows or underflows while the frequencies are representable.
-pub(crate) fn generalized_frequencies<T: Real>(m: &DMatrix<T>, k: &DMatrix<T>) -> Result<Vec<T>> {
+/// The square roots `ω` of the eigenvalues of `K φ = ω² M φ` in ascending order, as
+/// [`generalized_eigen`] computes them (without the shapes' sort-order bookkeeping).
+pub(crate) fn generalized_frequencies<T: Real>(
+    m: &DMatrix<T>,
+    k: &DMatrix<T>,
+    factor: Option<&DMatrix<T>>,
+) -> Result<Vec<T>> {
     let sm = max_abs(m);
     let chol = factor_mass(m, sm)?;
-    Ok(generalized_eigen(&chol, sm, k)?.0)
+    Ok(generalized_eigen(&chol, sm, m, k, factor)?.omega)
 }
 
-/// The one eigen path of the crate: the frequencies `ω` (ascending, as
-/// [`generalized_frequencies`]) and the `M`-orthonormal eigenvectors `Φ` (columns in the
-/// same order, `Φᵀ M Φ = I`, the largest component of each positive) of `K φ = ω² M φ`,
-/// given the Cholesky factor `L Lᵀ = M/s_M` of the scaled mass matrix (which an
-/// `MdofSystem` holds).
+/// The result of [`generalized_eigen`].
+pub(crate) struct Eigen<T> {
+    /// `ω`, ascending.
+    pub(crate) omega: Vec<T>,
+    /// `Φ`, `M`-orthonormal, the columns in the order of `omega`.
+    pub(crate) shapes: DMatrix<T>,
+    /// Whether the relatively accurate path was taken (`K` positive definite).
+    pub(crate) relative: bool,
+}
+
+/// The one eigen path of the crate: the frequencies `ω` (ascending) and the
+/// `M`-orthonormal eigenvectors `Φ` (columns in the same order, `Φᵀ M Φ = I`, the largest
+/// component of each positive) of `K φ = ω² M φ`, given the Cholesky factor
+/// `L Lᵀ = M/s_M` of the scaled mass matrix (which an `MdofSystem` holds).
+///
+/// `K` is scaled by the power of two `2^{2h}` nearest below its largest entry (exact), and
+/// the frequencies rescaled once by `√(2^{2h}/s_M)` formed on mantissas, so nothing
+/// overflows or underflows while the frequencies are representable and a change of units
+/// by powers of two changes nothing but exponents.
+///
+/// - **`K` positive definite** (a stiffness `factor` `G`, `K = G Gᵀ`, with no zero
+///   column, or else the Cholesky factor of `K`): `W = L⁻¹ G'` (`G' = G 2^{−h}`) is
+///   orthogonalised by one-sided Jacobi ([`super::jacobi`]), `ωⱼ² = ‖wⱼ‖²·2^{2h}/s_M`,
+///   each to a small multiple of ε relative to itself for a factor graded by columns.
+///   Without a given factor each `ωⱼ²` is then replaced by the Rayleigh quotient
+///   `φⱼᵀKφⱼ/φⱼᵀMφⱼ` of the stored matrices in compensated arithmetic, which removes the
+///   error of the Cholesky factorisation of `K` (second order in the shape's error).
+/// - **Otherwise** (rigid-body modes, `K` semidefinite): the symmetric tridiagonal QR
+///   eigen solver on `L⁻¹ K' L⁻ᵀ`, whose errors are a multiple of `ε ω_max²` (negative
+///   eigenvalues, rounding of a semidefinite `K`, give 0).
 pub(crate) fn generalized_eigen<T: Real>(
     chol: &nalgebra::Cholesky<T, nalgebra::Dyn>,
     sm: T,
+    m: &DMatrix<T>,
     k: &DMatrix<T>,
-) -> Result<(Vec<T>, DMatrix<T>)> {
+    factor: Option<&DMatrix<T>>,
+) -> Result<Eigen<T>> {
     let n = k.nrows();
     let l = chol.l();
     let overflow = VibrationError::Overflow {
         quantity: "natural frequencies",
     };
     let sk = max_abs(k);
-    let (omega, y) = if sk == T::zero() {
-        (vec![T::zero(); n], DMatrix::identity(n, n))
+    let (omega, y, relative) = if sk == T::zero() {
+        (vec![T::zero(); n], DMatrix::identity(n, n), false)
     } else {
-        // A = L⁻¹ K' L⁻ᵀ with K' = K/s_K, by two triangular solves.
-        let y = l
-            .solve_lower_triangular(&(k / sk))
-            .ok_or(overflow.clone())?;
-        let a = l
-            .solve_lower_triangular(&y.transpose())
-            .ok_or(overflow.clone())?;
-        if !a.iter().all(|x| x.finite()) {
-            return Err(overflow);
+        // K' = K·2^{−2h}, exact: max|K'| ∈ [1, 4).
+        let h = split(sk).1.div_euclid(2);
+        let ks = k.map(|x| ldexp(x, -2 * h));
+        let rescale = {
+            // ω = √(λ'·2^{2h}/s_M), the exponent made even.
+            let (mm, em) = split(sm);
+            let (r, e) = even(T::one() / mm, 2 * h - em);
+            move |l: T| ldexp((l.max(T::zero()) * r).sqrt(), e / 2)
+        };
+        let relative = match relative_eigen(&l, sm, m, &ks, factor, h) {
+            Some((lam, y)) => {
+                let w: Vec<T> = lam.into_iter().map(&rescale).collect();
+                Some((w, y))
+            }
+            None => None,
+        };
+        match relative {
+            Some((w, y)) => (w, y, true),
+            None => {
+                // A = L⁻¹ K' L⁻ᵀ by two triangular solves.
+                let y = l.solve_lower_triangular(&ks).ok_or(overflow.clone())?;
+                let a = l
+                    .solve_lower_triangular(&y.transpose())
+                    .ok_or(overflow.clone())?;
+                if !a.iter().all(|x| x.finite()) {
+                    return Err(overflow);
+                }
+                let a = (&a + a.transpose()) * T::lit(0.5);
+                let eig = nalgebra::SymmetricEigen::try_new(a, T::epsilon(), 1000 * n + 1000)
+                    .ok_or(VibrationError::NoConvergence {
+                        what: "symmetric eigenvalue iteration",
+                    })?;
+                let w: Vec<T> = eig.eigenvalues.iter().map(|&l| rescale(l)).collect();
+                (w, eig.eigenvectors, false)
+            }
         }
-        let a = (&a + a.transpose()) * T::lit(0.5);
-        let eig = nalgebra::SymmetricEigen::try_new(a, T::epsilon(), 1000 * n + 1000).ok_or(
-            VibrationError::NoConvergence {
-                what: "symmetric eigenvalue iteration",
-            },
-        )?;
-        // ω = √(λ'·s_K/s_M) with s_K/s_M = (mk/mm)·2^{ek − em}, the exponent made even.
-        let ((mk, ek), (mm, em)) = (split(sk), split(sm));
-        let (r, e) = even(mk / mm, ek - em);
-        let w: Vec<T> = eig
-            .eigenvalues
-            .iter()
-            .map(|&l| ldexp((l.max(T::zero()) * r).sqrt(), e / 2))
-            .collect();
-        if !w.iter().all(|x| x.finite()) {
-            return Err(overflow);
-        }
-        (w, eig.eigenvectors)
     };
+    if !omega.iter().all(|x| x.finite()) {
+        return Err(overflow);
+    }
     // φ = L⁻ᵀ y / √s_M, so that φᵀ M φ = yᵀ y = 1 (√s_M on mantissas: no overflow).
     let phi = l.tr_solve_lower_triangular(&y).ok_or(overflow.clone())?;
     let (ms, es) = even(split(sm).0, split(sm).1);
@@ -123,5 +161,60 @@ pub(crate) fn generalized_eigen<T: Real>(
         };
         shapes.set_column(col, &(v * sign));
     }
-    Ok((sorted, shapes))
+    Ok(Eigen {
+        omega: sorted,
+        shapes,
+        relative,
+    })
+}
+
+/// The eigenvalues `λ'` of `L⁻¹ K' L⁻ᵀ` and its orthonormal eigenvectors by one-sided
+/// Jacobi on `W = L⁻¹ G'` (see [`generalized_eigen`]); `None` when `K` is not positive
+/// definite (no factor, or a zero column) or the iteration fails, for the caller's
+/// fallback.
+fn relative_eigen<T: Real>(
+    l: &DMatrix<T>,
+    sm: T,
+    m: &DMatrix<T>,
+    ks: &DMatrix<T>,
+    factor: Option<&DMatrix<T>>,
+    h: i32,
+) -> Option<(Vec<T>, DMatrix<T>)> {
+    let n = ks.nrows();
+    let given = factor.is_some();
+    let g = match factor {
+        Some(g) if g.nrows() == n && g.ncols() == n => g.map(|x| ldexp(x, -h)),
+        Some(_) => return None,
+        None => ks.clone().cholesky()?.l(),
+    };
+    if (0..n).any(|j| g.column(j).iter().all(|&x| x == T::zero())) {
+        return None;
+    }
+    let mut w = l.solve_lower_triangular(&g)?;
+    if !w.iter().all(|x| x.finite()) || !super::jacobi::orthogonalize_columns(&mut w) {
+        return None;
+    }
+    let mut lam = Vec::with_capacity(n);
+    for j in 0..n {
+        let norm = w.column(j).norm();
+        if !(norm.finite() && norm > T::zero()) {
+            return None;
+        }
+        w.column_mut(j).unscale_mut(norm);
+        lam.push(norm * norm);
+    }
+    if !given {
+        // The Rayleigh quotients of the stored matrices: ψ = L⁻ᵀ y with ψᵀ(M/s_M)ψ = 1.
+        let psi = l.tr_solve_lower_triangular(&w)?;
+        for j in 0..n {
+            let v: Vec<T> = psi.column(j).iter().copied().collect();
+            let num = super::jacobi::quadratic_form(ks, &v);
+            let den = super::jacobi::quadratic_form(m, &v) / sm;
+            let q = num / den;
+            if q.finite() && q > T::zero() {
+                lam[j] = q;
+            }
+        }
+    }
+    Some((lam, w))
 }

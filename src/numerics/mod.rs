@@ -11,6 +11,7 @@ pub(crate) mod coarse;
 mod complex;
 mod discriminant;
 pub(crate) mod dynamic;
+pub(crate) mod jacobi;
 pub(crate) mod linalg;
 pub(crate) mod roots;
 pub(crate) mod scale;

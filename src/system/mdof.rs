@@ -45,6 +45,9 @@ pub struct MdofSystem<T: Real> {
     m_scale: T,
     /// How `C` was built (Rayleigh coefficients are kept).
     structure: DampingStructure<T>,
+    /// A chain's link stiffnesses (`K = Σᵢ kᵢ dᵢdᵢᵀ`, `dᵢ = eᵢ − eᵢ₋₁`), for
+    /// [`SecondOrderSystem::stiffness_factor`].
+    links: Option<Vec<T>>,
 }
 
 impl<T: Real> MdofSystem<T> {
@@ -125,6 +128,7 @@ impl<T: Real> MdofSystem<T> {
             chol,
             m_scale,
             structure,
+            links: None,
         })
     }
 
@@ -196,7 +200,9 @@ impl<T: Real> MdofSystem<T> {
         for (i, l) in links.iter().enumerate() {
             m[(i, i)] = l.mass;
         }
-        Self::new(m, c, k)
+        let mut sys = Self::new(m, c, k)?;
+        sys.links = Some(links.iter().map(|l| l.stiffness).collect());
+        Ok(sys)
     }
 
     /// Returns a copy with Rayleigh (proportional) damping `C = α M + β K`: `alpha` in
@@ -284,6 +290,32 @@ impl<T: Real> MdofSystem<T> {
     /// ```
     pub fn stiffness(&self) -> &DMatrix<T> {
         &self.k
+    }
+
+    /// A copy with the damping matrix `c` (checked as by [`MdofSystem::new`]), the rest
+    /// (mass factor, a chain's links) kept.
+    pub(crate) fn with_damping_matrix(self, c: DMatrix<T>) -> Result<Self> {
+        let n = self.dof();
+        if c.nrows() != n || c.ncols() != n {
+            return Err(VibrationError::DimensionMismatch {
+                name: "damping matrix",
+                expected: n,
+                rows: c.nrows(),
+                cols: c.ncols(),
+            });
+        }
+        check_finite_symmetric("damping matrix", &c)?;
+        check_semidefinite("damping matrix", &c)?;
+        let structure = if c.iter().all(|x| *x == T::zero()) {
+            DampingStructure::Undamped
+        } else {
+            DampingStructure::General
+        };
+        Ok(Self {
+            c,
+            structure,
+            ..self
+        })
     }
 
     /// The stored Cholesky factor `L Lᵀ = M / s` and its scale `s = max|Mᵢⱼ|`.
@@ -395,6 +427,20 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
 
     fn stiffness_matrix(&self) -> DMatrix<T> {
         self.k.clone()
+    }
+
+    fn stiffness_factor(&self) -> Option<DMatrix<T>> {
+        let links = self.links.as_ref()?;
+        let n = links.len();
+        let mut g = DMatrix::zeros(n, n);
+        for (i, &k) in links.iter().enumerate() {
+            let r = k.sqrt();
+            g[(i, i)] = r;
+            if i > 0 {
+                g[(i - 1, i)] = -r;
+            }
+        }
+        Some(g)
     }
 
     /// `a = M⁻¹ (f − C v − K x)` with two matrix–vector products and the stored Cholesky

@@ -103,6 +103,25 @@ pub trait SecondOrderSystem<T: Real> {
     /// ```
     fn stiffness_matrix(&self) -> DMatrix<T>;
 
+    /// A factor `G` (n×n) of the stiffness matrix, `K = G Gᵀ`, built from the model's
+    /// elements rather than from the assembled `K`, or `None` (the default) when the model
+    /// has only its assembled `K`. Modal analysis ([`natural_frequencies`](Self::natural_frequencies),
+    /// [`Modes`](crate::modal::Modes)) computes the frequencies from it, each to a few ε
+    /// relative to itself even where the assembled `K` rounds a soft element away (a
+    /// 1e-16 N/m spring beside 1 N/m ones). A chain ([`MdofSystem::chain`](crate::MdofSystem::chain))
+    /// gives column `i` = `√kᵢ (eᵢ − eᵢ₋₁)`, one per link.
+    ///
+    /// ```
+    /// use vibration::{ChainLink, MdofSystem, SecondOrderSystem};
+    /// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.0 };
+    /// let g = MdofSystem::chain(&[link; 2])?.stiffness_factor().unwrap();
+    /// assert_eq!(&g * g.transpose(), vibration::nalgebra::dmatrix![8.0, -4.0; -4.0, 4.0]);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn stiffness_factor(&self) -> Option<DMatrix<T>> {
+        None
+    }
+
     /// Writes the acceleration `a = M⁻¹ (f − C v − K x)` into `a`, without allocating.
     ///
     /// This is the right-hand side `x'' = a(x, v, f)` of the equation of motion, the one
@@ -395,9 +414,11 @@ pub trait SecondOrderSystem<T: Real> {
     /// The undamped natural frequencies `ω₁ ≤ ω₂ ≤ …` in **rad/s**: the square roots of
     /// the eigenvalues of the generalized problem `K φ = ω² M φ`.
     ///
-    /// The generic implementation factors `M = L Lᵀ` and takes the symmetric eigenvalues
-    /// of `L⁻¹ K L⁻ᵀ`, on `M` and `K` scaled by powers of two (exact), so the result does
-    /// not depend on the units beyond its exponent and nothing overflows while the
+    /// The generic implementation factors `M = L Lᵀ` and takes the eigenvalues of
+    /// `L⁻¹ K L⁻ᵀ` by the path of [`Modes`](crate::modal::Modes) (the same numbers; each
+    /// relatively accurate when `K` is positive definite, from the
+    /// [`stiffness_factor`](Self::stiffness_factor) if the model has one), so the result
+    /// does not depend on the units beyond its exponent and nothing overflows while the
     /// frequencies are representable; models with a closed form override it.
     ///
     /// # Errors
@@ -424,12 +445,14 @@ pub trait SecondOrderSystem<T: Real> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
-        Ok(
-            generalized_frequencies(&self.mass_matrix(), &self.stiffness_matrix())?
-                .into_iter()
-                .map(RadPerSec)
-                .collect(),
-        )
+        Ok(generalized_frequencies(
+            &self.mass_matrix(),
+            &self.stiffness_matrix(),
+            self.stiffness_factor().as_ref(),
+        )?
+        .into_iter()
+        .map(RadPerSec)
+        .collect())
     }
 
     /// The undamped natural frequencies in **Hz**, `fᵢ = ωᵢ / 2π`, ascending.
