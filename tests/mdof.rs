@@ -192,3 +192,83 @@ fn mis_sized_coordinates_panic_clearly() {
         &mut a,
     );
 }
+
+/// The exact `κ₁(Z) = ‖Z‖₁‖Z⁻¹‖₁` from a dense inverse (test oracle).
+fn exact_condition(frf: &vibration::frequency::Frf<f64>, w: f64) -> f64 {
+    let z = frf.dynamic_stiffness(w).unwrap();
+    let inv = z.clone().try_inverse().unwrap();
+    let n1 = |a: &nalgebra::DMatrix<nalgebra::Complex<f64>>| {
+        (0..a.ncols())
+            .map(|j| a.column(j).iter().map(|v| v.norm()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    n1(&z) * n1(&inv)
+}
+
+/// Issue 14 item 10: `Frf::condition_estimate` against the exact `κ₁(Z(ω))` for a
+/// banded chain and a dense system, at frequencies across the modes. Hager–Higham is a
+/// lower bound that is exact for most matrices; the test asks for `[κ/3, κ(1 + 1e-12)]`
+/// and reports the worst ratio. Near a mode with ζ = 4e-8 it passes 1/ε: the response
+/// has no correct digit, which the estimate now says.
+#[test]
+fn condition_estimate_of_the_dynamic_stiffness() {
+    use vibration::frequency::Frf;
+    use vibration::modal::Modes;
+    let chain = MdofSystem::chain(&links(
+        &[1.0, 2.0, 1.5, 3.0, 1.0, 2.5, 1.0, 2.0],
+        &[3.0e3, 1.0e3, 2.0e3, 5.0e2, 4.0e3, 1.0e3, 2.0e3, 7.0e2],
+        &[0.5, 0.1, 0.3, 0.2, 0.1, 0.4, 0.2, 0.3],
+    ))
+    .unwrap();
+    let n = 6;
+    let a = nalgebra::DMatrix::from_fn(n, n, |i, j| ((i * 7 + j * 3) % 5) as f64 - 2.0);
+    let m = &a * a.transpose() + nalgebra::DMatrix::identity(n, n) * 3.0;
+    let k = a.transpose() * &a * 40.0 + nalgebra::DMatrix::identity(n, n) * 5.0;
+    let dense = MdofSystem::new(m.clone(), &m * 0.02 + &k * 0.001, k).unwrap();
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    for sys in [&chain, &dense] {
+        let frf = Frf::new(sys).unwrap();
+        let top = Modes::new(sys)
+            .unwrap()
+            .frequencies()
+            .last()
+            .unwrap()
+            .value();
+        for s in 0..40 {
+            let w = top * 1.2 * s as f64 / 39.0;
+            let (est, exact) = (frf.condition_estimate(w).unwrap(), exact_condition(&frf, w));
+            lo = lo.min(est / exact);
+            hi = hi.max(est / exact);
+            assert!(
+                est >= exact / 3.0 && est <= exact * (1.0 + 1e-12),
+                "ω = {w}: {est} vs {exact}"
+            );
+        }
+    }
+    println!("condition estimate / exact κ₁: [{lo:.3}, {hi:.3}]");
+    // ζ = 4e-8 in every mode of a 20-mass chain whose first ten springs are 1e8 and the
+    // others 1 (ω_max²/ω₁² ≈ 1e10): at ω₁ the estimate passes 1/ε.
+    let k: Vec<f64> = (0..20).map(|i| if i < 10 { 1e8 } else { 1.0 }).collect();
+    let sys = MdofSystem::chain(&links(&[1.0; 20], &k, &[0.0; 20]))
+        .unwrap()
+        .with_modal_damping(&[4e-8; 20])
+        .unwrap();
+    let frf = Frf::new(&sys).unwrap();
+    let w1 = Modes::new(&sys).unwrap().frequencies()[0].value();
+    let at_mode = frf.condition_estimate(w1).unwrap();
+    println!("κ₁ at a ζ = 4e-8 mode: {at_mode:.2e}");
+    assert!(at_mode > 1.0 / f64::EPSILON, "{at_mode:e}");
+    assert!(frf.condition_estimate(0.0).unwrap() < 1e12);
+    // A singular Z (a free–free chain at ω = 0) gives +∞, not an error.
+    let free = MdofSystem::chain(&links(&[1.0, 1.0], &[0.0, 1.0], &[0.0, 0.0])).unwrap();
+    assert_eq!(
+        Frf::new(&free).unwrap().condition_estimate(0.0).unwrap(),
+        f64::INFINITY
+    );
+    assert!(
+        Frf::new(&free)
+            .unwrap()
+            .condition_estimate(f64::NAN)
+            .is_err()
+    );
+}

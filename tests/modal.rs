@@ -948,3 +948,43 @@ fn rigid_body_modes_are_classified() {
     let modes = Modes::new(&graded_chain(1e-16)).unwrap();
     assert!(!modes.is_rigid_body(0).unwrap());
 }
+
+/// Issue 14 item 10: a tiny FRF entry. Twenty unit masses, the first ten springs 1e8 and
+/// the others 1, `C = 1e-6 K`, at ω = 12247 rad/s: `H₁₉,₀` is 4.3e-90, computed with
+/// mpmath at 60 digits (`mp.lu_solve` of `Z(ω)` assembled from the exact links). The
+/// banded direct solve gets it to 1e-12 relative; the modal sum is accurate normwise
+/// only, to a few `n ε max|H|` (it came back as 1e-33-sized rounding), as its docs say.
+#[test]
+fn modal_frf_is_normwise_accurate_the_direct_one_here_componentwise() {
+    use vibration::frequency::Frf;
+    use vibration::modal::ModalModel;
+    use vibration::num_complex::Complex;
+    let links: Vec<ChainLink<f64>> = (0..20)
+        .map(|i| ChainLink {
+            mass: 1.0,
+            stiffness: if i < 10 { 1e8 } else { 1.0 },
+            damping: 0.0,
+        })
+        .collect();
+    let sys = MdofSystem::chain(&links)
+        .unwrap()
+        .with_rayleigh_damping(0.0, 1e-6)
+        .unwrap();
+    let w = 12247.0;
+    let exact = Complex::new(4.3331113095032665689e-90, -8.6942841937312869537e-91);
+    let frf = Frf::new(&sys).unwrap();
+    let direct = frf.entry(19, 0, w).unwrap();
+    assert!((direct - exact).norm() <= 1e-12 * exact.norm(), "{direct}");
+    let h = frf.matrix(w).unwrap();
+    let big = h.iter().fold(0.0_f64, |b, z| b.max(z.norm()));
+    let modal = ModalModel::new(&sys)
+        .unwrap()
+        .frf_entry(19, 0, w, 20, false)
+        .unwrap();
+    let err = (modal - exact).norm();
+    println!(
+        "modal H(19,0) = {modal:e}: error / max|H| = {:.2e}",
+        err / big
+    );
+    assert!(err <= 64.0 * 20.0 * f64::EPSILON * big, "{modal}");
+}

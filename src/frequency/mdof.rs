@@ -26,6 +26,22 @@ use num_complex::Complex;
 /// `omega` is a plain number in **rad/s**, a [`RadPerSec`] or a
 /// [`Hertz`](crate::units::Hertz).
 ///
+/// # Accuracy
+///
+/// The dense (LU with partial pivoting) and banded (pivoted `gtsv`) solves are backward
+/// stable: the computed `x̂` solves `(Z + δZ) x̂ = f̂` with `‖δZ‖ ≲ n ε ‖Z‖`, so its error
+/// is **normwise**, at most about `κ₁(Z) n ε ‖x̂‖` with the condition number
+/// [`condition_estimate`](Self::condition_estimate) gives. That bound is all that holds
+/// in general: an entry far below the largest (a force felt ten soft springs away,
+/// 1e-90 of the peak) is not guaranteed digits of its own. For a chain the banded
+/// elimination adds each entry from its neighbours without cancellation when `Z` is
+/// dominated by its diagonal (far above or below the resonances), and there such a tiny
+/// entry does come out accurate to itself (tested at 1e-12); it is not a promise near a
+/// resonance. Modal superposition ([`ModalModel`](crate::modal::ModalModel)) is
+/// normwise by nature, relative to `max|H|`. Near a mode with ζ = 4e-8 of a system with
+/// `ω_max²/ω₁² ≈ 1e10`, `κ₁` is 3e17: no method (this one, modal sums, LAPACK through
+/// numpy) has a correct digit there, and `condition_estimate` says so.
+///
 /// # Examples
 ///
 /// ```
@@ -277,7 +293,7 @@ impl<T: Real> Frf<T> {
             crate::error::finite("load", f.im)?;
         }
         let x = if self.tridiagonal {
-            self.solve_tridiagonal(load, w)?
+            self.solve_tridiagonal(load, w, false)?
         } else {
             self.solve_dense(load, w)?
         };
@@ -291,6 +307,131 @@ impl<T: Real> Frf<T> {
         Ok(x)
     }
 
+    /// An estimate of the 1-norm condition number `κ₁(Z(ω)) = ‖Z‖₁ ‖Z⁻¹‖₁` of the
+    /// dynamic stiffness (dimensionless), by Hager's and Higham's estimator (LAPACK's
+    /// `zlacn2`: a few solves with `Z` and `Zᴴ`, banded O(n) each for a chain, one LU of
+    /// `Z` and one of `Zᵀ` otherwise). The estimate is a lower bound of `κ₁`, in
+    /// practice equal to it or within a factor of 3; +∞ if `Z(ω)` is singular or
+    /// `‖Z⁻¹‖₁` overflows.
+    ///
+    /// It says how many digits [`matrix`](Self::matrix), [`column`](Self::column),
+    /// [`entry`](Self::entry) and [`response`](Self::response) can have: their solves are
+    /// backward stable, so the error of a response `x̂` is at most about
+    /// `κ₁ · n ε · ‖x̂‖₁` (normwise, relative to the largest component). Near a lightly
+    /// damped mode `κ₁ ≈ ω_max²/(2ζωⱼ²)`-ish grows as `1/ζ`; once it passes `1/ε` no
+    /// digit of the response is reliable, whichever method computes it.
+    ///
+    /// # Errors
+    ///
+    /// As [`dynamic_stiffness`](Self::dynamic_stiffness).
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::frequency::Frf;
+    /// use vibration::modal::Modes;
+    /// use vibration::{ChainLink, MdofSystem};
+    /// let link = ChainLink { mass: 1.0_f64, stiffness: 1.0, damping: 0.0 };
+    /// let sys = MdofSystem::chain(&[link; 5])?.with_modal_damping(&[4e-8; 5])?;
+    /// let frf = Frf::new(&sys)?;
+    /// assert!(frf.condition_estimate(1.0)? < 100.0); // between modes: well conditioned
+    /// let w2 = Modes::new(&sys)?.frequencies()[1];
+    /// assert!(frf.condition_estimate(w2)? > 1e7); // at a mode: κ ≈ 1/(2ζ)
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn condition_estimate(&self, omega: impl Into<RadPerSec<T>>) -> Result<T> {
+        let w = check_omega(omega.into().value())?;
+        let n = self.dof();
+        let abs = |z: Complex<T>| z.re.hypot(z.im);
+        let mut norm = T::zero();
+        for j in 0..n {
+            let mut col = T::zero();
+            for i in 0..n {
+                if !self.tridiagonal || i.abs_diff(j) <= 1 {
+                    col += abs(self.z_entry(i, j, w)?);
+                }
+            }
+            norm = norm.max(col);
+        }
+        let infinite = T::one() / T::zero();
+        // The dense factorisations of Z and Zᵀ, once.
+        let dense = if self.tridiagonal {
+            None
+        } else {
+            let z = self.dynamic_stiffness(w)?;
+            Some((z.transpose().lu(), z.lu()))
+        };
+        let zero = Complex::new(T::zero(), T::zero());
+        // Z⁻¹ x (or Z⁻ᴴ x = conj(Z⁻ᵀ conj x)); None if Z is singular or the solve
+        // overflows.
+        let solve = |x: &[Complex<T>], adjoint: bool| -> Option<DVector<Complex<T>>> {
+            let b: Vec<Complex<T>> = if adjoint {
+                x.iter().map(|z| z.conj()).collect()
+            } else {
+                x.to_vec()
+            };
+            let y = match &dense {
+                Some((zt, z)) => {
+                    let f = if adjoint { zt } else { z };
+                    f.solve(&DVector::from_vec(b))?
+                }
+                None => self.solve_tridiagonal(&b, w, adjoint).ok()?,
+            };
+            if !y.iter().all(|v| v.re.finite() && v.im.finite()) {
+                return None;
+            }
+            Some(if adjoint { y.map(|z| z.conj()) } else { y })
+        };
+        let norm1 = |y: &DVector<Complex<T>>| y.iter().fold(T::zero(), |s, &z| s + abs(z));
+        let inv_n = T::one() / T::lit(n as f64);
+        let mut x = vec![Complex::new(inv_n, T::zero()); n];
+        let mut est = T::zero();
+        let mut last = usize::MAX;
+        for iter in 0..5 {
+            let Some(y) = solve(&x, false) else {
+                return Ok(infinite);
+            };
+            let e = norm1(&y);
+            if iter > 0 && e <= est {
+                break;
+            }
+            est = e;
+            let xi: Vec<Complex<T>> = y
+                .iter()
+                .map(|&z| {
+                    let a = abs(z);
+                    if a == T::zero() {
+                        Complex::new(T::one(), T::zero())
+                    } else {
+                        Complex::new(z.re / a, z.im / a)
+                    }
+                })
+                .collect();
+            let Some(g) = solve(&xi, true) else {
+                return Ok(infinite);
+            };
+            let j = (0..n).fold(0, |b, i| if abs(g[i]) > abs(g[b]) { i } else { b });
+            if j == last {
+                break;
+            }
+            last = j;
+            x.iter_mut().for_each(|v| *v = zero);
+            x[j] = Complex::new(T::one(), T::zero());
+        }
+        // Higham's safeguard: x_i = ±(1 + i/(n − 1)), alternating.
+        let alt: Vec<Complex<T>> = (0..n)
+            .map(|i| {
+                let mag = T::one() + T::lit(i as f64) / T::lit((n.max(2) - 1) as f64);
+                Complex::new(if i % 2 == 0 { mag } else { -mag }, T::zero())
+            })
+            .collect();
+        let Some(y) = solve(&alt, false) else {
+            return Ok(infinite);
+        };
+        let e = T::lit(2.0) * norm1(&y) / T::lit(3.0 * n as f64);
+        Ok(norm * est.max(e))
+    }
+
     /// The dense solve, for any structure (the baseline the banded solve is checked
     /// against).
     pub(crate) fn solve_dense(&self, load: &[Complex<T>], w: T) -> Result<DVector<Complex<T>>> {
@@ -301,7 +442,13 @@ impl<T: Real> Frf<T> {
             .ok_or(VibrationError::UndampedResonance { omega: w.to_f64() })
     }
 
-    fn solve_tridiagonal(&self, load: &[Complex<T>], w: T) -> Result<DVector<Complex<T>>> {
+    /// The banded solve of `Z x = load` (or `Zᵀ x = load` if `transpose`).
+    fn solve_tridiagonal(
+        &self,
+        load: &[Complex<T>],
+        w: T,
+        transpose: bool,
+    ) -> Result<DVector<Complex<T>>> {
         let n = self.dof();
         let zero = Complex::new(T::zero(), T::zero());
         // Sub-, main and super-diagonal, and the second super-diagonal that pivoting fills.
@@ -314,6 +461,9 @@ impl<T: Real> Frf<T> {
             if i + 1 < n {
                 dl[i] = self.z_entry(i + 1, i, w)?;
                 du[i] = self.z_entry(i, i + 1, w)?;
+                if transpose {
+                    core::mem::swap(&mut dl[i], &mut du[i]);
+                }
             }
         }
         let mut b: Vec<Complex<T>> = load.to_vec();

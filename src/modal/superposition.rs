@@ -104,6 +104,15 @@ impl<T: Real> ModalModel<T> {
     /// `H_ij = Σᵣ φᵢᵣ φⱼᵣ/(ωᵣ² − ω² + 2iζᵣωᵣω)`, plus the residual flexibility of the
     /// omitted modes if `residual`.
     ///
+    /// **Accuracy: normwise, not componentwise.** The sum runs over terms as large as the
+    /// largest `|H|`, so every entry carries an absolute error of a few `n ε max|H|` (from
+    /// the shapes and the rounding of the sum), on top of the truncation error: an entry
+    /// much smaller than that (the far end of a chain with a 1e8 stiffness contrast, 4e-90
+    /// of a 3e-8 peak) comes out as rounding. The direct [`Frf`](crate::frequency::Frf)
+    /// is backward stable and, for such a banded system, gets the tiny entry to itself;
+    /// [`Frf::condition_estimate`](crate::frequency::Frf::condition_estimate) says how
+    /// many digits any method can have at `ω`.
+    ///
     /// # Errors
     ///
     /// [`IndexOutOfRange`](VibrationError::IndexOutOfRange) for `j ≥ n` or
@@ -199,7 +208,9 @@ impl<T: Real> ModalModel<T> {
         Ok(DVector::from_fn(n, |i, _| Complex::new(x_re[i], x_im[i])))
     }
 
-    /// `H_ij(ω)` from the first `n_modes` modes (see [`frf_column`](Self::frf_column)).
+    /// `H_ij(ω)` from the first `n_modes` modes (see [`frf_column`](Self::frf_column)):
+    /// accurate normwise, to a few `n ε max|H|`, not relative to a tiny `H_ij` itself (see
+    /// there).
     ///
     /// # Errors
     ///
