@@ -944,6 +944,21 @@ fn rigid_body_modes_are_classified() {
                 .any(|c| (c.eigenvalue().re / -alpha - 1.0).abs() < 1e-8 && !c.is_rigid_body())
         );
     }
+    // Free–free systems given by their matrices, whose Cholesky factorisation may
+    // succeed by rounding (entries not exact in binary): still rigid-body.
+    for k in [0.1, 0.3, 0.7, 1.1, 3.3, 7e-3, 0.123456789] {
+        let kk = DMatrix::from_row_slice(3, 3, &[k, -k, 0.0, -k, 2.0 * k, -k, 0.0, -k, k]);
+        let mm =
+            DMatrix::from_diagonal(&vibration::nalgebra::DVector::from_vec(vec![1.3, 0.7, 2.9]));
+        let sys = MdofSystem::new(mm, DMatrix::zeros(3, 3), kk).unwrap();
+        let modes = Modes::new(&sys).unwrap();
+        assert!(
+            modes.is_rigid_body(0).unwrap(),
+            "k = {k}: {:?}",
+            modes.frequencies()
+        );
+        assert!(!modes.is_rigid_body(1).unwrap());
+    }
     // A chain whose soft spring is 1e-16 of the others is not rigid: ω₁ = 3.16e-9.
     let modes = Modes::new(&graded_chain(1e-16)).unwrap();
     assert!(!modes.is_rigid_body(0).unwrap());

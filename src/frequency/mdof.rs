@@ -33,11 +33,8 @@ use num_complex::Complex;
 /// is **normwise**, at most about `κ₁(Z) n ε ‖x̂‖` with the condition number
 /// [`condition_estimate`](Self::condition_estimate) gives. That bound is all that holds
 /// in general: an entry far below the largest (a force felt ten soft springs away,
-/// 1e-90 of the peak) is not guaranteed digits of its own. For a chain the banded
-/// elimination adds each entry from its neighbours without cancellation when `Z` is
-/// dominated by its diagonal (far above or below the resonances), and there such a tiny
-/// entry does come out accurate to itself (tested at 1e-12); it is not a promise near a
-/// resonance. Modal superposition ([`ModalModel`](crate::modal::ModalModel)) is
+/// 1e-90 of the peak) is not guaranteed digits of its own, although the banded solve of
+/// a chain often gets one to itself (a 4e-90 entry to 1e-12). Modal superposition ([`ModalModel`](crate::modal::ModalModel)) is
 /// normwise by nature, relative to `max|H|`. Near a mode with ζ = 4e-8 of a system with
 /// `ω_max²/ω₁² ≈ 1e10`, `κ₁` is 3e17: no method (this one, modal sums, LAPACK through
 /// numpy) has a correct digit there, and `condition_estimate` says so.

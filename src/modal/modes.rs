@@ -31,7 +31,8 @@ use nalgebra::{DMatrix, DVector};
 ///   first modes of a 40-element cantilever (`ω_max²/ω₁² ≈ 7e8`; a dense QR solver's
 ///   error there is `ε ω_max²`). In f32 a 16-element cantilever's `ω₁` is within 1.5e-4
 ///   of the f64 modes of the same matrices (`64 n ε₃₂` is the bound tested).
-/// - **`K` singular** (rigid-body modes): the tridiagonal QR eigen solver, accurate to a
+/// - **`K` singular** (rigid-body modes; without a factor, also a `K` whose smallest
+///   Rayleigh quotient is below `(n ε)² ω_max²`): the tridiagonal QR eigen solver, accurate to a
 ///   multiple of `ε ω_max²` in `ω²`; [`is_rigid_body`](Self::is_rigid_body) tells which
 ///   modes are zero to that rounding.
 ///

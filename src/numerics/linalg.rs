@@ -67,7 +67,9 @@ pub(crate) struct Eigen<T> {
 ///   each to a small multiple of ε relative to itself for a factor graded by columns.
 ///   Without a given factor each `ωⱼ²` is then replaced by the Rayleigh quotient
 ///   `φⱼᵀKφⱼ/φⱼᵀMφⱼ` of the stored matrices in compensated arithmetic, which removes the
-///   error of the Cholesky factorisation of `K` (second order in the shape's error).
+///   error of the Cholesky factorisation of `K` (second order in the shape's error); a
+///   quotient ≤ `(n ε)² ω_max²` is a null vector's (the factorisation succeeded by
+///   rounding on a singular `K`) and the next path is taken.
 /// - **Otherwise** (rigid-body modes, `K` semidefinite): the symmetric tridiagonal QR
 ///   eigen solver on `L⁻¹ K' L⁻ᵀ`, whose errors are a multiple of `ε ω_max²` (negative
 ///   eigenvalues, rounding of a semidefinite `K`, give 0).
@@ -205,15 +207,23 @@ fn relative_eigen<T: Real>(
     }
     if !given {
         // The Rayleigh quotients of the stored matrices: ψ = L⁻ᵀ y with ψᵀ(M/s_M)ψ = 1.
+        // A quotient below (n ε)² of the largest eigenvalue (or ≤ 0) is that of a null
+        // vector of the stored K, whose computed shape is off by O(n ε): K is
+        // semidefinite, the Cholesky factorisation succeeded by rounding, and the
+        // caller's rigid-body path takes over.
         let psi = l.tr_solve_lower_triangular(&w)?;
+        let top = lam.iter().fold(T::zero(), |a, &b| a.max(b));
+        let ne = T::lit(n as f64) * T::epsilon();
+        let floor = ne * ne * top;
         for j in 0..n {
             let v: Vec<T> = psi.column(j).iter().copied().collect();
             let num = super::jacobi::quadratic_form(ks, &v);
             let den = super::jacobi::quadratic_form(m, &v) / sm;
             let q = num / den;
-            if q.finite() && q > T::zero() {
-                lam[j] = q;
+            if !(q.finite() && q > floor) {
+                return None;
             }
+            lam[j] = q;
         }
     }
     Some((lam, w))
