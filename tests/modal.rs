@@ -640,6 +640,8 @@ fn graded_chain(k1: f64) -> MdofSystem<f64> {
 /// `ω_j` and `Γ_j²` (ι = ones) of [`graded_chain`], computed with mpmath at 50 digits
 /// (`mp.eigsy` of `M^{-1/2} K M^{-1/2}` assembled from the exact link stiffnesses),
 /// rounded to 20 digits.
+// The 20 mpmath digits as computed (one of them is √2 to 1e-16: k₁ = 1e-16 barely moves it).
+#[allow(clippy::excessive_precision, clippy::approx_constant)]
 const GRADED_CHAINS: [(f64, [f64; 10], [f64; 10]); 3] = [
     (
         1e-16,
@@ -770,6 +772,7 @@ fn graded_chain_modes_are_relatively_accurate() {
 /// `ω₁..ω₄` of its assembled matrices, from mpmath at 50 digits (`mp.eigsy` of
 /// `L⁻¹ K L⁻ᵀ`, `M = L Lᵀ` by `mp.cholesky`, the matrices assembled in Python in the same
 /// floating-point operations as `Beam::new`), rounded to 20 digits; `λmax/λmin ≈ 7.4e8`.
+#[allow(clippy::excessive_precision)] // the 20 mpmath digits, as computed
 const CANTILEVER_40: [f64; 4] = [
     3.516015280289178609,
     22.034494463398377533,
@@ -970,6 +973,7 @@ fn rigid_body_modes_are_classified() {
 /// banded direct solve gets it to 1e-12 relative; the modal sum is accurate normwise
 /// only, to a few `n ε max|H|` (it came back as 1e-33-sized rounding), as its docs say.
 #[test]
+#[allow(clippy::excessive_precision)] // the 20 mpmath digits, as computed
 fn modal_frf_is_normwise_accurate_the_direct_one_here_componentwise() {
     use vibration::frequency::Frf;
     use vibration::modal::ModalModel;

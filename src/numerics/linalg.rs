@@ -215,7 +215,7 @@ fn relative_eigen<T: Real>(
         let top = lam.iter().fold(T::zero(), |a, &b| a.max(b));
         let ne = T::lit(n as f64) * T::epsilon();
         let floor = ne * ne * top;
-        for j in 0..n {
+        for (j, l) in lam.iter_mut().enumerate() {
             let v: Vec<T> = psi.column(j).iter().copied().collect();
             let num = super::jacobi::quadratic_form(ks, &v);
             let den = super::jacobi::quadratic_form(m, &v) / sm;
@@ -223,7 +223,7 @@ fn relative_eigen<T: Real>(
             if !(q.finite() && q > floor) {
                 return None;
             }
-            lam[j] = q;
+            *l = q;
         }
     }
     Some((lam, w))
