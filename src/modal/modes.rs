@@ -22,16 +22,16 @@ use nalgebra::{DMatrix, DVector};
 /// # Accuracy
 ///
 /// - **`K` positive definite** (no rigid-body mode): the eigenvalues come from one-sided
-///   Jacobi on `L⁻¹ G`, `K = G Gᵀ`, with `G` the model's
-///   [`stiffness_factor`](SecondOrderSystem::stiffness_factor) (a chain's springs) or
-///   else the Cholesky factor of `K`, followed in the latter case by the Rayleigh quotient
+///   Jacobi on `L⁻¹ G`, `K = G Gᵀ`, with `G = B diag(√k)` from the model's
+///   [`stiffness_elements`](SecondOrderSystem::stiffness_elements) (a chain's springs)
+///   or else the Cholesky factor of `K`, followed in the latter case by the Rayleigh quotient
 ///   `φᵀKφ/φᵀMφ` of the stored matrices in compensated arithmetic. Each `ωⱼ` is then
 ///   accurate relative to itself, not to `ω_max`: within 64 n ε of the 50-digit values
 ///   for every mode of a chain whose ground spring is 1e-16 of the others, and for the
 ///   first modes of a 40-element cantilever (`ω_max²/ω₁² ≈ 7e8`; a dense QR solver's
 ///   error there is `ε ω_max²`). In f32 a 16-element cantilever's `ω₁` is within 1.5e-4
 ///   of the f64 modes of the same matrices (`64 n ε₃₂` is the bound tested).
-/// - **`K` singular** (rigid-body modes; without a factor, also a `K` whose smallest
+/// - **`K` singular** (rigid-body modes; without elements, also a `K` whose smallest
 ///   Rayleigh quotient is below `(n ε)² ω_max²`): the tridiagonal QR eigen solver, accurate to a
 ///   multiple of `ε ω_max²` in `ω²`; [`is_rigid_body`](Self::is_rigid_body) tells which
 ///   modes are zero to that rounding.
@@ -75,8 +75,8 @@ pub struct Modes<T: Real> {
     /// Whether the frequencies are relatively accurate (`K` positive definite).
     relative: bool,
     stiffness: DMatrix<T>,
-    /// The model's stiffness factor `G`, `K = G Gᵀ`, if it gives one.
-    factor: Option<DMatrix<T>>,
+    /// The model's stiffness elements `B`, `k` (`K = B diag(k) Bᵀ`), if it gives them.
+    elements: Option<(DMatrix<T>, Vec<T>)>,
 }
 
 impl<T: Real> Modes<T> {
@@ -106,7 +106,7 @@ impl<T: Real> Modes<T> {
             &chol,
             sm,
             system.stiffness_matrix(),
-            system.stiffness_factor(),
+            system.stiffness_elements(),
             mass,
         )
     }
@@ -115,11 +115,17 @@ impl<T: Real> Modes<T> {
         chol: &nalgebra::Cholesky<T, nalgebra::Dyn>,
         sm: T,
         stiffness: DMatrix<T>,
-        factor: Option<DMatrix<T>>,
+        elements: Option<(DMatrix<T>, Vec<T>)>,
         mass: DMatrix<T>,
     ) -> Result<Self> {
         // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
-        let eig = generalized_eigen(chol, sm, &mass, &stiffness, factor.as_ref())?;
+        let eig = generalized_eigen(
+            chol,
+            sm,
+            &mass,
+            &stiffness,
+            elements.as_ref().map(|(b, k)| (b, k.as_slice())),
+        )?;
         let omega2 = eig.omega.iter().map(|&w| w * w).collect();
         Ok(Self {
             omega: eig.omega,
@@ -128,7 +134,7 @@ impl<T: Real> Modes<T> {
             mass,
             relative: eig.relative,
             stiffness,
-            factor,
+            elements,
         })
     }
 
@@ -155,7 +161,7 @@ impl<T: Real> Modes<T> {
             chol,
             scale,
             system.stiffness().clone(),
-            system.stiffness_factor(),
+            system.stiffness_elements(),
             system.mass().clone(),
         )
     }
@@ -283,8 +289,8 @@ impl<T: Real> Modes<T> {
     /// computed as `φⱼᵀ (K ι) / ωⱼ²` (the same number in exact arithmetic, since
     /// `K φⱼ = ωⱼ² M φⱼ`), whose error from the other modes' content in `φⱼ` is weighted by
     /// `ωᵣ²/ωⱼ²` instead of 1. `K ι` comes from the model's
-    /// [`stiffness_factor`](SecondOrderSystem::stiffness_factor) if it has one (a shear
-    /// building's `K ι = k₁ e₁` exactly), and every sum is compensated.
+    /// [`stiffness_elements`](SecondOrderSystem::stiffness_elements) if it has them (a
+    /// shear building's `K ι = k₁ e₁` exactly), and every sum is compensated.
     ///
     /// # Errors
     ///
@@ -305,14 +311,14 @@ impl<T: Real> Modes<T> {
         let phi = &self.shapes;
         let along = |v: &[T], j: usize| dot2((0..n).map(|i| (phi[(i, j)], v[i])));
         let by_mass: Vec<T> = (0..n).map(|j| along(mi.as_slice(), j)).collect();
-        // K ι, from the factor (Gᵀι, then G(Gᵀι)) or the stored K.
-        let ki: Vec<T> = match &self.factor {
-            Some(g) => {
-                let gi: Vec<T> = (0..g.ncols())
-                    .map(|c| dot2((0..n).map(|r| (g[(r, c)], iota[r]))))
+        // K ι, from the elements (B (k ∘ Bᵀι)) or the stored K.
+        let ki: Vec<T> = match &self.elements {
+            Some((b, k)) => {
+                let d: Vec<T> = (0..b.ncols())
+                    .map(|c| k[c] * dot2((0..n).map(|r| (b[(r, c)], iota[r]))))
                     .collect();
                 (0..n)
-                    .map(|r| dot2((0..g.ncols()).map(|c| (g[(r, c)], gi[c]))))
+                    .map(|r| dot2((0..b.ncols()).map(|c| (b[(r, c)], d[c]))))
                     .collect()
             }
             None => (0..n)

@@ -34,11 +34,11 @@ pub(crate) fn factor_mass<T: Real>(
 pub(crate) fn generalized_frequencies<T: Real>(
     m: &DMatrix<T>,
     k: &DMatrix<T>,
-    factor: Option<&DMatrix<T>>,
+    elements: Option<(&DMatrix<T>, &[T])>,
 ) -> Result<Vec<T>> {
     let sm = max_abs(m);
     let chol = factor_mass(m, sm)?;
-    Ok(generalized_eigen(&chol, sm, m, k, factor)?.omega)
+    Ok(generalized_eigen(&chol, sm, m, k, elements)?.omega)
 }
 
 /// The result of [`generalized_eigen`].
@@ -56,16 +56,18 @@ pub(crate) struct Eigen<T> {
 /// component of each positive) of `K φ = ω² M φ`, given the Cholesky factor
 /// `L Lᵀ = M/s_M` of the scaled mass matrix (which an `MdofSystem` holds).
 ///
-/// `K` is scaled by the power of two `2^{2h}` nearest below its largest entry (exact), and
-/// the frequencies rescaled once by `√(2^{2h}/s_M)` formed on mantissas, so nothing
-/// overflows or underflows while the frequencies are representable and a change of units
-/// by powers of two changes nothing but exponents.
+/// `K` is scaled by the power of two `2^s`, `s = e_M + 2h` (`s_M = m_M 2^{e_M}`, `h` half
+/// the exponent of `max|K|/2^{e_M}`), exactly, and the frequencies are `ω = √(λ'/m_M)·2^h`,
+/// so nothing overflows or underflows while the frequencies are representable and a
+/// change of units by powers of two (of `M` and `K` together, or of `K` by an even power)
+/// gives the same results bit for bit up to the exact power of two.
 ///
-/// - **`K` positive definite** (a stiffness `factor` `G`, `K = G Gᵀ`, with no zero
-///   column, or else the Cholesky factor of `K`): `W = L⁻¹ G'` (`G' = G 2^{−h}`) is
-///   orthogonalised by one-sided Jacobi ([`super::jacobi`]), `ωⱼ² = ‖wⱼ‖²·2^{2h}/s_M`,
-///   each to a small multiple of ε relative to itself for a factor graded by columns.
-///   Without a given factor each `ωⱼ²` is then replaced by the Rayleigh quotient
+/// - **`K` positive definite** (the model's `elements` `B`, `k`, `K = B diag(k) Bᵀ`, n of
+///   them and none zero, or else the Cholesky factor of `K`): `W = L⁻¹ G'`, `G'` the
+///   columns `bⱼ √(kⱼ 2^{−s})` (or the Cholesky factor of `K 2^{−s}`), is orthogonalised
+///   by one-sided Jacobi ([`super::jacobi`]), `λ'ⱼ = ‖wⱼ‖²`, each to a small multiple of ε
+///   relative to itself for a factor graded by columns.
+///   Without elements each `λ'ⱼ` is then replaced by the Rayleigh quotient
 ///   `φⱼᵀKφⱼ/φⱼᵀMφⱼ` of the stored matrices in compensated arithmetic, which removes the
 ///   error of the Cholesky factorisation of `K` (second order in the shape's error); a
 ///   quotient ≤ `(n ε)² ω_max²` is a null vector's (the factorisation succeeded by
@@ -78,7 +80,7 @@ pub(crate) fn generalized_eigen<T: Real>(
     sm: T,
     m: &DMatrix<T>,
     k: &DMatrix<T>,
-    factor: Option<&DMatrix<T>>,
+    elements: Option<(&DMatrix<T>, &[T])>,
 ) -> Result<Eigen<T>> {
     let n = k.nrows();
     let l = chol.l();
@@ -89,16 +91,14 @@ pub(crate) fn generalized_eigen<T: Real>(
     let (omega, y, relative) = if sk == T::zero() {
         (vec![T::zero(); n], DMatrix::identity(n, n), false)
     } else {
-        // K' = K·2^{−2h}, exact: max|K'| ∈ [1, 4).
-        let h = split(sk).1.div_euclid(2);
-        let ks = k.map(|x| ldexp(x, -2 * h));
-        let rescale = {
-            // ω = √(λ'·2^{2h}/s_M), the exponent made even.
-            let (mm, em) = split(sm);
-            let (r, e) = even(T::one() / mm, 2 * h - em);
-            move |l: T| ldexp((l.max(T::zero()) * r).sqrt(), e / 2)
-        };
-        let relative = match relative_eigen(&l, sm, m, &ks, factor, h) {
+        // K' = K·2^{−s}, s = e_M + 2h, exact: max|K'| ∈ [1, 4)·2^{e(s_K) − e_M − 2h}.
+        let em = split(sm).1;
+        let h = (split(sk).1 - em).div_euclid(2);
+        let s = em + 2 * h;
+        let ks = k.map(|x| ldexp(x, -s));
+        let inv_mm = T::one() / split(sm).0;
+        let rescale = move |l: T| ldexp((l.max(T::zero()) * inv_mm).sqrt(), h);
+        let relative = match relative_eigen(&l, sm, m, &ks, elements, s) {
             Some((lam, y)) => {
                 let w: Vec<T> = lam.into_iter().map(&rescale).collect();
                 Some((w, y))
@@ -172,21 +172,27 @@ pub(crate) fn generalized_eigen<T: Real>(
 
 /// The eigenvalues `λ'` of `L⁻¹ K' L⁻ᵀ` and its orthonormal eigenvectors by one-sided
 /// Jacobi on `W = L⁻¹ G'` (see [`generalized_eigen`]); `None` when `K` is not positive
-/// definite (no factor, or a zero column) or the iteration fails, for the caller's
-/// fallback.
+/// definite (a zero element, or no Cholesky factor) or the iteration fails, for the
+/// caller's fallback.
 fn relative_eigen<T: Real>(
     l: &DMatrix<T>,
     sm: T,
     m: &DMatrix<T>,
     ks: &DMatrix<T>,
-    factor: Option<&DMatrix<T>>,
-    h: i32,
+    elements: Option<(&DMatrix<T>, &[T])>,
+    s: i32,
 ) -> Option<(Vec<T>, DMatrix<T>)> {
     let n = ks.nrows();
-    let given = factor.is_some();
-    let g = match factor {
-        Some(g) if g.nrows() == n && g.ncols() == n => g.map(|x| ldexp(x, -h)),
-        Some(_) => return None,
+    let elements = elements.filter(|(b, k)| b.nrows() == n && b.ncols() == n && k.len() == n);
+    let given = elements.is_some();
+    let g = match elements {
+        Some((b, k)) => {
+            let mut g = b.clone();
+            for (j, &kj) in k.iter().enumerate() {
+                g.column_mut(j).scale_mut(ldexp(kj, -s).sqrt());
+            }
+            g
+        }
         None => ks.clone().cholesky()?.l(),
     };
     if (0..n).any(|j| g.column(j).iter().all(|&x| x == T::zero())) {

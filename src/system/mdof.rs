@@ -46,7 +46,7 @@ pub struct MdofSystem<T: Real> {
     /// How `C` was built (Rayleigh coefficients are kept).
     structure: DampingStructure<T>,
     /// A chain's link stiffnesses (`K = Σᵢ kᵢ dᵢdᵢᵀ`, `dᵢ = eᵢ − eᵢ₋₁`), for
-    /// [`SecondOrderSystem::stiffness_factor`].
+    /// [`SecondOrderSystem::stiffness_elements`].
     links: Option<Vec<T>>,
 }
 
@@ -429,18 +429,17 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
         self.k.clone()
     }
 
-    fn stiffness_factor(&self) -> Option<DMatrix<T>> {
+    fn stiffness_elements(&self) -> Option<(DMatrix<T>, Vec<T>)> {
         let links = self.links.as_ref()?;
         let n = links.len();
-        let mut g = DMatrix::zeros(n, n);
-        for (i, &k) in links.iter().enumerate() {
-            let r = k.sqrt();
-            g[(i, i)] = r;
+        let mut b = DMatrix::zeros(n, n);
+        for i in 0..n {
+            b[(i, i)] = T::one();
             if i > 0 {
-                g[(i - 1, i)] = -r;
+                b[(i - 1, i)] = -T::one();
             }
         }
-        Some(g)
+        Some((b, links.clone()))
     }
 
     /// `a = M⁻¹ (f − C v − K x)` with two matrix–vector products and the stored Cholesky

@@ -103,22 +103,27 @@ pub trait SecondOrderSystem<T: Real> {
     /// ```
     fn stiffness_matrix(&self) -> DMatrix<T>;
 
-    /// A factor `G` (n×n) of the stiffness matrix, `K = G Gᵀ`, built from the model's
-    /// elements rather than from the assembled `K`, or `None` (the default) when the model
-    /// has only its assembled `K`. Modal analysis ([`natural_frequencies`](Self::natural_frequencies),
-    /// [`Modes`](crate::modal::Modes)) computes the frequencies from it, each to a few ε
-    /// relative to itself even where the assembled `K` rounds a soft element away (a
-    /// 1e-16 N/m spring beside 1 N/m ones). A chain ([`MdofSystem::chain`](crate::MdofSystem::chain))
-    /// gives column `i` = `√kᵢ (eᵢ − eᵢ₋₁)`, one per link.
+    /// The stiffness matrix as the model's elements give it, `K = B diag(k) Bᵀ`: the
+    /// incidence `B` (n × p, column `j` the deformation of element `j` per unit
+    /// displacement of each coordinate) and the element stiffnesses `k` (p, ≥ 0, the
+    /// stiffness unit), or `None` (the default) when the model has only its assembled
+    /// `K`. Modal analysis ([`natural_frequencies`](Self::natural_frequencies),
+    /// [`Modes`](crate::modal::Modes)) computes from n such elements each frequency to a
+    /// few ε relative to itself, even where the assembled `K` rounds a soft element away
+    /// (a 1e-16 N/m spring beside 1 N/m ones). A chain
+    /// ([`MdofSystem::chain`](crate::MdofSystem::chain)) gives one per link:
+    /// `bᵢ = eᵢ − eᵢ₋₁`, `kᵢ` its spring.
     ///
     /// ```
     /// use vibration::{ChainLink, MdofSystem, SecondOrderSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.0 };
-    /// let g = MdofSystem::chain(&[link; 2])?.stiffness_factor().unwrap();
-    /// assert_eq!(&g * g.transpose(), vibration::nalgebra::dmatrix![8.0, -4.0; -4.0, 4.0]);
+    /// let (b, k) = MdofSystem::chain(&[link; 2])?.stiffness_elements().unwrap();
+    /// assert_eq!(k, vec![4.0, 4.0]);
+    /// let kd = vibration::nalgebra::DMatrix::from_diagonal(&k.into());
+    /// assert_eq!(&b * kd * b.transpose(), vibration::nalgebra::dmatrix![8.0, -4.0; -4.0, 4.0]);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    fn stiffness_factor(&self) -> Option<DMatrix<T>> {
+    fn stiffness_elements(&self) -> Option<(DMatrix<T>, Vec<T>)> {
         None
     }
 
@@ -417,7 +422,7 @@ pub trait SecondOrderSystem<T: Real> {
     /// The generic implementation factors `M = L Lᵀ` and takes the eigenvalues of
     /// `L⁻¹ K L⁻ᵀ` by the path of [`Modes`](crate::modal::Modes) (the same numbers; each
     /// relatively accurate when `K` is positive definite, from the
-    /// [`stiffness_factor`](Self::stiffness_factor) if the model has one), so the result
+    /// [`stiffness_elements`](Self::stiffness_elements) if the model has them), so the result
     /// does not depend on the units beyond its exponent and nothing overflows while the
     /// frequencies are representable; models with a closed form override it.
     ///
@@ -448,7 +453,9 @@ pub trait SecondOrderSystem<T: Real> {
         Ok(generalized_frequencies(
             &self.mass_matrix(),
             &self.stiffness_matrix(),
-            self.stiffness_factor().as_ref(),
+            self.stiffness_elements()
+                .as_ref()
+                .map(|(b, k)| (b, k.as_slice())),
         )?
         .into_iter()
         .map(RadPerSec)
