@@ -24,8 +24,9 @@ fn links<T: Real>(m: &[T], k: &[T], c: &[T]) -> Vec<ChainLink<T>> {
 ///
 /// The symmetric eigenvalue solver is backward stable: each `ω_j²` is exact for a matrix
 /// within `O(n·u)·‖A‖` of `A`, so the test bounds `|ω_j² − exact|` by `16·n·u·‖A‖`,
-/// `‖A‖ ≤ 4k/m`. That is 1e-12 relative for the top modes and looser, as it must be, for
-/// the lowest (λ₁/λ_max ≈ 1.5e-5 here).
+/// `‖A‖ ≤ 4k/m`. That is 1e-12 relative for the top modes and looser for the lowest
+/// (λ₁/λ_max ≈ 1.5e-5 here); from the chain's springs (one-sided Jacobi) each `ω_j` is
+/// moreover within `64 n u` of itself.
 #[test]
 fn uniform_chain_of_100_matches_closed_form() {
     let (n, m, k) = (100usize, 2.0_f64, 5.0e4);
@@ -34,15 +35,22 @@ fn uniform_chain_of_100_matches_closed_form() {
     assert_eq!(w.len(), n);
     let norm = 4.0 * k / m;
     let tol = 16.0 * n as f64 * f64::EPSILON * norm;
-    let mut worst = 0.0_f64;
+    let (mut worst, mut worst_rel) = (0.0_f64, 0.0_f64);
     for (j, wj) in w.iter().enumerate() {
         let angle = (2 * j + 1) as f64 * std::f64::consts::PI / (2.0 * (2 * n + 1) as f64);
         let exact = 2.0 * (k / m).sqrt() * angle.sin();
         let err = (wj.value().powi(2) - exact * exact).abs();
         worst = worst.max(err / norm);
         assert!(err <= tol, "mode {j}: ω² error {err:e} > {tol:e}");
+        // From the chain's springs each ω is also accurate relative to itself.
+        let rel = (wj.value() / exact - 1.0).abs();
+        worst_rel = worst_rel.max(rel);
+        assert!(
+            rel <= 64.0 * n as f64 * f64::EPSILON,
+            "mode {j}: ω relative error {rel:e}"
+        );
     }
-    println!("100-mass chain: worst |ω² − exact| / ‖A‖ = {worst:.2e}");
+    println!("100-mass chain: worst |ω² − exact| / ‖A‖ = {worst:.2e}, relative ω {worst_rel:.2e}");
     // Hz is ω/2π.
     let hz = sys.natural_frequencies_hz().unwrap();
     assert!((hz[5].value() * std::f64::consts::TAU - w[5].value()).abs() <= 1e-15 * w[5].value());

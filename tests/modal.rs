@@ -766,6 +766,13 @@ fn graded_chain_modes_are_relatively_accurate() {
         "graded chains: worst ω rel {:.2e}, worst Γ² rel {:.2e}",
         worst.0, worst.1
     );
+    // Downstream, the soft mode is elastic: the modal ground-motion history takes it
+    // (it refused ω₁ = 0 as a rigid-body mode).
+    use vibration::structures::{GroundMotion, modal_ground_motion_history};
+    let sys = graded_chain(1e-16).with_modal_damping(&[0.05; 10]).unwrap();
+    let model = vibration::modal::ModalModel::new(&sys).unwrap();
+    let record = GroundMotion::new(0.01, vec![0.0, 1.0, 0.0, -1.0, 0.0]).unwrap();
+    assert!(modal_ground_motion_history(&model, &[1.0; 10], &record, 10).is_ok());
 }
 
 /// The 40-element cantilever of [`Beam`](vibration::structures::Beam) (L = EI = ρA = 1):
