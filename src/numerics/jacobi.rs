@@ -19,19 +19,29 @@ pub(crate) fn orthogonalize_columns<T: Real>(w: &mut DMatrix<T>) -> bool {
     let tol = T::lit(n.max(1) as f64) * T::epsilon();
     // Column-major storage: column j is data[j·rows .. (j + 1)·rows].
     let data = w.as_mut_slice();
+    // The squared column norms, summed afresh from each column as it is rotated.
+    let mut norms: Vec<T> = (0..n)
+        .map(|j| {
+            data[j * rows..(j + 1) * rows]
+                .iter()
+                .fold(T::zero(), |s, &x| s + x * x)
+        })
+        .collect();
+    if !norms.iter().all(|x| x.finite()) {
+        return false;
+    }
     for _ in 0..80 {
         let mut rotated = false;
         for p in 0..n {
             for q in p + 1..n {
                 let (head, tail) = data.split_at_mut(q * rows);
                 let (x, y) = (&mut head[p * rows..(p + 1) * rows], &mut tail[..rows]);
-                let (mut a, mut b, mut c) = (T::zero(), T::zero(), T::zero());
-                for (&xi, &yi) in x.iter().zip(y.iter()) {
-                    a += xi * xi;
-                    b += yi * yi;
-                    c += xi * yi;
-                }
-                if !(a.finite() && b.finite() && c.finite()) {
+                let (a, b) = (norms[p], norms[q]);
+                let c = x
+                    .iter()
+                    .zip(y.iter())
+                    .fold(T::zero(), |s, (&xi, &yi)| s + xi * yi);
+                if !c.finite() {
                     return false;
                 }
                 if c.abs() <= tol * a.sqrt() * b.sqrt() {
@@ -48,11 +58,16 @@ pub(crate) fn orthogonalize_columns<T: Real>(w: &mut DMatrix<T>) -> bool {
                 };
                 let cs = T::one() / T::one().hypot(t);
                 let sn = cs * t;
+                let (mut na, mut nb) = (T::zero(), T::zero());
                 for (xi, yi) in x.iter_mut().zip(y.iter_mut()) {
                     let (u, v) = (*xi, *yi);
                     *xi = cs * u - sn * v;
                     *yi = sn * u + cs * v;
+                    na += *xi * *xi;
+                    nb += *yi * *yi;
                 }
+                norms[p] = na;
+                norms[q] = nb;
             }
         }
         if !rotated {
@@ -85,11 +100,21 @@ pub(crate) fn dot2<T: Real>(terms: impl Iterator<Item = (T, T)>) -> T {
 }
 
 /// The quadratic form `vᵀ A v` of a symmetric `A` with compensated sums: each `(A v)ᵢ`
-/// by [`dot2`], then the outer sum by [`dot2`], so that a form much smaller than
-/// `|v|ᵀ|A||v|` (a low mode's `φᵀKφ`) keeps its digits.
+/// by [`dot2`] (over column `i`, contiguous, which equals row `i`; zero entries, which
+/// add nothing, skipped), then the outer sum by [`dot2`], so that a form much smaller
+/// than `|v|ᵀ|A||v|` (a low mode's `φᵀKφ`) keeps its digits.
 pub(crate) fn quadratic_form<T: Real>(a: &DMatrix<T>, v: &[T]) -> T {
     let n = v.len();
-    dot2((0..n).map(|i| (v[i], dot2((0..n).map(|j| (a[(i, j)], v[j]))))))
+    dot2((0..n).map(|i| {
+        let col = a.column(i);
+        let row = dot2(
+            col.iter()
+                .zip(v)
+                .filter(|(x, _)| **x != T::zero())
+                .map(|(&x, &y)| (x, y)),
+        );
+        (v[i], row)
+    }))
 }
 
 #[cfg(test)]
