@@ -801,8 +801,8 @@ fn cantilever<T: Real>(elements: usize) -> MdofSystem<T> {
 
 /// Issue 14 item 9: the low modes of a fine mesh. The tridiagonal QR solver's error is
 /// `ε ω_max²`, 7.4e8 times `ε ω₁²` here (mode 1 lost ~1e-9); now each of the first four
-/// is within 64 n ε relative. f32: a 16-element cantilever (1.3 % off on ω₁ before)
-/// against the f64 modes of the same f32 matrices.
+/// is within 64 n ε relative. f32: a 16-element cantilever (1.3 % off on ω₁ before,
+/// 5.1e-5 now) against the f64 modes of the same f32 matrices, within 64 n ε₃₂.
 #[test]
 fn cantilever_low_modes_are_relatively_accurate() {
     let sys = cantilever::<f64>(40);

@@ -29,8 +29,10 @@ use nalgebra::{DMatrix, DVector};
 ///   accurate relative to itself, not to `ω_max`: within 64 n ε of the 50-digit values
 ///   for every mode of a chain whose ground spring is 1e-16 of the others, and for the
 ///   first modes of a 40-element cantilever (`ω_max²/ω₁² ≈ 7e8`; a dense QR solver's
-///   error there is `ε ω_max²`). In f32 a 16-element cantilever's `ω₁` is within 1.5e-4
-///   of the f64 modes of the same matrices (`64 n ε₃₂` is the bound tested).
+///   error there is `ε ω_max²`). In f32 a 16-element cantilever's `ω₁` is within 5.1e-5
+///   of the f64 modes of the same matrices (`64 n ε₃₂` is the bound tested). One-sided
+///   Jacobi costs a multiple of the QR solver's O(n³) (several sweeps over the n²/2
+///   column pairs).
 /// - **`K` singular** (rigid-body modes; without elements, also a `K` whose smallest
 ///   Rayleigh quotient is below `(n ε)² ω_max²`): the tridiagonal QR eigen solver, accurate to a
 ///   multiple of `ε ω_max²` in `ω²`; [`is_rigid_body`](Self::is_rigid_body) tells which
