@@ -766,6 +766,27 @@ fn graded_chain_modes_are_relatively_accurate() {
         "graded chains: worst ω rel {:.2e}, worst Γ² rel {:.2e}",
         worst.0, worst.1
     );
+    // f32: the same chains (k₁ rounded to f32 moves ω₁ by < 1e-8 relative), every ω
+    // within 64 n ε₃₂.
+    for (k1, omega, _) in GRADED_CHAINS {
+        let links: Vec<ChainLink<f32>> = (0..10)
+            .map(|i| ChainLink {
+                mass: 1.0,
+                stiffness: if i == 0 { k1 as f32 } else { 1.0 },
+                damping: 0.0,
+            })
+            .collect();
+        let w = Modes::new(&MdofSystem::chain(&links).unwrap())
+            .unwrap()
+            .frequencies();
+        for j in 0..10 {
+            let e = (w[j].value() as f64 - omega[j]).abs() / omega[j];
+            assert!(
+                e <= 64.0 * 10.0 * f32::EPSILON as f64,
+                "f32 k₁ = {k1} mode {j}: {e:e}"
+            );
+        }
+    }
     // Downstream, the soft mode is elastic: the modal ground-motion history takes it
     // (it refused ω₁ = 0 as a rigid-body mode).
     use vibration::structures::{GroundMotion, modal_ground_motion_history};
