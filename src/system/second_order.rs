@@ -103,6 +103,30 @@ pub trait SecondOrderSystem<T: Real> {
     /// ```
     fn stiffness_matrix(&self) -> DMatrix<T>;
 
+    /// The stiffness matrix as the model's elements give it, `K = B diag(k) Bᵀ`: the
+    /// incidence `B` (n × p, column `j` the deformation of element `j` per unit
+    /// displacement of each coordinate) and the element stiffnesses `k` (p, ≥ 0, the
+    /// stiffness unit), or `None` (the default) when the model has only its assembled
+    /// `K`. Modal analysis ([`natural_frequencies`](Self::natural_frequencies),
+    /// [`Modes`](crate::modal::Modes)) computes from n such elements each frequency to a
+    /// few ε relative to itself, even where the assembled `K` rounds a soft element away
+    /// (a 1e-16 N/m spring beside 1 N/m ones). A chain
+    /// ([`MdofSystem::chain`](crate::MdofSystem::chain)) gives one per link:
+    /// `bᵢ = eᵢ − eᵢ₋₁`, `kᵢ` its spring.
+    ///
+    /// ```
+    /// use vibration::{ChainLink, MdofSystem, SecondOrderSystem};
+    /// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.0 };
+    /// let (b, k) = MdofSystem::chain(&[link; 2])?.stiffness_elements().unwrap();
+    /// assert_eq!(k, vec![4.0, 4.0]);
+    /// let kd = vibration::nalgebra::DMatrix::from_diagonal(&k.into());
+    /// assert_eq!(&b * kd * b.transpose(), vibration::nalgebra::dmatrix![8.0, -4.0; -4.0, 4.0]);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn stiffness_elements(&self) -> Option<(DMatrix<T>, Vec<T>)> {
+        None
+    }
+
     /// Writes the acceleration `a = M⁻¹ (f − C v − K x)` into `a`, without allocating.
     ///
     /// This is the right-hand side `x'' = a(x, v, f)` of the equation of motion, the one
@@ -395,9 +419,11 @@ pub trait SecondOrderSystem<T: Real> {
     /// The undamped natural frequencies `ω₁ ≤ ω₂ ≤ …` in **rad/s**: the square roots of
     /// the eigenvalues of the generalized problem `K φ = ω² M φ`.
     ///
-    /// The generic implementation factors `M = L Lᵀ` and takes the symmetric eigenvalues
-    /// of `L⁻¹ K L⁻ᵀ`, on `M` and `K` scaled by powers of two (exact), so the result does
-    /// not depend on the units beyond its exponent and nothing overflows while the
+    /// The generic implementation factors `M = L Lᵀ` and takes the eigenvalues of
+    /// `L⁻¹ K L⁻ᵀ` by the path of [`Modes`](crate::modal::Modes) (the same numbers; each
+    /// relatively accurate when `K` is positive definite, from the
+    /// [`stiffness_elements`](Self::stiffness_elements) if the model has them), so the result
+    /// does not depend on the units beyond its exponent and nothing overflows while the
     /// frequencies are representable; models with a closed form override it.
     ///
     /// # Errors
@@ -424,12 +450,16 @@ pub trait SecondOrderSystem<T: Real> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
-        Ok(
-            generalized_frequencies(&self.mass_matrix(), &self.stiffness_matrix())?
-                .into_iter()
-                .map(RadPerSec)
-                .collect(),
-        )
+        Ok(generalized_frequencies(
+            &self.mass_matrix(),
+            &self.stiffness_matrix(),
+            self.stiffness_elements()
+                .as_ref()
+                .map(|(b, k)| (b, k.as_slice())),
+        )?
+        .into_iter()
+        .map(RadPerSec)
+        .collect())
     }
 
     /// The undamped natural frequencies in **Hz**, `fᵢ = ωᵢ / 2π`, ascending.
