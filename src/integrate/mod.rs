@@ -499,7 +499,10 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
     ///
     /// Every run of [`Simulation`] checks it against the system's highest mode
     /// ([`Dynamics::mode_bound`]) before the first step and refuses a step past it
-    /// with [`UnstableStep`](crate::VibrationError::UnstableStep). (Stepping by hand
+    /// with [`UnstableStep`](crate::VibrationError::UnstableStep). That mode is
+    /// estimated from above (exactly for up to 200 degrees of freedom, to about 1e-4
+    /// beyond), so a step within the estimate's margin below the limit may be refused
+    /// too. (Stepping by hand
     /// with [`advance`](Self::advance) is not checked: the spectral radius of a
     /// method past its limit is for you to study.)
     ///
