@@ -1,0 +1,123 @@
+//! Reproducers from the adversarial review of the integrate/forcing reliability fixes
+//! (e4b0a7f..7cabc96). Each test asserts what the docs promise and fails on 7cabc96.
+#![allow(clippy::type_complexity)]
+
+use nalgebra::{DMatrix, DVector};
+use vibration::forcing as fc;
+use vibration::integrate::{
+    ExplicitEuler, Integrator, Newmark, RungeKutta4, SemiImplicitEuler, Simulation,
+};
+use vibration::prelude::*;
+
+type Zero = fc::Influence<f64, Step>;
+
+fn diag_system(k: &[f64], c: &[f64]) -> MdofSystem {
+    let n = k.len();
+    MdofSystem::new(
+        DMatrix::identity(n, n),
+        DMatrix::from_diagonal(&DVector::from_column_slice(c)),
+        DMatrix::from_diagonal(&DVector::from_column_slice(k)),
+    )
+    .unwrap()
+}
+
+fn zero(n: usize) -> Zero {
+    fc::Influence::new(vec![0.0; n], Step::constant(0.0).unwrap()).unwrap()
+}
+
+/// A free, damped (or undamped) linear system cannot grow: every accepted run must keep
+/// |x| bounded by its initial amplitude (times a margin for the transient exchange
+/// between x and v). Returns the growth factor of an accepted run, or `None` if refused.
+fn growth<I>(sys: &MdofSystem, method: &I, h: f64, t1: f64) -> Option<f64>
+where
+    I: for<'a> Integrator<f64, vibration::integrate::Forced<'a, f64, MdofSystem, Zero>>,
+{
+    let n = sys.dof();
+    let f = zero(n);
+    let x0 = DVector::from_element(n, 1.0);
+    let r = Simulation::new(sys, &f)
+        .initial(x0, DVector::zeros(n))
+        .span(0.0, t1)
+        .unwrap()
+        .run(method, h);
+    match r {
+        Err(VibrationError::UnstableStep { .. }) => None,
+        // Ran into overflow: accepted, and blown up.
+        Err(VibrationError::Diverged { .. }) => Some(f64::INFINITY),
+        Err(e) => panic!("{e}"),
+        Ok(run) => Some(
+            run.displacements()
+                .iter()
+                .map(|x| x.amax())
+                .fold(0.0_f64, f64::max),
+        ),
+    }
+}
+
+/// Explicit Euler's limit `c/ω²` is checked on the highest mode only (and on the
+/// fastest damping rate at ω = 0). A lower mode with less damping has a smaller limit:
+/// here mode 1 (ω = 1, undamped) is unstable at every h, yet h = 0.05 is accepted
+/// (top mode ω = 10, c = 10: limit 0.1) and |x| grows e^10-fold over 400 s.
+#[test]
+fn explicit_euler_lower_lightly_damped_mode_is_checked() {
+    let sys = diag_system(&[1.0, 100.0], &[0.0, 10.0]);
+    let g = growth(&sys, &ExplicitEuler, 0.05, 400.0);
+    assert!(g.is_none_or(|g| g < 2.0), "accepted, |x| grew to {g:?}");
+}
+
+/// Semi-implicit Euler's limit `4/(c + √(c² + 4ω²))` decreases in both ω and c: mode
+/// (ω = 9, c = 10) has limit 0.1308 while the checks on (ω_max = 10, c = 0) and
+/// (0, c_max = 10) give 0.2. h = 0.15 is accepted; the amplification matrix of mode 2
+/// has spectral radius 1.63.
+#[test]
+fn semi_implicit_euler_checks_every_mode_not_two_corners() {
+    let sys = diag_system(&[100.0, 81.0], &[0.0, 10.0]);
+    let g = growth(&sys, &SemiImplicitEuler, 0.15, 30.0);
+    assert!(g.is_none_or(|g| g < 2.0), "accepted, |x| grew to {g:?}");
+}
+
+/// RK4's stable radius depends on the direction of hλ (2.62 to 2.96): the top mode
+/// (ω = 10, ζ = 0.157) allows ω h < 2.958, an undamped mode at ω = 9.8 only
+/// ω h < 2.8284. h = 0.292 is accepted; the undamped mode grows.
+#[test]
+fn rk4_checks_a_slightly_lower_undamped_mode() {
+    let c_top = 2.0 * 0.157 * 10.0;
+    let sys = diag_system(&[100.0, 9.8 * 9.8], &[c_top, 0.0]);
+    let g = growth(&sys, &RungeKutta4, 0.292, 400.0);
+    assert!(g.is_none_or(|g| g < 2.0), "accepted, |x| grew to {g:?}");
+}
+
+/// Newmark with γ > ½, β < γ/2: Hughes' Ω_crit grows with ζ, so a heavily damped top
+/// mode allows a larger step than an undamped mode just below it. β = 0, γ = 0.6:
+/// top (ω = 10, c = 20) limit 0.2189, mode (ω = 9.5, c = 0) limit 0.1922; h = 0.2 is
+/// accepted (spectral radius 1.56 on the lower mode).
+#[test]
+fn newmark_conditional_checks_lower_undamped_mode() {
+    let sys = diag_system(&[100.0, 9.5 * 9.5], &[20.0, 0.0]);
+    let nm = Newmark::new(0.0, 0.6).unwrap();
+    let g = growth(&sys, &nm, 0.2, 40.0);
+    assert!(g.is_none_or(|g| g < 2.0), "accepted, |x| grew to {g:?}");
+}
+
+/// Newmark with γ < ½ is unstable at every step size on an undamped mode (spectral
+/// radius 1 + O((½ − γ) ω²h²)), but `stable_step` returns `None` for γ < ½, which the
+/// check reads as "unconditionally stable": the run is accepted and grows.
+#[test]
+fn newmark_gamma_below_half_is_not_unconditionally_stable() {
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let nm = Newmark::new(0.25, 0.4).unwrap();
+    let r = Simulation::new(&s, &f)
+        .initial(1.0, 0.0)
+        .span(0.0, 2000.0)
+        .unwrap()
+        .run(&nm, 0.5);
+    match r {
+        Err(VibrationError::UnstableStep { .. }) => {}
+        Err(e) => panic!("accepted, then {e}"),
+        Ok(run) => {
+            let g = run.displacements().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            assert!(g < 2.0, "accepted, |x| grew to {g}");
+        }
+    }
+}
