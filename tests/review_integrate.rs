@@ -121,3 +121,46 @@ fn newmark_gamma_below_half_is_not_unconditionally_stable() {
         }
     }
 }
+
+/// A jump 1 ulp *after* a grid time is not landed on: `landing_step` treats a jump
+/// within 4 ulps of the step's end only when it is at or before the end
+/// (`*jump > tk1` takes the plain step). With h = 0.03 from 0 the grid time
+/// 11·0.03 = 0.32999999999999996 is one ulp below a step load's switch-on at 0.33:
+/// the step ending there sees the load off (right), but the next step starts with
+/// the acceleration of the load before the jump and crosses it, and RK4 (and Newmark)
+/// drop in order. The two loads' exact responses differ by ~1e-16; RK4's differ by
+/// far more than RK4's own error.
+#[test]
+fn a_jump_one_ulp_after_a_grid_time_is_landed_on() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let grid: f64 = 0.03 * 11.0;
+    assert!(grid < 0.33 && grid.next_up() == 0.33);
+    let on_grid = Step::new(25.0, grid).unwrap();
+    let after = Step::new(25.0, 0.33).unwrap();
+    let exact = s.step_response(Step::constant(25.0).unwrap()).unwrap();
+    let x_exact = exact.at(3.0 - grid).unwrap().x;
+    for (name, m) in [
+        ("RK4", vibration::integrate::Method::RungeKutta4),
+        (
+            "Newmark",
+            vibration::integrate::Method::Newmark(Newmark::average_acceleration()),
+        ),
+    ] {
+        let r = |f: &Step| {
+            Simulation::new(&s, f)
+                .span(0.0, 3.0)
+                .unwrap()
+                .run(&m, 0.03)
+                .unwrap()
+                .last()
+                .x
+        };
+        let (a, b) = (r(&on_grid), r(&after));
+        let err_on_grid = (a - x_exact).abs();
+        assert!(
+            (a - b).abs() < 10.0 * err_on_grid + 1e-12,
+            "{name}: jump on the grid {a} (error {err_on_grid:e}), 1 ulp after it {b} (differs by {:e})",
+            (a - b).abs()
+        );
+    }
+}
