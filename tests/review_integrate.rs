@@ -164,3 +164,45 @@ fn a_jump_one_ulp_after_a_grid_time_is_landed_on() {
         );
     }
 }
+
+/// `stability_limited` compares each step with half the pair's stable step on the
+/// highest *undamped* mode `(ω_max, its damping rate)` only, not on the fastest damping
+/// rate (which the fixed-step check does use). A system whose stiffness comes from a
+/// large damper (c = 1e5 on a soft DOF, λ ≈ −1e5) pins DOPRI5 at h ≈ 3.3e-5 for the
+/// whole run — tens of thousands of steps for 1 s — yet no step counts as limited
+/// (half the stable step of the ω = 100 mode is 5e-3) and `stiff()` is false.
+#[test]
+fn a_run_stiff_through_its_damping_is_flagged_stiff() {
+    let sys = diag_system(&[1e4, 1.0], &[0.0, 1e5]);
+    let f = fc::Influence::new(vec![1.0, 1.0], Harmonic::cosine(1.0, 0.5).unwrap()).unwrap();
+    let dp = vibration::integrate::DormandPrince54::new(1e-5, 1e-5).unwrap();
+    let run = Simulation::new(&sys, &f)
+        .span(0.0, 1.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap();
+    let st = run.stats();
+    // Stability-limited by construction: an accuracy-limited run of this smooth
+    // response takes a few hundred steps.
+    assert!(st.steps > 10_000, "{st:?}");
+    assert!(st.stiff(), "{} steps, {} counted limited: {st:?}", st.steps, st.stability_limited);
+}
+
+/// The converse: an undamped SDOF at a loose tolerance takes accuracy-limited steps
+/// longer than half of DOPRI5's stable step (ω h ≤ 0.997) and is flagged stiff; a
+/// single-mode problem cannot be stiff (an implicit method needs the same steps for
+/// the same accuracy).
+#[test]
+fn a_one_mode_run_at_loose_tolerance_is_not_stiff() {
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Harmonic::cosine(1.0, 0.3).unwrap();
+    let dp = vibration::integrate::DormandPrince54::new(1e-3, 1e-3).unwrap();
+    let run = Simulation::new(&s, &f)
+        .initial(1.0, 0.0)
+        .span(0.0, 100.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap();
+    let st = run.stats();
+    assert!(!st.stiff(), "{st:?}");
+}
