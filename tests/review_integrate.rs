@@ -206,3 +206,69 @@ fn a_one_mode_run_at_loose_tolerance_is_not_stiff() {
     let st = run.stats();
     assert!(!st.stiff(), "{st:?}");
 }
+
+/// `with_interior_points(usize::MAX)` is accepted, and the event loop's
+/// `for j in 1..=m + 1` overflows: a panic in debug builds (in release `m + 1` wraps to
+/// 0, the loop is empty and no event is ever checked: every crossing silently missed).
+/// It should be refused (or clamped) with an error, not a panic.
+#[test]
+fn interior_points_at_usize_max_is_not_a_panic() {
+    use vibration::integrate::{Direction, DormandPrince54, Event};
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let dp = DormandPrince54::new(1e-8, 1e-8).unwrap();
+    let r = std::panic::catch_unwind(|| {
+        let e = [Event::zero_crossing(0, Direction::Either).with_interior_points(usize::MAX)];
+        Simulation::new(&s, &f)
+            .initial(1.0, 0.0)
+            .span(0.0, 10.0)
+            .unwrap()
+            .run_adaptive_with_events(&dp, &e)
+            .map(|(_, hits)| hits.len())
+    });
+    match r {
+        Err(_) => panic!("panicked"),
+        Ok(Ok(n)) => assert_eq!(n, 3, "x = cos t crosses 0 three times in [0, 10]"),
+        Ok(Err(_)) => {}
+    }
+}
+
+/// A NaN of the event function met while *locating* a zero (not at a checked point) is
+/// neither reported nor avoided: the Illinois iteration takes NaN as "the other sign",
+/// bisects towards the finite end and returns it as the zero. Here g = x − 0.5 except
+/// NaN within 1e-7 of the level (narrower than the checked points' spacing, so only
+/// the location meets it); the run returns Ok with a "zero" where g = 1e-7,
+/// not within 4 ulps of t as documented — it should be `NonFinite` (as a NaN at a
+/// checked point is) or the true zero.
+#[test]
+fn a_nan_met_while_locating_an_event_is_reported() {
+    use vibration::integrate::{Direction, DormandPrince54, Event};
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let dp = DormandPrince54::new(1e-10, 1e-10).unwrap();
+    let g = |_t: f64, x: &[f64], _v: &[f64]| {
+        let d = x[0] - 0.5;
+        if d.abs() < 1e-7 && d.abs() > 0.0 { f64::NAN } else { d }
+    };
+    let e = [Event::new(g, Direction::Falling).terminal()];
+    let r = Simulation::new(&s, &f)
+        .initial(1.0, 0.0)
+        .span(0.0, 2.0)
+        .unwrap()
+        .run_adaptive_with_events(&dp, &e);
+    match r {
+        Err(VibrationError::NonFinite { .. }) => eprintln!("NonFinite"),
+        Err(e) => panic!("{e}"),
+        Ok((_, hits)) => {
+            let h = &hits[0].state;
+            eprintln!("hit at {} x-0.5 = {:e}", h.t, h.x - 0.5);
+            let exact = std::f64::consts::FRAC_PI_3;
+            assert!(
+                (h.t - exact).abs() < 1e-9,
+                "Ok: event 'located' at t = {} (x − 0.5 = {:e}), the zero is at {exact}",
+                h.t,
+                h.x - 0.5
+            );
+        }
+    }
+}
