@@ -272,3 +272,50 @@ fn a_nan_met_while_locating_an_event_is_reported() {
         }
     }
 }
+
+/// The Lanczos estimate of ω_max is documented as exact for n ≤ 200 and otherwise an
+/// upper estimate ("the Ritz value plus its residual bound"), but the iteration stops at
+/// its convergence test (every 8 steps from 16) for any n, and the residual bound only
+/// says *some* eigenvalue is near the Ritz value, not that none is above it. The start
+/// vector is a fixed pseudo-random vector; a top mode nearly orthogonal to it (here on
+/// the DOF where its entry is smallest, 9.6e-5, with the rest of the spectrum uniform on
+/// [0, 1] below it) is missed: with n = 136 the iteration stops after 40 steps on the
+/// second eigenvalue (ω² ≈ 0.9926 against 1.001), and RK4 0.2 % past its true limit
+/// 2√2/ω_max is accepted; the top mode grows (|R| = 1.014 a step).
+#[test]
+fn the_highest_mode_estimate_is_not_below_the_highest_mode() {
+    use vibration::integrate::{Dynamics, Forced};
+    let n = 136;
+    // The driver's start vector (stability.rs, `top`).
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    let start: Vec<f64> = (0..n)
+        .map(|_| {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect();
+    let j = (0..n)
+        .min_by(|&a, &b| start[a].abs().total_cmp(&start[b].abs()))
+        .unwrap();
+    let mut k: Vec<f64> = (0..n).map(|i| i as f64 / (n - 1) as f64).collect();
+    k.swap(j, n - 1);
+    k[j] = 1.001; // the top mode, on DOF j
+    let sys = diag_system(&k, &vec![0.0; n]);
+    let f = zero(n);
+    let b = Forced::new(&sys, &f).unwrap().mode_bound().unwrap();
+    let w_max = 1.001_f64.sqrt();
+    // The RK4 step past the true limit by 0.2 %, inside the estimated one.
+    let h = 8f64.sqrt() / w_max * (1.0 + 2e-3);
+    let z = vibration::num_complex::Complex::new(0.0, w_max * h);
+    let r = 1.0 + z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0;
+    assert!(r.norm() > 1.01);
+    let g = growth(&sys, &RungeKutta4, h, 1000.0 * h);
+    assert!(
+        b.omega >= w_max && g.is_none_or(|g| g < 2.0),
+        "estimated ω_max = {} < true {w_max}; RK4 at h = {h} (|R| = {}) accepted, |x| grew to {g:?}",
+        b.omega,
+        r.norm(),
+    );
+}
