@@ -319,3 +319,28 @@ fn the_highest_mode_estimate_is_not_below_the_highest_mode() {
         r.norm(),
     );
 }
+
+/// The second check, on the fastest damping rate as a mode `(ω = 0, c = c_max)`, treats
+/// `c_max` as an eigenvalue of the first-order system; the real eigenvalues of a mode
+/// are `(−c ± √(c² − 4ω²))/2`, at most `c` in size and only `c/2` at critical damping.
+/// A critically damped SDOF (m = 1, c = 2, k = 1: λ = −1, twice) is stable for explicit
+/// Euler up to h = 2 and RK4 up to h = 2.785, and the first check says so; the second
+/// refuses explicit Euler from h = 1 and RK4 from h = 1.39 — stable runs refused by a
+/// factor of 2, far beyond "within 1e-4 of the limit".
+#[test]
+fn a_critically_damped_mode_is_not_refused_at_half_its_limit() {
+    let s = MassSpringDamper::new(1.0, 2.0, 1.0).unwrap();
+    let f = Step::constant(1.0).unwrap();
+    let mut sim = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 150.0).unwrap();
+    let ee = sim.run(&ExplicitEuler, 1.5);
+    let rk = sim.run(&RungeKutta4, 2.5);
+    for (name, r) in [("explicit Euler at h = 1.5", ee), ("RK4 at h = 2.5", rk)] {
+        match r {
+            Ok(run) => {
+                // Stable: settles on the static deflection 1.
+                assert!((run.last().x - 1.0).abs() < 1e-6, "{name}: {}", run.last().x);
+            }
+            Err(e) => panic!("{name} refused: {e}"),
+        }
+    }
+}
