@@ -344,3 +344,32 @@ fn a_critically_damped_mode_is_not_refused_at_half_its_limit() {
         }
     }
 }
+
+/// The "within 4 ulps of its grid time" test of a jump at a step's end is relative to
+/// the grid time itself, so it fails near t = 0: from t0 = −0.3 with h = 0.025 the grid
+/// time −0.3 + 12·0.025 is 5.6e-17, not 0, and a step load switched on at t = 0 is
+/// taken as inside the step (no landing, no restart: RK4's last stage sees the load
+/// on). The same run from t0 = −0.1 (grid time −0.1 + 4·0.025 = 0 exactly) lands on it. Both start at rest with the load off, so both have the same
+/// exact solution up to ~1e-16 at t = 3; RK4 from −0.3 is off by far more than its own
+/// error.
+#[test]
+fn a_jump_at_t_zero_on_a_grid_from_negative_t0_is_landed_on() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f = Step::new(25.0, 0.0).unwrap();
+    let exact = s.step_response(Step::constant(25.0).unwrap()).unwrap().at(3.0).unwrap().x;
+    let run = |t0: f64| {
+        Simulation::new(&s, &f)
+            .span(t0, 3.0)
+            .unwrap()
+            .run(&RungeKutta4, 0.025)
+            .unwrap()
+            .last()
+            .x
+    };
+    let (a, b) = (run(-0.1), run(-0.3));
+    let (ea, eb) = ((a - exact).abs(), (b - exact).abs());
+    assert!(
+        eb < 4.0 * ea + 1e-12,
+        "from −0.1 (grid time 0): error {ea:e}; from −0.3 (grid time 5.6e-17): error {eb:e}"
+    );
+}
