@@ -373,3 +373,15 @@ fn a_jump_at_t_zero_on_a_grid_from_negative_t0_is_landed_on() {
         "from −0.1 (grid time 0): error {ea:e}; from −0.3 (grid time 5.6e-17): error {eb:e}"
     );
 }
+
+/// A repeated highest frequency (two identical storeys, towers, blades) with different
+/// damping: Lanczos returns one Ritz vector of the double eigenvalue, a mix of the two
+/// modes, and `damping_rate` is the mix's average rate, not the smaller one that limits
+/// explicit Euler (`c/ω²`). Here ω = 10 twice, c = 1 and 0.01: limit 1e-4, but h = 1e-3
+/// is accepted and the lightly damped copy grows (|1 + hλ|² = 1 + 9e-5 a step).
+#[test]
+fn a_repeated_top_frequency_is_checked_with_its_least_damped_mode() {
+    let sys = diag_system(&[100.0, 100.0], &[1.0, 0.01]);
+    let g = growth(&sys, &ExplicitEuler, 1e-3, 200.0);
+    assert!(g.is_none_or(|g| g < 2.0), "accepted, |x| grew to {g:?}");
+}
