@@ -385,3 +385,46 @@ fn a_repeated_top_frequency_is_checked_with_its_least_damped_mode() {
     let g = growth(&sys, &ExplicitEuler, 1e-3, 200.0);
     assert!(g.is_none_or(|g| g < 2.0), "accepted, |x| grew to {g:?}");
 }
+
+/// A record that ends at a nonzero value jumps to 0 *after* its last sample: its value
+/// at the jump time is the left value (`force(t_last) = values[n−1]`), where a
+/// [`Step`] has its right value (`force(t_on) = F`). The landing step's restart
+/// evaluates the acceleration at the jump time itself, so after a record's end it gets
+/// the record's last value back — no restart — and the next step starts from the load
+/// before the jump. The same load as a sum of two steps (on at 0, off at 1) is landed on
+/// correctly. Both have the same exact solution (they differ at the one point t = 1).
+#[test]
+fn a_record_that_ends_nonzero_restarts_after_its_end() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let rec = fc::Sampled::new(vec![0.0, 1.0], vec![25.0, 25.0]).unwrap();
+    assert_eq!(fc::Forcing::next_jump(&rec, 0.5), Some(1.0));
+    let steps = Step::new(25.0, 0.0)
+        .unwrap()
+        .plus(Step::new(-25.0, 1.0).unwrap());
+    let mut bad = Vec::new();
+    for (name, m) in [
+        ("RK4", vibration::integrate::Method::RungeKutta4),
+        (
+            "Newmark",
+            vibration::integrate::Method::Newmark(Newmark::average_acceleration()),
+        ),
+        (
+            "HHT",
+            vibration::integrate::Method::HhtAlpha(
+                vibration::integrate::HhtAlpha::new(-0.1).unwrap(),
+            ),
+        ),
+    ] {
+        let _ = name;
+        let a = Simulation::new(&s, &rec).span(0.0, 3.0).unwrap().run(&m, 0.01).unwrap().last().x;
+        let b = Simulation::new(&s, &steps).span(0.0, 3.0).unwrap().run(&m, 0.01).unwrap().last().x;
+        // The exact response: the step response minus the step response delayed by 1.
+        let sr = s.step_response(Step::constant(25.0).unwrap()).unwrap();
+        let exact = sr.at(3.0).unwrap().x - sr.at(2.0).unwrap().x;
+        let (ea, eb) = ((a - exact).abs(), (b - exact).abs());
+        if ea > 4.0 * eb + 1e-13 {
+            bad.push(format!("{name}: record error {ea:e}, the same load as two steps {eb:e}"));
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}
