@@ -428,3 +428,26 @@ fn a_record_that_ends_nonzero_restarts_after_its_end() {
     }
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+/// The adaptive driver's restart after a record's nonzero end has the same flaw
+/// (`d.acceleration(end)` gives the record's last value back): the step after the end
+/// starts from the load before the jump, and the error control pays for it.
+#[test]
+fn adaptive_restart_after_a_record_that_ends_nonzero() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let rec = fc::Sampled::new(vec![0.0, 1.0], vec![25.0, 25.0]).unwrap();
+    let steps = Step::new(25.0, 0.0)
+        .unwrap()
+        .plus(Step::new(-25.0, 1.0).unwrap());
+    let dp = vibration::integrate::DormandPrince54::new(1e-9, 1e-9).unwrap();
+    let a = Simulation::new(&s, &rec).span(0.0, 3.0).unwrap().run_adaptive(&dp).unwrap();
+    let b = Simulation::new(&s, &steps).span(0.0, 3.0).unwrap().run_adaptive(&dp).unwrap();
+    let sr = s.step_response(Step::constant(25.0).unwrap()).unwrap();
+    let exact = sr.at(3.0).unwrap().x - sr.at(2.0).unwrap().x;
+    let (ea, eb) = ((a.last().x - exact).abs(), (b.last().x - exact).abs());
+    let (ra, rb) = (a.stats().rejected, b.stats().rejected);
+    assert!(
+        ea < 4.0 * eb + 1e-12 && ra <= rb + 2,
+        "record: error {ea:e}, {ra} rejected; two steps: error {eb:e}, {rb} rejected"
+    );
+}
