@@ -116,7 +116,10 @@ fn newmark_gamma_below_half_is_not_unconditionally_stable() {
         Err(VibrationError::UnstableStep { .. }) => {}
         Err(e) => panic!("accepted, then {e}"),
         Ok(run) => {
-            let g = run.displacements().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            let g = run
+                .displacements()
+                .iter()
+                .fold(0.0_f64, |m, x| m.max(x.abs()));
             assert!(g < 2.0, "accepted, |x| grew to {g}");
         }
     }
@@ -185,7 +188,12 @@ fn a_run_stiff_through_its_damping_is_flagged_stiff() {
     // Stability-limited by construction: an accuracy-limited run of this smooth
     // response takes a few hundred steps.
     assert!(st.steps > 10_000, "{st:?}");
-    assert!(st.stiff(), "{} steps, {} counted limited: {st:?}", st.steps, st.stability_limited);
+    assert!(
+        st.stiff(),
+        "{} steps, {} counted limited: {st:?}",
+        st.steps,
+        st.stability_limited
+    );
 }
 
 /// The converse: an undamped SDOF at a loose tolerance takes accuracy-limited steps
@@ -248,7 +256,11 @@ fn a_nan_met_while_locating_an_event_is_reported() {
     let dp = DormandPrince54::new(1e-10, 1e-10).unwrap();
     let g = |_t: f64, x: &[f64], _v: &[f64]| {
         let d = x[0] - 0.5;
-        if d.abs() < 1e-7 && d.abs() > 0.0 { f64::NAN } else { d }
+        if d.abs() < 1e-7 && d.abs() > 0.0 {
+            f64::NAN
+        } else {
+            d
+        }
     };
     let e = [Event::new(g, Direction::Falling).terminal()];
     let r = Simulation::new(&s, &f)
@@ -331,14 +343,21 @@ fn the_highest_mode_estimate_is_not_below_the_highest_mode() {
 fn a_critically_damped_mode_is_not_refused_at_half_its_limit() {
     let s = MassSpringDamper::new(1.0, 2.0, 1.0).unwrap();
     let f = Step::constant(1.0).unwrap();
-    let mut sim = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 150.0).unwrap();
+    let mut sim = Simulation::new(&s, &f)
+        .initial(1.0, 0.0)
+        .span(0.0, 150.0)
+        .unwrap();
     let ee = sim.run(&ExplicitEuler, 1.5);
     let rk = sim.run(&RungeKutta4, 2.5);
     for (name, r) in [("explicit Euler at h = 1.5", ee), ("RK4 at h = 2.5", rk)] {
         match r {
             Ok(run) => {
                 // Stable: settles on the static deflection 1.
-                assert!((run.last().x - 1.0).abs() < 1e-6, "{name}: {}", run.last().x);
+                assert!(
+                    (run.last().x - 1.0).abs() < 1e-6,
+                    "{name}: {}",
+                    run.last().x
+                );
             }
             Err(e) => panic!("{name} refused: {e}"),
         }
@@ -356,7 +375,12 @@ fn a_critically_damped_mode_is_not_refused_at_half_its_limit() {
 fn a_jump_at_t_zero_on_a_grid_from_negative_t0_is_landed_on() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
     let f = Step::new(25.0, 0.0).unwrap();
-    let exact = s.step_response(Step::constant(25.0).unwrap()).unwrap().at(3.0).unwrap().x;
+    let exact = s
+        .step_response(Step::constant(25.0).unwrap())
+        .unwrap()
+        .at(3.0)
+        .unwrap()
+        .x;
     let run = |t0: f64| {
         Simulation::new(&s, &f)
             .span(t0, 3.0)
@@ -416,14 +440,28 @@ fn a_record_that_ends_nonzero_restarts_after_its_end() {
         ),
     ] {
         let _ = name;
-        let a = Simulation::new(&s, &rec).span(0.0, 3.0).unwrap().run(&m, 0.01).unwrap().last().x;
-        let b = Simulation::new(&s, &steps).span(0.0, 3.0).unwrap().run(&m, 0.01).unwrap().last().x;
+        let a = Simulation::new(&s, &rec)
+            .span(0.0, 3.0)
+            .unwrap()
+            .run(&m, 0.01)
+            .unwrap()
+            .last()
+            .x;
+        let b = Simulation::new(&s, &steps)
+            .span(0.0, 3.0)
+            .unwrap()
+            .run(&m, 0.01)
+            .unwrap()
+            .last()
+            .x;
         // The exact response: the step response minus the step response delayed by 1.
         let sr = s.step_response(Step::constant(25.0).unwrap()).unwrap();
         let exact = sr.at(3.0).unwrap().x - sr.at(2.0).unwrap().x;
         let (ea, eb) = ((a - exact).abs(), (b - exact).abs());
         if ea > 4.0 * eb + 1e-13 {
-            bad.push(format!("{name}: record error {ea:e}, the same load as two steps {eb:e}"));
+            bad.push(format!(
+                "{name}: record error {ea:e}, the same load as two steps {eb:e}"
+            ));
         }
     }
     assert!(bad.is_empty(), "{bad:#?}");
@@ -440,8 +478,16 @@ fn adaptive_restart_after_a_record_that_ends_nonzero() {
         .unwrap()
         .plus(Step::new(-25.0, 1.0).unwrap());
     let dp = vibration::integrate::DormandPrince54::new(1e-9, 1e-9).unwrap();
-    let a = Simulation::new(&s, &rec).span(0.0, 3.0).unwrap().run_adaptive(&dp).unwrap();
-    let b = Simulation::new(&s, &steps).span(0.0, 3.0).unwrap().run_adaptive(&dp).unwrap();
+    let a = Simulation::new(&s, &rec)
+        .span(0.0, 3.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap();
+    let b = Simulation::new(&s, &steps)
+        .span(0.0, 3.0)
+        .unwrap()
+        .run_adaptive(&dp)
+        .unwrap();
     let sr = s.step_response(Step::constant(25.0).unwrap()).unwrap();
     let exact = sr.at(3.0).unwrap().x - sr.at(2.0).unwrap().x;
     let (ea, eb) = ((a.last().x - exact).abs(), (b.last().x - exact).abs());

@@ -220,7 +220,8 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         // counted as limited by stability.
         let half_stable = d
             .mode_bound()
-            .and_then(|b| pair.stable_step(b.omega, b.damping_rate))
+            .and_then(|b| super::stability::smallest_limit(&b, |w, c| pair.stable_step(w, c)))
+            .map(|(h, _, _)| h)
             .map_or(T::lit(f64::INFINITY), |h| h * T::lit(0.5));
         if !s.a.as_slice().iter().all(|x| x.finite()) {
             return Err(VibrationError::Diverged {

@@ -146,12 +146,15 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Newmark<T> {
     /// For `γ ≥ ½` and `2β < γ` (central difference, linear acceleration):
     /// `Ω_crit/ω` with `Ω_crit = (ζ(γ − ½) + √(γ/2 − β + ζ²(γ − ½)²))/(γ/2 − β)` and
     /// `ζ = c/(2ω)` (Hughes, *The Finite Element Method*, 1987, §9.1); none for
-    /// `2β ≥ γ ≥ ½` (unconditionally stable). Not checked for `γ < ½`, whose negative
-    /// numerical damping makes the limit depend on the physical damping.
+    /// `2β ≥ γ ≥ ½` (unconditionally stable). 0 for `γ < ½`: its negative numerical
+    /// damping amplifies every undamped mode at every step (a run refuses it).
     fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
         let (b, g, half) = (self.beta, self.gamma, T::lit(0.5));
+        if g < half {
+            return Some(T::zero());
+        }
         let gap = g * half - b;
-        if g < half || gap <= T::zero() || omega <= T::zero() {
+        if gap <= T::zero() || omega <= T::zero() {
             return None;
         }
         let zeta = damping_rate / (T::lit(2.0) * omega);

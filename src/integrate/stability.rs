@@ -14,8 +14,13 @@ use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
 use num_complex::Complex;
 
-/// What bounds the stable step of an explicit method on a linear system: its highest
-/// mode, from [`Dynamics::mode_bound`].
+/// Where the modes of a linear system lie: every eigenvalue λ of
+/// `(λ² M + λ C + K) φ = 0` is a root of `λ² + c λ + ω² = 0` with
+/// `ω² = φ*Kφ/φ*Mφ ∈ [min_omega², omega²]` and `c = φ*Cφ/φ*Mφ ∈ [min_damping_rate,
+/// max_damping_rate]` (the Rayleigh quotients of its shape), so a method stable on every
+/// mode `(ω, c)` of this box is stable on the system. From [`Dynamics::mode_bound`].
+///
+/// For one degree of freedom the box is the mode itself.
 ///
 /// # Examples
 ///
@@ -25,72 +30,106 @@ use num_complex::Complex;
 /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 /// let f = Step::constant(0.0)?;
 /// let b = Forced::new(&s, &f)?.mode_bound().unwrap();
-/// assert!((b.omega - 5.0).abs() < 1e-14); // rad/s
-/// assert!((b.damping_rate - 0.4).abs() < 1e-14); // c/m, 1/s
+/// assert!((b.omega - 5.0).abs() < 1e-14 && (b.min_omega - 5.0).abs() < 1e-14); // rad/s
+/// assert!((b.max_damping_rate - 0.4).abs() < 1e-14); // c/m, 1/s
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModeBound<T> {
     /// The highest undamped natural frequency `ω_max` (rad/s): the largest eigenvalue
-    /// of `K φ = ω² M φ`, estimated from above (the Lanczos value plus its residual
-    /// bound; exact for one degree of freedom).
+    /// of `K φ = ω² M φ`, from Lanczos iteration (to rounding for up to 200 degrees of
+    /// freedom; beyond, the largest Ritz value plus its residual bound, an estimate that
+    /// can miss a mode nearly orthogonal to the start vector).
     pub omega: T,
-    /// The damping rate `φᵀ C φ / φᵀ M φ = 2 ζ ω` of that mode (1/s).
-    pub damping_rate: T,
-    /// The largest damping rate, the largest eigenvalue of `C φ = γ M φ` (1/s): what
-    /// limits an explicit method on a heavily damped system.
+    /// The lowest undamped natural frequency (rad/s), or a lower bound of it (0 beyond
+    /// 200 degrees of freedom).
+    pub min_omega: T,
+    /// The largest damping rate, the largest eigenvalue of `C φ = c M φ` (1/s).
     pub max_damping_rate: T,
+    /// The smallest damping rate (1/s), or a lower bound of it (0 beyond 200 degrees of
+    /// freedom): 0 if any mode is undamped.
+    pub min_damping_rate: T,
 }
 
-/// The highest modes of a linear system (see [`ModeBound`]), from its operators
-/// `K·x`, `C·x`, `M·x` and `M⁻¹·r`: `O(m)` operator calls for `m = min(n, 40)` Lanczos
-/// steps. `None` if the system's operators give a non-finite value.
+/// The box of [`ModeBound`] from the system's operators `K·x`, `C·x`, `M·x` and `M⁻¹·r`:
+/// Lanczos on `(K, M)` and `(C, M)`. `None` if the system's operators give a non-finite
+/// value.
 pub(crate) fn mode_bound<T: Real, S: SecondOrderSystem<T>>(s: &S) -> Option<ModeBound<T>> {
-    let (w2, phi) = top(s, |s, x, out| s.mul_stiffness(x, out))?;
-    let mut cphi = s.zero_coords();
-    let mut mphi = s.zero_coords();
-    s.mul_damping(&phi, &mut cphi);
-    s.mul_mass(&phi, &mut mphi);
-    let damping_rate = dot(&phi, &cphi) / dot(&phi, &mphi);
-    let max_damping_rate = if s.damping_structure().is_undamped() {
-        T::zero()
+    let (w2_min, w2_max) = extremes(s, |s, x, out| s.mul_stiffness(x, out))?;
+    let (c_min, c_max) = if s.damping_structure().is_undamped() {
+        (T::zero(), T::zero())
     } else {
-        top(s, |s, x, out| s.mul_damping(x, out))?.0
+        extremes(s, |s, x, out| s.mul_damping(x, out))?
     };
     let b = ModeBound {
-        omega: w2.max(T::zero()).sqrt(),
-        damping_rate: damping_rate.max(T::zero()),
-        max_damping_rate: max_damping_rate.max(T::zero()),
+        omega: w2_max.max(T::zero()).sqrt(),
+        min_omega: w2_min.max(T::zero()).sqrt(),
+        max_damping_rate: c_max.max(T::zero()),
+        min_damping_rate: c_min.max(T::zero()),
     };
-    (b.omega.finite() && b.damping_rate.finite() && b.max_damping_rate.finite()).then_some(b)
+    let ok = [b.omega, b.min_omega, b.max_damping_rate, b.min_damping_rate]
+        .iter()
+        .all(|x| x.finite());
+    ok.then_some(b)
 }
 
-/// Refuses `h` if it is past `method`'s stability limit for the highest mode of
-/// `dynamics` (when the method has a limit and the dynamics know their modes).
+/// The smallest of `limit(ω, c)` over the box of `b` (a grid of 9 frequencies by 65
+/// damping rates, their ends included: each method's limit is monotone in ω for a
+/// given `c`, and the grid resolves its variation in `c`), with the mode where it is
+/// smallest. `None` if `limit` has none anywhere.
+pub(crate) fn smallest_limit<T: Real>(
+    b: &ModeBound<T>,
+    limit: impl Fn(T, T) -> Option<T>,
+) -> Option<(T, T, T)> {
+    let lerp = |lo: T, hi: T, i: usize, n: usize| {
+        if i + 1 == n {
+            hi
+        } else {
+            lo + (hi - lo) * T::lit(i as f64 / (n - 1) as f64)
+        }
+    };
+    let mut best: Option<(T, T, T)> = None;
+    for i in 0..9 {
+        let w = lerp(b.min_omega, b.omega, i, 9);
+        for j in 0..65 {
+            let c = lerp(b.min_damping_rate, b.max_damping_rate, j, 65);
+            // (On a tie, the higher mode: the one a user would look for.)
+            if let Some(h) = limit(w, c)
+                && best.is_none_or(|(bh, bw, _)| h < bh || h == bh && w >= bw)
+            {
+                best = Some((h, w, c));
+            }
+        }
+    }
+    best
+}
+
+/// Refuses `h` if it is past `method`'s stability limit on some mode of `dynamics`
+/// (when the method has a limit and the dynamics know their modes).
 pub(crate) fn check<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     method: &I,
     dynamics: &D,
     h: T,
 ) -> Result<()> {
     // Unconditionally stable methods (and nonlinear dynamics) need no estimate.
-    if method.stable_step(T::one(), T::one()).is_none() {
+    if method.stable_step(T::one(), T::one()).is_none()
+        && method.stable_step(T::one(), T::zero()).is_none()
+    {
         return Ok(());
     }
     let Some(b) = dynamics.mode_bound() else {
         return Ok(());
     };
-    for (omega, c) in [(b.omega, b.damping_rate), (T::zero(), b.max_damping_rate)] {
-        if let Some(limit) = method.stable_step(omega, c)
-            && h > limit
-        {
-            return Err(VibrationError::UnstableStep {
-                method: method.info().name,
-                h: h.to_f64(),
-                limit: limit.to_f64(),
-                omega: omega.to_f64(),
-                damping_rate: c.to_f64(),
-            });
-        }
+    if let Some((limit, omega, c)) = smallest_limit(&b, |w, c| method.stable_step(w, c))
+        && h > limit
+    {
+        return Err(VibrationError::UnstableStep {
+            method: method.info().name,
+            h: h.to_f64(),
+            limit: limit.to_f64(),
+            omega: omega.to_f64(),
+            damping_rate: c.to_f64(),
+        });
     }
     Ok(())
 }
@@ -178,16 +217,19 @@ fn axpy<T: Real, C: Coordinates<T>>(y: &mut C, s: T, x: &C) {
     super::axpy(y.as_mut_slice(), s, x.as_slice());
 }
 
-/// The largest eigenvalue of `A φ = μ M φ` (`A` = K or C, applied by `apply`), by
-/// Lanczos in the M-inner product with full reorthogonalisation, until the residual
-/// bound of the largest Ritz value is within 1e-4 of it (or the Krylov space is
-/// invariant, or `MAX_STEPS`): that Ritz value plus its residual bound `|β_m s_m|`
-/// (an upper estimate of the eigenvalue it approximates; exact when the space is
-/// invariant, as it is for `n ≤ MAX_STEPS`), and its Ritz vector.
-fn top<T: Real, S: SecondOrderSystem<T>>(
+/// The smallest and largest eigenvalues of `A φ = μ M φ` (`A` = K or C, applied by
+/// `apply`), by Lanczos in the M-inner product with full reorthogonalisation.
+///
+/// For `n ≤ MAX_STEPS` the iteration runs until the Krylov space is invariant (the
+/// whole space, for a start with a component along every eigenvector), so both are the
+/// eigenvalues to rounding: the lower is returned less `64 ε μ_max`, the upper plus as
+/// much (for more than one degree of freedom). Beyond, it runs until the largest Ritz value's residual bound is within 1e-4
+/// of it (or `MAX_STEPS`), and returns 0 and that Ritz value plus its residual bound
+/// `|β_m s_m|`.
+fn extremes<T: Real, S: SecondOrderSystem<T>>(
     s: &S,
     apply: impl Fn(&S, &S::Coords, &mut S::Coords),
-) -> Option<(T, S::Coords)> {
+) -> Option<(T, T)> {
     let n = s.dof();
     let max = n.min(MAX_STEPS);
     let mut q: Vec<S::Coords> = Vec::with_capacity(max);
@@ -203,7 +245,7 @@ fn top<T: Real, S: SecondOrderSystem<T>>(
     }
     let (mut w, mut aw) = (s.zero_coords(), s.zero_coords());
     let (mut alpha, mut beta): (Vec<T>, Vec<T>) = (Vec::new(), Vec::new());
-    // The M-norm of the direction after the last basis vector.
+    // The M-norm of the direction after the last basis vector (0: an invariant space).
     let residual = loop {
         // Orthogonalised twice against the basis (full reorthogonalisation), then
         // normalised in M.
@@ -225,10 +267,9 @@ fn top<T: Real, S: SecondOrderSystem<T>>(
         } else {
             let scale = alpha.iter().fold(T::zero(), |m, a| m.max(a.abs()));
             if norm <= T::lit(64.0) * T::epsilon() * scale || alpha.len() == n {
-                // An invariant space (or the whole space): the Ritz values are exact.
                 break T::zero();
             }
-            let test = alpha.len() >= MIN_STEPS && alpha.len().is_multiple_of(8);
+            let test = n > MAX_STEPS && alpha.len() >= MIN_STEPS && alpha.len().is_multiple_of(8);
             if alpha.len() == max || test && converged(&alpha, &beta, norm) {
                 break norm;
             }
@@ -246,12 +287,27 @@ fn top<T: Real, S: SecondOrderSystem<T>>(
         q.push(core::mem::replace(&mut next, d));
         mq.push(w.clone());
     };
-    let (_, sv, bound) = ritz(&alpha, &beta, residual);
-    let mut phi = s.zero_coords();
-    for (i, qi) in q.iter().enumerate() {
-        axpy(&mut phi, sv[i], qi);
-    }
-    bound.finite().then_some((bound, phi))
+    let (theta, _, upper) = ritz(&alpha, &beta, residual);
+    // (One degree of freedom: the Rayleigh quotient is the eigenvalue, to rounding.)
+    let margin = if n == 1 {
+        T::zero()
+    } else {
+        T::lit(64.0) * T::epsilon() * theta.abs()
+    };
+    let lower = if residual == T::zero() {
+        smallest(&alpha, &beta) - margin
+    } else {
+        T::zero()
+    };
+    let upper = upper + margin;
+    (upper.finite() && lower.finite()).then_some((lower.max(T::zero()), upper))
+}
+
+/// The smallest eigenvalue of the symmetric tridiagonal matrix (diagonal `alpha`,
+/// off-diagonal `beta`), by Sturm bisection to adjacent floats.
+fn smallest<T: Real>(alpha: &[T], beta: &[T]) -> T {
+    let (lo, hi) = gershgorin(alpha, beta);
+    bisect(alpha, beta, lo, hi, |count| count >= 1)
 }
 
 /// Lanczos steps: at most (the Krylov space is the whole space for `n ≤ 200`), and at
@@ -267,53 +323,10 @@ const MIN_STEPS: usize = 16;
 /// stable): `O(m)` work a bisection step.
 fn ritz<T: Real>(alpha: &[T], beta: &[T], residual: T) -> (T, Vec<T>, T) {
     let m = alpha.len();
-    let off = |i: usize| {
-        if i < beta.len() {
-            beta[i].abs()
-        } else {
-            T::zero()
-        }
-    };
-    let (mut lo, mut hi) = (T::lit(f64::INFINITY), T::lit(f64::NEG_INFINITY));
-    for (i, &a) in alpha.iter().enumerate() {
-        let r = off(i) + if i > 0 { off(i - 1) } else { T::zero() };
-        lo = lo.min(a - r);
-        hi = hi.max(a + r);
-    }
-    // The number of eigenvalues below x (Sturm sequence of T − x I).
-    let below = |x: T| {
-        let mut count = 0;
-        let mut d = T::one();
-        for i in 0..m {
-            let b2 = if i > 0 {
-                beta[i - 1] * beta[i - 1]
-            } else {
-                T::zero()
-            };
-            d = alpha[i] - x - if i > 0 { b2 / d } else { T::zero() };
-            if d == T::zero() {
-                d = -T::epsilon() * (x.abs() + T::min_positive());
-            }
-            if d < T::zero() {
-                count += 1;
-            }
-        }
-        count
-    };
-    loop {
-        let mid = lo + (hi - lo) * T::lit(0.5);
-        if mid <= lo || mid >= hi {
-            break;
-        }
-        if below(mid) == m {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    let theta = hi;
+    let (lo, hi) = gershgorin(alpha, beta);
+    let theta = bisect(alpha, beta, lo, hi, |count| count == m);
     // Inverse iteration on σ I − T, σ a little above θ.
-    let sigma = theta + T::lit(8.0) * T::epsilon() * (hi.abs().max(lo.abs()) + T::min_positive());
+    let sigma = theta + T::lit(8.0) * T::epsilon() * (theta.abs() + T::min_positive());
     let mut v = vec![T::one(); m];
     let (mut diag, mut rhs) = (vec![T::zero(); m], vec![T::zero(); m]);
     for _ in 0..3 {
@@ -348,6 +361,59 @@ fn ritz<T: Real>(alpha: &[T], beta: &[T], residual: T) -> (T, Vec<T>, T) {
     }
     let bound = theta + (residual * v[m - 1]).abs();
     (theta, v, bound)
+}
+
+/// An interval holding every eigenvalue of the symmetric tridiagonal matrix (Gershgorin).
+fn gershgorin<T: Real>(alpha: &[T], beta: &[T]) -> (T, T) {
+    let off = |i: usize| beta.get(i).map_or(T::zero(), |b| b.abs());
+    let (mut lo, mut hi) = (T::lit(f64::INFINITY), T::lit(f64::NEG_INFINITY));
+    for (i, &a) in alpha.iter().enumerate() {
+        let r = off(i) + if i > 0 { off(i - 1) } else { T::zero() };
+        lo = lo.min(a - r);
+        hi = hi.max(a + r);
+    }
+    (lo, hi)
+}
+
+/// The point of `[lo, hi]` where `done(the number of eigenvalues below it)` turns true,
+/// to adjacent floats (Sturm sequence of `T − x I`).
+fn bisect<T: Real>(
+    alpha: &[T],
+    beta: &[T],
+    mut lo: T,
+    mut hi: T,
+    done: impl Fn(usize) -> bool,
+) -> T {
+    let below = |x: T| {
+        let mut count = 0;
+        let mut d = T::one();
+        for i in 0..alpha.len() {
+            let b2 = if i > 0 {
+                beta[i - 1] * beta[i - 1]
+            } else {
+                T::zero()
+            };
+            d = alpha[i] - x - if i > 0 { b2 / d } else { T::zero() };
+            if d == T::zero() {
+                d = -T::epsilon() * (x.abs() + T::min_positive());
+            }
+            if d < T::zero() {
+                count += 1;
+            }
+        }
+        count
+    };
+    loop {
+        let mid = lo + (hi - lo) * T::lit(0.5);
+        if mid <= lo || mid >= hi {
+            return hi;
+        }
+        if done(below(mid)) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
 }
 
 /// Whether the largest Ritz value's residual bound, for the residual norm `norm` of
