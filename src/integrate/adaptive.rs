@@ -216,13 +216,14 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             evaluations: 1,
             ..Stats::default()
         };
-        // Half the pair's stable step on the highest mode: longer accepted steps are
-        // counted as limited by stability.
+        // Half the pair's stable step on the system's modes: longer accepted steps are
+        // counted as limited by stability, where the modes' rates spread over a decade
+        // or more (a problem with one time scale is not stiff, whatever its step).
         let half_stable = d
             .mode_bound()
+            .filter(|b| super::stability::rate_spread(b) >= T::lit(10.0))
             .and_then(|b| super::stability::smallest_limit(&b, |w, c| pair.stable_step(w, c)))
-            .map(|(h, _, _)| h)
-            .map_or(T::lit(f64::INFINITY), |h| h * T::lit(0.5));
+            .map_or(T::lit(f64::INFINITY), |(h, _, _)| h * T::lit(0.5));
         if !s.a.as_slice().iter().all(|x| x.finite()) {
             return Err(VibrationError::Diverged {
                 t: t0.to_f64(),

@@ -104,6 +104,24 @@ pub(crate) fn smallest_limit<T: Real>(
     best
 }
 
+/// The ratio of the fastest to the slowest decay or oscillation rate `|λ|` the box of
+/// `b` allows (∞ if the slowest can be 0): a problem can be stiff only where it is large.
+pub(crate) fn rate_spread<T: Real>(b: &ModeBound<T>) -> T {
+    let (w, c) = (b.min_omega, b.max_damping_rate);
+    let fastest = b.omega.max(c);
+    let slowest = if c * c > T::lit(4.0) * w * w {
+        // The slow root of λ² + c λ + w² = 0, without cancellation.
+        T::lit(2.0) * w * w / (c + (c * c - T::lit(4.0) * w * w).sqrt())
+    } else {
+        w
+    };
+    if slowest > T::zero() {
+        fastest / slowest
+    } else {
+        T::lit(f64::INFINITY)
+    }
+}
+
 /// Refuses `h` if it is past `method`'s stability limit on some mode of `dynamics`
 /// (when the method has a limit and the dynamics know their modes).
 pub(crate) fn check<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(

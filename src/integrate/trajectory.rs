@@ -29,8 +29,10 @@ pub struct Stats {
     /// Whether an observer stopped the run before the end of the span.
     pub stopped: bool,
     /// Accepted steps of an adaptive method at least half as long as the pair's stable
-    /// step on the system's highest mode ([`EmbeddedPair::stable_step`](super::EmbeddedPair::stable_step)):
-    /// where stability, not accuracy, sets the step. When most steps are (see
+    /// step on the system's modes ([`EmbeddedPair::stable_step`](super::EmbeddedPair::stable_step)),
+    /// counted where the modes' rates `|λ|` spread over at least a decade: where
+    /// stability, not accuracy, sets the step (a problem with one time scale is not
+    /// stiff, however long its steps). When most steps are (see
     /// [`stiff`](Self::stiff)) the problem is stiff for an explicit method: an implicit
     /// one (Newmark, HHT-α) at a step set by accuracy takes far fewer. 0 for fixed steps
     /// and for dynamics that declare no modes.
