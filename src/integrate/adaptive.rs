@@ -351,7 +351,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                         };
                         if e.crosses(ga, gb) {
                             let te =
-                                locate(e, &pair, d, &mut ws, &s, &mut probe, (ta, ga), (tb, gb));
+                                locate(e, &pair, d, &mut ws, &s, &mut probe, (ta, ga), (tb, gb))?;
                             probe.t = te;
                             d.acceleration(te, &probe.x, &probe.v, &mut probe.a);
                             stats.evaluations += 1;
@@ -403,7 +403,8 @@ pub(super) fn left_of<T: Real>(end: T, start: T) -> T {
 
 /// The zero of `e` in `[ta, tb]` (inside the step that ends at `end`; `ga` and `gb`
 /// differ in sign) by the Illinois method on the dense output, to 4 ulps of t. Leaves
-/// the state at the zero in `probe`.
+/// the state at the zero in `probe`; an event function that is not finite there is
+/// [`NonFinite`](VibrationError::NonFinite).
 #[allow(clippy::too_many_arguments)]
 fn locate<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(
     e: &Event<'_, T>,
@@ -414,7 +415,7 @@ fn locate<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(
     probe: &mut State<T, D::Coords>,
     (mut ta, mut ga): (T, T),
     (mut tb, mut gb): (T, T),
-) -> T {
+) -> Result<T> {
     let tol = T::lit(4.0) * T::epsilon() * ta.abs().max(tb.abs()).max(T::min_positive());
     let mut side = 0i8;
     let mut t = tb;
@@ -431,6 +432,12 @@ fn locate<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(
         pair.dense(d, ws, end, t, &mut probe.x, &mut probe.v);
         probe.t = t;
         let g = e.value(probe);
+        if !g.finite() {
+            return Err(VibrationError::NonFinite {
+                name: "event function",
+                value: g.to_f64(),
+            });
+        }
         if g == T::zero() {
             break;
         }
@@ -452,7 +459,7 @@ fn locate<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(
         t = tb;
     }
     pair.dense(d, ws, end, t, &mut probe.x, &mut probe.v);
-    t
+    Ok(t)
 }
 
 /// The output state of [`Simulation::run_adaptive_on_grid`] between the sink's calls.

@@ -57,6 +57,8 @@ pub struct Event<'a, T> {
 
 /// The interior points of a step at which an event's sign is checked by default.
 const INTERIOR_POINTS: usize = 10;
+/// The most interior points a step checks (a larger request is this many).
+const MAX_INTERIOR_POINTS: usize = 1 << 16;
 
 impl<T> core::fmt::Debug for Event<'_, T> {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
@@ -88,7 +90,7 @@ impl<'a, T: Real> Event<'a, T> {
 
     /// Returns a copy that checks the sign of `g` at `n` equally spaced interior points
     /// of every step (on the dense output) as well as at its ends; 10 by default, as
-    /// DifferentialEquations.jl's `interp_points`.
+    /// DifferentialEquations.jl's `interp_points`, and at most 2¹⁶.
     ///
     /// Every sign change between two consecutive checked points is found and located;
     /// two zeros closer together than the spacing `h/(n + 1)` (a sign change that comes
@@ -114,7 +116,7 @@ impl<'a, T: Real> Event<'a, T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn with_interior_points(mut self, n: usize) -> Self {
-        self.interior = n;
+        self.interior = n.min(MAX_INTERIOR_POINTS);
         self
     }
 
