@@ -224,7 +224,7 @@ pub enum VibrationError {
         /// The method.
         method: &'static str,
     },
-    /// A fixed step past the method's stability limit for the system's highest mode
+    /// A fixed step past the method's stability limit on a mode the system can have
     /// (checked before the first step, see
     /// [`Integrator::stable_step`](crate::integrate::Integrator::stable_step)): the run
     /// would grow without bound. Take `h` below `limit`, or an unconditionally stable

@@ -169,11 +169,15 @@ fn hot_paths_do_not_allocate() {
                 few, many,
                 "{m:?} on MdofSystem: allocations grow with the steps"
             );
-            let (few, many) = (
-                per_run(&mut car_sim, &m, 10),
-                per_run(&mut car_sim, &m, 1000),
-            );
-            assert_eq!(few, many, "{m:?} on QuarterCar");
+            // (Explicit Euler is refused on the quarter car: the check takes the wheel
+            // hop's frequency with the body mode's damping rate, a conservative box.)
+            if m != Method::ExplicitEuler {
+                let (few, many) = (
+                    per_run(&mut car_sim, &m, 10),
+                    per_run(&mut car_sim, &m, 1000),
+                );
+                assert_eq!(few, many, "{m:?} on QuarterCar");
+            }
             let (few, many) = (
                 per_run(&mut sdof_sim, &m, 10),
                 per_run(&mut sdof_sim, &m, 1000),

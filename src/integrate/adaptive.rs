@@ -305,7 +305,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             s.t = t_new;
             if landing && jump {
                 // Across a jump of the load: restart from its value after the jump.
-                d.acceleration(s.t, &s.x, &s.v, &mut s.a);
+                d.acceleration_after_jump(s.t, s.t, &s.x, &s.v, &mut s.a);
                 stats.evaluations += 1;
             }
             stats.steps += 1;
@@ -399,6 +399,13 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
 pub(super) fn left_of<T: Real>(end: T, start: T) -> T {
     let tl = end - (T::lit(8.0) * T::epsilon() * end.abs()).max(T::min_positive());
     if tl > start { tl } else { end }
+}
+
+/// A time just after the jump `t` (8 ulps of it): where a load that keeps its value
+/// before a jump at the jump itself (a sampled record at its last sample) has the value
+/// after it.
+pub(super) fn right_of<T: Real>(t: T) -> T {
+    t + (T::lit(8.0) * T::epsilon() * t.abs()).max(T::min_positive())
 }
 
 /// The zero of `e` in `[ta, tb]` (inside the step that ends at `end`; `ga` and `gb`

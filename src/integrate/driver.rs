@@ -279,7 +279,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// span needs more steps than the budget; [`StateSize`](VibrationError::StateSize)
     /// or [`NonFinite`](VibrationError::NonFinite) for a bad initial state;
     /// [`UnstableStep`](VibrationError::UnstableStep) if `h` is past the method's
-    /// stability limit for the system's highest mode
+    /// stability limit on a mode of the system
     /// ([`Integrator::stable_step`]), checked before the first step;
     /// [`Diverged`](VibrationError::Diverged) if the state or its energy becomes
     /// infinite; [`TooLarge`](VibrationError::TooLarge) if memory cannot hold the
@@ -541,7 +541,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             shown: info.algorithmic_acceleration.then(|| s.clone()),
             s,
             grid: (t0, t1, h, n),
-            jump: next_jump(d, t0),
+            jump: Jump::new(d, t0, (t0, t1, h)),
             restarts: 0,
         };
         // The steps run in blocks that end at a finiteness check (every 32 steps), a
@@ -645,7 +645,7 @@ struct Run<'m, T: Real, D: Dynamics<T>, I: Integrator<T, D>> {
     /// `(t0, t1, h, n)`.
     grid: (T, T, T, usize),
     /// The load's next declared discontinuity.
-    jump: T,
+    jump: Jump<T>,
     /// Restarts at jumps (one more evaluation each).
     restarts: usize,
 }
@@ -661,7 +661,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         range: (usize, usize),
         sink: &mut impl FnMut(&D, &State<T, D::Coords>) -> Control,
     ) -> (usize, bool) {
-        match (self.jump.finite(), self.shown.is_some()) {
+        match (self.jump.at.finite(), self.shown.is_some()) {
             (true, true) => self.steps::<LAST, true, true>(d, range, sink),
             (true, false) => self.steps::<LAST, true, false>(d, range, sink),
             (false, true) => self.steps::<LAST, false, true>(d, range, sink),
@@ -740,9 +740,28 @@ fn next_jump<T: Real, D: Dynamics<T>>(d: &D, t: T) -> T {
     }
 }
 
+/// The load's next declared jump `at` (∞ if none) and how close to a grid time counts
+/// as on it: `tol = 4 ε (|t₀| + |t₁| + h)`, the rounding of the grid times
+/// `t₀ + k h` (relative to the grid's scale, so that a jump at t = 0 on a grid from
+/// t₀ < 0 is on it too).
+#[derive(Clone, Copy)]
+struct Jump<T> {
+    at: T,
+    tol: T,
+}
+
+impl<T: Real> Jump<T> {
+    fn new<D: Dynamics<T>>(d: &D, t: T, (t0, t1, h): (T, T, T)) -> Self {
+        Self {
+            at: next_jump(d, t),
+            tol: T::lit(4.0) * T::epsilon() * (t0.abs() + t1.abs() + h),
+        }
+    }
+}
+
 /// One step of the grid, `(hk, tk1)` from [`grid`] (or [`interior`] and [`final_step`]).
-/// A declared jump of the load at the step's end (within 4 ulps of its grid time) is
-/// integrated up to, not across: the
+/// A declared jump of the load at the step's end (within `jump.tol` of its grid time,
+/// on either side) is integrated up to, not across: the
 /// step's end stages see the load just before it, and the state at the grid time
 /// restarts with the acceleration after it (returns `true`: one more evaluation).
 /// Without this, RK4, Newmark and the first-order hold dropped to first order on a step
@@ -755,9 +774,9 @@ fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     ws: &mut I::Workspace,
     s: &mut State<T, D::Coords>,
     (hk, tk1): (T, T),
-    jump: &mut T,
+    jump: &mut Jump<T>,
 ) -> bool {
-    if *jump > tk1 {
+    if jump.at > tk1 + jump.tol {
         method.advance_in_run(d, ws, s, hk, tk1);
         return false;
     }
@@ -772,7 +791,7 @@ fn grid_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>, const JUMPS: bool>(
     ws: &mut I::Workspace,
     s: &mut State<T, D::Coords>,
     (hk, tk1): (T, T),
-    jump: &mut T,
+    jump: &mut Jump<T>,
 ) -> bool {
     if JUMPS {
         step_on_grid(method, d, ws, s, (hk, tk1), jump)
@@ -793,20 +812,24 @@ fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     s: &mut State<T, D::Coords>,
     hk: T,
     tk1: T,
-    jump: &mut T,
+    jump: &mut Jump<T>,
 ) -> bool {
-    let at_end = tk1 - *jump <= T::lit(4.0) * T::epsilon() * tk1.abs();
+    let at = jump.at;
+    let at_end = (tk1 - at).abs() <= jump.tol;
     if at_end {
-        let before = super::adaptive::left_of(*jump, s.t);
+        // The stages end just below the jump and the grid time, whichever is first (the
+        // end time differs from the grid time, so exact stepping reads the start load of
+        // the next step afresh instead of carrying the load before the jump).
+        let before = super::adaptive::left_of(tk1.min(at), s.t);
         method.advance_in_run(d, ws, s, hk, before);
         s.t = tk1;
-        d.acceleration(tk1, &s.x, &s.v, &mut s.a);
+        d.acceleration_after_jump(tk1, at, &s.x, &s.v, &mut s.a);
     } else {
         // Inside the step: a fixed step cannot stop there (choose h so that the grid
         // hits it).
         method.advance_in_run(d, ws, s, hk, tk1);
     }
-    *jump = next_jump(d, tk1);
+    jump.at = next_jump(d, tk1.max(at));
     at_end
 }
 
@@ -822,7 +845,7 @@ fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     (t0, t1, h, n): (T, T, T, usize),
     found: (T, usize),
 ) -> VibrationError {
-    let mut jump = next_jump(d, s.t);
+    let mut jump = Jump::new(d, s.t, (t0, t1, h));
     for k in from..n {
         let step = grid(t0, t1, h, k, n, s.t);
         step_on_grid(method, d, ws, &mut s, step, &mut jump);

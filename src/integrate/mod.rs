@@ -33,7 +33,7 @@
 //!
 //! ## Methods
 //!
-//! | method | order | kind | stable step (highest mode ω, damping rate c) | damping |
+//! | method | order | kind | stable step (a mode ω, damping rate c) | damping |
 //! |---|---|---|---|---|
 //! | [`ExplicitEuler`] | 1 | explicit: teaching only | `h ≤ c/ω²`; never undamped | yes |
 //! | [`SemiImplicitEuler`] | 1 | explicit, symplectic when undamped | `h ≤ 4/(c + √(c² + 4ω²))` | yes |
@@ -46,9 +46,9 @@
 //! | [`DormandPrince54`] | 5 (4) | adaptive explicit, dense output, events | `c h ≤ 3.31`, `ω h ≤ 0.997` undamped | yes |
 //! | [`DormandPrince853`] | 8 (5, 3) | adaptive explicit, dense output, events | `c h ≤ 6.39`, `ω h ≤ 5.96` undamped | yes |
 //!
-//! Every fixed-step run checks its step against the method's stable step on the
-//! system's highest mode before the first step ([`Integrator::stable_step`],
-//! estimated by [`Dynamics::mode_bound`]) and refuses one past it
+//! Every fixed-step run checks its step against the method's stable step on every
+//! mode the system can have before the first step ([`Integrator::stable_step`] over the
+//! box of [`Dynamics::mode_bound`]) and refuses one past it
 //! ([`UnstableStep`](crate::VibrationError::UnstableStep)). An adaptive run counts its
 //! steps pinned near its pair's stable step ([`Stats::stability_limited`],
 //! [`Stats::stiff`]).
@@ -212,7 +212,24 @@ pub trait Dynamics<T: Real> {
         self.next_discontinuity(after)
     }
 
-    /// The highest mode of the linearised dynamics (see [`ModeBound`]), for the
+    /// Writes into `a` the acceleration at `t` (s) for a method restarting there after
+    /// a jump of the right-hand side at `jump` (`t` itself, or within rounding of it):
+    /// with the right-hand side's value just after the jump, whichever side of it `t`
+    /// is. From then on the right-hand side at `t` is that value (for [`Forced`], its
+    /// load at `t` too), so a method reading it again at the step's start sees the same.
+    /// By default the acceleration at a time just after both `t` and `jump`.
+    fn acceleration_after_jump(
+        &mut self,
+        t: T,
+        jump: T,
+        x: &Self::Coords,
+        v: &Self::Coords,
+        a: &mut Self::Coords,
+    ) {
+        self.acceleration(adaptive::right_of(t.max(jump)), x, v, a)
+    }
+
+    /// The box of modes of the linearised dynamics (see [`ModeBound`]), for the
     /// stability check of the conditionally stable methods
     /// ([`Integrator::stable_step`]); `None` (no check) by default, as for a nonlinear
     /// model. [`Forced`] estimates it from the system's operators.
@@ -349,6 +366,20 @@ impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> Dynamics<T> for Forced<'_, T,
     }
     fn mode_bound(&self) -> Option<ModeBound<T>> {
         stability::mode_bound(self.system)
+    }
+    /// The load just after the jump, kept as the load at `t`.
+    fn acceleration_after_jump(
+        &mut self,
+        t: T,
+        jump: T,
+        x: &S::Coords,
+        v: &S::Coords,
+        a: &mut S::Coords,
+    ) {
+        self.load
+            .write(adaptive::right_of(t.max(jump)), self.f.as_mut_slice());
+        self.tf = t;
+        self.system.acceleration(x, v, &self.f, a);
     }
     fn energy(&self, x: &S::Coords, v: &S::Coords) -> T {
         self.system.energy(x, v)
@@ -497,12 +528,14 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
     /// (`c = 2 ζ ω`, 1/s): past it the method's solution of that mode grows without
     /// bound. `None` if the method is stable at every step (the default).
     ///
-    /// Every run of [`Simulation`] checks it against the system's highest mode
-    /// ([`Dynamics::mode_bound`]) before the first step and refuses a step past it
-    /// with [`UnstableStep`](crate::VibrationError::UnstableStep). That mode is
-    /// estimated from above (exactly for up to 200 degrees of freedom, to about 1e-4
-    /// beyond), so a step within the estimate's margin below the limit may be refused
-    /// too. (Stepping by hand
+    /// Every run of [`Simulation`] takes the smallest of it over the box of modes the
+    /// system can have ([`Dynamics::mode_bound`]: frequencies up to the highest,
+    /// damping rates between the lowest and the highest) before the first step and
+    /// refuses a step past it with [`UnstableStep`](crate::VibrationError::UnstableStep).
+    /// The box is exact to rounding for one degree of freedom and found by Lanczos for
+    /// more (to rounding up to 200 degrees of freedom, to about 1e-4 beyond); for modes
+    /// with different damping it is conservative (explicit Euler on a quarter car is
+    /// refused at steps its real modes would take). (Stepping by hand
     /// with [`advance`](Self::advance) is not checked: the spectral radius of a
     /// method past its limit is for you to study.)
     ///

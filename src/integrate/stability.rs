@@ -2,9 +2,9 @@
 //!
 //! For a linear system every mode `x'' + c x' + ω² x = 0` is stepped by a method's
 //! amplification matrix, which grows without bound once `h` passes a limit that depends
-//! on the method, `ω` and `c` alone. The highest mode sets the limit: its frequency is
-//! estimated from the system's operators by Lanczos iteration on the pencil `(K, M)`
-//! (and the fastest damping rate on `(C, M)`), and a step past the limit is refused with
+//! on the method, `ω` and `c` alone. The modes lie in a box of `(ω, c)` found from the
+//! system's operators by Lanczos iteration on the pencils `(K, M)` and `(C, M)`
+//! ([`ModeBound`]); a step past the method's smallest limit over the box is refused with
 //! [`UnstableStep`](VibrationError::UnstableStep) instead of being run into a blown-up
 //! state that stays finite for a long time.
 
@@ -73,7 +73,11 @@ pub(crate) fn mode_bound<T: Real, S: SecondOrderSystem<T>>(s: &S) -> Option<Mode
     ok.then_some(b)
 }
 
-/// The smallest of `limit(ω, c)` over the box of `b` (a grid of 9 frequencies by 65
+/// The smallest of `limit(ω, c)` over the box of `b`: safe for every mode, and for
+/// more than one degree of freedom conservative where the modes differ in damping (the
+/// highest frequency is taken with the lowest damping rate, which bounds explicit
+/// Euler's `c/ω²` far below that of any real mode of, say, a quarter car). A grid of 9
+/// frequencies by 65
 /// damping rates, their ends included: each method's limit is monotone in ω for a
 /// given `c`, and the grid resolves its variation in `c`), with the mode where it is
 /// smallest. `None` if `limit` has none anywhere.
