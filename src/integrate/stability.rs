@@ -92,11 +92,18 @@ pub(crate) fn smallest_limit<T: Real>(
             lo + (hi - lo) * T::lit(i as f64 / (n - 1) as f64)
         }
     };
+    // One point where the box is one (a single degree of freedom).
+    let nw = if b.min_omega == b.omega { 1 } else { 9 };
+    let nc = if b.min_damping_rate == b.max_damping_rate {
+        1
+    } else {
+        65
+    };
     let mut best: Option<(T, T, T)> = None;
-    for i in 0..9 {
-        let w = lerp(b.min_omega, b.omega, i, 9);
-        for j in 0..65 {
-            let c = lerp(b.min_damping_rate, b.max_damping_rate, j, 65);
+    for i in 0..nw {
+        let w = lerp(b.min_omega, b.omega, i, nw);
+        for j in 0..nc {
+            let c = lerp(b.min_damping_rate, b.max_damping_rate, j, nc);
             // (On a tie, the higher mode: the one a user would look for.)
             if let Some(h) = limit(w, c)
                 && best.is_none_or(|(bh, bw, _)| h < bh || h == bh && w >= bw)
