@@ -119,8 +119,8 @@ impl<T: Real, C: Clone> Trajectory<T, C> {
         };
         let (t, c) = (core::mem::size_of::<T>(), core::mem::size_of::<C>());
         // Bytes a state takes: t and the energy, x, v and a, and the coordinates' heap
-        // storage where `C` does not hold them inline (a `DVector`).
-        let heap = if dof * t > c { 3 * dof * t } else { 0 };
+        // storage where `C` is not `dof` scalars inline (a `DVector`).
+        let heap = if dof * t != c { 3 * dof * t } else { 0 };
         let total = n.checked_mul(2 * t + 3 * c + heap).ok_or_else(too_large)?;
         let mut probe: Vec<u8> = Vec::new();
         probe.try_reserve_exact(total).map_err(|_| too_large())?;
