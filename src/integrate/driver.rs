@@ -503,7 +503,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         let span = self.t1 - self.t0;
         let h_first = if n == 1 { h.min(span) } else { h };
         if n > 0 {
-            super::stability::check(method, &self.dynamics, h_first)?;
+            // The longest step of the run: the last one may be a little longer than `h`
+            // (a span within 1e-9 of a whole number of steps is not given a sliver).
+            // (Beyond the rounding of `span − (n − 1) h`.)
+            let last = span - h * T::lit((n - 1) as f64);
+            let longer = last > h + T::lit(4.0) * T::epsilon() * span.abs();
+            super::stability::check(method, &self.dynamics, if longer { last } else { h_first })?;
         }
         let ws = method.workspace(&self.dynamics, h_first)?;
         let info = method.info();
