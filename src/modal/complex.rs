@@ -23,7 +23,9 @@ use num_complex::Complex;
 ///
 /// **Rigid-body modes.** A mode is rigid-body ([`is_rigid_body`](Self::is_rigid_body))
 /// when its eigenvalue is zero up to the rounding of the eigen solver at the system's
-/// scale: `|λ|² ≤ 128 n ε ‖A‖_max`. An undamped rigid-body motion `x = a + bt` is a
+/// scale: `|λ| ≤ √(128 n ε) ‖A_s‖_max`, `A_s` the state matrix of `(x, v/s)` with `s`
+/// the larger of `√‖M⁻¹K‖_max` and `‖M⁻¹C‖_max` (so the test does not depend on the
+/// units of time). An undamped rigid-body motion `x = a + bt` is a
 /// double (defective) eigenvalue 0 of `A`, which rounding splits into a pair of size
 /// `√(ε‖A‖)` (real or complex; one of them "unstable"); such eigenvalues are reported as
 /// exactly `λ = 0` (so `ζ = 0`, `ωₙ = 0`), each member of the pair once, so an undamped
@@ -130,7 +132,30 @@ pub fn complex_modes<T: Real, S: SecondOrderSystem<T> + ?Sized>(
     system: &S,
 ) -> Result<Vec<ComplexMode<T>>> {
     let n = system.dof();
-    let a = system.state_matrix()?;
+    let mut a = system.state_matrix()?;
+    // The similar matrix of the state (x, v/s), s the system's rate (√‖M⁻¹K‖ or
+    // ‖M⁻¹C‖, whichever is larger): its blocks are all of size s, so the Schur
+    // iteration's rounding, and the rigid-body tolerance, are relative to the system's
+    // own time scale, not to the 1 of the identity block. The eigenvalues and the
+    // displacement rows of the eigenvectors are those of A.
+    let block = |a: &nalgebra::DMatrix<T>, c0: usize| {
+        let mut m = T::zero();
+        for i in n..2 * n {
+            for j in c0..c0 + n {
+                m = m.max(a[(i, j)].abs());
+            }
+        }
+        m
+    };
+    let rate = block(&a, 0).sqrt().max(block(&a, n));
+    if rate.finite() && rate > T::zero() {
+        for i in 0..n {
+            for j in 0..n {
+                a[(i, n + j)] *= rate;
+                a[(n + i, j)] /= rate;
+            }
+        }
+    }
     let scale = a.iter().fold(T::zero(), |s, x| s.max(x.abs()));
     let schur = nalgebra::Schur::try_new(a.clone(), T::epsilon(), 1000 * n + 1000).ok_or(
         VibrationError::NoConvergence {
@@ -138,16 +163,16 @@ pub fn complex_modes<T: Real, S: SecondOrderSystem<T> + ?Sized>(
         },
     )?;
     // Rigid-body eigenvalues: zero to the rounding of the Schur iteration, whose error
-    // for the defective double 0 of x = a + bt is √(ε‖A‖); each is kept, as exactly 0.
+    // for the defective double 0 of x = a + bt is √ε ‖A_s‖; each is kept, as exactly 0.
     let zero = Complex::new(T::zero(), T::zero());
-    let rigid_tol = T::lit(128.0 * n as f64) * T::epsilon() * scale.max(T::min_positive());
+    // |λ| ≤ √(128 n ε) ‖A_s‖, compared without squares (no overflow).
+    let rigid_tol = (T::lit(128.0 * n as f64) * T::epsilon()).sqrt() * scale;
     let rigid = |l: &Complex<T>| {
         let (a, b) = (l.re.abs(), l.im.abs());
         let big = a.max(b);
-        // |λ|² ≤ tol without overflow: big² (1 + (small/big)²).
         big == T::zero() || {
             let r = a.min(b) / big;
-            big <= rigid_tol.sqrt() && big * big * (T::one() + r * r) <= rigid_tol
+            big <= rigid_tol && big * (T::one() + r * r).sqrt() <= rigid_tol
         }
     };
     let mut lambdas: Vec<(Complex<T>, bool)> = schur

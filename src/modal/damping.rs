@@ -87,7 +87,8 @@ impl<T: Real> Rayleigh<T> {
             (w2, z2, w1, z1)
         };
         let r = w1 / w2;
-        let d = ((w2 - w1) / w2) * (T::one() + r);
+        let g = (w2 - w1) / w2;
+        let d = g * (T::one() + r);
         let two = T::lit(2.0);
         // The signs of ζ₁ω₂ − ζ₂ω₁ and ζ₂ω₂ − ζ₁ω₁ from the exact products (r may have
         // underflowed): a target that needs a negative coefficient is refused.
@@ -97,8 +98,10 @@ impl<T: Real> Rayleigh<T> {
                 value: value.to_f64(),
             })
         };
-        let mut alpha = w1 * (two * (z1 - z2 * r) / d);
-        let mut beta = two * (z2 - z1 * r) / d / w2;
+        // ζ₁ − ζ₂ r = (ζ₁ − ζ₂) + ζ₂ (1 − r), without the cancellation of ζ₂ r against
+        // ζ₁ at close frequencies (and the same for β).
+        let mut alpha = w1 * (two * ((z1 - z2) + z2 * g) / d);
+        let mut beta = two * ((z2 - z1) + z1 * g) / d / w2;
         if product_less(z1, w2, z2, w1) {
             return needs_negative("Rayleigh alpha", alpha.min(-T::min_positive()));
         }
