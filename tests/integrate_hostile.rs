@@ -1,6 +1,9 @@
 //! Hostile inputs to the adaptive and fixed-step drivers, from an adversarial review:
 //! each test asserts what the docs promise (a jump at t1 or on the grid, stats that
 //! count every evaluation, step bounds, NaN event functions, buggy discontinuities).
+
+mod common;
+use common::no_modes::NoModes;
 use std::cell::Cell;
 use vibration::forcing as fc;
 
@@ -713,29 +716,6 @@ fn stability_limits_on_one_dof() {
         Err(VibrationError::UnstableStep { .. })
     ));
     let _ = <RungeKutta4 as Integrator<f64, Forced<'_, f64, MassSpringDamper, Step>>>::stable_step;
-}
-
-/// Dynamics that hide the system's modes (as a nonlinear model does, so no stability
-/// check runs) but keep its energy.
-struct NoModes<D>(D);
-
-impl<D: Dynamics<f64>> Dynamics<f64> for NoModes<D> {
-    type Coords = D::Coords;
-    fn dof(&self) -> usize {
-        self.0.dof()
-    }
-    fn zero_coords(&self) -> D::Coords {
-        self.0.zero_coords()
-    }
-    fn acceleration(&mut self, t: f64, x: &D::Coords, v: &D::Coords, a: &mut D::Coords) {
-        self.0.acceleration(t, x, v, a)
-    }
-    fn velocity_independent(&self) -> bool {
-        self.0.velocity_independent()
-    }
-    fn energy(&self, x: &D::Coords, v: &D::Coords) -> f64 {
-        self.0.energy(x, v)
-    }
 }
 
 /// A run whose energy overflows while the state stays finite is `Diverged`, not `Ok`

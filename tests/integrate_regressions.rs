@@ -1,5 +1,8 @@
 //! Regressions of the time integrators found in use.
 
+mod common;
+use common::no_modes::NoModes;
+
 use vibration::forcing::Sampled;
 use vibration::integrate::{Simulation, StateTransition};
 use vibration::prelude::*;
@@ -120,24 +123,4 @@ fn divergence_is_reported_at_the_exact_step() {
         .unwrap()
         .run(&ExplicitEuler, h);
     assert!(matches!(err, Err(VibrationError::UnstableStep { .. })));
-}
-
-/// Dynamics that hide the system's modes (as a nonlinear model does): no stability
-/// check.
-struct NoModes<D>(D);
-
-impl<D: vibration::integrate::Dynamics<f64>> vibration::integrate::Dynamics<f64> for NoModes<D> {
-    type Coords = D::Coords;
-    fn dof(&self) -> usize {
-        self.0.dof()
-    }
-    fn zero_coords(&self) -> D::Coords {
-        self.0.zero_coords()
-    }
-    fn acceleration(&mut self, t: f64, x: &D::Coords, v: &D::Coords, a: &mut D::Coords) {
-        self.0.acceleration(t, x, v, a)
-    }
-    fn velocity_independent(&self) -> bool {
-        self.0.velocity_independent()
-    }
 }

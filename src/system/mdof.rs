@@ -96,14 +96,7 @@ impl<T: Real> MdofSystem<T> {
             });
         }
         for (name, a) in [("damping matrix", &c), ("stiffness matrix", &k)] {
-            if a.nrows() != n || a.ncols() != n {
-                return Err(VibrationError::DimensionMismatch {
-                    name,
-                    expected: n,
-                    rows: a.nrows(),
-                    cols: a.ncols(),
-                });
-            }
+            check_size(name, a, n)?;
         }
         for (name, a) in [
             ("mass matrix", &m),
@@ -116,11 +109,7 @@ impl<T: Real> MdofSystem<T> {
         let chol = factor_mass(&m, m_scale)?;
         check_semidefinite("damping matrix", &c)?;
         check_semidefinite("stiffness matrix", &k)?;
-        let structure = if c.iter().all(|x| *x == T::zero()) {
-            DampingStructure::Undamped
-        } else {
-            DampingStructure::General
-        };
+        let structure = structure_of(&c);
         Ok(Self {
             m,
             c,
@@ -295,22 +284,10 @@ impl<T: Real> MdofSystem<T> {
     /// A copy with the damping matrix `c` (checked as by [`MdofSystem::new`]), the rest
     /// (mass factor, a chain's links) kept.
     pub(crate) fn with_damping_matrix(self, c: DMatrix<T>) -> Result<Self> {
-        let n = self.dof();
-        if c.nrows() != n || c.ncols() != n {
-            return Err(VibrationError::DimensionMismatch {
-                name: "damping matrix",
-                expected: n,
-                rows: c.nrows(),
-                cols: c.ncols(),
-            });
-        }
+        check_size("damping matrix", &c, self.dof())?;
         check_finite_symmetric("damping matrix", &c)?;
         check_semidefinite("damping matrix", &c)?;
-        let structure = if c.iter().all(|x| *x == T::zero()) {
-            DampingStructure::Undamped
-        } else {
-            DampingStructure::General
-        };
+        let structure = structure_of(&c);
         Ok(Self {
             c,
             structure,
@@ -360,6 +337,28 @@ pub struct ChainLink<T> {
 /// The tolerance for "equal within rounding" in an n×n matrix with largest entry `scale`.
 fn rounding<T: Real>(n: usize, scale: T) -> T {
     T::lit(16.0 * n as f64) * T::epsilon() * scale
+}
+
+/// `a` is `n × n`, or [`DimensionMismatch`](VibrationError::DimensionMismatch).
+fn check_size<T: Real>(name: &'static str, a: &DMatrix<T>, n: usize) -> Result<()> {
+    if a.nrows() != n || a.ncols() != n {
+        return Err(VibrationError::DimensionMismatch {
+            name,
+            expected: n,
+            rows: a.nrows(),
+            cols: a.ncols(),
+        });
+    }
+    Ok(())
+}
+
+/// `Undamped` for a zero damping matrix, else `General`.
+fn structure_of<T: Real>(c: &DMatrix<T>) -> DampingStructure<T> {
+    if c.iter().all(|x| *x == T::zero()) {
+        DampingStructure::Undamped
+    } else {
+        DampingStructure::General
+    }
 }
 
 fn check_finite_symmetric<T: Real>(name: &'static str, a: &DMatrix<T>) -> Result<()> {

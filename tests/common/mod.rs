@@ -4,6 +4,7 @@
 
 use proptest::prelude::*;
 
+pub mod no_modes;
 pub mod reference;
 
 /// Any f64, with the awkward ones (for f64 and for f32) much more likely than uniform
