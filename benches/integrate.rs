@@ -1,5 +1,5 @@
 //! Time integration speed against hand-written loops and the `ode_solvers` crate, side by
-//! side in one run, on the benchmark problem: m = 1, c = 0.4, k = 25,
+//! side in one run, on one problem: m = 1, c = 0.4, k = 25,
 //! F = 2 cos(4.5 t), x0 = 0.1, v0 = 0, t ∈ [0, 200]; and the quarter car on a harmonic
 //! road, 10 s at h = 1e-4, for every fixed-step method. Quote medians and ratios: the
 //! machine is noisy (2 shared cores).
@@ -12,8 +12,8 @@ use std::hint::black_box;
 use std::time::Duration;
 use vibration::forcing::{Harmonic, HarmonicRoad, RoadInput};
 use vibration::integrate::{
-    Control, ExplicitEuler, GeneralizedAlpha, HhtAlpha, Integrator, Method, Newmark, RungeKutta4,
-    SemiImplicitEuler, Simulation, StateTransition,
+    Control, ExplicitEuler, Fixed, GeneralizedAlpha, HhtAlpha, Method, Newmark, Output,
+    RungeKutta4, SemiImplicitEuler, Simulation, Solver, StateTransition,
 };
 use vibration::{MassSpringDamper, QuarterCar, QuarterCarParameters};
 
@@ -35,21 +35,21 @@ fn problem() -> (MassSpringDamper<f64>, Harmonic<f64>) {
 }
 
 /// The final displacement of a run on the benchmark problem, nothing recorded.
-fn run_to_end<I>(method: &I, h: f64) -> f64
+fn run_to_end<S>(method: &S) -> f64
 where
-    I: for<'a> Integrator<
+    S: for<'a> Solver<
             f64,
             vibration::integrate::Forced<'a, f64, MassSpringDamper<f64>, Harmonic<f64>>,
         >,
 {
     let (s, f) = problem();
-    let (end, _) = Simulation::new(&s, &f)
+    let end = Simulation::new(&s, &f)
         .initial(X0, 0.0)
         .span(0.0, T1)
         .unwrap()
-        .run_with(method, h, |_| Control::Continue)
+        .run(method, Output::observe(&mut |_| Control::Continue))
         .unwrap();
-    end.x
+    end.displacements()[0]
 }
 
 /// Plain-f64 RK4 on (x, v), the forcing evaluated once per distinct stage time.
@@ -146,10 +146,10 @@ fn rk4(c: &mut Criterion) {
     let mut g = c.benchmark_group("rk4_benchmark_problem_200k_steps");
     configure(&mut g);
     g.bench_function("vibration_static", |b| {
-        b.iter(|| run_to_end(&RungeKutta4, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(RungeKutta4, black_box(H))))
     });
     g.bench_function("vibration_method_enum", |b| {
-        b.iter(|| run_to_end(&Method::RungeKutta4, black_box(H)))
+        b.iter(|| run_to_end(&Method::from(RungeKutta4.with_step(black_box(H)))))
     });
     g.bench_function("vibration_recorded_every_step", |b| {
         let (s, f) = problem();
@@ -158,9 +158,9 @@ fn rk4(c: &mut Criterion) {
                 .initial(X0, 0.0)
                 .span(0.0, T1)
                 .unwrap()
-                .run(&RungeKutta4, black_box(H))
+                .run(&RungeKutta4.with_step(black_box(H)), Output::steps())
                 .unwrap();
-            run.last().x
+            run.last().unwrap().x
         })
     });
     g.bench_function("hand_loop_f64", |b| {
@@ -177,7 +177,7 @@ fn exact(c: &mut Criterion) {
     configure(&mut g);
     let m = StateTransition::harmonic_hold(W).unwrap();
     g.bench_function("vibration_harmonic_hold", |b| {
-        b.iter(|| run_to_end(&m, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(m, black_box(H))))
     });
     let (phi, g0, g1) = hold_matrices(H);
     g.bench_function("hand_loop_2x2", |b| {
@@ -193,31 +193,33 @@ fn every_method(c: &mut Criterion) {
     let mut g = c.benchmark_group("every_method_benchmark_problem_200k_steps");
     configure(&mut g);
     g.bench_function("explicit_euler", |b| {
-        b.iter(|| run_to_end(&ExplicitEuler, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(ExplicitEuler, black_box(H))))
     });
     g.bench_function("semi_implicit_euler", |b| {
-        b.iter(|| run_to_end(&SemiImplicitEuler, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(SemiImplicitEuler, black_box(H))))
     });
-    g.bench_function("rk4", |b| b.iter(|| run_to_end(&RungeKutta4, black_box(H))));
+    g.bench_function("rk4", |b| {
+        b.iter(|| run_to_end(&Fixed::new(RungeKutta4, black_box(H))))
+    });
     let newmark = Newmark::average_acceleration();
     g.bench_function("newmark_average_acceleration", |b| {
-        b.iter(|| run_to_end(&newmark, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(newmark, black_box(H))))
     });
     let hht = HhtAlpha::new(-0.1).unwrap();
     g.bench_function("hht_alpha_-0.1", |b| {
-        b.iter(|| run_to_end(&hht, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(hht, black_box(H))))
     });
     let ga = GeneralizedAlpha::new(0.8).unwrap();
     g.bench_function("generalized_alpha_0.8", |b| {
-        b.iter(|| run_to_end(&ga, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(ga, black_box(H))))
     });
     let foh = StateTransition::first_order_hold();
     g.bench_function("exact_first_order_hold", |b| {
-        b.iter(|| run_to_end(&foh, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(foh, black_box(H))))
     });
     let harmonic = StateTransition::harmonic_hold(W).unwrap();
     g.bench_function("exact_harmonic_hold", |b| {
-        b.iter(|| run_to_end(&harmonic, black_box(H)))
+        b.iter(|| run_to_end(&Fixed::new(harmonic, black_box(H))))
     });
     g.bench_function("hand_loop_rk4", |b| {
         b.iter(|| hand_rk4(black_box(H), STEPS))
@@ -245,33 +247,36 @@ fn quarter_car(c: &mut Criterion) {
     let mut run = |name: &str, m: &Method<f64>| {
         g.bench_function(name, |b| {
             b.iter(|| {
-                let (end, _) = Simulation::new(&car, &road)
+                let end = Simulation::new(&car, &road)
                     .span(0.0, 10.0)
                     .unwrap()
-                    .run_with(m, black_box(1e-4), |_| Control::Continue)
+                    .run(m, Output::observe(&mut |_| Control::Continue))
                     .unwrap();
-                end.x[0]
+                end.displacements()[0][0]
             })
         });
     };
-    run("explicit_euler", &Method::ExplicitEuler);
-    run("semi_implicit_euler", &Method::SemiImplicitEuler);
-    run("rk4", &Method::RungeKutta4);
+    run("explicit_euler", &ExplicitEuler.with_step(1e-4).into());
+    run(
+        "semi_implicit_euler",
+        &SemiImplicitEuler.with_step(1e-4).into(),
+    );
+    run("rk4", &RungeKutta4.with_step(1e-4).into());
     run(
         "newmark_average_acceleration",
-        &Method::Newmark(Newmark::average_acceleration()),
+        &Newmark::average_acceleration().with_step(1e-4).into(),
     );
     run(
         "hht_alpha_-0.1",
-        &Method::HhtAlpha(HhtAlpha::new(-0.1).unwrap()),
+        &HhtAlpha::new(-0.1).unwrap().with_step(1e-4).into(),
     );
     run(
         "generalized_alpha_0.8",
-        &Method::GeneralizedAlpha(GeneralizedAlpha::new(0.8).unwrap()),
+        &GeneralizedAlpha::new(0.8).unwrap().with_step(1e-4).into(),
     );
     run(
         "exact_first_order_hold",
-        &Method::StateTransition(StateTransition::first_order_hold()),
+        &StateTransition::first_order_hold().with_step(1e-4).into(),
     );
     g.finish();
     // The static types, for the two cheapest, to show the enum costs nothing here.
@@ -279,32 +284,41 @@ fn quarter_car(c: &mut Criterion) {
     configure(&mut g);
     g.bench_function("rk4_static", |b| {
         b.iter(|| {
-            let (end, _) = Simulation::new(&car, &road)
+            let end = Simulation::new(&car, &road)
                 .span(0.0, 10.0)
                 .unwrap()
-                .run_with(&RungeKutta4, black_box(1e-4), |_| Control::Continue)
+                .run(
+                    &RungeKutta4.with_step(black_box(1e-4)),
+                    Output::observe(&mut |_| Control::Continue),
+                )
                 .unwrap();
-            end.x[0]
+            end.displacements()[0][0]
         })
     });
     g.bench_function("semi_implicit_euler_static", |b| {
         b.iter(|| {
-            let (end, _) = Simulation::new(&car, &road)
+            let end = Simulation::new(&car, &road)
                 .span(0.0, 10.0)
                 .unwrap()
-                .run_with(&SemiImplicitEuler, black_box(1e-4), |_| Control::Continue)
+                .run(
+                    &SemiImplicitEuler.with_step(black_box(1e-4)),
+                    Output::observe(&mut |_| Control::Continue),
+                )
                 .unwrap();
-            end.x[0]
+            end.displacements()[0][0]
         })
     });
     g.bench_function("explicit_euler_static", |b| {
         b.iter(|| {
-            let (end, _) = Simulation::new(&car, &road)
+            let end = Simulation::new(&car, &road)
                 .span(0.0, 10.0)
                 .unwrap()
-                .run_with(&ExplicitEuler, black_box(1e-4), |_| Control::Continue)
+                .run(
+                    &ExplicitEuler.with_step(black_box(1e-4)),
+                    Output::observe(&mut |_| Control::Continue),
+                )
                 .unwrap();
-            end.x[0]
+            end.displacements()[0][0]
         })
     });
     g.finish();
@@ -364,7 +378,7 @@ fn ode_solvers_dop853(tol: f64) -> (f64, ode_solvers::dop_shared::Stats) {
 
 fn dopri5(c: &mut Criterion) {
     use vibration::ScalarSystem;
-    use vibration::integrate::{DormandPrince54, DormandPrince853};
+    use vibration::integrate::{DormandPrince54, DormandPrince853, Output};
     let (s, f) = problem();
     let exact = s.harmonic_response(f, X0, 0.0).unwrap().at(T1).unwrap().x;
     for tol in [1e-8, 1e-10] {
@@ -378,7 +392,7 @@ fn dopri5(c: &mut Criterion) {
                 st.steps,
                 st.rejected,
                 st.evaluations,
-                (r.last().x - exact).abs()
+                (r.last().unwrap().x - exact).abs()
             );
         };
         let sim = || {
@@ -387,8 +401,11 @@ fn dopri5(c: &mut Criterion) {
                 .span(0.0, T1)
                 .unwrap()
         };
-        run("vibration DP54", sim().run_adaptive(&dp).unwrap());
-        run("vibration DOP853", sim().run_adaptive(&dop).unwrap());
+        run("vibration DP54", sim().run(&dp, Output::steps()).unwrap());
+        run(
+            "vibration DOP853",
+            sim().run(&dop, Output::steps()).unwrap(),
+        );
         let (x, st) = ode_solvers_dopri5(tol);
         eprintln!(
             "tol {tol:e} ode_solvers Dopri5: {st:?}, error {:.2e}",
@@ -406,14 +423,22 @@ fn dopri5(c: &mut Criterion) {
         g.bench_function("vibration_final_only", |b| {
             b.iter(|| {
                 sim()
-                    .run_adaptive_on_grid(black_box(&dp), &[T1])
+                    .run(black_box(&dp), Output::at(&[T1]))
                     .unwrap()
                     .last()
+                    .unwrap()
                     .x
             })
         });
         g.bench_function("vibration_recorded_every_step", |b| {
-            b.iter(|| sim().run_adaptive(black_box(&dp)).unwrap().last().x)
+            b.iter(|| {
+                sim()
+                    .run(black_box(&dp), Output::steps())
+                    .unwrap()
+                    .last()
+                    .unwrap()
+                    .x
+            })
         });
         g.bench_function("ode_solvers_dopri5_recorded", |b| {
             b.iter(|| ode_solvers_dopri5(black_box(tol)).0)
@@ -421,14 +446,22 @@ fn dopri5(c: &mut Criterion) {
         g.bench_function("vibration_dop853_final_only", |b| {
             b.iter(|| {
                 sim()
-                    .run_adaptive_on_grid(black_box(&dop), &[T1])
+                    .run(black_box(&dop), Output::at(&[T1]))
                     .unwrap()
                     .last()
+                    .unwrap()
                     .x
             })
         });
         g.bench_function("vibration_dop853_recorded_every_step", |b| {
-            b.iter(|| sim().run_adaptive(black_box(&dop)).unwrap().last().x)
+            b.iter(|| {
+                sim()
+                    .run(black_box(&dop), Output::steps())
+                    .unwrap()
+                    .last()
+                    .unwrap()
+                    .x
+            })
         });
         if tol == 1e-8 {
             // 7 million evaluations a run (72 million at 1e-10: not timed).
@@ -450,13 +483,13 @@ fn ratios(c: &mut Criterion) {
     interleaved(
         &mut g,
         "rk4_vs_hand_loop",
-        || run_to_end(&RungeKutta4, black_box(H)),
+        || run_to_end(&Fixed::new(RungeKutta4, black_box(H))),
         || hand_rk4(black_box(H), STEPS),
     );
     interleaved(
         &mut g,
         "rk4_vs_ode_solvers_rk4",
-        || run_to_end(&RungeKutta4, black_box(H)),
+        || run_to_end(&Fixed::new(RungeKutta4, black_box(H))),
         || ode_solvers_rk4(black_box(H)),
     );
     let m = StateTransition::harmonic_hold(W).unwrap();
@@ -464,7 +497,7 @@ fn ratios(c: &mut Criterion) {
     interleaved(
         &mut g,
         "exact_harmonic_hold_vs_hand_loop_2x2",
-        || run_to_end(&m, black_box(H)),
+        || run_to_end(&Fixed::new(m, black_box(H))),
         || hand_exact(black_box(H), STEPS, phi, g0, g1),
     );
     let (s, f) = problem();
@@ -481,9 +514,10 @@ fn ratios(c: &mut Criterion) {
             &format!("dopri5_final_only_vs_ode_solvers_tol_{tol:e}"),
             || {
                 sim()
-                    .run_adaptive_on_grid(black_box(&dp), &[T1])
+                    .run(black_box(&dp), Output::at(&[T1]))
                     .unwrap()
                     .last()
+                    .unwrap()
                     .x
             },
             || ode_solvers_dopri5(black_box(tol)).0,
@@ -491,7 +525,14 @@ fn ratios(c: &mut Criterion) {
         interleaved(
             &mut g,
             &format!("dopri5_recorded_vs_ode_solvers_tol_{tol:e}"),
-            || sim().run_adaptive(black_box(&dp)).unwrap().last().x,
+            || {
+                sim()
+                    .run(black_box(&dp), Output::steps())
+                    .unwrap()
+                    .last()
+                    .unwrap()
+                    .x
+            },
             || ode_solvers_dopri5(black_box(tol)).0,
         );
     }

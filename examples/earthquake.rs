@@ -18,7 +18,7 @@
 use plotters::prelude::*;
 use vibration::forcing::Influence;
 use vibration::frequency::{FrequencyGrid, Frf, Polar};
-use vibration::integrate::{Simulation, StateTransition};
+use vibration::integrate::{Output, Simulation, StateTransition};
 use vibration::modal::Modes;
 use vibration::nalgebra::DVector;
 use vibration::prelude::*;
@@ -233,7 +233,10 @@ fn state_space_history(
     let run = Simulation::new(sys, &load)
         .initial(DVector::zeros(n), DVector::zeros(n))
         .span(0.0, record.duration())?
-        .run(&StateTransition::first_order_hold(), record.dt())?;
+        .run(
+            &StateTransition::first_order_hold().with_step(record.dt()),
+            Output::steps(),
+        )?;
     let roof = STOREYS - 1;
     let roof_t = run.displacements().iter().map(|x| x[roof]).collect();
     let first_t = run.displacements().iter().map(|x| x[0]).collect();

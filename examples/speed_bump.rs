@@ -9,7 +9,7 @@
 //! README is `assets/speed_bump.svg`.
 
 use vibration::forcing::{Bump, RoadInput, RoadProfile};
-use vibration::integrate::{Direction, DormandPrince54, Event, Simulation};
+use vibration::integrate::{Direction, DormandPrince54, Event, Output, Simulation};
 use vibration::prelude::{QuarterCar, QuarterCarParameters, VibrationError};
 
 const G: f64 = 9.81;
@@ -36,7 +36,7 @@ fn main() -> Result<(), VibrationError> {
         let bump = Bump::half_sine(0.1, 0.5, kmh / 3.6)?.starting_at(t_start)?;
         let road = RoadInput::new(&car, bump);
         let mut sim = Simulation::new(&car, &road).span(0.0, t1)?;
-        let run = sim.run_adaptive_on_grid(&dp, &times)?;
+        let run = sim.run(&dp, Output::at(&times))?;
         let acc: Vec<f64> = run.accelerations().iter().map(|a| a[0]).collect();
         let peak_acc = acc.iter().fold(0.0_f64, |m, a| m.max(a.abs()));
         let peak_travel = run
@@ -47,7 +47,8 @@ fn main() -> Result<(), VibrationError> {
             move |t, x: &[f64], _v: &[f64]| x[1] - bump.height(t) - static_compression,
             Direction::Rising,
         )];
-        let (_, hits) = sim.run_adaptive_with_events(&dp, &lift)?;
+        let lifted = sim.run(&dp, Output::steps().with_events(&lift))?;
+        let hits = lifted.events();
         let lift_off = match hits.first() {
             Some(h) => format!(
                 "at t = {:.4} s ({:.1} ms after the bump starts)",

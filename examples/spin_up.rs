@@ -7,7 +7,7 @@
 //! Run with `cargo run --release --example spin_up`.
 
 use vibration::forcing::RunUp;
-use vibration::integrate::{DormandPrince54, Event, Simulation};
+use vibration::integrate::{DormandPrince54, Event, Output, Simulation};
 use vibration::prelude::{MassSpringDamper, ScalarSystem, VibrationError};
 use vibration::units::Rpm;
 
@@ -17,9 +17,10 @@ fn main() -> Result<(), VibrationError> {
     let critical_rpm = drum.natural_frequency().value() * 60.0 / std::f64::consts::TAU;
     let spin = RunUp::linear(me, e, 0.0, Rpm(1200.0), 0.0, 20.0)?;
     let dp = DormandPrince54::new(1e-9, 1e-12)?;
-    let (_, peaks) = Simulation::new(&drum, &spin)
+    let run = Simulation::new(&drum, &spin)
         .span(0.0, 25.0)?
-        .run_adaptive_with_events(&dp, &[Event::peak(0)])?;
+        .run(&dp, Output::steps().with_events(&[Event::peak(0)]))?;
+    let peaks = run.events();
     let rpm = |t: f64| spin.omega_at(t) * 60.0 / std::f64::consts::TAU;
     let top = peaks
         .iter()

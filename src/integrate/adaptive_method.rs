@@ -11,7 +11,7 @@ use crate::error::{Result, VibrationError};
 ///
 /// Use it through its names, [`DormandPrince54`](super::DormandPrince54) and
 /// [`DormandPrince853`](super::DormandPrince853), and run it with
-/// [`Simulation::run_adaptive`](super::Simulation::run_adaptive) and its siblings.
+/// [`Simulation::run`](super::Simulation::run).
 ///
 /// The error of a step is measured against `scᵢ = atolᵢ + rtol · max(|yᵢ|, |ŷᵢ|)` over all
 /// `2n` components (the `n` displacements, then the `n` velocities) of the start `y` and
@@ -22,15 +22,15 @@ use crate::error::{Result, VibrationError};
 /// The same settings, either pair:
 ///
 /// ```
-/// use vibration::integrate::{DormandPrince54, DormandPrince853, Simulation};
+/// use vibration::integrate::{DormandPrince54, DormandPrince853, Output, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 /// let f = Harmonic::cosine(2.0, 4.5)?;
 /// let exact = s.harmonic_response(f, 0.1, 0.0)?.at(20.0)?.x;
 /// let mut sim = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?;
-/// let a = sim.run_adaptive(&DormandPrince54::new(1e-10, 1e-10)?.with_max_steps(10_000))?;
-/// let b = sim.run_adaptive(&DormandPrince853::new(1e-10, 1e-10)?.with_max_steps(10_000))?;
-/// assert!((a.last().x - exact).abs() < 1e-9 && (b.last().x - exact).abs() < 1e-9);
+/// let a = sim.run(&DormandPrince54::new(1e-10, 1e-10)?.with_max_steps(10_000), Output::steps())?;
+/// let b = sim.run(&DormandPrince853::new(1e-10, 1e-10)?.with_max_steps(10_000), Output::steps())?;
+/// assert!((a.last().unwrap().x - exact).abs() < 1e-9 && (b.last().unwrap().x - exact).abs() < 1e-9);
 /// assert!(b.stats().steps < a.stats().steps / 2); // eighth order: far longer steps
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -185,15 +185,15 @@ impl<T: Real, P: EmbeddedPair<T>> Adaptive<T, P> {
     /// Returns a copy with a budget of `n` steps (accepted and rejected).
     ///
     /// ```
-    /// use vibration::integrate::{DormandPrince54, DormandPrince853, Simulation};
+    /// use vibration::integrate::{DormandPrince54, DormandPrince853, Output, Simulation};
     /// use vibration::prelude::*;
     /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
     /// let f = Harmonic::cosine(2.0, 4.5)?;
     /// let dp = DormandPrince54::new(1e-12, 1e-12)?.with_max_steps(10);
-    /// let err = Simulation::new(&s, &f).span(0.0, 100.0)?.run_adaptive(&dp).unwrap_err();
+    /// let err = Simulation::new(&s, &f).span(0.0, 100.0)?.run(&dp, Output::steps()).unwrap_err();
     /// assert!(matches!(err, VibrationError::MaxStepsExceeded { steps: 10, .. }));
     /// let dop = DormandPrince853::new(1e-12, 1e-12)?.with_max_steps(10);
-    /// let err = Simulation::new(&s, &f).span(0.0, 100.0)?.run_adaptive(&dop).unwrap_err();
+    /// let err = Simulation::new(&s, &f).span(0.0, 100.0)?.run(&dop, Output::steps()).unwrap_err();
     /// assert!(matches!(err, VibrationError::MaxStepsExceeded { steps: 10, .. }));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```

@@ -30,14 +30,14 @@ use crate::system::Coordinates;
 /// The benchmark problem with its time-dependent forcing, against the closed form:
 ///
 /// ```
-/// use vibration::integrate::{DormandPrince853, Simulation};
+/// use vibration::integrate::{DormandPrince853, Output, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 /// let f = Harmonic::cosine(2.0, 4.5)?;
 /// let dop = DormandPrince853::new(1e-12, 1e-12)?;
-/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run_adaptive(&dop)?;
+/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run(&dop, Output::steps())?;
 /// let exact = s.harmonic_response(f, 0.1, 0.0)?.at(20.0)?.x;
-/// assert!((run.last().x - exact).abs() < 1e-11);
+/// assert!((run.last().unwrap().x - exact).abs() < 1e-11);
 /// assert!(run.stats().steps < 1000);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```

@@ -27,19 +27,19 @@ use crate::system::Coordinates;
 ///
 /// The settings (tolerances, step bounds, budget) are those of every [`Adaptive`]
 /// method; the pair is [`Dopri5`]. Runs through
-/// [`Simulation::run_adaptive`](super::Simulation::run_adaptive) and its siblings.
+/// [`Simulation::run`](super::Simulation::run).
 ///
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{DormandPrince54, Simulation};
+/// use vibration::integrate::{DormandPrince54, Output, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 /// let f = Harmonic::cosine(2.0, 4.5)?;
 /// let dp = DormandPrince54::new(1e-10, 1e-10)?;
-/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run_adaptive(&dp)?;
+/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run(&dp, Output::steps())?;
 /// let exact = s.harmonic_response(f, 0.1, 0.0)?.at(20.0)?.x;
-/// assert!((run.last().x - exact).abs() < 1e-9);
+/// assert!((run.last().unwrap().x - exact).abs() < 1e-9);
 /// assert!(run.stats().steps < 3000);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```

@@ -1,6 +1,7 @@
 //! The driver: from `t0` to `t1`, with output at every step, on a grid, or to an
 //! observer.
 
+use super::output::{Output, Recorder};
 use super::{Dynamics, Forced, Integrator, State, Stats, Trajectory};
 use crate::error::{Result, VibrationError};
 use crate::forcing::Load;
@@ -67,24 +68,25 @@ type ProgressFn<'p, T> = Box<dyn FnMut(&Progress<T>) + 'p>;
 /// an observer that stops at the first peak:
 ///
 /// ```
-/// use vibration::integrate::{Control, RungeKutta4, SemiImplicitEuler, Simulation};
+/// use vibration::integrate::{Control, Output, RungeKutta4, SemiImplicitEuler, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.2, 4.0)?;
 /// let f = Step::constant(4.0)?; // static deflection 1 m
 /// let mut sim = Simulation::new(&s, &f).span(0.0, 20.0)?;
 ///
-/// let every = sim.run(&RungeKutta4, 0.01)?;
+/// let every = sim.run(&RungeKutta4.with_step(0.01), Output::steps())?;
 /// assert_eq!(every.len(), 2001);
-/// let grid = sim.run_on_grid(&RungeKutta4, 0.01, &[5.0, 10.0, 15.005])?;
+/// let grid = sim.run(&RungeKutta4.with_step(0.01), Output::at(&[5.0, 10.0, 15.005]))?;
 /// let exact = s.step_response(f)?;
 /// // Between steps (15.005 is mid-step), at RK4's own accuracy for h = 0.01.
 /// assert!((grid.displacements()[2] - exact.at(15.005)?.x).abs() < 2e-8);
 ///
 /// let mut peak = 0.0;
-/// let out = sim.run_with(&SemiImplicitEuler, 1e-4, |st| {
+/// let out = sim.run(&SemiImplicitEuler.with_step(1e-4), Output::observe(&mut |st| {
 ///     if st.v < 0.0 { peak = st.x; Control::Stop } else { Control::Continue }
-/// })?;
-/// assert!(out.1.stopped && (peak - exact.at(out.0.t)?.x).abs() < 1e-3);
+/// }))?;
+/// let end = out.last().unwrap(); // an observer's run records its last state
+/// assert!(out.stats().stopped && (peak - exact.at(end.t)?.x).abs() < 1e-3);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub struct Simulation<'p, T: Real, D: Dynamics<T>> {
@@ -173,12 +175,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// finite, one entry per degree of freedom).
     ///
     /// ```
-    /// use vibration::integrate::{RungeKutta4, Simulation};
+    /// use vibration::integrate::{Output, RungeKutta4, Simulation};
     /// use vibration::prelude::*;
     /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
     /// let f = Step::constant(0.0)?;
-    /// let run = Simulation::new(&s, &f).initial(0.0, 1.0).span(0.0, 0.0)?.run(&RungeKutta4, 0.1)?;
-    /// assert_eq!((run.last().x, run.last().v), (0.0, 1.0));
+    /// let run = Simulation::new(&s, &f).initial(0.0, 1.0).span(0.0, 0.0)?.run(&RungeKutta4.with_step(0.1), Output::steps())?;
+    /// assert_eq!((run.last().unwrap().x, run.last().unwrap().v), (0.0, 1.0));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn initial(mut self, x0: D::Coords, v0: D::Coords) -> Self {
@@ -217,11 +219,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// grid time `t₀ + k h` has an exact step count `k`).
     ///
     /// ```
-    /// use vibration::integrate::{RungeKutta4, Simulation};
+    /// use vibration::integrate::{Output, RungeKutta4, Simulation};
     /// use vibration::prelude::*;
     /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
     /// let f = Step::constant(0.0)?;
-    /// let err = Simulation::new(&s, &f).span(0.0, 1.0)?.max_steps(10).run(&RungeKutta4, 0.01).unwrap_err();
+    /// let err = Simulation::new(&s, &f).span(0.0, 1.0)?.max_steps(10).run(&RungeKutta4.with_step(0.01), Output::steps()).unwrap_err();
     /// assert!(matches!(err, VibrationError::MaxStepsExceeded { steps: 10, .. }));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -234,7 +236,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// run: for a progress bar, a log line, a cancellation check.
     ///
     /// ```
-    /// use vibration::integrate::{RungeKutta4, Simulation};
+    /// use vibration::integrate::{Output, RungeKutta4, Simulation};
     /// use vibration::prelude::*;
     /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
     /// let f = Step::constant(0.0)?;
@@ -242,7 +244,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// Simulation::new(&s, &f)
     ///     .span(0.0, 1.0)?
     ///     .on_progress(250, |p| seen.push(p.fraction()))
-    ///     .run(&RungeKutta4, 1e-3)?;
+    ///     .run(&RungeKutta4.with_step(1e-3), Output::steps())?;
     /// assert_eq!(seen, vec![0.25, 0.5, 0.75, 1.0]);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -256,7 +258,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         &self.dynamics
     }
 
-    fn validate_span(&self) -> Result<()> {
+    pub(super) fn validate_span(&self) -> Result<()> {
         self.check.clone()?;
         crate::error::finite("t0", self.t0)?;
         crate::error::finite("t1", self.t1)?;
@@ -269,166 +271,53 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         Ok(())
     }
 
-    /// Runs `method` with step `h`, recording every step.
+    /// Runs `method` (a fixed-step method at its step, [`Fixed`], an adaptive one at
+    /// its tolerances, [`Adaptive`](super::Adaptive), or the run-time choice
+    /// [`Method`](super::Method)) over the span, recording `output` (every step, given
+    /// times, or an observer; and events).
     ///
     /// # Errors
     ///
-    /// [`InvalidStep`](VibrationError::InvalidStep) for `h ≤ 0`, NaN or infinite;
-    /// [`StepSizeUnderflow`](VibrationError::StepSizeUnderflow) if `h` is below the
-    /// resolution of `t`; [`MaxStepsExceeded`](VibrationError::MaxStepsExceeded) if the
-    /// span needs more steps than the budget; [`StateSize`](VibrationError::StateSize)
-    /// or [`NonFinite`](VibrationError::NonFinite) for a bad initial state;
-    /// [`UnstableStep`](VibrationError::UnstableStep) if `h` is past the method's
-    /// stability limit on a mode of the system
-    /// ([`Integrator::stable_step`]), checked before the first step;
+    /// For every method: a bad span or initial state
+    /// ([`StateSize`](VibrationError::StateSize),
+    /// [`NonFinite`](VibrationError::NonFinite), as [`span`](Self::span));
     /// [`Diverged`](VibrationError::Diverged) if the state or its energy becomes
     /// infinite; [`TooLarge`](VibrationError::TooLarge) if memory cannot hold the
-    /// recorded trajectory; the method's own refusal (such as
-    /// [`DampingNotSupported`](VibrationError::DampingNotSupported)); and as
-    /// [`span`](Self::span).
+    /// recorded trajectory; for [`Output::At`],
+    /// [`UnsortedSamples`](VibrationError::UnsortedSamples) or
+    /// [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times and
+    /// [`Overflow`](VibrationError::Overflow) if an output between steps overflows; a
+    /// [`NonFinite`](VibrationError::NonFinite) event function; the method's own
+    /// refusal (such as [`DampingNotSupported`](VibrationError::DampingNotSupported)).
+    ///
+    /// Fixed step: [`InvalidStep`](VibrationError::InvalidStep) for `h ≤ 0`, NaN or
+    /// infinite; [`StepSizeUnderflow`](VibrationError::StepSizeUnderflow) if `h` is
+    /// below the resolution of `t`; [`MaxStepsExceeded`](VibrationError::MaxStepsExceeded)
+    /// if the span needs more steps than the budget;
+    /// [`UnstableStep`](VibrationError::UnstableStep) if `h` is past the method's
+    /// stability limit on a mode of the system ([`Integrator::stable_step`]), checked
+    /// before the first step.
+    ///
+    /// Adaptive: [`MaxStepsExceeded`](VibrationError::MaxStepsExceeded) when the step
+    /// budget runs out, [`StepSizeUnderflow`](VibrationError::StepSizeUnderflow) when
+    /// the step falls below the method's minimum or the resolution of `t` (both carry
+    /// `t` and the count), [`StateSize`](VibrationError::StateSize) for per-component
+    /// tolerances of the wrong length.
     ///
     /// # Examples
     ///
-    /// See [`Simulation`].
-    pub fn run<I: Integrator<T, D>>(
+    /// See [`Simulation`] and [`Output`].
+    pub fn run<S: Solver<T, D>>(
         &mut self,
-        method: &I,
-        h: T,
+        method: &S,
+        output: Output<'_, T, D::Coords>,
     ) -> Result<Trajectory<T, D::Coords>> {
-        let n = self.plan(h)?;
-        let len = n.checked_add(1).ok_or(VibrationError::TooLarge {
-            name: "trajectory",
-            requested: usize::MAX,
-        })?;
-        let mut out = Trajectory::try_with_capacity(len, self.dynamics.dof())?;
-        let (stats, _) = self.drive(method, h, n, |_, s| {
-            out.push_state(s);
-            Control::Continue
-        })?;
-        out.fill_energies(|x, v| self.dynamics.energy(x, v));
-        out.check_energies()?;
+        self.validate_span()?;
+        let mut rec = Recorder::new(output, (self.t0, self.t1))?;
+        let stats = method.solve(self, &mut rec)?;
+        let mut out = rec.finish(&self.dynamics)?;
         out.stats = stats;
         Ok(out)
-    }
-
-    /// Runs `method` with step `h`, recording only at the given output `times` (s,
-    /// non-decreasing, within the span). The steps are those of [`run`](Self::run); an
-    /// output time between two steps is the method's
-    /// [`dense_output`](Integrator::dense_output) there: a quintic Hermite interpolant
-    /// from `x`, `v`, `a` at both ends (local error `O(h⁶)`, below the global error of
-    /// every fixed-step method), and for [`StateTransition`](super::StateTransition) an
-    /// exact partial step from the state before it (exact, as its steps are, for its
-    /// hold's class of inputs).
-    ///
-    /// # Errors
-    ///
-    /// As [`run`](Self::run), [`UnsortedSamples`](VibrationError::UnsortedSamples)
-    /// or [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times, an error of
-    /// the method's [`dense_output`](Integrator::dense_output),
-    /// [`Overflow`](VibrationError::Overflow) if an output between steps overflows, and
-    /// [`TooLarge`](VibrationError::TooLarge) if the states the outputs need (two per
-    /// output time at most) cannot be allocated.
-    ///
-    /// # Examples
-    ///
-    /// See [`Simulation`].
-    pub fn run_on_grid<I: Integrator<T, D>>(
-        &mut self,
-        method: &I,
-        h: T,
-        times: &[T],
-    ) -> Result<Trajectory<T, D::Coords>> {
-        let n = self.plan(h)?;
-        self.check_times(times)?;
-        // The run records the states the outputs need (for each output time, the state
-        // there or the two around it); the outputs between steps are made after it,
-        // when the method can evaluate the load (`dense_output` takes the dynamics).
-        let len = times.len();
-        let mut states: Vec<State<T, D::Coords>> =
-            crate::numerics::alloc::with_capacity("output states", len.saturating_mul(2))?;
-        // Per output time: the index in `states` of its state, or of the one before it
-        // (`true`: between that state and the next).
-        let mut at: Vec<(usize, bool)> =
-            crate::numerics::alloc::with_capacity("output times", len)?;
-        let mut last: Option<State<T, D::Coords>> = None;
-        let (stats, _) = self.drive(method, h, n, |_, s| {
-            if let Some(p) = &last
-                && at.len() < len
-                && times[at.len()] < s.t
-            {
-                states.push(p.clone());
-                states.push(s.clone());
-                while at.len() < len && times[at.len()] < s.t {
-                    at.push((states.len() - 2, true));
-                }
-            }
-            if at.len() < len && times[at.len()] == s.t {
-                states.push(s.clone());
-                while at.len() < len && times[at.len()] == s.t {
-                    at.push((states.len() - 1, false));
-                }
-            }
-            match &mut last {
-                Some(p) => copy_state(s, p),
-                None => last = Some(s.clone()),
-            }
-            match at.len() < len {
-                true => Control::Continue,
-                false => Control::Stop,
-            }
-        })?;
-        let mut out = Trajectory::try_with_capacity(len, self.dynamics.dof())?;
-        out.stats = Stats {
-            stopped: false,
-            ..stats
-        };
-        let Some(mut tmp) = states.first().cloned() else {
-            return Ok(out);
-        };
-        for (&(i, between), &t) in at.iter().zip(times) {
-            let st = match between {
-                false => &states[i],
-                true => {
-                    let d = &mut self.dynamics;
-                    method.dense_output(d, &states[i], &states[i + 1], t, &mut tmp)?;
-                    if !finite(&tmp) {
-                        return Err(VibrationError::Overflow {
-                            quantity: "output between steps",
-                        });
-                    }
-                    &tmp
-                }
-            };
-            out.push(st, self.dynamics.energy(&st.x, &st.v));
-        }
-        out.check_energies()?;
-        Ok(out)
-    }
-
-    /// Runs `method` with step `h`, handing the state after every step (and the initial
-    /// one) to `observer`, which may stop the run; nothing is recorded. Returns the
-    /// last state and the [`Stats`].
-    ///
-    /// Finiteness is checked every 32 steps (and at the end and at a stop): a run that
-    /// diverges reports the exact first non-finite step, but the observer may have
-    /// been handed up to 31 non-finite states before it.
-    ///
-    /// # Errors
-    ///
-    /// As [`run`](Self::run).
-    ///
-    /// # Examples
-    ///
-    /// See [`Simulation`].
-    pub fn run_with<I: Integrator<T, D>>(
-        &mut self,
-        method: &I,
-        h: T,
-        mut observer: impl FnMut(&State<T, D::Coords>) -> Control,
-    ) -> Result<(State<T, D::Coords>, Stats)> {
-        let n = self.plan(h)?;
-        let (stats, last) = self.drive(method, h, n, |_, s| observer(s))?;
-        Ok((last, stats))
     }
 
     /// Validates the span and the initial state.
@@ -454,7 +343,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     }
 
     /// Validates and returns the number of steps.
-    fn plan(&self, h: T) -> Result<usize> {
+    pub(super) fn plan(&self, h: T) -> Result<usize> {
         self.validate_initial()?;
         if !(h.finite() && h > T::zero()) {
             return Err(VibrationError::InvalidStep { h: h.to_f64() });
@@ -492,12 +381,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
 
     /// The fixed-step loop: `n` steps of `h` on the grid `t0 + k h`, the last one ending
     /// exactly at `t1`. `sink` sees the initial state and every step.
-    fn drive<I: Integrator<T, D>>(
+    pub(super) fn drive<I: Integrator<T, D>>(
         &mut self,
         method: &I,
         h: T,
         n: usize,
-        mut sink: impl FnMut(&D, &State<T, D::Coords>) -> Control,
+        mut sink: impl FnMut(&mut D, &State<T, D::Coords>) -> Control,
     ) -> Result<(Stats, State<T, D::Coords>)> {
         // A step longer than the span is one step of the span's length.
         let span = self.t1 - self.t0;
@@ -664,7 +553,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         &mut self,
         d: &mut D,
         range: (usize, usize),
-        sink: &mut impl FnMut(&D, &State<T, D::Coords>) -> Control,
+        sink: &mut impl FnMut(&mut D, &State<T, D::Coords>) -> Control,
     ) -> (usize, bool) {
         match (self.jump.at.finite(), self.shown.is_some()) {
             (true, true) => self.steps::<LAST, true, true>(d, range, sink),
@@ -684,7 +573,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         &mut self,
         d: &mut D,
         (k0, end): (usize, usize),
-        sink: &mut impl FnMut(&D, &State<T, D::Coords>) -> Control,
+        sink: &mut impl FnMut(&mut D, &State<T, D::Coords>) -> Control,
     ) -> (usize, bool) {
         let Run {
             method,
@@ -782,7 +671,7 @@ fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     jump: &mut Jump<T>,
 ) -> bool {
     if jump.at > tk1 + jump.tol {
-        method.advance_in_run(d, ws, s, hk, tk1);
+        method.advance(d, ws, s, hk, tk1);
         return false;
     }
     landing_step(method, d, ws, s, hk, tk1, jump)
@@ -801,7 +690,7 @@ fn grid_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>, const JUMPS: bool>(
     if JUMPS {
         step_on_grid(method, d, ws, s, (hk, tk1), jump)
     } else {
-        method.advance_in_run(d, ws, s, hk, tk1);
+        method.advance(d, ws, s, hk, tk1);
         false
     }
 }
@@ -826,13 +715,13 @@ fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
         // end time differs from the grid time, so exact stepping reads the start load of
         // the next step afresh instead of carrying the load before the jump).
         let before = super::adaptive::left_of(tk1.min(at), s.t);
-        method.advance_in_run(d, ws, s, hk, before);
+        method.advance(d, ws, s, hk, before);
         s.t = tk1;
         d.acceleration_after_jump(tk1, at, &s.x, &s.v, &mut s.a);
     } else {
         // Inside the step: a fixed step cannot stop there (choose h so that the grid
         // hits it).
-        method.advance_in_run(d, ws, s, hk, tk1);
+        method.advance(d, ws, s, hk, tk1);
     }
     jump.at = next_jump(d, tk1.max(at));
     at_end
@@ -875,9 +764,114 @@ pub(super) fn finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> bool {
     ok(&s.x) && ok(&s.v) && ok(&s.a)
 }
 
-fn copy_state<T: Real, C: Coordinates<T>>(from: &State<T, C>, to: &mut State<T, C>) {
+pub(super) fn copy_state<T: Real, C: Coordinates<T>>(from: &State<T, C>, to: &mut State<T, C>) {
     to.t = from.t;
     to.x.as_mut_slice().copy_from_slice(from.x.as_slice());
     to.v.as_mut_slice().copy_from_slice(from.v.as_slice());
     to.a.as_mut_slice().copy_from_slice(from.a.as_slice());
+}
+
+/// A fixed-step method with its step `h` (s): what [`Simulation::run`] takes for
+/// one. Made by each method's `with_step` or by [`Fixed::new`] for a method of your own.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::{Fixed, Output, RungeKutta4, Simulation};
+/// use vibration::prelude::*;
+/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let f = Step::constant(0.0)?;
+/// let rk4 = Fixed::new(RungeKutta4, 0.1);
+/// assert_eq!(rk4, RungeKutta4.with_step(0.1));
+/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?.run(&rk4, Output::steps())?;
+/// assert_eq!(run.len(), 11);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fixed<T, I> {
+    method: I,
+    h: T,
+}
+
+impl<T: Real, I> Fixed<T, I> {
+    /// `method` at step `h` (s; validated by the run:
+    /// [`InvalidStep`](VibrationError::InvalidStep) unless finite and positive).
+    pub fn new(method: I, h: T) -> Self {
+        Self { method, h }
+    }
+
+    /// The method.
+    pub fn method(&self) -> &I {
+        &self.method
+    }
+
+    /// The step (s).
+    pub fn step(&self) -> T {
+        self.h
+    }
+}
+
+pub(super) mod solve {
+    use super::super::output::Recorder;
+    use super::super::{Dynamics, Simulation, Stats};
+    use crate::Real;
+    use crate::error::Result;
+
+    /// How a method runs: the driver it takes (crate-internal).
+    pub trait Solve<T: Real, D: Dynamics<T>> {
+        /// Runs the simulation's span into the recorder.
+        fn solve(
+            &self,
+            sim: &mut Simulation<'_, T, D>,
+            rec: &mut Recorder<'_, T, D::Coords>,
+        ) -> Result<Stats>;
+    }
+}
+
+/// A method ready to run with its step control: [`Fixed`] (a fixed-step method at its
+/// step), [`Adaptive`](super::Adaptive) (an embedded pair at its tolerances) and the
+/// run-time choice [`Method`](super::Method); what [`Simulation::run`] takes. (Sealed:
+/// a method of your own implements [`Integrator`] and runs as [`Fixed`].)
+pub trait Solver<T: Real, D: Dynamics<T>>: solve::Solve<T, D> {}
+
+impl<T: Real, D: Dynamics<T>, S: solve::Solve<T, D>> Solver<T, D> for S {}
+
+impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> solve::Solve<T, D> for Fixed<T, I> {
+    fn solve(
+        &self,
+        sim: &mut Simulation<'_, T, D>,
+        rec: &mut Recorder<'_, T, D::Coords>,
+    ) -> Result<Stats> {
+        let (method, h) = (&self.method, self.h);
+        let n = sim.plan(h)?;
+        if rec.plain_steps() {
+            let len = n.checked_add(1).ok_or(VibrationError::TooLarge {
+                name: "trajectory",
+                requested: usize::MAX,
+            })?;
+            rec.reserve_steps(len, sim.dynamics.dof())?;
+            let (stats, _) = sim.drive(method, h, n, |_, s| {
+                rec.push_plain(s);
+                Control::Continue
+            })?;
+            return Ok(stats);
+        }
+        // The state before each step, for the dense output inside it.
+        let mut prev: Option<State<T, D::Coords>> = None;
+        let (mut stats, _) = sim.drive(method, h, n, |d, s| {
+            let r = match &prev {
+                None => rec.start(d, s),
+                Some(p) => rec.step(d, p.t, s, |d, t, out, _| {
+                    method.dense_output(d, p, s, t, out)
+                }),
+            };
+            match &mut prev {
+                Some(p) => copy_state(s, p),
+                None => prev = Some(s.clone()),
+            }
+            r.unwrap_or_else(|e| rec.fail(e))
+        })?;
+        stats.stopped = rec.stopped;
+        Ok(stats)
+    }
 }

@@ -45,7 +45,7 @@ pub struct PairInfo {
 
 /// An embedded explicit Runge–Kutta pair with a continuous extension, on the first-order
 /// form `y = (x, v)`, `y' = (v, a(t, x, v))`: what
-/// [`Simulation::run_adaptive`](super::Simulation::run_adaptive) and its siblings step,
+/// [`Simulation::run`](super::Simulation::run) steps,
 /// wrapped with its settings in an [`Adaptive`](super::Adaptive) method.
 ///
 /// A step of the driver: [`attempt`](Self::attempt) a step of `h` from a state (the

@@ -36,16 +36,23 @@ type EventFn<'a, T> = Box<dyn Fn(T, &[T], &[T]) -> T + 'a>;
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{Direction, DormandPrince54, Event, Simulation};
+/// use vibration::integrate::{Direction, DormandPrince54, Event, Output, RungeKutta4, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?; // x = cos t
 /// let f = Step::constant(0.0)?;
 /// let dp = DormandPrince54::new(1e-10, 1e-10)?;
 /// let events = [Event::zero_crossing(0, Direction::Falling), Event::peak(0)];
-/// let (_, hits) = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 7.0)?.run_adaptive_with_events(&dp, &events)?;
+/// let mut sim = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 7.0)?;
+/// let run = sim.run(&dp, Output::steps().with_events(&events))?;
+/// let hits = run.events();
 /// assert_eq!(hits.len(), 2); // x falls through 0 at π/2; the peak at 2π
 /// assert!((hits[0].state.t - std::f64::consts::FRAC_PI_2).abs() < 1e-10);
 /// assert!((hits[1].state.t - std::f64::consts::TAU).abs() < 1e-9);
+///
+/// // Every method locates events, a fixed-step one on its interpolant (for RK4 at
+/// // h = 0.01, the quintic Hermite interpolant of its steps).
+/// let rk4 = sim.run(&RungeKutta4.with_step(0.01), Output::steps().with_events(&events))?;
+/// assert!((rk4.events()[1].state.t - std::f64::consts::TAU).abs() < 1e-8);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub struct Event<'a, T> {
@@ -100,7 +107,7 @@ impl<'a, T: Real> Event<'a, T> {
     /// extension once per step, three more evaluations of the dynamics).
     ///
     /// ```
-    /// use vibration::integrate::{Direction, DormandPrince54, Event, Simulation};
+    /// use vibration::integrate::{Direction, DormandPrince54, Event, Output, Simulation};
     /// use vibration::prelude::*;
     /// // A slow system (steps of about 0.1 s) and a fast event: sin(200 t) has 63
     /// // zeros in (0, 1], 0.0157 s apart.
@@ -109,9 +116,9 @@ impl<'a, T: Real> Event<'a, T> {
     /// let dp = DormandPrince54::new(1e-8, 1e-8)?;
     /// let fast = |n| Event::new(|t: f64, _: &[f64], _: &[f64]| (200.0 * t).sin(), Direction::Either).with_interior_points(n);
     /// let mut sim = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?;
-    /// let (_, hits) = sim.run_adaptive_with_events(&dp, &[fast(100)])?;
+    /// let (_, hits) = sim.run(&dp, Output::steps().with_events(&[fast(100)]))?;
     /// assert_eq!(hits.len(), 63);
-    /// let (_, ends_only) = sim.run_adaptive_with_events(&dp, &[fast(0)])?;
+    /// let (_, ends_only) = sim.run(&dp, Output::steps().with_events(&[fast(0)]))?;
     /// assert!(ends_only.len() < 63); // most zeros come and go within a step
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```

@@ -1,6 +1,6 @@
 //! Exact stepping of linear time-invariant systems by the state-transition matrix.
 
-use super::{Integrator, Kind, LinearDynamics, MethodInfo, State};
+use super::{Integrator, Kind, LinearDynamics, MethodInfo, Scheme, State};
 use crate::error::{Result, VibrationError, finite, positive};
 use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
@@ -61,13 +61,12 @@ pub enum Hold<T> {
 /// dense products (`2n × 2n` and `2n × n`); for one degree of freedom in scalar (or
 /// `SVector<T, 1>`) coordinates, a written-out 2×2 product, with the acceleration from
 /// the state equations' row `a = −(k/m) x − (c/m) v + f/m` (a one-DOF system in
-/// `DVector` coordinates takes the dense path). The load is evaluated once a step in a
-/// run (the end load is the next step's start; see
-/// [`Integrator::advance_in_run`]), twice a step by hand through
-/// [`advance`](Integrator::advance), where [`Forced`](super::Forced)'s cache makes it
-/// once again; the harmonic hold on a step longer than a quarter period evaluates it
-/// once more, a quarter period into the step (which
-/// [`MethodInfo::evaluations_per_step`] and the run's statistics do not count).
+/// `DVector` coordinates takes the dense path). A step reads the load at its start and
+/// its end: once a step in a run, since [`Forced`](super::Forced) keeps the load of the
+/// last time asked for (the end of one step is the start of the next); the harmonic
+/// hold on a step longer than a quarter period reads it once more, a quarter period into
+/// the step (which [`MethodInfo::evaluations_per_step`] and the run's statistics do not
+/// count).
 ///
 /// The set-up is `O(n³)`: systems of more than [`MAX_DOF`](Self::MAX_DOF) degrees of
 /// freedom are refused.
@@ -78,15 +77,15 @@ pub enum Hold<T> {
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{Simulation, StateTransition};
+/// use vibration::integrate::{Output, Simulation, StateTransition};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 /// let f = Step::constant(2.0)?;
 /// // Steps of 0.5 s (ω h = 2.5): exact for a constant load.
-/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run(&StateTransition::zero_order_hold(), 0.5)?;
+/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run(&StateTransition::zero_order_hold().with_step(0.5), Output::steps())?;
 /// let free = s.free_response(0.1, 0.0)?.at(20.0)?.x;
 /// let step = s.step_response(f)?.at(20.0)?.x;
-/// assert!((run.last().x - (free + step)).abs() < 1e-14);
+/// assert!((run.last().unwrap().x - (free + step)).abs() < 1e-14);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -99,7 +98,7 @@ impl<T: Real> StateTransition<T> {
     /// dense matrix of `3n` (zero-order hold) or `4n` rows (the other holds) for a
     /// system of `n` degrees of freedom, `O(n³)` in time and `O(n²)` in memory, once per
     /// step size (again for a shortened last step, and in
-    /// [`run_on_grid`](super::Simulation::run_on_grid) for each output time between
+    /// [`Output::at`](super::Output::at) for each output time between
     /// steps); a larger system is refused with
     /// [`TooManyDegreesOfFreedom`](VibrationError::TooManyDegreesOfFreedom). For one, use
     /// an implicit method ([`Newmark`](super::Newmark), [`HhtAlpha`](super::HhtAlpha)),
@@ -468,14 +467,10 @@ pub struct TransitionWorkspace<T, C> {
     f1: C,
     /// The load a quarter period into the step (see `Transition::quarter`).
     fq: C,
-    /// The time of `f1` (NaN: none yet).
-    t_f1: T,
     y: Vec<T>,
 }
 
-impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
-    type Workspace = TransitionWorkspace<T, D::Coords>;
-
+impl<T: Real> Scheme<T> for StateTransition<T> {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: self.name(),
@@ -490,6 +485,10 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
             algorithmic_acceleration: false,
         }
     }
+}
+
+impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
+    type Workspace = TransitionWorkspace<T, D::Coords>;
 
     /// The transition for steps of `h` and the load buffers.
     ///
@@ -507,7 +506,6 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
             f0: z.clone(),
             f1: z.clone(),
             fq: z,
-            t_f1: T::lit(f64::NAN),
             y: vec![T::zero(); 2 * d.dof()],
         })
     }
@@ -523,20 +521,39 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
         h: T,
         t1: T,
     ) {
-        self.step::<D, false>(d, ws, s, h, t1);
-    }
-
-    /// Keeps the end load for the next step (see [`Integrator::advance_in_run`]).
-    #[inline(always)]
-    fn advance_in_run(
-        &self,
-        d: &mut D,
-        ws: &mut Self::Workspace,
-        s: &mut State<T, D::Coords>,
-        h: T,
-        t1: T,
-    ) {
-        self.step::<D, true>(d, ws, s, h, t1);
+        if h != ws.m.h {
+            self.refactor(d.system(), &mut ws.m, h);
+        }
+        // The loads in time order, so that a load that keeps the last time's value
+        // (`Forced`) holds the end load for the next step's start.
+        d.load(s.t, &mut ws.f0);
+        let quarter = ws.m.quarter.finite();
+        if quarter {
+            d.load(s.t + ws.m.quarter, &mut ws.fq);
+        }
+        d.load(t1, &mut ws.f1);
+        if <D::Coords as Coordinates<T>>::LEN == Some(1) {
+            // One degree of freedom (known from the type, no branch), the common case:
+            // the 2×2 product written out, and the acceleration from its row of the
+            // state equations (no division).
+            let (f0, f1) = (ws.f0.as_slice()[0], ws.f1.as_slice()[0]);
+            // The load that G₁' multiplies: the end load, or the load a quarter period
+            // into a long step of the harmonic hold.
+            let fg = if quarter { ws.fq.as_slice()[0] } else { f1 };
+            // (Read after the load: read before, they would be kept across its call.)
+            let (x, v) = (s.x.as_slice()[0], s.v.as_slice()[0]);
+            let (x1, v1, a1) = sdof_update(&ws.m.sdof, x, v, f0, fg, f1);
+            s.x.as_mut_slice()[0] = x1;
+            s.v.as_mut_slice()[0] = v1;
+            s.a.as_mut_slice()[0] = a1;
+            s.t = t1;
+        } else {
+            dense_step(ws, quarter, &mut s.x, &mut s.v);
+            s.t = t1;
+            // From the end load already at hand (not `d.acceleration`, which would
+            // evaluate it again).
+            d.system().acceleration(&s.x, &s.v, &ws.f1, &mut s.a);
+        }
     }
 
     /// An exact partial step of `t − p.t` from `p`, with the hold over that step: exact,
@@ -562,86 +579,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
 }
 
 impl<T: Real> StateTransition<T> {
-    /// A step of [`Integrator::advance`] (`IN_RUN` false: both loads from the dynamics,
-    /// through `Forced`'s cache) or of [`Integrator::advance_in_run`] (the start load
-    /// carried from the last step's end when it is that step's end time, the end load
-    /// evaluated without the cache).
-    #[inline(always)]
-    fn step<D: LinearDynamics<T>, const IN_RUN: bool>(
-        &self,
-        d: &mut D,
-        ws: &mut TransitionWorkspace<T, D::Coords>,
-        s: &mut State<T, D::Coords>,
-        h: T,
-        t1: T,
-    ) {
-        if h != ws.m.h {
-            self.refactor(d.system(), &mut ws.m, h);
-        }
-        // In a run, the end load of the last step is this step's start load (the
-        // driver hands the end time on as the next start): evaluated once a step.
-        let carried = IN_RUN && s.t == ws.t_f1;
-        if <D::Coords as Coordinates<T>>::LEN == Some(1) {
-            // One degree of freedom (known from the type, no branch), the common case:
-            // the 2×2 product written out, and the acceleration from its row of the
-            // state equations (no division). The start load is read from the carried
-            // one rather than swapped in as below, which would add the swap's stores to
-            // the step.
-            let f0 = if carried {
-                ws.f1.as_slice()[0]
-            } else {
-                d.load(s.t, &mut ws.f0);
-                ws.f0.as_slice()[0]
-            };
-            match IN_RUN {
-                true => d.load_fresh(t1, &mut ws.f1),
-                false => d.load(t1, &mut ws.f1),
-            }
-            ws.t_f1 = t1;
-            let f1 = ws.f1.as_slice()[0];
-            // The load that G₁' multiplies: the end load, or the load a quarter period
-            // into a long step of the harmonic hold.
-            let fg = match ws.m.quarter.finite() {
-                false => f1,
-                true => {
-                    d.load_fresh(s.t + ws.m.quarter, &mut ws.fq);
-                    ws.fq.as_slice()[0]
-                }
-            };
-            // (Read after the load: read before, they would be kept across its call.)
-            let (x, v) = (s.x.as_slice()[0], s.v.as_slice()[0]);
-            let (x1, v1, a1) = sdof_update(&ws.m.sdof, x, v, f0, fg, f1);
-            s.x.as_mut_slice()[0] = x1;
-            s.v.as_mut_slice()[0] = v1;
-            s.a.as_mut_slice()[0] = a1;
-            s.t = t1;
-        } else {
-            if carried {
-                core::mem::swap(&mut ws.f0, &mut ws.f1);
-            } else {
-                d.load(s.t, &mut ws.f0);
-            }
-            match IN_RUN {
-                true => d.load_fresh(t1, &mut ws.f1),
-                false => d.load(t1, &mut ws.f1),
-            }
-            ws.t_f1 = t1;
-            let quarter = ws.m.quarter.finite();
-            if quarter {
-                d.load_fresh(s.t + ws.m.quarter, &mut ws.fq);
-            }
-            dense_step(ws, quarter, &mut s.x, &mut s.v);
-            s.t = t1;
-            // From the end load already at hand (not `d.acceleration`, which would
-            // evaluate it again).
-            d.system().acceleration(&s.x, &s.v, &ws.f1, &mut s.a);
-        }
-    }
-}
-
-impl<T: Real> StateTransition<T> {
-    /// The exact step from `p` to `t` (see [`Integrator::dense_output`]), evaluating the
-    /// load without `Forced`'s cache.
+    /// The exact step from `p` to `t` (see [`Integrator::dense_output`]).
     fn partial_step<D: LinearDynamics<T>>(
         &self,
         d: &mut D,
@@ -680,14 +618,14 @@ impl<T: Real> StateTransition<T> {
                 .exponential(Const::<4>, 1, a, b, tau)?
                 .transition(self.hold, tau, false, row);
             let (mut f0, mut f1) = (sys.zero_coords(), sys.zero_coords());
-            d.load_fresh(p.t, &mut f0);
-            d.load_fresh(t, &mut f1);
+            d.load(p.t, &mut f0);
+            d.load(t, &mut f1);
             let (f0, f1) = (f0.as_slice()[0], f1.as_slice()[0]);
             let fg = match m.quarter.finite() {
                 false => f1,
                 true => {
                     let mut fq = d.zero_coords();
-                    d.load_fresh(p.t + m.quarter, &mut fq);
+                    d.load(p.t + m.quarter, &mut fq);
                     fq.as_slice()[0]
                 }
             };
@@ -709,14 +647,13 @@ impl<T: Real> StateTransition<T> {
                 f0: z.clone(),
                 f1: z.clone(),
                 fq: z,
-                t_f1: T::lit(f64::NAN),
                 y: vec![T::zero(); 2 * d.dof()],
             };
-            d.load_fresh(p.t, &mut ws.f0);
-            d.load_fresh(t, &mut ws.f1);
+            d.load(p.t, &mut ws.f0);
+            d.load(t, &mut ws.f1);
             let quarter = ws.m.quarter.finite();
             if quarter {
-                d.load_fresh(p.t + ws.m.quarter, &mut ws.fq);
+                d.load(p.t + ws.m.quarter, &mut ws.fq);
             }
             dense_step(&mut ws, quarter, &mut out.x, &mut out.v);
             d.system().acceleration(&out.x, &out.v, &ws.f1, &mut out.a);

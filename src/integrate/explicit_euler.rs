@@ -1,6 +1,6 @@
 //! The explicit (forward) Euler method.
 
-use super::{Dynamics, Integrator, Kind, MethodInfo, State, axpy};
+use super::{Dynamics, Integrator, Kind, MethodInfo, Scheme, State, axpy};
 use crate::Real;
 use crate::error::Result;
 use crate::system::Coordinates;
@@ -17,17 +17,17 @@ use crate::system::Coordinates;
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{ExplicitEuler, Simulation};
+/// use vibration::integrate::{ExplicitEuler, Output, Simulation};
 /// use vibration::prelude::*;
 /// let f = Step::constant(0.0)?;
 /// let undamped = MassSpringDamper::new(1.0, 0.0, 1.0)?;
-/// let r = Simulation::new(&undamped, &f).initial(1.0, 0.0).span(0.0, 100.0)?.run(&ExplicitEuler, 0.01);
+/// let r = Simulation::new(&undamped, &f).initial(1.0, 0.0).span(0.0, 100.0)?.run(&ExplicitEuler.with_step(0.01), Output::steps());
 /// assert!(matches!(r, Err(VibrationError::UnstableStep { limit: 0.0, .. })));
 /// // ζ = 0.05, ω = 1: stable for h ≤ c/ω² = 0.1, and first order.
 /// let s = MassSpringDamper::new(1.0, 0.1, 1.0)?;
-/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 10.0)?.run(&ExplicitEuler, 1e-3)?;
+/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 10.0)?.run(&ExplicitEuler.with_step(1e-3), Output::steps())?;
 /// let exact = s.free_response(1.0, 0.0)?.at(10.0)?.x;
-/// assert!((run.last().x - exact).abs() < 3e-3);
+/// assert!((run.last().unwrap().x - exact).abs() < 3e-3);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -39,9 +39,7 @@ pub struct EulerWorkspace<C> {
     pub(super) x: C,
 }
 
-impl<T: Real, D: Dynamics<T>> Integrator<T, D> for ExplicitEuler {
-    type Workspace = EulerWorkspace<D::Coords>;
-
+impl<T: Real> Scheme<T> for ExplicitEuler {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: "explicit Euler",
@@ -68,6 +66,10 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for ExplicitEuler {
             (d > T::zero()).then(|| T::lit(4.0) / d)
         }
     }
+}
+
+impl<T: Real, D: Dynamics<T>> Integrator<T, D> for ExplicitEuler {
+    type Workspace = EulerWorkspace<D::Coords>;
 
     fn workspace(&self, d: &D, _h: T) -> Result<Self::Workspace> {
         Ok(EulerWorkspace { x: d.zero_coords() })

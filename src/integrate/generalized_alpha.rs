@@ -1,7 +1,7 @@
 //! The generalized-α method of Chung and Hulbert.
 
 use super::alpha::{Alpha, AlphaWorkspace};
-use super::{Integrator, Kind, LinearDynamics, MethodInfo, State};
+use super::{Integrator, Kind, LinearDynamics, MethodInfo, Scheme, State};
 use crate::Real;
 use crate::error::{Result, VibrationError, finite};
 
@@ -23,18 +23,31 @@ use crate::error::{Result, VibrationError, finite};
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{GeneralizedAlpha, Simulation};
+/// use vibration::integrate::{GeneralizedAlpha, Output, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 /// let f = Harmonic::cosine(2.0, 4.5)?;
 /// let exact = s.harmonic_response(f, 0.1, 0.0)?.at(10.0)?.x;
-/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 10.0)?.run(&GeneralizedAlpha::new(0.8)?, 1e-3)?;
-/// assert!((run.last().x - exact).abs() < 1e-5);
+/// let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 10.0)?.run(&GeneralizedAlpha::new(0.8)?.with_step(1e-3), Output::steps())?;
+/// assert!((run.last().unwrap().x - exact).abs() < 1e-5);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GeneralizedAlpha<T> {
     rho: T,
+}
+
+impl<T: Real> Default for GeneralizedAlpha<T> {
+    /// `ρ∞ = 0.8`: mild high-frequency dissipation.
+    ///
+    /// ```
+    /// use vibration::integrate::GeneralizedAlpha;
+    /// assert_eq!(GeneralizedAlpha::<f64>::default(), GeneralizedAlpha::new(0.8)?);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn default() -> Self {
+        Self { rho: T::lit(0.8) }
+    }
 }
 
 impl<T: Real> GeneralizedAlpha<T> {
@@ -91,9 +104,7 @@ impl<T: Real> GeneralizedAlpha<T> {
     }
 }
 
-impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for GeneralizedAlpha<T> {
-    type Workspace = AlphaWorkspace<T, D::Coords>;
-
+impl<T: Real> Scheme<T> for GeneralizedAlpha<T> {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: "generalized-α",
@@ -105,6 +116,10 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for GeneralizedAlpha<T> {
             algorithmic_acceleration: true,
         }
     }
+}
+
+impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for GeneralizedAlpha<T> {
+    type Workspace = AlphaWorkspace<T, D::Coords>;
 
     fn workspace(&self, d: &D, h: T) -> Result<Self::Workspace> {
         self.core().workspace(d, h)

@@ -1,7 +1,7 @@
 //! The Hilber–Hughes–Taylor α method.
 
 use super::alpha::{Alpha, AlphaWorkspace};
-use super::{Integrator, Kind, LinearDynamics, MethodInfo, State};
+use super::{Integrator, Kind, LinearDynamics, MethodInfo, Scheme, State};
 use crate::Real;
 use crate::error::{Result, VibrationError, finite};
 
@@ -30,6 +30,21 @@ use crate::error::{Result, VibrationError, finite};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HhtAlpha<T> {
     alpha: T,
+}
+
+impl<T: Real> Default for HhtAlpha<T> {
+    /// `α = −0.1` (`ρ∞ ≈ 0.82`): mild high-frequency dissipation.
+    ///
+    /// ```
+    /// use vibration::integrate::HhtAlpha;
+    /// assert_eq!(HhtAlpha::<f64>::default(), HhtAlpha::new(-0.1)?);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn default() -> Self {
+        Self {
+            alpha: T::lit(-0.1),
+        }
+    }
 }
 
 impl<T: Real> HhtAlpha<T> {
@@ -83,9 +98,7 @@ impl<T: Real> HhtAlpha<T> {
     }
 }
 
-impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for HhtAlpha<T> {
-    type Workspace = AlphaWorkspace<T, D::Coords>;
-
+impl<T: Real> Scheme<T> for HhtAlpha<T> {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: "HHT-α",
@@ -97,6 +110,10 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for HhtAlpha<T> {
             algorithmic_acceleration: true,
         }
     }
+}
+
+impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for HhtAlpha<T> {
+    type Workspace = AlphaWorkspace<T, D::Coords>;
 
     fn workspace(&self, d: &D, h: T) -> Result<Self::Workspace> {
         self.core().workspace(d, h)

@@ -2,14 +2,20 @@
 //! [`Load`], on any method, with the same driver.
 //!
 //! ```
-//! use vibration::integrate::{RungeKutta4, Simulation};
+//! use vibration::integrate::{DormandPrince54, Output, RungeKutta4, Simulation};
 //! use vibration::prelude::*;
 //!
 //! let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 //! let f = Harmonic::cosine(2.0, 4.5)?;
-//! let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 10.0)?.run(&RungeKutta4, 1e-3)?;
+//! let mut sim = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 10.0)?;
+//! let run = sim.run(&RungeKutta4.with_step(1e-3), Output::steps())?;
 //! let exact = s.harmonic_response(f, 0.1, 0.0)?.at(10.0)?;
-//! assert!((run.last().x - exact.x).abs() < 1e-10); // RK4 at h = 1e-3: fourth order
+//! assert!((run.last().unwrap().x - exact.x).abs() < 1e-10); // RK4 at h = 1e-3: fourth order
+//!
+//! // The same run, adaptive, at ten output times.
+//! let times: Vec<f64> = (1..=10).map(f64::from).collect();
+//! let dp = sim.run(&DormandPrince54::new(1e-10, 1e-10)?, Output::at(&times))?;
+//! assert!((dp.last().unwrap().x - exact.x).abs() < 1e-9);
 //! # Ok::<(), vibration::VibrationError>(())
 //! ```
 //!
@@ -20,16 +26,22 @@
 //!   model (a pendulum at large amplitude) implements it directly and runs on every
 //!   explicit method. [`LinearDynamics`] adds what the implicit methods factor (the
 //!   system's matrices and operators, and the load alone).
-//! - [`Integrator`]: one step of one method (one method a file). Each declares its
-//!   [`MethodInfo`] (order, kind, whether it takes damping). The trait is generic over
-//!   the dynamics, so the hot loop is monomorphised; [`Method`] is the run-time choice
-//!   (an enum, the same numbers).
-//! - [`Simulation`]: the driver: from `t0` to `t1` with output at every step
-//!   ([`run`](Simulation::run)), on a grid of output times
-//!   ([`run_on_grid`](Simulation::run_on_grid), interpolated, or exact partial steps for
-//!   [`StateTransition`]), or through an observer
-//!   that may stop the run ([`run_with`](Simulation::run_with)); progress as a callback.
-//!   The result is a [`Trajectory`].
+//! - [`Integrator`]: one step of one fixed-step method (one method a file), and its
+//!   interpolant between steps. Each is a [`Scheme`]: it declares its [`MethodInfo`]
+//!   (order, kind, whether it takes damping) and its stable step. The trait is generic
+//!   over the dynamics, so the hot loop is monomorphised. [`EmbeddedPair`]: an adaptive
+//!   pair with its error estimate and continuous extension.
+//! - The method with its step control, what a run takes ([`Solver`]): [`Fixed`] (a
+//!   fixed-step method at its step: `RungeKutta4.with_step(1e-3)`), [`Adaptive`] (a
+//!   pair at its tolerances: `DormandPrince54::new(rtol, atol)`), or [`Method`], the
+//!   run-time choice among all of them (an enum made from one list, the same numbers).
+//! - [`Simulation`]: the problem (dynamics, initial state, span) and its one driver,
+//!   [`run`](Simulation::run)`(&method, output)`. The [`Output`] is every step, a grid
+//!   of output times (the method's dense output between steps: an interpolant, exact
+//!   partial steps for [`StateTransition`], a pair's continuous extension), or an
+//!   observer that may stop the run; with [`Event`]s for every method, located on the
+//!   same dense output. Progress as a callback. The result is a [`Trajectory`] (with
+//!   its [`Stats`] and the events that happened).
 //!
 //! ## Methods
 //!
@@ -56,13 +68,12 @@
 //! [`DormandPrince54`] is adaptive (order 5, embedded 4; PI step-size control,
 //! scalar or per-component tolerances, automatic initial step, minimum step, step
 //! budget), steps onto the load's declared discontinuities, and has a continuous
-//! extension: output on any grid ([`Simulation::run_adaptive_on_grid`]) and [`Event`]s
-//! (zero crossings, peaks, thresholds, any `g(t, x, v)`; terminal or not) checked at
-//! interior points of every step and located on it to a few ulps of t
-//! ([`Simulation::run_adaptive_with_events`]).
-//! [`DormandPrince853`] (order 8, a 7th-order continuous extension) runs through the
-//! same runners with the same settings ([`Adaptive`]); at tight tolerances it needs a
-//! fraction of the evaluations. Both are [`EmbeddedPair`]s.
+//! extension: output on any grid ([`Output::at`]) and [`Event`]s (zero crossings,
+//! peaks, thresholds, any `g(t, x, v)`; terminal or not) checked at interior points of
+//! every step and located on it to a few ulps of t ([`Output::with_events`]).
+//! [`DormandPrince853`] (order 8, a 7th-order continuous extension) runs with the same
+//! settings ([`Adaptive`]); at tight tolerances it needs a fraction of the evaluations.
+//! Both are [`EmbeddedPair`]s.
 //!
 //! [`StateTransition`] steps a linear time-invariant system exactly (its
 //! state-transition matrix `e^{A h}`, once per step size) for inputs held constant,
@@ -116,6 +127,7 @@ mod generalized_alpha;
 mod hht;
 mod method;
 mod newmark;
+mod output;
 mod rk4;
 mod semi_implicit_euler;
 mod stability;
@@ -125,15 +137,16 @@ mod velocity_verlet;
 pub use adaptive_method::Adaptive;
 pub use dop853::{Dop853, DormandPrince853};
 pub use dormand_prince::{Dopri5, DormandPrince54};
-pub use driver::{Control, Progress, Simulation};
+pub use driver::{Control, Fixed, Progress, Simulation, Solver};
 pub use embedded::{EmbeddedPair, PairInfo};
 pub use events::{Direction, Event, EventHit};
 pub use exact::{Hold, StateTransition, TransitionWorkspace};
 pub use explicit_euler::ExplicitEuler;
 pub use generalized_alpha::GeneralizedAlpha;
 pub use hht::HhtAlpha;
-pub use method::{Method, MethodWorkspace};
+pub use method::Method;
 pub use newmark::Newmark;
+pub use output::Output;
 pub use rk4::RungeKutta4;
 pub use semi_implicit_euler::SemiImplicitEuler;
 pub use stability::ModeBound;
@@ -157,7 +170,7 @@ use crate::{Real, SecondOrderSystem};
 /// A pendulum at large amplitude, `θ'' = −(g/ℓ) sin θ`:
 ///
 /// ```
-/// use vibration::integrate::{Dynamics, RungeKutta4, Simulation};
+/// use vibration::integrate::{Dynamics, Output, RungeKutta4, Simulation};
 ///
 /// struct Pendulum { g_over_l: f64 }
 /// impl Dynamics<f64> for Pendulum {
@@ -174,7 +187,7 @@ use crate::{Real, SecondOrderSystem};
 /// let run = Simulation::from_dynamics(Pendulum { g_over_l: 1.0 })
 ///     .initial(2.0, 0.0) // 2 rad: far from linear
 ///     .span(0.0, 10.0)?
-///     .run(&RungeKutta4, 1e-3)?;
+///     .run(&RungeKutta4.with_step(1e-3), Output::steps())?;
 /// let e = run.energies();
 /// assert!((e[e.len() - 1] - e[0]).abs() < 1e-10);
 /// # Ok::<(), vibration::VibrationError>(())
@@ -255,16 +268,10 @@ pub trait LinearDynamics<T: Real>: Dynamics<T> {
     fn system(&self) -> &Self::System;
     /// Writes the load `f(t)` into `f`. Within a run it must be a function of `t` (the
     /// drivers assume it: a diverged run is stepped again to find the first non-finite
-    /// step, and exact stepping keeps a step's end load for the next); a load that
-    /// changes between steps (a controller's command) is stepped by hand with
-    /// [`Integrator::advance`].
+    /// step). A load that changes between steps (a controller's command) is stepped
+    /// by hand with [`Integrator::advance`], with dynamics that evaluate it afresh at
+    /// every call ([`Forced`] keeps the value of the last time asked for).
     fn load(&mut self, t: T, f: &mut Self::Coords);
-    /// Writes the load `f(t)` into `f` for a caller that keeps it itself (exact
-    /// stepping hands a step's end load on as the next step's start): [`Forced`] then
-    /// skips its cache of the last time. [`load`](Self::load) by default.
-    fn load_fresh(&mut self, t: T, f: &mut Self::Coords) {
-        self.load(t, f)
-    }
 }
 
 /// A [`SecondOrderSystem`] under a [`Load`]: the [`Dynamics`]
@@ -396,10 +403,6 @@ impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> LinearDynamics<T> for Forced<
         self.refresh(t);
         f.as_mut_slice().copy_from_slice(self.f.as_slice());
     }
-    #[inline]
-    fn load_fresh(&mut self, t: T, f: &mut S::Coords) {
-        self.load.write(t, f.as_mut_slice());
-    }
 }
 
 /// The state of a run at one instant: time `t` (s), displacements `x`, velocities `v`
@@ -454,16 +457,14 @@ pub enum Kind {
     Exact,
 }
 
-/// What a method declares about itself, from [`Integrator::info`].
+/// What a method declares about itself, from [`Scheme::info`].
 ///
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{Integrator, Forced, RungeKutta4, VelocityVerlet};
-/// use vibration::prelude::*;
-/// type D<'a> = Forced<'a, f64, MassSpringDamper, Harmonic>;
-/// assert_eq!(<RungeKutta4 as Integrator<f64, D>>::info(&RungeKutta4).order, 4);
-/// assert!(!<VelocityVerlet as Integrator<f64, D>>::info(&VelocityVerlet).takes_damping);
+/// use vibration::integrate::{RungeKutta4, Scheme, VelocityVerlet};
+/// assert_eq!(Scheme::<f64>::info(&RungeKutta4).order, 4);
+/// assert!(!Scheme::<f64>::info(&VelocityVerlet).takes_damping);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct MethodInfo {
@@ -490,36 +491,17 @@ pub struct MethodInfo {
     pub algorithmic_acceleration: bool,
 }
 
-/// One step of one integration method, for dynamics `D`.
-///
-/// The trait is generic over the dynamics so that the driver's loop is monomorphised:
-/// no dynamic dispatch per step. Explicit methods implement it for every
-/// [`Dynamics`]; implicit ones for [`LinearDynamics`]. A method is stateless
-/// configuration; what it keeps between steps (stage buffers, the factored matrix)
-/// lives in its [`Workspace`](Self::Workspace), made once per run.
+/// What a method is, whatever it steps: its [`MethodInfo`] and its stability limit. Every
+/// [`Integrator`] is one.
 ///
 /// # Examples
 ///
-/// Stepping by hand:
-///
 /// ```
-/// use vibration::integrate::{Dynamics, Forced, Integrator, SemiImplicitEuler, State};
-/// use vibration::prelude::*;
-/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
-/// let f = Step::constant(0.0)?;
-/// let mut d = Forced::new(&s, &f)?;
-/// let mut ws = SemiImplicitEuler.workspace(&d, 1e-3)?;
-/// let mut st = State { t: 0.0, x: 1.0, v: 0.0, a: -1.0 };
-/// for _ in 0..1000 {
-///     SemiImplicitEuler.step(&mut d, &mut ws, &mut st, 1e-3);
-/// }
-/// assert!((st.x - 1.0_f64.cos()).abs() < 1e-3);
-/// # Ok::<(), vibration::VibrationError>(())
+/// use vibration::integrate::{RungeKutta4, Scheme, VelocityVerlet};
+/// assert_eq!(Scheme::<f64>::info(&RungeKutta4).order, 4);
+/// assert!(!Scheme::<f64>::info(&VelocityVerlet).takes_damping);
 /// ```
-pub trait Integrator<T: Real, D: Dynamics<T>> {
-    /// The method's buffers (and factored matrices), made once per run.
-    type Workspace;
-
+pub trait Scheme<T: Real> {
     /// What the method is and can do.
     fn info(&self) -> MethodInfo;
 
@@ -551,16 +533,45 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::integrate::{Forced, Integrator, RungeKutta4};
-    /// use vibration::prelude::*;
-    /// type D<'a> = Forced<'a, f64, MassSpringDamper, Step>;
-    /// let h = <RungeKutta4 as Integrator<f64, D>>::stable_step(&RungeKutta4, 100.0, 0.0).unwrap();
+    /// use vibration::integrate::{RungeKutta4, Scheme};
+    /// let h: f64 = RungeKutta4.stable_step(100.0, 0.0).unwrap();
     /// assert!((h - 8f64.sqrt() / 100.0).abs() < 1e-15); // ω h < 2√2
     /// ```
     fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
         let _ = (omega, damping_rate);
         None
     }
+}
+
+/// One step of one integration method, for dynamics `D`.
+///
+/// The trait is generic over the dynamics so that the driver's loop is monomorphised:
+/// no dynamic dispatch per step. Explicit methods implement it for every
+/// [`Dynamics`]; implicit ones for [`LinearDynamics`]. A method is stateless
+/// configuration; what it keeps between steps (stage buffers, the factored matrix)
+/// lives in its [`Workspace`](Self::Workspace), made once per run.
+///
+/// # Examples
+///
+/// Stepping by hand:
+///
+/// ```
+/// use vibration::integrate::{Dynamics, Forced, Integrator, SemiImplicitEuler, State};
+/// use vibration::prelude::*;
+/// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+/// let f = Step::constant(0.0)?;
+/// let mut d = Forced::new(&s, &f)?;
+/// let mut ws = SemiImplicitEuler.workspace(&d, 1e-3)?;
+/// let mut st = State { t: 0.0, x: 1.0, v: 0.0, a: -1.0 };
+/// for _ in 0..1000 {
+///     SemiImplicitEuler.step(&mut d, &mut ws, &mut st, 1e-3);
+/// }
+/// assert!((st.x - 1.0_f64.cos()).abs() < 1e-3);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+pub trait Integrator<T: Real, D: Dynamics<T>>: Scheme<T> {
+    /// The method's buffers (and factored matrices), made once per run.
+    type Workspace;
 
     /// Checks that the method can run `dynamics` and makes its workspace for steps of
     /// size `h` (allocating and factoring here, not in [`step`](Self::step)).
@@ -614,47 +625,6 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
         t1: T,
     );
 
-    /// [`advance`](Self::advance) as the drivers call it, for the consecutive steps of
-    /// one run: `state` and `ws` are what the previous call left (or fresh), nothing
-    /// else changed them, and the load is a function of `t`. A method may then keep a
-    /// value from one step for the next: exact stepping keeps its end load `f(t₁)` as the
-    /// next step's start load, one evaluation a step. By default `advance`.
-    ///
-    /// Stepping by hand, call [`advance`](Self::advance): it assumes nothing between
-    /// calls (a digital controller's command may change the load before each step).
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::integrate::{Dynamics, Forced, Integrator, State, StateTransition};
-    /// use vibration::prelude::*;
-    /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
-    /// let f = Harmonic::cosine(2.0, 4.5)?;
-    /// let exact = StateTransition::harmonic_hold(4.5)?;
-    /// let (mut d1, mut d2) = (Forced::new(&s, &f)?, Forced::new(&s, &f)?);
-    /// let (mut w1, mut w2) = (exact.workspace(&d1, 0.1)?, exact.workspace(&d2, 0.1)?);
-    /// let mut a = State { t: 0.0, x: 0.1, v: 0.0, a: 0.0 };
-    /// d1.acceleration(0.0, &a.x, &a.v, &mut a.a);
-    /// let mut b = a.clone();
-    /// for k in 1..=10 {
-    ///     exact.advance(&mut d1, &mut w1, &mut a, 0.1, k as f64 * 0.1);
-    ///     exact.advance_in_run(&mut d2, &mut w2, &mut b, 0.1, k as f64 * 0.1);
-    /// }
-    /// assert_eq!(a, b); // the same steps, the second with one load evaluation a step
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    #[inline(always)]
-    fn advance_in_run(
-        &self,
-        dynamics: &mut D,
-        ws: &mut Self::Workspace,
-        state: &mut State<T, D::Coords>,
-        h: T,
-        t1: T,
-    ) {
-        self.advance(dynamics, ws, state, h, t1);
-    }
-
     /// Advances `state` by `h` (> 0): [`advance`](Self::advance) to `state.t + h`.
     #[inline]
     fn step(
@@ -670,9 +640,9 @@ pub trait Integrator<T: Real, D: Dynamics<T>> {
 
     /// Writes into `out` the state at `t` strictly between two consecutive states `p`
     /// and `q` of a run of this method (`p.t < t < q.t`): the output of
-    /// [`Simulation::run_on_grid`] between steps. By default the quintic Hermite
-    /// interpolant of `x`, `v`, `a` at both ends (local error `O(h⁶)` in `x`, `O(h⁵)` in
-    /// `v`); [`StateTransition`] replaces it with an exact partial step of `t − p.t` from
+    /// [`Output::at`] between steps, and where events are located. By default the
+    /// quintic Hermite interpolant of `x`, `v`, `a` at both ends (local error `O(h⁶)` in
+    /// `x`, `O(h⁵)` in `v`); [`StateTransition`] replaces it with an exact partial step of `t − p.t` from
     /// `p`, which leaves `q` unused.
     ///
     /// # Errors

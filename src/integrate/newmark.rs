@@ -1,7 +1,7 @@
 //! The Newmark-β family.
 
 use super::alpha::{Alpha, AlphaWorkspace};
-use super::{Integrator, Kind, LinearDynamics, MethodInfo, State};
+use super::{Integrator, Kind, LinearDynamics, MethodInfo, Scheme, State};
 use crate::Real;
 #[cfg(doc)]
 use crate::VibrationError;
@@ -32,12 +32,12 @@ use crate::error::{Result, finite};
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{Newmark, Simulation};
+/// use vibration::integrate::{Newmark, Output, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.0, 1e4)?; // ω = 100 rad/s
 /// let f = Step::constant(0.0)?;
 /// // ω h = 100: far beyond any explicit method's limit, and still bounded.
-/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1000.0)?.run(&Newmark::average_acceleration(), 1.0)?;
+/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1000.0)?.run(&Newmark::average_acceleration().with_step(1.0), Output::steps())?;
 /// assert!(run.energies().iter().all(|e| (e - 5e3).abs() < 1e-9 * 5e3));
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -127,9 +127,7 @@ impl<T: Real> Newmark<T> {
     }
 }
 
-impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Newmark<T> {
-    type Workspace = AlphaWorkspace<T, D::Coords>;
-
+impl<T: Real> Scheme<T> for Newmark<T> {
     fn info(&self) -> MethodInfo {
         let half = T::lit(0.5);
         MethodInfo {
@@ -161,6 +159,10 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Newmark<T> {
         let e = zeta * (g - half);
         Some((e + (gap + e * e).sqrt()) / gap / omega)
     }
+}
+
+impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Newmark<T> {
+    type Workspace = AlphaWorkspace<T, D::Coords>;
 
     fn workspace(&self, d: &D, h: T) -> Result<Self::Workspace> {
         self.core().workspace(d, h)

@@ -1,6 +1,6 @@
 //! The classic fourth-order Runge–Kutta method.
 
-use super::{Dynamics, Integrator, Kind, MethodInfo, State};
+use super::{Dynamics, Integrator, Kind, MethodInfo, Scheme, State};
 use crate::Real;
 use crate::error::Result;
 use crate::system::Coordinates;
@@ -24,14 +24,14 @@ use crate::system::Coordinates;
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{RungeKutta4, Simulation};
+/// use vibration::integrate::{Output, RungeKutta4, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
 /// let f = Harmonic::cosine(2.0, 4.5)?;
 /// let exact = s.harmonic_response(f, 0.1, 0.0)?.at(20.0)?.x;
 /// let err = |h: f64| -> Result<f64, VibrationError> {
-///     let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run(&RungeKutta4, h)?;
-///     Ok((run.last().x - exact).abs())
+///     let run = Simulation::new(&s, &f).initial(0.1, 0.0).span(0.0, 20.0)?.run(&RungeKutta4.with_step(h), Output::steps())?;
+///     Ok((run.last().unwrap().x - exact).abs())
 /// };
 /// let ratio = err(0.005)? / err(0.0025)?;
 /// assert!((ratio - 16.0).abs() < 1.6); // halving h divides the error by 2⁴
@@ -50,9 +50,7 @@ pub struct Rk4Workspace<C> {
     dv: C,
 }
 
-impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
-    type Workspace = Rk4Workspace<D::Coords>;
-
+impl<T: Real> Scheme<T> for RungeKutta4 {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: "RK4",
@@ -71,6 +69,10 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
         let p = [1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0];
         super::stability::runge_kutta_step(&p, omega, damping_rate)
     }
+}
+
+impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
+    type Workspace = Rk4Workspace<D::Coords>;
 
     fn workspace(&self, d: &D, _h: T) -> Result<Self::Workspace> {
         let z = d.zero_coords();

@@ -1,6 +1,6 @@
 //! The semi-implicit (symplectic) Euler method.
 
-use super::{Dynamics, Integrator, Kind, MethodInfo, State, axpy};
+use super::{Dynamics, Integrator, Kind, MethodInfo, Scheme, State, axpy};
 use crate::Real;
 use crate::error::Result;
 use crate::system::Coordinates;
@@ -15,11 +15,11 @@ use crate::system::Coordinates;
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{SemiImplicitEuler, Simulation};
+/// use vibration::integrate::{Output, SemiImplicitEuler, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
 /// let f = Step::constant(0.0)?;
-/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1000.0)?.run(&SemiImplicitEuler, 0.01)?;
+/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1000.0)?.run(&SemiImplicitEuler.with_step(0.01), Output::steps())?;
 /// let worst = run.energies().iter().fold(0.0_f64, |m, e| m.max((e - 0.5).abs()));
 /// assert!(worst < 0.01); // bounded, no drift over 160 periods
 /// # Ok::<(), vibration::VibrationError>(())
@@ -27,9 +27,7 @@ use crate::system::Coordinates;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct SemiImplicitEuler;
 
-impl<T: Real, D: Dynamics<T>> Integrator<T, D> for SemiImplicitEuler {
-    type Workspace = ();
-
+impl<T: Real> Scheme<T> for SemiImplicitEuler {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: "semi-implicit Euler",
@@ -50,6 +48,10 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for SemiImplicitEuler {
         let d = c + (c * c + T::lit(4.0) * w * w).sqrt();
         (d > T::zero()).then(|| T::lit(4.0) / d)
     }
+}
+
+impl<T: Real, D: Dynamics<T>> Integrator<T, D> for SemiImplicitEuler {
+    type Workspace = ();
 
     fn workspace(&self, _d: &D, _h: T) -> Result<()> {
         Ok(())

@@ -1,6 +1,7 @@
 //! The recorded result of a run.
 
 use super::State;
+use super::events::EventHit;
 use crate::Real;
 use crate::error::{Result, VibrationError};
 
@@ -9,11 +10,11 @@ use crate::error::{Result, VibrationError};
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{RungeKutta4, Simulation};
+/// use vibration::integrate::{Output, RungeKutta4, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.1, 4.0)?;
 /// let f = Step::constant(1.0)?;
-/// let run = Simulation::new(&s, &f).span(0.0, 1.0)?.run(&RungeKutta4, 0.01)?;
+/// let run = Simulation::new(&s, &f).span(0.0, 1.0)?.run(&RungeKutta4.with_step(0.01), Output::steps())?;
 /// assert_eq!(run.stats().steps, 100);
 /// assert_eq!(run.stats().evaluations, 1 + 4 * 100);
 /// # Ok::<(), vibration::VibrationError>(())
@@ -44,7 +45,7 @@ impl Stats {
     /// (see [`stability_limited`](Self::stability_limited)): the run was stiff.
     ///
     /// ```
-    /// use vibration::integrate::{DormandPrince54, Simulation};
+    /// use vibration::integrate::{DormandPrince54, Output, Simulation};
     /// use vibration::prelude::*;
     /// // A slow mode driven gently and a fast, well-damped one: DP5(4) at its stability
     /// // limit on the fast mode for the whole run.
@@ -52,7 +53,7 @@ impl Stats {
     /// let chain = MdofSystem::chain(&links)?; // ω ≈ 0.7 and 1000 rad/s
     /// let f = vibration::forcing::AtDof::new(Harmonic::cosine(1.0, 0.5)?, 0, 2)?;
     /// let dp = DormandPrince54::new(1e-5, 1e-5)?;
-    /// let run = Simulation::new(&chain, &f).span(0.0, 5.0)?.run_adaptive(&dp)?;
+    /// let run = Simulation::new(&chain, &f).span(0.0, 5.0)?.run(&dp, Output::steps())?;
     /// assert!(run.stats().stiff());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -70,11 +71,11 @@ impl Stats {
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{RungeKutta4, Simulation};
+/// use vibration::integrate::{Output, RungeKutta4, Simulation};
 /// use vibration::prelude::*;
 /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
 /// let f = Step::constant(0.0)?;
-/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?.run(&RungeKutta4, 0.1)?;
+/// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?.run(&RungeKutta4.with_step(0.1), Output::steps())?;
 /// assert_eq!(run.len(), 11); // t = 0, 0.1, …, 1
 /// assert_eq!(run.times()[10], 1.0);
 /// assert!((run.displacements()[10] - 1.0_f64.cos()).abs() < 1e-6);
@@ -91,6 +92,7 @@ pub struct Trajectory<T, C> {
     pub(super) a: Vec<C>,
     pub(super) energy: Vec<T>,
     pub(super) stats: Stats,
+    pub(super) events: Vec<EventHit<T, C>>,
 }
 
 impl<T: Real, C: Clone> Trajectory<T, C> {
@@ -102,6 +104,7 @@ impl<T: Real, C: Clone> Trajectory<T, C> {
             a: Vec::with_capacity(n),
             energy: Vec::with_capacity(n),
             stats: Stats::default(),
+            events: Vec::new(),
         }
     }
 
@@ -239,11 +242,11 @@ impl<T: Real, C: Clone> Trajectory<T, C> {
     /// The state at output point `i`, if there is one.
     ///
     /// ```
-    /// use vibration::integrate::{RungeKutta4, Simulation};
+    /// use vibration::integrate::{Output, RungeKutta4, Simulation};
     /// use vibration::prelude::*;
     /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
     /// let f = Step::constant(0.0)?;
-    /// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?.run(&RungeKutta4, 0.5)?;
+    /// let run = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?.run(&RungeKutta4.with_step(0.5), Output::steps())?;
     /// assert_eq!(run.state(0).unwrap().x, 1.0);
     /// assert!(run.state(3).is_none());
     /// # Ok::<(), vibration::VibrationError>(())
@@ -257,13 +260,44 @@ impl<T: Real, C: Clone> Trajectory<T, C> {
         })
     }
 
-    /// The last output state (the end of the run, or the last grid point).
+    /// The last output state (the end of the run, or the last output time); `None` for
+    /// an empty trajectory (a run with no output times).
     ///
-    /// # Panics
-    ///
-    /// If the trajectory is empty, which only a run on an empty output grid produces.
-    pub fn last(&self) -> State<T, C> {
-        self.state(self.len() - 1)
-            .expect("an empty trajectory (empty output grid) has no last state")
+    /// ```
+    /// use vibration::integrate::{Output, RungeKutta4, Simulation};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let f = Step::constant(0.0)?;
+    /// let mut sim = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?;
+    /// let rk4 = RungeKutta4.with_step(0.5);
+    /// assert_eq!(sim.run(&rk4, Output::steps())?.last().map(|s| s.t), Some(1.0));
+    /// assert!(sim.run(&rk4, Output::at(&[]))?.last().is_none());
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn last(&self) -> Option<State<T, C>> {
+        self.state(self.len().checked_sub(1)?)
+    }
+
+    /// The events that happened, in time order (see [`Event`](super::Event)); a
+    /// terminal one ends the run and is the last.
+    pub fn events(&self) -> &[EventHit<T, C>] {
+        &self.events
+    }
+
+    /// Replaces the last state (or records the first), its energy to be filled in.
+    pub(super) fn set_last(&mut self, s: &State<T, C>)
+    where
+        C: crate::system::Coordinates<T>,
+    {
+        match self.t.last_mut() {
+            None => self.push_state(s),
+            Some(t) => {
+                *t = s.t;
+                let i = self.x.len() - 1;
+                self.x[i].as_mut_slice().copy_from_slice(s.x.as_slice());
+                self.v[i].as_mut_slice().copy_from_slice(s.v.as_slice());
+                self.a[i].as_mut_slice().copy_from_slice(s.a.as_slice());
+            }
+        }
     }
 }

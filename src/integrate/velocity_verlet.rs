@@ -1,6 +1,6 @@
 //! The velocity Verlet (Störmer–Verlet) method.
 
-use super::{Dynamics, Integrator, Kind, MethodInfo, State, axpy};
+use super::{Dynamics, Integrator, Kind, MethodInfo, Scheme, State, axpy};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use crate::system::Coordinates;
@@ -24,15 +24,15 @@ use crate::system::Coordinates;
 /// # Examples
 ///
 /// ```
-/// use vibration::integrate::{Simulation, VelocityVerlet};
+/// use vibration::integrate::{Output, Simulation, VelocityVerlet};
 /// use vibration::prelude::*;
 /// let f = Step::constant(0.0)?;
 /// let undamped = MassSpringDamper::new(1.0, 0.0, 1.0)?;
-/// let run = Simulation::new(&undamped, &f).initial(1.0, 0.0).span(0.0, 10.0)?.run(&VelocityVerlet, 1e-3)?;
-/// assert!((run.last().x - 10.0_f64.cos()).abs() < 1e-6);
+/// let run = Simulation::new(&undamped, &f).initial(1.0, 0.0).span(0.0, 10.0)?.run(&VelocityVerlet.with_step(1e-3), Output::steps())?;
+/// assert!((run.last().unwrap().x - 10.0_f64.cos()).abs() < 1e-6);
 ///
 /// let damped = MassSpringDamper::new(1.0, 0.1, 1.0)?;
-/// let err = Simulation::new(&damped, &f).span(0.0, 1.0)?.run(&VelocityVerlet, 1e-3).unwrap_err();
+/// let err = Simulation::new(&damped, &f).span(0.0, 1.0)?.run(&VelocityVerlet.with_step(1e-3), Output::steps()).unwrap_err();
 /// assert_eq!(err, VibrationError::DampingNotSupported { method: "velocity Verlet" });
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -45,9 +45,7 @@ pub struct VerletWorkspace<C> {
     pub(super) a: C,
 }
 
-impl<T: Real, D: Dynamics<T>> Integrator<T, D> for VelocityVerlet {
-    type Workspace = VerletWorkspace<D::Coords>;
-
+impl<T: Real> Scheme<T> for VelocityVerlet {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             name: "velocity Verlet",
@@ -64,6 +62,10 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for VelocityVerlet {
     fn stable_step(&self, omega: T, _damping_rate: T) -> Option<T> {
         (omega > T::zero()).then(|| T::lit(2.0) / omega)
     }
+}
+
+impl<T: Real, D: Dynamics<T>> Integrator<T, D> for VelocityVerlet {
+    type Workspace = VerletWorkspace<D::Coords>;
 
     fn workspace(&self, d: &D, _h: T) -> Result<Self::Workspace> {
         if !d.velocity_independent() {

@@ -116,3 +116,68 @@ mod tests {
         assert!(fx <= 0.0 && fx > -1e-12);
     }
 }
+
+/// A zero of `g` in `[ta, tb]`, given `g(ta) = ga` and `g(tb) = gb` of opposite signs
+/// (or `gb = 0`), by the Illinois method (regula falsi that halves the weight of an
+/// endpoint kept twice; bisection where the secant leaves the bracket), to `tol` in `t`
+/// or an exact zero. Returns the last point of the bracket on `gb`'s side, so a zero
+/// crossing in a given direction is reported at or just after the sign change. An
+/// error from `g` ends the search.
+pub(crate) fn illinois<T: Real, E>(
+    mut g: impl FnMut(T) -> Result<T, E>,
+    (mut ta, mut ga): (T, T),
+    (mut tb, mut gb): (T, T),
+    tol: T,
+) -> Result<T, E> {
+    let mut side = 0i8;
+    for _ in 0..200 {
+        if (tb - ta).abs() <= tol || gb == T::zero() {
+            return Ok(tb);
+        }
+        let mut t = (ta * gb - tb * ga) / (gb - ga);
+        if !(t > ta.min(tb) && t < ta.max(tb)) {
+            t = (ta + tb) * T::lit(0.5);
+        }
+        let gt = g(t)?;
+        if gt == T::zero() {
+            return Ok(t);
+        }
+        if (gt > T::zero()) == (gb > T::zero()) {
+            (tb, gb) = (t, gt);
+            if side == -1 {
+                ga *= T::lit(0.5);
+            }
+            side = -1;
+        } else {
+            (ta, ga) = (t, gt);
+            if side == 1 {
+                gb *= T::lit(0.5);
+            }
+            side = 1;
+        }
+    }
+    Ok(tb)
+}
+
+#[cfg(test)]
+mod illinois_tests {
+    use super::illinois;
+
+    #[test]
+    fn finds_a_root_to_the_tolerance_from_gb_side() {
+        let g = |t: f64| Ok::<_, ()>(t * t - 2.0);
+        let r = illinois(g, (1.0, -1.0), (2.0, 2.0), 1e-15).unwrap();
+        assert!((r - 2f64.sqrt()).abs() <= 4e-15);
+        assert!(r * r - 2.0 >= -1e-15);
+        // A root at the end of the bracket.
+        assert_eq!(
+            illinois(g, (0.0, -2.0), (2f64.sqrt(), 0.0), 1e-15),
+            Ok(2f64.sqrt())
+        );
+        // An error from g ends the search.
+        assert_eq!(
+            illinois(|_| Err::<f64, _>(7), (0.0, -1.0), (1.0, 1.0), 1e-12),
+            Err(7)
+        );
+    }
+}

@@ -48,7 +48,7 @@ use crate::forcing::{Forcing, Sampled};
 ///
 /// ```
 /// use vibration::forcing::{Forcing, Influence};
-/// use vibration::integrate::{Simulation, StateTransition};
+/// use vibration::integrate::{Output, Simulation, StateTransition};
 /// use vibration::structures::{response_history, GroundMotion, PeakSearch};
 /// use vibration::MassSpringDamper;
 ///
@@ -63,7 +63,7 @@ use crate::forcing::{Forcing, Sampled};
 /// let load = Influence::ground_acceleration(&s, &[1.0], &g)?; // −m a_g(t)
 /// let run = Simulation::new(&s, &load)
 ///     .span(0.0, g.duration())?
-///     .run(&StateTransition::first_order_hold(), dt)?;
+///     .run(&StateTransition::first_order_hold().with_step(dt), Output::steps())?;
 /// let h = response_history(&g, period, zeta, PeakSearch::Samples)?;
 /// let peak = h.displacement.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
 /// assert_eq!(run.displacements().len(), h.displacement.len());

@@ -38,8 +38,10 @@ pub struct MassSpringDamper<T> {
     m: T,
     c: T,
     k: T,
-    /// `[1/m, k/m, c/m]`, kept for the acceleration (an integrator's stages multiply
-    /// by it; see [`ScalarSystem::acceleration_row`]).
+    /// `[1/m, k/m, c/m]`, kept for the acceleration `(f/m − (k/m) x) − (c/m) v`: an
+    /// integrator's stages multiply by it, and the velocity, which each stage has last,
+    /// meets one multiplication and one subtraction; `None` where one of them over- or
+    /// underflows (the acceleration then divides by `m`).
     row: Option<[T; 3]>,
 }
 
@@ -172,13 +174,11 @@ impl<T: Real> ScalarSystem<T> for MassSpringDamper<T> {
     fn stiffness(&self) -> T {
         self.k
     }
-    #[inline]
-    fn acceleration_row(&self) -> Option<[T; 3]> {
-        self.row
-    }
 }
 
-crate::impl_second_order_system!(MassSpringDamper<T>);
+impl<T: Real> crate::SecondOrderSystem<T> for MassSpringDamper<T> {
+    crate::__scalar_second_order_body!(T, |s: &Self| s.row);
+}
 
 #[cfg(test)]
 mod tests {

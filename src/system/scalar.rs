@@ -112,30 +112,6 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
     /// ```
     fn stiffness(&self) -> T;
 
-    /// The row of the state equations `a = f/m − (k/m) x − (c/m) v` as
-    /// `[1/m, k/m, c/m]`, by which the acceleration multiplies; `None` where one of them
-    /// overflows or underflows (subnormal, or 0 from a nonzero `k` or `c`; the
-    /// acceleration then divides by `m`). A model may keep it, as
-    /// [`MassSpringDamper`](crate::MassSpringDamper) does: an integrator's stages
-    /// then need no division, and the velocity, which each stage has last, meets one
-    /// multiplication and one subtraction (`(f/m − (k/m) x) − (c/m) v`) instead of four
-    /// operations (`(f − c v − k x) / m`): RK4 on one degree of freedom runs about 15 %
-    /// faster.
-    ///
-    /// ```
-    /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// assert_eq!(MassSpringDamper::new(4.0, 2.0, 1.0)?.acceleration_row(), Some([0.25, 0.25, 0.5]));
-    /// // k/m = 1e320 overflows: divide instead.
-    /// assert_eq!(MassSpringDamper::new(1e-200, 0.0, 1e120)?.acceleration_row(), None);
-    /// // k/m = 1e-330 underflows to 0 (though k > 0): divide instead.
-    /// assert_eq!(MassSpringDamper::new(1e300, 0.0, 1e-30)?.acceleration_row(), None);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    #[inline]
-    fn acceleration_row(&self) -> Option<[T; 3]> {
-        acceleration_row(self.mass(), self.damping(), self.stiffness())
-    }
-
     /// Undamped natural frequency `ω₀ = √(k/m)` in rad/s, also when `k/m` itself
     /// would over- or underflow.
     ///
@@ -397,9 +373,9 @@ fn discriminant<T: Real, S: ScalarSystem<T> + ?Sized>(s: &S) -> Discriminant<T> 
     Discriminant::new(s.mass(), s.damping(), s.stiffness())
 }
 
-/// `[1/m, k/m, c/m]` for [`ScalarSystem::acceleration_row`], `None` if one of them is
-/// infinite, NaN, subnormal or 0 from a nonzero `k` or `c` (an underflow: those would
-/// lose digits, or the whole term, that the division keeps).
+/// `[1/m, k/m, c/m]`, the row of the state equations `a = f/m − (k/m) x − (c/m) v`;
+/// `None` if one of them is infinite, NaN, subnormal or 0 from a nonzero `k` or `c` (an
+/// underflow: those would lose digits, or the whole term, that the division keeps).
 pub(crate) fn acceleration_row<T: Real>(m: T, c: T, k: T) -> Option<[T; 3]> {
     let inv_m = T::one() / m;
     let row = [inv_m, k * inv_m, c * inv_m];

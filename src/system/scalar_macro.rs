@@ -4,7 +4,7 @@
 /// Implements [`SecondOrderSystem`](crate::SecondOrderSystem) for a type that implements
 /// [`ScalarSystem`](crate::ScalarSystem), from its `mass()`, `damping()` and
 /// `stiffness()`: scalar coordinates, 1×1 matrices, the acceleration
-/// `(f/m − (k/m) x) − (c/m) v` from [`ScalarSystem::acceleration_row`](crate::ScalarSystem::acceleration_row)
+/// `(f − c v − k x)/m`
 /// (`(f − c v − k x)/m` where the row over- or underflows), the operators `m x`, `c v`, `k x`, `r/m`, the damping structure,
 /// the energies and the natural frequency. Every model of the crate
 /// with one degree of freedom uses it.
@@ -89,6 +89,9 @@ macro_rules! impl_second_order_system {
 #[macro_export]
 macro_rules! __scalar_second_order_body {
     ($t:ty) => {
+        $crate::__scalar_second_order_body!($t, |_: &Self| None);
+    };
+    ($t:ty, $row:expr) => {
         type Coords = $t;
         #[inline]
         fn dof(&self) -> usize {
@@ -109,10 +112,11 @@ macro_rules! __scalar_second_order_body {
         }
         #[inline]
         fn acceleration(&self, x: &$t, v: &$t, f: &$t, a: &mut $t) {
-            // By the state equations' row (see `ScalarSystem::acceleration_row`): no
-            // division, and the velocity, which an integrator's stage has last, last.
-            // (Where the row over- or underflows, by the division as before.)
-            *a = match $crate::ScalarSystem::acceleration_row(self) {
+            // By the state equations' row `[1/m, k/m, c/m]` where the model keeps one
+            // (no division, and the velocity, which an integrator's stage has last,
+            // last), else by the division.
+            let row: Option<[$t; 3]> = ($row)(self);
+            *a = match row {
                 Some([inv_m, k_m, c_m]) => (*f * inv_m - k_m * *x) - c_m * *v,
                 None => {
                     (*f - $crate::ScalarSystem::damping(self) * *v
