@@ -1,9 +1,10 @@
-//! A counting global allocator for the no-allocation tests. Include it with
-//! `#[path = "common/counting_alloc.rs"] mod counting_alloc;`.
+//! A counting global allocator for the no-allocation tests, declared once in
+//! `tests/no_alloc/main.rs` (`#[path = "../common/counting_alloc.rs"] mod counting_alloc;`):
+//! a binary has one global allocator.
 //!
-//! The count is **per thread**: the test harness's own threads (its main thread prints
-//! progress and may allocate at any moment) cannot disturb a measurement, which a global
-//! counter let them do now and then.
+//! The count is **per thread**: neither the test harness's own threads (its main thread
+//! prints progress and may allocate at any moment) nor the binary's other tests, which
+//! run concurrently on their own threads, disturb a measurement.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

@@ -1,11 +1,27 @@
-//! Shared strategies for the property tests.
+//! Shared strategies and configuration for the property tests, and the readers of the
+//! reference data.
 
 #![allow(dead_code)]
 
 use proptest::prelude::*;
+use proptest::test_runner::FileFailurePersistence;
 
 pub mod no_modes;
 pub mod reference;
+
+/// `config` with its failures persisted beside the test's source file, in
+/// `tests/<area>/<file>.proptest-regressions`, whose cases every run replays first.
+/// Proptest's default (`SourceParallel`) takes the directory holding `main.rs` for the
+/// source root and would write every area's `<file>.rs` to one
+/// `tests/proptest-regressions/<file>.txt`.
+pub fn persisted(config: ProptestConfig) -> ProptestConfig {
+    ProptestConfig {
+        failure_persistence: Some(Box::new(FileFailurePersistence::WithSource(
+            "proptest-regressions",
+        ))),
+        ..config
+    }
+}
 
 /// Any f64, with the awkward ones (for f64 and for f32) much more likely than uniform
 /// sampling would make them.

@@ -1,7 +1,6 @@
 //! Regressions of the time integrators found in use.
 
-mod common;
-use common::no_modes::NoModes;
+use crate::common::no_modes::NoModes;
 
 use vibration::forcing::Sampled;
 use vibration::integrate::{Simulation, StateTransition};

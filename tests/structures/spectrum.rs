@@ -5,9 +5,7 @@
 //! form; the short- and long-period limits; the peak-search refinement; SRSS and CQC;
 //! one record as the input of the spectrum and of the integrators.
 
-mod common;
-
-use common::reference::{num, rows};
+use crate::common::reference::{num, rows};
 use std::collections::HashMap;
 use std::f64::consts::PI;
 use vibration::analytic::HarmonicResponse;

@@ -2,9 +2,7 @@
 //! f32: every builder, the exact stepper, response spectra and histories, and the modal
 //! combinations return a finite value or a typed error.
 
-mod common;
-
-use common::wild;
+use crate::common::wild;
 use proptest::prelude::*;
 use vibration::structures::{
     Beam, BeamProperties, BeamSupport, BuildingDamping, DenHartog, GroundMotion, NigamJennings,
@@ -161,7 +159,7 @@ fn spectra<T: Real>(
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(300)))]
 
     #[test]
     fn structures_builders_never_panic_f64(e in proptest::array::uniform6(wild()), idx in 0usize..100) {

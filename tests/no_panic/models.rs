@@ -4,9 +4,7 @@
 //! Q of an undamped system). Step metrics and envelopes promise more: finite values, and
 //! times that are finite and not negative, or `None`.
 
-mod common;
-
-use common::wild;
+use crate::common::wild;
 use nalgebra::{DMatrix, DVector, Vector2};
 use proptest::prelude::*;
 use vibration::forcing::{Forcing, Harmonic, RectangularPulse, RotatingUnbalance, Sampled, Step};
@@ -283,7 +281,7 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
 
 proptest! {
     // Fewer cases than the closed forms: each runs every method (up to 300 steps).
-    #![proptest_config(ProptestConfig::with_cases(500))]
+    #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(500)))]
 
     #[test]
     fn integrators_never_panic_f64(p in proptest::array::uniform8(wild())) {
@@ -297,7 +295,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(2000)))]
 
     #[test]
     fn scalar_models_never_panic_f64(m in wild(), c in wild(), k in wild(),
@@ -536,6 +534,8 @@ fn constructed_inputs_are_finite<T: Real>(v: [f64; 6], t: f64) -> Result<(), Tes
 }
 
 proptest! {
+    #![proptest_config(crate::common::persisted(ProptestConfig::default()))]
+
     #[test]
     fn constructed_inputs_are_finite_f64(v in proptest::array::uniform6(wide()), t in wide()) {
         constructed_inputs_are_finite::<f64>(v, t)?;

@@ -5,9 +5,7 @@
 // Modes are indexed across parallel arrays (shapes, eigenvalues, reference columns).
 #![allow(clippy::needless_range_loop)]
 
-mod common;
-
-use common::reference::{list, rows};
+use crate::common::reference::{list, rows};
 use serde_json::Value;
 use vibration::modal::{Modes, Rayleigh, is_classically_damped};
 use vibration::nalgebra::DMatrix;
@@ -279,7 +277,7 @@ mod properties {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(24))]
+        #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(24)))]
 
         #[test]
         fn modes_properties_f64((n, a, b, alpha, beta) in system()) {

@@ -1,9 +1,7 @@
 //! No panic and no silent NaN from any public function of the frequency module, on
 //! arbitrary input in f64 and f32: every call returns a finite value or a typed error.
 
-mod common;
-
-use common::wild;
+use crate::common::wild;
 use proptest::prelude::*;
 use vibration::forcing::{Forcing, Harmonic};
 use vibration::frequency::{
@@ -163,7 +161,7 @@ fn mdof<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(1000))]
+    #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(1000)))]
 
     #[test]
     fn frequency_sdof_never_panics_f64(m in wild(), c in wild(), k in wild(),

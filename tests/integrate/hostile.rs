@@ -2,8 +2,7 @@
 //! each test asserts what the docs promise (a jump at t1 or on the grid, stats that
 //! count every evaluation, step bounds, NaN event functions, buggy discontinuities).
 
-mod common;
-use common::no_modes::NoModes;
+use crate::common::no_modes::NoModes;
 use std::cell::Cell;
 use vibration::forcing as fc;
 

@@ -1,8 +1,6 @@
 //! No panic and no silent NaN from the modal module on arbitrary input (f64 and f32).
 
-mod common;
-
-use common::wild;
+use crate::common::wild;
 use proptest::prelude::*;
 use vibration::forcing::{Harmonic, Step};
 use vibration::modal::{ModalModel, Modes, Rayleigh, complex_modes, is_classically_damped};
@@ -91,7 +89,7 @@ fn value() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(500))]
+    #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(500)))]
 
     #[test]
     fn modal_never_panics_f64(e in proptest::array::uniform6(value()), w in value()) {

@@ -18,9 +18,7 @@
 //! factor 64 covers the few roundings of the evaluation and the `(1 + ...)` the input
 //! rounding the row's `cond` measures. Each test prints its worst error / tolerance.
 
-mod common;
-
-use common::reference::{lit, num};
+use crate::common::reference::{lit, num};
 use serde_json::Value;
 use std::f64::consts::PI;
 use vibration::forcing::Harmonic;
@@ -37,7 +35,7 @@ use vibration::{
 
 /// Every row of a 300-row reference file (the count checked: no row skipped).
 fn rows(file: &str) -> Vec<Value> {
-    let rows = common::reference::rows(file);
+    let rows = crate::common::reference::rows(file);
     assert_eq!(rows.len(), 300, "{file}: every row is checked");
     rows
 }
@@ -978,7 +976,7 @@ mod properties {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(300))]
+        #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(300)))]
 
         #[test]
         fn frequency_properties_f64((m, z, w0, r) in system()) {

@@ -2,9 +2,7 @@
 //! chain), dense output included: the workspace is "made once (allocating only here)".
 //! (DOP853's dense output cloned the step's start, 2 allocations a build, until the
 //! workspace kept spare buffers.)
-#[path = "common/counting_alloc.rs"]
-mod counting_alloc;
-use counting_alloc::allocations_during;
+use crate::counting_alloc::allocations_during;
 use nalgebra::DVector;
 use vibration::forcing::{AtDof, Harmonic};
 use vibration::integrate::{

@@ -3,9 +3,7 @@
 //! trajectory of finite states. DOPRI5 and DOP853 through the same generic driver, f32
 //! and f64, with a small step budget.
 
-mod common;
-
-use common::wild;
+use crate::common::wild;
 use proptest::prelude::*;
 use vibration::forcing::{Bump, Harmonic, RectangularPulse, RoadInput};
 use vibration::integrate::{
@@ -90,7 +88,7 @@ fn both<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(256)))]
     #[test]
     fn adaptive_never_panics_f64(p in proptest::array::uniform8(wild())) {
         both::<f64>(p)?;

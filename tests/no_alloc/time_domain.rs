@@ -3,13 +3,8 @@
 //! MDOF `acceleration` (which solves with the stored factor in place); the operators
 //! (`M·x`, `C·x`, `K·x`, `M⁻¹·r`), energies and loads of the quarter car and
 //! `MdofSystem` allocate nothing either; nor do exact stepping's outputs between steps.
-//!
-//! This file holds a single test so that no other test thread allocates while counting.
 
-#[path = "common/counting_alloc.rs"]
-mod counting_alloc;
-
-use counting_alloc::allocations_during;
+use crate::counting_alloc::allocations_during;
 
 use nalgebra::{DMatrix, DVector, Vector2};
 use vibration::forcing::{

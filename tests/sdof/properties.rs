@@ -392,7 +392,7 @@ fn analogy<T: Real>(p: Params, x0: f64, v0: f64, tau: f64, r: f64) -> Result<(),
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(512))]
+    #![proptest_config(crate::common::persisted(ProptestConfig::with_cases(512)))]
 
     #[test]
     fn initial_conditions_f64(p in params(), (x0, v0) in state()) {

@@ -581,6 +581,8 @@ fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
 }
 
 proptest! {
+    #![proptest_config(crate::common::persisted(ProptestConfig::default()))]
+
     /// For any m, k, ζ (not powers of two): the settling time is a root of
     /// `|x/x_ss − 1| = band` on the crate's own response, the rise times are 10 % and
     /// 90 % crossings, and the overshoot matches its closed form in the system's ζ.

@@ -1,11 +1,8 @@
 //! The one-degree-of-freedom frequency paths allocate nothing per frequency point: the
 //! single-point functions and the sweeps into caller buffers, watched by a counting
-//! global allocator. One test in this binary, so nothing else allocates meanwhile.
+//! global allocator (`../common/counting_alloc.rs`, which counts per thread).
 
-#[path = "common/counting_alloc.rs"]
-mod counting_alloc;
-
-use counting_alloc::allocations_during;
+use crate::counting_alloc::allocations_during;
 use std::hint::black_box;
 use vibration::forcing::Harmonic;
 use vibration::frequency::{FrequencyResponse, Polar, SteadyState};

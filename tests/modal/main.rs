@@ -1,0 +1,9 @@
+//! Many-degree-of-freedom systems and their modal analysis: natural frequencies, mode
+//! shapes, participation, complex modes and Rayleigh damping.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod mdof;
+mod modes;
+mod review_modal;
