@@ -31,7 +31,7 @@ impl<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>> Solve<T, D> for Adaptive<T, P>
             };
             r.unwrap_or_else(|e| rec.fail(e))
         })?;
-        stats.stopped = rec.stopped;
+        stats.stopped = rec.stopped_before(sim.t1);
         stats.evaluations += dense_evaluations;
         Ok(stats)
     }
@@ -131,8 +131,10 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
         }
         let mut h = pair.initial_step(m, d, &s, t1 - t0);
         stats.evaluations += usize::from(m.h_initial.is_none());
+        // The method's budget and the simulation's, whichever is smaller.
+        let budget = m.max_steps.min(self.max_steps);
         while s.t < t1 {
-            if stats.steps + stats.rejected >= m.max_steps {
+            if stats.steps + stats.rejected >= budget {
                 return Err(VibrationError::MaxStepsExceeded {
                     t: s.t.to_f64(),
                     steps: stats.steps + stats.rejected,

@@ -856,6 +856,11 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> solve::Solve<T, D> for Fixed<
             })?;
             return Ok(stats);
         }
+        if let Some(observer) = rec.plain_observer() {
+            let (stats, last) = sim.drive(method, h, n, |_, s| observer(s))?;
+            rec.observed(&last, stats.stopped);
+            return Ok(stats);
+        }
         // The state before each step, for the dense output inside it.
         let mut prev: Option<State<T, D::Coords>> = None;
         let (mut stats, _) = sim.drive(method, h, n, |d, s| {
@@ -871,7 +876,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> solve::Solve<T, D> for Fixed<
             }
             r.unwrap_or_else(|e| rec.fail(e))
         })?;
-        stats.stopped = rec.stopped;
+        stats.stopped = rec.stopped_before(sim.t1);
         Ok(stats)
     }
 }

@@ -116,10 +116,10 @@ impl<'a, T: Real> Event<'a, T> {
     /// let dp = DormandPrince54::new(1e-8, 1e-8)?;
     /// let fast = |n| Event::new(|t: f64, _: &[f64], _: &[f64]| (200.0 * t).sin(), Direction::Either).with_interior_points(n);
     /// let mut sim = Simulation::new(&s, &f).initial(1.0, 0.0).span(0.0, 1.0)?;
-    /// let (_, hits) = sim.run(&dp, Output::steps().with_events(&[fast(100)]))?;
-    /// assert_eq!(hits.len(), 63);
-    /// let (_, ends_only) = sim.run(&dp, Output::steps().with_events(&[fast(0)]))?;
-    /// assert!(ends_only.len() < 63); // most zeros come and go within a step
+    /// let checked = sim.run(&dp, Output::steps().with_events(&[fast(100)]))?;
+    /// assert_eq!(checked.events().len(), 63);
+    /// let ends_only = sim.run(&dp, Output::steps().with_events(&[fast(0)]))?;
+    /// assert!(ends_only.events().len() < 63); // most zeros come and go within a step
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn with_interior_points(mut self, n: usize) -> Self {

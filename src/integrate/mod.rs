@@ -679,6 +679,45 @@ pub trait Integrator<T: Real, D: Dynamics<T>>: Scheme<T> {
     }
 }
 
+impl<T: Real, S: Scheme<T> + ?Sized> Scheme<T> for &S {
+    fn info(&self) -> MethodInfo {
+        (**self).info()
+    }
+    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
+        (**self).stable_step(omega, damping_rate)
+    }
+}
+
+/// A reference to a method is the method (so that generic code holding `&I` can make a
+/// [`Fixed`] of it).
+impl<T: Real, D: Dynamics<T>, I: Integrator<T, D> + ?Sized> Integrator<T, D> for &I {
+    type Workspace = I::Workspace;
+    fn workspace(&self, dynamics: &D, h: T) -> Result<Self::Workspace> {
+        (**self).workspace(dynamics, h)
+    }
+    #[inline(always)]
+    fn advance(
+        &self,
+        dynamics: &mut D,
+        ws: &mut Self::Workspace,
+        state: &mut State<T, D::Coords>,
+        h: T,
+        t1: T,
+    ) {
+        (**self).advance(dynamics, ws, state, h, t1)
+    }
+    fn dense_output(
+        &self,
+        dynamics: &mut D,
+        p: &State<T, D::Coords>,
+        q: &State<T, D::Coords>,
+        t: T,
+        out: &mut State<T, D::Coords>,
+    ) -> Result<()> {
+        (**self).dense_output(dynamics, p, q, t, out)
+    }
+}
+
 /// `y += s x`, entry by entry.
 #[inline(always)]
 pub(crate) fn axpy<T: Real>(y: &mut [T], s: T, x: &[T]) {

@@ -33,7 +33,8 @@ use crate::system::Coordinates;
 ///
 /// // The first peak of the step response, located on RK4's interpolant.
 /// let peak = [Event::peak(0).terminal()];
-/// let run = sim.run(&rk4, Output::steps().with_events(&peak))?;
+/// let mut longer = Simulation::new(&s, &f).span(0.0, 5.0)?;
+/// let run = longer.run(&rk4, Output::steps().with_events(&peak))?;
 /// let t_peak = run.events()[0].state.t;
 /// let wd = s.damped_natural_frequency().unwrap().value(); // the first peak at π/ω_d
 /// assert!((t_peak - std::f64::consts::PI / wd).abs() < 1e-8);
@@ -96,6 +97,9 @@ impl<T, C> core::fmt::Debug for Output<'_, T, C> {
     }
 }
 
+/// An observer of the states of a run.
+type Observer<'o, T, C> = dyn FnMut(&State<T, C>) -> Control + 'o;
+
 /// Where the recorder's outputs go.
 enum Sink<'o, T, C> {
     Steps,
@@ -115,8 +119,8 @@ pub struct Recorder<'o, T: Real, C> {
     pub(super) trajectory: Trajectory<T, C>,
     hits: Vec<EventHit<T, C>>,
     probe: Option<State<T, C>>,
-    /// Whether the run ended before `t1` on a terminal event or the observer's stop.
-    pub(super) stopped: bool,
+    /// The time at which a terminal event or the observer ended the run.
+    stopped_at: Option<T>,
     /// Whether the outputs are all made (a grid's last time): the run may end.
     pub(super) done: bool,
     /// The error that ended the run from inside a driver's callback.
@@ -141,7 +145,7 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
             trajectory,
             hits: Vec::new(),
             probe: None,
-            stopped: false,
+            stopped_at: None,
             done: false,
             error: None,
         })
@@ -151,6 +155,24 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
     /// loop, which pushes each state itself.
     pub(super) fn plain_steps(&self) -> bool {
         matches!(self.sink, Sink::Steps) && self.events.is_empty()
+    }
+
+    /// The observer, when the run hands every state to one and watches no event: the
+    /// driver's plain loop calls it itself (then [`observed`](Self::observed)).
+    pub(super) fn plain_observer(&mut self) -> Option<&mut Observer<'o, T, C>> {
+        match (&mut self.sink, self.events.is_empty()) {
+            (Sink::Observe(f), true) => Some(&mut **f),
+            _ => None,
+        }
+    }
+
+    /// The end of a run of [`plain_observer`](Self::plain_observer): its last state, and
+    /// whether the observer stopped it there.
+    pub(super) fn observed(&mut self, last: &State<T, C>, stopped: bool) {
+        self.trajectory.set_last(last);
+        if stopped {
+            self.stopped_at = Some(last.t);
+        }
     }
 
     /// Room for `n` states of `dof` coordinates in the trajectory, when every step is
@@ -231,7 +253,7 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
                     }
                     Sink::At { .. } => {}
                 }
-                self.stopped = true;
+                self.stopped_at = Some(e.t);
                 Ok(Control::Stop)
             }
             (None, Some(s)) => self.emit(d, s),
@@ -261,7 +283,7 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
                 let c = f(s);
                 self.trajectory.set_last(s);
                 if c == Control::Stop {
-                    self.stopped = true;
+                    self.stopped_at = Some(s.t);
                 }
                 Ok(c)
             }
@@ -344,6 +366,11 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
             self.hits.truncate(first_hit + p + 1);
             first_hit + p
         }))
+    }
+
+    /// Whether a terminal event or the observer ended the run before `t1`.
+    pub(super) fn stopped_before(&self, t1: T) -> bool {
+        self.stopped_at.is_some_and(|t| t < t1)
     }
 
     /// The trajectory and the events, with the energies of every-step and observer

@@ -1045,7 +1045,7 @@ fn displacement_and_force_transmissibility_coincide() {
 /// e^{−σt} = e^{−24} ≈ 4e-11 at t = 60 s.
 #[test]
 fn periodic_steady_state_matches_time_integration() {
-    use vibration::integrate::{RungeKutta4, Simulation};
+    use vibration::integrate::{Output, RungeKutta4, Simulation};
     let s = MassSpringDamper::new(1.0, 0.8, 16.0).unwrap();
     let sq = FourierSeries::square_wave(1.5, 1.1, 9).unwrap();
     let steady = PeriodicResponse::new(&s, &sq).unwrap();
@@ -1053,9 +1053,9 @@ fn periodic_steady_state_matches_time_integration() {
         .initial(0.0, 0.0)
         .span(0.0, 60.0)
         .unwrap()
-        .run(&RungeKutta4, 1e-3)
+        .run(&RungeKutta4.with_step(1e-3), Output::steps())
         .unwrap();
-    let x = run.last().x;
+    let x = run.last().unwrap().x;
     let e = steady.at(60.0).x;
     let scale = steady.spectrum().iter().map(|s| s.1).sum::<f64>();
     println!(

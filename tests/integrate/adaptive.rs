@@ -3,7 +3,7 @@
 //! 1e-10 in t, declared discontinuities are stepped onto, bad input is a typed error.
 
 use vibration::forcing::{Harmonic, Step, from_fn};
-use vibration::integrate::{Direction, DormandPrince54, Event, Simulation};
+use vibration::integrate::{Direction, DormandPrince54, Event, Output, Simulation};
 use vibration::{ChainLink, MassSpringDamper, MdofSystem, ScalarSystem, VibrationError};
 
 fn benchmark() -> (MassSpringDamper<f64>, Harmonic<f64>) {
@@ -25,9 +25,10 @@ fn error_scales_with_the_tolerance() {
             .initial(0.1, 0.0)
             .span(0.0, 20.0)
             .unwrap()
-            .run_adaptive(&dp)
+            .run(&dp, Output::steps())
             .unwrap();
-        let e = (run.last().x - exact.x).abs() + (run.last().v - exact.v).abs() / 5.0;
+        let e =
+            (run.last().unwrap().x - exact.x).abs() + (run.last().unwrap().v - exact.v).abs() / 5.0;
         // The response is O(0.5 m); the global error stays within 30 tol of it, and
         // falls by at least 10× for every 100× on the tolerance.
         assert!(e < 30.0 * tol, "tol {tol:e}: error {e:e}");
@@ -50,7 +51,7 @@ fn dense_output_between_steps() {
             .initial(0.1, 0.0)
             .span(0.0, 20.0)
             .unwrap()
-            .run_adaptive_on_grid(&dp, &times)
+            .run(&dp, Output::at(&times))
             .unwrap();
         assert_eq!(run.len(), times.len());
         if tol == 1e-6 {
@@ -87,12 +88,13 @@ fn events_located_to_1e10() {
         Event::peak(0),
         Event::threshold(0, 0.15, Direction::Rising),
     ];
-    let (_, hits) = Simulation::new(&s, &f)
+    let hits_run = Simulation::new(&s, &f)
         .initial(0.3, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive_with_events(&dp, &events)
+        .run(&dp, Output::steps().with_events(&events))
         .unwrap();
+    let hits = hits_run.events().to_vec();
     let pi = std::f64::consts::PI;
     let (mut zeros, mut peaks, mut rises) = (0, 0, 0);
     for h in &hits {
@@ -120,15 +122,18 @@ fn events_located_to_1e10() {
     assert_eq!((zeros, peaks, rises), (6, 3, 3));
     // Terminal: the run ends at the event.
     let stop = [Event::threshold(0, -0.2, Direction::Falling).terminal()];
-    let (run, hits) = Simulation::new(&s, &f)
+    let run = Simulation::new(&s, &f)
         .initial(0.3, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive_with_events(&dp, &stop)
+        .run(&dp, Output::steps().with_events(&stop))
         .unwrap();
+    let hits = run.events().to_vec();
     let want = (-2.0_f64 / 3.0).acos() / 2.0;
     assert_eq!(hits.len(), 1);
-    assert!((run.last().t - want).abs() < 1e-10 && (run.last().x + 0.2).abs() < 1e-11);
+    assert!(
+        (run.last().unwrap().t - want).abs() < 1e-10 && (run.last().unwrap().x + 0.2).abs() < 1e-11
+    );
     assert!(run.stats().stopped);
 }
 
@@ -141,23 +146,23 @@ fn steps_land_on_declared_discontinuities() {
     let run = Simulation::new(&s, &step)
         .span(0.0, 5.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap();
     assert!(run.times().contains(&t_on), "a step ends at the switch-on");
     // The closed form: the response to a step at t_on is the unit step response shifted.
     let unit = s.step_response(Step::constant(f0).unwrap()).unwrap();
     let want = unit.at(5.0 - t_on).unwrap().x;
     assert!(
-        (run.last().x - want).abs() < 1e-9,
+        (run.last().unwrap().x - want).abs() < 1e-9,
         "{} vs {want}",
-        run.last().x
+        run.last().unwrap().x
     );
     // The same input as an opaque closure: the integrator must find the jump itself.
     let blind = from_fn(|t: f64| if t >= t_on { f0 } else { 0.0 });
     let blind_run = Simulation::new(&s, &blind)
         .span(0.0, 5.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap();
     assert!(
         run.stats().rejected + 3 <= blind_run.stats().rejected,
@@ -187,7 +192,7 @@ fn bad_input_is_a_typed_error() {
     let err = Simulation::new(&s, &f)
         .span(0.0, 100.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap_err();
     assert!(
         matches!(err, VibrationError::MaxStepsExceeded { steps: 50, t } if t > 0.0 && t < 100.0)
@@ -199,7 +204,7 @@ fn bad_input_is_a_typed_error() {
     let err = Simulation::new(&s, &f)
         .span(0.0, 100.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap_err();
     assert!(matches!(err, VibrationError::StepSizeUnderflow { t, .. } if t >= 0.0));
     let dp = DormandPrince54::new(1e-6, 1e-6)
@@ -209,7 +214,7 @@ fn bad_input_is_a_typed_error() {
     let err = Simulation::new(&s, &f)
         .span(0.0, 1.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap_err();
     assert_eq!(
         err,
@@ -219,10 +224,10 @@ fn bad_input_is_a_typed_error() {
         }
     );
     assert!(matches!(
-        Simulation::new(&s, &f)
-            .span(0.0, 1.0)
-            .unwrap()
-            .run_adaptive_on_grid(&DormandPrince54::new(1e-6, 1e-6).unwrap(), &[2.0]),
+        Simulation::new(&s, &f).span(0.0, 1.0).unwrap().run(
+            &DormandPrince54::new(1e-6, 1e-6).unwrap(),
+            Output::at(&[2.0])
+        ),
         Err(VibrationError::OutsideSpan { .. })
     ));
 }
@@ -242,12 +247,12 @@ fn f32_and_component_tolerances() {
         .initial(0.1, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap();
     assert!(
-        (run.last().x - exact).abs() < 1e-4,
+        (run.last().unwrap().x - exact).abs() < 1e-4,
         "{} vs {exact}",
-        run.last().x
+        run.last().unwrap().x
     );
     let (s, f) = benchmark();
     let loose_v = DormandPrince54::new(1e-9, 1e-9)
@@ -258,13 +263,13 @@ fn f32_and_component_tolerances() {
     let a = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&loose_v)
+        .run(&loose_v, Output::steps())
         .unwrap()
         .stats();
     let b = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&tight)
+        .run(&tight, Output::steps())
         .unwrap()
         .stats();
     assert!(a.steps <= b.steps, "{a:?} vs {b:?}");
@@ -290,11 +295,18 @@ fn events_between_the_ends_of_a_step() {
     let dp = DormandPrince54::new(1e-8, 1e-8).unwrap();
     let dop = DormandPrince853::new(1e-8, 1e-8).unwrap();
     let runs = [
-        sim.run_adaptive_with_events(&dp, &[fast(Direction::Either), fast(Direction::Rising)]),
-        sim.run_adaptive_with_events(&dop, &[fast(Direction::Either), fast(Direction::Rising)]),
+        sim.run(
+            &dp,
+            Output::steps().with_events(&[fast(Direction::Either), fast(Direction::Rising)]),
+        ),
+        sim.run(
+            &dop,
+            Output::steps().with_events(&[fast(Direction::Either), fast(Direction::Rising)]),
+        ),
     ];
     for r in runs {
-        let (run, hits) = r.unwrap();
+        let run = r.unwrap();
+        let hits = run.events().to_vec();
         assert!(run.stats().steps < 40, "steps {}", run.stats().steps);
         let either: Vec<f64> = hits
             .iter()
@@ -323,7 +335,12 @@ fn events_between_the_ends_of_a_step() {
         assert!(hits.windows(2).all(|w| w[0].state.t <= w[1].state.t));
     }
     let g = |t: f64, _: &[f64], _: &[f64]| (200.0 * t).sin();
-    let mut count = |e: Event<'_, f64>| sim.run_adaptive_with_events(&dp, &[e]).unwrap().1.len();
+    let mut count = |e: Event<'_, f64>| {
+        sim.run(&dp, Output::steps().with_events(&[e]))
+            .unwrap()
+            .events()
+            .len()
+    };
     let (ends, default) = (
         count(Event::new(g, Direction::Either).with_interior_points(0)),
         count(Event::new(g, Direction::Either)),
@@ -367,9 +384,9 @@ fn stiff_runs_are_flagged() {
     let f = vibration::forcing::AtDof::new(Harmonic::cosine(1.0, 0.5).unwrap(), 0, 2).unwrap();
     let mut sim = Simulation::new(&chain, &f).span(0.0, 5.0).unwrap();
     for run in [
-        sim.run_adaptive(&DormandPrince54::new(1e-5, 1e-5).unwrap())
+        sim.run(&DormandPrince54::new(1e-5, 1e-5).unwrap(), Output::steps())
             .unwrap(),
-        sim.run_adaptive(&DormandPrince853::new(1e-5, 1e-5).unwrap())
+        sim.run(&DormandPrince853::new(1e-5, 1e-5).unwrap(), Output::steps())
             .unwrap(),
     ] {
         let st = run.stats();
@@ -384,7 +401,7 @@ fn stiff_runs_are_flagged() {
     let run = Simulation::new(&s, &g)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&DormandPrince54::new(1e-8, 1e-8).unwrap())
+        .run(&DormandPrince54::new(1e-8, 1e-8).unwrap(), Output::steps())
         .unwrap();
     assert_eq!(run.stats().stability_limited, 0);
 }

@@ -9,9 +9,9 @@
 use nalgebra::Vector2;
 use serde_json::Value;
 use vibration::forcing::{Bump, RoadInput, RoadProfile};
+use vibration::integrate::Output;
 use vibration::integrate::{
-    Control, DormandPrince54, Forced, Integrator, Method, RungeKutta4, SemiImplicitEuler,
-    Simulation,
+    Control, DormandPrince54, Forced, Method, RungeKutta4, SemiImplicitEuler, Simulation, Solver,
 };
 use vibration::{QuarterCar, QuarterCarParameters};
 
@@ -83,11 +83,12 @@ fn cars() -> Vec<Car> {
         .collect()
 }
 
-/// Integrates `c` with `method` (target step `h`) and returns the worst error over its
-/// rows as a multiple of the rows' `tol` (per quantity: z, v, a).
-fn worst<I>(c: &Car, method: &I, h: f64) -> f64
+/// Integrates `c` with `method` (at a step near `h`: `method(step)` makes it) and
+/// returns the worst error over its rows as a multiple of the rows' `tol` (per
+/// quantity: z, v, a).
+fn worst<S>(c: &Car, method: impl Fn(f64) -> S, h: f64) -> f64
 where
-    I: for<'a> Integrator<f64, Forced<'a, f64, QuarterCar<f64>, RoadInput<f64, Bump<f64>>>>,
+    S: for<'a> Solver<f64, Forced<'a, f64, QuarterCar<f64>, RoadInput<f64, Bump<f64>>>>,
 {
     let road = RoadInput::new(&c.car, c.bump);
     let mut stops: Vec<f64> = c.rows.iter().map(|r| r.t).collect();
@@ -99,12 +100,16 @@ where
     for &stop in &stops {
         if stop > t {
             let n = ((stop - t) / h).ceil();
-            let (end, _) = Simulation::new(&c.car, &road)
+            let end_run = Simulation::new(&c.car, &road)
                 .initial(x, v)
                 .span(t, stop)
                 .unwrap()
-                .run_with(method, (stop - t) / n, |_| Control::Continue)
+                .run(
+                    &method((stop - t) / n),
+                    Output::observe(&mut |_| Control::Continue),
+                )
                 .unwrap();
+            let (end, _) = (end_run.last().unwrap(), end_run.stats());
             (x, v, a, t) = (end.x, end.v, end.a, stop);
         }
         for r in c.rows.iter().filter(|r| r.t == t) {
@@ -136,14 +141,14 @@ fn every_row_rk4_within_tol() {
     // 0.07 × tol here.
     let w = cars
         .iter()
-        .map(|c| worst(c, &RungeKutta4, 1e-4))
+        .map(|c| worst(c, |h| RungeKutta4.with_step(h), 1e-4))
         .fold(0.0, f64::max);
     assert!(w <= 1.0, "RK4: worst error {w:.3} × tol");
     // Static and run-time dispatch agree on the whole table.
     let c = &cars[3];
     assert_eq!(
-        worst(c, &RungeKutta4, 1e-4),
-        worst(c, &Method::RungeKutta4, 1e-4)
+        worst(c, |h| RungeKutta4.with_step(h), 1e-4),
+        worst(c, |h| Method::from(RungeKutta4.with_step(h)), 1e-4)
     );
 }
 
@@ -156,12 +161,12 @@ fn every_row_semi_implicit_euler_at_first_order() {
     let w = cars
         .iter()
         .take(6)
-        .map(|c| worst(c, &SemiImplicitEuler, 1e-5))
+        .map(|c| worst(c, |h| SemiImplicitEuler.with_step(h), 1e-5))
         .fold(0.0, f64::max);
     assert!(w <= 3e5, "semi-implicit Euler: worst error {w:.3e} × tol");
     let (e1, e2) = (
-        worst(&cars[5], &SemiImplicitEuler, 4e-5),
-        worst(&cars[5], &SemiImplicitEuler, 2e-5),
+        worst(&cars[5], |h| SemiImplicitEuler.with_step(h), 4e-5),
+        worst(&cars[5], |h| SemiImplicitEuler.with_step(h), 2e-5),
     );
     assert!((e1 / e2 - 2.0).abs() < 0.2, "ratio {}", e1 / e2);
 }
@@ -174,15 +179,15 @@ fn every_row_newmark_family_at_second_order() {
     // 6e-5 of the scale). Bounds 2× the expected, and halving h divides the error by 4
     // (within 10 %) on one car.
     let cars = cars();
-    for (m, bound) in Method::<f64>::all()
+    for (m, bound) in ["Newmark", "HHT-α", "generalized-α"]
         .into_iter()
-        .skip(4)
         .zip([2.4e4, 3e4, 2.6e4])
     {
-        let w = cars.iter().map(|c| worst(c, &m, 1e-4)).fold(0.0, f64::max);
-        assert!(w <= bound, "{m:?}: worst error {w:.3e} × tol");
-        let (e1, e2) = (worst(&cars[5], &m, 2e-4), worst(&cars[5], &m, 1e-4));
-        assert!((e1 / e2 - 4.0).abs() < 0.4, "{m:?}: ratio {}", e1 / e2);
+        let at = |h| Method::by_name(m, h, 1e-6, 1e-6).unwrap();
+        let w = cars.iter().map(|c| worst(c, at, 1e-4)).fold(0.0, f64::max);
+        assert!(w <= bound, "{m}: worst error {w:.3e} × tol");
+        let (e1, e2) = (worst(&cars[5], at, 2e-4), worst(&cars[5], at, 1e-4));
+        assert!((e1 / e2 - 4.0).abs() < 0.4, "{m}: ratio {}", e1 / e2);
     }
 }
 
@@ -199,7 +204,7 @@ fn every_row_dormand_prince_in_one_run() {
         let run = Simulation::new(&c.car, &road)
             .span(0.0, 3.0)
             .unwrap()
-            .run_adaptive_on_grid(&dp, &times)
+            .run(&dp, Output::at(&times))
             .unwrap();
         assert!(
             run.stats().rejected <= run.stats().steps / 10 + 5,

@@ -8,6 +8,7 @@
 //! steps counted.
 
 use vibration::forcing::{Bump, RectangularPulse, RoadInput, Step};
+use vibration::integrate::Output;
 use vibration::integrate::{
     Adaptive, DormandPrince54, DormandPrince853, EmbeddedPair, Simulation, StateTransition,
 };
@@ -33,7 +34,7 @@ fn step_case<P: EmbeddedPair<f64>>(m: &Adaptive<f64, P>, tol: f64) -> (f64, usiz
         .initial(0.02, 0.0)
         .span(0.0, 5.0)
         .unwrap()
-        .run_adaptive(m)
+        .run(m, Output::steps())
         .unwrap();
     let k = run
         .times()
@@ -93,7 +94,10 @@ fn a_rectangular_pulse_against_exact_stepping() {
         .initial(0.02, 0.0)
         .span(0.0, 5.0)
         .unwrap()
-        .run(&StateTransition::zero_order_hold(), 1.0 / 64.0)
+        .run(
+            &StateTransition::zero_order_hold().with_step(1.0 / 64.0),
+            Output::steps(),
+        )
         .unwrap();
     for tol in [1e-8, 1e-12] {
         let (dp, dop) = both(tol);
@@ -103,8 +107,8 @@ fn a_rectangular_pulse_against_exact_stepping() {
             .unwrap();
         let grid = zoh.times().to_vec();
         for (name, run) in [
-            ("DP54", sim.run_adaptive_on_grid(&dp, &grid).unwrap()),
-            ("DOP853", sim.run_adaptive_on_grid(&dop, &grid).unwrap()),
+            ("DP54", sim.run(&dp, Output::at(&grid)).unwrap()),
+            ("DOP853", sim.run(&dop, Output::at(&grid)).unwrap()),
         ] {
             let worst = run
                 .displacements()
@@ -143,28 +147,28 @@ fn a_half_sine_bump_on_the_quarter_car() {
     let first = Simulation::new(&car, &road)
         .span(0.0, end)
         .unwrap()
-        .run_adaptive(&tight)
+        .run(&tight, Output::steps())
         .unwrap();
-    let (x1, v1) = (first.last().x, first.last().v);
+    let (x1, v1) = (first.last().unwrap().x, first.last().unwrap().v);
     let second = Simulation::new(&car, &road)
         .initial(x1, v1)
         .span(end, 1.0)
         .unwrap()
-        .run_adaptive_on_grid(&tight, &[1.0])
+        .run(&tight, Output::at(&[1.0]))
         .unwrap();
-    let want = second.last().x;
+    let want = second.last().unwrap().x;
     for tol in [1e-8, 1e-11] {
         let (dp, dop) = both(tol);
         let mut sim = Simulation::new(&car, &road).span(0.0, 1.0).unwrap();
         for (name, run) in [
-            ("DP54", sim.run_adaptive(&dp).unwrap()),
-            ("DOP853", sim.run_adaptive(&dop).unwrap()),
+            ("DP54", sim.run(&dp, Output::steps()).unwrap()),
+            ("DOP853", sim.run(&dop, Output::steps()).unwrap()),
         ] {
             assert!(
                 run.times().contains(&end),
                 "{name}: a step ends at the bump's end"
             );
-            let e = (run.last().x - want).abs().max();
+            let e = (run.last().unwrap().x - want).abs().max();
             println!(
                 "bump, tol {tol:e}: {name} error {:.2e} m, {:?}",
                 e,

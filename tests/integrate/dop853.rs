@@ -7,6 +7,7 @@
 
 use serde_json::Value;
 use vibration::forcing::{Bump, Harmonic, RoadInput, Step};
+use vibration::integrate::Output;
 use vibration::integrate::{
     Direction, Dop853, DormandPrince54, DormandPrince853, EmbeddedPair, Event, Simulation,
 };
@@ -28,9 +29,9 @@ fn end_error(tol: f64, t1: f64) -> (f64, vibration::integrate::Stats) {
         .initial(0.1, 0.0)
         .span(0.0, t1)
         .unwrap()
-        .run_adaptive(&DormandPrince853::new(tol, tol).unwrap())
+        .run(&DormandPrince853::new(tol, tol).unwrap(), Output::steps())
         .unwrap();
-    let e = (run.last().x - exact.x).abs() + (run.last().v - exact.v).abs() / 5.0;
+    let e = (run.last().unwrap().x - exact.x).abs() + (run.last().unwrap().v - exact.v).abs() / 5.0;
     (e, run.stats())
 }
 
@@ -84,12 +85,15 @@ fn fewer_evaluations_than_dp54_at_tight_tolerances() {
             .span(0.0, 200.0)
             .unwrap();
         let a = sim
-            .run_adaptive(&DormandPrince54::new(tol, tol).unwrap())
+            .run(&DormandPrince54::new(tol, tol).unwrap(), Output::steps())
             .unwrap();
         let b = sim
-            .run_adaptive(&DormandPrince853::new(tol, tol).unwrap())
+            .run(&DormandPrince853::new(tol, tol).unwrap(), Output::steps())
             .unwrap();
-        let (ea, eb) = ((a.last().x - exact).abs(), (b.last().x - exact).abs());
+        let (ea, eb) = (
+            (a.last().unwrap().x - exact).abs(),
+            (b.last().unwrap().x - exact).abs(),
+        );
         println!(
             "tol {tol:e}, [0, 200] s: DP54 {:?} error {ea:.2e}; DOP853 {:?} error {eb:.2e}",
             a.stats(),
@@ -166,7 +170,7 @@ fn dense_output_between_steps() {
             .initial(0.1, 0.0)
             .span(0.0, 20.0)
             .unwrap()
-            .run_adaptive_on_grid(&dop, &times)
+            .run(&dop, Output::at(&times))
             .unwrap();
         assert_eq!(run.len(), times.len());
         let st = run.stats();
@@ -254,12 +258,13 @@ fn events_located_to_1e10() {
         Event::peak(0),
         Event::threshold(0, 0.15, Direction::Rising),
     ];
-    let (_, hits) = Simulation::new(&s, &f)
+    let hits_run = Simulation::new(&s, &f)
         .initial(0.3, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive_with_events(&dop, &events)
+        .run(&dop, Output::steps().with_events(&events))
         .unwrap();
+    let hits = hits_run.events().to_vec();
     let pi = std::f64::consts::PI;
     let (mut zeros, mut peaks, mut rises, mut worst) = (0, 0, 0, 0.0_f64);
     for h in &hits {
@@ -289,15 +294,18 @@ fn events_located_to_1e10() {
     assert_eq!((zeros, peaks, rises), (6, 3, 3));
     // Terminal: the run ends at the event.
     let stop = [Event::threshold(0, -0.2, Direction::Falling).terminal()];
-    let (run, hits) = Simulation::new(&s, &f)
+    let run = Simulation::new(&s, &f)
         .initial(0.3, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive_with_events(&dop, &stop)
+        .run(&dop, Output::steps().with_events(&stop))
         .unwrap();
+    let hits = run.events().to_vec();
     let want = (-2.0_f64 / 3.0).acos() / 2.0;
     assert_eq!(hits.len(), 1);
-    assert!((run.last().t - want).abs() < 1e-10 && (run.last().x + 0.2).abs() < 1e-11);
+    assert!(
+        (run.last().unwrap().t - want).abs() < 1e-10 && (run.last().unwrap().x + 0.2).abs() < 1e-11
+    );
     assert!(run.stats().stopped);
 }
 
@@ -311,7 +319,7 @@ fn a_step_load_mid_span() {
         let run = Simulation::new(&s, &step)
             .span(0.0, 5.0)
             .unwrap()
-            .run_adaptive(&DormandPrince853::new(tol, tol).unwrap())
+            .run(&DormandPrince853::new(tol, tol).unwrap(), Output::steps())
             .unwrap();
         let k = run
             .times()
@@ -397,7 +405,7 @@ fn a_half_sine_bump_against_the_reference_rows() {
         let run = Simulation::new(&car, &road)
             .span(0.0, 3.0)
             .unwrap()
-            .run_adaptive_on_grid(&dop, &times)
+            .run(&dop, Output::at(&times))
             .unwrap();
         // DOP853's controller (growth up to 6×, no PI term) rejects more than DOPRI5's:
         // observed up to 55 of 421 steps here, as on smooth problems at loose
@@ -433,13 +441,16 @@ fn f32_and_component_tolerances() {
         .initial(0.1, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&DormandPrince853::new(1e-5_f32, 1e-6).unwrap())
+        .run(
+            &DormandPrince853::new(1e-5_f32, 1e-6).unwrap(),
+            Output::steps(),
+        )
         .unwrap();
     // f32: rounding of ~100 steps at ε = 1.2e-7 on a response of 0.1: a few 1e-6.
     assert!(
-        (run.last().x - exact).abs() < 2e-5,
+        (run.last().unwrap().x - exact).abs() < 2e-5,
         "{} vs {exact}",
-        run.last().x
+        run.last().unwrap().x
     );
     let (s, f) = benchmark();
     let loose_v = DormandPrince853::new(1e-9, 1e-9)
@@ -448,8 +459,8 @@ fn f32_and_component_tolerances() {
         .unwrap();
     let tight = DormandPrince853::new(1e-9, 1e-9).unwrap();
     let mut sim = Simulation::new(&s, &f).span(0.0, 10.0).unwrap();
-    let a = sim.run_adaptive(&loose_v).unwrap().stats();
-    let b = sim.run_adaptive(&tight).unwrap().stats();
+    let a = sim.run(&loose_v, Output::steps()).unwrap().stats();
+    let b = sim.run(&tight, Output::steps()).unwrap().stats();
     assert!(a.steps < b.steps, "{a:?} vs {b:?}");
 }
 
@@ -477,20 +488,25 @@ fn bad_settings_are_typed_errors() {
         Err(VibrationError::InvalidStep { .. })
     ));
     let mut sim = Simulation::new(&s, &f).span(0.0, 100.0).unwrap();
-    let err = sim.run_adaptive(&base().with_max_steps(50)).unwrap_err();
+    let err = sim
+        .run(&base().with_max_steps(50), Output::steps())
+        .unwrap_err();
     assert!(
         matches!(err, VibrationError::MaxStepsExceeded { steps: 50, t } if t > 0.0 && t < 100.0),
         "{err:?}"
     );
     let err = sim
-        .run_adaptive(&base().with_step_bounds(1.0, 2.0).unwrap())
+        .run(&base().with_step_bounds(1.0, 2.0).unwrap(), Output::steps())
         .unwrap_err();
     assert!(
         matches!(err, VibrationError::StepSizeUnderflow { t, .. } if t >= 0.0),
         "{err:?}"
     );
     let err = sim
-        .run_adaptive(&base().with_component_atol(vec![1e-6; 3]).unwrap())
+        .run(
+            &base().with_component_atol(vec![1e-6; 3]).unwrap(),
+            Output::steps(),
+        )
         .unwrap_err();
     assert_eq!(
         err,
@@ -500,14 +516,17 @@ fn bad_settings_are_typed_errors() {
         }
     );
     assert!(matches!(
-        sim.run_adaptive_on_grid(&base(), &[200.0]),
+        sim.run(&base(), Output::at(&[200.0])),
         Err(VibrationError::OutsideSpan { .. })
     ));
     // A step bound is honoured.
     let run = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&base().with_step_bounds(0.0, 0.01).unwrap())
+        .run(
+            &base().with_step_bounds(0.0, 0.01).unwrap(),
+            Output::steps(),
+        )
         .unwrap();
     assert!(run.times().windows(2).all(|w| w[1] - w[0] <= 0.01 + 1e-15));
 }

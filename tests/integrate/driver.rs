@@ -7,6 +7,7 @@ use vibration::integrate::{
     Control, Dynamics, Forced, GeneralizedAlpha, Integrator, Newmark, RungeKutta4, Simulation,
     State, StateTransition,
 };
+use vibration::integrate::{Fixed, Output};
 use vibration::{MassSpringDamper, ScalarSystem, VibrationError};
 
 const H: f64 = 0.01;
@@ -53,15 +54,19 @@ where
 {
     let s = system();
     let mut seen = Vec::new();
-    let (last, stats) = Simulation::new(&s, f)
+    let last_run = Simulation::new(&s, f)
         .initial(0.1, 0.0)
         .span(0.0, T1)
         .unwrap()
-        .run_with(method, H, |st| {
-            seen.push(st.clone());
-            Control::Continue
-        })
+        .run(
+            &Fixed::new(method, H),
+            Output::observe(&mut |st| {
+                seen.push(st.clone());
+                Control::Continue
+            }),
+        )
         .unwrap();
+    let (last, stats) = (last_run.last().unwrap(), last_run.stats());
     assert_eq!(stats.steps, STEPS);
     assert!(!stats.stopped);
     assert_eq!(&last, seen.last().unwrap());
@@ -92,13 +97,16 @@ fn alpha_methods_hand_out_the_true_acceleration_at_every_step() {
         .initial(0.1, 0.0)
         .span(0.0, T1)
         .unwrap()
-        .run_with(&ga, H, |st| {
-            let mut a = 0.0;
-            d.acceleration(st.t, &st.x, &st.v, &mut a);
-            assert_eq!(st.a, a, "at t = {}", st.t);
-            seen += 1;
-            Control::Continue
-        })
+        .run(
+            &ga.with_step(H),
+            Output::observe(&mut |st| {
+                let mut a = 0.0;
+                d.acceleration(st.t, &st.x, &st.v, &mut a);
+                assert_eq!(st.a, a, "at t = {}", st.t);
+                seen += 1;
+                Control::Continue
+            }),
+        )
         .unwrap();
     assert_eq!(seen, STEPS + 1);
 }
@@ -112,18 +120,22 @@ fn a_stop_at_any_step_returns_that_step() {
     let all = hand_states(&RungeKutta4, &f);
     for j in [0, 1, 2, 30, 31, 32, 33, 63, 64, 65, 96, 99, 100, 101] {
         let mut calls = 0;
-        let (last, stats) = Simulation::new(&s, &f)
+        let last_run = Simulation::new(&s, &f)
             .initial(0.1, 0.0)
             .span(0.0, T1)
             .unwrap()
-            .run_with(&RungeKutta4, H, |_| {
-                calls += 1;
-                match calls > j {
-                    true => Control::Stop,
-                    false => Control::Continue,
-                }
-            })
+            .run(
+                &RungeKutta4.with_step(H),
+                Output::observe(&mut |_| {
+                    calls += 1;
+                    match calls > j {
+                        true => Control::Stop,
+                        false => Control::Continue,
+                    }
+                }),
+            )
             .unwrap();
+        let (last, stats) = (last_run.last().unwrap(), last_run.stats());
         assert_eq!(calls, j + 1, "stop after step {j}");
         assert_eq!(stats.steps, j, "stop after step {j}");
         assert_eq!(stats.stopped, j < STEPS, "stop after step {j}");
@@ -140,17 +152,21 @@ fn progress_reports_come_on_time_and_before_the_observer() {
     let f = Harmonic::cosine(2.0, 4.5).unwrap();
     for every in [1, 3, 31, 32, 33, 100, 101, 1000] {
         let log = std::cell::RefCell::new(Vec::new());
-        let (_, stats) = Simulation::new(&s, &f)
+        let stats_run = Simulation::new(&s, &f)
             .initial(0.1, 0.0)
             .span(0.0, T1)
             .unwrap()
             .on_progress(every, |p| log.borrow_mut().push(("progress", p.steps)))
-            .run_with(&RungeKutta4, H, |_| {
-                let k = log.borrow().iter().filter(|e| e.0 == "observer").count();
-                log.borrow_mut().push(("observer", k));
-                Control::Continue
-            })
+            .run(
+                &RungeKutta4.with_step(H),
+                Output::observe(&mut |_| {
+                    let k = log.borrow().iter().filter(|e| e.0 == "observer").count();
+                    log.borrow_mut().push(("observer", k));
+                    Control::Continue
+                }),
+            )
             .unwrap();
+        let (_, stats) = (stats_run.last().unwrap(), stats_run.stats());
         assert_eq!(stats.steps, STEPS);
         let mut want = vec![("observer", 0)];
         for k in 1..=STEPS {
@@ -173,14 +189,14 @@ fn restarts_at_jumps_are_counted_wherever_the_block_ends() {
         let run = Simulation::new(&s, &f)
             .span(0.0, 1.0)
             .unwrap()
-            .run(&RungeKutta4, H)
+            .run(&RungeKutta4.with_step(H), Output::steps())
             .unwrap();
         let st = run.stats();
         assert_eq!(st.steps, 100, "switch-on at {on}");
         assert_eq!(st.evaluations, 1 + 4 * 100 + 1, "switch-on at {on}");
         // Exact for a constant load after the switch-on, within RK4's accuracy here.
         let exact = s.step_response(Step::constant(1.0).unwrap()).unwrap();
-        let x = run.last().x;
+        let x = run.last().unwrap().x;
         let want = exact.at(1.0 - on).unwrap().x;
         assert!((x - want).abs() < 1e-6, "switch-on at {on}: {x} vs {want}");
     }
@@ -196,7 +212,7 @@ fn more_than_two_to_the_53_steps_are_refused() {
         .span(0.0, 1e10)
         .unwrap()
         .max_steps(usize::MAX)
-        .run(&RungeKutta4, 1e-6)
+        .run(&RungeKutta4.with_step(1e-6), Output::steps())
         .unwrap_err();
     assert!(
         matches!(err, VibrationError::MaxStepsExceeded { steps, .. } if steps as u64 == 1 << 53),
@@ -221,7 +237,10 @@ fn exact_stepping_evaluates_the_load_once_a_step() {
     Simulation::new(&one, &f1)
         .span(0.0, T1)
         .unwrap()
-        .run_with(&exact, H, |_| Control::Continue)
+        .run(
+            &exact.with_step(H),
+            Output::observe(&mut |_| Control::Continue),
+        )
         .unwrap();
     assert_eq!(calls.get(), 1 + STEPS, "one DOF");
     calls.set(0);
@@ -238,7 +257,10 @@ fn exact_stepping_evaluates_the_load_once_a_step() {
     Simulation::new(&chain, &f3)
         .span(0.0, T1)
         .unwrap()
-        .run_with(&exact, H, |_| Control::Continue)
+        .run(
+            &exact.with_step(H),
+            Output::observe(&mut |_| Control::Continue),
+        )
         .unwrap();
     assert_eq!(calls.get(), 1 + STEPS, "three DOF");
 }

@@ -6,7 +6,9 @@
 use nalgebra::{DVector, Vector2};
 use serde_json::Value;
 use vibration::forcing::{AtDof, Bump, Harmonic, RoadInput, RoadProfile, Sampled, Step};
-use vibration::integrate::{Control, Method, Newmark, RungeKutta4, Simulation, StateTransition};
+use vibration::integrate::{
+    Control, Fixed, Method, Newmark, Output, RungeKutta4, Simulation, StateTransition,
+};
 use vibration::{
     ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, ScalarSystem,
     VibrationError,
@@ -25,18 +27,22 @@ fn closed_forms_to_1e12_over_1e5_steps() {
         StateTransition::first_order_hold(),
     ] {
         let mut worst = 0.0_f64;
-        let (end, stats) = Simulation::new(&s, &f)
+        let end_run = Simulation::new(&s, &f)
             .initial(x0, v0)
             .span(0.0, h * n as f64)
             .unwrap()
-            .run_with(&m, h, |st| {
-                let (a, b) = (free.at(st.t).unwrap(), step.at(st.t).unwrap());
-                worst = worst
-                    .max((st.x - a.x - b.x).abs())
-                    .max((st.v - a.v - b.v).abs() / 5.0);
-                Control::Continue
-            })
+            .run(
+                &Fixed::new(m, h),
+                Output::observe(&mut |st| {
+                    let (a, b) = (free.at(st.t).unwrap(), step.at(st.t).unwrap());
+                    worst = worst
+                        .max((st.x - a.x - b.x).abs())
+                        .max((st.v - a.v - b.v).abs() / 5.0);
+                    Control::Continue
+                }),
+            )
             .unwrap();
+        let (end, stats) = (end_run.last().unwrap(), end_run.stats());
         assert_eq!(stats.steps, n);
         assert!(end.t == 100.0);
         // Relative to the response scale (0.1 m): 1e-12.
@@ -51,11 +57,14 @@ fn closed_forms_to_1e12_over_1e5_steps() {
         .initial(x0, v0)
         .span(0.0, h * n as f64)
         .unwrap()
-        .run_with(&m, h, |st| {
-            let e = exact.at(st.t).unwrap();
-            worst = worst.max((st.x - e.x).abs()).max((st.v - e.v).abs() / 5.0);
-            Control::Continue
-        })
+        .run(
+            &Fixed::new(m, h),
+            Output::observe(&mut |st| {
+                let e = exact.at(st.t).unwrap();
+                worst = worst.max((st.x - e.x).abs()).max((st.v - e.v).abs() / 5.0);
+                Control::Continue
+            }),
+        )
         .unwrap();
     // Scale: the resonant steady amplitude, 2/|25 − 20.25 + 0.45i| ≈ 0.42 m.
     assert!(worst < 4e-13, "harmonic hold: worst error {worst:e}");
@@ -80,8 +89,9 @@ fn static_and_dynamic_dispatch_identical() {
         StateTransition::harmonic_hold(3.0).unwrap(),
     ] {
         assert_eq!(
-            sim.run(&m, 1e-3).unwrap(),
-            sim.run(&Method::StateTransition(m), 1e-3).unwrap()
+            sim.run(&Fixed::new(m, 1e-3), Output::steps()).unwrap(),
+            sim.run(&Method::from(m.with_step(1e-3)), Output::steps())
+                .unwrap()
         );
     }
     // f32: exact stepping of a constant load at f32 accuracy.
@@ -90,13 +100,16 @@ fn static_and_dynamic_dispatch_identical() {
     let run = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()
-        .run(&StateTransition::zero_order_hold(), 0.01)
+        .run(
+            &StateTransition::zero_order_hold().with_step(0.01),
+            Output::steps(),
+        )
         .unwrap();
     let want = s.step_response(f).unwrap().at(10.0).unwrap().x;
     assert!(
-        (run.last().x - want).abs() < 1e-5 * 0.08,
+        (run.last().unwrap().x - want).abs() < 1e-5 * 0.08,
         "{} vs {want}",
-        run.last().x
+        run.last().unwrap().x
     );
 }
 
@@ -106,20 +119,24 @@ fn huge_omega_h_neither_hangs_nor_overflows_silently() {
     // forever here: its power-norm estimates overflow).
     let s = MassSpringDamper::<f32>::new(1.0, 1e5, 1e10).unwrap(); // ζ = 0.5
     let f = Step::constant(1e10_f32).unwrap();
-    let r = Simulation::new(&s, &f)
-        .span(0.0, 2.0)
-        .unwrap()
-        .run(&StateTransition::first_order_hold(), 1.0);
-    let end = r.unwrap().last();
+    let r = Simulation::new(&s, &f).span(0.0, 2.0).unwrap().run(
+        &StateTransition::first_order_hold().with_step(1.0),
+        Output::steps(),
+    );
+    let end = r.unwrap().last().unwrap();
     assert!((end.x - 1.0).abs() < 1e-3, "{}", end.x); // damped to the static deflection
     let s = MassSpringDamper::<f64>::new(1.0, 1e3, 1e18).unwrap();
     let f = Step::constant(1e18).unwrap();
     let end = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()
-        .run(&StateTransition::zero_order_hold(), 1.0)
+        .run(
+            &StateTransition::zero_order_hold().with_step(1.0),
+            Output::steps(),
+        )
         .unwrap()
-        .last();
+        .last()
+        .unwrap();
     assert!((end.x - 1.0).abs() < 1e-9, "{}", end.x);
 }
 
@@ -137,9 +154,10 @@ fn first_order_hold_is_exact_for_piecewise_linear_input() {
         Simulation::new(&s, &table)
             .span(0.0, t1)
             .unwrap()
-            .run(m, h)
+            .run(&Fixed::new(m, h), Output::steps())
             .unwrap()
             .last()
+            .unwrap()
     };
     let foh = StateTransition::first_order_hold();
     let (coarse, fine) = (run(&foh, 0.05), run(&foh, 0.05 / 7.0));
@@ -151,9 +169,10 @@ fn first_order_hold_is_exact_for_piecewise_linear_input() {
     let rk = Simulation::new(&s, &table)
         .span(0.0, t1)
         .unwrap()
-        .run(&RungeKutta4, 1e-4)
+        .run(&RungeKutta4.with_step(1e-4), Output::steps())
         .unwrap()
-        .last();
+        .last()
+        .unwrap();
     assert!((coarse.x - rk.x).abs() < 1e-13, "{} vs {}", coarse.x, rk.x);
     // The zero-order hold is not exact here.
     let zoh = run(&StateTransition::zero_order_hold(), 0.05);
@@ -207,12 +226,16 @@ fn quarter_car_bump_rows_within_tol_strict() {
         for stop in stops {
             if stop > t {
                 let n = ((stop - t) / 1e-3).ceil();
-                let (end, _) = Simulation::new(&car, &road)
+                let end_run = Simulation::new(&car, &road)
                     .initial(x, v)
                     .span(t, stop)
                     .unwrap()
-                    .run_with(&exact, (stop - t) / n, |_| Control::Continue)
+                    .run(
+                        &exact.with_step((stop - t) / n),
+                        Output::observe(&mut |_| Control::Continue),
+                    )
                     .unwrap();
+                let (end, _) = (end_run.last().unwrap(), end_run.stats());
                 (x, v, a, t) = (end.x, end.v, end.a, stop);
             }
             for r in rows.iter().filter(|r| r["t"].as_f64().unwrap() == t) {
@@ -262,26 +285,35 @@ fn chain_of_100_under_a_tip_force_equals_exact_stepping() {
     let exact = Simulation::new(&chain, &tip)
         .span(0.0, t1)
         .unwrap()
-        .run(&StateTransition::zero_order_hold(), 0.05)
+        .run(
+            &StateTransition::zero_order_hold().with_step(0.05),
+            Output::steps(),
+        )
         .unwrap()
-        .last();
+        .last()
+        .unwrap();
     let scale = exact.x.amax();
     assert!(scale > 1e-3);
     // ω_max ≈ 2√(k/m) ≈ 89 rad/s: RK4 at h = 2e-3 (ω h ≈ 0.18) and Newmark at h = 1e-3.
     let rk = Simulation::new(&chain, &tip)
         .span(0.0, t1)
         .unwrap()
-        .run(&RungeKutta4, 2e-3)
+        .run(&RungeKutta4.with_step(2e-3), Output::steps())
         .unwrap()
-        .last();
+        .last()
+        .unwrap();
     let err = |x: &DVector<f64>| (x - &exact.x).amax() / scale;
     assert!(err(&rk.x) < 1e-7, "RK4: {:e}", err(&rk.x));
     let nm = Simulation::new(&chain, &tip)
         .span(0.0, t1)
         .unwrap()
-        .run(&Newmark::average_acceleration(), 1e-3)
+        .run(
+            &Newmark::average_acceleration().with_step(1e-3),
+            Output::steps(),
+        )
         .unwrap()
-        .last();
+        .last()
+        .unwrap();
     assert!(err(&nm.x) < 2e-2, "Newmark: {:e}", err(&nm.x));
 }
 
@@ -295,7 +327,10 @@ fn harmonic_hold_error(w: f64, h: f64, t1: f64) -> Result<f64, VibrationError> {
         .initial(0.1, -0.2)
         .span(0.0, t1)
         .unwrap()
-        .run(&StateTransition::harmonic_hold(w).unwrap(), h)?;
+        .run(
+            &Fixed::new(StateTransition::harmonic_hold(w).unwrap(), h),
+            Output::steps(),
+        )?;
     let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
     for i in 0..run.len() {
         let st = run.state(i).unwrap();
@@ -303,7 +338,7 @@ fn harmonic_hold_error(w: f64, h: f64, t1: f64) -> Result<f64, VibrationError> {
         scale = scale.max(e.x.abs()).max(e.v.abs() / 5.0);
         worst = worst.max((st.x - e.x).abs()).max((st.v - e.v).abs() / 5.0);
     }
-    assert!(run.last().t == t1);
+    assert!(run.last().unwrap().t == t1);
     Ok(worst / scale)
 }
 
@@ -361,7 +396,7 @@ fn harmonic_hold_exact_through_pi_on_the_dense_path_and_in_f32() {
             .initial(x0.clone(), v0.clone())
             .span(0.0, 20.0 * h)
             .unwrap()
-            .run(&hold, h)
+            .run(&Fixed::new(hold, h), Output::steps())
             .unwrap();
         for j in 0..2 {
             let one = MassSpringDamper::new(m[j], c[j], k[j]).unwrap();
@@ -397,7 +432,7 @@ fn harmonic_hold_exact_through_pi_on_the_dense_path_and_in_f32() {
             .initial(0.1, -0.2)
             .span(0.0, t1)
             .unwrap()
-            .run(&hold, h)
+            .run(&Fixed::new(hold, h), Output::steps())
             .unwrap();
         let (mut worst, mut scale) = (0.0_f64, 0.0_f64);
         for i in 0..run.len() {
@@ -450,13 +485,13 @@ fn run_on_grid_exact_between_steps() {
         StateTransition::zero_order_hold(),
         StateTransition::first_order_hold(),
     ] {
-        let grid = sim.run_on_grid(&m, 0.5, &times).unwrap();
+        let grid = sim.run(&Fixed::new(m, 0.5), Output::at(&times)).unwrap();
         assert_eq!(grid.times(), &times);
         let err = max_err(&grid, &want);
         // Relative to the response's scale (0.1 m).
         assert!(err < 1e-14, "{m:?}: {err:e}");
         // The steps are those of `run`.
-        let every = sim.run(&m, 0.5).unwrap();
+        let every = sim.run(&Fixed::new(m, 0.5), Output::steps()).unwrap();
         for (i, &t) in times.iter().enumerate() {
             if let Some(k) = every.times().iter().position(|&s| s == t) {
                 assert_eq!(grid.state(i), every.state(k), "{m:?} at {t}");
@@ -477,7 +512,7 @@ fn run_on_grid_exact_between_steps() {
         .span(0.0, 10.0)
         .unwrap();
     for h in [0.4, 0.1] {
-        let grid = sim.run_on_grid(&hold, h, &times).unwrap();
+        let grid = sim.run(&Fixed::new(hold, h), Output::at(&times)).unwrap();
         let err = max_err(&grid, &want);
         // Scale: the resonant amplitude ≈ 0.42 m.
         assert!(err < 1e-14, "harmonic hold, h = {h}: {err:e}");
@@ -496,7 +531,7 @@ fn run_on_grid_exact_between_steps() {
         .initial(x0, v0)
         .span(0.0, 0.4)
         .unwrap()
-        .run_on_grid(&foh, 0.05, &out)
+        .run(&Fixed::new(foh, 0.05), Output::at(&out))
         .unwrap();
     for (i, &t) in out.iter().enumerate() {
         let knot = (t / 0.05).floor() * 0.05;
@@ -504,16 +539,18 @@ fn run_on_grid_exact_between_steps() {
             .initial(x0, v0)
             .span(0.0, knot)
             .unwrap()
-            .run(&foh, 0.05)
+            .run(&Fixed::new(foh, 0.05), Output::steps())
             .unwrap()
-            .last();
+            .last()
+            .unwrap();
         let split = Simulation::new(&s, &table)
             .initial(before.x, before.v)
             .span(knot, t)
             .unwrap()
-            .run(&foh, 0.05)
+            .run(&Fixed::new(foh, 0.05), Output::steps())
             .unwrap()
-            .last();
+            .last()
+            .unwrap();
         let got = grid.state(i).unwrap();
         assert!(
             (got.x - split.x).abs() < 1e-15 && (got.v - split.v).abs() < 1e-13,
@@ -548,7 +585,7 @@ fn run_on_grid_exact_between_steps_on_the_dense_path() {
             .initial(x0.clone(), v0.clone())
             .span(0.0, 10.0)
             .unwrap()
-            .run_on_grid(&hold, 0.7, &times) // ω h = 2.1
+            .run(&Fixed::new(hold, 0.7), Output::at(&times)) // ω h = 2.1
             .unwrap();
         for j in 0..2 {
             let one = MassSpringDamper::new(m[j], c[j], k[j]).unwrap();
@@ -621,8 +658,8 @@ fn exact_stepping_refuses_systems_beyond_its_limit() {
             StateTransition::harmonic_hold(3.0).unwrap(),
         ] {
             for r in [
-                sim.run(&m, 0.05),
-                sim.run(&Method::StateTransition(m), 0.05),
+                sim.run(&Fixed::new(m, 0.05), Output::steps()),
+                sim.run(&Method::from(m.with_step(0.05)), Output::steps()),
             ] {
                 let e = r.unwrap_err();
                 assert!(e.to_string().contains("Newmark"), "{e}");

@@ -5,6 +5,7 @@
 use crate::common::no_modes::NoModes;
 use std::cell::Cell;
 use vibration::forcing as fc;
+use vibration::integrate::{Fixed, Output};
 
 /// A named run that counts its evaluations.
 type Case<'a> = (&'a str, Box<dyn Fn(&Cell<usize>) -> usize + 'a>);
@@ -33,13 +34,13 @@ fn adaptive_jump_exactly_at_t1() {
                 .span(0.0, 1.0)
                 .unwrap();
             let run = if dp {
-                sim.run_adaptive(&dp_(tol))
+                sim.run(&dp_(tol), Output::steps())
             } else {
-                sim.run_adaptive(&dop_(tol))
+                sim.run(&dop_(tol), Output::steps())
             }
             .unwrap();
             (
-                (run.last().x - free).abs(),
+                (run.last().unwrap().x - free).abs(),
                 run.stats().steps,
                 run.stats().rejected,
             )
@@ -87,9 +88,9 @@ fn rk4_jump_on_the_grid_keeps_fourth_order() {
         let run = Simulation::new(&s, &f)
             .span(0.0, t_end)
             .unwrap()
-            .run(&RungeKutta4, h)
+            .run(&RungeKutta4.with_step(h), Output::steps())
             .unwrap();
-        errs.push((run.last().x - exact).abs());
+        errs.push((run.last().unwrap().x - exact).abs());
     }
     // And the same load switched on at t0 = 0 (no jump inside), for comparison.
     let g = Step::constant(2.0).unwrap();
@@ -97,13 +98,13 @@ fn rk4_jump_on_the_grid_keeps_fourth_order() {
     let run0 = Simulation::new(&s, &g)
         .span(0.0, t_end)
         .unwrap()
-        .run(&RungeKutta4, 1.0 / 64.0)
+        .run(&RungeKutta4.with_step(1.0 / 64.0), Output::steps())
         .unwrap();
     println!(
         "errors {errs:?}, ratios {:.2} {:.2}; no jump inside at h=1/64: {:e}",
         errs[0] / errs[1],
         errs[1] / errs[2],
-        (run0.last().x - ex0).abs()
+        (run0.last().unwrap().x - ex0).abs()
     );
     assert!(
         errs[0] / errs[1] > 10.0,
@@ -158,7 +159,7 @@ fn stats_evaluations_match_the_calls() {
                     .initial(0.1, 0.0)
                     .span(0.0, 10.0)
                     .unwrap()
-                    .run_adaptive(&dp_(1e-8))
+                    .run(&dp_(1e-8), Output::steps())
                     .unwrap()
                     .stats()
                     .evaluations
@@ -175,7 +176,7 @@ fn stats_evaluations_match_the_calls() {
                     .initial(0.1, 0.0)
                     .span(0.0, 10.0)
                     .unwrap()
-                    .run_adaptive(&dp_(1e-8).with_initial_step(1e-3).unwrap())
+                    .run(&dp_(1e-8).with_initial_step(1e-3).unwrap(), Output::steps())
                     .unwrap()
                     .stats()
                     .evaluations
@@ -192,7 +193,7 @@ fn stats_evaluations_match_the_calls() {
                     .initial(0.1, 0.0)
                     .span(0.0, 10.0)
                     .unwrap()
-                    .run_adaptive_on_grid(&dp_(1e-8), &times)
+                    .run(&dp_(1e-8), Output::at(&times))
                     .unwrap()
                     .stats()
                     .evaluations
@@ -209,7 +210,7 @@ fn stats_evaluations_match_the_calls() {
                     .initial(0.1, 0.0)
                     .span(0.0, 10.0)
                     .unwrap()
-                    .run_adaptive_on_grid(&dop_(1e-8), &times)
+                    .run(&dop_(1e-8), Output::at(&times))
                     .unwrap()
                     .stats()
                     .evaluations
@@ -227,9 +228,8 @@ fn stats_evaluations_match_the_calls() {
                     .initial(0.1, 0.0)
                     .span(0.0, 10.0)
                     .unwrap()
-                    .run_adaptive_with_events(&dop_(1e-8), &ev)
+                    .run(&dop_(1e-8), Output::steps().with_events(&ev))
                     .unwrap()
-                    .0
                     .stats()
                     .evaluations
             }),
@@ -259,12 +259,12 @@ fn nan_event_function_is_an_error() {
         .initial(0.1, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive_with_events(&dp_(1e-8), &ev);
+        .run(&dp_(1e-8), Output::steps().with_events(&ev));
     match &r {
-        Ok((_, hits)) => println!(
+        Ok(run) => println!(
             "Ok with {} hits (all before t = 1: {})",
-            hits.len(),
-            hits.iter().all(|h| h.state.t <= 1.0)
+            run.events().len(),
+            run.events().iter().all(|h| h.state.t <= 1.0)
         ),
         Err(e) => println!("Err {e:?}"),
     }
@@ -306,7 +306,7 @@ fn buggy_next_discontinuity_is_a_typed_error_quickly() {
             .initial(0.1, 0.0)
             .span(0.0, 1.0)
             .unwrap()
-            .run_adaptive(&dp_(1e-8).with_max_steps(100_000));
+            .run(&dp_(1e-8).with_max_steps(100_000), Output::steps());
         println!(
             "{name}: {:?} in {:?}",
             r.as_ref().map(|t| t.stats()),
@@ -343,33 +343,43 @@ fn hostile_spans_and_bounds() {
     // the step budget runs out before a step is taken.
     let r = sim(-f64::MAX, f64::MAX)
         .unwrap()
-        .run_adaptive(&dp_(1e-8).with_max_steps(1000));
+        .run(&dp_(1e-8).with_max_steps(1000), Output::steps());
     assert!(
         matches!(r, Err(VibrationError::StepSizeUnderflow { t, .. }) if t == -f64::MAX),
         "{:?}",
         r.err()
     );
-    let r = sim(-f64::MAX, f64::MAX).unwrap().run(&RungeKutta4, 1e300);
+    let r = sim(-f64::MAX, f64::MAX)
+        .unwrap()
+        .run(&RungeKutta4.with_step(1e300), Output::steps());
     assert!(
         matches!(r, Err(VibrationError::MaxStepsExceeded { .. })),
         "{:?}",
         r.err()
     );
     // (ω h = 5e307: past RK4's stability limit, refused before the load is evaluated.)
-    let r = sim(1e308, 1.7e308).unwrap().run(&RungeKutta4, 1e307);
+    let r = sim(1e308, 1.7e308)
+        .unwrap()
+        .run(&RungeKutta4.with_step(1e307), Output::steps());
     assert!(
         matches!(r, Err(VibrationError::UnstableStep { .. })),
         "{:?}",
         r.err()
     );
-    let r = sim(-5.0, -4.0).unwrap().run_adaptive(&dp_(1e-8)).unwrap();
-    assert_eq!(r.last().t, -4.0);
-    let r = sim(1.0, 1.0).unwrap().run_adaptive(&dp_(1e-8)).unwrap();
+    let r = sim(-5.0, -4.0)
+        .unwrap()
+        .run(&dp_(1e-8), Output::steps())
+        .unwrap();
+    assert_eq!(r.last().unwrap().t, -4.0);
+    let r = sim(1.0, 1.0)
+        .unwrap()
+        .run(&dp_(1e-8), Output::steps())
+        .unwrap();
     assert_eq!((r.len(), r.stats().steps), (1, 0));
     for n in [0, 1] {
         let r = sim(0.0, 1.0)
             .unwrap()
-            .run_adaptive(&dp_(1e-8).with_max_steps(n));
+            .run(&dp_(1e-8).with_max_steps(n), Output::steps());
         assert!(
             matches!(r, Err(VibrationError::MaxStepsExceeded { steps, .. }) if steps == n),
             "max_steps {n}: {:?}",
@@ -378,9 +388,10 @@ fn hostile_spans_and_bounds() {
     }
     // h_min above the span: the first step (the whole span) is rejected, and the next
     // would be below h_min.
-    let r = sim(0.0, 1.0)
-        .unwrap()
-        .run_adaptive(&dp_(1e-8).with_step_bounds(10.0, 100.0).unwrap());
+    let r = sim(0.0, 1.0).unwrap().run(
+        &dp_(1e-8).with_step_bounds(10.0, 100.0).unwrap(),
+        Output::steps(),
+    );
     assert!(
         matches!(r, Err(VibrationError::StepSizeUnderflow { t: 0.0, .. })),
         "{:?}",
@@ -393,13 +404,28 @@ fn hostile_spans_and_bounds() {
     ));
     // A huge tolerance: a handful of steps to the end, no failure.
     let tol = 1e300;
-    let r = sim(0.0, 1.0).unwrap().run_adaptive(&dp_(tol)).unwrap();
-    assert!(r.last().t == 1.0 && r.stats().steps < 20, "{:?}", r.stats());
-    let r = sim(0.0, 1.0).unwrap().run_adaptive(&dop_(tol)).unwrap();
-    assert!(r.last().t == 1.0 && r.stats().steps < 20, "{:?}", r.stats());
     let r = sim(0.0, 1.0)
         .unwrap()
-        .run_adaptive(&dp_(1e-8).with_component_atol(vec![1e-8]).unwrap());
+        .run(&dp_(tol), Output::steps())
+        .unwrap();
+    assert!(
+        r.last().unwrap().t == 1.0 && r.stats().steps < 20,
+        "{:?}",
+        r.stats()
+    );
+    let r = sim(0.0, 1.0)
+        .unwrap()
+        .run(&dop_(tol), Output::steps())
+        .unwrap();
+    assert!(
+        r.last().unwrap().t == 1.0 && r.stats().steps < 20,
+        "{:?}",
+        r.stats()
+    );
+    let r = sim(0.0, 1.0).unwrap().run(
+        &dp_(1e-8).with_component_atol(vec![1e-8]).unwrap(),
+        Output::steps(),
+    );
     assert_eq!(
         r.unwrap_err(),
         VibrationError::StateSize {
@@ -408,7 +434,9 @@ fn hostile_spans_and_bounds() {
         }
     );
     for h in [f64::NAN, 0.0, f64::INFINITY] {
-        let r = sim(0.0, 1.0).unwrap().run(&RungeKutta4, h);
+        let r = sim(0.0, 1.0)
+            .unwrap()
+            .run(&RungeKutta4.with_step(h), Output::steps());
         assert!(
             matches!(r, Err(VibrationError::InvalidStep { .. })),
             "h {h:e}: {:?}",
@@ -416,7 +444,9 @@ fn hostile_spans_and_bounds() {
         );
     }
     for h in [5e-324, 1e-300] {
-        let r = sim(0.0, 1.0).unwrap().run(&RungeKutta4, h);
+        let r = sim(0.0, 1.0)
+            .unwrap()
+            .run(&RungeKutta4.with_step(h), Output::steps());
         assert!(
             matches!(r, Err(VibrationError::StepSizeUnderflow { .. })),
             "h {h:e}: {:?}",
@@ -425,9 +455,14 @@ fn hostile_spans_and_bounds() {
     }
     // A step larger than the span: one step, shortened to end at t1 (and checked for
     // stability at that length: ω h = 0.5 here, 5 over [0, 1], which RK4 refuses).
-    let r = sim(0.0, 0.1).unwrap().run(&RungeKutta4, 1e300).unwrap();
-    assert_eq!((r.len(), r.last().t), (2, 0.1));
-    let r = sim(0.0, 1.0).unwrap().run(&RungeKutta4, 1e300);
+    let r = sim(0.0, 0.1)
+        .unwrap()
+        .run(&RungeKutta4.with_step(1e300), Output::steps())
+        .unwrap();
+    assert_eq!((r.len(), r.last().unwrap().t), (2, 0.1));
+    let r = sim(0.0, 1.0)
+        .unwrap()
+        .run(&RungeKutta4.with_step(1e300), Output::steps());
     assert!(
         matches!(r, Err(VibrationError::UnstableStep { h: 1.0, .. })),
         "{r:?}"
@@ -444,14 +479,17 @@ fn hostile_spans_and_bounds() {
         .initial(0.1, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&DormandPrince853::new(1e-5_f32, 1e-5).unwrap())
+        .run(
+            &DormandPrince853::new(1e-5_f32, 1e-5).unwrap(),
+            Output::steps(),
+        )
         .unwrap();
     assert!(r.stats().steps < 1000, "{:?}", r.stats());
     // grid with duplicates, times at t0 and t1
     let times = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
     let r = sim(0.0, 1.0)
         .unwrap()
-        .run_adaptive_on_grid(&dop_(1e-10), &times)
+        .run(&dop_(1e-10), Output::at(&times))
         .unwrap();
     let exact = s.harmonic_response(f, 0.1, 0.0).unwrap();
     assert_eq!(r.times(), &times);
@@ -480,14 +518,24 @@ fn events_edge_cases() {
         Event::new(|t: f64, _: &[f64], _: &[f64]| t - 1.0, Direction::Rising),
         Event::new(|t: f64, _: &[f64], _: &[f64]| t, Direction::Rising),
     ];
-    let (run, hits) = sim.run_adaptive_with_events(&dop_(1e-6), &ev).unwrap();
+    let run = sim
+        .run(&dop_(1e-6), Output::steps().with_events(&ev))
+        .unwrap();
+    let hits = run.events().to_vec();
     for h in &hits {
         println!("event {} at {:.17}", h.index, h.state.t);
     }
-    println!("last t {} stopped {}", run.last().t, run.stats().stopped);
+    println!(
+        "last t {} stopped {}",
+        run.last().unwrap().t,
+        run.stats().stopped
+    );
     assert_eq!(hits.iter().map(|h| h.index).collect::<Vec<_>>(), vec![1, 0]);
-    assert!(run.stats().stopped && (run.last().t - 0.50000001).abs() < 1e-12);
-    let (_, hits) = sim.run_adaptive_with_events(&dop_(1e-6), &ev[2..]).unwrap();
+    assert!(run.stats().stopped && (run.last().unwrap().t - 0.50000001).abs() < 1e-12);
+    let hits_run = sim
+        .run(&dop_(1e-6), Output::steps().with_events(&ev[2..]))
+        .unwrap();
+    let hits = hits_run.events().to_vec();
     let found: Vec<_> = hits.iter().map(|h| (h.index, h.state.t)).collect();
     assert_eq!(found, vec![(0, 1.0)]);
 }
@@ -502,7 +550,7 @@ fn initial_step_below_h_min_fails_at_t0() {
     let run = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&free)
+        .run(&free, Output::steps())
         .unwrap();
     let hmin_seen = run
         .times()
@@ -513,7 +561,7 @@ fn initial_step_below_h_min_fails_at_t0() {
     let r = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()
-        .run_adaptive(&bounded);
+        .run(&bounded, Output::steps());
     println!(
         "first step unbounded {:e}, smallest step {hmin_seen:e}; with h_min 1e-3: {:?}",
         run.times()[1],
@@ -526,7 +574,7 @@ fn initial_step_below_h_min_fails_at_t0() {
 /// 0.1, ω·0.1 = π): the hold is exact there too (it used to end with `Diverged`).
 #[test]
 fn harmonic_hold_last_step_multiple_of_pi() {
-    use vibration::integrate::StateTransition;
+    use vibration::integrate::{Fixed, Output, StateTransition};
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
     let w = 10.0 * std::f64::consts::PI;
     let f = Harmonic::cosine(1.0, w).unwrap();
@@ -534,9 +582,10 @@ fn harmonic_hold_last_step_multiple_of_pi() {
     let r = Simulation::new(&s, &f)
         .span(0.0, 0.85)
         .unwrap()
-        .run(&st, 0.25)
+        .run(&Fixed::new(st, 0.25), Output::steps())
         .unwrap()
-        .last();
+        .last()
+        .unwrap();
     let exact = s.harmonic_response(f, 0.0, 0.0).unwrap().at(0.85).unwrap();
     assert!(
         r.t == 0.85 && (r.x - exact.x).abs() < 1e-15,
@@ -598,7 +647,7 @@ fn explicit_runs_past_their_stability_limit_are_refused() {
         Simulation::new(sys, load)
             .initial(x0.clone(), nalgebra::DVector::zeros(x0.len()))
             .span(0.0, 0.1)?
-            .run(m, h)
+            .run(&Fixed::new(m, h), Output::steps())
     }
     // The undamped limits: explicit Euler never, semi-implicit Euler and Verlet ω h ≤ 2,
     // RK4 ω h ≤ 2√2.
@@ -641,7 +690,7 @@ fn explicit_runs_past_their_stability_limit_are_refused() {
                 Err(e) => panic!("{name} at h = {h}: {e}"),
                 Ok(run) => {
                     assert!(h <= limit, "{name} ran at h = {h} past its limit {limit}");
-                    let x = run.last().x;
+                    let x = run.last().unwrap().x;
                     let err = (&x - &exact).norm() / exact.norm();
                     let emax = run.energies().iter().fold(0.0_f64, |m, &e| m.max(e));
                     assert!(
@@ -658,13 +707,16 @@ fn explicit_runs_past_their_stability_limit_are_refused() {
 /// The limits themselves, one DOF: exact values of ω and c from the system.
 #[test]
 fn stability_limits_on_one_dof() {
-    use vibration::integrate::{ExplicitEuler, Integrator, SemiImplicitEuler};
+    use vibration::integrate::{ExplicitEuler, SemiImplicitEuler};
     let f = Step::constant(1.0).unwrap();
     // ω = 10, c/m = 0.4 (ζ = 0.02): explicit Euler h ≤ c/ω² = 0.004.
     let s = MassSpringDamper::new(2.0, 0.8, 200.0).unwrap();
     let mut sim = Simulation::new(&s, &f).span(0.0, 1.0).unwrap();
-    assert!(sim.run(&ExplicitEuler, 0.0039).is_ok());
-    match sim.run(&ExplicitEuler, 0.0041) {
+    assert!(
+        sim.run(&ExplicitEuler.with_step(0.0039), Output::steps())
+            .is_ok()
+    );
+    match sim.run(&ExplicitEuler.with_step(0.0041), Output::steps()) {
         Err(VibrationError::UnstableStep {
             limit,
             omega,
@@ -678,43 +730,55 @@ fn stability_limits_on_one_dof() {
     }
     // Semi-implicit Euler: h ≤ 4/(c + √(c² + 4ω²)).
     let lim = 4.0 / (0.4 + (0.16_f64 + 400.0).sqrt());
-    assert!(sim.run(&SemiImplicitEuler, lim * 0.999).is_ok());
+    assert!(
+        sim.run(&SemiImplicitEuler.with_step(lim * 0.999), Output::steps())
+            .is_ok()
+    );
     assert!(matches!(
-        sim.run(&SemiImplicitEuler, lim * 1.001),
+        sim.run(&SemiImplicitEuler.with_step(lim * 1.001), Output::steps()),
         Err(VibrationError::UnstableStep { .. })
     ));
     // A heavily overdamped one (c/m = 1e4, ω = 1): RK4 is limited by the damping rate,
     // h ≤ 2.785/1e4.
     let od = MassSpringDamper::new(1.0, 1e4, 1.0).unwrap();
     let mut sim = Simulation::new(&od, &f).span(0.0, 0.01).unwrap();
-    assert!(sim.run(&RungeKutta4, 2.7e-4).is_ok());
+    assert!(
+        sim.run(&RungeKutta4.with_step(2.7e-4), Output::steps())
+            .is_ok()
+    );
     assert!(matches!(
-        sim.run(&RungeKutta4, 2.9e-4),
+        sim.run(&RungeKutta4.with_step(2.9e-4), Output::steps()),
         Err(VibrationError::UnstableStep { .. })
     ));
     // Central difference (Newmark β = 0, γ = ½): ω h ≤ 2 whatever the damping.
     let cd = vibration::integrate::Newmark::central_difference();
     let mut sim = Simulation::new(&s, &f).span(0.0, 1.0).unwrap();
-    assert!(sim.run(&cd, 0.199).is_ok());
+    assert!(sim.run(&Fixed::new(cd, 0.199), Output::steps()).is_ok());
     assert!(matches!(
-        sim.run(&cd, 0.201),
+        sim.run(&Fixed::new(cd, 0.201), Output::steps()),
         Err(VibrationError::UnstableStep { .. })
     ));
     // Unconditionally stable methods are never refused.
     assert!(
-        sim.run(&vibration::integrate::Newmark::average_acceleration(), 10.0)
-            .is_ok()
+        sim.run(
+            &Fixed::new(vibration::integrate::Newmark::average_acceleration(), 10.0),
+            Output::steps()
+        )
+        .is_ok()
     );
     // In f32 too.
     let s32 = vibration::MassSpringDamper::<f32>::new(1.0, 0.0, 100.0).unwrap();
     let f32s = fc::Step::constant(1.0_f32).unwrap();
     let mut sim = Simulation::new(&s32, &f32s).span(0.0, 1.0).unwrap();
-    assert!(sim.run(&RungeKutta4, 0.28).is_ok());
+    assert!(
+        sim.run(&RungeKutta4.with_step(0.28), Output::steps())
+            .is_ok()
+    );
     assert!(matches!(
-        sim.run(&RungeKutta4, 0.29),
+        sim.run(&RungeKutta4.with_step(0.29), Output::steps()),
         Err(VibrationError::UnstableStep { .. })
     ));
-    let _ = <RungeKutta4 as Integrator<f64, Forced<'_, f64, MassSpringDamper, Step>>>::stable_step;
+    let _ = <RungeKutta4 as vibration::integrate::Scheme<f64>>::stable_step;
 }
 
 /// A run whose energy overflows while the state stays finite is `Diverged`, not `Ok`
@@ -735,8 +799,8 @@ fn infinite_energies_are_divergence() {
     };
     for h in [0.0011, 0.002] {
         for r in [
-            sim().run(&SemiImplicitEuler, h),
-            sim().run(&VelocityVerlet, h),
+            sim().run(&SemiImplicitEuler.with_step(h), Output::steps()),
+            sim().run(&VelocityVerlet.with_step(h), Output::steps()),
         ] {
             match r {
                 Err(VibrationError::Diverged { steps, .. }) => assert!(steps > 0),
@@ -755,7 +819,7 @@ fn infinite_energies_are_divergence() {
         .initial(1e10, 0.0)
         .span(0.0, 1.0)
         .unwrap()
-        .run(&RungeKutta4, 0.01);
+        .run(&RungeKutta4.with_step(0.01), Output::steps());
     assert_eq!(
         r.unwrap_err(),
         VibrationError::Overflow { quantity: "energy" }
@@ -780,7 +844,10 @@ fn a_trajectory_too_large_for_memory_is_refused() {
         .span(0.0, 2f64.powi(52) * 0.01)
         .unwrap()
         .max_steps(usize::MAX)
-        .run(&Newmark::average_acceleration(), 0.01);
+        .run(
+            &Newmark::average_acceleration().with_step(0.01),
+            Output::steps(),
+        );
     assert!(
         matches!(
             r,
@@ -799,7 +866,10 @@ fn a_trajectory_too_large_for_memory_is_refused() {
         .span(0.0, 2f64.powi(52) * 0.01)
         .unwrap()
         .max_steps(usize::MAX)
-        .run(&Newmark::average_acceleration(), 0.01);
+        .run(
+            &Newmark::average_acceleration().with_step(0.01),
+            Output::steps(),
+        );
     assert!(
         matches!(
             r,

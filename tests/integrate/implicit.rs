@@ -6,6 +6,7 @@
 use nalgebra::Matrix3;
 use vibration::MassSpringDamper;
 use vibration::forcing::Step;
+use vibration::integrate::{Fixed, Output};
 use vibration::integrate::{
     Forced, GeneralizedAlpha, HhtAlpha, Integrator, Newmark, Simulation, State,
 };
@@ -108,7 +109,10 @@ fn average_acceleration_bounded_at_omega_h_100() {
         .initial(0.01, 1.0)
         .span(0.0, 1e4)
         .unwrap()
-        .run(&Newmark::average_acceleration(), 1.0)
+        .run(
+            &Newmark::average_acceleration().with_step(1.0),
+            Output::steps(),
+        )
         .unwrap();
     let e0 = run.energies()[0];
     let worst = run
@@ -179,9 +183,21 @@ fn alpha_methods_on_a_sampled_record_follow_their_recurrences() {
                 (am, af, (1.0 - a) * (1.0 - a) / 4.0, 0.5 - a)
             };
             let runs = [
-                (sim.run(&hht, h).unwrap(), p(-0.1), "HHT-α"),
-                (sim.run(&ga, h).unwrap(), ga.parameters(), "generalized-α"),
-                (sim.run(&nm, h).unwrap(), (0.0, 0.0, 0.25, 0.5), "Newmark"),
+                (
+                    sim.run(&hht.with_step(h), Output::steps()).unwrap(),
+                    p(-0.1),
+                    "HHT-α",
+                ),
+                (
+                    sim.run(&ga.with_step(h), Output::steps()).unwrap(),
+                    ga.parameters(),
+                    "generalized-α",
+                ),
+                (
+                    sim.run(&Fixed::new(nm, h), Output::steps()).unwrap(),
+                    (0.0, 0.0, 0.25, 0.5),
+                    "Newmark",
+                ),
             ];
             for (run, params, name) in runs {
                 let want = recurrence((m, c, k), params, |t| rec.force(t), h, steps);
@@ -213,7 +229,10 @@ fn hht_on_a_sampled_record_in_f32() {
     let run = Simulation::new(&sys, &rec)
         .span(0.0, 1.0)
         .unwrap()
-        .run(&HhtAlpha::new(-0.1_f32).unwrap(), 0.05)
+        .run(
+            &Fixed::new(HhtAlpha::new(-0.1_f32).unwrap(), 0.05),
+            Output::steps(),
+        )
         .unwrap();
     let a = -0.1_f64;
     let p = (0.0, -a, (1.0 - a) * (1.0 - a) / 4.0, 0.5 - a);
@@ -290,7 +309,7 @@ fn alpha_methods_on_recorded_ground_motion_follow_their_recurrences() {
                 Simulation::new(sys, &load)
                     .span(0.0, span)
                     .unwrap()
-                    .run(&hht, dt)
+                    .run(&hht.with_step(dt), Output::steps())
                     .unwrap(),
                 (0.0, -a, (1.0 - a) * (1.0 - a) / 4.0, 0.5 - a),
             ),
@@ -298,7 +317,7 @@ fn alpha_methods_on_recorded_ground_motion_follow_their_recurrences() {
                 Simulation::new(sys, &load)
                     .span(0.0, span)
                     .unwrap()
-                    .run(&ga, dt)
+                    .run(&ga.with_step(dt), Output::steps())
                     .unwrap(),
                 ga.parameters(),
             ),

@@ -9,6 +9,7 @@ use vibration::integrate::{
     Control, Dynamics, ExplicitEuler, Forced, GeneralizedAlpha, HhtAlpha, Integrator, Method,
     Newmark, RungeKutta4, SemiImplicitEuler, Simulation, VelocityVerlet,
 };
+use vibration::integrate::{Fixed, Output};
 use vibration::{
     MassSpringDamper, QuarterCar, QuarterCarParameters, ScalarSystem, SecondOrderSystem,
     VibrationError,
@@ -31,24 +32,28 @@ const T_END: f64 = 10.0;
 fn end_error<I: for<'a> Integrator<f64, D<'a>>>(method: &I, c: f64, h: f64) -> f64 {
     let (s, f) = problem(c);
     let exact = s.harmonic_response(f, 0.1, 0.0).unwrap().at(T_END).unwrap();
-    let (end, _) = Simulation::new(&s, &f)
+    let end_run = Simulation::new(&s, &f)
         .initial(0.1, 0.0)
         .span(0.0, T_END)
         .unwrap()
-        .run_with(method, h, |_| Control::Continue)
+        .run(
+            &Fixed::new(method, h),
+            Output::observe(&mut |_| Control::Continue),
+        )
         .unwrap();
+    let (end, _) = (end_run.last().unwrap(), end_run.stats());
     (end.x - exact.x).abs() + (end.v - exact.v).abs() / 5.0
 }
 
 /// Observed order from the errors at h, h/2, h/4 (the finer pair), checked within
 /// 10 % of `declared`, and the finest error checked against `bound`.
 fn check_order<I: for<'a> Integrator<f64, D<'a>>>(method: &I, c: f64, h: f64, bound: f64) -> f64 {
-    let declared = <I as Integrator<f64, D>>::info(method).order as f64;
+    let declared = vibration::integrate::Scheme::<f64>::info(method).order as f64;
     let e: Vec<f64> = (0..3)
         .map(|k| end_error(method, c, h / f64::powi(2.0, k)))
         .collect();
     let p = (e[1] / e[2]).log2();
-    let name = <I as Integrator<f64, D>>::info(method).name;
+    let name = vibration::integrate::Scheme::<f64>::info(method).name;
     assert!(
         (p - declared).abs() <= 0.1 * declared,
         "{name} (c = {c}): observed order {p:.3}, declared {declared}; errors {e:?}"
@@ -77,7 +82,7 @@ fn observed_order_with_damping_and_forcing() {
     let r = Simulation::new(&s, &f)
         .span(0.0, T_END)
         .unwrap()
-        .run(&ExplicitEuler, 2e-5);
+        .run(&ExplicitEuler.with_step(2e-5), Output::steps());
     assert!(
         matches!(r, Err(VibrationError::UnstableStep { limit: 0.0, .. })),
         "{r:?}"
@@ -129,7 +134,7 @@ fn verlet_refuses_damping_instead_of_losing_order() {
     let err = Simulation::new(&s, &f)
         .span(0.0, 1.0)
         .unwrap()
-        .run(&VelocityVerlet, 0.01)
+        .run(&VelocityVerlet.with_step(0.01), Output::steps())
         .unwrap_err();
     assert_eq!(
         err,
@@ -140,7 +145,10 @@ fn verlet_refuses_damping_instead_of_losing_order() {
     let err = Simulation::new(&s, &f)
         .span(0.0, 1.0)
         .unwrap()
-        .run(&Method::VelocityVerlet, 0.01)
+        .run(
+            &Method::from(VelocityVerlet.with_step(0.01)),
+            Output::steps(),
+        )
         .unwrap_err();
     assert_eq!(
         err,
@@ -164,20 +172,37 @@ fn static_and_dynamic_dispatch_are_identical() {
         .unwrap();
     let pairs = [
         (
-            sim.run(&ExplicitEuler, 1e-3).unwrap(),
-            sim.run(&Method::ExplicitEuler, 1e-3).unwrap(),
+            sim.run(&ExplicitEuler.with_step(1e-3), Output::steps())
+                .unwrap(),
+            sim.run(
+                &Method::from(ExplicitEuler.with_step(1e-3)),
+                Output::steps(),
+            )
+            .unwrap(),
         ),
         (
-            sim.run(&SemiImplicitEuler, 1e-3).unwrap(),
-            sim.run(&Method::SemiImplicitEuler, 1e-3).unwrap(),
+            sim.run(&SemiImplicitEuler.with_step(1e-3), Output::steps())
+                .unwrap(),
+            sim.run(
+                &Method::from(SemiImplicitEuler.with_step(1e-3)),
+                Output::steps(),
+            )
+            .unwrap(),
         ),
         (
-            sim.run(&RungeKutta4, 1e-3).unwrap(),
-            sim.run(&Method::RungeKutta4, 1e-3).unwrap(),
+            sim.run(&RungeKutta4.with_step(1e-3), Output::steps())
+                .unwrap(),
+            sim.run(&Method::from(RungeKutta4.with_step(1e-3)), Output::steps())
+                .unwrap(),
         ),
         (
-            und.run(&VelocityVerlet, 1e-3).unwrap(),
-            und.run(&Method::VelocityVerlet, 1e-3).unwrap(),
+            und.run(&VelocityVerlet.with_step(1e-3), Output::steps())
+                .unwrap(),
+            und.run(
+                &Method::from(VelocityVerlet.with_step(1e-3)),
+                Output::steps(),
+            )
+            .unwrap(),
         ),
     ];
     for (a, b) in pairs {
@@ -185,18 +210,21 @@ fn static_and_dynamic_dispatch_are_identical() {
     }
     let nm = Newmark::new(0.3, 0.6).unwrap();
     assert_eq!(
-        sim.run(&nm, 1e-3).unwrap(),
-        sim.run(&Method::Newmark(nm), 1e-3).unwrap()
+        sim.run(&Fixed::new(nm, 1e-3), Output::steps()).unwrap(),
+        sim.run(&Method::from(nm.with_step(1e-3)), Output::steps())
+            .unwrap()
     );
     let hht = HhtAlpha::new(-0.2).unwrap();
     assert_eq!(
-        sim.run(&hht, 1e-3).unwrap(),
-        sim.run(&Method::HhtAlpha(hht), 1e-3).unwrap()
+        sim.run(&hht.with_step(1e-3), Output::steps()).unwrap(),
+        sim.run(&Method::from(hht.with_step(1e-3)), Output::steps())
+            .unwrap()
     );
     let ga = GeneralizedAlpha::new(0.5).unwrap();
     assert_eq!(
-        sim.run(&ga, 1e-3).unwrap(),
-        sim.run(&Method::GeneralizedAlpha(ga), 1e-3).unwrap()
+        sim.run(&ga.with_step(1e-3), Output::steps()).unwrap(),
+        sim.run(&Method::from(ga.with_step(1e-3)), Output::steps())
+            .unwrap()
     );
 }
 
@@ -207,21 +235,25 @@ fn energy_band<I: for<'a> Integrator<f64, D<'a>>>(method: &I, h: f64) -> (f64, f
     let e0 = 0.5;
     let (mut early, mut late, mut k) = (0.0_f64, 0.0_f64, 0usize);
     let n = 1_000_000;
-    let (_, stats) = Simulation::new(&s, &f)
+    let stats_run = Simulation::new(&s, &f)
         .initial(1.0, 0.0)
         .span(0.0, h * n as f64)
         .unwrap()
-        .run_with(method, h, |st| {
-            let de = ((0.5 * st.v * st.v + 0.5 * st.x * st.x) - e0).abs() / e0;
-            if k < 100_000 {
-                early = early.max(de);
-            } else if k >= n - 100_000 {
-                late = late.max(de);
-            }
-            k += 1;
-            Control::Continue
-        })
+        .run(
+            &Fixed::new(method, h),
+            Output::observe(&mut |st| {
+                let de = ((0.5 * st.v * st.v + 0.5 * st.x * st.x) - e0).abs() / e0;
+                if k < 100_000 {
+                    early = early.max(de);
+                } else if k >= n - 100_000 {
+                    late = late.max(de);
+                }
+                k += 1;
+                Control::Continue
+            }),
+        )
         .unwrap();
+    let (_, stats) = (stats_run.last().unwrap(), stats_run.stats());
     assert_eq!(stats.steps, n);
     (early, late)
 }
@@ -266,7 +298,7 @@ fn quarter_car_steady_state_equals_road_response() {
     let run = Simulation::new(&car, &road)
         .span(0.0, t1)
         .unwrap()
-        .run_on_grid(&RungeKutta4, 5e-4, &[t1 - 0.1, t1])
+        .run(&RungeKutta4.with_step(5e-4), Output::at(&[t1 - 0.1, t1]))
         .unwrap();
     for (i, &t) in run.times().iter().enumerate() {
         let e = num_complex::Complex::from_polar(z, w * t);
@@ -298,14 +330,14 @@ fn f32_runs_at_f32_accuracy() {
         .span(0.0, 5.0)
         .unwrap();
     for (m, tol) in [
-        (Method::RungeKutta4, 1e-5),
-        (Method::SemiImplicitEuler, 5e-3),
+        (Method::from(RungeKutta4.with_step(1e-2)), 1e-5),
+        (Method::from(SemiImplicitEuler.with_step(1e-2)), 5e-3),
     ] {
-        let run = sim.run(&m, 1e-2).unwrap();
+        let run = sim.run(&m, Output::steps()).unwrap();
         assert!(
-            (run.last().x - exact.x).abs() < tol,
+            (run.last().unwrap().x - exact.x).abs() < tol,
             "{m:?}: {} vs {}",
-            run.last().x,
+            run.last().unwrap().x,
             exact.x
         );
     }

@@ -3,7 +3,7 @@
 use crate::common::no_modes::NoModes;
 
 use vibration::forcing::Sampled;
-use vibration::integrate::{Simulation, StateTransition};
+use vibration::integrate::{Output, Simulation, StateTransition};
 use vibration::prelude::*;
 use vibration::structures::{GroundMotion, PeakSearch, response_history};
 
@@ -30,7 +30,10 @@ fn exact_stepping_reaches_the_last_sample_of_a_record() {
         .initial(0.0, 0.0)
         .span(0.0, record.duration())
         .unwrap()
-        .run(&StateTransition::first_order_hold(), 0.01)
+        .run(
+            &StateTransition::first_order_hold().with_step(0.01),
+            Output::steps(),
+        )
         .unwrap();
     let x = run.displacements();
     assert_eq!(x.len(), nj.displacement.len());
@@ -61,7 +64,10 @@ fn a_jump_on_the_grid_is_seen_by_the_step_that_starts_there() {
         .initial(0.0, 0.0)
         .span(0.0, 3.0)
         .unwrap()
-        .run(&StateTransition::zero_order_hold(), h)
+        .run(
+            &StateTransition::zero_order_hold().with_step(h),
+            Output::steps(),
+        )
         .unwrap();
     let exact = s.step_response(f).unwrap();
     let scale = 2.0 / 25.0;
@@ -114,12 +120,12 @@ fn divergence_is_reported_at_the_exact_step() {
             .unwrap()
     };
     let err = sim(NoModes(Forced::new(&s, &f).unwrap()))
-        .run(&ExplicitEuler, h)
+        .run(&ExplicitEuler.with_step(h), Output::steps())
         .unwrap_err();
     assert_eq!(err, VibrationError::Diverged { t, steps });
     let err = Simulation::new(&s, &f)
         .span(0.0, 100.0)
         .unwrap()
-        .run(&ExplicitEuler, h);
+        .run(&ExplicitEuler.with_step(h), Output::steps());
     assert!(matches!(err, Err(VibrationError::UnstableStep { .. })));
 }

@@ -9,6 +9,7 @@ use vibration::integrate::{
     Control, Dynamics, Forced, Integrator, LinearDynamics, RungeKutta4, Simulation, State,
     StateTransition,
 };
+use vibration::integrate::{Fixed, Output};
 use vibration::{MassSpringDamper, ScalarSystem, SecondOrderSystem};
 
 /// `acceleration_row` accepts a ratio that underflowed to exactly 0: `k/m = 2⁻¹¹⁰⁰` is
@@ -22,18 +23,14 @@ fn a_ratio_that_underflows_to_zero_is_not_a_row_entry() {
     let x = 2f64.powi(200);
     let mut a = 0.0;
     s.acceleration(&x, &0.0, &0.0, &mut a);
-    assert_eq!(a, -(2f64.powi(-900)), "row = {:?}", s.acceleration_row());
+    assert_eq!(a, -(2f64.powi(-900)));
 
     // The same in f32, with numbers of a less exotic size.
     let s = MassSpringDamper::new(1e30_f32, 0.0, 1e-20).unwrap(); // k/m = 1e-50 -> 0
     let mut a = 0.0_f32;
     s.acceleration(&1e25, &0.0, &0.0, &mut a);
     let exact = -(1e-20_f32 as f64 * 1e25_f32 as f64 / 1e30_f32 as f64);
-    assert!(
-        ((a as f64 - exact) / exact).abs() < 1e-6,
-        "{a} vs {exact}, row = {:?}",
-        s.acceleration_row()
-    );
+    assert!(((a as f64 - exact) / exact).abs() < 1e-6, "{a} vs {exact}");
 }
 
 /// The consequence in a run: the system `m = 2⁶⁰⁰, k = 2⁻⁵⁰⁰` (ω₀ = 2⁻⁵⁵⁰ rad/s) over half
@@ -50,14 +47,14 @@ fn a_slow_heavy_oscillator_still_oscillates() {
         .initial(x0, 0.0)
         .span(0.0, half)
         .unwrap()
-        .run(&RungeKutta4, half / 1000.0)
+        .run(&RungeKutta4.with_step(half / 1000.0), Output::steps())
         .unwrap();
     let closed = s.free_response(x0, 0.0).unwrap().at(half).unwrap().x;
     assert!((closed / x0 + 1.0).abs() < 1e-12, "closed form {closed:e}");
     assert!(
-        (run.last().x / x0 + 1.0).abs() < 1e-9,
+        (run.last().unwrap().x / x0 + 1.0).abs() < 1e-9,
         "RK4 x(T)/x0 = {}",
-        run.last().x / x0
+        run.last().unwrap().x / x0
     );
 }
 
@@ -188,12 +185,16 @@ fn the_driver_is_not_affected() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
     let f = Step::new(1.0, 0.32).unwrap();
     let foh = StateTransition::first_order_hold();
-    let (last, _) = Simulation::new(&s, &f)
+    let last_run = Simulation::new(&s, &f)
         .initial(0.1, 0.0)
         .span(0.0, 1.0)
         .unwrap()
-        .run_with(&foh, 0.01, |_| Control::Continue)
+        .run(
+            &Fixed::new(foh, 0.01),
+            Output::observe(&mut |_| Control::Continue),
+        )
         .unwrap();
+    let (last, _) = (last_run.last().unwrap(), last_run.stats());
     let exact_free: f64 = s.free_response(0.1, 0.0).unwrap().at(1.0).unwrap().x;
     let exact_step = s
         .step_response(Step::constant(1.0).unwrap())

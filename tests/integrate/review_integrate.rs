@@ -7,6 +7,7 @@ use vibration::forcing as fc;
 use vibration::integrate::{
     ExplicitEuler, Integrator, Newmark, RungeKutta4, SemiImplicitEuler, Simulation,
 };
+use vibration::integrate::{Fixed, Output};
 use vibration::prelude::*;
 
 type Zero = fc::Influence<f64, Step>;
@@ -39,7 +40,7 @@ where
         .initial(x0, DVector::zeros(n))
         .span(0.0, t1)
         .unwrap()
-        .run(method, h);
+        .run(&Fixed::new(method, h), Output::steps());
     match r {
         Err(VibrationError::UnstableStep { .. }) => None,
         // Ran into overflow: accepted, and blown up.
@@ -111,7 +112,7 @@ fn newmark_gamma_below_half_is_not_unconditionally_stable() {
         .initial(1.0, 0.0)
         .span(0.0, 2000.0)
         .unwrap()
-        .run(&nm, 0.5);
+        .run(&Fixed::new(nm, 0.5), Output::steps());
     match r {
         Err(VibrationError::UnstableStep { .. }) => {}
         Err(e) => panic!("accepted, then {e}"),
@@ -143,19 +144,23 @@ fn a_jump_one_ulp_after_a_grid_time_is_landed_on() {
     let exact = s.step_response(Step::constant(25.0).unwrap()).unwrap();
     let x_exact = exact.at(3.0 - grid).unwrap().x;
     for (name, m) in [
-        ("RK4", vibration::integrate::Method::RungeKutta4),
+        (
+            "RK4",
+            vibration::integrate::Method::by_name("RK4", 0.03, 1e-6, 1e-6).unwrap(),
+        ),
         (
             "Newmark",
-            vibration::integrate::Method::Newmark(Newmark::average_acceleration()),
+            Newmark::average_acceleration().with_step(0.03).into(),
         ),
     ] {
         let r = |f: &Step| {
             Simulation::new(&s, f)
                 .span(0.0, 3.0)
                 .unwrap()
-                .run(&m, 0.03)
+                .run(&m, Output::steps())
                 .unwrap()
                 .last()
+                .unwrap()
                 .x
         };
         let (a, b) = (r(&on_grid), r(&after));
@@ -182,7 +187,7 @@ fn a_run_stiff_through_its_damping_is_flagged_stiff() {
     let run = Simulation::new(&sys, &f)
         .span(0.0, 1.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap();
     let st = run.stats();
     // Stability-limited by construction: an accuracy-limited run of this smooth
@@ -209,7 +214,7 @@ fn a_one_mode_run_at_loose_tolerance_is_not_stiff() {
         .initial(1.0, 0.0)
         .span(0.0, 100.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap();
     let st = run.stats();
     assert!(!st.stiff(), "{st:?}");
@@ -221,7 +226,7 @@ fn a_one_mode_run_at_loose_tolerance_is_not_stiff() {
 /// It should be refused (or clamped) with an error, not a panic.
 #[test]
 fn interior_points_at_usize_max_is_not_a_panic() {
-    use vibration::integrate::{Direction, DormandPrince54, Event};
+    use vibration::integrate::{Direction, DormandPrince54, Event, Output};
     let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
     let f = Step::constant(0.0).unwrap();
     let dp = DormandPrince54::new(1e-8, 1e-8).unwrap();
@@ -231,8 +236,8 @@ fn interior_points_at_usize_max_is_not_a_panic() {
             .initial(1.0, 0.0)
             .span(0.0, 10.0)
             .unwrap()
-            .run_adaptive_with_events(&dp, &e)
-            .map(|(_, hits)| hits.len())
+            .run(&dp, Output::steps().with_events(&e))
+            .map(|run| run.events().len())
     });
     match r {
         Err(_) => panic!("panicked"),
@@ -267,12 +272,12 @@ fn a_nan_met_while_locating_an_event_is_reported() {
         .initial(1.0, 0.0)
         .span(0.0, 2.0)
         .unwrap()
-        .run_adaptive_with_events(&dp, &e);
+        .run(&dp, Output::steps().with_events(&e));
     match r {
         Err(VibrationError::NonFinite { .. }) => eprintln!("NonFinite"),
         Err(e) => panic!("{e}"),
-        Ok((_, hits)) => {
-            let h = &hits[0].state;
+        Ok(run) => {
+            let h = &run.events()[0].state;
             eprintln!("hit at {} x-0.5 = {:e}", h.t, h.x - 0.5);
             let exact = std::f64::consts::FRAC_PI_3;
             assert!(
@@ -347,16 +352,16 @@ fn a_critically_damped_mode_is_not_refused_at_half_its_limit() {
         .initial(1.0, 0.0)
         .span(0.0, 150.0)
         .unwrap();
-    let ee = sim.run(&ExplicitEuler, 1.5);
-    let rk = sim.run(&RungeKutta4, 2.5);
+    let ee = sim.run(&ExplicitEuler.with_step(1.5), Output::steps());
+    let rk = sim.run(&RungeKutta4.with_step(2.5), Output::steps());
     for (name, r) in [("explicit Euler at h = 1.5", ee), ("RK4 at h = 2.5", rk)] {
         match r {
             Ok(run) => {
                 // Stable: settles on the static deflection 1.
                 assert!(
-                    (run.last().x - 1.0).abs() < 1e-6,
+                    (run.last().unwrap().x - 1.0).abs() < 1e-6,
                     "{name}: {}",
-                    run.last().x
+                    run.last().unwrap().x
                 );
             }
             Err(e) => panic!("{name} refused: {e}"),
@@ -385,9 +390,10 @@ fn a_jump_at_t_zero_on_a_grid_from_negative_t0_is_landed_on() {
         Simulation::new(&s, &f)
             .span(t0, 3.0)
             .unwrap()
-            .run(&RungeKutta4, 0.025)
+            .run(&RungeKutta4.with_step(0.025), Output::steps())
             .unwrap()
             .last()
+            .unwrap()
             .x
     };
     let (a, b) = (run(-0.1), run(-0.3));
@@ -427,32 +433,38 @@ fn a_record_that_ends_nonzero_restarts_after_its_end() {
         .plus(Step::new(-25.0, 1.0).unwrap());
     let mut bad = Vec::new();
     for (name, m) in [
-        ("RK4", vibration::integrate::Method::RungeKutta4),
+        (
+            "RK4",
+            vibration::integrate::Method::from(RungeKutta4.with_step(0.01)),
+        ),
         (
             "Newmark",
-            vibration::integrate::Method::Newmark(Newmark::average_acceleration()),
+            Newmark::average_acceleration().with_step(0.01).into(),
         ),
         (
             "HHT",
-            vibration::integrate::Method::HhtAlpha(
-                vibration::integrate::HhtAlpha::new(-0.1).unwrap(),
-            ),
+            vibration::integrate::HhtAlpha::new(-0.1)
+                .unwrap()
+                .with_step(0.01)
+                .into(),
         ),
     ] {
         let _ = name;
         let a = Simulation::new(&s, &rec)
             .span(0.0, 3.0)
             .unwrap()
-            .run(&m, 0.01)
+            .run(&m, Output::steps())
             .unwrap()
             .last()
+            .unwrap()
             .x;
         let b = Simulation::new(&s, &steps)
             .span(0.0, 3.0)
             .unwrap()
-            .run(&m, 0.01)
+            .run(&m, Output::steps())
             .unwrap()
             .last()
+            .unwrap()
             .x;
         // The exact response: the step response minus the step response delayed by 1.
         let sr = s.step_response(Step::constant(25.0).unwrap()).unwrap();
@@ -481,16 +493,19 @@ fn adaptive_restart_after_a_record_that_ends_nonzero() {
     let a = Simulation::new(&s, &rec)
         .span(0.0, 3.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap();
     let b = Simulation::new(&s, &steps)
         .span(0.0, 3.0)
         .unwrap()
-        .run_adaptive(&dp)
+        .run(&dp, Output::steps())
         .unwrap();
     let sr = s.step_response(Step::constant(25.0).unwrap()).unwrap();
     let exact = sr.at(3.0).unwrap().x - sr.at(2.0).unwrap().x;
-    let (ea, eb) = ((a.last().x - exact).abs(), (b.last().x - exact).abs());
+    let (ea, eb) = (
+        (a.last().unwrap().x - exact).abs(),
+        (b.last().unwrap().x - exact).abs(),
+    );
     let (ra, rb) = (a.stats().rejected, b.stats().rejected);
     assert!(
         ea < 4.0 * eb + 1e-12 && ra <= rb + 2,

@@ -135,18 +135,21 @@ fn hot_paths_do_not_allocate() {
 
     // The integrators: a run allocates its workspace (and the implicit methods their
     // factor) once; the count does not grow with the number of steps.
-    use vibration::integrate::{Control, Integrator, Method, Simulation};
-    fn per_run<D, I>(sim: &mut Simulation<'_, f64, D>, m: &I, steps: usize) -> usize
+    // Every method of the list, the adaptive pairs too.
+    use vibration::integrate::{Control, Method, Output, Simulation, Solver};
+    fn per_run<D, S>(sim: &mut Simulation<'_, f64, D>, m: &S, steps: usize) -> usize
     where
         D: vibration::integrate::Dynamics<f64>,
-        I: Integrator<f64, D>,
+        S: Solver<f64, D>,
     {
         allocations_during(|| {
-            sim.run_with(m, 1e-4, |s| match s.t >= steps as f64 * 1e-4 - 1e-9 {
+            let mut stop = |s: &vibration::integrate::State<f64, D::Coords>| match s.t
+                >= steps as f64 * 1e-4 - 1e-9
+            {
                 true => Control::Stop,
                 false => Control::Continue,
-            })
-            .unwrap();
+            };
+            sim.run(m, Output::observe(&mut stop)).unwrap();
         })
     }
     let mut chain_sim = Simulation::new(&rayleigh, &loads).span(0.0, 1.0).unwrap();
@@ -154,8 +157,8 @@ fn hot_paths_do_not_allocate() {
     let mut sdof_sim = Simulation::new(&sdof, &table).span(0.0, 1.0).unwrap();
     let undamped = MassSpringDamper::new(1.0, 0.0, 4.0).unwrap();
     let mut verlet_sim = Simulation::new(&undamped, &table).span(0.0, 1.0).unwrap();
-    for m in Method::<f64>::all() {
-        if m != Method::VelocityVerlet {
+    for m in Method::<f64>::all(1e-4, 1e-6, 1e-6).unwrap() {
+        if m.name() != "velocity Verlet" {
             let (few, many) = (
                 per_run(&mut chain_sim, &m, 10),
                 per_run(&mut chain_sim, &m, 1000),
@@ -166,7 +169,7 @@ fn hot_paths_do_not_allocate() {
             );
             // (Explicit Euler is refused on the quarter car: the check takes the wheel
             // hop's frequency with the body mode's damping rate, a conservative box.)
-            if m != Method::ExplicitEuler {
+            if m.name() != "explicit Euler" {
                 let (few, many) = (
                     per_run(&mut car_sim, &m, 10),
                     per_run(&mut car_sim, &m, 1000),
@@ -180,7 +183,7 @@ fn hot_paths_do_not_allocate() {
             assert_eq!(few, many, "{m:?} on MassSpringDamper");
         }
         // (Explicit Euler is refused on an undamped system: unstable at every step.)
-        if m == Method::ExplicitEuler {
+        if m.name() == "explicit Euler" {
             continue;
         }
         let (few, many) = (
@@ -205,7 +208,7 @@ fn hot_paths_do_not_allocate() {
         let (few, many) = (grid(10), grid(1000));
         let mut count = |times: &[f64]| {
             allocations_during(|| {
-                let r = grid_sim.run_on_grid(&m, h, times).unwrap();
+                let r = grid_sim.run(&m.with_step(h), Output::at(times)).unwrap();
                 assert_eq!(r.len(), times.len());
             })
         };
@@ -220,11 +223,11 @@ fn hot_paths_do_not_allocate() {
         let mut chain_sim = Simulation::new(&rayleigh, &loads).span(0.0, t1).unwrap();
         let mut car_sim = Simulation::new(&car, &bump).span(0.0, t1).unwrap();
         let a = allocations_during(|| {
-            let r = chain_sim.run_adaptive_on_grid(&dp, &[t1]).unwrap();
+            let r = chain_sim.run(&dp, Output::at(&[t1])).unwrap();
             assert!(r.stats().steps > 5);
         });
         let b = allocations_during(|| {
-            car_sim.run_adaptive_on_grid(&dp, &[t1]).unwrap();
+            car_sim.run(&dp, Output::at(&[t1])).unwrap();
         });
         (a, b)
     };

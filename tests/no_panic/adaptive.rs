@@ -6,6 +6,7 @@
 use crate::common::wild;
 use proptest::prelude::*;
 use vibration::forcing::{Bump, Harmonic, RectangularPulse, RoadInput};
+use vibration::integrate::Output;
 use vibration::integrate::{
     Adaptive, Direction, DormandPrince54, DormandPrince853, EmbeddedPair, Event, Simulation,
     Trajectory,
@@ -38,24 +39,24 @@ fn runs<T: Real, P: EmbeddedPair<T>>(m: Adaptive<T, P>, p: [T; 8]) -> Result<(),
         if let Ok(f) = Harmonic::new(x0, v0, T::zero())
             && let Ok(mut sim) = Simulation::new(&s, &f).initial(x0, v0).span(t0, t1)
         {
-            finite(sim.run_adaptive(&m))?;
-            finite(sim.run_adaptive_on_grid(&m, &[t0, x0, t1]))?;
+            finite(sim.run(&m, Output::steps()))?;
+            finite(sim.run(&m, Output::at(&[t0, x0, t1])))?;
             let ev = [
                 Event::zero_crossing(0, Direction::Either),
                 Event::peak(0).terminal(),
             ];
-            if let Ok((r, _)) = sim.run_adaptive_with_events(&m, &ev) {
+            if let Ok(r) = sim.run(&m, Output::steps().with_events(&ev)) {
                 finite(Ok(r))?;
             }
             let bad = m.clone().with_component_atol(vec![T::one(); 3]);
             if let Ok(bad) = bad {
-                prop_assert!(sim.run_adaptive(&bad).is_err());
+                prop_assert!(sim.run(&bad, Output::steps()).is_err());
             }
         }
         if let Ok(pulse) = RectangularPulse::new(v0, x0, h.abs())
             && let Ok(mut sim) = Simulation::new(&s, &pulse).span(t0, t1)
         {
-            finite(sim.run_adaptive(&m))?;
+            finite(sim.run(&m, Output::steps()))?;
         }
     }
     if let Ok(car) = QuarterCar::new(QuarterCarParameters {
@@ -69,7 +70,7 @@ fn runs<T: Real, P: EmbeddedPair<T>>(m: Adaptive<T, P>, p: [T; 8]) -> Result<(),
     {
         let road = RoadInput::new(&car, b);
         if let Ok(mut sim) = Simulation::new(&car, &road).span(t0, t1) {
-            finite(sim.run_adaptive(&m))?;
+            finite(sim.run(&m, Output::steps()))?;
         }
     }
     Ok(())

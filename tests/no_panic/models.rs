@@ -217,7 +217,7 @@ fn scalar_models<T: Real>(m: f64, c: f64, k: f64, p: [f64; 6]) -> Result<(), Tes
 /// bounds the work per case.
 fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
     use vibration::forcing::{AtDof, Bump, RoadInput};
-    use vibration::integrate::{Control, Method, Simulation};
+    use vibration::integrate::{Control, Method, Output, Simulation};
     let [m, c, k, h, t0, t1, x0, v0] = p.map(T::lit);
     let finite_run = |r: vibration::Result<vibration::integrate::Trajectory<T, T>>| {
         if let Ok(r) = r {
@@ -233,23 +233,31 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
     {
         if let Ok(sim) = Simulation::new(&s, &f).initial(x0, v0).span(t0, t1) {
             let mut sim = sim.max_steps(300);
-            for method in Method::all() {
-                finite_run(sim.run(&method, h))?;
-                finite_run(sim.run_on_grid(&method, h, &[t0, x0, t1]))?;
-                let _ = sim.run_with(&method, h, |_| Control::Stop);
+            let ev = [
+                vibration::integrate::Event::zero_crossing(
+                    0,
+                    vibration::integrate::Direction::Either,
+                ),
+                vibration::integrate::Event::peak(0).terminal(),
+            ];
+            for method in Method::all(h, T::lit(1e-4), T::lit(1e-6)).unwrap() {
+                finite_run(sim.run(&method, Output::steps()))?;
+                finite_run(sim.run(&method, Output::at(&[t0, x0, t1])))?;
+                finite_run(sim.run(&method, Output::steps().with_events(&ev)))?;
+                let _ = sim.run(&method, Output::observe(&mut |_| Control::Stop));
             }
         }
         // Adaptive: arbitrary tolerances, a small budget.
         if let Ok(dp) = vibration::integrate::DormandPrince54::new(h, x0.abs()) {
             let dp = dp.with_max_steps(300);
             if let Ok(mut sim) = Simulation::new(&s, &f).initial(x0, v0).span(t0, t1) {
-                finite_run(sim.run_adaptive(&dp))?;
-                finite_run(sim.run_adaptive_on_grid(&dp, &[t0, x0, t1]))?;
+                finite_run(sim.run(&dp, Output::steps()))?;
+                finite_run(sim.run(&dp, Output::at(&[t0, x0, t1])))?;
                 let ev = [vibration::integrate::Event::zero_crossing(
                     0,
                     vibration::integrate::Direction::Either,
                 )];
-                let _ = sim.run_adaptive_with_events(&dp, &ev);
+                let _ = sim.run(&dp, Output::steps().with_events(&ev));
             }
         }
         // A load of the wrong size is an error, not a panic.
@@ -268,9 +276,9 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
         let road = RoadInput::new(&car, b);
         if let Ok(sim) = Simulation::new(&car, &road).span(t0, t1) {
             let mut sim = sim.max_steps(300);
-            for method in Method::all() {
-                if let Ok(r) = sim.run(&method, h) {
-                    let st = r.last();
+            for method in Method::all(h, T::lit(1e-4), T::lit(1e-6)).unwrap() {
+                if let Ok(r) = sim.run(&method, Output::steps()) {
+                    let st = r.last().unwrap();
                     prop_assert!(st.x.iter().chain(st.v.iter()).all(|x| x.finite()));
                 }
             }

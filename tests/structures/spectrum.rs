@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 use vibration::analytic::HarmonicResponse;
 use vibration::forcing::{Forcing, Harmonic, Influence, Sampled, Step};
-use vibration::integrate::{HhtAlpha, RungeKutta4, Simulation, StateTransition};
+use vibration::integrate::{HhtAlpha, Output, RungeKutta4, Simulation, StateTransition};
 use vibration::modal::ModalModel;
 use vibration::structures::{
     BuildingDamping, GroundMotion, NigamJennings, PeakSearch, ResponseSpectrum, ShearBuilding, cqc,
@@ -438,7 +438,10 @@ fn one_record_drives_the_spectrum_and_the_integrators() {
     let run = Simulation::new(&s, &load)
         .span(0.0, g.duration())
         .unwrap()
-        .run(&StateTransition::first_order_hold(), dt)
+        .run(
+            &StateTransition::first_order_hold().with_step(dt),
+            Output::steps(),
+        )
         .unwrap();
     let h = response_history(&g, period, zeta, PeakSearch::Samples).unwrap();
     let peak = h.displacement.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
@@ -455,9 +458,9 @@ fn one_record_drives_the_spectrum_and_the_integrators() {
     let rk = Simulation::new(&s, &load)
         .span(0.0, g.duration())
         .unwrap()
-        .run(&RungeKutta4, dt / 10.0)
+        .run(&RungeKutta4.with_step(dt / 10.0), Output::steps())
         .unwrap();
-    let last = rk.last().x;
+    let last = rk.last().unwrap().x;
     let rel = (last - h.displacement[599]).abs() / peak;
     eprintln!("SDOF RK4 dt/10 vs Nigam-Jennings at the end: {rel:e} of the peak");
     assert!(rel < 1e-8, "{rel:e}");
@@ -474,7 +477,10 @@ fn one_record_drives_the_spectrum_and_the_integrators() {
         )
         .span(0.0, g.duration())
         .unwrap()
-        .run(&StateTransition::first_order_hold(), dt)
+        .run(
+            &StateTransition::first_order_hold().with_step(dt),
+            Output::steps(),
+        )
         .unwrap();
     let modal = ModalModel::new(&b).unwrap();
     let u = modal_ground_motion_history(&modal, &iota, &g, 3).unwrap();
@@ -504,12 +510,12 @@ fn record_and_its_table_are_the_same_input() {
     let by_record = Simulation::new(&s, &record)
         .span(0.0, g.duration())
         .unwrap()
-        .run(&hht, 0.003)
+        .run(&hht.with_step(0.003), Output::steps())
         .unwrap();
     let by_table = Simulation::new(&s, &table)
         .span(0.0, g.duration())
         .unwrap()
-        .run(&hht, 0.003)
+        .run(&hht.with_step(0.003), Output::steps())
         .unwrap();
     assert_eq!(by_record.displacements(), by_table.displacements());
     assert_eq!(by_record.velocities(), by_table.velocities());
