@@ -226,7 +226,7 @@ pub enum VibrationError {
     },
     /// A fixed step past the method's stability limit on a mode the system can have
     /// (checked before the first step, see
-    /// [`Integrator::stable_step`](crate::integrate::Integrator::stable_step)): the run
+    /// [`Scheme::stable_step`](crate::integrate::Scheme::stable_step)): the run
     /// would grow without bound. Take `h` below `limit`, or an unconditionally stable
     /// method (Newmark's average acceleration, HHT-α, generalized-α, exact stepping).
     #[error(

@@ -283,7 +283,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// [`NonFinite`](VibrationError::NonFinite), as [`span`](Self::span));
     /// [`Diverged`](VibrationError::Diverged) if the state or its energy becomes
     /// infinite; [`TooLarge`](VibrationError::TooLarge) if memory cannot hold the
-    /// recorded trajectory; for [`Output::At`],
+    /// recorded trajectory; for [`Output::at`],
     /// [`UnsortedSamples`](VibrationError::UnsortedSamples) or
     /// [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times and
     /// [`Overflow`](VibrationError::Overflow) if an output between steps overflows; a
@@ -295,7 +295,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// below the resolution of `t`; [`MaxStepsExceeded`](VibrationError::MaxStepsExceeded)
     /// if the span needs more steps than the budget;
     /// [`UnstableStep`](VibrationError::UnstableStep) if `h` is past the method's
-    /// stability limit on a mode of the system ([`Integrator::stable_step`]), checked
+    /// stability limit on a mode of the system ([`Scheme::stable_step`](super::Scheme::stable_step)), checked
     /// before the first step.
     ///
     /// Adaptive: [`MaxStepsExceeded`](VibrationError::MaxStepsExceeded) when the step

@@ -90,7 +90,7 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
 
     /// The largest stable step (s) of the pair's propagated solution on a linear mode
     /// of undamped natural frequency `omega` (rad/s) and damping rate `damping_rate`
-    /// (1/s), as [`Integrator::stable_step`](super::Integrator::stable_step): where the
+    /// (1/s), as [`Scheme::stable_step`](super::Scheme::stable_step): where the
     /// step controller of a stiff run ends up, whatever the tolerance
     /// ([`Stats::stability_limited`](super::Stats::stability_limited) counts such
     /// steps). `None` by default.

@@ -54,7 +54,7 @@ macro_rules! methods {
                 $fv(Fixed<T, $fty>),
             )*
             $(
-                #[doc = concat!("[`", stringify!($av), "`] at its tolerances.")]
+                #[doc = concat!("[`", stringify!($av), "`](super::", stringify!($av), ") at its tolerances.")]
                 $av(Adaptive<T, $pty>),
             )*
         }

@@ -59,7 +59,7 @@
 //! | [`DormandPrince853`] | 8 (5, 3) | adaptive explicit, dense output, events | `c h ≤ 6.39`, `ω h ≤ 5.96` undamped | yes |
 //!
 //! Every fixed-step run checks its step against the method's stable step on every
-//! mode the system can have before the first step ([`Integrator::stable_step`] over the
+//! mode the system can have before the first step ([`Scheme::stable_step`] over the
 //! box of [`Dynamics::mode_bound`]) and refuses one past it
 //! ([`UnstableStep`](crate::VibrationError::UnstableStep)). An adaptive run counts its
 //! steps pinned near its pair's stable step ([`Stats::stability_limited`],
@@ -244,7 +244,7 @@ pub trait Dynamics<T: Real> {
 
     /// The box of modes of the linearised dynamics (see [`ModeBound`]), for the
     /// stability check of the conditionally stable methods
-    /// ([`Integrator::stable_step`]); `None` (no check) by default, as for a nonlinear
+    /// ([`Scheme::stable_step`]); `None` (no check) by default, as for a nonlinear
     /// model. [`Forced`] estimates it from the system's operators.
     fn mode_bound(&self) -> Option<ModeBound<T>> {
         None
@@ -518,7 +518,7 @@ pub trait Scheme<T: Real> {
     /// more (to rounding up to 200 degrees of freedom, to about 1e-4 beyond); for modes
     /// with different damping it is conservative (explicit Euler on a quarter car is
     /// refused at steps its real modes would take). (Stepping by hand
-    /// with [`advance`](Self::advance) is not checked: the spectral radius of a
+    /// with [`Integrator::advance`] is not checked: the spectral radius of a
     /// method past its limit is for you to study.)
     ///
     /// | method | stable step |
