@@ -343,13 +343,13 @@ fn peak_search_refinement_effect() {
 fn srss_and_cqc() {
     // Equal-damping CQC coefficient against the published closed form, by hand.
     let (z, r) = (0.05_f64, 0.8_f64);
-    let rho = cqc_correlation(1.0, r, z, z).unwrap();
+    let rho = cqc_correlation(1.0, z, r, z).unwrap();
     let hand = 8.0 * z * z * (1.0 + r) * r.powf(1.5)
         / ((1.0 - r * r).powi(2) + 4.0 * z * z * r * (1.0 + r).powi(2));
     assert!((rho - hand).abs() < 1e-15);
     // Unequal damping: the general form, by hand.
     let (zi, zj) = (0.02_f64, 0.1_f64);
-    let rho = cqc_correlation(1.0, r, zi, zj).unwrap();
+    let rho = cqc_correlation(1.0, zi, r, zj).unwrap();
     let hand = 8.0 * (zi * zj).sqrt() * (zi + r * zj) * r.powf(1.5)
         / ((1.0 - r * r).powi(2)
             + 4.0 * zi * zj * r * (1.0 + r * r)
@@ -362,7 +362,7 @@ fn srss_and_cqc() {
     let mut s = 0.0_f64;
     for i in 0..3 {
         for j in 0..3 {
-            s += cqc_correlation(w[i], w[j], zs[i], zs[j]).unwrap() * peaks[i] * peaks[j];
+            s += cqc_correlation(w[i], zs[i], w[j], zs[j]).unwrap() * peaks[i] * peaks[j];
         }
     }
     assert!((cqc(&peaks, &w, &zs).unwrap() - s.sqrt()).abs() < 1e-16);

@@ -14,7 +14,7 @@ use vibration::{ChainLink, MassSpringDamper, Real, SecondOrderSystem};
 fn chains<T: Real>(tol: f64) {
     for &n in &[1usize, 2, 7, 40] {
         let (m, k) = (T::lit(2.5), T::lit(4.0e3));
-        let w = uniform_fixed_fixed_chain(n, m, k, T::zero())
+        let w = uniform_fixed_fixed_chain(n, m, T::zero(), k)
             .unwrap()
             .natural_frequencies()
             .unwrap();
@@ -277,7 +277,7 @@ fn den_hartog_balances_the_two_peaks() {
         assert!(h1.max(h2) > fixed && h1.max(h2) < 1.05 * fixed, "μ {mu}");
         // Mistuned by 10 % in frequency: the peaks lose their balance and the worst one
         // rises well above the optimum.
-        let bad = TunedMassDamper::new(tmd.mass(), tmd.stiffness() * 1.21, tmd.damping()).unwrap();
+        let bad = TunedMassDamper::new(tmd.mass(), tmd.damping(), tmd.stiffness() * 1.21).unwrap();
         let frf = Frf::new(&bad.attach_to_sdof(&primary).unwrap()).unwrap();
         let p = frf.peaks(0, 0, 0.5 * wp, 1.5 * wp, 2000).unwrap();
         let worst = p.iter().fold(0.0_f64, |m, q| m.max(q.magnitude * k));

@@ -49,8 +49,8 @@ fn structures() {
     assert!(too_large(uniform_fixed_fixed_chain(
         usize::MAX,
         1.0_f64,
-        1.0,
-        0.0
+        0.0,
+        1.0
     )));
     let p = BeamProperties {
         length: 1.0_f64,

@@ -3,7 +3,7 @@
 use crate::error::{Result, VibrationError, non_negative};
 use crate::{ChainLink, MdofSystem, Real};
 
-/// A spring and a dashpot in parallel, with no mass: stiffness (N/m) and damping (N·s/m).
+/// A spring and a dashpot in parallel, with no mass: damping (N·s/m) and stiffness (N/m).
 ///
 /// # Examples
 ///
@@ -14,10 +14,10 @@ use crate::{ChainLink, MdofSystem, Real};
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Spring<T> {
-    /// Stiffness (N/m).
-    pub stiffness: T,
     /// Viscous damping (N·s/m).
     pub damping: T,
+    /// Stiffness (N/m).
+    pub stiffness: T,
 }
 
 /// A fixed–fixed chain: the links of [`MdofSystem::chain`] (mass `i` tied to mass
@@ -76,9 +76,10 @@ pub fn fixed_fixed_chain<T: Real>(
     MdofSystem::new(m, c, k)
 }
 
-/// `n` equal masses `mass` (kg) between two walls, tied by `n + 1` equal springs
-/// `stiffness` (N/m) and dampers `damping` (N·s/m): the fixed–fixed chain of
-/// [`fixed_fixed_chain`] with every link alike.
+/// `n` equal masses `mass` (kg) between two walls, tied by `n + 1` equal dampers
+/// `damping` (N·s/m) and springs `stiffness` (N/m): the fixed–fixed chain of
+/// [`fixed_fixed_chain`] with every link alike. The numbers come in the order of
+/// [`MassSpringDamper::new`](crate::MassSpringDamper::new): mass, damping, stiffness.
 ///
 /// # Errors
 ///
@@ -90,7 +91,7 @@ pub fn fixed_fixed_chain<T: Real>(
 /// ```
 /// use vibration::structures::uniform_fixed_fixed_chain;
 /// use vibration::SecondOrderSystem;
-/// let c = uniform_fixed_fixed_chain(2, 1.0_f64, 1.0, 0.0)?;
+/// let c = uniform_fixed_fixed_chain(2, 1.0_f64, 0.0, 1.0)?; // m, c, k
 /// let w = c.natural_frequencies()?; // 1 and √3 rad/s
 /// assert!((w[1].value() - 3f64.sqrt()).abs() < 1e-15);
 /// # Ok::<(), vibration::VibrationError>(())
@@ -98,13 +99,13 @@ pub fn fixed_fixed_chain<T: Real>(
 pub fn uniform_fixed_fixed_chain<T: Real>(
     n: usize,
     mass: T,
-    stiffness: T,
     damping: T,
+    stiffness: T,
 ) -> Result<MdofSystem<T>> {
     let link = ChainLink {
         mass,
-        stiffness,
         damping,
+        stiffness,
     };
     let links = crate::numerics::alloc::filled("chain links", n, link)?;
     fixed_fixed_chain(&links, Spring { stiffness, damping })

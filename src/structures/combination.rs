@@ -62,10 +62,11 @@ pub fn srss<T: Real>(peaks: &[T]) -> Result<T> {
     crate::error::representable("SRSS combination", s.sqrt() * scale)
 }
 
-/// The Der Kiureghian CQC correlation coefficient `ρᵢⱼ` of two modes with natural
-/// frequencies `omega_i`, `omega_j` (plain numbers in **rad/s**, [`RadPerSec`] or
-/// [`Hertz`](crate::units::Hertz); only their ratio matters) and damping ratios
-/// `zeta_i`, `zeta_j`:
+/// The Der Kiureghian CQC correlation coefficient `ρᵢⱼ` of mode `i` (natural frequency
+/// `omega_i`, damping ratio `zeta_i`) and mode `j` (`omega_j`, `zeta_j`): each mode's
+/// pair together, frequency first, as in [`Rayleigh::fit`](crate::modal::Rayleigh::fit).
+/// The frequencies are plain numbers in **rad/s**, [`RadPerSec`] or
+/// [`Hertz`](crate::units::Hertz); only their ratio matters.
 ///
 /// ```text
 /// ρᵢⱼ = 8√(ζᵢζⱼ) (ζᵢ + r ζⱼ) r^{3/2} / ((1 − r²)² + 4ζᵢζⱼ r (1 + r²) + 4(ζᵢ² + ζⱼ²) r²),
@@ -86,7 +87,7 @@ pub fn srss<T: Real>(peaks: &[T]) -> Result<T> {
 /// ```
 /// use vibration::structures::cqc_correlation;
 /// // 5 % damping, frequencies 10 % apart: strongly correlated.
-/// let rho = cqc_correlation(10.0_f64, 11.0, 0.05, 0.05)?;
+/// let rho = cqc_correlation(10.0_f64, 0.05, 11.0, 0.05)?; // (ωᵢ, ζᵢ), (ωⱼ, ζⱼ)
 /// let r = 1.1_f64;
 /// let z = 0.05_f64;
 /// let equal = 8.0 * z * z * (1.0 + r) * r.powf(1.5)
@@ -94,13 +95,13 @@ pub fn srss<T: Real>(peaks: &[T]) -> Result<T> {
 /// assert!((rho - equal).abs() < 1e-15);
 /// assert!(rho > 0.5 && rho < 1.0);
 /// // Well-separated modes hardly correlate.
-/// assert!(cqc_correlation(10.0_f64, 30.0, 0.05, 0.05)? < 0.01);
+/// assert!(cqc_correlation(10.0_f64, 0.05, 30.0, 0.05)? < 0.01);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 pub fn cqc_correlation<T: Real>(
     omega_i: impl Into<RadPerSec<T>>,
-    omega_j: impl Into<RadPerSec<T>>,
     zeta_i: T,
+    omega_j: impl Into<RadPerSec<T>>,
     zeta_j: T,
 ) -> Result<T> {
     let wi = positive("natural frequency", omega_i.into().value())?;
@@ -225,14 +226,14 @@ mod tests {
             (1.0, 1.0, 0.02, 0.08),
             (1e-3, 1e3, 0.5, 0.5),
         ] {
-            let r1: f64 = cqc_correlation(a, b, za, zb).unwrap();
-            let r2 = cqc_correlation(b, a, zb, za).unwrap();
+            let r1: f64 = cqc_correlation(a, za, b, zb).unwrap();
+            let r2 = cqc_correlation(b, zb, a, za).unwrap();
             assert!((r1 - r2).abs() <= 1e-15 * r1.max(1e-300), "{a} {b}");
             assert!((0.0..=1.0).contains(&r1));
         }
-        assert_eq!(cqc_correlation(2.0, 2.0, 0.0, 0.0).unwrap(), 1.0);
-        assert_eq!(cqc_correlation(2.0, 3.0, 0.0, 0.0).unwrap(), 0.0);
-        assert!(cqc_correlation(0.0, 3.0, 0.0, 0.0).is_err());
+        assert_eq!(cqc_correlation(2.0, 0.0, 2.0, 0.0).unwrap(), 1.0);
+        assert_eq!(cqc_correlation(2.0, 0.0, 3.0, 0.0).unwrap(), 0.0);
+        assert!(cqc_correlation(0.0, 0.0, 3.0, 0.0).is_err());
         assert!(cqc(&[1.0], &[1.0, 2.0], &[0.05]).is_err());
         assert!(cqc(&[1.0, 2.0], &[1.0, 2.0], &[0.05]).is_err());
         assert!(srss::<f64>(&[]).is_err());

@@ -215,7 +215,7 @@ impl<T: Real> ShearBuilding<T> {
     /// use vibration::structures::{BuildingDamping, ShearBuilding, TunedMassDamper};
     /// use vibration::SecondOrderSystem;
     /// let b = ShearBuilding::uniform(4, 1e5_f64, 1e8, BuildingDamping::None)?;
-    /// let tmd = TunedMassDamper::new(5e3, 1e6, 1e4)?;
+    /// let tmd = TunedMassDamper::new(5e3, 1e4, 1e6)?;
     /// let with = b.with_tuned_mass_damper(3, tmd)?;
     /// assert_eq!((with.dof(), with.storeys(), with.dampers()), (5, 4, &[4][..]));
     /// assert_eq!(with.total_mass(), 4.05e5);

@@ -108,12 +108,13 @@ impl<T: Real> DenHartog<T> {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TunedMassDamper<T> {
     mass: T,
-    stiffness: T,
     damping: T,
+    stiffness: T,
 }
 
 impl<T: Real> TunedMassDamper<T> {
-    /// A damper from its mass (kg), stiffness (N/m) and damping (N·s/m).
+    /// A damper from its mass `m_d` (kg), damping `c_d` (N·s/m) and stiffness `k_d`
+    /// (N/m): the order of [`MassSpringDamper::new`] and of `m x'' + c x' + k x`.
     ///
     /// # Errors
     ///
@@ -125,17 +126,17 @@ impl<T: Real> TunedMassDamper<T> {
     ///
     /// ```
     /// use vibration::structures::TunedMassDamper;
-    /// let d = TunedMassDamper::new(10.0_f64, 1000.0, 20.0)?;
+    /// let d = TunedMassDamper::new(10.0_f64, 20.0, 1000.0)?; // m_d, c_d, k_d
     /// assert_eq!(d.natural_frequency().value(), 10.0);
     /// assert!((d.damping_ratio() - 0.1).abs() < 1e-16);
     /// assert!(TunedMassDamper::new(0.0_f64, 1.0, 1.0).is_err());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn new(mass: T, stiffness: T, damping: T) -> Result<Self> {
+    pub fn new(mass: T, damping: T, stiffness: T) -> Result<Self> {
         Ok(Self {
             mass: positive("damper mass", mass)?,
-            stiffness: non_negative("damper stiffness", stiffness)?,
             damping: non_negative("damper damping", damping)?,
+            stiffness: non_negative("damper stiffness", stiffness)?,
         })
     }
 
@@ -169,7 +170,7 @@ impl<T: Real> TunedMassDamper<T> {
             "damper damping",
             T::lit(2.0) * tuning.damping_ratio() * md * wd,
         )?;
-        Self::new(md, kd, cd)
+        Self::new(md, cd, kd)
     }
 
     /// The damper mass `m_d` (kg).
@@ -177,14 +178,14 @@ impl<T: Real> TunedMassDamper<T> {
         self.mass
     }
 
-    /// The damper stiffness `k_d` (N/m).
-    pub fn stiffness(&self) -> T {
-        self.stiffness
-    }
-
     /// The damper damping `c_d` (N·s/m).
     pub fn damping(&self) -> T {
         self.damping
+    }
+
+    /// The damper stiffness `k_d` (N/m).
+    pub fn stiffness(&self) -> T {
+        self.stiffness
     }
 
     /// The damper's own natural frequency `√(k_d/m_d)`.
@@ -214,7 +215,7 @@ impl<T: Real> TunedMassDamper<T> {
     /// ```
     /// use vibration::structures::TunedMassDamper;
     /// use vibration::MassSpringDamper;
-    /// let sys = TunedMassDamper::new(1.0_f64, 2.0, 0.1)?
+    /// let sys = TunedMassDamper::new(1.0_f64, 0.1, 2.0)?
     ///     .attach_to_sdof(&MassSpringDamper::new(10.0, 0.5, 20.0)?)?;
     /// assert_eq!(sys.stiffness()[(0, 0)], 22.0);
     /// assert_eq!(sys.damping()[(0, 1)], -0.1);

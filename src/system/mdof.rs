@@ -311,7 +311,7 @@ impl<T: Real> MdofSystem<T> {
     }
 }
 
-/// One link of a [`MdofSystem::chain`]: a mass and the spring and damper that tie it to
+/// One link of a [`MdofSystem::chain`]: a mass and the damper and spring that tie it to
 /// the previous mass (or, for the first link, to the ground).
 ///
 /// # Examples
@@ -328,10 +328,10 @@ impl<T: Real> MdofSystem<T> {
 pub struct ChainLink<T> {
     /// The mass (kg).
     pub mass: T,
-    /// The spring to the previous mass or the ground (N/m).
-    pub stiffness: T,
     /// The damper to the previous mass or the ground (N·s/m).
     pub damping: T,
+    /// The spring to the previous mass or the ground (N/m).
+    pub stiffness: T,
 }
 
 /// The tolerance for "equal within rounding" in an n×n matrix with largest entry `scale`.
