@@ -364,7 +364,7 @@ fn stiff_runs_are_flagged() {
         },
     ];
     let chain = MdofSystem::chain(&links).unwrap();
-    let f = vibration::forcing::AtDof::new(Harmonic::cosine(1.0, 0.5).unwrap(), 0, 2).unwrap();
+    let f = vibration::forcing::AtDof::new(2, 0, Harmonic::cosine(1.0, 0.5).unwrap()).unwrap();
     let mut sim = Simulation::new(&chain, &f).span(0.0, 5.0).unwrap();
     for run in [
         sim.run_adaptive(&DormandPrince54::new(1e-5, 1e-5).unwrap())

@@ -257,7 +257,7 @@ fn chain_of_100_under_a_tip_force_equals_exact_stepping() {
         })
         .collect();
     let chain = MdofSystem::chain(&links).unwrap();
-    let tip = AtDof::new(Step::constant(10.0).unwrap(), 99, 100).unwrap();
+    let tip = AtDof::new(100, 99, Step::constant(10.0).unwrap()).unwrap();
     let t1 = 1.0;
     let exact = Simulation::new(&chain, &tip)
         .span(0.0, t1)
@@ -347,9 +347,9 @@ fn harmonic_hold_exact_through_pi_on_the_dense_path_and_in_f32() {
     let sys = MdofSystem::new(diag(m), diag(c), diag(k)).unwrap();
     let w = 3.0;
     let f = Harmonic::new(2.0, w, 0.3).unwrap();
-    let load = AtDof::new(f, 0, 2)
+    let load = AtDof::new(2, 0, f)
         .unwrap()
-        .and(AtDof::new(f, 1, 2).unwrap());
+        .and(AtDof::new(2, 1, f).unwrap());
     let hold = StateTransition::harmonic_hold(w).unwrap();
     let (x0, v0) = (
         DVector::from_vec(vec![0.1, -0.05]),
@@ -532,9 +532,9 @@ fn run_on_grid_exact_between_steps_on_the_dense_path() {
     let diag = |d: [f64; 2]| DMatrix::from_diagonal(&DVector::from_column_slice(&d));
     let sys = MdofSystem::new(diag(m), diag(c), diag(k)).unwrap();
     let f = Harmonic::new(2.0, 3.0, 0.3).unwrap();
-    let load = AtDof::new(f, 0, 2)
+    let load = AtDof::new(2, 0, f)
         .unwrap()
-        .and(AtDof::new(f, 1, 2).unwrap());
+        .and(AtDof::new(2, 1, f).unwrap());
     let (x0, v0) = (
         DVector::from_vec(vec![0.1, -0.05]),
         DVector::from_vec(vec![-0.2, 0.1]),
@@ -612,7 +612,7 @@ fn exact_stepping_refuses_systems_beyond_its_limit() {
     let limit = StateTransition::<f64>::MAX_DOF;
     for n in [1000, limit + 1] {
         let sys = Oscillators(n);
-        let tip = AtDof::new(Step::constant(10.0).unwrap(), n - 1, n).unwrap();
+        let tip = AtDof::new(n, n - 1, Step::constant(10.0).unwrap()).unwrap();
         let mut sim = Simulation::new(&sys, &tip).span(0.0, 0.5).unwrap();
         let start = std::time::Instant::now();
         for m in [

@@ -22,7 +22,7 @@ fn adaptive_pairs_hand_stepped_with_dense_output() {
         }; 3],
     )
     .unwrap();
-    let load = AtDof::new(Harmonic::cosine(1.0, 2.0).unwrap(), 0, 3).unwrap();
+    let load = AtDof::new(3, 0, Harmonic::cosine(1.0, 2.0).unwrap()).unwrap();
     let mut d = Forced::new(&chain, &load).unwrap();
     let z = d.zero_coords();
     let mut st = State {

@@ -255,7 +255,7 @@ fn integrators<T: Real>(p: [f64; 8]) -> Result<(), TestCaseError> {
             }
         }
         // A load of the wrong size is an error, not a panic.
-        let two = AtDof::new(f, 1, 2).unwrap();
+        let two = AtDof::new(2, 1, f).unwrap();
         prop_assert!(Simulation::new(&s, &two).span(T::zero(), T::one()).is_err());
     }
     if let Ok(car) = QuarterCar::new(QuarterCarParameters {

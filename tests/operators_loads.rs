@@ -257,12 +257,12 @@ fn n_dof_loads() {
     );
     let both = quake
         .clone()
-        .and(AtDof::new(Step::new(5.0, 1.0).unwrap(), 1, 2).unwrap());
+        .and(AtDof::new(2, 1, Step::new(5.0, 1.0).unwrap()).unwrap());
     both.write(2.0, &mut f);
     assert_eq!(f, [-8.0, -7.0]);
     assert_eq!(both.next_discontinuity(0.0), Some(1.0));
     assert!(both.check_dof(2).is_ok());
-    let bad = quake.and(AtDof::new(Step::constant(1.0).unwrap(), 0, 3).unwrap());
+    let bad = quake.and(AtDof::new(3, 0, Step::constant(1.0).unwrap()).unwrap());
     assert_eq!(
         bad.check_dof(2),
         Err(VibrationError::LoadSize {
@@ -323,7 +323,7 @@ fn road_input_is_road_force_of_the_profile() {
 #[test]
 fn loads_in_f32() {
     let h = Harmonic::cosine(2.0_f32, 1.0).unwrap();
-    let l = AtDof::new(h, 1, 3).unwrap();
+    let l = AtDof::new(3, 1, h).unwrap();
     let mut f = [0.0_f32; 3];
     l.write(0.0, &mut f);
     assert_eq!(f, [0.0, 2.0, 0.0]);
@@ -404,10 +404,10 @@ fn loads_tell_jumps_from_kinks() {
     // Sums: the earliest jump of either part; a smooth or kinked part adds none.
     let sum = rec.clone().plus(Step::new(1.0, 2.5).unwrap());
     assert_eq!(Forcing::next_jump(&sum, 1.0), Some(2.5));
-    let at = AtDof::new(rec.clone(), 1, 2).unwrap();
+    let at = AtDof::new(2, 1, rec.clone()).unwrap();
     let both = at
         .clone()
-        .and(AtDof::new(Step::new(1.0, 2.5).unwrap(), 0, 2).unwrap());
+        .and(AtDof::new(2, 0, Step::new(1.0, 2.5).unwrap()).unwrap());
     assert_eq!(Load::next_jump(&at, 1.0), Some(3.0));
     assert_eq!(both.next_jump(1.0), Some(2.5));
     assert_eq!(Load::next_jump(&&both, 1.0), Some(2.5)); // through a reference

@@ -24,7 +24,7 @@ use crate::{Real, SecondOrderSystem};
 /// use vibration::forcing::{AtDof, Harmonic, Load, Step};
 ///
 /// // A 3-DOF system: a step at DOF 0 and a harmonic force at DOF 2.
-/// let f = AtDof::new(Step::new(2.0_f64, 1.0)?, 0, 3)?.and(AtDof::new(Harmonic::cosine(1.0, 3.0)?, 2, 3)?);
+/// let f = AtDof::new(3, 0, Step::new(2.0_f64, 1.0)?)?.and(AtDof::new(3, 2, Harmonic::cosine(1.0, 3.0)?)?);
 /// let mut buf = [9.0; 3];
 /// f.write(1.5, &mut buf);
 /// assert_eq!(buf, [2.0, 0.0, (4.5_f64).cos()]);
@@ -131,7 +131,7 @@ pub trait Load<T: Real> {
     ///
     /// ```
     /// use vibration::forcing::{AtDof, Load, Step};
-    /// let f = AtDof::new(Step::constant(1.0_f64)?, 0, 2)?.and(AtDof::new(Step::constant(2.0)?, 0, 2)?);
+    /// let f = AtDof::new(2, 0, Step::constant(1.0_f64)?)?.and(AtDof::new(2, 0, Step::constant(2.0)?)?);
     /// let mut buf = [0.0; 2];
     /// f.write(0.0, &mut buf);
     /// assert_eq!(buf, [3.0, 0.0]);
@@ -216,11 +216,11 @@ impl<T: Real, L: Load<T> + ?Sized> Load<T> for &L {
 ///
 /// ```
 /// use vibration::forcing::{AtDof, Load, Step};
-/// let tip = AtDof::new(Step::constant(5.0_f64)?, 99, 100)?; // a force at the tip of a 100-mass chain
+/// let tip = AtDof::new(100, 99, Step::constant(5.0_f64)?)?; // a force at the tip of a 100-mass chain
 /// let mut f = vec![0.0; 100];
 /// tip.write(1.0, &mut f);
 /// assert_eq!((f[99], f[0]), (5.0, 0.0));
-/// assert!(AtDof::new(Step::constant(5.0_f64)?, 100, 100).is_err());
+/// assert!(AtDof::new(100, 100, Step::constant(5.0_f64)?).is_err());
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -231,7 +231,9 @@ pub struct AtDof<F> {
 }
 
 impl<F> AtDof<F> {
-    /// `forcing` at coordinate `index` of a system with `dof` degrees of freedom.
+    /// `forcing` at coordinate `index` (0-based) of a system with `dof` degrees of
+    /// freedom: where the load acts first, what it is last, as in [`Influence::new`] and
+    /// [`load_fn`]. Swapping `dof` and `index` is always an error (then `index ≥ dof`).
     ///
     /// # Errors
     ///
@@ -242,11 +244,11 @@ impl<F> AtDof<F> {
     /// ```
     /// use vibration::{forcing::{AtDof, Harmonic}, VibrationError};
     /// let f = Harmonic::cosine(1.0_f64, 2.0)?;
-    /// assert!(AtDof::new(f, 1, 2).is_ok());
-    /// assert_eq!(AtDof::new(f, 2, 2), Err(VibrationError::IndexOutOfRange { name: "load index", index: 2, len: 2 }));
+    /// assert!(AtDof::new(2, 1, f).is_ok());
+    /// assert_eq!(AtDof::new(2, 2, f), Err(VibrationError::IndexOutOfRange { name: "load index", index: 2, len: 2 }));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn new(forcing: F, index: usize, dof: usize) -> Result<Self> {
+    pub fn new(dof: usize, index: usize, forcing: F) -> Result<Self> {
         if index >= dof {
             return Err(VibrationError::IndexOutOfRange {
                 name: "load index",
@@ -299,7 +301,8 @@ impl<T: Real, F: Forcing<T>> Load<T> for AtDof<F> {
     }
 }
 
-/// A scalar [`Forcing`] times a fixed influence vector: `f(t) = r F(t)`.
+/// A scalar [`Forcing`] times a fixed influence vector: `f(t) = r F(t)`, made with the
+/// vector (where) first and the forcing (what) last, as [`AtDof::new`].
 ///
 /// The form of every load with one time history and a fixed spatial pattern: a force
 /// distributed over several masses, or a structure on a shaking floor, whose relative
@@ -443,7 +446,7 @@ impl<T: Real, F: Forcing<T>> Load<T> for Influence<T, F> {
 ///
 /// ```
 /// use vibration::forcing::{AtDof, Load, LoadSum, Step};
-/// let s = LoadSum(AtDof::new(Step::constant(1.0_f64)?, 1, 2)?, AtDof::new(Step::constant(2.0)?, 0, 2)?);
+/// let s = LoadSum(AtDof::new(2, 1, Step::constant(1.0_f64)?)?, AtDof::new(2, 0, Step::constant(2.0)?)?);
 /// let mut f = [0.0; 2];
 /// s.write(0.0, &mut f);
 /// assert_eq!(f, [2.0, 1.0]);
