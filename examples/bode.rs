@@ -97,7 +97,7 @@ fn quarter_car(path: &str) -> Plot {
     let grid = FrequencyGrid::logarithmic(Hertz(0.1), Hertz(50.0), 800)?;
     let body = Bode::from_fn(&grid, |w| Ok(road_response(&car, w)?.body))?;
     let wheel = Bode::from_fn(&grid, |w| Ok(road_response(&car, w)?.wheel))?;
-    let hz = body.hz();
+    let hz: Vec<f64> = body.hz().collect();
     let root = SVGBackend::new(path, (900, 420)).into_drawing_area();
     root.fill(&WHITE)?;
     let mut chart = ChartBuilder::on(&root)

@@ -129,8 +129,8 @@ fn main() -> Run {
         roof_modes.push(phi[(roof, r)] * gamma[r] * o.sd);
         shear_modes.push(eff[r] * o.psa);
     }
-    let roof_rs = cqc(&roof_modes, &w, &zeta)?;
-    let shear_rs = cqc(&shear_modes, &w, &zeta)?;
+    let roof_rs = cqc(&roof_modes, w, &zeta)?;
+    let shear_rs = cqc(&shear_modes, w, &zeta)?;
     println!("{:>34} {:>14} {:>16}", "", "roof drift", "base shear");
     println!(
         "{:>34} {:>11.1} mm {:>13.0} kN",

@@ -1059,7 +1059,7 @@ fn periodic_steady_state_matches_time_integration() {
         .unwrap();
     let x = run.last().x;
     let e = steady.at(60.0).x;
-    let scale = steady.spectrum().iter().map(|s| s.1).sum::<f64>();
+    let scale = steady.spectrum().map(|s| s.1).sum::<f64>();
     println!(
         "periodic steady state vs RK4 at t = 60 s: {:.2e} of the response",
         (x - e).abs() / scale

@@ -56,7 +56,7 @@ fn shear_buildings<T: Real>() {
             (64.0 * n as f64 * u, 4e3 * n as f64 * u)
         };
         let w = modes.frequencies();
-        let hz = modes.frequencies_hz();
+        let hz: Vec<_> = modes.frequencies_hz().collect();
         let iota = vec![T::one(); n];
         let gamma = modes.participation(&iota).unwrap();
         let eff = modes.effective_mass(&iota).unwrap();
@@ -778,7 +778,8 @@ fn graded_chain_modes_are_relatively_accurate() {
             .collect();
         let w = Modes::new(&MdofSystem::chain(&links).unwrap())
             .unwrap()
-            .frequencies();
+            .frequencies()
+            .to_vec();
         for j in 0..10 {
             let e = (w[j].value() as f64 - omega[j]).abs() / omega[j];
             assert!(
@@ -827,7 +828,7 @@ fn cantilever<T: Real>(elements: usize) -> MdofSystem<T> {
 #[test]
 fn cantilever_low_modes_are_relatively_accurate() {
     let sys = cantilever::<f64>(40);
-    let w = Modes::new(&sys).unwrap().frequencies();
+    let w = Modes::new(&sys).unwrap().frequencies().to_vec();
     let tol = 64.0 * 80.0 * f64::EPSILON;
     for j in 0..4 {
         let e = (w[j].value() - CANTILEVER_40[j]).abs() / CANTILEVER_40[j];
@@ -840,14 +841,14 @@ fn cantilever_low_modes_are_relatively_accurate() {
         );
     }
     let s32 = cantilever::<f32>(16);
-    let w32 = Modes::new(&s32).unwrap().frequencies();
+    let w32 = Modes::new(&s32).unwrap().frequencies().to_vec();
     let s64 = MdofSystem::new(
         s32.mass().map(|x| x as f64),
         DMatrix::zeros(32, 32),
         s32.stiffness().map(|x| x as f64),
     )
     .unwrap();
-    let w64 = Modes::new(&s64).unwrap().frequencies();
+    let w64 = Modes::new(&s64).unwrap().frequencies().to_vec();
     for j in 0..4 {
         let e = (w32[j].value() as f64 - w64[j].value()).abs() / w64[j].value();
         println!("cantilever 16 f32 mode {j}: rel err {e:.2e}");

@@ -90,7 +90,7 @@ fn sdof<T: Real>(m: f64, c: f64, k: f64, p: [f64; 4]) -> Result<(), TestCaseErro
     if let Ok(series) = FourierSeries::square_wave(T::lit(p[1]), T::lit(p[0]), 5) {
         let _ = series.force(T::lit(p[2]));
         if let Ok(r) = PeriodicResponse::new(&s, &series) {
-            let _ = (r.at(T::lit(p[3])), r.spectrum());
+            let _ = (r.at(T::lit(p[3])), r.spectrum().collect::<Vec<_>>());
         }
     }
     let _ = FourierSeries::from_samples(&omega, T::lit(p[0]), 2);

@@ -117,7 +117,7 @@ fn spectra<T: Real>(
     let _ = (
         g.peak_acceleration(),
         g.peak_displacement(),
-        g.velocity(),
+        g.integrate_velocity(),
         g.times(),
     );
     let searches = [

@@ -159,7 +159,7 @@ impl<T: Real> FrequencyGrid<T> {
     }
 
     /// The frequencies in Hz, `f = ω/2π`.
-    pub fn hz(&self) -> impl Iterator<Item = T> + '_ {
+    pub fn hz(&self) -> impl ExactSizeIterator<Item = T> + DoubleEndedIterator + Clone + '_ {
         self.omega.iter().map(|&w| RadPerSec(w).to_hz().value())
     }
 

@@ -309,7 +309,7 @@ impl<T: Real> Forcing<T> for FourierSeries<T> {
 /// let s = MassSpringDamper::new(1.0_f64, 0.05, 9.0)?; // ω₀ = 3 rad/s, ζ ≈ 0.008
 /// let sq = FourierSeries::square_wave(1.0, 1.0, 51)?;
 /// let r = PeriodicResponse::new(&s, &sq)?;
-/// let spectrum = r.spectrum();
+/// let spectrum: Vec<(f64, f64, f64)> = r.spectrum().collect();
 /// let (w3, amp3, _) = spectrum[2];
 /// assert_eq!(w3, 3.0);
 /// assert!(amp3 > 10.0 * spectrum[0].1); // the resonant harmonic dominates
@@ -432,20 +432,18 @@ impl<T: Real> PeriodicResponse<T> {
         m
     }
 
-    /// The response spectrum `(nω in rad/s, |Xₙ|, arg Xₙ in rad)` for `n = 1 … N`; the
-    /// mean `F̄/k` is [`mean`](Self::mean).
-    pub fn spectrum(&self) -> Vec<(T, T, T)> {
-        self.amplitudes
-            .iter()
-            .enumerate()
-            .map(|(i, [x, ..])| {
-                (
-                    T::lit((i + 1) as f64) * self.omega,
-                    x.re.hypot(x.im),
-                    x.im.atan2(x.re),
-                )
-            })
-            .collect()
+    /// The response spectrum `(nω in rad/s, |Xₙ|, arg Xₙ in rad)` for `n = 1 … N`,
+    /// computed as it is read; the mean `F̄/k` is [`mean`](Self::mean).
+    pub fn spectrum(
+        &self,
+    ) -> impl ExactSizeIterator<Item = (T, T, T)> + DoubleEndedIterator + Clone + '_ {
+        self.amplitudes.iter().enumerate().map(|(i, [x, ..])| {
+            (
+                T::lit((i + 1) as f64) * self.omega,
+                x.re.hypot(x.im),
+                x.im.atan2(x.re),
+            )
+        })
     }
 
     /// The mean displacement `F̄/k`.

@@ -5,6 +5,7 @@ use super::polar::degrees;
 use super::{FrequencyGrid, FrequencyResponse, Polar, check_omega};
 use crate::Real;
 use crate::error::{Result, VibrationError};
+use crate::units::RadPerSec;
 use num_complex::Complex;
 
 /// Bode data: magnitude and phase of a complex response against frequency, as named
@@ -87,9 +88,20 @@ impl<T: Real> Bode<T> {
         Ok(out)
     }
 
-    /// The frequencies in Hz, `f = ω/2π`.
-    pub fn hz(&self) -> Vec<T> {
-        self.omega.iter().map(|&w| w / T::two_pi()).collect()
+    /// The frequencies in Hz, `f = ω/2π`, converted as they are read (as
+    /// [`FrequencyGrid::hz`]).
+    ///
+    /// ```
+    /// use vibration::frequency::{Bode, FrequencyGrid};
+    /// use vibration::{num_complex::Complex, units::Hertz};
+    /// let grid = FrequencyGrid::linear(Hertz(1.0_f64), Hertz(3.0), 3)?;
+    /// let bode = Bode::from_fn(&grid, |_| Ok(Complex::new(1.0, 0.0)))?;
+    /// let hz: Vec<f64> = bode.hz().collect();
+    /// assert!((hz[2] - 3.0).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn hz(&self) -> impl ExactSizeIterator<Item = T> + DoubleEndedIterator + Clone + '_ {
+        self.omega.iter().map(|&w| RadPerSec(w).to_hz().value())
     }
 }
 

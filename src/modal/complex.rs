@@ -48,8 +48,8 @@ use num_complex::Complex;
 /// )?;
 /// let modes = complex_modes(&sys)?;
 /// assert_eq!(modes.len(), 2);
-/// let w = Modes::new(&sys)?.frequencies();
-/// for (c, w) in modes.iter().zip(&w) {
+/// let undamped = Modes::new(&sys)?;
+/// for (c, w) in modes.iter().zip(undamped.frequencies()) {
 ///     assert!((c.natural_frequency().value() / w.value() - 1.0).abs() < 0.05);
 ///     assert!(c.damping_ratio() > 0.0 && c.damping_ratio() < 0.2);
 /// }

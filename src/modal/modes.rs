@@ -6,7 +6,7 @@ use crate::numerics::jacobi::dot2;
 use crate::numerics::linalg::{factor_mass, generalized_eigen, max_abs};
 use crate::units::{Hertz, RadPerSec};
 use crate::{MdofSystem, Real, SecondOrderSystem};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::{DMatrix, DVector, DVectorView};
 
 /// The undamped modes of a system: the solutions of the generalized symmetric
 /// eigenproblem
@@ -69,7 +69,7 @@ use nalgebra::{DMatrix, DVector};
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Modes<T: Real> {
-    omega: Vec<T>,
+    omega: Vec<RadPerSec<T>>,
     /// `ω²` (may be +∞ where ω is representable but its square is not).
     omega2: Vec<T>,
     shapes: DMatrix<T>,
@@ -130,7 +130,7 @@ impl<T: Real> Modes<T> {
         )?;
         let omega2 = eig.omega.iter().map(|&w| w * w).collect();
         Ok(Self {
-            omega: eig.omega,
+            omega: eig.omega.into_iter().map(RadPerSec).collect(),
             omega2,
             shapes: eig.shapes,
             mass,
@@ -179,16 +179,23 @@ impl<T: Real> Modes<T> {
     }
 
     /// The natural frequencies `ωⱼ` in rad/s, ascending.
-    pub fn frequencies(&self) -> Vec<RadPerSec<T>> {
-        self.omega.iter().map(|&w| RadPerSec(w)).collect()
+    pub fn frequencies(&self) -> &[RadPerSec<T>] {
+        &self.omega
     }
 
-    /// The natural frequencies `fⱼ = ωⱼ/2π` in Hz, ascending.
-    pub fn frequencies_hz(&self) -> Vec<Hertz<T>> {
-        self.frequencies()
-            .into_iter()
-            .map(RadPerSec::to_hz)
-            .collect()
+    /// The natural frequencies `fⱼ = ωⱼ/2π` in Hz, ascending, converted as they are read.
+    ///
+    /// ```
+    /// use vibration::{modal::Modes, MassSpringDamper};
+    /// let m = Modes::new(&MassSpringDamper::new(1.0_f64, 0.0, 16.0 * std::f64::consts::PI.powi(2))?)?;
+    /// let hz: Vec<f64> = m.frequencies_hz().map(|f| f.value()).collect();
+    /// assert!((hz[0] - 2.0).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn frequencies_hz(
+        &self,
+    ) -> impl ExactSizeIterator<Item = Hertz<T>> + DoubleEndedIterator + Clone + '_ {
+        self.omega.iter().map(|w| w.to_hz())
     }
 
     /// Whether mode `j` (0-based) is a rigid-body mode: `ωⱼ = 0` up to the rounding of
@@ -219,9 +226,9 @@ impl<T: Real> Modes<T> {
         if self.relative {
             return Ok(false);
         }
-        let top = self.omega.iter().fold(T::zero(), |a, &b| a.max(b));
+        let top = self.omega.iter().fold(T::zero(), |a, b| a.max(b.value()));
         let tol = (T::lit(64.0 * self.len() as f64) * T::epsilon()).sqrt();
-        Ok(self.omega[j] <= tol * top)
+        Ok(self.omega[j].value() <= tol * top)
     }
 
     /// The eigenvalues `ωⱼ²` (rad²/s²): the modal stiffnesses of the mass-normalised
@@ -235,7 +242,8 @@ impl<T: Real> Modes<T> {
         &self.shapes
     }
 
-    /// Shape `j` (0-based), mass-normalised.
+    /// Shape `j` (0-based), mass-normalised: column `j` of [`shapes`](Self::shapes), as
+    /// a view (`.into_owned()` copies it).
     ///
     /// # Errors
     ///
@@ -252,9 +260,9 @@ impl<T: Real> Modes<T> {
     /// assert!(modes.shape(2).is_err());
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn shape(&self, j: usize) -> Result<DVector<T>> {
+    pub fn shape(&self, j: usize) -> Result<DVectorView<'_, T>> {
         self.check(j)?;
-        Ok(self.shapes.column(j).into_owned())
+        Ok(self.shapes.column(j))
     }
 
     /// The generalized (modal) mass `φ̂ⱼᵀ M φ̂ⱼ` and stiffness `φ̂ⱼᵀ K φ̂ⱼ = ωⱼ² φ̂ⱼᵀ M φ̂ⱼ`

@@ -34,7 +34,7 @@ use crate::forcing::{Forcing, Sampled};
 /// let g = GroundMotion::new(0.5_f64, vec![1.0; 5])?;
 /// assert_eq!(g.duration(), 2.0);
 /// assert_eq!(g.peak_acceleration(), 1.0);
-/// assert_eq!(g.velocity(), vec![0.0, 0.5, 1.0, 1.5, 2.0]);
+/// assert_eq!(g.integrate_velocity(), vec![0.0, 0.5, 1.0, 1.5, 2.0]);
 /// assert_eq!(g.peak_displacement(), 2.0);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -163,8 +163,8 @@ impl<T: Real> GroundMotion<T> {
     }
 
     /// The sample times `t_k = k·dt` (s).
-    pub fn times(&self) -> Vec<T> {
-        self.record.times().to_vec()
+    pub fn times(&self) -> &[T] {
+        self.record.times()
     }
 
     /// The peak ground acceleration `max_k |a_g(t_k)|` (PGA, m/s²); with the
@@ -173,27 +173,29 @@ impl<T: Real> GroundMotion<T> {
         self.samples().iter().fold(T::zero(), |m, a| m.max(a.abs()))
     }
 
-    /// The ground velocity at the samples (m/s), from rest, exact for the hold.
+    /// Integrates the record once: the ground velocity at the samples (m/s), from rest,
+    /// exact for the hold. Computed (and allocated) on every call.
     ///
     /// ```
     /// use vibration::structures::GroundMotion;
     /// let g = GroundMotion::new(1.0_f64, vec![0.0, 2.0, 0.0])?;
-    /// assert_eq!(g.velocity(), vec![0.0, 1.0, 2.0]);
+    /// assert_eq!(g.integrate_velocity(), vec![0.0, 1.0, 2.0]);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn velocity(&self) -> Vec<T> {
+    pub fn integrate_velocity(&self) -> Vec<T> {
         self.integrate().0
     }
 
-    /// The ground displacement at the samples (m), from rest, exact for the hold.
+    /// Integrates the record twice: the ground displacement at the samples (m), from
+    /// rest, exact for the hold. Computed (and allocated) on every call.
     ///
     /// ```
     /// use vibration::structures::GroundMotion;
     /// let g = GroundMotion::new(1.0_f64, vec![0.0, 6.0])?; // a = 6t: d = t³
-    /// assert_eq!(g.displacement(), vec![0.0, 1.0]);
+    /// assert_eq!(g.integrate_displacement(), vec![0.0, 1.0]);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn displacement(&self) -> Vec<T> {
+    pub fn integrate_displacement(&self) -> Vec<T> {
         self.integrate().1
     }
 
