@@ -12,6 +12,7 @@ use crate::units::RadPerSec;
 ///
 /// See [`Frf::peaks`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct Peak<T> {
     /// The frequency of the maximum (rad/s).
     pub omega: RadPerSec<T>,

@@ -20,6 +20,7 @@ use crate::units::RadPerSec;
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct HalfPower<T> {
     /// The lower half-power frequency (rad/s), `None` when `|H|` at ω = 0 is already
     /// below `|H|_max/√2` (heavier damping: the peak is too broad to have a lower edge).

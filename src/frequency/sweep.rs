@@ -30,6 +30,7 @@ use num_complex::Complex;
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Bode<T> {
     /// Angular frequency ω (rad/s).
     pub omega: Vec<T>,
@@ -119,6 +120,7 @@ impl<T: Real> Bode<T> {
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct Nyquist<T> {
     /// Angular frequency ω (rad/s).
     pub omega: Vec<T>,

@@ -85,6 +85,7 @@ impl PeakSearch {
 ///
 /// The maxima are over the instants chosen by [`PeakSearch`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct SpectralOrdinate<T> {
     /// The period T (s).
     pub period: T,
@@ -108,6 +109,7 @@ pub struct SpectralOrdinate<T> {
 /// (`t_i = i·dt`, with `dt` the record's interval divided by the subdivision factor):
 /// the time history behind a [`SpectralOrdinate`].
 #[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
 pub struct ResponseHistory<T> {
     /// The interval between the instants (s).
     pub dt: T,

@@ -208,6 +208,7 @@ impl<T: Real> QuarterCar<T> {
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct RoadResponse<T> {
     /// Body displacement per road displacement, `Z_s/Z_r`.
     pub body: Complex<T>,

@@ -279,6 +279,7 @@ impl<T: Real> SeriesRlc<T> {
 /// [`SeriesRlc::circuit_state`]. By Kirchhoff's voltage law
 /// `inductor_voltage + resistor_voltage + capacitor_voltage` is the source voltage.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct SeriesRlcState<T> {
     /// Capacitor charge `q` (C).
     pub charge: T,
@@ -296,6 +297,7 @@ pub struct SeriesRlcState<T> {
 /// [`ParallelRlc::circuit_state`]. By Kirchhoff's current law
 /// `capacitor_current + resistor_current + inductor_current` is the source current.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct ParallelRlcState<T> {
     /// Inductor flux linkage `φ` (Wb).
     pub flux: T,
