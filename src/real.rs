@@ -2,12 +2,17 @@
 
 use core::fmt::{Debug, Display, LowerExp};
 
-/// A real floating-point scalar: implemented for [`f32`] and [`f64`].
+/// A real floating-point scalar: implemented for [`f32`] and [`f64`], and only for them.
 ///
 /// Every type of the crate is generic over `T: Real`, so one bound is all a user ever
 /// writes. It builds on [`nalgebra::RealField`] (which brings `sqrt`, `exp`, `sin`, `cos`,
 /// `atan2`, … and the matrix decompositions used by MDOF systems) and adds the few
 /// helpers the crate needs to write constants and report errors.
+///
+/// The trait is **sealed**: its private supertrait is implemented for `f32` and `f64`
+/// alone, so no other crate can implement `Real`. Use it as a bound; the crate's
+/// tolerances and series thresholds are derived for these two formats, and methods may
+/// be added to the trait without breaking code outside the crate.
 ///
 /// # Examples
 ///
@@ -27,7 +32,7 @@ use core::fmt::{Debug, Display, LowerExp};
     note = "write float literals (`20.0`, not `20`), or fix the type with `vibration::prelude` (f64 aliases) or a suffix (`20.0_f64`)"
 )]
 pub trait Real:
-    nalgebra::RealField + Copy + Debug + Display + LowerExp + Send + Sync + 'static
+    sealed::Sealed + nalgebra::RealField + Copy + Debug + Display + LowerExp + Send + Sync + 'static
 {
     /// Converts an `f64` literal to `Self` (rounding to nearest for `f32`).
     ///
@@ -64,6 +69,13 @@ pub trait Real:
     /// assert!(1e300_f64.finite() && !f64::NAN.finite() && !f32::INFINITY.finite());
     /// ```
     fn finite(self) -> bool;
+}
+
+mod sealed {
+    /// The private supertrait of [`Real`](super::Real): only `f32` and `f64` have it.
+    pub trait Sealed {}
+    impl Sealed for f32 {}
+    impl Sealed for f64 {}
 }
 
 macro_rules! impl_real {
