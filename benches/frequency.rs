@@ -13,6 +13,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use vibration::frequency::{FrequencyGrid, FrequencyResponse, Frf, road_response};
+use vibration::modal::Residual;
 use vibration::nalgebra::{DMatrix, DVector};
 use vibration::num_complex::Complex;
 use vibration::{ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters};
@@ -119,7 +120,12 @@ fn chain_column(c: &mut Criterion) {
         b.iter(|| {
             omega
                 .iter()
-                .map(|&w| modal.frf_column(n - 1, black_box(w), n, false).unwrap()[n - 1].norm())
+                .map(|&w| {
+                    modal
+                        .frf_column(n - 1, black_box(w), n, Residual::Omitted)
+                        .unwrap()[n - 1]
+                        .norm()
+                })
                 .sum::<f64>()
         })
     });

@@ -9,7 +9,7 @@ mod common;
 
 use common::reference::{list, rows};
 use serde_json::Value;
-use vibration::modal::{Modes, Rayleigh, is_classically_damped};
+use vibration::modal::{Modes, Rayleigh, Residual, is_classically_damped};
 use vibration::nalgebra::DMatrix;
 use vibration::{ChainLink, MdofSystem, Real, SecondOrderSystem};
 
@@ -254,7 +254,7 @@ mod properties {
                 .unwrap()
                 .column(n - 1, w)
             {
-                let m = modal.frf_column(n - 1, w, n, false).unwrap();
+                let m = modal.frf_column(n - 1, w, n, Residual::Omitted).unwrap();
                 prop_assert!(
                     (&m - &direct).norm() <= 1e-9 * direct.norm(),
                     "modal vs direct FRF"
@@ -362,7 +362,7 @@ fn modal_frf_equals_direct_frf() {
             let om = lo * (hi / lo).powf(i as f64 / 39.0);
             let j = (i * 7) % n;
             let direct = frf.column(j, om).unwrap();
-            let modal_col = modal.frf_column(j, om, n, false).unwrap();
+            let modal_col = modal.frf_column(j, om, n, Residual::Omitted).unwrap();
             let rel = (&modal_col - &direct).norm() / direct.norm();
             worst = worst.max(rel);
             assert!(rel < 1e-9, "n = {n}, ω = {om}: {rel:e}");
@@ -506,8 +506,8 @@ fn residual_flexibility_improves_truncation() {
     let frf = Frf::new(&sys).unwrap();
     let w = modal.modes().frequencies()[2].value() * 0.8; // between modes 2 and 3
     let direct = frf.entry(39, 10, w).unwrap();
-    let plain = modal.frf_entry(39, 10, w, 5, false).unwrap();
-    let corrected = modal.frf_entry(39, 10, w, 5, true).unwrap();
+    let plain = modal.frf_entry(39, 10, w, 5, Residual::Omitted).unwrap();
+    let corrected = modal.frf_entry(39, 10, w, 5, Residual::Static).unwrap();
     let (e_plain, e_corr) = (
         (plain - direct).norm() / direct.norm(),
         (corrected - direct).norm() / direct.norm(),
@@ -521,7 +521,7 @@ fn residual_flexibility_improves_truncation() {
     assert!(e_corr < 0.25 * e_plain);
     // At ω = 0 the corrected sum is exact.
     let (s0, d0) = (
-        modal.frf_entry(39, 10, 0.0, 5, true).unwrap(),
+        modal.frf_entry(39, 10, 0.0, 5, Residual::Static).unwrap(),
         frf.entry(39, 10, 0.0).unwrap(),
     );
     assert!((s0 - d0).norm() < 1e-12 * d0.norm());
@@ -1027,7 +1027,7 @@ fn modal_frf_is_normwise_accurate_the_direct_one_here_componentwise() {
     let big = h.iter().fold(0.0_f64, |b, z| b.max(z.norm()));
     let modal = ModalModel::new(&sys)
         .unwrap()
-        .frf_entry(19, 0, w, 20, false)
+        .frf_entry(19, 0, w, 20, Residual::Omitted)
         .unwrap();
     let err = (modal - exact).norm();
     println!(

@@ -5,7 +5,9 @@ mod common;
 use common::wild;
 use proptest::prelude::*;
 use vibration::forcing::{Harmonic, Step};
-use vibration::modal::{ModalModel, Modes, Rayleigh, complex_modes, is_classically_damped};
+use vibration::modal::{
+    ModalModel, Modes, Rayleigh, Residual, complex_modes, is_classically_damped,
+};
 use vibration::nalgebra::DMatrix;
 use vibration::{ChainLink, MdofSystem, Real};
 
@@ -49,14 +51,14 @@ fn modal<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
             let w = T::lit(w);
             let load = vec![T::lit(e[3]); n];
             for k in [0, 1, n, n + 1] {
-                if let Ok(h) = mm.frf_column(0, w, k, true) {
+                if let Ok(h) = mm.frf_column(0, w, k, Residual::Static) {
                     prop_assert!(h.iter().all(|z| z.re.finite() && z.im.finite()));
                 }
-                let _ = mm.frf_entry(0, 1, w, k, false);
-                let _ = mm.frf_response(&load, w, k, true);
+                let _ = mm.frf_entry(0, 1, w, k, Residual::Omitted);
+                let _ = mm.frf_response(&load, w, k, Residual::Static);
                 let _ = mm.static_truncation_error(&load, k);
             }
-            let _ = mm.frf_matrix(w, n, false);
+            let _ = mm.frf_matrix(w, n, Residual::Omitted);
             if let Ok(record) =
                 vibration::structures::GroundMotion::new(T::lit(e[2]), vec![T::lit(e[3]); 5])
             {

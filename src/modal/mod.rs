@@ -6,7 +6,7 @@
 //! |---|---|
 //! | natural frequencies (rad/s, Hz; each relatively accurate when `K` is positive definite), mass-normalised shapes, modal mass and stiffness, participation, effective masses and their per-mode and cumulative fractions, the 90 % rule, rigid-body modes | [`Modes`] |
 //! | complex modes of non-classical damping: eigenvalue, natural and damped frequency, damping ratio, complex shape, rigid-body classification | [`complex_modes`], [`ComplexMode`] |
-//! | modal superposition: FRF entry/column/matrix from N modes with residual flexibility, harmonic and step time responses from modal closed forms, the truncation error | [`ModalModel`], [`ModalResponse`] |
+//! | modal superposition: FRF entry/column/matrix from N modes with residual flexibility, harmonic and step time responses from modal closed forms, the truncation error | [`ModalModel`], [`ModalResponse`], [`Residual`] |
 //! | Rayleigh damping fitted to two ratios, modal damping, modal damping ratios, the classical-damping test | [`Rayleigh`], [`Modes::damping_matrix`], [`MdofSystem::with_modal_damping`](crate::MdofSystem::with_modal_damping), [`is_classically_damped`] |
 //!
 //! # Examples
@@ -34,4 +34,4 @@ mod superposition;
 pub use complex::{ComplexMode, complex_modes};
 pub use damping::{Rayleigh, is_classically_damped};
 pub use modes::Modes;
-pub use superposition::{ModalModel, ModalResponse};
+pub use superposition::{ModalModel, ModalResponse, Residual};

@@ -13,6 +13,34 @@ use crate::{MassSpringDamper, Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex;
 
+/// What a truncated modal sum of [`ModalModel`] does with the modes it leaves out.
+///
+/// `#[non_exhaustive]`: more corrections may be added.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::modal::{ModalModel, Residual};
+/// use vibration::{ChainLink, MdofSystem};
+/// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.0 };
+/// let modal = ModalModel::new(&MdofSystem::chain(&[link; 2])?)?;
+/// // One mode of two, at ω = 0: the static residual makes the truncated sum exact.
+/// let plain = modal.frf_entry(1, 1, 0.0, 1, Residual::Omitted)?;
+/// let fixed = modal.frf_entry(1, 1, 0.0, 1, Residual::Static)?;
+/// assert!((fixed.re - 0.5).abs() < 1e-15 && plain.re < 0.5);
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+#[non_exhaustive]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Residual {
+    /// Left out: the plain sum over the kept modes (the mode-displacement method).
+    Omitted,
+    /// Their static flexibility added back, `K⁻¹ − Σ_{r ≤ N} φᵣφᵣᵀ/ωᵣ²` (the
+    /// residual-flexibility or static correction): exact at ω = 0, accurate well below
+    /// `ω_{N+1}`. An error ([`Unbounded`](VibrationError::Unbounded)) for a singular `K`.
+    Static,
+}
+
 /// A system in modal coordinates: its undamped modes and the damping ratio of each,
 /// `ζⱼ = φⱼᵀ C φⱼ/(2ωⱼ)`. Under classical damping (see
 /// [`is_classically_damped`](super::is_classically_damped)) the modal equations
@@ -33,7 +61,7 @@ use num_complex::Complex;
 ///
 /// ```
 /// use vibration::frequency::Frf;
-/// use vibration::modal::ModalModel;
+/// use vibration::modal::{ModalModel, Residual};
 /// use vibration::{ChainLink, MdofSystem};
 /// let link = ChainLink { mass: 1.0_f64, stiffness: 1000.0, damping: 0.0 };
 /// let sys = MdofSystem::chain(&[link; 20])?.with_rayleigh_damping(0.0, 0.01)?;
@@ -41,10 +69,10 @@ use num_complex::Complex;
 /// assert!(modal.is_classical());
 /// let (w, n) = (3.0, 20);
 /// let direct = Frf::new(&sys)?.entry(19, 19, w)?;
-/// let all = modal.frf_entry(19, 19, w, n, false)?;
+/// let all = modal.frf_entry(19, 19, w, n, Residual::Omitted)?;
 /// assert!((all - direct).norm() < 1e-11 * direct.norm());
 /// // Five modes and the static residual of the fifteen others:
-/// let five = modal.frf_entry(19, 19, w, 5, true)?;
+/// let five = modal.frf_entry(19, 19, w, 5, Residual::Static)?;
 /// assert!((five - direct).norm() < 1e-3 * direct.norm());
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
@@ -102,7 +130,7 @@ impl<T: Real> ModalModel<T> {
 
     /// Column `j` of the FRF `H(ω)` from the first `n_modes` modes (all: `n`):
     /// `H_ij = Σᵣ φᵢᵣ φⱼᵣ/(ωᵣ² − ω² + 2iζᵣωᵣω)`, plus the residual flexibility of the
-    /// omitted modes if `residual`.
+    /// omitted modes for [`Residual::Static`].
     ///
     /// **Accuracy: normwise, not componentwise.** The sum runs over terms as large as the
     /// largest `|H|`, so every entry carries an absolute error of a few `n ε max|H|` (from
@@ -125,11 +153,11 @@ impl<T: Real> ModalModel<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::modal::ModalModel;
+    /// use vibration::modal::{ModalModel, Residual};
     /// use vibration::{ChainLink, MdofSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.0 };
     /// let modal = ModalModel::new(&MdofSystem::chain(&[link; 2])?)?;
-    /// let x = modal.frf_column(1, 0.0, 2, false)?; // static: the tip moves 2/4, the middle 1/4
+    /// let x = modal.frf_column(1, 0.0, 2, Residual::Omitted)?; // static: the tip moves 2/4, the middle 1/4
     /// assert!((x[1].re - 0.5).abs() < 1e-15 && (x[0].re - 0.25).abs() < 1e-15);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -138,7 +166,7 @@ impl<T: Real> ModalModel<T> {
         j: usize,
         omega: impl Into<RadPerSec<T>>,
         n_modes: usize,
-        residual: bool,
+        residual: Residual,
     ) -> Result<DVector<Complex<T>>> {
         let n = self.modes.len();
         if j >= n {
@@ -154,7 +182,7 @@ impl<T: Real> ModalModel<T> {
         let phi = self.modes.shapes();
         let modal_load = |r: usize| phi[(j, r)];
         let mut x = self.superpose(modal_load, w, n_modes)?;
-        if residual && n_modes < n {
+        if residual == Residual::Static && n_modes < n {
             let flex = self.flexibility.as_ref().ok_or(VibrationError::Unbounded {
                 quantity: "residual flexibility with a rigid-body mode",
             })?;
@@ -225,7 +253,7 @@ impl<T: Real> ModalModel<T> {
         j: usize,
         omega: impl Into<RadPerSec<T>>,
         n_modes: usize,
-        residual: bool,
+        residual: Residual,
     ) -> Result<Complex<T>> {
         let n = self.modes.len();
         if i >= n {
@@ -247,11 +275,11 @@ impl<T: Real> ModalModel<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::modal::ModalModel;
+    /// use vibration::modal::{ModalModel, Residual};
     /// use vibration::{ChainLink, MdofSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.1 };
     /// let modal = ModalModel::new(&MdofSystem::chain(&[link; 3])?.with_rayleigh_damping(0.0, 0.01)?)?;
-    /// let h = modal.frf_matrix(1.0, 3, false)?;
+    /// let h = modal.frf_matrix(1.0, 3, Residual::Omitted)?;
     /// assert!((h[(0, 2)] - h[(2, 0)]).norm() < 1e-15); // reciprocity
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -259,7 +287,7 @@ impl<T: Real> ModalModel<T> {
         &self,
         omega: impl Into<RadPerSec<T>>,
         n_modes: usize,
-        residual: bool,
+        residual: Residual,
     ) -> Result<DMatrix<Complex<T>>> {
         let w = omega.into().value();
         let n = self.modes.len();
@@ -282,11 +310,11 @@ impl<T: Real> ModalModel<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::modal::ModalModel;
+    /// use vibration::modal::{ModalModel, Residual};
     /// use vibration::{ChainLink, MdofSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.0 };
     /// let modal = ModalModel::new(&MdofSystem::chain(&[link])?)?;
-    /// assert_eq!(modal.frf_response(&[3.0], 1.0, 1, false)?[0].re, 1.0); // 3/(4 − 1)
+    /// assert_eq!(modal.frf_response(&[3.0], 1.0, 1, Residual::Omitted)?[0].re, 1.0); // 3/(4 − 1)
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn frf_response(
@@ -294,7 +322,7 @@ impl<T: Real> ModalModel<T> {
         load: &[T],
         omega: impl Into<RadPerSec<T>>,
         n_modes: usize,
-        residual: bool,
+        residual: Residual,
     ) -> Result<DVector<Complex<T>>> {
         let w = crate::frequency::check_omega(omega.into().value())?;
         let n = self.modes.len();
@@ -303,7 +331,7 @@ impl<T: Real> ModalModel<T> {
         let phi = self.modes.shapes();
         let modal: Vec<T> = (0..n_modes).map(|r| phi.column(r).dot(&p)).collect();
         let mut x = self.superpose(|r| modal[r], w, n_modes)?;
-        if residual && n_modes < n {
+        if residual == Residual::Static && n_modes < n {
             let flex = self.flexibility.as_ref().ok_or(VibrationError::Unbounded {
                 quantity: "residual flexibility with a rigid-body mode",
             })?;
@@ -333,7 +361,7 @@ impl<T: Real> ModalModel<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::modal::ModalModel;
+    /// use vibration::modal::{ModalModel, Residual};
     /// use vibration::{ChainLink, MdofSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 1.0, damping: 0.0 };
     /// let modal = ModalModel::new(&MdofSystem::chain(&[link; 10])?)?;
@@ -383,7 +411,7 @@ impl<T: Real> ModalModel<T> {
     /// ```
     /// use vibration::forcing::Harmonic;
     /// use vibration::frequency::Frf;
-    /// use vibration::modal::ModalModel;
+    /// use vibration::modal::{ModalModel, Residual};
     /// use vibration::{ChainLink, MdofSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 100.0, damping: 0.0 };
     /// let sys = MdofSystem::chain(&[link; 4])?.with_rayleigh_damping(0.5, 0.0)?;
@@ -432,7 +460,7 @@ impl<T: Real> ModalModel<T> {
     ///
     /// ```
     /// use vibration::forcing::Step;
-    /// use vibration::modal::ModalModel;
+    /// use vibration::modal::{ModalModel, Residual};
     /// use vibration::{ChainLink, MdofSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 1.0, damping: 0.0 };
     /// let sys = MdofSystem::chain(&[link; 3])?.with_rayleigh_damping(0.3, 0.1)?;
@@ -590,7 +618,7 @@ impl<T: Real> ModalResponse<T> {
     ///
     /// ```
     /// use vibration::forcing::Step;
-    /// use vibration::modal::ModalModel;
+    /// use vibration::modal::{ModalModel, Residual};
     /// use vibration::{ChainLink, MdofSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 1.0, damping: 0.0 };
     /// let r = ModalModel::new(&MdofSystem::chain(&[link; 2])?)?
@@ -613,7 +641,7 @@ impl<T: Real> ModalResponse<T> {
     ///
     /// ```
     /// use vibration::forcing::Step;
-    /// use vibration::modal::ModalModel;
+    /// use vibration::modal::{ModalModel, Residual};
     /// use vibration::{ChainLink, MdofSystem};
     /// let link = ChainLink { mass: 1.0_f64, stiffness: 1.0, damping: 0.0 };
     /// let r = ModalModel::new(&MdofSystem::chain(&[link; 3])?)?
