@@ -7,7 +7,7 @@
 
 use crate::common::reference::{list, rows};
 use serde_json::Value;
-use vibration::modal::{Modes, Rayleigh, is_classically_damped};
+use vibration::modal::{Modes, Rayleigh, Residual, is_classically_damped};
 use vibration::nalgebra::DMatrix;
 use vibration::{ChainLink, MdofSystem, Real, SecondOrderSystem};
 
@@ -54,7 +54,7 @@ fn shear_buildings<T: Real>() {
             (64.0 * n as f64 * u, 4e3 * n as f64 * u)
         };
         let w = modes.frequencies();
-        let hz = modes.frequencies_hz();
+        let hz: Vec<_> = modes.frequencies_hz().collect();
         let iota = vec![T::one(); n];
         let gamma = modes.participation(&iota).unwrap();
         let eff = modes.effective_mass(&iota).unwrap();
@@ -252,7 +252,7 @@ mod properties {
                 .unwrap()
                 .column(n - 1, w)
             {
-                let m = modal.frf_column(n - 1, w, n, false).unwrap();
+                let m = modal.frf_column(n - 1, w, n, Residual::Omitted).unwrap();
                 prop_assert!(
                     (&m - &direct).norm() <= 1e-9 * direct.norm(),
                     "modal vs direct FRF"
@@ -360,7 +360,7 @@ fn modal_frf_equals_direct_frf() {
             let om = lo * (hi / lo).powf(i as f64 / 39.0);
             let j = (i * 7) % n;
             let direct = frf.column(j, om).unwrap();
-            let modal_col = modal.frf_column(j, om, n, false).unwrap();
+            let modal_col = modal.frf_column(j, om, n, Residual::Omitted).unwrap();
             let rel = (&modal_col - &direct).norm() / direct.norm();
             worst = worst.max(rel);
             assert!(rel < 1e-9, "n = {n}, ω = {om}: {rel:e}");
@@ -504,8 +504,8 @@ fn residual_flexibility_improves_truncation() {
     let frf = Frf::new(&sys).unwrap();
     let w = modal.modes().frequencies()[2].value() * 0.8; // between modes 2 and 3
     let direct = frf.entry(39, 10, w).unwrap();
-    let plain = modal.frf_entry(39, 10, w, 5, false).unwrap();
-    let corrected = modal.frf_entry(39, 10, w, 5, true).unwrap();
+    let plain = modal.frf_entry(39, 10, w, 5, Residual::Omitted).unwrap();
+    let corrected = modal.frf_entry(39, 10, w, 5, Residual::Static).unwrap();
     let (e_plain, e_corr) = (
         (plain - direct).norm() / direct.norm(),
         (corrected - direct).norm() / direct.norm(),
@@ -519,7 +519,7 @@ fn residual_flexibility_improves_truncation() {
     assert!(e_corr < 0.25 * e_plain);
     // At ω = 0 the corrected sum is exact.
     let (s0, d0) = (
-        modal.frf_entry(39, 10, 0.0, 5, true).unwrap(),
+        modal.frf_entry(39, 10, 0.0, 5, Residual::Static).unwrap(),
         frf.entry(39, 10, 0.0).unwrap(),
     );
     assert!((s0 - d0).norm() < 1e-12 * d0.norm());
@@ -776,7 +776,8 @@ fn graded_chain_modes_are_relatively_accurate() {
             .collect();
         let w = Modes::new(&MdofSystem::chain(&links).unwrap())
             .unwrap()
-            .frequencies();
+            .frequencies()
+            .to_vec();
         for j in 0..10 {
             let e = (w[j].value() as f64 - omega[j]).abs() / omega[j];
             assert!(
@@ -825,7 +826,7 @@ fn cantilever<T: Real>(elements: usize) -> MdofSystem<T> {
 #[test]
 fn cantilever_low_modes_are_relatively_accurate() {
     let sys = cantilever::<f64>(40);
-    let w = Modes::new(&sys).unwrap().frequencies();
+    let w = Modes::new(&sys).unwrap().frequencies().to_vec();
     let tol = 64.0 * 80.0 * f64::EPSILON;
     for j in 0..4 {
         let e = (w[j].value() - CANTILEVER_40[j]).abs() / CANTILEVER_40[j];
@@ -838,14 +839,14 @@ fn cantilever_low_modes_are_relatively_accurate() {
         );
     }
     let s32 = cantilever::<f32>(16);
-    let w32 = Modes::new(&s32).unwrap().frequencies();
+    let w32 = Modes::new(&s32).unwrap().frequencies().to_vec();
     let s64 = MdofSystem::new(
         s32.mass().map(|x| x as f64),
         DMatrix::zeros(32, 32),
         s32.stiffness().map(|x| x as f64),
     )
     .unwrap();
-    let w64 = Modes::new(&s64).unwrap().frequencies();
+    let w64 = Modes::new(&s64).unwrap().frequencies().to_vec();
     for j in 0..4 {
         let e = (w32[j].value() as f64 - w64[j].value()).abs() / w64[j].value();
         println!("cantilever 16 f32 mode {j}: rel err {e:.2e}");
@@ -1024,7 +1025,7 @@ fn modal_frf_is_normwise_accurate_the_direct_one_here_componentwise() {
     let big = h.iter().fold(0.0_f64, |b, z| b.max(z.norm()));
     let modal = ModalModel::new(&sys)
         .unwrap()
-        .frf_entry(19, 0, w, 20, false)
+        .frf_entry(19, 0, w, 20, Residual::Omitted)
         .unwrap();
     let err = (modal - exact).norm();
     println!(
