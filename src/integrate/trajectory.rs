@@ -51,7 +51,7 @@ impl Stats {
     /// // limit on the fast mode for the whole run.
     /// let links = [ChainLink { mass: 1.0, stiffness: 1.0, damping: 0.0 }, ChainLink { mass: 0.01, stiffness: 1e4, damping: 0.0 }];
     /// let chain = MdofSystem::chain(&links)?; // ω ≈ 0.7 and 1000 rad/s
-    /// let f = vibration::forcing::AtDof::new(Harmonic::cosine(1.0, 0.5)?, 0, 2)?;
+    /// let f = vibration::forcing::AtDof::new(2, 0, Harmonic::cosine(1.0, 0.5)?)?;
     /// let dp = DormandPrince54::new(1e-5, 1e-5)?;
     /// let run = Simulation::new(&chain, &f).span(0.0, 5.0)?.run(&dp, Output::steps())?;
     /// assert!(run.stats().stiff());
