@@ -498,6 +498,210 @@ fn ratios(c: &mut Criterion) {
     g.finish();
 }
 
+/// The multi-DOF case of the adaptive pairs: a fixed–fixed chain of 20 unit masses tied by
+/// springs of 100 N/m and dampers of 0.2 N·s/m, driven at the first mass by
+/// `F0 cos(W t)`, from rest, t ∈ [0, 20].
+const CHAIN_N: usize = 20;
+const CHAIN_T1: f64 = 20.0;
+
+struct Chain;
+
+impl ode_solvers::System<f64, ode_solvers::SVector<f64, 40>> for Chain {
+    fn system(
+        &self,
+        t: f64,
+        y: &ode_solvers::SVector<f64, 40>,
+        dy: &mut ode_solvers::SVector<f64, 40>,
+    ) {
+        let (k, c, n) = (100.0, 0.2, CHAIN_N);
+        for i in 0..n {
+            let (xl, vl) = if i > 0 {
+                (y[i - 1], y[n + i - 1])
+            } else {
+                (0.0, 0.0)
+            };
+            let (xr, vr) = if i + 1 < n {
+                (y[i + 1], y[n + i + 1])
+            } else {
+                (0.0, 0.0)
+            };
+            let f = if i == 0 { F0 * (W * t).cos() } else { 0.0 };
+            dy[i] = y[n + i];
+            dy[n + i] = f - k * (2.0 * y[i] - xl - xr) - c * (2.0 * y[n + i] - vl - vr);
+        }
+    }
+}
+
+/// ode_solvers' Dopri5 on the chain with its default parameters.
+fn ode_solvers_chain(tol: f64) -> f64 {
+    let mut s = ode_solvers::Dopri5::from_param(
+        Chain,
+        0.0,
+        CHAIN_T1,
+        CHAIN_T1,
+        ode_solvers::SVector::<f64, 40>::zeros(),
+        tol,
+        tol,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        CHAIN_T1,
+        0.0,
+        10_000_000,
+        1000,
+        ode_solvers::OutputType::Sparse,
+    );
+    s.integrate().unwrap();
+    s.y_out().last().unwrap()[0]
+}
+
+type ChainDynamics<'a> = vibration::integrate::Forced<
+    'a,
+    f64,
+    vibration::MdofSystem<f64>,
+    vibration::forcing::AtDof<Harmonic<f64>>,
+>;
+
+/// The chain as the crate's own dynamics (`Forced`, the same evaluations as a run of
+/// ours), for ode_solvers: the ratio then measures the integrators alone.
+struct ChainForced<'a> {
+    /// The dynamics and its x, v, a buffers.
+    d: std::cell::RefCell<(ChainDynamics<'a>, [nalgebra::DVector<f64>; 3])>,
+}
+
+impl ode_solvers::System<f64, ode_solvers::SVector<f64, 40>> for ChainForced<'_> {
+    fn system(
+        &self,
+        t: f64,
+        y: &ode_solvers::SVector<f64, 40>,
+        dy: &mut ode_solvers::SVector<f64, 40>,
+    ) {
+        use vibration::integrate::Dynamics;
+        let n = CHAIN_N;
+        let (d, [x, v, a]) = &mut *self.d.borrow_mut();
+        x.as_mut_slice().copy_from_slice(&y.as_slice()[..n]);
+        v.as_mut_slice().copy_from_slice(&y.as_slice()[n..]);
+        d.acceleration(t, x, v, a);
+        dy.as_mut_slice()[..n].copy_from_slice(v.as_slice());
+        dy.as_mut_slice()[n..].copy_from_slice(a.as_slice());
+    }
+}
+
+/// ode_solvers' Dopri5 on the crate's dynamics of the chain.
+fn ode_solvers_chain_forced<'a>(
+    chain: &'a vibration::MdofSystem<f64>,
+    load: &'a vibration::forcing::AtDof<Harmonic<f64>>,
+    tol: f64,
+) -> f64 {
+    let z = || nalgebra::DVector::zeros(CHAIN_N);
+    let sys = ChainForced {
+        d: std::cell::RefCell::new((
+            vibration::integrate::Forced::new(chain, load).unwrap(),
+            [z(), z(), z()],
+        )),
+    };
+    let mut s = ode_solvers::Dopri5::from_param(
+        sys,
+        0.0,
+        CHAIN_T1,
+        CHAIN_T1,
+        ode_solvers::SVector::<f64, 40>::zeros(),
+        tol,
+        tol,
+        0.9,
+        0.04,
+        0.2,
+        10.0,
+        CHAIN_T1,
+        0.0,
+        10_000_000,
+        1000,
+        ode_solvers::OutputType::Sparse,
+    );
+    s.integrate().unwrap();
+    s.y_out().last().unwrap()[0]
+}
+
+/// Both pairs on the benchmark problem and on the chain, each interleaved with
+/// ode_solvers' Dopri5 at the same tolerance (a fixed baseline for DOP853 too).
+fn pairs(c: &mut Criterion) {
+    use vibration::integrate::{DormandPrince54, DormandPrince853};
+    let mut g = c.benchmark_group("interleaved_pairs");
+    configure(&mut g);
+    let (s, f) = problem();
+    let sim = || {
+        Simulation::new(&s, &f)
+            .initial(X0, 0.0)
+            .span(0.0, T1)
+            .unwrap()
+    };
+    for tol in [1e-8, 1e-10] {
+        let dop = DormandPrince853::new(tol, tol).unwrap();
+        interleaved(
+            &mut g,
+            &format!("dop853_final_only_vs_ode_solvers_dopri5_tol_{tol:e}"),
+            || {
+                sim()
+                    .run_adaptive_on_grid(black_box(&dop), &[T1])
+                    .unwrap()
+                    .last()
+                    .x
+            },
+            || ode_solvers_dopri5(black_box(tol)).0,
+        );
+    }
+    let chain = vibration::structures::uniform_fixed_fixed_chain(CHAIN_N, 1.0, 100.0, 0.2).unwrap();
+    let load = vibration::forcing::AtDof::new(f, 0, CHAIN_N).unwrap();
+    let sim = || Simulation::new(&chain, &load).span(0.0, CHAIN_T1).unwrap();
+    let tol = 1e-8;
+    let dp = DormandPrince54::new(tol, tol).unwrap();
+    let dop = DormandPrince853::new(tol, tol).unwrap();
+    for (name, r) in [
+        ("DP54", sim().run_adaptive(&dp).unwrap()),
+        ("DOP853", sim().run_adaptive(&dop).unwrap()),
+    ] {
+        eprintln!("chain{CHAIN_N} tol {tol:e} {name}: {:?}", r.stats());
+    }
+    interleaved(
+        &mut g,
+        &format!("dopri5_chain{CHAIN_N}_final_only_vs_ode_solvers_tol_{tol:e}"),
+        || {
+            sim()
+                .run_adaptive_on_grid(black_box(&dp), &[CHAIN_T1])
+                .unwrap()
+                .last()
+                .x[0]
+        },
+        || ode_solvers_chain(black_box(tol)),
+    );
+    interleaved(
+        &mut g,
+        &format!("dopri5_chain{CHAIN_N}_final_only_vs_ode_solvers_same_dynamics_tol_{tol:e}"),
+        || {
+            sim()
+                .run_adaptive_on_grid(black_box(&dp), &[CHAIN_T1])
+                .unwrap()
+                .last()
+                .x[0]
+        },
+        || ode_solvers_chain_forced(&chain, &load, black_box(tol)),
+    );
+    interleaved(
+        &mut g,
+        &format!("dop853_chain{CHAIN_N}_final_only_vs_ode_solvers_dopri5_tol_{tol:e}"),
+        || {
+            sim()
+                .run_adaptive_on_grid(black_box(&dop), &[CHAIN_T1])
+                .unwrap()
+                .last()
+                .x[0]
+        },
+        || ode_solvers_chain(black_box(tol)),
+    );
+    g.finish();
+}
+
 criterion_group!(
     benches,
     rk4,
@@ -505,6 +709,8 @@ criterion_group!(
     every_method,
     quarter_car,
     dopri5,
-    ratios
+    ratios,
+    pairs
 );
+
 criterion_main!(benches);
