@@ -213,7 +213,9 @@ impl<T: Real, P: EmbeddedPair<T>> Adaptive<T, P> {
     pub fn pair(&self) -> &P {
         &self.pair
     }
+}
 
+impl<T: Real, P> Adaptive<T, P> {
     /// The error scale of these settings.
     pub(super) fn scale(&self) -> ErrorScale<'_, T> {
         ErrorScale {

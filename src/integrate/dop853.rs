@@ -1,10 +1,10 @@
 //! Hairer's DOP853: the Dormand–Prince 8(5,3) pair with its seventh-order continuous
 //! extension.
 
-use super::embedded::{EmbeddedPair, PairInfo, combine, sealed};
-use super::{Adaptive, Dynamics, State};
-use crate::Real;
-use crate::system::Coordinates;
+use super::Adaptive;
+use super::embedded::sealed;
+use super::tableau::{Controller, LowOrderEstimate, Powers, Tableau};
+use core::fmt::Debug;
 
 /// Adaptive Dormand–Prince 8(5,3) (Hairer's DOP853) on the first-order form
 /// `(x, v)' = (v, a(t, x, v))`: twelve stages and one more at the end of an accepted
@@ -43,8 +43,12 @@ use crate::system::Coordinates;
 /// ```
 pub type DormandPrince853<T> = Adaptive<T, Dop853>;
 
-/// The Dormand–Prince 8(5,3) pair of Hairer's DOP853: the [`EmbeddedPair`] of
-/// [`DormandPrince853`].
+/// The Dormand–Prince 8(5,3) pair of Hairer's DOP853: the
+/// [`EmbeddedPair`](super::EmbeddedPair) of [`DormandPrince853`], as constant data
+/// driving the crate's one explicit-pair stepper.
+///
+/// Its stable step (from the stability polynomial of its twelve stages):
+/// `c h ≤ 6.39` on the real axis, `ω h ≤ 5.96` on an undamped mode.
 ///
 /// # Examples
 ///
@@ -58,10 +62,10 @@ pub struct Dop853;
 
 impl sealed::Sealed for Dop853 {}
 
+super::tableau::embedded_pair!(Dop853);
+
 // Hairer's dop853.f coefficients as published (30 digits; the compiler rounds them).
-// Checked in the tests below: each cᵢ is the sum of its row of A, the weights satisfy
-// the quadrature conditions to order 8, the error weights annihilate cᵏ for k ≤ 4, and
-// the third-order weights integrate cᵏ exactly for k ≤ 2.
+// Their order conditions are checked from this data in the tests of `tableau`.
 #[allow(clippy::excessive_precision, clippy::unreadable_literal)]
 mod coefficients {
     /// The nodes `cᵢ` of the 16 stages (12 of the step, the FSAL stage 13 at the end,
@@ -84,114 +88,42 @@ mod coefficients {
         0.2e+00,
         0.777777777777777777777777777778e+00,
     ];
-    /// The coupling coefficients `aᵢⱼ` (row 13: the weights `bⱼ` of the eighth-order solution).
-    pub(super) const A: [[f64; 15]; 16] = [
-        [
-            0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
-        ],
-        [
-            5.26001519587677318785587544488e-2,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-        ],
-        [
+    /// The coupling coefficients `aᵢⱼ`, `j < i` (row 13: the weights `bⱼ` of the
+    /// eighth-order solution).
+    pub(super) const A: [&[f64]; 16] = [
+        &[],
+        &[5.26001519587677318785587544488e-2],
+        &[
             1.97250569845378994544595329183e-2,
             5.91751709536136983633785987549e-2,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             2.95875854768068491816892993775e-2,
             0.0,
             8.87627564304205475450678981324e-2,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             2.41365134159266685502369798665e-1,
             0.0,
             -8.84549479328286085344864962717e-1,
             9.24834003261792003115737966543e-1,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             3.7037037037037037037037037037e-2,
             0.0,
             0.0,
             1.70828608729473871279604482173e-1,
             1.25467687566822425016691814123e-1,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             3.7109375e-2,
             0.0,
             0.0,
             1.70252211019544039314978060272e-1,
             6.02165389804559606850219397283e-2,
             -1.7578125e-2,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             3.70920001185047927108779319836e-2,
             0.0,
             0.0,
@@ -199,16 +131,8 @@ mod coefficients {
             1.07262030446373284651809199168e-1,
             -1.53194377486244017527936158236e-2,
             8.27378916381402288758473766002e-3,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             6.24110958716075717114429577812e-1,
             0.0,
             0.0,
@@ -217,15 +141,8 @@ mod coefficients {
             2.75920996994467083049415600797e1,
             2.01540675504778934086186788979e1,
             -4.34898841810699588477366255144e1,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             4.77662536438264365890433908527e-1,
             0.0,
             0.0,
@@ -235,14 +152,8 @@ mod coefficients {
             1.52792336328824235832596922938e1,
             -3.32882109689848629194453265587e1,
             -2.03312017085086261358222928593e-2,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             -9.3714243008598732571704021658e-1,
             0.0,
             0.0,
@@ -253,13 +164,8 @@ mod coefficients {
             2.27394870993505042818970056734e1,
             2.49360555267965238987089396762e0,
             -3.0467644718982195003823669022e0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             2.27331014751653820792359768449e0,
             0.0,
             0.0,
@@ -271,12 +177,8 @@ mod coefficients {
             -8.87285693353062954433549289258e0,
             1.23605671757943030647266201528e1,
             6.43392746015763530355970484046e-1,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             5.42937341165687622380535766363e-2,
             0.0,
             0.0,
@@ -289,11 +191,8 @@ mod coefficients {
             -1.52160949662516078556178806805e-1,
             2.01365400804030348374776537501e-1,
             4.47106157277725905176885569043e-2,
-            0.0,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             5.61675022830479523392909219681e-2,
             0.0,
             0.0,
@@ -307,10 +206,8 @@ mod coefficients {
             8.20105229563468988491666602057e-3,
             7.56789766054569976138603589584e-3,
             -8.298e-3,
-            0.0,
-            0.0,
         ],
-        [
+        &[
             3.18346481635021405060768473261e-2,
             0.0,
             0.0,
@@ -325,9 +222,8 @@ mod coefficients {
             3.82571090835658412954920192323e-4,
             -3.40465008687404560802977114492e-4,
             1.41312443674632500278074618366e-1,
-            0.0,
         ],
-        [
+        &[
             -4.28896301583791923408573538692e-1,
             0.0,
             0.0,
@@ -360,10 +256,19 @@ mod coefficients {
         0.8192320648511571246570742613e-01,
         -0.2235530786388629525884427845e-01,
     ];
-    /// The third-order embedded weights on stages 1, 9 and 12 (`bhh`).
-    pub(super) const BHH: [f64; 3] = [
+    /// The third-order embedded weights `bhh` (on stages 1, 9 and 12).
+    pub(super) const BHH: [f64; 12] = [
         0.244094488188976377952755905512e+00,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
+        0.0,
         0.733846688281611857341361741547e+00,
+        0.0,
+        0.0,
         0.220588235294117647058823529412e-01,
     ];
     /// The dense-output coefficients `d₄…d₇` over the 16 stages.
@@ -442,353 +347,40 @@ mod coefficients {
         ],
     ];
 }
-use coefficients::{A, BHH, C, DD, ER};
 
-/// The 16 stages (x and v parts), the candidate end, the controller's memory and the
-/// dense output of a DOP853 run.
-#[derive(Debug, Clone)]
-pub struct Dop853Workspace<T, C> {
-    kx: [C; 16],
-    kv: [C; 16],
-    xs: C,
-    vs: C,
-    /// The candidate end; after [`EmbeddedPair::accept`], the start of the step.
-    xn: C,
-    vn: C,
-    /// Dense output: `y(θ) = r₀ + θ(r₁ + θ₁(r₂ + θ(r₃ + θ₁(r₄ + θ(r₅ + θ₁(r₆ + θ r₇))))))`,
-    /// `θ₁ = 1 − θ`, x then v.
-    rx: [C; 8],
-    rv: [C; 8],
-    dense_ready: bool,
-    dense_evaluations: usize,
-    t_old: T,
-    h_old: T,
-    rejected: bool,
-    /// Spare buffers the start of the step is moved into while the dense stages run
-    /// (made with the workspace, so that building the dense output allocates nothing).
-    spare: Option<(C, C)>,
-}
-
-impl<T: Real> EmbeddedPair<T> for Dop853 {
-    type Workspace<C: Coordinates<T>> = Dop853Workspace<T, C>;
-
-    /// From the stability polynomial of the twelve stages (row 13 of `A` holds the
-    /// weights): `c h ≤ 6.39` on the real axis, `ω h ≤ 5.96` on an undamped mode.
-    fn stable_step(&self, omega: T, damping_rate: T) -> Option<T> {
-        use coefficients::A;
-        let p = super::stability::explicit_polynomial(12, |i, j| A[i][j], |j| A[12][j]);
-        super::stability::runge_kutta_step(&p, omega, damping_rate)
-    }
-
-    fn info(&self) -> PairInfo {
-        PairInfo {
-            name: "DOP853",
-            order: 8,
-            embedded_orders: &[5, 3],
-            dense_order: 7,
-            evaluations_per_step: 12,
-            evaluations_per_rejection: 11,
-            dense_evaluations: 3,
-        }
-    }
-
-    fn workspace<D: Dynamics<T>>(
-        &self,
-        method: &Adaptive<T, Self>,
-        d: &D,
-    ) -> crate::Result<Dop853Workspace<T, D::Coords>> {
-        method.scale().check(d.dof())?;
-        let z = d.zero_coords();
-        Ok(Dop853Workspace {
-            kx: core::array::from_fn(|_| z.clone()),
-            kv: core::array::from_fn(|_| z.clone()),
-            xs: z.clone(),
-            vs: z.clone(),
-            xn: z.clone(),
-            vn: z.clone(),
-            rx: core::array::from_fn(|_| z.clone()),
-            rv: core::array::from_fn(|_| z.clone()),
-            dense_ready: false,
-            dense_evaluations: 0,
-            t_old: T::zero(),
-            h_old: T::zero(),
-            rejected: false,
-            spare: Some((z.clone(), z)),
-        })
-    }
-
-    fn attempt<D: Dynamics<T>>(
-        &self,
-        method: &Adaptive<T, Self>,
-        d: &mut D,
-        ws: &mut Dop853Workspace<T, D::Coords>,
-        s: &State<T, D::Coords>,
-        h: T,
-        t_end: T,
-    ) -> T {
-        let n = s.x.as_slice().len();
-        ws.kx[0].as_mut_slice().copy_from_slice(s.v.as_slice());
-        ws.kv[0].as_mut_slice().copy_from_slice(s.a.as_slice());
-        let (x, v, t) = (s.x.as_slice(), s.v.as_slice(), s.t);
-        stage::<T, D, 1>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 2>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 3>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 4>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 5>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 6>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 7>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 8>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 9>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 10>(d, ws, x, v, t, h, t_end);
-        stage::<T, D, 11>(d, ws, x, v, t, h, t_end);
-        // The eighth-order solution (row 13 of A holds the weights bⱼ) and the two error
-        // estimates e₅ = Σ erⱼ kⱼ and e₃ = Σ bⱼ kⱼ − (bhh₁ k₁ + bhh₂ k₉ + bhh₃ k₁₂), one half
-        // of the state at a time (e₅, e₃ in the stage scratch), weighted and summed.
-        let scale = method.scale();
-        let (mut err5, mut err3) = (T::zero(), T::zero());
-        for half in 0..2 {
-            let (k, y, yn) = if half == 0 {
-                (&ws.kx, x, ws.xn.as_mut_slice())
-            } else {
-                (&ws.kv, v, ws.vn.as_mut_slice())
-            };
-            let (e5, e3) = (ws.xs.as_mut_slice(), ws.vs.as_mut_slice());
-            for i in 0..n {
-                let (sb, s5) = (combine(&A[12][..12], k, i), combine(&ER[..12], k, i));
-                yn[i] = y[i] + h * sb;
-                e5[i] = s5;
-                e3[i] = sb
-                    - T::lit(BHH[0]) * k[0].as_slice()[i]
-                    - T::lit(BHH[1]) * k[8].as_slice()[i]
-                    - T::lit(BHH[2]) * k[11].as_slice()[i];
-            }
-            scale.for_each(half * n, y, yn, |i, w| {
-                let (a, b) = (e5[i] * w, e3[i] * w);
-                err5 += a * a;
-                err3 += b * b;
-            });
-        }
-        let mut deno = err5 + T::lit(0.01) * err3;
-        if deno.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
-            deno = T::one();
-        }
-        let err = h.abs() * err5 / (T::lit((2 * n) as f64) * deno).sqrt();
-        if err.finite() {
-            err
-        } else {
-            T::lit(f64::INFINITY)
-        }
-    }
-
-    fn accept<D: Dynamics<T>>(
-        &self,
-        d: &mut D,
-        ws: &mut Dop853Workspace<T, D::Coords>,
-        s: &mut State<T, D::Coords>,
-        h: T,
-        t_end: T,
-    ) {
-        // Stage 13: the acceleration at the end, the first stage of the next step.
-        d.acceleration(t_end, &ws.xn, &ws.vn, &mut ws.kv[12]);
-        ws.kx[12].as_mut_slice().copy_from_slice(ws.vn.as_slice());
-        // The end becomes the state, the start stays in xn, vn for the dense output.
-        core::mem::swap(&mut s.x, &mut ws.xn);
-        core::mem::swap(&mut s.v, &mut ws.vn);
-        s.a.as_mut_slice().copy_from_slice(ws.kv[12].as_slice());
-        ws.t_old = s.t;
-        ws.h_old = h;
-        ws.dense_ready = false;
-    }
-
-    /// Hairer's DOP853 controller with its defaults: `h / clamp(err^{1/8} / 0.9, 1/6,
-    /// 1/0.333)` (β = 0: no PI term; `err^{1/8}` by three square roots), after a
-    /// rejection no larger than the rejected step; for a rejected step
-    /// `h / min(1/0.333, err^{1/8} / 0.9)`.
-    fn next_step<C: Coordinates<T>>(
-        &self,
-        ws: &mut Dop853Workspace<T, C>,
-        h: T,
-        err: T,
-        accepted: bool,
-    ) -> T {
-        let (safe, facc1, facc2) = (T::lit(0.9), T::lit(1.0 / 0.333), T::lit(1.0 / 6.0));
-        let fac11 = err.sqrt().sqrt().sqrt();
-        if accepted {
-            let fac = (fac11 / safe).min(facc1).max(facc2);
-            let mut h_new = h / fac;
-            if ws.rejected {
-                h_new = h_new.min(h);
-            }
-            ws.rejected = false;
-            h_new
-        } else {
-            ws.rejected = true;
-            h / facc1.min(fac11 / safe)
-        }
-    }
-
-    fn dense<D: Dynamics<T>>(
-        &self,
-        d: &mut D,
-        ws: &mut Dop853Workspace<T, D::Coords>,
-        end: &State<T, D::Coords>,
-        t: T,
-        x: &mut D::Coords,
-        v: &mut D::Coords,
-    ) {
-        if !ws.dense_ready {
-            prepare_dense(d, ws, end);
-        }
-        let th = (t - ws.t_old) / ws.h_old;
-        let th1 = T::one() - th;
-        let eval = |r: &[D::Coords; 8], i: usize| {
-            let r = |k: usize| r[k].as_slice()[i];
-            r(0) + th
-                * (r(1)
-                    + th1
-                        * (r(2)
-                            + th * (r(3) + th1 * (r(4) + th * (r(5) + th1 * (r(6) + th * r(7)))))))
-        };
-        for i in 0..x.as_slice().len() {
-            x.as_mut_slice()[i] = eval(&ws.rx, i);
-            v.as_mut_slice()[i] = eval(&ws.rv, i);
-        }
-    }
-
-    fn dense_evaluations_made<C: Coordinates<T>>(&self, ws: &Dop853Workspace<T, C>) -> usize {
-        ws.dense_evaluations
-    }
-}
-
-/// The three extra stages and the coefficients of the continuous extension of the last
-/// accepted step, from its start (in `xn`, `vn`) to `end`.
-fn prepare_dense<T: Real, D: Dynamics<T>>(
-    d: &mut D,
-    ws: &mut Dop853Workspace<T, D::Coords>,
-    end: &State<T, D::Coords>,
-) {
-    let (t, h) = (ws.t_old, ws.h_old);
-    // Move the start out of the workspace (into the spare buffers' place) for the
-    // stages, which borrow the workspace, and back after.
-    let (mut x0, mut v0) = match ws.spare.take() {
-        Some(p) => p,
-        None => (ws.xn.clone(), ws.vn.clone()),
+impl Tableau for Dop853 {
+    const NAME: &'static str = "DOP853";
+    const ORDER: u32 = 8;
+    const EMBEDDED_ORDERS: &'static [u32] = &[5, 3];
+    const DENSE_ORDER: u32 = 7;
+    const C: &'static [f64] = &coefficients::C;
+    const A: &'static [&'static [f64]] = &coefficients::A;
+    const STEP_STAGES: usize = 12;
+    const LAST: usize = 12;
+    const ERROR: &'static [f64] = &coefficients::ER;
+    const LOW_ORDER: Option<LowOrderEstimate> = Some(LowOrderEstimate {
+        weights: &coefficients::BHH,
+        weight: 0.01,
+    });
+    const DENSE: &'static [&'static [f64]] = &[
+        &coefficients::DD[0],
+        &coefficients::DD[1],
+        &coefficients::DD[2],
+        &coefficients::DD[3],
+    ];
+    // Hairer's defaults: safety 0.9, fac1 = 0.333, fac2 = 6, β = 0 (no PI term).
+    const CONTROLLER: Controller = Controller {
+        safety: 0.9,
+        alpha: 1.0 / 8.0,
+        beta: 0.0,
+        prev_floor: 1e-4,
+        min_factor: 0.333,
+        max_factor: 6.0,
+        hold_after_rejection: true,
+        // libm's: twelve evaluations a step hide the controller, and the steps stay
+        // those of Hairer's code.
+        powers: Powers::Libm,
     };
-    core::mem::swap(&mut ws.xn, &mut x0);
-    core::mem::swap(&mut ws.vn, &mut v0);
-    {
-        let (x, v) = (x0.as_slice(), v0.as_slice());
-        stage::<T, D, 13>(d, ws, x, v, t, h, t + h);
-        stage::<T, D, 14>(d, ws, x, v, t, h, t + h);
-        stage::<T, D, 15>(d, ws, x, v, t, h, t + h);
-        ws.dense_evaluations += 3;
-        fill(&ws.kx, &mut ws.rx, x, end.x.as_slice(), h);
-        fill(&ws.kv, &mut ws.rv, v, end.v.as_slice(), h);
-    }
-    core::mem::swap(&mut ws.xn, &mut x0);
-    core::mem::swap(&mut ws.vn, &mut v0);
-    ws.spare = Some((x0, v0));
-    ws.dense_ready = true;
-}
-
-/// Hairer's `cont` for one half of the state.
-fn fill<T: Real, C: Coordinates<T>>(k: &[C; 16], r: &mut [C; 8], y0: &[T], y1: &[T], h: T) {
-    for i in 0..y0.len() {
-        let ydiff = y1[i] - y0[i];
-        let bspl = h * k[0].as_slice()[i] - ydiff;
-        r[0].as_mut_slice()[i] = y0[i];
-        r[1].as_mut_slice()[i] = ydiff;
-        r[2].as_mut_slice()[i] = bspl;
-        r[3].as_mut_slice()[i] = ydiff - h * k[12].as_slice()[i] - bspl;
-        for (row, dd) in DD.iter().enumerate() {
-            r[4 + row].as_mut_slice()[i] = h * combine(dd, k, i);
-        }
-    }
-}
-
-/// Stage `S` (0-based) of a step from `(x, v)` at `t`: `y_S = y + h Σ_{j<S} a_{Sj} k_j`,
-/// `k_S = (v_S, a(t + c_S h, y_S))`, the stages with `c = 1` (11 and 12) at `t_end`.
-#[inline(always)]
-fn stage<T: Real, D: Dynamics<T>, const S: usize>(
-    d: &mut D,
-    ws: &mut Dop853Workspace<T, D::Coords>,
-    x: &[T],
-    v: &[T],
-    t: T,
-    h: T,
-    t_end: T,
-) {
-    {
-        let (xs, vs) = (ws.xs.as_mut_slice(), ws.vs.as_mut_slice());
-        for i in 0..x.len() {
-            xs[i] = x[i] + h * combine(&A[S][..S], &ws.kx, i);
-            vs[i] = v[i] + h * combine(&A[S][..S], &ws.kv, i);
-        }
-    }
-    ws.kx[S].as_mut_slice().copy_from_slice(ws.vs.as_slice());
-    let ts = if S == 11 || S == 12 {
-        t_end
-    } else {
-        t + T::lit(C[S]) * h
-    };
-    d.acceleration(ts, &ws.xs, &ws.vs, &mut ws.kv[S]);
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn nodes_are_the_row_sums() {
-        // Exact in the published digits (to 6e-29); in f64 to the rounding of the sum,
-        // a few ulps of Σ|aᵢⱼ| (row 9 has entries of 40).
-        for (i, row) in A.iter().enumerate() {
-            let sum: f64 = row.iter().sum();
-            let size: f64 = row.iter().map(|a| a.abs()).sum();
-            let tol = 4.0 * f64::EPSILON * size;
-            assert!(
-                (sum - C[i]).abs() <= tol,
-                "row {}: {sum} vs {}",
-                i + 1,
-                C[i]
-            );
-        }
-    }
-
-    #[test]
-    fn weights_satisfy_the_order_conditions() {
-        let b = &A[12];
-        let c = &C[..15];
-        let dot = |w: &[f64], k: i32| -> f64 { w.iter().zip(c).map(|(w, c)| w * c.powi(k)).sum() };
-        // Quadrature to order 8: Σ bᵢ cᵢᵏ = 1/(k+1), k ≤ 7 (and not for k = 8).
-        for k in 0..8 {
-            assert!((dot(b, k) - 1.0 / (k + 1) as f64).abs() < 1e-14, "b c^{k}");
-        }
-        assert!((dot(b, 8) - 1.0 / 9.0).abs() > 1e-6);
-        // Σ bᵢ aᵢⱼ cⱼᵏ = 1/((k+1)(k+2)), k ≤ 6.
-        for k in 0..7 {
-            let s: f64 = (0..15)
-                .map(|i| b[i] * (0..15).map(|j| A[i][j] * C[j].powi(k)).sum::<f64>())
-                .sum();
-            assert!(
-                (s - 1.0 / ((k + 1) * (k + 2)) as f64).abs() < 1e-14,
-                "b A c^{k}"
-            );
-        }
-        // The fifth-order error weights annihilate cᵏ, k ≤ 4, and not k = 5.
-        for k in 0..5 {
-            assert!(dot(&ER, k).abs() < 1e-14, "er c^{k}");
-        }
-        assert!(dot(&ER, 5).abs() > 1e-4);
-        // The third-order weights on stages 1, 9, 12.
-        let mut bhh = [0.0; 15];
-        (bhh[0], bhh[8], bhh[11]) = (BHH[0], BHH[1], BHH[2]);
-        for k in 0..3 {
-            assert!(
-                (dot(&bhh, k) - 1.0 / (k + 1) as f64).abs() < 1e-15,
-                "bhh c^{k}"
-            );
-        }
-        assert!((dot(&bhh, 3) - 0.25).abs() > 1e-3);
-    }
+    type Stages<X: Clone + Debug> = [X; 16];
+    type Dense<X: Clone + Debug> = [X; 8];
 }

@@ -133,11 +133,11 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
 
     /// Attempts a step of `h` from `s` (with `s.a = a(s.t, s.x, s.v)`), the stages with
     /// node `c = 1` evaluated at `t_end` (`s.t + h`, or just below a discontinuity the step
-    /// lands on), and returns the scaled RMS error norm, or for [`Dopri5`](super::Dopri5)
-    /// its square (`+∞` if not finite): the step is accepted if it is ≤ 1, the same
-    /// steps either way, and DOPRI5 keeps a square root off the run's critical path
-    /// (every stage of the next step waits for the controller). The candidate end stays
-    /// in the workspace.
+    /// lands on), and returns the step's scaled RMS error norm, for every pair: the RMS
+    /// over the `2n` components of the error estimate divided by `scᵢ = atolᵢ + rtol ·
+    /// max(|yᵢ|, |ŷᵢ|)` (for DOP853, Hairer's combination of its fifth- and third-order
+    /// estimates, an RMS norm of the same scale), `+∞` if not finite. The step is
+    /// accepted if it is ≤ 1. The candidate end stays in the workspace.
     fn attempt<D: Dynamics<T>>(
         &self,
         method: &super::Adaptive<T, Self>,
@@ -161,9 +161,9 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
         t_end: T,
     );
 
-    /// The step-size controller: the next step after a step of `h` with error `err` (as
-    /// [`attempt`](Self::attempt) returned it), `accepted` or not (before the method's
-    /// maximum step is applied).
+    /// The step-size controller: the next step after a step of `h` with error norm `err`
+    /// (as [`attempt`](Self::attempt) returned it), `accepted` or not (before the
+    /// method's maximum step is applied).
     fn next_step<C: Coordinates<T>>(
         &self,
         ws: &mut Self::Workspace<C>,
@@ -227,23 +227,4 @@ fn initial_step<T: Real, D: Dynamics<T>>(
         (T::lit(0.01) / m).powf(T::one() / T::lit(order as f64))
     };
     (T::lit(100.0) * h0).min(h1).min(cap)
-}
-
-/// `Σⱼ cⱼ kⱼ[i]` over the nonzero tableau entries `cⱼ` (constants: the loop unrolls and
-/// the zeros drop out), summed from the first term on, not from 0: `0 + x` is not `x`
-/// for `x = −0`, so the compiler keeps a zero start as one more addition on each stage's
-/// critical path. 0 if every `cⱼ` is.
-#[inline(always)]
-pub(super) fn combine<T: Real, C: Coordinates<T>>(c: &[f64], k: &[C], i: usize) -> T {
-    let mut sum = None;
-    for (j, &cj) in c.iter().enumerate() {
-        if cj != 0.0 {
-            let term = T::lit(cj) * k[j].as_slice()[i];
-            sum = Some(match sum {
-                Some(s) => s + term,
-                None => term,
-            });
-        }
-    }
-    sum.unwrap_or(T::zero())
 }

@@ -119,6 +119,7 @@ mod newmark;
 mod rk4;
 mod semi_implicit_euler;
 mod stability;
+mod tableau;
 mod trajectory;
 mod velocity_verlet;
 
