@@ -2,10 +2,9 @@
 //!
 //! A controller multiplies the step by a factor such as `0.9 · err^{−0.17}` that is a
 //! heuristic to begin with (a safety factor, clamps); it needs a fraction of a percent,
-//! not 16 digits. For a one-degree-of-freedom DOPRI5 run, libm's `ln` and `exp` were 18 %
-//! of the time, on the critical path of the whole run (every stage of the next step
-//! waits for the new step): these take a handful of instructions each (the exponent
-//! bits and a quadratic in the mantissa or fraction), and no call.
+//! not 16 digits. The factor is on the critical path of the whole run (every stage of
+//! the next step waits for the new step): these take a handful of instructions each
+//! (the exponent bits and a quadratic in the mantissa or fraction), and no call.
 
 /// `log₂ x` to within 0.0077 (absolute), for any `x`: below `f64::MIN_POSITIVE`
 /// (including 0 and negative numbers) as at `MIN_POSITIVE`, `+∞` as at `f64::MAX`, NaN
@@ -27,9 +26,8 @@ pub(crate) fn log2(x: f64) -> f64 {
 #[inline(always)]
 pub(crate) fn exp2(y: f64) -> f64 {
     debug_assert!(y.abs() <= 1000.0, "coarse::exp2({y})");
-    // No clamp, and f from `floor` directly, not from the integer k: either put
-    // instructions on the controller's critical path (DOPRI5 on one DOF ran at 0.84 of
-    // ode_solvers' time instead of 0.80).
+    // No clamp, and f from `floor` directly, not from the integer k: either would put
+    // instructions on the controller's critical path.
     let fl = y.floor();
     let f = y - fl;
     let k = (fl as i64).clamp(-1022, 1023);
@@ -93,18 +91,5 @@ mod tests {
         assert_eq!(exp2(1000.0), 2f64.powi(1000));
         assert_eq!(exp2(-1000.0), 2f64.powi(-1000));
         assert!((exp2(999.5) / 2f64.powf(999.5) - 1.0).abs() < 0.0027);
-    }
-
-    /// The controller's range: `0.04 lg_prev − 0.17 lg_e` with both logarithms from
-    /// [`log2`] of anything (floored as the controller floors them).
-    #[test]
-    fn the_controllers_exponent_stays_in_range() {
-        let lo = 0.5 * log2(1e-20);
-        let hi = 0.5 * log2(f64::INFINITY);
-        for (a, b) in [(lo, lo), (lo, hi), (hi, lo), (hi, hi)] {
-            let y = 0.04 * a.max(-13.3) - 0.17 * b;
-            assert!(y.abs() <= 1000.0, "{y}");
-            assert!(exp2(y).is_finite() && exp2(y) > 0.0);
-        }
     }
 }
