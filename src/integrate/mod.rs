@@ -131,6 +131,7 @@ mod output;
 mod rk4;
 mod semi_implicit_euler;
 mod stability;
+mod tableau;
 mod trajectory;
 mod velocity_verlet;
 
