@@ -684,23 +684,24 @@ fn pairs(c: &mut Criterion) {
             &format!("dop853_final_only_vs_ode_solvers_dopri5_tol_{tol:e}"),
             || {
                 sim()
-                    .run_adaptive_on_grid(black_box(&dop), &[T1])
+                    .run(black_box(&dop), Output::at(&[T1]))
                     .unwrap()
                     .last()
+                    .unwrap()
                     .x
             },
             || ode_solvers_dopri5(black_box(tol)).0,
         );
     }
     let chain = vibration::structures::uniform_fixed_fixed_chain(CHAIN_N, 1.0, 100.0, 0.2).unwrap();
-    let load = vibration::forcing::AtDof::new(f, 0, CHAIN_N).unwrap();
+    let load = vibration::forcing::AtDof::new(CHAIN_N, 0, f).unwrap();
     let sim = || Simulation::new(&chain, &load).span(0.0, CHAIN_T1).unwrap();
     let tol = 1e-8;
     let dp = DormandPrince54::new(tol, tol).unwrap();
     let dop = DormandPrince853::new(tol, tol).unwrap();
     for (name, r) in [
-        ("DP54", sim().run_adaptive(&dp).unwrap()),
-        ("DOP853", sim().run_adaptive(&dop).unwrap()),
+        ("DP54", sim().run(&dp, Output::steps()).unwrap()),
+        ("DOP853", sim().run(&dop, Output::steps()).unwrap()),
     ] {
         eprintln!("chain{CHAIN_N} tol {tol:e} {name}: {:?}", r.stats());
     }
@@ -709,9 +710,10 @@ fn pairs(c: &mut Criterion) {
         &format!("dopri5_chain{CHAIN_N}_final_only_vs_ode_solvers_tol_{tol:e}"),
         || {
             sim()
-                .run_adaptive_on_grid(black_box(&dp), &[CHAIN_T1])
+                .run(black_box(&dp), Output::at(&[CHAIN_T1]))
                 .unwrap()
                 .last()
+                .unwrap()
                 .x[0]
         },
         || ode_solvers_chain(black_box(tol)),
@@ -721,9 +723,10 @@ fn pairs(c: &mut Criterion) {
         &format!("dopri5_chain{CHAIN_N}_final_only_vs_ode_solvers_same_dynamics_tol_{tol:e}"),
         || {
             sim()
-                .run_adaptive_on_grid(black_box(&dp), &[CHAIN_T1])
+                .run(black_box(&dp), Output::at(&[CHAIN_T1]))
                 .unwrap()
                 .last()
+                .unwrap()
                 .x[0]
         },
         || ode_solvers_chain_forced(&chain, &load, black_box(tol)),
@@ -733,9 +736,10 @@ fn pairs(c: &mut Criterion) {
         &format!("dop853_chain{CHAIN_N}_final_only_vs_ode_solvers_dopri5_tol_{tol:e}"),
         || {
             sim()
-                .run_adaptive_on_grid(black_box(&dop), &[CHAIN_T1])
+                .run(black_box(&dop), Output::at(&[CHAIN_T1]))
                 .unwrap()
                 .last()
+                .unwrap()
                 .x[0]
         },
         || ode_solvers_chain(black_box(tol)),
