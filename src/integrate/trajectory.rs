@@ -20,6 +20,7 @@ use crate::error::{Result, VibrationError};
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[non_exhaustive]
 pub struct Stats {
     /// Accepted steps.
     pub steps: usize,
