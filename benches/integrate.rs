@@ -76,6 +76,24 @@ fn hand_rk4(h: f64, n: usize) -> f64 {
     x
 }
 
+/// Plain-f64 Newmark average acceleration (β = ¼, γ = ½) on (x, v, a): the effective
+/// mass `m + γ h c + β h² k` divided once, the forcing evaluated once a step.
+fn hand_newmark(h: f64, n: usize) -> f64 {
+    let (beta, gamma) = (0.25, 0.5);
+    let inv = 1.0 / (M + gamma * h * C + beta * h * h * K);
+    let (mut x, mut v) = (X0, 0.0);
+    let mut a = (F0 - C * v - K * x) / M;
+    for k in 0..n {
+        let t1 = (k + 1) as f64 * h;
+        let xt = x + h * v + h * h * (0.5 - beta) * a;
+        let vt = v + h * (1.0 - gamma) * a;
+        a = (F0 * (W * t1).cos() - C * vt - K * xt) * inv;
+        x = xt + beta * h * h * a;
+        v = vt + gamma * h * a;
+    }
+    x
+}
+
 struct Oscillator;
 
 impl ode_solvers::System<f64, ode_solvers::Vector2<f64>> for Oscillator {
@@ -473,7 +491,7 @@ fn dopri5(c: &mut Criterion) {
     }
 }
 
-/// The ratios, each timed in alternation with its baseline (see
+/// The ratios to quote, each timed in alternation with its baseline (see
 /// `common::interleaved`): the ratio printed is the one to quote; the separate groups
 /// above give the absolute times.
 fn ratios(c: &mut Criterion) {
@@ -491,6 +509,12 @@ fn ratios(c: &mut Criterion) {
         "rk4_vs_ode_solvers_rk4",
         || run_to_end(&Fixed::new(RungeKutta4, black_box(H))),
         || ode_solvers_rk4(black_box(H)),
+    );
+    interleaved(
+        &mut g,
+        "newmark_vs_hand_loop",
+        || run_to_end(&Newmark::average_acceleration().with_step(black_box(H))),
+        || hand_newmark(black_box(H), STEPS),
     );
     let m = StateTransition::harmonic_hold(W).unwrap();
     let (phi, g0, g1) = hold_matrices(H);

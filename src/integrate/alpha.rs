@@ -31,6 +31,9 @@ pub struct AlphaWorkspace<T, C> {
     params: Alpha<T>,
     h: T,
     factor: SpdFactor<T>,
+    /// One degree of freedom in scalar (or `SVector<T, 1>`) coordinates: `[m, c, k,
+    /// 1/m_eff]`, the step written out in scalars (NaN for more degrees of freedom).
+    sdof: [T; 4],
     xt: C,
     vt: C,
     r: C,
@@ -48,6 +51,23 @@ impl<T: Real> Alpha<T> {
         SpdFactor::new(&m, "effective stiffness matrix")
     }
 
+    /// `[m, c, k, 1/m_eff]` of a one-DOF system at step `h` (see `AlphaWorkspace::sdof`).
+    fn sdof<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> [T; 4] {
+        if <S::Coords as Coordinates<T>>::LEN != Some(1) {
+            return [T::lit(f64::NAN); 4];
+        }
+        let one = T::one();
+        let (m, c, k) = (
+            s.mass_matrix()[(0, 0)],
+            s.damping_matrix()[(0, 0)],
+            s.stiffness_matrix()[(0, 0)],
+        );
+        let meff = m * (one - self.am)
+            + c * ((one - self.af) * self.gamma * h)
+            + k * ((one - self.af) * self.beta * h * h);
+        [m, c, k, one / meff]
+    }
+
     pub(crate) fn workspace<D: LinearDynamics<T>>(
         &self,
         d: &D,
@@ -58,6 +78,7 @@ impl<T: Real> Alpha<T> {
             params: *self,
             h,
             factor: self.factor(d.system(), h)?,
+            sdof: self.sdof(d.system(), h),
             xt: z.clone(),
             vt: z.clone(),
             r: z.clone(),
@@ -84,6 +105,7 @@ impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
             // A new step size (the shortened last step): factor once for it. A failure
             // is impossible for a validated system (M_eff is M plus semidefinite terms);
             // for an invalid user system the NaN it leaves is reported as divergence.
+            ws.sdof = p.sdof(d.system(), h);
             match p.factor(d.system(), h) {
                 Ok(f) => ws.factor = f,
                 Err(_) => {
@@ -97,6 +119,34 @@ impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
         let one = T::one();
         let (am, af, beta, gamma) = (p.am, p.af, p.beta, p.gamma);
         let hh = h * h;
+        if C::LEN == Some(1) {
+            // One degree of freedom (known from the type, no branch): the same
+            // recurrence in scalars, with the reciprocal of the effective mass (no
+            // division in the step's chain of dependent operations).
+            let [m, c, k, inv_meff] = ws.sdof;
+            let (x, v, a) = (s.x.as_slice()[0], s.v.as_slice()[0], s.a.as_slice()[0]);
+            let xt = x + h * v + hh * (T::lit(0.5) - beta) * a;
+            let vt = v + h * (one - gamma) * a;
+            let (mut r, xa, va) = if af != T::zero() {
+                // f(t) first: it is the load the previous step ended with, still cached.
+                d.load(s.t, &mut ws.tmp);
+                d.load(t1, &mut ws.r);
+                let r = (one - af) * ws.r.as_slice()[0] + af * ws.tmp.as_slice()[0];
+                (r, (one - af) * xt + af * x, (one - af) * vt + af * v)
+            } else {
+                d.load(t1, &mut ws.r);
+                (ws.r.as_slice()[0], xt, vt)
+            };
+            if am != T::zero() {
+                r -= am * (m * a);
+            }
+            let a1 = (r - c * va - k * xa) * inv_meff;
+            s.x.as_mut_slice()[0] = xt + beta * hh * a1;
+            s.v.as_mut_slice()[0] = vt + gamma * h * a1;
+            s.a.as_mut_slice()[0] = a1;
+            s.t = t1;
+            return;
+        }
         // Predictors.
         {
             let (x, v, a) = (s.x.as_slice(), s.v.as_slice(), s.a.as_slice());
