@@ -9,7 +9,7 @@ mod common;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use vibration::forcing::{Harmonic, Step};
-use vibration::{MassSpringDamper, ScalarSystem};
+use vibration::{ClosedForm, MassSpringDamper};
 
 const N: usize = 10_000;
 

@@ -363,7 +363,7 @@ fn ode_solvers_dop853(tol: f64) -> (f64, ode_solvers::dop_shared::Stats) {
 }
 
 fn dopri5(c: &mut Criterion) {
-    use vibration::ScalarSystem;
+    use vibration::ClosedForm;
     use vibration::integrate::{DormandPrince54, DormandPrince853};
     let (s, f) = problem();
     let exact = s.harmonic_response(f, X0, 0.0).unwrap().at(T1).unwrap().x;

@@ -114,6 +114,7 @@ pub mod structures;
 pub mod system;
 pub mod units;
 
+pub use analytic::ClosedForm;
 pub use error::{Result, VibrationError};
 
 /// The linear-algebra crate of the public API (`MdofSystem` takes and returns its

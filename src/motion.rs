@@ -11,7 +11,7 @@ use crate::error::Result;
 /// # Examples
 ///
 /// ```
-/// use vibration::{Motion, MassSpringDamper, ScalarSystem};
+/// use vibration::{Motion, MassSpringDamper, ClosedForm, ScalarSystem};
 /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
 /// let m: Motion<f64> = s.free_response(1.0, 0.0)?.at(0.0)?;
 /// assert_eq!((m.x, m.v, m.a), (1.0, 0.0, -1.0));

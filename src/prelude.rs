@@ -23,6 +23,7 @@
 //! One thing Rust does not allow: an integer literal where a float is expected
 //! (`MassSpringDamper::new(20, 2, 80)` is a type error). Write `20.0`.
 
+pub use crate::analytic::ClosedForm;
 pub use crate::forcing::{Forcing, Load, RoadProfile};
 pub use crate::system::DampingStructure;
 pub use crate::units::{Hertz, RadPerSec, Rpm};

@@ -11,7 +11,7 @@
 
 use vibration::forcing::{Harmonic, Step};
 use vibration::{
-    ChainLink, DampingRegime, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
+    ChainLink, ClosedForm, DampingRegime, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
     QuarterCarParameters, ScalarSystem, SecondOrderSystem, SeriesRlc, VibrationError,
 };
 

@@ -31,8 +31,8 @@ use vibration::frequency::{
 use vibration::nalgebra::DMatrix;
 use vibration::num_complex::Complex;
 use vibration::{
-    ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, Real, ScalarSystem,
-    SecondOrderSystem, SeriesRlc, VibrationError,
+    ChainLink, ClosedForm, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, Real,
+    ScalarSystem, SecondOrderSystem, SeriesRlc, VibrationError,
 };
 
 /// Every row of a 300-row reference file (the count checked: no row skipped).

@@ -5,7 +5,7 @@
 //! textbook sum lost 1796 units of `u(scale + S)` there before it checked the size of
 //! its parts (the gate is the reference data's 16).
 use serde_json::Value;
-use vibration::{MassSpringDamper, ScalarSystem, forcing::Harmonic};
+use vibration::{ClosedForm, MassSpringDamper, forcing::Harmonic};
 
 fn units(row: &Value) -> [f64; 3] {
     let n = |k: &str| row[k].as_f64().unwrap();

@@ -4,7 +4,7 @@
 
 use vibration::forcing::{Harmonic, Step, from_fn};
 use vibration::integrate::{Direction, DormandPrince54, Event, Simulation};
-use vibration::{ChainLink, MassSpringDamper, MdofSystem, ScalarSystem, VibrationError};
+use vibration::{ChainLink, ClosedForm, MassSpringDamper, MdofSystem, VibrationError};
 
 fn benchmark() -> (MassSpringDamper<f64>, Harmonic<f64>) {
     (

@@ -11,7 +11,7 @@ use vibration::forcing::{Bump, RectangularPulse, RoadInput, Step};
 use vibration::integrate::{
     Adaptive, DormandPrince54, DormandPrince853, EmbeddedPair, Simulation, StateTransition,
 };
-use vibration::{MassSpringDamper, QuarterCar, QuarterCarParameters, ScalarSystem};
+use vibration::{ClosedForm, MassSpringDamper, QuarterCar, QuarterCarParameters};
 
 fn both(tol: f64) -> (DormandPrince54<f64>, DormandPrince853<f64>) {
     (

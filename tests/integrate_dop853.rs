@@ -10,7 +10,7 @@ use vibration::forcing::{Bump, Harmonic, RoadInput, Step};
 use vibration::integrate::{
     Direction, Dop853, DormandPrince54, DormandPrince853, EmbeddedPair, Event, Simulation,
 };
-use vibration::{MassSpringDamper, QuarterCar, QuarterCarParameters, ScalarSystem, VibrationError};
+use vibration::{ClosedForm, MassSpringDamper, QuarterCar, QuarterCarParameters, VibrationError};
 
 fn benchmark() -> (MassSpringDamper<f64>, Harmonic<f64>) {
     (

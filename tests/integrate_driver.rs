@@ -7,7 +7,7 @@ use vibration::integrate::{
     Control, Dynamics, Forced, GeneralizedAlpha, Integrator, Newmark, RungeKutta4, Simulation,
     State, StateTransition,
 };
-use vibration::{MassSpringDamper, ScalarSystem, VibrationError};
+use vibration::{ClosedForm, MassSpringDamper, VibrationError};
 
 const H: f64 = 0.01;
 // Not a multiple of 32: the last block is short, and the last step is shortened.

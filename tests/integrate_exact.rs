@@ -8,7 +8,7 @@ use serde_json::Value;
 use vibration::forcing::{AtDof, Bump, Harmonic, RoadInput, RoadProfile, Sampled, Step};
 use vibration::integrate::{Control, Method, Newmark, RungeKutta4, Simulation, StateTransition};
 use vibration::{
-    ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, ScalarSystem,
+    ChainLink, ClosedForm, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters,
     VibrationError,
 };
 

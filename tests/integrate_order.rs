@@ -10,7 +10,7 @@ use vibration::integrate::{
     Newmark, RungeKutta4, SemiImplicitEuler, Simulation, VelocityVerlet,
 };
 use vibration::{
-    MassSpringDamper, QuarterCar, QuarterCarParameters, ScalarSystem, SecondOrderSystem,
+    ClosedForm, MassSpringDamper, QuarterCar, QuarterCarParameters, SecondOrderSystem,
     VibrationError,
 };
 

@@ -16,7 +16,7 @@ use vibration::forcing::{
     AtDof, Bump, Forcing, Harmonic, Influence, Load, RoadInput, Sampled, SampledRoad, Step,
 };
 use vibration::{
-    MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, ScalarSystem, SecondOrderSystem,
+    ClosedForm, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, SecondOrderSystem,
 };
 
 /// Every operator and the energies, once each.

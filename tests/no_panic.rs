@@ -12,8 +12,8 @@ use proptest::prelude::*;
 use vibration::forcing::{Forcing, Harmonic, RectangularPulse, RotatingUnbalance, Sampled, Step};
 use vibration::units::{Hertz, Rpm};
 use vibration::{
-    BaseExcited, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, QuarterCarParameters, Real,
-    ScalarSystem, SecondOrderSystem, SeriesRlc,
+    BaseExcited, ClosedForm, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
+    QuarterCarParameters, Real, ScalarSystem, SecondOrderSystem, SeriesRlc,
     analytic::{Envelope, Motion, StepInfo, StepInfoSettings},
 };
 

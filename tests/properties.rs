@@ -8,7 +8,7 @@
 use proptest::prelude::*;
 use vibration::analytic::Motion;
 use vibration::forcing::{Harmonic, Step};
-use vibration::{MassSpringDamper, ParallelRlc, Real, ScalarSystem, SeriesRlc};
+use vibration::{ClosedForm, MassSpringDamper, ParallelRlc, Real, ScalarSystem, SeriesRlc};
 
 /// Log-uniform in `[lo, hi]`.
 fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {

@@ -30,8 +30,8 @@ use serde_json::Value;
 use std::f64::consts::PI;
 use vibration::forcing::{Harmonic, Step};
 use vibration::{
-    BaseExcited, MassSpringDamper, QuarterCar, QuarterCarParameters, Real, ScalarSystem,
-    SecondOrderSystem, SeriesRlc,
+    BaseExcited, ClosedForm, MassSpringDamper, QuarterCar, QuarterCarParameters, Real,
+    ScalarSystem, SecondOrderSystem, SeriesRlc,
 };
 use vibration::{VibrationError, analytic::Motion};
 

@@ -9,7 +9,7 @@ use vibration::integrate::{
     Control, Dynamics, Forced, Integrator, LinearDynamics, RungeKutta4, Simulation, State,
     StateTransition,
 };
-use vibration::{MassSpringDamper, ScalarSystem, SecondOrderSystem};
+use vibration::{ClosedForm, MassSpringDamper, ScalarSystem, SecondOrderSystem};
 
 /// `acceleration_row` accepts a ratio that underflowed to exactly 0: `k/m = 2⁻¹¹⁰⁰` is
 /// neither subnormal nor infinite once rounded (it is 0), so the row is `Some` and the

@@ -28,8 +28,8 @@
 use nalgebra::DMatrix;
 use vibration::forcing::{Harmonic, Step};
 use vibration::{
-    ChainLink, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, QuarterCarParameters, Real,
-    ScalarSystem, SecondOrderSystem, SeriesRlc, VibrationError,
+    ChainLink, ClosedForm, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
+    QuarterCarParameters, Real, ScalarSystem, SecondOrderSystem, SeriesRlc, VibrationError,
 };
 
 /// SplitMix64: a small, deterministic generator.

@@ -18,7 +18,7 @@ use vibration::structures::{
     BuildingDamping, GroundMotion, NigamJennings, PeakSearch, ResponseSpectrum, ShearBuilding, cqc,
     cqc_correlation, modal_ground_motion_history, response_history, spectral_ordinate, srss,
 };
-use vibration::{BaseExcited, MassSpringDamper, Real, ScalarSystem};
+use vibration::{BaseExcited, ClosedForm, MassSpringDamper, Real};
 
 const U64: f64 = f64::EPSILON / 2.0;
 const U32: f64 = f32::EPSILON as f64 / 2.0;

@@ -17,7 +17,7 @@ use std::f64::consts::PI;
 use proptest::prelude::*;
 use vibration::analytic::{StepInfo, StepInfoSettings, StepResponse};
 use vibration::forcing::Step;
-use vibration::{DampingRegime, MassSpringDamper, Real, ScalarSystem};
+use vibration::{ClosedForm, DampingRegime, MassSpringDamper, Real, ScalarSystem};
 
 /// The system `m = 2^a`, `ω₀ = 2^b`, damping ratio `ζ` (exact in `T`).
 fn sys<T: Real>(a: i32, b: i32, zeta: T) -> MassSpringDamper<T> {

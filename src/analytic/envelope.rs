@@ -32,7 +32,7 @@ use crate::units::RadPerSec;
 /// # Examples
 ///
 /// ```
-/// use vibration::{MassSpringDamper, ScalarSystem};
+/// use vibration::{MassSpringDamper, ClosedForm, ScalarSystem};
 /// let s = MassSpringDamper::from_damping_ratio(1.0_f64, 1.0, 0.1)?;
 /// let r = s.free_response(1.0, 0.0)?;
 /// let env = r.envelope()?.expect("underdamped");
@@ -86,7 +86,7 @@ impl<T: Real> Envelope<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// use vibration::{MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.2, 1.0)?; // σ = 0.1 1/s
     /// let env = s.free_response(2.0, 0.0)?.envelope()?.unwrap();
     /// let e = env.at(10.0)?;
@@ -113,7 +113,7 @@ impl<T: Real> Envelope<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// use vibration::{MassSpringDamper, ClosedForm, ScalarSystem};
     /// // Undamped from x₀ = 0, v₀ = 1: x = sin t, touching |x| = 1 at π/2, 3π/2, …
     /// let env = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.free_response(0.0, 1.0)?.envelope()?.unwrap();
     /// assert!((env.touching_time(0)? - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
@@ -168,7 +168,7 @@ impl<T: Real> FreeResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// use vibration::{MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let env = s.free_response(3.0, 8.0)?.envelope()?.unwrap();
     /// assert_eq!(env.amplitude(), 5.0); // √(3² + (8/2)²)
@@ -193,7 +193,7 @@ impl<T: Real> StepResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Step, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::from_damping_ratio(1.0_f64, 1.0, 0.6)?;
     /// let r = s.step_response(Step::new(1.0, 2.0)?)?;
     /// let env = r.transient_envelope()?.unwrap();

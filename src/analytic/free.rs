@@ -18,7 +18,7 @@ use crate::{Real, ScalarSystem};
 /// # Examples
 ///
 /// ```
-/// use vibration::{MassSpringDamper, ScalarSystem};
+/// use vibration::{MassSpringDamper, ClosedForm, ScalarSystem};
 ///
 /// // Critically damped (c² = 4km exactly) and a hair either side: one smooth curve.
 /// let t = 0.7;
@@ -76,7 +76,7 @@ impl<T: Real> FreeResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// use vibration::{MassSpringDamper, ClosedForm, ScalarSystem};
     /// // ζ = 5e159: c² and the fast rate's square are far beyond f64; x is not.
     /// let heavy = MassSpringDamper::new(1.0_f64, 1e160, 1.0)?;
     /// assert_eq!(heavy.free_response(1.0, 0.0)?.at(1.0)?.x, 1.0);

@@ -34,7 +34,7 @@ use num_complex::Complex;
 /// # Examples
 ///
 /// ```
-/// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+/// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
 ///
 /// let s = MassSpringDamper::new(1.0_f64, 0.2, 4.0)?; // ζ = 0.05
 /// let r = s.harmonic_response(Harmonic::cosine(1.0, 2.0)?, 0.0, 0.0)?;
@@ -372,7 +372,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// The forcing this response was built for.
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let f = Harmonic::cosine(2.0, 3.0)?;
     /// let r = MassSpringDamper::new(1.0_f64, 0.1, 1.0)?.harmonic_response(f, 0.0, 0.0)?;
     /// assert_eq!(r.forcing(), f);
@@ -393,7 +393,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// // Undamped, ω = ω₀/2, from rest: x = F₀/(k − mω²)·(cos ωt − cos ω₀t).
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let r = s.harmonic_response(Harmonic::cosine(3.0, 1.0)?, 0.0, 0.0)?;
@@ -445,7 +445,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let r = s.harmonic_response(Harmonic::cosine(3.0, 1.0)?, 0.0, 0.0)?;
     /// assert_eq!(r.steady_state(0.0)?.x, 1.0); // F₀/(k − mω²)
@@ -474,7 +474,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(2.0_f64, 0.6, 8.0)?;
     /// let r = s.harmonic_response(Harmonic::new(1.0, 1.5, 0.3)?, 0.1, -0.2)?;
     /// let t = 3.0;
@@ -503,7 +503,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem, VibrationError};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem, VibrationError};
     /// // Static load: the amplitude is F₀/k.
     /// let r = MassSpringDamper::new(1.0_f64, 0.3, 5.0)?
     ///     .harmonic_response(Harmonic::cosine(2.0, 0.0)?, 0.0, 0.0)?;
@@ -541,7 +541,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
     /// let above = s.harmonic_response(Harmonic::cosine(1.0, 3.0)?, 0.0, 0.0)?;
     /// assert_eq!(above.steady_phase()?, std::f64::consts::PI); // −π wrapped to π

@@ -3,10 +3,13 @@
 //!
 //! | response | type | from |
 //! |---|---|---|
-//! | free, every regime | [`FreeResponse`] | [`ScalarSystem::free_response`] |
-//! | harmonic `F₀ cos(ωt + φ)`, total / transient / steady state | [`HarmonicResponse`] | [`ScalarSystem::harmonic_response`] |
-//! | step `F₀` from `t₀`, from rest | [`StepResponse`] | [`ScalarSystem::step_response`] |
-//! | impulse `I δ(t − t₀)`, from rest | [`ImpulseResponse`] | [`ScalarSystem::impulse_response`] |
+//! | free, every regime | [`FreeResponse`] | [`ClosedForm::free_response`] |
+//! | harmonic `F₀ cos(ωt + φ)`, total / transient / steady state | [`HarmonicResponse`] | [`ClosedForm::harmonic_response`] |
+//! | step `F₀` from `t₀`, from rest | [`StepResponse`] | [`ClosedForm::step_response`] |
+//! | impulse `I δ(t − t₀)`, from rest | [`ImpulseResponse`] | [`ClosedForm::impulse_response`] |
+//!
+//! [`ClosedForm`] is implemented for every [`ScalarSystem`]: it makes each constructor a
+//! method of the model (`s.harmonic_response(..)`); the prelude brings it into scope.
 //!
 //! | derived from a response | type | from |
 //! |---|---|---|
@@ -58,7 +61,7 @@
 //! Pushing a swing exactly at its natural frequency: the amplitude grows linearly.
 //!
 //! ```
-//! use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+//! use vibration::{analytic::ClosedForm, forcing::Harmonic, MassSpringDamper};
 //!
 //! let swing = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?; // ω₀ = 2 rad/s, undamped
 //! let push = Harmonic::cosine(1.0, 2.0)?;
@@ -70,6 +73,7 @@
 //! # Ok::<(), vibration::VibrationError>(())
 //! ```
 
+mod closed_form;
 mod envelope;
 mod free;
 mod harmonic;
@@ -78,6 +82,7 @@ mod step;
 mod step_info;
 
 pub use crate::Motion;
+pub use closed_form::ClosedForm;
 pub use envelope::Envelope;
 pub use free::FreeResponse;
 pub use harmonic::HarmonicResponse;

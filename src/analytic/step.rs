@@ -18,7 +18,7 @@ use crate::{Real, ScalarSystem};
 /// # Examples
 ///
 /// ```
-/// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+/// use vibration::{forcing::Step, MassSpringDamper, ClosedForm, ScalarSystem};
 ///
 /// let s = MassSpringDamper::new(1.0_f64, 2.0, 1.0)?; // critically damped
 /// let r = s.step_response(Step::constant(3.0)?)?;
@@ -82,7 +82,7 @@ impl<T: Real> StepResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem, VibrationError};
+    /// use vibration::{forcing::Step, MassSpringDamper, ClosedForm, ScalarSystem, VibrationError};
     /// let r = MassSpringDamper::new(1.0_f64, 0.5, 4.0)?.step_response(Step::constant(2.0)?)?;
     /// assert_eq!(r.static_deflection()?, 0.5);
     /// let free_mass = MassSpringDamper::new(1.0_f64, 0.5, 0.0)?;
@@ -117,7 +117,7 @@ impl<T: Real> StepResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Step, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(2.0_f64, 0.0, 8.0)?;
     /// let r = s.step_response(Step::constant(1.0)?)?;
     /// let m = r.at(1e-6)?;
@@ -159,7 +159,7 @@ impl<T: Real> StepResponse<T> {
 /// # Examples
 ///
 /// ```
-/// use vibration::{MassSpringDamper, ScalarSystem};
+/// use vibration::{MassSpringDamper, ClosedForm, ScalarSystem};
 /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
 /// let h = s.impulse_response(2.0, 0.0)?;
 /// assert!((h.at(1.0)?.x - 2.0 * 1.0_f64.sin()).abs() < 1e-15);
@@ -215,7 +215,7 @@ impl<T: Real> ImpulseResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{MassSpringDamper, ScalarSystem};
+    /// use vibration::{MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(2.0_f64, 0.0, 2.0)?;
     /// let h = s.impulse_response(4.0, 1.0)?;
     /// assert_eq!(h.at(0.5)?.x, 0.0);

@@ -213,7 +213,7 @@ impl<T: Real> StepInfoSettings<T> {
 /// # Examples
 ///
 /// ```
-/// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+/// use vibration::{forcing::Step, MassSpringDamper, ClosedForm, ScalarSystem};
 ///
 /// let s = MassSpringDamper::from_damping_ratio(1.0_f64, 100.0, 0.2)?; // ω₀ = 10 rad/s
 /// let info = s.step_response(Step::constant(50.0)?)?.info()?;
@@ -352,7 +352,7 @@ impl<T: Real> StepResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Step, MassSpringDamper, ClosedForm, ScalarSystem};
     /// // Critically damped, ω₀ = 1 rad/s: no overshoot, no peak.
     /// let r = MassSpringDamper::new(1.0_f64, 2.0, 1.0)?.step_response(Step::constant(1.0)?)?;
     /// let info = r.info()?;
@@ -383,7 +383,7 @@ impl<T: Real> StepResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{analytic::StepInfoSettings, forcing::Step, MassSpringDamper, ScalarSystem};
+    /// use vibration::{analytic::StepInfoSettings, forcing::Step, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::from_damping_ratio(1.0_f64, 1.0, 0.5)?; // ω₀ = 1 rad/s
     /// let r = s.step_response(Step::new(-2.0, 3.0)?)?; // −2 N from t₀ = 3 s
     /// // 0–100 % rise time of an underdamped system: (π − arccos ζ)/ω_d.
@@ -611,8 +611,9 @@ fn sampled<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::MassSpringDamper;
+    use crate::analytic::ClosedForm;
     use crate::forcing::Step;
-    use crate::{MassSpringDamper, ScalarSystem};
 
     fn settings() -> StepInfoSettings<f64> {
         StepInfoSettings::default()

@@ -77,7 +77,7 @@ impl<T: Real> BaseExcited<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{BaseExcited, ScalarSystem};
+    /// use vibration::{BaseExcited, ClosedForm, ScalarSystem};
     /// // Undamped, driven at ω = √2·ω₀: the classic crossover where |T| = 1.
     /// let s = BaseExcited::new(1.0, 0.0, 1.0)?;
     /// let f = s.harmonic_base_force(0.01, 2.0_f64.sqrt())?;

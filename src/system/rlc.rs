@@ -153,7 +153,7 @@ impl<T: Real> SeriesRlc<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Step, ScalarSystem, SeriesRlc};
+    /// use vibration::{forcing::Step, ClosedForm, ScalarSystem, SeriesRlc};
     /// // A 12 V step into 10 Ω, 1 mH, 10 µF.
     /// let rlc = SeriesRlc::new(10.0_f64, 1e-3, 10e-6)?;
     /// let r = rlc.step_response(Step::constant(12.0)?)?;
@@ -455,7 +455,7 @@ impl<T: Real> ParallelRlc<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Step, ParallelRlc, ScalarSystem};
+    /// use vibration::{forcing::Step, ParallelRlc, ClosedForm, ScalarSystem};
     /// // A 1 mA current step into 1 kΩ ∥ 10 mH ∥ 1 µF.
     /// let tank = ParallelRlc::new(1e3_f64, 10e-3, 1e-6)?;
     /// let r = tank.step_response(Step::constant(1e-3)?)?;

@@ -1,6 +1,5 @@
 use super::SecondOrderSystem;
 use crate::Real;
-use crate::error::Result;
 use crate::numerics::Discriminant;
 use crate::numerics::scale::{sqrt_product, sqrt_ratio};
 use crate::units::{Hertz, RadPerSec};
@@ -37,8 +36,10 @@ pub enum DampingRegime {
 /// Implementors supply `m`, `c`, `k`; the rest is provided, and
 /// [`impl_second_order_system!`](crate::impl_second_order_system) writes the
 /// [`SecondOrderSystem`] implementation from them. The closed-form responses in
-/// [`analytic`](crate::analytic) take any `ScalarSystem`, so a mass-spring-damper, an RLC
-/// circuit and a base-excited suspension share one implementation of the physics.
+/// [`analytic`](crate::analytic) take any `ScalarSystem` (and
+/// [`ClosedForm`](crate::analytic::ClosedForm) makes them its methods,
+/// `s.harmonic_response(..)`), so a mass-spring-damper, an RLC circuit and a base-excited
+/// suspension share one implementation of the physics.
 ///
 /// With `ω₀ = √(k/m)` and `ζ = c / (2√(km))`:
 ///
@@ -292,103 +293,6 @@ pub trait ScalarSystem<T: Real>: SecondOrderSystem<T, Coords = T> {
         // discriminant is evaluated with error-free products.
         let d = discriminant(self);
         d.oscillates().then(|| d.log_decrement())
-    }
-
-    /// The closed-form free response from `x(0) = x0`, `v(0) = v0`; see
-    /// [`FreeResponse`](crate::analytic::FreeResponse).
-    ///
-    /// # Errors
-    ///
-    /// As [`FreeResponse::new`](crate::analytic::FreeResponse::new).
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let x = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.free_response(1.0, 0.0)?.at(2.0)?.x;
-    /// assert_eq!(x, 2.0_f64.cos());
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    fn free_response(&self, x0: T, v0: T) -> Result<crate::analytic::FreeResponse<T>>
-    where
-        Self: Sized,
-    {
-        crate::analytic::FreeResponse::new(self, x0, v0)
-    }
-
-    /// The closed-form response to `F₀ cos(ωt + φ)` from `x(0) = x0`, `v(0) = v0`; see
-    /// [`HarmonicResponse`](crate::analytic::HarmonicResponse).
-    ///
-    /// # Errors
-    ///
-    /// As [`HarmonicResponse::new`](crate::analytic::HarmonicResponse::new).
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
-    /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
-    /// let r = s.harmonic_response(Harmonic::cosine(1.0, 2.0)?, 0.0, 0.0)?;
-    /// assert!((r.steady_amplitude()? - 1.0 / 3.0).abs() < 1e-16);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    fn harmonic_response(
-        &self,
-        force: crate::forcing::Harmonic<T>,
-        x0: T,
-        v0: T,
-    ) -> Result<crate::analytic::HarmonicResponse<T>>
-    where
-        Self: Sized,
-    {
-        crate::analytic::HarmonicResponse::new(self, force, x0, v0)
-    }
-
-    /// The closed-form response from rest to a step; see
-    /// [`StepResponse`](crate::analytic::StepResponse).
-    ///
-    /// # Errors
-    ///
-    /// As [`StepResponse::new`](crate::analytic::StepResponse::new).
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::{forcing::Step, MassSpringDamper, ScalarSystem};
-    /// let r = MassSpringDamper::new(1.0_f64, 5.0, 4.0)?.step_response(Step::constant(8.0)?)?;
-    /// assert!((r.at(100.0)?.x - 2.0).abs() < 1e-14);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    fn step_response(
-        &self,
-        step: crate::forcing::Step<T>,
-    ) -> Result<crate::analytic::StepResponse<T>>
-    where
-        Self: Sized,
-    {
-        crate::analytic::StepResponse::new(self, step)
-    }
-
-    /// The closed-form response from rest to an impulse `impulse` (N·s) at `time` (s);
-    /// see [`ImpulseResponse`](crate::analytic::ImpulseResponse).
-    ///
-    /// # Errors
-    ///
-    /// As [`ImpulseResponse::new`](crate::analytic::ImpulseResponse::new).
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::{MassSpringDamper, ScalarSystem};
-    /// let h = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?.impulse_response(1.0, 0.0)?;
-    /// assert_eq!(h.at(0.0)?.v, 1.0);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    fn impulse_response(&self, impulse: T, time: T) -> Result<crate::analytic::ImpulseResponse<T>>
-    where
-        Self: Sized,
-    {
-        crate::analytic::ImpulseResponse::new(self, impulse, time)
     }
 }
 
