@@ -1,5 +1,6 @@
-//! RLC circuits in circuit terms: current per volt, the voltage transfer functions of
-//! the series circuit, the branch currents of the parallel one. Thin callers of the one
+//! RLC circuits in circuit terms: the impedance and current per volt, the voltage
+//! transfer functions of the series circuit, the admittance and branch currents of the
+//! parallel one. Thin callers of the one
 //! kernel [`FrequencyResponse`].
 
 use super::FrequencyResponse;
@@ -9,6 +10,28 @@ use crate::{ParallelRlc, Real, SeriesRlc};
 use num_complex::Complex;
 
 impl<T: Real> SeriesRlc<T> {
+    /// Complex impedance `Z(ω) = R + i(ωL − 1/(ωC))` in Ω at angular frequency `omega`
+    /// (a plain number in **rad/s**, a [`RadPerSec`], or a
+    /// [`Hertz`](crate::units::Hertz) converted by `ω = 2π f`).
+    ///
+    /// # Errors
+    ///
+    /// [`NonPositive`](crate::VibrationError::NonPositive) for `ω ≤ 0` (a capacitor
+    /// blocks DC: the impedance is infinite), `NonFinite` for NaN or infinite ω.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// let rlc = vibration::SeriesRlc::new(3.0_f64, 1.0, 0.25)?;
+    /// let z = rlc.impedance(2.0)?; // at resonance
+    /// assert_eq!((z.re, z.im), (3.0, 0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn impedance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (L, R, 1/C): one kernel.
+        FrequencyResponse::new(self)?.impedance(omega)
+    }
+
     /// The current per volt of source, `I/V = 1/Z` (S), at `omega` (a plain number in
     /// **rad/s**, a [`RadPerSec`] or a [`Hertz`](crate::units::Hertz)): the mobility of
     /// the charge coordinate. 0 at ω = 0 (the capacitor blocks DC); `1/R` at resonance.
@@ -97,6 +120,28 @@ impl<T: Real> SeriesRlc<T> {
 }
 
 impl<T: Real> ParallelRlc<T> {
+    /// Complex admittance `Y(ω) = 1/R + i(ωC − 1/(ωL))` in S at `omega` (a plain number in
+    /// **rad/s**, a [`RadPerSec`] or a [`Hertz`](crate::units::Hertz)); the node voltage
+    /// phasor is `I/Y`.
+    ///
+    /// # Errors
+    ///
+    /// [`NonPositive`](crate::VibrationError::NonPositive) for `ω ≤ 0` (an inductor
+    /// shorts DC), `NonFinite` for NaN or infinite ω.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// let p = vibration::ParallelRlc::new(4.0_f64, 0.25, 1.0)?;
+    /// let y = p.admittance(2.0)?; // at resonance
+    /// assert_eq!((y.re, y.im), (0.25, 0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn admittance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (C, 1/R, 1/L).
+        FrequencyResponse::new(self)?.impedance(omega)
+    }
+
     /// The node voltage per source current, `V/I = 1/Y` (Ω), at `omega` (rad/s, or a unit
     /// type): `R` at resonance, 0 at DC (the inductor shorts it).
     ///

@@ -2,7 +2,6 @@ use super::ScalarSystem;
 use crate::error::{Result, non_negative, positive, representable};
 use crate::units::RadPerSec;
 use crate::{Motion, Real};
-use num_complex::Complex;
 
 /// A series RLC circuit driven by a voltage source: `L q'' + R q' + q/C = V(t)`.
 ///
@@ -251,28 +250,6 @@ impl<T: Real> SeriesRlc<T> {
             RadPerSec(hi),
         )
     }
-
-    /// Complex impedance `Z(ω) = R + i(ωL − 1/(ωC))` in Ω at angular frequency `omega`
-    /// (a plain number in **rad/s**, a [`RadPerSec`], or a
-    /// [`Hertz`](crate::units::Hertz) converted by `ω = 2π f`).
-    ///
-    /// # Errors
-    ///
-    /// [`NonPositive`](crate::VibrationError::NonPositive) for `ω ≤ 0` (a capacitor
-    /// blocks DC: the impedance is infinite), `NonFinite` for NaN or infinite ω.
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// let rlc = vibration::SeriesRlc::new(3.0_f64, 1.0, 0.25)?;
-    /// let z = rlc.impedance(2.0)?; // at resonance
-    /// assert_eq!((z.re, z.im), (3.0, 0.0));
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn impedance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
-        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (L, R, 1/C): one kernel.
-        crate::frequency::FrequencyResponse::new(self)?.impedance(omega)
-    }
 }
 
 /// The quantities of a [`SeriesRlc`] at one instant, from
@@ -512,28 +489,6 @@ impl<T: Real> ParallelRlc<T> {
     /// ```
     pub fn bandwidth(&self) -> RadPerSec<T> {
         RadPerSec(self.conductance / self.c)
-    }
-
-    /// Complex admittance `Y(ω) = 1/R + i(ωC − 1/(ωL))` in S at `omega` (a plain number in
-    /// **rad/s**, a [`RadPerSec`] or a [`Hertz`](crate::units::Hertz)); the node voltage
-    /// phasor is `I/Y`.
-    ///
-    /// # Errors
-    ///
-    /// [`NonPositive`](crate::VibrationError::NonPositive) for `ω ≤ 0` (an inductor
-    /// shorts DC), `NonFinite` for NaN or infinite ω.
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// let p = vibration::ParallelRlc::new(4.0_f64, 0.25, 1.0)?;
-    /// let y = p.admittance(2.0)?; // at resonance
-    /// assert_eq!((y.re, y.im), (0.25, 0.0));
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn admittance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
-        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (C, 1/R, 1/L).
-        crate::frequency::FrequencyResponse::new(self)?.impedance(omega)
     }
 }
 
