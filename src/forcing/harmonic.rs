@@ -1,10 +1,10 @@
 //! Harmonic forcing.
 
 use super::Forcing;
-use crate::Real;
-use crate::error::{Result, finite, non_negative};
+use crate::error::{Result, finite, non_negative, representable};
 use crate::numerics::scale::phase_sin_cos;
 use crate::units::RadPerSec;
+use crate::{BaseExcited, Real, ScalarSystem};
 #[cfg(doc)]
 use crate::{
     VibrationError,
@@ -125,6 +125,47 @@ impl<T: Real> Harmonic<T> {
     /// ```
     pub fn phase(&self) -> T {
         self.phase
+    }
+}
+
+impl<T: Real> BaseExcited<T> {
+    /// The force `c y' + k y` for the harmonic base motion `y(t) = Y cos(ωt)`, as a
+    /// [`Harmonic`]: amplitude `Y |k + icω|` (N) and phase
+    /// `atan2(cω, k)` (rad). Driving the system with it gives the absolute motion, whose
+    /// steady state is `|T| Y cos(ωt + arg T)` with the transmissibility
+    /// `T = (k + icω)/(k − mω² + icω)`.
+    ///
+    /// `amplitude` Y in m, `omega` ω a plain number in **rad/s**, a
+    /// [`RadPerSec`] or a [`Hertz`].
+    ///
+    /// # Errors
+    ///
+    /// [`NonFinite`](crate::VibrationError::NonFinite) or
+    /// [`Negative`](crate::VibrationError::Negative) (ω < 0);
+    /// [`Overflow`](crate::VibrationError::Overflow) if the amplitude overflows.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::{BaseExcited, ClosedForm, ScalarSystem};
+    /// // Undamped, driven at ω = √2·ω₀: the classic crossover where |T| = 1.
+    /// let s = BaseExcited::new(1.0, 0.0, 1.0)?;
+    /// let f = s.harmonic_base_force(0.01, 2.0_f64.sqrt())?;
+    /// let r = s.harmonic_response(f, 0.0, 0.0)?;
+    /// assert!((r.steady_amplitude()? - 0.01).abs() < 1e-16);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn harmonic_base_force(
+        &self,
+        amplitude: T,
+        omega: impl Into<RadPerSec<T>>,
+    ) -> Result<Harmonic<T>> {
+        let y = finite("amplitude", amplitude)?;
+        let w = non_negative("omega", omega.into().value())?;
+        let (c, k) = (self.damping(), self.stiffness());
+        let cw = c * w;
+        let f0 = representable("base force amplitude", y * k.hypot(cw))?;
+        Harmonic::new(f0, w, cw.atan2(k))
     }
 }
 

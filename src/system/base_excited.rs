@@ -1,7 +1,6 @@
 use super::{MassSpringDamper, ScalarSystem};
 use crate::Real;
-use crate::error::{Result, non_negative};
-use crate::units::RadPerSec;
+use crate::error::Result;
 
 /// A 1-DOF base-excited system (a seat, an instrument on a vibrating floor, the single
 /// mass model of a suspension):
@@ -12,7 +11,10 @@ use crate::units::RadPerSec;
 ///
 /// `x` is the absolute displacement of the mass (m) and `y(t)` the base displacement (m);
 /// `m` in kg, `c` in N·s/m, `k` in N/m. It is a [`ScalarSystem`] driven by the force
-/// [`base_force`](Self::base_force) `= c y' + k y`, so every closed form applies.
+/// [`base_force`](Self::base_force) `= c y' + k y`, so every closed form applies; for a
+/// harmonic base motion that force is
+/// [`harmonic_base_force`](Self::harmonic_base_force) (in [`forcing`](crate::forcing),
+/// where the inputs live).
 ///
 /// # Examples
 ///
@@ -57,45 +59,6 @@ impl<T: Real> BaseExcited<T> {
     /// ```
     pub fn base_force(&self, y: T, y_rate: T) -> T {
         self.damping() * y_rate + self.stiffness() * y
-    }
-
-    /// The force `c y' + k y` for the harmonic base motion `y(t) = Y cos(ωt)`, as a
-    /// [`Harmonic`](crate::forcing::Harmonic): amplitude `Y |k + icω|` (N) and phase
-    /// `atan2(cω, k)` (rad). Driving the system with it gives the absolute motion, whose
-    /// steady state is `|T| Y cos(ωt + arg T)` with the transmissibility
-    /// `T = (k + icω)/(k − mω² + icω)`.
-    ///
-    /// `amplitude` Y in m, `omega` ω a plain number in **rad/s**, a
-    /// [`RadPerSec`] or a [`Hertz`](crate::units::Hertz).
-    ///
-    /// # Errors
-    ///
-    /// [`NonFinite`](crate::VibrationError::NonFinite) or
-    /// [`Negative`](crate::VibrationError::Negative) (ω < 0);
-    /// [`Overflow`](crate::VibrationError::Overflow) if the amplitude overflows.
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::{BaseExcited, ClosedForm, ScalarSystem};
-    /// // Undamped, driven at ω = √2·ω₀: the classic crossover where |T| = 1.
-    /// let s = BaseExcited::new(1.0, 0.0, 1.0)?;
-    /// let f = s.harmonic_base_force(0.01, 2.0_f64.sqrt())?;
-    /// let r = s.harmonic_response(f, 0.0, 0.0)?;
-    /// assert!((r.steady_amplitude()? - 0.01).abs() < 1e-16);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn harmonic_base_force(
-        &self,
-        amplitude: T,
-        omega: impl Into<RadPerSec<T>>,
-    ) -> Result<crate::forcing::Harmonic<T>> {
-        let y = crate::error::finite("amplitude", amplitude)?;
-        let w = non_negative("omega", omega.into().value())?;
-        let (c, k) = (self.damping(), self.stiffness());
-        let cw = c * w;
-        let f0 = crate::error::representable("base force amplitude", y * k.hypot(cw))?;
-        crate::forcing::Harmonic::new(f0, w, cw.atan2(k))
     }
 }
 
