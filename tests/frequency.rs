@@ -23,10 +23,9 @@ mod common;
 use common::reference::{lit, num};
 use serde_json::Value;
 use std::f64::consts::PI;
-use vibration::forcing::Harmonic;
+use vibration::forcing::{FourierSeries, Harmonic};
 use vibration::frequency::{
-    FourierSeries, FrequencyGrid, FrequencyResponse, Frf, PeriodicResponse, Polar, SteadyState,
-    road_response,
+    FrequencyGrid, FrequencyResponse, Frf, PeriodicResponse, Polar, SteadyState, road_response,
 };
 use vibration::nalgebra::DMatrix;
 use vibration::num_complex::Complex;

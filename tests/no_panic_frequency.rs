@@ -5,10 +5,10 @@ mod common;
 
 use common::wild;
 use proptest::prelude::*;
-use vibration::forcing::{Forcing, Harmonic};
+use vibration::forcing::{Forcing, FourierSeries, Harmonic};
 use vibration::frequency::{
-    Bode, FourierSeries, FrequencyGrid, FrequencyResponse, Frf, Nyquist, PeriodicResponse, Polar,
-    SteadyState, road_response, unwrap_phase,
+    Bode, FrequencyGrid, FrequencyResponse, Frf, Nyquist, PeriodicResponse, Polar, SteadyState,
+    road_response, unwrap_phase,
 };
 use vibration::nalgebra::DMatrix;
 use vibration::num_complex::Complex;

@@ -3,7 +3,8 @@
 //! whose matrices would not fit in the address space, response spectra and histories
 //! over more instants than memory holds, more exact beam frequencies than it holds.
 
-use vibration::frequency::{FourierSeries, FrequencyGrid, Frf};
+use vibration::forcing::FourierSeries;
+use vibration::frequency::{FrequencyGrid, Frf};
 use vibration::structures::{
     Beam, BeamProperties, BeamSupport, BuildingDamping, GroundMotion, PeakSearch, ResponseSpectrum,
     ShearBuilding, modal_ground_motion_history, response_history, uniform_fixed_fixed_chain,

@@ -184,7 +184,7 @@ scalar_load! {
     super::Sampled<T> => [];
     super::Sum<A, B> => [A: Forcing<T>, B: Forcing<T>];
     super::FromFn<G> => [G: Fn(T) -> T];
-    crate::frequency::FourierSeries<T> => [];
+    super::FourierSeries<T> => [];
 }
 
 impl<T: Real, L: Load<T> + ?Sized> Load<T> for &L {

@@ -1,5 +1,6 @@
 //! Inputs: scalar forcings `F(t)` (harmonic, step, pulse, rotating unbalance at constant
-//! speed or running up, swept sines, sums, closures, sampled tables) and loads `f(t)` for n degrees of freedom (a force at one
+//! speed or running up, swept sines, periodic inputs as Fourier series, sums, closures,
+//! sampled tables) and loads `f(t)` for n degrees of freedom (a force at one
 //! coordinate, an influence vector, ground acceleration, road profiles under a quarter
 //! car).
 //!
@@ -35,6 +36,7 @@
 use crate::Real;
 
 mod chirp;
+mod fourier;
 mod harmonic;
 mod load;
 mod pulse;
@@ -44,6 +46,7 @@ mod step;
 mod unbalance;
 
 pub use chirp::{Chirp, Sweep};
+pub use fourier::FourierSeries;
 pub use harmonic::Harmonic;
 pub use load::{AtDof, Influence, Load, LoadFn, LoadSum, load_fn};
 pub use pulse::RectangularPulse;

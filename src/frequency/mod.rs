@@ -17,7 +17,7 @@
 //! | transmissibility (base motion and force to the foundation), rotating unbalance, the quarter car by the generic path | [`FrequencyResponse::transmissibility`], [`FrequencyResponse::unbalance_ratio`], [`road_response`] |
 //! | circuits: current per volt, capacitor/inductor/resistor transfer functions, branch currents | [`SeriesRlc::capacitor_transfer`](crate::SeriesRlc::capacitor_transfer), … |
 //! | the steady state `A cos ωt + B sin ωt` by undetermined coefficients | [`SteadyState`] |
-//! | periodic input as a Fourier series (coefficients, samples, square, sawtooth, rectified sine) and its steady state | [`FourierSeries`], [`PeriodicResponse`] |
+//! | the steady state under a periodic input (a [`FourierSeries`](crate::forcing::FourierSeries): coefficients, samples, square, sawtooth, rectified sine) | [`PeriodicResponse`] |
 //! | Bode and Nyquist data, phase unwrapping, sweeps into a buffer | [`Bode`], [`Nyquist`], [`unwrap_phase`], [`FrequencyResponse::magnitude_phase_into`] |
 //!
 //! Frequencies go in as a plain number in **rad/s**, a [`RadPerSec`](crate::units::RadPerSec)
@@ -56,7 +56,7 @@ mod transmissibility;
 pub use grid::FrequencyGrid;
 pub use mdof::Frf;
 pub use peaks::Peak;
-pub use periodic::{FourierSeries, PeriodicResponse};
+pub use periodic::PeriodicResponse;
 pub use polar::Polar;
 pub use resonance::HalfPower;
 pub use sdof::FrequencyResponse;
