@@ -32,15 +32,16 @@
 //! - Models ([`system`]): [`MassSpringDamper`], [`SeriesRlc`] and [`ParallelRlc`] (with
 //!   their circuit quantities), [`BaseExcited`], the 2-DOF [`QuarterCar`] and the general
 //!   [`MdofSystem`] (or a chain of [`ChainLink`]s).
-//! - Inputs ([`forcing`]): harmonic, step, rectangular pulse, rotating unbalance, sums,
-//!   closures and sampled tables (accelerograms); loads for n degrees of freedom (a
+//! - Inputs ([`forcing`]): harmonic, step, rectangular pulse, rotating unbalance,
+//!   Fourier series, sums, closures and sampled tables (accelerograms); loads for n degrees of freedom (a
 //!   force at one coordinate, influence vectors and ground acceleration, road profiles
 //!   under a quarter car), each declaring its discontinuities.
 //! - Closed forms ([`analytic`]): free, harmonic (total, transient, steady state), step
-//!   and impulse responses of any [`ScalarSystem`], step-response metrics and envelopes.
+//!   and impulse responses of any [`ScalarSystem`] (methods of it through [`ClosedForm`]),
+//!   step-response metrics and envelopes.
 //! - Frequency response ([`frequency`]): receptance and its relatives, the FRF matrix of
 //!   any system, Bode and Nyquist data, resonance metrics, transmissibility, circuit
-//!   transfer functions, periodic forcing.
+//!   transfer functions, the steady state under periodic forcing.
 //! - Modal analysis ([`modal`]): modes, participation, effective masses, damping
 //!   models, complex modes, modal superposition.
 //! - Structures ([`structures`]): fixed–fixed chains, shear buildings with their
@@ -59,6 +60,24 @@
 //!   and energies; a step past a method's stability limit is refused before the run,
 //!   and the module docs say which method suits which problem.
 //! - Errors: every constructor validates and returns [`Result`]; see [`VibrationError`].
+//!
+//! ## Layers
+//!
+//! The modules build on each other in one order, and each names only those below it:
+//!
+//! ```text
+//! real, error, units, Motion → numerics → system → forcing
+//!     → { analytic, frequency, integrate } → modal → structures
+//! ```
+//!
+//! `numerics` holds the kernels (scaling, discriminant, dynamic stiffness, 1-D searches,
+//! scaled dense linear algebra) and knows no model; `system` knows the
+//! models and no input; `forcing` the inputs. The three analyses of one model (closed
+//! forms, frequency response, time integration) stand side by side and do not name each
+//! other; modal analysis uses them, and structures use everything. A method that answers
+//! an analysis' question about a model lives with the analysis (`SeriesRlc::impedance` in
+//! `frequency`, the response constructors of [`ClosedForm`] in `analytic`). A unit test
+//! reads the sources and checks the order.
 //!
 //! ## Scalars: `f64` by `prelude`, or generic
 //!
@@ -105,6 +124,8 @@ mod error;
 pub mod forcing;
 pub mod frequency;
 pub mod integrate;
+#[cfg(test)]
+mod layers;
 pub mod modal;
 mod motion;
 mod numerics;

@@ -92,6 +92,8 @@ pub type ResponseSpectrum = crate::structures::ResponseSpectrum<f64>;
 pub type SpectralOrdinate = crate::structures::SpectralOrdinate<f64>;
 /// [`crate::structures::ResponseHistory`] in `f64`.
 pub type ResponseHistory = crate::structures::ResponseHistory<f64>;
+/// [`crate::forcing::FourierSeries`] in `f64`.
+pub type FourierSeries = crate::forcing::FourierSeries<f64>;
 /// [`crate::forcing::Chirp`] in `f64`.
 pub type Chirp = crate::forcing::Chirp<f64>;
 /// [`crate::forcing::RunUp`] in `f64`.

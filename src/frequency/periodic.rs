@@ -2,9 +2,9 @@
 //! input, as a sum over harmonics.
 
 use super::FrequencyResponse;
-use crate::error::{Result, representable};
 #[cfg(doc)]
 use crate::VibrationError;
+use crate::error::{Result, representable};
 use crate::forcing::FourierSeries;
 use crate::numerics::scale::phase_sin_cos;
 use crate::{Motion, Real, ScalarSystem};

@@ -3,8 +3,8 @@
 //! complex division, scaled dense linear algebra, a coarse log₂/exp₂ for step-size
 //! controllers.
 //!
-//! The layers read one way: `numerics` → `system` → `analytic` (and the analyses built on
-//! them). Nothing here knows about a model.
+//! The layers read one way (see the crate docs): `numerics` is below every model and
+//! analysis, and nothing here knows about a model.
 
 pub(crate) mod alloc;
 pub(crate) mod coarse;
