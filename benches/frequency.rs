@@ -2,7 +2,8 @@
 //!
 //! * a one-DOF receptance sweep, 1 000 000 log-spaced points in [0.01, 100] rad/s,
 //!   magnitude and phase into the caller's buffers, against a plain f64 loop over the
-//!   same formula (`1/√((k − mω²)² + (cω)²)`, `−atan2(cω, k − mω²)`);
+//!   same formula (`1/√((k − mω²)² + (cω)²)`, `−atan2(cω, k − mω²)`), also timed in
+//!   alternation with it (the ratio to quote);
 //! * the quarter car's transmissibility through the generic FRF against its closed form
 //!   `road_response`, 100 000 points;
 //! * one FRF column of the 100-mass chain at 1 000 frequencies: the O(n) banded solve
@@ -10,7 +11,10 @@
 //!
 //! Quote medians and ratios: the machine is noisy.
 
+mod common;
+
 use criterion::{Criterion, criterion_group, criterion_main};
+use std::cell::RefCell;
 use std::hint::black_box;
 use vibration::frequency::{FrequencyGrid, FrequencyResponse, Frf, road_response};
 use vibration::nalgebra::{DMatrix, DVector};
@@ -50,6 +54,32 @@ fn sdof_sweep(c: &mut Criterion) {
             black_box(mag[n / 2] + ph[n / 2])
         })
     });
+    // The ratio to quote: both timed in alternation (see `common::interleaved`).
+    let ours_buf = RefCell::new((vec![0.0; n], vec![0.0; n]));
+    let hand_buf = RefCell::new((vec![0.0; n], vec![0.0; n]));
+    common::interleaved(
+        &mut g,
+        "sweep_vs_hand_loop_interleaved",
+        || {
+            let (mag, ph) = &mut *ours_buf.borrow_mut();
+            fr.magnitude_phase_into(black_box(&omega), mag, ph).unwrap();
+            mag[n / 2] + ph[n / 2]
+        },
+        || {
+            let (mag, ph) = &mut *hand_buf.borrow_mut();
+            for ((&w, mg), p) in black_box(&omega)
+                .iter()
+                .zip(mag.iter_mut())
+                .zip(ph.iter_mut())
+            {
+                let re = k - m * w * w;
+                let im = cc * w;
+                *mg = 1.0 / (re * re + im * im).sqrt();
+                *p = -im.atan2(re);
+            }
+            mag[n / 2] + ph[n / 2]
+        },
+    );
     g.finish();
 }
 
