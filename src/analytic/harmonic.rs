@@ -294,16 +294,13 @@ fn steady_state<T: Real>(
     x0: T,
     v0: T,
 ) -> core::result::Result<Steady<T>, NoSteady> {
-    let (d, top) = scaled_dynamic_stiffness(roots.m, roots.c, roots.k, w).map_err(|e| match e {
+    let t = scaled_dynamic_stiffness(roots.m, roots.c, roots.k, w).map_err(|e| match e {
         Singular::Unbounded => NoSteady::Unbounded,
         Singular::Resonance => NoSteady::Resonance,
     })?;
-    let (re, im) = (d.re, d.im);
-    let (mw, ew) = if w == T::zero() {
-        (T::zero(), 0)
-    } else {
-        split(w)
-    };
+    let d = t.value();
+    let (re, im, top) = (d.re, d.im, t.top);
+    let (mw, ew) = (t.mw, t.ew);
     let (mf, ef) = split(f0);
     let rotor = Complex::new(phi.cos(), phi.sin());
     // Smith's division keeps H F₀ e^{iφ} free of spurious overflow or underflow of |1/H|².

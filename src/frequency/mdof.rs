@@ -515,7 +515,12 @@ impl<T: Real> Frf<T> {
     /// `Z_ij = K_ij − ω² M_ij + iω C_ij`.
     #[inline]
     fn z_entry(&self, i: usize, j: usize, w: T) -> Result<Complex<T>> {
-        let z = super::dynamic_stiffness_entry(self.m[(i, j)], self.c[(i, j)], self.k[(i, j)], w);
+        let z = crate::numerics::dynamic::dynamic_stiffness(
+            self.m[(i, j)],
+            self.c[(i, j)],
+            self.k[(i, j)],
+            w,
+        );
         if z.re.finite() && z.im.finite() {
             Ok(z)
         } else {

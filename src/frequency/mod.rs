@@ -64,4 +64,4 @@ pub use steady::SteadyState;
 pub use sweep::{Bode, Nyquist, unwrap_phase};
 pub use transmissibility::road_response;
 
-pub(crate) use sdof::{check_omega, dynamic_stiffness_entry};
+pub(crate) use sdof::check_omega;

@@ -3,8 +3,8 @@
 
 use crate::error::{Result, VibrationError, non_negative, positive};
 use crate::numerics::cdiv;
-use crate::numerics::dynamic::{Singular, scaled_dynamic_stiffness};
-use crate::numerics::scale::{exponent, ldexp, split};
+use crate::numerics::dynamic::{ScaledTerms, Singular, scaled_dynamic_stiffness};
+use crate::numerics::scale::{exponent, ldexp};
 use crate::units::RadPerSec;
 use crate::{Real, ScalarSystem};
 use num_complex::Complex;
@@ -106,7 +106,7 @@ impl<T: Real> FrequencyResponse<T> {
     pub fn dynamic_stiffness(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
         let w = check_omega(omega.into().value())?;
         match scaled_dynamic_stiffness(self.m, self.c, self.k, w) {
-            Ok((d, top)) => scaled_back("dynamic stiffness", d, top),
+            Ok(t) => scaled_back("dynamic stiffness", t.value(), t.top),
             // k − mω² + icω is exactly 0 here.
             Err(_) => Ok(Complex::new(T::zero(), T::zero())),
         }
@@ -164,9 +164,9 @@ impl<T: Real> FrequencyResponse<T> {
         if w == T::zero() {
             return Ok(Complex::new(T::zero(), T::zero()));
         }
-        let (d, top, mw, ew) = self.scaled(w)?;
-        let v = cdiv(Complex::new(T::zero(), mw), d);
-        scaled_back("mobility", v, ew - top)
+        let t = self.scaled(w)?;
+        let v = cdiv(Complex::new(T::zero(), t.mw), t.value());
+        scaled_back("mobility", v, t.ew - t.top)
     }
 
     /// The accelerance (inertance) `A/F = −ω² H` (m/(N·s²)).
@@ -203,9 +203,9 @@ impl<T: Real> FrequencyResponse<T> {
         if w == T::zero() {
             return Ok(Complex::new(T::zero(), T::zero()));
         }
-        let (d, top, mw, ew) = self.scaled(w)?;
-        let a = cdiv(Complex::new(-(mw * mw), T::zero()), d);
-        scaled_back("accelerance", a, 2 * ew - top)
+        let t = self.scaled(w)?;
+        let a = cdiv(Complex::new(-(t.mw * t.mw), T::zero()), t.value());
+        scaled_back("accelerance", a, 2 * t.ew - t.top)
     }
 
     /// The mechanical impedance `F/V = 1/(iωH) = c + i(mω − k/ω)` (N·s/m); for a series
@@ -237,9 +237,13 @@ impl<T: Real> FrequencyResponse<T> {
         }
         // (k − mω² + icω)/(iω) = c + i(mω − k/ω), from the scaled kernel.
         match scaled_dynamic_stiffness(self.m, self.c, self.k, w) {
-            Ok((d, top)) => {
-                let (mw, ew) = split(w);
-                scaled_back("impedance", Complex::new(d.im / mw, -d.re / mw), top - ew)
+            Ok(t) => {
+                let (d, mw) = (t.value(), t.mw);
+                scaled_back(
+                    "impedance",
+                    Complex::new(d.im / mw, -d.re / mw),
+                    t.top - t.ew,
+                )
             }
             Err(_) => Ok(Complex::new(T::zero(), T::zero())),
         }
@@ -248,31 +252,24 @@ impl<T: Real> FrequencyResponse<T> {
     /// Receptance at a checked `w ≥ 0`.
     #[inline]
     pub(crate) fn receptance_at(&self, w: T) -> Result<Complex<T>> {
-        let (d, top, _, _) = self.scaled(w)?;
+        let t = self.scaled(w)?;
         scaled_back(
             "receptance",
-            cdiv(Complex::new(T::one(), T::zero()), d),
-            -top,
+            cdiv(Complex::new(T::one(), T::zero()), t.value()),
+            -t.top,
         )
     }
 
-    /// The scaled kernel `(k − mω² + icω)·2^{−top}`, `top`, and `ω = mw·2^{ew}`, at a
-    /// checked `w ≥ 0`, with the typed error of a singular point.
+    /// The scaled kernel's terms of `(k − mω² + icω)·2^{−top}` at a checked `w ≥ 0`,
+    /// with the typed error of a singular point.
     #[inline]
-    pub(crate) fn scaled(&self, w: T) -> Result<(Complex<T>, i32, T, i32)> {
-        let (d, top) =
-            scaled_dynamic_stiffness(self.m, self.c, self.k, w).map_err(|e| match e {
-                Singular::Unbounded => VibrationError::Unbounded {
-                    quantity: "receptance at ω = 0",
-                },
-                Singular::Resonance => VibrationError::UndampedResonance { omega: w.to_f64() },
-            })?;
-        let (mw, ew) = if w == T::zero() {
-            (T::zero(), 0)
-        } else {
-            split(w)
-        };
-        Ok((d, top, mw, ew))
+    pub(crate) fn scaled(&self, w: T) -> Result<ScaledTerms<T>> {
+        scaled_dynamic_stiffness(self.m, self.c, self.k, w).map_err(|e| match e {
+            Singular::Unbounded => VibrationError::Unbounded {
+                quantity: "receptance at ω = 0",
+            },
+            Singular::Resonance => VibrationError::UndampedResonance { omega: w.to_f64() },
+        })
     }
 
     /// `(m, c, k)`.
@@ -289,14 +286,6 @@ impl<T: Real> FrequencyResponse<T> {
 /// Validates an angular frequency: finite and ≥ 0.
 pub(crate) fn check_omega<T: Real>(w: T) -> Result<T> {
     non_negative("omega", w) // NonFinite first, then Negative
-}
-
-/// One entry `K_ij − ω² M_ij + iω C_ij` of a dynamic stiffness matrix, where the entries
-/// may be negative (off-diagonal couplings), with plain products (backward stable; see
-/// [`FrequencyResponse::magnitude_phase_into`] for why not fused multiply-adds).
-#[inline]
-pub(crate) fn dynamic_stiffness_entry<T: Real>(m: T, c: T, k: T, w: T) -> Complex<T> {
-    Complex::new(k - m * w * w, c * w)
 }
 
 /// `z·2^{shift}` with a typed error when that is not representable (an underflow to 0

@@ -5,6 +5,7 @@ use super::polar::degrees;
 use super::{FrequencyGrid, FrequencyResponse, Polar, check_omega};
 use crate::Real;
 use crate::error::{Result, VibrationError};
+use crate::numerics::dynamic::dynamic_stiffness;
 use num_complex::Complex;
 
 /// Bode data: magnitude and phase of a complex response against frequency, as named
@@ -219,9 +220,9 @@ impl<T: Real> FrequencyResponse<T> {
     /// each `omega[i]` (rad/s), written into `magnitude[i]` and `phase[i]`. No
     /// allocation: this is the kernel of a large sweep.
     ///
-    /// Where `|1/H|²` is a normal number the point takes a fast path with plain products,
-    /// `1/√((k − mω²)² + (cω)²)` and `−atan2(cω, k − mω²)` (as fast as a hand-written loop:
-    /// `mul_add` is a library call on the default x86-64 target); it is backward stable
+    /// Where `|1/H|²` is a normal number the point takes a fast path with the plain form
+    /// of the dynamic stiffness kernel, `1/√((k − mω²)² + (cω)²)` and `−atan2(cω, k − mω²)`
+    /// (no `mul_add`, a library call on the default x86-64 target); it is backward stable
     /// (the roundings are relative perturbations of `m` and `ω` of one unit roundoff) and
     /// agrees with [`receptance`](Self::receptance) to a few ulps times the conditioning
     /// of `k − mω²`. Every other point goes through the scaled kernel.
@@ -261,8 +262,7 @@ impl<T: Real> FrequencyResponse<T> {
         let (m, c, k) = self.parameters();
         let (lo, hi) = (T::min_positive(), T::max_value().unwrap_or(T::one()));
         for ((&w, mag), ph) in omega.iter().zip(magnitude.iter_mut()).zip(phase.iter_mut()) {
-            let re = k - m * w * w;
-            let im = c * w;
+            let Complex { re, im } = dynamic_stiffness(m, c, k, w);
             let n2 = re * re + im * im;
             // One test covers a bad ω (NaN, ∞ or negative ω gives n2 NaN/∞ or fails the
             // sign test) and |1/H|² outside the normal range; both go the careful way.
@@ -271,7 +271,7 @@ impl<T: Real> FrequencyResponse<T> {
                 *ph = -(im.atan2(re));
             } else {
                 let w = check_omega(w)?;
-                let (d, _, _, _) = self.scaled(w)?;
+                let d = self.scaled(w)?.value();
                 *mag = self.receptance_at(w)?.magnitude();
                 *ph = -(d.im.atan2(d.re));
             }

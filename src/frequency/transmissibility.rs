@@ -5,7 +5,6 @@
 use super::{FrequencyResponse, Frf, check_omega};
 use crate::error::Result;
 use crate::numerics::cdiv;
-use crate::numerics::scale::ldexp;
 use crate::system::RoadResponse;
 use crate::units::RadPerSec;
 use crate::{QuarterCar, Real};
@@ -40,11 +39,10 @@ impl<T: Real> FrequencyResponse<T> {
     /// ```
     pub fn transmissibility(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
         let w = check_omega(omega.into().value())?;
-        let (_, c, k) = self.parameters();
         // (k + icω)/(k − mω² + icω) with numerator and denominator scaled alike.
-        let (d, top, mw, ew) = self.scaled(w)?;
-        let num = Complex::new(ldexp(k, -top), ldexp(c, ew - top) * mw);
-        let t = cdiv(num, d);
+        let terms = self.scaled(w)?;
+        let num = Complex::new(terms.k, terms.c);
+        let t = cdiv(num, terms.value());
         crate::error::representable("transmissibility", t.re)?;
         crate::error::representable("transmissibility", t.im)?;
         Ok(t)
@@ -124,12 +122,11 @@ impl<T: Real> FrequencyResponse<T> {
     /// `mω²/(k − mω² + icω)` at a checked `w ≥ 0`, numerator and denominator scaled
     /// alike (no `T − 1`, no overflow of `mω²`).
     fn inertial_ratio(&self, w: T, quantity: &'static str) -> Result<Complex<T>> {
-        let (m, _, _) = self.parameters();
         if w == T::zero() {
             return Ok(Complex::new(T::zero(), T::zero()));
         }
-        let (d, top, mw, ew) = self.scaled(w)?;
-        let r = cdiv(Complex::new(ldexp(m, 2 * ew - top) * mw * mw, T::zero()), d);
+        let t = self.scaled(w)?;
+        let r = cdiv(Complex::new(t.inertia(), T::zero()), t.value());
         crate::error::representable(quantity, r.re)?;
         crate::error::representable(quantity, r.im)?;
         Ok(r)

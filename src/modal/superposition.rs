@@ -8,6 +8,7 @@ use super::Modes;
 use crate::analytic::{HarmonicResponse, StepResponse};
 use crate::error::{Result, VibrationError, finite};
 use crate::forcing::{Harmonic, Step};
+use crate::numerics::dynamic::dynamic_stiffness;
 use crate::units::RadPerSec;
 use crate::{MassSpringDamper, Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector};
@@ -180,13 +181,13 @@ impl<T: Real> ModalModel<T> {
         let n = self.modes.len();
         let phi = self.modes.shapes();
         let lam = self.modes.eigenvalues();
-        let w2 = w * w;
         let mut q_re = DVector::zeros(n_modes);
         let mut q_im = DVector::zeros(n_modes);
         for r in 0..n_modes {
             let pr = modal_load(r);
+            // The modal dynamic stiffness ωᵣ² − ω² + 2iζᵣωᵣω (unit modal mass).
             let wr = lam[r].sqrt();
-            let d = Complex::new(lam[r] - w2, T::lit(2.0) * self.zeta[r] * wr * w);
+            let d = dynamic_stiffness(T::one(), T::lit(2.0) * self.zeta[r] * wr, lam[r], w);
             if d.re == T::zero() && d.im == T::zero() {
                 if pr == T::zero() {
                     continue;

@@ -1,7 +1,8 @@
 use super::{DampingStructure, SecondOrderSystem};
 use crate::Real;
 use crate::error::{Result, VibrationError, non_negative, positive};
-use crate::numerics::scale::{exponent, ldexp, split};
+use crate::numerics::dynamic::{scaled_terms, split_omega, top_exponent};
+use crate::numerics::scale::{exponent, ldexp};
 use crate::units::RadPerSec;
 use nalgebra::{DMatrix, Vector2};
 use num_complex::Complex;
@@ -299,30 +300,22 @@ impl<T: Real> QuarterCar<T> {
                 tyre_deflection: zero,
             });
         }
-        // The six dynamic stiffnesses ks, kt, a = ms ω², b = mu ω², σ = cs ω, τ = ct ω,
-        // scaled by the power of two of the largest (exact): the ratios are unchanged and
-        // nothing over- or underflows.
-        let (mw, ew) = split(w);
-        let mut top = i32::MIN;
-        for (p, e) in [
-            (self.ks, 0),
-            (self.kt, 0),
-            (self.ms, 2 * ew),
-            (self.mu, 2 * ew),
-            (self.cs, ew),
-            (self.ct, ew),
-        ] {
-            if p > T::zero() {
-                top = top.max(exponent(p) + e);
-            }
-        }
-        let w2 = mw * mw;
-        let ks = ldexp(self.ks, -top);
-        let kt = ldexp(self.kt, -top);
-        let a = ldexp(self.ms, 2 * ew - top) * w2;
-        let b = ldexp(self.mu, 2 * ew - top) * w2;
-        let sg = ldexp(self.cs, ew - top) * mw;
-        let ta = ldexp(self.ct, ew - top) * mw;
+        // The six terms of the two dynamic stiffnesses, ks, kt, a = ms ω², b = mu ω²,
+        // σ = cs ω, τ = ct ω, scaled by the power of two of the largest (exact): the
+        // ratios are unchanged and nothing over- or underflows.
+        let ws = split_omega(w);
+        let top = [
+            top_exponent(self.ms, self.cs, self.ks, ws),
+            top_exponent(self.mu, self.ct, self.kt, ws),
+        ]
+        .into_iter()
+        .flatten()
+        .max()
+        .unwrap_or(0); // the masses are positive and ω > 0: never 0 terms
+        let body = scaled_terms(self.ms, self.cs, self.ks, ws, top);
+        let wheel = scaled_terms(self.mu, self.ct, self.kt, ws, top);
+        let (ks, a, sg) = (body.k, body.inertia(), body.c);
+        let (kt, b, ta) = (wheel.k, wheel.inertia(), wheel.c);
         // With s = ks + iσ, t = kt + iτ, q = s − a: D = q (t − b) − s a.
         let qr = ks - a;
         let pr = kt - b;
