@@ -287,17 +287,17 @@ pub fn is_classically_damped<T: Real, S: SecondOrderSystem<T> + ?Sized>(
         system.stiffness_matrix(),
     );
     let n = m.nrows();
-    let (sm, sc, sk) = (max_abs(&m), max_abs(&c), max_abs(&k));
+    let (sc, sk) = (max_abs(&c), max_abs(&k));
     if sc == T::zero() || sk == T::zero() {
         return Ok(true);
     }
     let (c, k) = (c / sc, k / sk);
-    let chol = crate::numerics::linalg::factor_mass(&m, sm)?;
-    // M⁻¹ K and M⁻¹ C of the scaled matrices (M/sm = L Lᵀ), then the commutator.
-    let mk = chol.solve(&k);
-    let mc = chol.solve(&c);
+    let factor = crate::numerics::linalg::SpdFactor::new(&m, "mass matrix")?;
+    // M⁻¹ K and M⁻¹ C of the scaled matrices (M/s = L Lᵀ), then the commutator.
+    let mk = factor.unit_solve(&k);
+    let mc = factor.unit_solve(&c);
     let comm = &c * &mk - &k * &mc;
-    let minv = max_abs(&chol.inverse());
+    let minv = max_abs(&factor.unit_inverse());
     let tol = T::lit(32.0 * n as f64) * T::epsilon() * minv * T::lit(n as f64);
     Ok(max_abs(&comm) <= tol)
 }

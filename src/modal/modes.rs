@@ -3,7 +3,7 @@
 
 use crate::error::{Result, VibrationError};
 use crate::numerics::jacobi::dot2;
-use crate::numerics::linalg::{factor_mass, generalized_eigen, max_abs};
+use crate::numerics::linalg::{SpdFactor, generalized_eigen};
 use crate::units::{Hertz, RadPerSec};
 use crate::{MdofSystem, Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector};
@@ -102,11 +102,9 @@ impl<T: Real> Modes<T> {
     /// ```
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
         let mass = system.mass_matrix();
-        let sm = max_abs(&mass);
-        let chol = factor_mass(&mass, sm)?;
+        let factor = SpdFactor::new(&mass, "mass matrix")?;
         Self::from_factor(
-            &chol,
-            sm,
+            &factor,
             system.stiffness_matrix(),
             system.stiffness_elements(),
             mass,
@@ -114,16 +112,14 @@ impl<T: Real> Modes<T> {
     }
 
     fn from_factor(
-        chol: &nalgebra::Cholesky<T, nalgebra::Dyn>,
-        sm: T,
+        factor: &SpdFactor<T>,
         stiffness: DMatrix<T>,
         elements: Option<(DMatrix<T>, Vec<T>)>,
         mass: DMatrix<T>,
     ) -> Result<Self> {
         // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
         let eig = generalized_eigen(
-            chol,
-            sm,
+            factor,
             &mass,
             &stiffness,
             elements.as_ref().map(|(b, k)| (b, k.as_slice())),
@@ -158,10 +154,8 @@ impl<T: Real> Modes<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn of(system: &MdofSystem<T>) -> Result<Self> {
-        let (chol, scale) = system.mass_factor();
         Self::from_factor(
-            chol,
-            scale,
+            system.mass_factor(),
             system.stiffness().clone(),
             system.stiffness_elements(),
             system.mass().clone(),

@@ -9,6 +9,7 @@ use crate::analytic::{HarmonicResponse, StepResponse};
 use crate::error::{Result, VibrationError, finite};
 use crate::forcing::{Harmonic, Step};
 use crate::numerics::dynamic::dynamic_stiffness;
+use crate::numerics::linalg::SpdFactor;
 use crate::units::RadPerSec;
 use crate::{MassSpringDamper, Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector};
@@ -72,11 +73,9 @@ impl<T: Real> ModalModel<T> {
         let modes = Modes::new(system)?;
         let zeta = modes.damping_ratios(&system.damping_matrix())?;
         let classical = super::is_classically_damped(system)?;
-        let k = system.stiffness_matrix();
-        let flexibility = k
-            .clone()
-            .cholesky()
-            .map(|c| c.inverse())
+        let flexibility = SpdFactor::new(&system.stiffness_matrix(), "stiffness matrix")
+            .ok()
+            .map(|f| f.unit_inverse().unscale(f.scale()))
             .filter(|f| f.iter().all(|x| x.finite()));
         Ok(Self {
             modes,

@@ -3,29 +3,123 @@
 use super::scale::{even, ldexp, split};
 use crate::Real;
 use crate::error::{Result, VibrationError};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVectorViewMut};
+
+/// From this many unknowns on, [`SpdFactor::solve`] hands the substitutions to nalgebra.
+const SMALL: usize = 16;
 
 /// Largest absolute entry.
 pub(crate) fn max_abs<T: Real>(a: &DMatrix<T>) -> T {
     a.iter().fold(T::zero(), |s, x| s.max(x.abs()))
 }
 
-/// Cholesky factor of `m / scale` (scaled so nothing overflows), `scale = max|mᵢⱼ|`.
-pub(crate) fn factor_mass<T: Real>(
-    m: &DMatrix<T>,
+/// The one scaled Cholesky factorisation of a symmetric positive definite matrix:
+/// `A = s L Lᵀ` with `s = max |Aᵢⱼ|`, so that the factorisation cannot overflow for any
+/// representable `A`. [`solve`](Self::solve) works in place on a slice without
+/// allocating (the step of an implicit integrator, the acceleration of an
+/// [`MdofSystem`](crate::MdofSystem)); [`lower`](Self::lower),
+/// [`unit_solve`](Self::unit_solve) and [`unit_inverse`](Self::unit_inverse) serve the
+/// matrix work on `A/s = L Lᵀ` (the eigen path, `M⁻¹K`).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct SpdFactor<T> {
+    /// `L`, lower triangular (zero above the diagonal), `L Lᵀ = A/s`.
+    l: DMatrix<T>,
     scale: T,
-) -> Result<nalgebra::Cholesky<T, nalgebra::Dyn>> {
-    let not_pd = VibrationError::NotPositiveDefinite {
-        name: "mass matrix",
-    };
-    if !scale.finite() || scale <= T::zero() {
-        return Err(not_pd);
+}
+
+impl<T: Real> SpdFactor<T> {
+    /// Factors `a` (square, symmetric: only its lower triangle is read).
+    ///
+    /// # Errors
+    ///
+    /// [`NotPositiveDefinite`](VibrationError::NotPositiveDefinite) (with `name`) if `a`
+    /// is zero, not finite, or not positive definite to working precision.
+    pub(crate) fn new(a: &DMatrix<T>, name: &'static str) -> Result<Self> {
+        let err = VibrationError::NotPositiveDefinite { name };
+        let scale = max_abs(a);
+        if !(scale.finite() && scale > T::zero()) {
+            return Err(err);
+        }
+        let l = nalgebra::Cholesky::new(a / scale)
+            .ok_or(err.clone())?
+            .unpack();
+        if l.iter().all(|x| x.finite()) {
+            Ok(Self { l, scale })
+        } else {
+            Err(err)
+        }
     }
-    let chol = nalgebra::Cholesky::new(m / scale).ok_or(not_pd.clone())?;
-    if chol.l_dirty().iter().all(|x| x.finite()) {
-        Ok(chol)
-    } else {
-        Err(not_pd)
+
+    /// `s = max |Aᵢⱼ|`.
+    pub(crate) fn scale(&self) -> T {
+        self.scale
+    }
+
+    /// `L` of `L Lᵀ = A/s`.
+    pub(crate) fn lower(&self) -> &DMatrix<T> {
+        &self.l
+    }
+
+    /// `b ← A⁻¹ b`, in place, without allocating (`b` has the dimension of `A`).
+    ///
+    /// Below [`SMALL`] unknowns by substitution loops written for a handful of them (row
+    /// by row, each unknown's sum in one accumulator); from there on by nalgebra's
+    /// triangular solves on the same `L`, whose column sweeps and unrolled sums are the
+    /// faster for more unknowns. Both are the usual backward-stable substitutions.
+    #[inline]
+    pub(crate) fn solve(&self, b: &mut [T]) {
+        let n = b.len();
+        if n == 1 {
+            let l = self.l[(0, 0)];
+            b[0] = b[0] / (l * l) / self.scale;
+            return;
+        }
+        if n < SMALL {
+            self.substitute(b);
+        } else {
+            let mut v = DVectorViewMut::from_slice(b, n);
+            self.l.solve_lower_triangular_unchecked_mut(&mut v);
+            self.l.tr_solve_lower_triangular_unchecked_mut(&mut v);
+        }
+        for x in b.iter_mut() {
+            *x /= self.scale;
+        }
+    }
+
+    /// `(L Lᵀ)⁻¹ B = s A⁻¹ B`.
+    pub(crate) fn unit_solve(&self, b: &DMatrix<T>) -> DMatrix<T> {
+        let mut x = b.clone();
+        self.l.solve_lower_triangular_unchecked_mut(&mut x);
+        self.l.tr_solve_lower_triangular_unchecked_mut(&mut x);
+        x
+    }
+
+    /// `(L Lᵀ)⁻¹ = s A⁻¹`.
+    pub(crate) fn unit_inverse(&self) -> DMatrix<T> {
+        let n = self.l.nrows();
+        self.unit_solve(&DMatrix::identity(n, n))
+    }
+
+    /// `b ← (L Lᵀ)⁻¹ b` by forward and back substitution, each unknown from its row
+    /// (`L` is column-major: `L[i, j]` at `j n + i`).
+    #[inline]
+    fn substitute(&self, b: &mut [T]) {
+        let n = b.len();
+        let l = self.l.as_slice();
+        for i in 0..n {
+            let mut s = b[i];
+            for j in 0..i {
+                s -= l[j * n + i] * b[j];
+            }
+            b[i] = s / l[i * n + i];
+        }
+        for i in (0..n).rev() {
+            let mut s = b[i];
+            for j in i + 1..n {
+                s -= l[i * n + j] * b[j];
+            }
+            b[i] = s / l[i * n + i];
+        }
     }
 }
 
@@ -36,9 +130,8 @@ pub(crate) fn generalized_frequencies<T: Real>(
     k: &DMatrix<T>,
     elements: Option<(&DMatrix<T>, &[T])>,
 ) -> Result<Vec<T>> {
-    let sm = max_abs(m);
-    let chol = factor_mass(m, sm)?;
-    Ok(generalized_eigen(&chol, sm, m, k, elements)?.omega)
+    let mass = SpdFactor::new(m, "mass matrix")?;
+    Ok(generalized_eigen(&mass, m, k, elements)?.omega)
 }
 
 /// The result of [`generalized_eigen`].
@@ -53,8 +146,8 @@ pub(crate) struct Eigen<T> {
 
 /// The one eigen path of the crate: the frequencies `ω` (ascending) and the
 /// `M`-orthonormal eigenvectors `Φ` (columns in the same order, `Φᵀ M Φ = I`, the largest
-/// component of each positive) of `K φ = ω² M φ`, given the Cholesky factor
-/// `L Lᵀ = M/s_M` of the scaled mass matrix (which an `MdofSystem` holds).
+/// component of each positive) of `K φ = ω² M φ`, given the factor `L Lᵀ = M/s_M` of the
+/// mass matrix.
 ///
 /// `K` is scaled by the power of two `2^s`, `s = e_M + 2h` (`s_M = m_M 2^{e_M}`, `h` half
 /// the exponent of `max|K|/2^{e_M}`), exactly, and the frequencies are `ω = √(λ'/m_M)·2^h`,
@@ -76,14 +169,13 @@ pub(crate) struct Eigen<T> {
 ///   eigen solver on `L⁻¹ K' L⁻ᵀ`, whose errors are a multiple of `ε ω_max²` (negative
 ///   eigenvalues, rounding of a semidefinite `K`, give 0).
 pub(crate) fn generalized_eigen<T: Real>(
-    chol: &nalgebra::Cholesky<T, nalgebra::Dyn>,
-    sm: T,
+    mass: &SpdFactor<T>,
     m: &DMatrix<T>,
     k: &DMatrix<T>,
     elements: Option<(&DMatrix<T>, &[T])>,
 ) -> Result<Eigen<T>> {
     let n = k.nrows();
-    let l = chol.l();
+    let (l, sm) = (mass.lower(), mass.scale());
     let overflow = VibrationError::Overflow {
         quantity: "natural frequencies",
     };
@@ -98,7 +190,7 @@ pub(crate) fn generalized_eigen<T: Real>(
         let ks = k.map(|x| ldexp(x, -s));
         let inv_mm = T::one() / split(sm).0;
         let rescale = move |l: T| ldexp((l.max(T::zero()) * inv_mm).sqrt(), h);
-        let relative = match relative_eigen(&l, sm, m, &ks, elements, s) {
+        let relative = match relative_eigen(l, sm, m, &ks, elements, s) {
             Some((lam, y)) => {
                 let w: Vec<T> = lam.into_iter().map(&rescale).collect();
                 Some((w, y))
@@ -233,4 +325,63 @@ fn relative_eigen<T: Real>(
         }
     }
     Some((lam, w))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spd_factor_solves_at_any_scale() {
+        let a = nalgebra::dmatrix![4.0, 1.0, 0.5; 1.0, 3.0, 0.2; 0.5, 0.2, 2.0] * 1e200;
+        let f = SpdFactor::new(&a, "test").unwrap();
+        assert_eq!(f.scale(), 4e200);
+        let x = nalgebra::dvector![1.0, -2.0, 3.0];
+        let mut b: Vec<f64> = (&a * &x).iter().copied().collect();
+        f.solve(&mut b);
+        for i in 0..3 {
+            assert!((b[i] - x[i]).abs() < 1e-14 * 3.0);
+        }
+        let one = SpdFactor::new(&DMatrix::from_element(1, 1, 4.0), "one").unwrap();
+        let mut b = [2.0];
+        one.solve(&mut b);
+        assert_eq!(b, [0.5]);
+        let indefinite = SpdFactor::new(&nalgebra::dmatrix![1.0, 2.0; 2.0, 1.0], "indefinite");
+        assert_eq!(
+            indefinite.err(),
+            Some(VibrationError::NotPositiveDefinite { name: "indefinite" })
+        );
+        assert!(SpdFactor::new(&DMatrix::<f64>::zeros(2, 2), "zero").is_err());
+        assert!(SpdFactor::new(&DMatrix::from_element(1, 1, f64::INFINITY), "inf").is_err());
+    }
+
+    #[test]
+    fn both_substitution_paths_solve() {
+        // A banded SPD matrix on each side of SMALL: the slice solve (hand loops below,
+        // nalgebra from SMALL on) against the matrix solve and the residual.
+        for n in [SMALL - 1, SMALL, 3 * SMALL] {
+            let a = DMatrix::from_fn(n, n, |i, j| match i.abs_diff(j) {
+                0 => 4.0 + i as f64,
+                1 => -1.0,
+                2 => 0.25,
+                _ => 0.0,
+            }) * 1e-300;
+            let f = SpdFactor::new(&a, "banded").unwrap();
+            let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin()).collect();
+            let mut b: Vec<f64> = (&a * nalgebra::DVector::from_column_slice(&x))
+                .iter()
+                .copied()
+                .collect();
+            let rhs = DMatrix::from_column_slice(n, 1, &b);
+            f.solve(&mut b);
+            let via_matrix = f.unit_solve(&rhs) / f.scale();
+            for i in 0..n {
+                assert!((b[i] - x[i]).abs() < 1e-14, "n = {n}, x[{i}]");
+                assert!(
+                    (b[i] - via_matrix[i]).abs() < 1e-15,
+                    "n = {n}, paths at {i}"
+                );
+            }
+        }
+    }
 }

@@ -2,8 +2,8 @@ use super::second_order::quadratic_form;
 use super::{DampingStructure, SecondOrderSystem};
 use crate::Real;
 use crate::error::{Result, VibrationError, non_negative, positive};
-use crate::numerics::linalg::{factor_mass, max_abs};
-use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
+use crate::numerics::linalg::{SpdFactor, max_abs};
+use nalgebra::{Cholesky, DMatrix, DVector};
 
 /// A general n-degree-of-freedom linear system `M x'' + C x' + K x = f(t)` from its
 /// matrices: a building, a shaft, a chain of 100 masses.
@@ -39,10 +39,8 @@ pub struct MdofSystem<T: Real> {
     m: DMatrix<T>,
     c: DMatrix<T>,
     k: DMatrix<T>,
-    /// Cholesky factor of `M / m_scale`.
-    chol: Cholesky<T, Dyn>,
-    /// `max |Mᵢⱼ|`, so that the factorization never overflows.
-    m_scale: T,
+    /// The scaled Cholesky factor of `M`.
+    mass_factor: SpdFactor<T>,
     /// How `C` was built (Rayleigh coefficients are kept).
     structure: DampingStructure<T>,
     /// A chain's link stiffnesses (`K = Σᵢ kᵢ dᵢdᵢᵀ`, `dᵢ = eᵢ − eᵢ₋₁`), for
@@ -105,8 +103,7 @@ impl<T: Real> MdofSystem<T> {
         ] {
             check_finite_symmetric(name, a)?;
         }
-        let m_scale = max_abs(&m);
-        let chol = factor_mass(&m, m_scale)?;
+        let mass_factor = SpdFactor::new(&m, "mass matrix")?;
         check_semidefinite("damping matrix", &c)?;
         check_semidefinite("stiffness matrix", &k)?;
         let structure = structure_of(&c);
@@ -114,8 +111,7 @@ impl<T: Real> MdofSystem<T> {
             m,
             c,
             k,
-            chol,
-            m_scale,
+            mass_factor,
             structure,
             links: None,
         })
@@ -294,10 +290,12 @@ impl<T: Real> MdofSystem<T> {
             ..self
         })
     }
+}
 
-    /// The stored Cholesky factor `L Lᵀ = M / s` and its scale `s = max|Mᵢⱼ|`.
-    pub(crate) fn mass_factor(&self) -> (&Cholesky<T, Dyn>, T) {
-        (&self.chol, self.m_scale)
+impl<T: Real> MdofSystem<T> {
+    /// The stored scaled Cholesky factor of `M`.
+    pub(crate) fn mass_factor(&self) -> &SpdFactor<T> {
+        &self.mass_factor
     }
 }
 
@@ -472,8 +470,7 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
         a.copy_from(f);
         a.gemv(-T::one(), &self.c, v, T::one());
         a.gemv(-T::one(), &self.k, x, T::one());
-        self.chol.solve_mut(a);
-        a.unscale_mut(self.m_scale);
+        self.mass_factor.solve(a.as_mut_slice());
     }
 
     fn damping_structure(&self) -> DampingStructure<T> {
@@ -499,8 +496,7 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
     fn solve_mass(&self, r: &DVector<T>, out: &mut DVector<T>) {
         self.check_len("solve_mass", r.len(), out.len());
         out.copy_from(r);
-        self.chol.solve_mut(out);
-        out.unscale_mut(self.m_scale);
+        self.mass_factor.solve(out.as_mut_slice());
     }
 
     /// `½ vᵀ M v` without allocating.

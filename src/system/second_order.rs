@@ -1,7 +1,7 @@
 use super::Coordinates;
 use crate::Real;
 use crate::error::{Result, VibrationError};
-use crate::numerics::linalg::{factor_mass, generalized_frequencies, max_abs};
+use crate::numerics::linalg::{SpdFactor, generalized_frequencies, max_abs};
 use crate::units::{Hertz, RadPerSec};
 use nalgebra::DMatrix;
 
@@ -265,14 +265,10 @@ pub trait SecondOrderSystem<T: Real> {
             out.len(),
             m.nrows()
         );
-        let sm = max_abs(&m);
-        match factor_mass(&m, sm) {
-            Ok(chol) => {
-                let mut b = nalgebra::DVector::from_column_slice(r);
-                chol.solve_mut(&mut b);
-                for (o, b) in out.iter_mut().zip(b.iter()) {
-                    *o = *b / sm;
-                }
+        match SpdFactor::new(&m, "mass matrix") {
+            Ok(factor) => {
+                out.copy_from_slice(r);
+                factor.solve(out);
             }
             Err(_) => out.iter_mut().for_each(|o| *o = T::lit(f64::NAN)),
         }
@@ -354,14 +350,14 @@ pub trait SecondOrderSystem<T: Real> {
     fn state_matrix(&self) -> Result<DMatrix<T>> {
         let n = self.dof();
         let m = self.mass_matrix();
-        let sm = max_abs(&m);
-        let chol = factor_mass(&m, sm)?;
+        let factor = SpdFactor::new(&m, "mass matrix")?;
+        let sm = factor.scale();
         let solve = |a: DMatrix<T>| -> Result<DMatrix<T>> {
             let sa = max_abs(&a);
             if sa == T::zero() {
                 return Ok(a);
             }
-            let mut x = chol.solve(&(a / sa));
+            let mut x = factor.unit_solve(&(a / sa));
             x *= sa / sm;
             match x.iter().all(|v| v.finite()) {
                 true => Ok(x),
@@ -402,10 +398,9 @@ pub trait SecondOrderSystem<T: Real> {
     fn input_matrix(&self) -> Result<DMatrix<T>> {
         let n = self.dof();
         let m = self.mass_matrix();
-        let sm = max_abs(&m);
-        let chol = factor_mass(&m, sm)?;
-        let mut inv = chol.inverse();
-        inv.unscale_mut(sm);
+        let factor = SpdFactor::new(&m, "mass matrix")?;
+        let mut inv = factor.unit_inverse();
+        inv.unscale_mut(factor.scale());
         if !inv.iter().all(|v| v.finite()) {
             return Err(VibrationError::Overflow {
                 quantity: "input matrix",
