@@ -1,7 +1,8 @@
 //! Shared numerical kernels, below every model and analysis: exact power-of-two scaling
 //! and overflow-free products, ratios and roots, error-free discriminants, overflow-free
-//! complex division, scaled dense linear algebra, a coarse log₂/exp₂ for step-size
-//! controllers.
+//! complex division, the dynamic stiffness, scaled dense linear algebra (one SPD
+//! factorisation), the exact one-step map of one degree of freedom, a coarse log₂/exp₂ for
+//! step-size controllers.
 //!
 //! The layers read one way (see the crate docs): `numerics` is below every model and
 //! analysis, and nothing here knows about a model.
@@ -15,6 +16,7 @@ pub(crate) mod jacobi;
 pub(crate) mod linalg;
 pub(crate) mod roots;
 pub(crate) mod scale;
+pub(crate) mod transition;
 
 pub(crate) use complex::cdiv;
 pub(crate) use discriminant::Discriminant;

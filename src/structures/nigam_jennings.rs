@@ -3,6 +3,7 @@
 
 use crate::Real;
 use crate::error::{Result, VibrationError, non_negative, positive};
+use crate::numerics::transition::{self, Input};
 use crate::units::RadPerSec;
 
 /// The exact one-step map of `u'' + 2ζω u' + ω² u = −a_g(t)` over a step `h` during
@@ -27,24 +28,16 @@ use crate::units::RadPerSec;
 /// Not by the textbook closed forms, which divide by the damped frequency
 /// `ω_d = ω√(1 − ζ²)` (singular at ζ = 1) and lose digits to cancellation when `ωh` is
 /// small (`(1 − cos ωh)/ω²` loses `2·log₁₀(1/ωh)` digits: four at `T = 10 s`,
-/// `h = 0.01 s`). Instead the four matrix functions are evaluated as one exponential
-/// of the augmented system by **scaling and squaring**: the step is halved `s` times
-/// until `ρ = ωh(1 + 2ζ)/2ˢ ≤ 1/2`, the power series of `P`, `∫e^{Aτ}b`, `∫e^{Aτ}bτ`
-/// and `∫e^{Aτ}b(h−τ)` are summed there (terms `≤ ρⁿ/n!`, every entry dominated by its
-/// leading term, so no cancellation), and the step is doubled back `s` times with the
-/// exact identities, written for `E = P − I` (the analogue of `expm1`, so that a slowly
-/// decaying direction keeps its relative accuracy instead of doubling its error at each
-/// squaring)
-///
-/// ```text
-/// E(2τ) = 2E + E²,  Ψ(2τ) = 2Ψ + EΨ,  J(2τ) = 2J + τΨ + EJ,  K(2τ) = 2K + τΨ + E(K + τΨ)
-/// ```
-///
-/// (`Ψ = ∫₀^τ e^{As}b ds`, `J = ∫₀^τ e^{As}b(τ−s) ds`, `K = ∫₀^τ e^{As}b s ds`), sums
-/// dominated by their leading positive terms. Nothing depends on
-/// whether the system is under-, critically or over-damped, so the coefficients are
-/// continuous and accurate through ζ = 1, and ζ > 1 is supported too. Small `ωh` (long
-/// periods) needs no squaring at all and keeps full relative accuracy.
+/// `h = 0.01 s`). They come from the crate's one kernel of exact one-step maps (the one
+/// exact stepping uses), by **scaling and squaring** of power series: the step is
+/// halved until `ωh(1 + 2ζ)/2ˢ ≤ 1/2`, the series of `P − I` and of the three input
+/// integrals are summed there (every entry dominated by its leading term, so no
+/// cancellation), and the step is doubled back by exact identities, on `P − I` while the
+/// slowest direction has not decayed (so that a slowly decaying direction keeps its
+/// relative accuracy) and on `P` after (so that a strongly damped step keeps it).
+/// Nothing depends on whether the system is under-, critically or over-damped, so the
+/// coefficients are continuous and accurate through ζ = 1, and ζ > 1 is supported too.
+/// Small `ωh` (long periods) needs no squaring at all and keeps full relative accuracy.
 ///
 /// # Examples
 ///
@@ -183,91 +176,13 @@ impl<T: Real> NigamJennings<T> {
     }
 }
 
-/// `P`, `q₀`, `q₁` by scaling and squaring (see [`NigamJennings`]).
+/// `P`, `q₀`, `q₁` from the one-degree-of-freedom transition kernel with a linear input
+/// (`f = −a_g`).
 #[allow(clippy::type_complexity)]
 fn coefficients<T: Real>(omega: T, zeta: T, h: T) -> ([T; 4], [T; 2], [T; 2]) {
-    let two = T::lit(2.0);
-    let rho = omega * h * (T::one() + two * zeta);
-    let half = T::lit(0.5);
-    let mut s = 0u32;
-    let mut tau = h;
-    let mut r = rho;
-    while r > half && s < 2000 {
-        r *= half;
-        tau *= half;
-        s += 1;
-    }
-    // A = [0 1; −ω² −2ζω].
-    let (a21, a22) = (-omega * omega, -two * zeta * omega);
-    let apply = |x: [T; 2]| [x[1], a21 * x[0] + a22 * x[1]];
-    // Series at τ: P = Σ (τA)ⁿ/n!, Ψ = Σ τⁿ⁺¹ Aⁿb/(n+1)!, J = Σ τⁿ⁺² Aⁿb/(n+2)!,
-    // K = Σ τⁿ⁺² Aⁿb/(n!(n+2)).
-    let terms = 30;
-    // Columns of P: Aⁿ e₁ and Aⁿ e₂ scaled by τⁿ/n!.
-    let mut c1 = [T::one(), T::zero()];
-    let mut c2 = [T::zero(), T::one()];
-    // E = P − I, row-major: squaring E rather than P keeps the relative accuracy of
-    // slowly decaying directions (a slow overdamped root), which P² would double at
-    // every squaring.
-    let mut p = [T::zero(); 4];
-    // bn = τⁿ Aⁿ b / n!.
-    let mut bn = [T::zero(), T::one()];
-    let mut psi = [T::zero(); 2];
-    let mut jj = [T::zero(); 2];
-    let mut kk = [T::zero(); 2];
-    for n in 0..terms {
-        let nf = T::lit(n as f64);
-        // Accumulate the integrals with the current bn = τⁿAⁿb/n!.
-        let f_psi = tau / (nf + T::one());
-        let f_j = tau * tau / ((nf + T::one()) * (nf + two));
-        let f_k = tau * tau / (nf + two);
-        for i in 0..2 {
-            psi[i] += bn[i] * f_psi;
-            jj[i] += bn[i] * f_j;
-            kk[i] += bn[i] * f_k;
-        }
-        // Next powers.
-        let next = T::lit((n + 1) as f64);
-        let scale = tau / next;
-        let a1 = apply(c1);
-        let a2 = apply(c2);
-        c1 = [a1[0] * scale, a1[1] * scale];
-        c2 = [a2[0] * scale, a2[1] * scale];
-        p[0] += c1[0];
-        p[2] += c1[1];
-        p[1] += c2[0];
-        p[3] += c2[1];
-        let ab = apply(bn);
-        bn = [ab[0] * scale, ab[1] * scale];
-    }
-    // Double back s times, with P = I + E:
-    //   E(2τ) = 2E + E²,  Ψ(2τ) = 2Ψ + EΨ,  J(2τ) = 2J + τΨ + EJ,
-    //   K(2τ) = 2K + τΨ + E(K + τΨ).
-    let mul = |e: &[T; 4], x: [T; 2]| [e[0] * x[0] + e[1] * x[1], e[2] * x[0] + e[3] * x[1]];
-    for _ in 0..s {
-        let kt = [kk[0] + tau * psi[0], kk[1] + tau * psi[1]];
-        let ek = mul(&p, kt);
-        let ej = mul(&p, jj);
-        let epsi = mul(&p, psi);
-        for i in 0..2 {
-            kk[i] = kk[i] + kt[i] + ek[i];
-            jj[i] = two * jj[i] + tau * psi[i] + ej[i];
-            psi[i] = two * psi[i] + epsi[i];
-        }
-        p = [
-            two * p[0] + (p[0] * p[0] + p[1] * p[2]),
-            two * p[1] + (p[0] * p[1] + p[1] * p[3]),
-            two * p[2] + (p[2] * p[0] + p[3] * p[2]),
-            two * p[3] + (p[2] * p[1] + p[3] * p[3]),
-        ];
-        tau *= two;
-    }
-    p[0] += T::one();
-    p[3] += T::one();
-    // y₁ = P y₀ − (K/h) a₀ − (J/h) a₁.
-    let q0 = [-kk[0] / h, -kk[1] / h];
-    let q1 = [-jj[0] / h, -jj[1] / h];
-    (p, q0, q1)
+    let a22 = -(T::lit(2.0) * zeta * omega);
+    let s = transition::step(-(omega * omega), a22, h, Input::Linear);
+    (s.p, s.g0.map(|g| -g), s.g1.map(|g| -g))
 }
 
 #[cfg(test)]
@@ -331,6 +246,29 @@ mod tests {
             assert!(
                 (d1 - d2).abs() <= 1e-3 * d1.abs() + 1e-15 * scale[i],
                 "smooth p{i}"
+            );
+        }
+    }
+
+    #[test]
+    fn strongly_damped_long_step_keeps_relative_accuracy() {
+        // ζ = 1, ωh = 100: every entry of P is e^{−100}·O(100); P − I would keep none of
+        // them (each is 1e-42 of the identity it is the difference from). The double root
+        // makes this the worst conditioned map of the kernel's reference test (4570 ε
+        // there): 1e-11 relative.
+        let (w, h) = (2.0_f64, 50.0);
+        let s = NigamJennings::new(w, 1.0, h).unwrap();
+        let e = (-w * h).exp();
+        let p = [e * (1.0 + w * h), e * h, -w * w * h * e, e * (1.0 - w * h)];
+        let t = s.transition();
+        for (i, (&got, &want)) in [t[0][0], t[0][1], t[1][0], t[1][1]]
+            .iter()
+            .zip(&p)
+            .enumerate()
+        {
+            assert!(
+                (got - want).abs() <= 1e-11 * want.abs(),
+                "p{i}: {got:e} vs {want:e}"
             );
         }
     }
