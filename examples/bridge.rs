@@ -63,7 +63,10 @@ fn main() -> Result<()> {
     println!("\nmidspan FRF peaks (the even modes have a node at midspan and do not show):");
     for p in &peaks {
         let f = p.omega.to_hz().value();
-        let z = p.bandwidth().map(|b| b.value() / (2.0 * p.omega.value()));
+        let z = p
+            .half_power
+            .bandwidth()
+            .map(|b| b.value() / (2.0 * p.omega.value()));
         println!(
             "  {f:8.4} Hz  |H| = {:.4e} m/N  half-power ζ ≈ {}",
             p.magnitude,

@@ -23,7 +23,10 @@ fn main() -> Result<()> {
     let q = tuner.quality_factor();
     let fr = FrequencyResponse::new(&tuner)?;
     let band = fr.velocity_half_power().expect("R > 0");
-    let (lo, hi) = (band.lower.expect("exists").to_hz(), band.upper.to_hz());
+    let (lo, hi) = (
+        band.lower.expect("exists").to_hz(),
+        band.upper.expect("exists").to_hz(),
+    );
     println!("Q = {q:.1}");
     println!(
         "bandwidth (−3 dB) = {:.2} kHz, from {:.3} kHz to {:.3} kHz",

@@ -338,7 +338,7 @@ fn rlc<T: Real>() {
         g.check(
             &row,
             "omega_hi",
-            hp.upper.value().to_f64(),
+            hp.upper.unwrap().value().to_f64(),
             hi,
             tol::<T>(&row, "omega_hi", hi),
             false,
@@ -933,7 +933,7 @@ mod properties {
         }
         // The half-power points have |H| = peak/√2 and bracket the peak.
         let hp = fr.half_power().unwrap();
-        for edge in [hp.lower, Some(hp.upper)].into_iter().flatten() {
+        for edge in [hp.lower, hp.upper].into_iter().flatten() {
             let ratio = fr.receptance(edge).unwrap().magnitude().to_f64() / peak;
             // At an edge |H| changes by about 1/ζ per relative change of ω, so an edge
             // frequency accurate to a few ulps gives the level to a few ulps over ζ.
@@ -943,7 +943,7 @@ mod properties {
             );
         }
         if let Some(lo) = hp.lower {
-            prop_assert!(lo.value() < wr && wr < hp.upper.value());
+            prop_assert!(lo.value() < wr && wr < hp.upper.unwrap().value());
         }
         // The RLC quantities equal the mechanical ones under L↔m, R↔c, 1/C↔k.
         let rlc = SeriesRlc::new(s.damping(), s.mass(), T::one() / s.stiffness()).unwrap();

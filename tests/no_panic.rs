@@ -188,9 +188,11 @@ fn scalar_models<T: Real>(m: f64, c: f64, k: f64, p: [f64; 6]) -> Result<(), Tes
         scalar_system(&s, p)?;
         not_nan(s.resonant_frequency().value())?;
         not_nan(s.bandwidth().value())?;
-        let (lo, hi) = s.half_power_frequencies();
-        not_nan(lo.value())?;
-        not_nan(hi.value())?;
+        let band = s.half_power_frequencies();
+        for edge in [band.lower, band.upper] {
+            prop_assert!(edge.is_some());
+            not_nan(edge.map_or(0.0, |e| e.value().to_f64()))?;
+        }
         if let Ok(z) = s.impedance(T::lit(p[4])) {
             prop_assert!(z.re.finite() && z.im.finite());
         }

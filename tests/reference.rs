@@ -576,7 +576,11 @@ fn rlc<T: Real>(precision: Precision) {
             num(&row, "bandwidth"),
             false,
         );
-        let (lo, hi) = circuit.half_power_frequencies();
+        let band = circuit.half_power_frequencies();
+        let (lo, hi) = (
+            band.lower.expect("both edges"),
+            band.upper.expect("both edges"),
+        );
         c.check(
             &row,
             "omega_lo",

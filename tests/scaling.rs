@@ -474,7 +474,11 @@ fn rlc_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i32, max
     let l = T::lit;
     let series = |r: f64, ll: f64, c: f64| -> Vec<(&'static str, i32, Out<T>)> {
         let s = SeriesRlc::new(l(r), l(ll), l(c)).unwrap();
-        let (lo, hi) = s.half_power_frequencies();
+        let band = s.half_power_frequencies();
+        let (lo, hi) = (
+            band.lower.expect("both edges"),
+            band.upper.expect("both edges"),
+        );
         let mut v = vec![
             ("series Q", 0, Ok(s.quality_factor())),
             ("series ω_r", -1, Ok(s.resonant_frequency().value())),

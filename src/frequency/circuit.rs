@@ -3,13 +3,43 @@
 //! parallel one. Thin callers of the one
 //! kernel [`FrequencyResponse`].
 
-use super::FrequencyResponse;
+use super::{FrequencyResponse, HalfPower};
 use crate::error::Result;
 use crate::units::RadPerSec;
 use crate::{ParallelRlc, Real, SeriesRlc};
 use num_complex::Complex;
 
 impl<T: Real> SeriesRlc<T> {
+    /// The half-power band of the current: the angular frequencies (rad/s) where
+    /// `|I|² = |I(ω_r)|²/2`, `ω_hi = R/2L + √((R/2L)² + ω_r²)` and `ω_lo = ω_r²/ω_hi` (the
+    /// stable form: no cancellation at low Q), `ω_lo·ω_hi = ω_r²` and `ω_hi − ω_lo = R/L`:
+    /// the [`velocity_half_power`](FrequencyResponse::velocity_half_power) of the charge
+    /// coordinate. Both edges are always there; for `R = 0` the band collapses onto `ω_r`.
+    ///
+    /// ```
+    /// let rlc = vibration::SeriesRlc::new(1.5_f64, 1.0, 0.5)?; // R/2L = 0.75, ω_r² = 2
+    /// let band = rlc.half_power_frequencies();
+    /// let (lo, hi) = (band.lower.unwrap().value(), band.upper.unwrap().value());
+    /// assert!((hi - (0.75 + 2.5625_f64.sqrt())).abs() < 1e-15);
+    /// assert!((hi - lo - 1.5).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn half_power_frequencies(&self) -> HalfPower<T> {
+        match FrequencyResponse::new(self)
+            .ok()
+            .and_then(|h| h.velocity_half_power())
+        {
+            Some(band) => band,
+            None => {
+                let wr = Some(self.resonant_frequency());
+                HalfPower {
+                    lower: wr,
+                    upper: wr,
+                }
+            }
+        }
+    }
+
     /// Complex impedance `Z(ω) = R + i(ωL − 1/(ωC))` in Ω at angular frequency `omega`
     /// (a plain number in **rad/s**, a [`RadPerSec`], or a
     /// [`Hertz`](crate::units::Hertz) converted by `ω = 2π f`).

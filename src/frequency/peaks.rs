@@ -1,12 +1,12 @@
 //! Peaks of an FRF entry `|H_ij(ω)|` in a frequency range, with their half-power bands.
 
-use super::{FrequencyGrid, Frf, Polar};
+use super::{FrequencyGrid, Frf, HalfPower, Polar};
 use crate::Real;
 use crate::error::Result;
 use crate::numerics::roots::{boundary, golden_max};
 use crate::units::RadPerSec;
 
-/// A peak of `|H_ij(ω)|`: its frequency, height and half-power (−3 dB) edges.
+/// A peak of `|H_ij(ω)|`: its frequency, height and half-power (−3 dB) band.
 ///
 /// # Examples
 ///
@@ -17,21 +17,10 @@ pub struct Peak<T> {
     pub omega: RadPerSec<T>,
     /// `|H_ij|` at the maximum.
     pub magnitude: T,
-    /// Where `|H_ij|` first falls to `magnitude/√2` below the peak (rad/s); `None` if it
-    /// does not before the previous minimum (overlapping modes) or the range start.
-    pub lower: Option<RadPerSec<T>>,
-    /// The same above the peak.
-    pub upper: Option<RadPerSec<T>>,
-}
-
-impl<T: Real> Peak<T> {
-    /// The half-power bandwidth `upper − lower` (rad/s), if both edges exist.
-    pub fn bandwidth(&self) -> Option<RadPerSec<T>> {
-        match (self.lower, self.upper) {
-            (Some(lo), Some(hi)) => Some(RadPerSec(hi.value() - lo.value())),
-            _ => None,
-        }
-    }
+    /// Where `|H_ij|` first falls to `magnitude/√2` on either side (rad/s): an edge is
+    /// `None` if it does not before the neighbouring minimum (overlapping modes) or the
+    /// end of the range.
+    pub half_power: HalfPower<T>,
 }
 
 impl<T: Real> Frf<T> {
@@ -65,7 +54,7 @@ impl<T: Real> Frf<T> {
     /// assert_eq!(peaks.len(), 2);
     /// for (p, wn) in peaks.iter().zip(&w) {
     ///     assert!((p.omega.value() / wn.value() - 1.0).abs() < 1e-3); // light damping
-    ///     assert!(p.bandwidth().is_some());
+    ///     assert!(p.half_power.bandwidth().is_some());
     /// }
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
@@ -114,8 +103,7 @@ impl<T: Real> Frf<T> {
             peaks.push(Peak {
                 omega: RadPerSec(s.exp()),
                 magnitude: peak,
-                lower,
-                upper,
+                half_power: HalfPower { lower, upper },
             });
         }
         Ok(peaks)

@@ -5,7 +5,12 @@ use crate::Real;
 use crate::error::{Result, VibrationError};
 use crate::units::RadPerSec;
 
-/// The half-power (−3 dB) points of a response peak: where `|H| = |H|_max/√2`.
+/// The half-power (−3 dB) band of a response peak: the frequencies on either side of it
+/// where the magnitude has fallen to `max/√2`. The one band type of the crate: the
+/// displacement and velocity bands of one degree of freedom
+/// ([`FrequencyResponse::half_power`], [`FrequencyResponse::velocity_half_power`]), a
+/// series circuit's ([`SeriesRlc::half_power_frequencies`](crate::SeriesRlc::half_power_frequencies))
+/// and each peak of an FRF entry ([`Peak`](super::Peak)).
 ///
 /// # Examples
 ///
@@ -13,7 +18,7 @@ use crate::units::RadPerSec;
 /// use vibration::{frequency::FrequencyResponse, MassSpringDamper};
 /// let h = FrequencyResponse::new(&MassSpringDamper::new(1.0_f64, 0.02, 1.0)?)?; // ζ = 0.01
 /// let band = h.half_power().unwrap();
-/// let (lo, hi) = (band.lower.unwrap().value(), band.upper.value());
+/// let (lo, hi) = (band.lower.unwrap().value(), band.upper.unwrap().value());
 /// assert!(lo < 1.0 && 1.0 < hi);
 /// // The exact bandwidth and the textbook 2ζω₀ differ at second order in ζ.
 /// assert!((band.bandwidth().unwrap().value() - 0.02).abs() < 1e-5);
@@ -21,19 +26,32 @@ use crate::units::RadPerSec;
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HalfPower<T> {
-    /// The lower half-power frequency (rad/s), `None` when `|H|` at ω = 0 is already
-    /// below `|H|_max/√2` (heavier damping: the peak is too broad to have a lower edge).
+    /// The lower half-power frequency (rad/s); `None` where the magnitude does not fall
+    /// that far below the peak: for one degree of freedom, when `|H|` at ω = 0 is
+    /// already below `max/√2` (the peak is too broad to have a lower edge); for a peak of
+    /// an FRF entry, also when it does not before the previous minimum (overlapping
+    /// modes) or the start of the range searched.
     pub lower: Option<RadPerSec<T>>,
-    /// The upper half-power frequency (rad/s).
-    pub upper: RadPerSec<T>,
+    /// The upper half-power frequency (rad/s); `None` for a peak of an FRF entry whose
+    /// magnitude does not fall that far before the next minimum or the end of the range.
+    pub upper: Option<RadPerSec<T>>,
 }
 
 impl<T: Real> HalfPower<T> {
-    /// The exact half-power bandwidth `ω_upper − ω_lower` (rad/s), `None` without a
-    /// lower edge.
+    /// The exact half-power bandwidth `ω_upper − ω_lower` (rad/s), `None` without both
+    /// edges.
+    ///
+    /// ```
+    /// use vibration::{frequency::FrequencyResponse, MassSpringDamper};
+    /// let h = FrequencyResponse::new(&MassSpringDamper::new(1.0_f64, 1.5, 2.0)?)?;
+    /// assert!((h.velocity_half_power().unwrap().bandwidth().unwrap().value() - 1.5).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     pub fn bandwidth(&self) -> Option<RadPerSec<T>> {
-        self.lower
-            .map(|lo| RadPerSec(self.upper.value() - lo.value()))
+        match (self.lower, self.upper) {
+            (Some(lo), Some(hi)) => Some(RadPerSec(hi.value() - lo.value())),
+            _ => None,
+        }
     }
 }
 
@@ -142,7 +160,7 @@ impl<T: Real> FrequencyResponse<T> {
     /// let h = FrequencyResponse::new(&MassSpringDamper::new(1.0_f64, 0.4, 4.0)?)?; // ζ = 0.1
     /// let hp = h.half_power().unwrap();
     /// let peak = h.peak_receptance()?;
-    /// for w in [hp.lower.unwrap(), hp.upper] {
+    /// for w in [hp.lower.unwrap(), hp.upper.unwrap()] {
     ///     let ratio = h.receptance(w)?.norm() / peak;
     ///     assert!((ratio - 0.5_f64.sqrt()).abs() < 1e-14);
     /// }
@@ -166,7 +184,7 @@ impl<T: Real> FrequencyResponse<T> {
         let lo = u - s;
         Some(HalfPower {
             lower: (lo > T::zero()).then(|| RadPerSec(w0 * lo.sqrt())),
-            upper: RadPerSec(w0 * hi.sqrt()),
+            upper: Some(RadPerSec(w0 * hi.sqrt())),
         })
     }
 
@@ -178,9 +196,11 @@ impl<T: Real> FrequencyResponse<T> {
     }
 
     /// The half-power points of the **velocity** response (mobility, or the current of a
-    /// series RLC): `ω = ∓σ + √(σ² + ω₀²)` with `σ = ζω₀`, exactly `2ζω₀` apart and with
-    /// `ω_lower ω_upper = ω₀²` (the lower edge is formed as `ω₀²/ω_upper`, without
-    /// cancellation). `None` for `c = 0` or `k = 0`.
+    /// series RLC): `ω = ∓σ + √(σ² + ω₀²)` with the decay rate `σ = c/2m` (rounded once),
+    /// exactly `2σ = 2ζω₀` apart and with `ω_lower ω_upper = ω₀²` (the lower edge is formed
+    /// as `ω₀²/ω_upper`, without cancellation, and as `ω₀/(ζ + √(1 + ζ²))` where
+    /// `ω_upper` overflows). Both edges are always there. `None` for `c = 0` (the band
+    /// collapses onto ω₀) or `k = 0` (no resonance).
     ///
     /// # Examples
     ///
@@ -197,11 +217,16 @@ impl<T: Real> FrequencyResponse<T> {
         if c == T::zero() || k == T::zero() {
             return None;
         }
-        let sigma = z * w0;
+        let sigma = self.decay_rate();
         let hi = sigma + sigma.hypot(w0);
+        let lo = match hi.finite() {
+            true => w0 / hi * w0,
+            // σ (or ω_upper) beyond the range: ω₀²/ω_upper through ζ = σ/ω₀.
+            false => w0 / (z + z.hypot(T::one())),
+        };
         Some(HalfPower {
-            lower: Some(RadPerSec(w0 / hi * w0)),
-            upper: RadPerSec(hi),
+            lower: Some(RadPerSec(lo)),
+            upper: Some(RadPerSec(hi)),
         })
     }
 

@@ -54,9 +54,11 @@ pub struct FrequencyResponse<T> {
     m: T,
     c: T,
     k: T,
-    /// ζ and ω₀ (rad/s) as the system reports them, for the resonance metrics.
+    /// ζ, ω₀ (rad/s) and the decay rate `c/2m` (1/s) as the system reports them, for
+    /// the resonance metrics.
     zeta: T,
     omega0: T,
+    sigma: T,
 }
 
 impl<T: Real> FrequencyResponse<T> {
@@ -83,6 +85,7 @@ impl<T: Real> FrequencyResponse<T> {
             k: non_negative("stiffness", system.stiffness())?,
             zeta: system.damping_ratio(),
             omega0: system.natural_frequency().value(),
+            sigma: system.decay_rate(),
         })
     }
 
@@ -280,6 +283,11 @@ impl<T: Real> FrequencyResponse<T> {
     /// `(ζ, ω₀)`.
     pub(crate) fn ratio_and_frequency(&self) -> (T, T) {
         (self.zeta, self.omega0)
+    }
+
+    /// The decay rate `σ = c/2m` (1/s).
+    pub(crate) fn decay_rate(&self) -> T {
+        self.sigma
     }
 }
 

@@ -216,40 +216,6 @@ impl<T: Real> SeriesRlc<T> {
     pub fn bandwidth(&self) -> RadPerSec<T> {
         RadPerSec(self.r / self.l)
     }
-
-    /// The half-power angular frequencies `(ω_lo, ω_hi)` in rad/s, where
-    /// `|I|² = |I(ω_r)|²/2`: `ω_hi = R/2L + √((R/2L)² + ω_r²)` and `ω_lo = ω_r²/ω_hi`
-    /// (the stable form: no cancellation at low Q). `ω_lo·ω_hi = ω_r²` and
-    /// `ω_hi − ω_lo = R/L`.
-    ///
-    /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.5_f64, 1.0, 0.5)?; // R/2L = 0.75, ω_r² = 2
-    /// let (lo, hi) = rlc.half_power_frequencies();
-    /// assert_eq!(hi.value(), 0.75 + 2.5625_f64.sqrt());
-    /// assert!((hi.value() - lo.value() - 1.5).abs() < 1e-15);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn half_power_frequencies(&self) -> (RadPerSec<T>, RadPerSec<T>) {
-        let a = self.r / self.l * T::lit(0.5);
-        let wr = self.resonant_frequency().0;
-        if a == T::zero() || !wr.finite() {
-            // R = 0: the band collapses onto the resonance; or ω_r itself overflows
-            // (and with it both edges).
-            return (RadPerSec(wr), RadPerSec(wr));
-        }
-        let hi = a + a.hypot(wr);
-        if hi.finite() {
-            return (RadPerSec(wr / hi * wr), RadPerSec(hi));
-        }
-        // R/2L overflows: ω_hi is beyond range; ω_lo = ω_r²/ω_hi = 2/(R C s) with
-        // s = 1 + √(1 + 4Q²), since (2Q)² = (ω_r/a)².
-        let q = self.quality_factor();
-        let s = T::one() + (T::one() + T::lit(4.0) * q * q).sqrt();
-        (
-            RadPerSec(T::lit(2.0) / (self.r * self.c) / s),
-            RadPerSec(hi),
-        )
-    }
 }
 
 /// The quantities of a [`SeriesRlc`] at one instant, from
