@@ -4,8 +4,9 @@
 //!   magnitude and phase into the caller's buffers, against a plain f64 loop over the
 //!   same formula (`1/√((k − mω²)² + (cω)²)`, `−atan2(cω, k − mω²)`), also timed in
 //!   alternation with it (the ratio to quote);
-//! * the quarter car's transmissibility through the generic FRF against its closed form
-//!   `road_response`, 100 000 points;
+//! * the quarter car's transmissibility through the generic FRF (`Frf::new` and
+//!   `response` to the road load per point) against its closed form `road_response`,
+//!   100 000 points;
 //! * one FRF column of the 100-mass chain at 1 000 frequencies: the O(n) banded solve
 //!   and modal superposition (all 100 modes) against a dense nalgebra LU per frequency.
 //!
@@ -16,7 +17,7 @@ mod common;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::cell::RefCell;
 use std::hint::black_box;
-use vibration::frequency::{FrequencyGrid, FrequencyResponse, Frf, road_response};
+use vibration::frequency::{FrequencyGrid, FrequencyResponse, Frf};
 use vibration::nalgebra::{DMatrix, DVector};
 use vibration::num_complex::Complex;
 use vibration::{ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters};
@@ -103,7 +104,11 @@ fn quarter_car_sweep(c: &mut Criterion) {
         b.iter(|| {
             omega
                 .iter()
-                .map(|&w| road_response(&car, black_box(w)).unwrap().body.norm())
+                .map(|&w| {
+                    let w = black_box(w);
+                    let z = Frf::new(&car).unwrap();
+                    z.response(&car.road_load(w).unwrap(), w).unwrap()[0].norm()
+                })
                 .sum::<f64>()
         })
     });

@@ -6,7 +6,7 @@
 
 use plotters::prelude::*;
 use vibration::frequency::FrequencyResponse;
-use vibration::frequency::{Bode, FrequencyGrid, road_response};
+use vibration::frequency::{Bode, FrequencyGrid};
 use vibration::prelude::*;
 
 type Plot = std::result::Result<(), Box<dyn std::error::Error>>;
@@ -95,8 +95,8 @@ fn quarter_car(path: &str) -> Plot {
         tyre_damping: 0.0,
     })?;
     let grid = FrequencyGrid::logarithmic(Hertz(0.1), Hertz(50.0), 800)?;
-    let body = Bode::from_fn(&grid, |w| Ok(road_response(&car, w)?.body))?;
-    let wheel = Bode::from_fn(&grid, |w| Ok(road_response(&car, w)?.wheel))?;
+    let body = Bode::from_fn(&grid, |w| Ok(car.road_response(w)?.body))?;
+    let wheel = Bode::from_fn(&grid, |w| Ok(car.road_response(w)?.wheel))?;
     let hz = body.hz();
     let root = SVGBackend::new(path, (900, 420)).into_drawing_area();
     root.fill(&WHITE)?;

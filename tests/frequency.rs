@@ -25,7 +25,7 @@ use serde_json::Value;
 use std::f64::consts::PI;
 use vibration::forcing::{FourierSeries, Harmonic};
 use vibration::frequency::{
-    FrequencyGrid, FrequencyResponse, Frf, PeriodicResponse, Polar, SteadyState, road_response,
+    FrequencyGrid, FrequencyResponse, Frf, PeriodicResponse, Polar, RoadResponse, SteadyState,
 };
 use vibration::nalgebra::DMatrix;
 use vibration::num_complex::Complex;
@@ -442,6 +442,20 @@ fn car<T: Real>(row: &Value) -> QuarterCar<T> {
         tyre_damping: T::zero(),
     })
     .expect("valid row")
+}
+
+/// The quarter car's road response through the generic path: `[Z_s, Z_u] = H(ω)·road_load(ω)`
+/// with the car's own matrices, then the travel `Z_s − Z_u` and tyre deflection `Z_u − 1`
+/// as differences (the closed form `QuarterCar::road_response` is its oracle).
+fn road_response<T: Real>(car: &QuarterCar<T>, w: T) -> vibration::Result<RoadResponse<T>> {
+    let z = Frf::new(car)?.response(&car.road_load(w)?, w)?;
+    let one = Complex::new(T::one(), T::zero());
+    Ok(RoadResponse {
+        body: z[0],
+        wheel: z[1],
+        suspension_travel: z[0] - z[1],
+        tyre_deflection: z[1] - one,
+    })
 }
 
 /// The quarter car through the generic path (`Frf` of the car's matrices with its road

@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use vibration::forcing::{Forcing, FourierSeries, Harmonic};
 use vibration::frequency::{
     Bode, FrequencyGrid, FrequencyResponse, Frf, Nyquist, PeriodicResponse, Polar, SteadyState,
-    road_response, unwrap_phase,
+    unwrap_phase,
 };
 use vibration::nalgebra::DMatrix;
 use vibration::num_complex::Complex;
@@ -153,10 +153,16 @@ fn mdof<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
         tyre_damping: T::lit(e[5]),
     }) {
         let _ = car.road_load(w);
-        if let Ok(r) = road_response(&car, w) {
+        if let Ok(r) = car.road_response(w) {
             for q in [r.body, r.wheel, r.suspension_travel, r.tyre_deflection] {
                 prop_assert!(q.re.finite() && q.im.finite());
             }
+        }
+        // The generic path: the FRF of the car's matrices on its road load.
+        if let (Ok(frf), Ok(load)) = (Frf::new(&car), car.road_load(w))
+            && let Ok(z) = frf.response(&load, w)
+        {
+            prop_assert!(z.iter().all(|q| q.re.finite() && q.im.finite()));
         }
     }
     Ok(())

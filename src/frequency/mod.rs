@@ -14,7 +14,7 @@
 //! | the FRF matrix `(K − ω²M + iωC)⁻¹` of n degrees of freedom: entry, column, load vector, matrix | [`Frf`] |
 //! | every peak of an FRF entry in a range, with its half-power band | [`Frf::peaks`], [`Peak`] |
 //! | resonance frequencies (displacement, velocity, acceleration), peak, half-power points and bandwidth (exact and `2ζω₀`), phase at resonance | [`FrequencyResponse::displacement_resonance`], [`HalfPower`], … |
-//! | transmissibility (base motion and force to the foundation), rotating unbalance, the quarter car by the generic path | [`FrequencyResponse::transmissibility`], [`FrequencyResponse::unbalance_ratio`], [`road_response`] |
+//! | transmissibility (base motion and force to the foundation), rotating unbalance, the quarter car's road response | [`FrequencyResponse::transmissibility`], [`FrequencyResponse::unbalance_ratio`], [`QuarterCar::road_response`](crate::QuarterCar::road_response) ([`RoadResponse`]) |
 //! | circuits: current per volt, capacitor/inductor/resistor transfer functions, branch currents | [`SeriesRlc::capacitor_transfer`](crate::SeriesRlc::capacitor_transfer), … |
 //! | the steady state `A cos ωt + B sin ωt` by undetermined coefficients | [`SteadyState`] |
 //! | the steady state under a periodic input (a [`FourierSeries`](crate::forcing::FourierSeries): coefficients, samples, square, sawtooth, rectified sine) | [`PeriodicResponse`] |
@@ -62,6 +62,6 @@ pub use resonance::HalfPower;
 pub use sdof::FrequencyResponse;
 pub use steady::SteadyState;
 pub use sweep::{Bode, Nyquist, unwrap_phase};
-pub use transmissibility::road_response;
+pub use transmissibility::RoadResponse;
 
 pub(crate) use sdof::check_omega;

@@ -35,7 +35,7 @@ pub use base_excited::BaseExcited;
 pub use coordinates::Coordinates;
 pub use mass_spring::MassSpringDamper;
 pub use mdof::{ChainLink, MdofSystem};
-pub use quarter_car::{QuarterCar, QuarterCarParameters, RoadResponse};
+pub use quarter_car::{QuarterCar, QuarterCarParameters};
 pub use rlc::{ParallelRlc, ParallelRlcState, SeriesRlc, SeriesRlcState};
 pub use scalar::{DampingRegime, ScalarSystem};
 pub use second_order::{DampingStructure, SecondOrderSystem};
