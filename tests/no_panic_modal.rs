@@ -44,7 +44,6 @@ fn modal<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
             let _ = modes.modal_mass_and_stiffness(0);
             let _ = modes.shape(n);
         }
-        let _ = Modes::of(&sys);
         if let Ok(mm) = ModalModel::new(&sys) {
             let w = T::lit(w);
             let load = vec![T::lit(e[3]); n];

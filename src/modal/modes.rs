@@ -5,7 +5,7 @@ use crate::error::{Result, VibrationError};
 use crate::numerics::jacobi::dot2;
 use crate::numerics::linalg::{SpdFactor, generalized_eigen};
 use crate::units::{Hertz, RadPerSec};
-use crate::{MdofSystem, Real, SecondOrderSystem};
+use crate::{Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector};
 
 /// The undamped modes of a system: the solutions of the generalized symmetric
@@ -103,23 +103,11 @@ impl<T: Real> Modes<T> {
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
         let mass = system.mass_matrix();
         let factor = SpdFactor::new(&mass, "mass matrix")?;
-        Self::from_factor(
-            &factor,
-            system.stiffness_matrix(),
-            system.stiffness_elements(),
-            mass,
-        )
-    }
-
-    fn from_factor(
-        factor: &SpdFactor<T>,
-        stiffness: DMatrix<T>,
-        elements: Option<(DMatrix<T>, Vec<T>)>,
-        mass: DMatrix<T>,
-    ) -> Result<Self> {
+        let stiffness = system.stiffness_matrix();
+        let elements = system.stiffness_elements();
         // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
         let eig = generalized_eigen(
-            factor,
+            &factor,
             &mass,
             &stiffness,
             elements.as_ref().map(|(b, k)| (b, k.as_slice())),
@@ -134,32 +122,6 @@ impl<T: Real> Modes<T> {
             stiffness,
             elements,
         })
-    }
-
-    /// The modes of an [`MdofSystem`] from the Cholesky factor of `M` it already holds
-    /// (no second factorisation); the same numbers as [`Modes::new`].
-    ///
-    /// # Errors
-    ///
-    /// As [`Modes::new`].
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::modal::Modes;
-    /// use vibration::{ChainLink, MdofSystem};
-    /// let link = ChainLink { mass: 2.0_f64, stiffness: 50.0, damping: 0.0 };
-    /// let b = MdofSystem::chain(&[link; 4])?;
-    /// assert_eq!(Modes::of(&b)?, Modes::new(&b)?);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn of(system: &MdofSystem<T>) -> Result<Self> {
-        Self::from_factor(
-            system.mass_factor(),
-            system.stiffness().clone(),
-            system.stiffness_elements(),
-            system.mass().clone(),
-        )
     }
 
     /// The number of modes (degrees of freedom).

@@ -293,13 +293,6 @@ impl<T: Real> MdofSystem<T> {
 }
 
 impl<T: Real> MdofSystem<T> {
-    /// The stored scaled Cholesky factor of `M`.
-    pub(crate) fn mass_factor(&self) -> &SpdFactor<T> {
-        &self.mass_factor
-    }
-}
-
-impl<T: Real> MdofSystem<T> {
     fn check_len(&self, what: &str, a: usize, b: usize) {
         let n = self.dof();
         assert!(
