@@ -108,7 +108,7 @@ pub type SampledRoad = crate::forcing::SampledRoad<f64>;
 pub type RoadInput<R> = crate::forcing::RoadInput<f64, R>;
 /// [`crate::forcing::Influence`] in `f64`.
 pub type Influence<F> = crate::forcing::Influence<f64, F>;
-pub use crate::forcing::{AtDof, BumpShape, LoadSum};
+pub use crate::forcing::{AtDof, BumpShape, Sum};
 pub use crate::integrate::{
     Control, Direction, Dynamics, ExplicitEuler, Forced, Integrator, LinearDynamics, RungeKutta4,
     SemiImplicitEuler, Simulation, VelocityVerlet,

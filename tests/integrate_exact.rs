@@ -349,7 +349,7 @@ fn harmonic_hold_exact_through_pi_on_the_dense_path_and_in_f32() {
     let f = Harmonic::new(2.0, w, 0.3).unwrap();
     let load = AtDof::new(f, 0, 2)
         .unwrap()
-        .and(AtDof::new(f, 1, 2).unwrap());
+        .plus(AtDof::new(f, 1, 2).unwrap());
     let hold = StateTransition::harmonic_hold(w).unwrap();
     let (x0, v0) = (
         DVector::from_vec(vec![0.1, -0.05]),
@@ -534,7 +534,7 @@ fn run_on_grid_exact_between_steps_on_the_dense_path() {
     let f = Harmonic::new(2.0, 3.0, 0.3).unwrap();
     let load = AtDof::new(f, 0, 2)
         .unwrap()
-        .and(AtDof::new(f, 1, 2).unwrap());
+        .plus(AtDof::new(f, 1, 2).unwrap());
     let (x0, v0) = (
         DVector::from_vec(vec![0.1, -0.05]),
         DVector::from_vec(vec![-0.2, 0.1]),

@@ -107,7 +107,7 @@ fn hot_paths_do_not_allocate() {
     let sdof = MassSpringDamper::new(2.0, 0.4, 8.0).unwrap();
     let quake = Influence::ground_acceleration(&sys, &vec![1.0; n], table.clone()).unwrap();
     let tip = AtDof::new(Harmonic::cosine(1.0, 3.0).unwrap(), n - 1, n).unwrap();
-    let loads = quake.and(tip);
+    let loads = quake.plus(tip);
     let bump = RoadInput::new(&car, Bump::half_sine(0.1, 0.5, 5.0).unwrap());
     let rough = RoadInput::new(
         &car,

@@ -257,12 +257,12 @@ fn n_dof_loads() {
     );
     let both = quake
         .clone()
-        .and(AtDof::new(Step::new(5.0, 1.0).unwrap(), 1, 2).unwrap());
+        .plus(AtDof::new(Step::new(5.0, 1.0).unwrap(), 1, 2).unwrap());
     both.write(2.0, &mut f);
     assert_eq!(f, [-8.0, -7.0]);
     assert_eq!(both.next_discontinuity(0.0), Some(1.0));
     assert!(both.check_dof(2).is_ok());
-    let bad = quake.and(AtDof::new(Step::constant(1.0).unwrap(), 0, 3).unwrap());
+    let bad = quake.plus(AtDof::new(Step::constant(1.0).unwrap(), 0, 3).unwrap());
     assert_eq!(
         bad.check_dof(2),
         Err(VibrationError::LoadSize {
@@ -407,7 +407,7 @@ fn loads_tell_jumps_from_kinks() {
     let at = AtDof::new(rec.clone(), 1, 2).unwrap();
     let both = at
         .clone()
-        .and(AtDof::new(Step::new(1.0, 2.5).unwrap(), 0, 2).unwrap());
+        .plus(AtDof::new(Step::new(1.0, 2.5).unwrap(), 0, 2).unwrap());
     assert_eq!(Load::next_jump(&at, 1.0), Some(3.0));
     assert_eq!(both.next_jump(1.0), Some(2.5));
     assert_eq!(Load::next_jump(&&both, 1.0), Some(2.5)); // through a reference

@@ -1,7 +1,7 @@
 //! Loads for n degrees of freedom: the generalized force vector `f(t)` of
 //! `M x'' + C x' + K x = f(t)`.
 
-use super::{Forcing, earliest};
+use super::{Forcing, Sum, earliest};
 use crate::error::{Result, VibrationError, finite};
 use crate::{Real, SecondOrderSystem};
 
@@ -13,7 +13,7 @@ use crate::{Real, SecondOrderSystem};
 /// directly. For more degrees of freedom: [`AtDof`] (a scalar force at one coordinate),
 /// [`Influence`] (a scalar times a fixed vector, including ground acceleration
 /// `f = −M ι a_g(t)`), [`RoadInput`](super::RoadInput) (the quarter car on a road
-/// profile), [`LoadSum`] (sums, with [`Load::and`]) and [`load_fn`] (a closure).
+/// profile), [`Sum`] (sums, with [`Load::plus`]) and [`load_fn`] (a closure).
 ///
 /// The one required method accumulates (`f += f(t)`), so sums need no scratch buffer;
 /// [`write`](Self::write) overwrites.
@@ -24,7 +24,7 @@ use crate::{Real, SecondOrderSystem};
 /// use vibration::forcing::{AtDof, Harmonic, Load, Step};
 ///
 /// // A 3-DOF system: a step at DOF 0 and a harmonic force at DOF 2.
-/// let f = AtDof::new(Step::new(2.0_f64, 1.0)?, 0, 3)?.and(AtDof::new(Harmonic::cosine(1.0, 3.0)?, 2, 3)?);
+/// let f = AtDof::new(Step::new(2.0_f64, 1.0)?, 0, 3)?.plus(AtDof::new(Harmonic::cosine(1.0, 3.0)?, 2, 3)?);
 /// let mut buf = [9.0; 3];
 /// f.write(1.5, &mut buf);
 /// assert_eq!(buf, [2.0, 0.0, (4.5_f64).cos()]);
@@ -106,7 +106,7 @@ pub trait Load<T: Real> {
     ///
     /// # Errors
     ///
-    /// [`VibrationError::LoadSize`] if it does not (for a [`LoadSum`], if either part
+    /// [`VibrationError::LoadSize`] if it does not (for a [`Sum`], if either part
     /// does not).
     ///
     /// # Examples
@@ -127,21 +127,24 @@ pub trait Load<T: Real> {
         }
     }
 
-    /// The sum of two loads (`f = self + other`).
+    /// The sum `self + other`: of two loads (`f = f₁ + f₂`), and of two scalar inputs
+    /// (`F = F₁ + F₂`, a [`Forcing`] too). See [`Sum`].
     ///
     /// ```
-    /// use vibration::forcing::{AtDof, Load, Step};
-    /// let f = AtDof::new(Step::constant(1.0_f64)?, 0, 2)?.and(AtDof::new(Step::constant(2.0)?, 0, 2)?);
+    /// use vibration::forcing::{AtDof, Forcing, Load, Step};
+    /// let f = AtDof::new(Step::constant(1.0_f64)?, 0, 2)?.plus(AtDof::new(Step::constant(2.0)?, 0, 2)?);
     /// let mut buf = [0.0; 2];
     /// f.write(0.0, &mut buf);
     /// assert_eq!(buf, [3.0, 0.0]);
+    /// let g = Step::constant(1.0_f64)?.plus(Step::constant(2.0)?);
+    /// assert_eq!(g.force(10.0), 3.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    fn and<B: Load<T>>(self, other: B) -> LoadSum<Self, B>
+    fn plus<B: Load<T>>(self, other: B) -> Sum<Self, B>
     where
         Self: Sized,
     {
-        LoadSum(self, other)
+        Sum(self, other)
     }
 }
 
@@ -182,7 +185,6 @@ scalar_load! {
     super::RunUp<T> => [];
     super::Chirp<T> => [];
     super::Sampled<T> => [];
-    super::Sum<A, B> => [A: Forcing<T>, B: Forcing<T>];
     super::FromFn<G> => [G: Fn(T) -> T];
     super::FourierSeries<T> => [];
 }
@@ -436,23 +438,8 @@ impl<T: Real, F: Forcing<T>> Load<T> for Influence<T, F> {
     }
 }
 
-/// The sum of two loads, made by [`Load::and`]: `f = f₁ + f₂`. Both must fit the system
-/// ([`Load::check_dof`] checks both).
-///
-/// # Examples
-///
-/// ```
-/// use vibration::forcing::{AtDof, Load, LoadSum, Step};
-/// let s = LoadSum(AtDof::new(Step::constant(1.0_f64)?, 1, 2)?, AtDof::new(Step::constant(2.0)?, 0, 2)?);
-/// let mut f = [0.0; 2];
-/// s.write(0.0, &mut f);
-/// assert_eq!(f, [2.0, 1.0]);
-/// # Ok::<(), vibration::VibrationError>(())
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct LoadSum<A, B>(pub A, pub B);
-
-impl<T: Real, A: Load<T>, B: Load<T>> Load<T> for LoadSum<A, B> {
+/// A sum of two loads is a load (see [`Sum`]).
+impl<T: Real, A: Load<T>, B: Load<T>> Load<T> for Sum<A, B> {
     fn dof(&self) -> usize {
         self.0.dof()
     }

@@ -20,12 +20,12 @@
 //! | [`AtDof`] | `F(t)` at one coordinate, 0 elsewhere |
 //! | [`Influence`] | `r F(t)` for a fixed vector `r`; ground acceleration `−M ι a_g(t)` |
 //! | [`RoadInput`] | `[0, k_t z_r + c_t z_r']` for a quarter car on a [`RoadProfile`] ([`HarmonicRoad`], [`Bump`], [`SampledRoad`]) |
-//! | [`LoadSum`] | `f₁(t) + f₂(t)` ([`Load::and`]) |
+//! | [`Sum`] | `f₁(t) + f₂(t)` ([`Load::plus`]) |
 //! | [`load_fn`] | any closure |
 //!
 //! ```
 //! use vibration::forcing::{Forcing, Harmonic, Load, Step};
-//! let f = Harmonic::cosine(2.0_f64, 3.0)?.plus(Step::new(1.0, 0.5)?); // F(t)
+//! let f = Harmonic::cosine(2.0_f64, 3.0)?.plus(Step::new(1.0, 0.5)?); // F(t), a Sum
 //! let mut buf = [0.0];
 //! f.write(1.0, &mut buf); // the same input as a one-DOF load
 //! assert_eq!(buf[0], f.force(1.0));
@@ -48,7 +48,7 @@ mod unbalance;
 pub use chirp::{Chirp, Sweep};
 pub use fourier::FourierSeries;
 pub use harmonic::Harmonic;
-pub use load::{AtDof, Influence, Load, LoadFn, LoadSum, load_fn};
+pub use load::{AtDof, Influence, Load, LoadFn, load_fn};
 pub use pulse::RectangularPulse;
 pub use road::{Bump, BumpShape, HarmonicRoad, RoadInput, RoadProfile, SampledRoad};
 pub use sampled::Sampled;
@@ -58,12 +58,13 @@ pub use unbalance::{RotatingUnbalance, RunUp};
 /// A scalar input `F(t)`, with `t` in s.
 ///
 /// Implemented by every type of this module and by references to them. Combine inputs
-/// with [`Forcing::plus`].
+/// with [`Load::plus`] (every input of this module is a one-degree-of-freedom
+/// [`Load`]), or as a [`Sum`].
 ///
 /// # Examples
 ///
 /// ```
-/// use vibration::forcing::{Forcing, Harmonic, Step};
+/// use vibration::forcing::{Forcing, Harmonic, Load, Step};
 ///
 /// let f = Harmonic::cosine(2.0, 3.0)?.plus(Step::new(1.0, 0.5)?);
 /// assert_eq!(f.force(0.0), 2.0);
@@ -126,21 +127,6 @@ pub trait Forcing<T: Real> {
     fn next_jump(&self, after: T) -> Option<T> {
         self.next_discontinuity(after)
     }
-
-    /// The sum `self + other`.
-    ///
-    /// ```
-    /// use vibration::forcing::{Forcing, Step};
-    /// let f = Step::constant(1.0)?.plus(Step::constant(2.0)?);
-    /// assert_eq!(f.force(10.0), 3.0);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    fn plus<G: Forcing<T>>(self, other: G) -> Sum<Self, G>
-    where
-        Self: Sized,
-    {
-        Sum(self, other)
-    }
 }
 
 impl<T: Real, F: Forcing<T> + ?Sized> Forcing<T> for &F {
@@ -158,14 +144,22 @@ impl<T: Real, F: Forcing<T> + ?Sized> Forcing<T> for &F {
     }
 }
 
-/// The sum of two inputs, made by [`Forcing::plus`].
+/// The sum of two inputs or two loads, made by [`Load::plus`] (or directly, as
+/// `Sum(a, b)`): a [`Forcing`] `F₁(t) + F₂(t)` when both parts are forcings, a [`Load`]
+/// `f₁(t) + f₂(t)` when both are loads (both must then fit the system:
+/// [`Load::check_dof`] checks both). A sum of two forcings of your own is a
+/// [`Forcing`]; [`AtDof::scalar`] makes it a load.
 ///
 /// # Examples
 ///
 /// ```
-/// use vibration::forcing::{Forcing, Step, Sum};
+/// use vibration::forcing::{AtDof, Forcing, Load, Step, Sum};
 /// let s = Sum(Step::constant(1.0)?, Step::constant(2.5)?);
 /// assert_eq!(s.force(0.0), 3.5);
+/// let two = AtDof::new(Step::constant(1.0_f64)?, 1, 2)?.plus(AtDof::new(Step::constant(2.0)?, 0, 2)?);
+/// let mut f = [0.0; 2];
+/// two.write(0.0, &mut f);
+/// assert_eq!(f, [2.0, 1.0]);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
