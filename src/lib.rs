@@ -70,12 +70,13 @@
 //!     → { analytic, frequency, integrate } → modal → structures
 //! ```
 //!
-//! `numerics` holds the kernels (scaling, discriminant, dynamic stiffness, 1-D searches,
-//! scaled dense linear algebra) and knows no model; `system` knows the
-//! models and no input; `forcing` the inputs. The three analyses of one model (closed
-//! forms, frequency response, time integration) stand side by side and do not name each
-//! other; modal analysis uses them, and structures use everything. A method that answers
-//! an analysis' question about a model lives with the analysis (`SeriesRlc::impedance` in
+//! `numerics` holds the kernels, one of each (scaling, discriminant, the dynamic stiffness
+//! `k − mω² + icω`, 1-D searches, the scaled SPD factorisation, the exact one-step map of
+//! one degree of freedom) and knows no model; `system` knows the models and no input;
+//! `forcing` the inputs. The three analyses of one model (closed forms, frequency
+//! response, time integration) stand side by side and do not name each other; modal
+//! analysis uses them, and structures use everything. A method that answers an
+//! analysis' question about a model lives with the analysis (`SeriesRlc::impedance` in
 //! `frequency`, the response constructors of [`ClosedForm`] in `analytic`). A unit test
 //! reads the sources and checks the order.
 //!
