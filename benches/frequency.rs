@@ -22,6 +22,17 @@ use vibration::nalgebra::{DMatrix, DVector};
 use vibration::num_complex::Complex;
 use vibration::{ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters};
 
+/// The baseline: `1/√((k − mω²)² + (cω)²)` and `−atan2(cω, k − mω²)` in a plain loop.
+#[inline(always)]
+fn hand_sweep(omega: &[f64], mag: &mut [f64], ph: &mut [f64], (m, cc, k): (f64, f64, f64)) {
+    for ((&w, mg), p) in omega.iter().zip(mag.iter_mut()).zip(ph.iter_mut()) {
+        let re = k - m * w * w;
+        let im = cc * w;
+        *mg = 1.0 / (re * re + im * im).sqrt();
+        *p = -im.atan2(re);
+    }
+}
+
 fn sdof_sweep(c: &mut Criterion) {
     let n = 1_000_000;
     let omega = FrequencyGrid::logarithmic(0.01, 100.0, n)
@@ -42,16 +53,7 @@ fn sdof_sweep(c: &mut Criterion) {
     });
     g.bench_function("hand_loop_f64", |b| {
         b.iter(|| {
-            for ((&w, mg), p) in black_box(&omega)
-                .iter()
-                .zip(mag.iter_mut())
-                .zip(ph.iter_mut())
-            {
-                let re = k - m * w * w;
-                let im = cc * w;
-                *mg = 1.0 / (re * re + im * im).sqrt();
-                *p = -im.atan2(re);
-            }
+            hand_sweep(black_box(&omega), &mut mag, &mut ph, (m, cc, k));
             black_box(mag[n / 2] + ph[n / 2])
         })
     });
@@ -68,16 +70,7 @@ fn sdof_sweep(c: &mut Criterion) {
         },
         || {
             let (mag, ph) = &mut *hand_buf.borrow_mut();
-            for ((&w, mg), p) in black_box(&omega)
-                .iter()
-                .zip(mag.iter_mut())
-                .zip(ph.iter_mut())
-            {
-                let re = k - m * w * w;
-                let im = cc * w;
-                *mg = 1.0 / (re * re + im * im).sqrt();
-                *p = -im.atan2(re);
-            }
+            hand_sweep(black_box(&omega), mag, ph, (m, cc, k));
             mag[n / 2] + ph[n / 2]
         },
     );
