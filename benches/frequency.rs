@@ -2,21 +2,37 @@
 //!
 //! * a one-DOF receptance sweep, 1 000 000 log-spaced points in [0.01, 100] rad/s,
 //!   magnitude and phase into the caller's buffers, against a plain f64 loop over the
-//!   same formula (`1/√((k − mω²)² + (cω)²)`, `−atan2(cω, k − mω²)`);
-//! * the quarter car's transmissibility through the generic FRF against its closed form
-//!   `road_response`, 100 000 points;
+//!   same formula (`1/√((k − mω²)² + (cω)²)`, `−atan2(cω, k − mω²)`), also timed in
+//!   alternation with it (the ratio to quote);
+//! * the quarter car's transmissibility through the generic FRF (`Frf::new` and
+//!   `response` to the road load per point) against its closed form `road_response`,
+//!   100 000 points;
 //! * one FRF column of the 100-mass chain at 1 000 frequencies: the O(n) banded solve
 //!   and modal superposition (all 100 modes) against a dense nalgebra LU per frequency.
 //!
 //! Quote medians and ratios: the machine is noisy.
 
+mod common;
+
 use criterion::{Criterion, criterion_group, criterion_main};
+use std::cell::RefCell;
 use std::hint::black_box;
-use vibration::frequency::{FrequencyGrid, FrequencyResponse, Frf, road_response};
+use vibration::frequency::{FrequencyGrid, FrequencyResponse, Frf};
 use vibration::modal::Residual;
 use vibration::nalgebra::{DMatrix, DVector};
 use vibration::num_complex::Complex;
 use vibration::{ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters};
+
+/// The baseline: `1/√((k − mω²)² + (cω)²)` and `−atan2(cω, k − mω²)` in a plain loop.
+#[inline(always)]
+fn hand_sweep(omega: &[f64], mag: &mut [f64], ph: &mut [f64], (m, cc, k): (f64, f64, f64)) {
+    for ((&w, mg), p) in omega.iter().zip(mag.iter_mut()).zip(ph.iter_mut()) {
+        let re = k - m * w * w;
+        let im = cc * w;
+        *mg = 1.0 / (re * re + im * im).sqrt();
+        *p = -im.atan2(re);
+    }
+}
 
 fn sdof_sweep(c: &mut Criterion) {
     let n = 1_000_000;
@@ -38,19 +54,27 @@ fn sdof_sweep(c: &mut Criterion) {
     });
     g.bench_function("hand_loop_f64", |b| {
         b.iter(|| {
-            for ((&w, mg), p) in black_box(&omega)
-                .iter()
-                .zip(mag.iter_mut())
-                .zip(ph.iter_mut())
-            {
-                let re = k - m * w * w;
-                let im = cc * w;
-                *mg = 1.0 / (re * re + im * im).sqrt();
-                *p = -im.atan2(re);
-            }
+            hand_sweep(black_box(&omega), &mut mag, &mut ph, (m, cc, k));
             black_box(mag[n / 2] + ph[n / 2])
         })
     });
+    // The ratio to quote: both timed in alternation (see `common::interleaved`).
+    let ours_buf = RefCell::new((vec![0.0; n], vec![0.0; n]));
+    let hand_buf = RefCell::new((vec![0.0; n], vec![0.0; n]));
+    common::interleaved(
+        &mut g,
+        "sweep_vs_hand_loop_interleaved",
+        || {
+            let (mag, ph) = &mut *ours_buf.borrow_mut();
+            fr.magnitude_phase_into(black_box(&omega), mag, ph).unwrap();
+            mag[n / 2] + ph[n / 2]
+        },
+        || {
+            let (mag, ph) = &mut *hand_buf.borrow_mut();
+            hand_sweep(black_box(&omega), mag, ph, (m, cc, k));
+            mag[n / 2] + ph[n / 2]
+        },
+    );
     g.finish();
 }
 
@@ -74,7 +98,11 @@ fn quarter_car_sweep(c: &mut Criterion) {
         b.iter(|| {
             omega
                 .iter()
-                .map(|&w| road_response(&car, black_box(w)).unwrap().body.norm())
+                .map(|&w| {
+                    let w = black_box(w);
+                    let z = Frf::new(&car).unwrap();
+                    z.response(&car.road_load(w).unwrap(), w).unwrap()[0].norm()
+                })
                 .sum::<f64>()
         })
     });

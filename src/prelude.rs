@@ -23,6 +23,7 @@
 //! One thing Rust does not allow: an integer literal where a float is expected
 //! (`MassSpringDamper::new(20, 2, 80)` is a type error). Write `20.0`.
 
+pub use crate::analytic::ClosedForm;
 pub use crate::forcing::{Forcing, Load, RoadProfile};
 pub use crate::system::DampingStructure;
 pub use crate::units::{Hertz, RadPerSec, Rpm};
@@ -91,6 +92,8 @@ pub type ResponseSpectrum = crate::structures::ResponseSpectrum<f64>;
 pub type SpectralOrdinate = crate::structures::SpectralOrdinate<f64>;
 /// [`crate::structures::ResponseHistory`] in `f64`.
 pub type ResponseHistory = crate::structures::ResponseHistory<f64>;
+/// [`crate::forcing::FourierSeries`] in `f64`.
+pub type FourierSeries = crate::forcing::FourierSeries<f64>;
 /// [`crate::forcing::Chirp`] in `f64`.
 pub type Chirp = crate::forcing::Chirp<f64>;
 /// [`crate::forcing::RunUp`] in `f64`.
@@ -105,7 +108,7 @@ pub type SampledRoad = crate::forcing::SampledRoad<f64>;
 pub type RoadInput<R> = crate::forcing::RoadInput<f64, R>;
 /// [`crate::forcing::Influence`] in `f64`.
 pub type Influence<F> = crate::forcing::Influence<f64, F>;
-pub use crate::forcing::{AtDof, BumpShape, LoadSum};
+pub use crate::forcing::{AtDof, BumpShape, Sum};
 pub use crate::integrate::{
     Control, Direction, Dynamics, ExplicitEuler, Forced, Integrator, LinearDynamics, RungeKutta4,
     SemiImplicitEuler, Simulation, VelocityVerlet,

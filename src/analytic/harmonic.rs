@@ -34,7 +34,7 @@ use num_complex::Complex;
 /// # Examples
 ///
 /// ```
-/// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+/// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
 ///
 /// let s = MassSpringDamper::new(1.0_f64, 0.2, 4.0)?; // ζ = 0.05
 /// let r = s.harmonic_response(Harmonic::cosine(1.0, 2.0)?, 0.0, 0.0)?;
@@ -294,16 +294,13 @@ fn steady_state<T: Real>(
     x0: T,
     v0: T,
 ) -> core::result::Result<Steady<T>, NoSteady> {
-    let (d, top) = scaled_dynamic_stiffness(roots.m, roots.c, roots.k, w).map_err(|e| match e {
+    let t = scaled_dynamic_stiffness(roots.m, roots.c, roots.k, w).map_err(|e| match e {
         Singular::Unbounded => NoSteady::Unbounded,
         Singular::Resonance => NoSteady::Resonance,
     })?;
-    let (re, im) = (d.re, d.im);
-    let (mw, ew) = if w == T::zero() {
-        (T::zero(), 0)
-    } else {
-        split(w)
-    };
+    let d = t.value();
+    let (re, im, top) = (d.re, d.im, t.top);
+    let (mw, ew) = (t.mw, t.ew);
     let (mf, ef) = split(f0);
     let rotor = Complex::new(phi.cos(), phi.sin());
     // Smith's division keeps H F₀ e^{iφ} free of spurious overflow or underflow of |1/H|².
@@ -372,7 +369,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// The forcing this response was built for.
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let f = Harmonic::cosine(2.0, 3.0)?;
     /// let r = MassSpringDamper::new(1.0_f64, 0.1, 1.0)?.harmonic_response(f, 0.0, 0.0)?;
     /// assert_eq!(r.forcing(), f);
@@ -393,7 +390,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// // Undamped, ω = ω₀/2, from rest: x = F₀/(k − mω²)·(cos ωt − cos ω₀t).
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let r = s.harmonic_response(Harmonic::cosine(3.0, 1.0)?, 0.0, 0.0)?;
@@ -445,7 +442,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 4.0)?;
     /// let r = s.harmonic_response(Harmonic::cosine(3.0, 1.0)?, 0.0, 0.0)?;
     /// assert_eq!(r.steady_state(0.0)?.x, 1.0); // F₀/(k − mω²)
@@ -474,7 +471,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(2.0_f64, 0.6, 8.0)?;
     /// let r = s.harmonic_response(Harmonic::new(1.0, 1.5, 0.3)?, 0.1, -0.2)?;
     /// let t = 3.0;
@@ -503,7 +500,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem, VibrationError};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem, VibrationError};
     /// // Static load: the amplitude is F₀/k.
     /// let r = MassSpringDamper::new(1.0_f64, 0.3, 5.0)?
     ///     .harmonic_response(Harmonic::cosine(2.0, 0.0)?, 0.0, 0.0)?;
@@ -541,7 +538,7 @@ impl<T: Real> HarmonicResponse<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Harmonic, MassSpringDamper, ScalarSystem};
+    /// use vibration::{forcing::Harmonic, MassSpringDamper, ClosedForm, ScalarSystem};
     /// let s = MassSpringDamper::new(1.0_f64, 0.0, 1.0)?;
     /// let above = s.harmonic_response(Harmonic::cosine(1.0, 3.0)?, 0.0, 0.0)?;
     /// assert_eq!(above.steady_phase()?, std::f64::consts::PI); // −π wrapped to π

@@ -1,14 +1,67 @@
-//! RLC circuits in circuit terms: current per volt, the voltage transfer functions of
-//! the series circuit, the branch currents of the parallel one. Thin callers of the one
+//! RLC circuits in circuit terms: the impedance and current per volt, the voltage
+//! transfer functions of the series circuit, the admittance and branch currents of the
+//! parallel one. Thin callers of the one
 //! kernel [`FrequencyResponse`].
 
-use super::FrequencyResponse;
+use super::{FrequencyResponse, HalfPower};
 use crate::error::Result;
 use crate::units::RadPerSec;
 use crate::{ParallelRlc, Real, SeriesRlc};
 use num_complex::Complex;
 
 impl<T: Real> SeriesRlc<T> {
+    /// The half-power band of the current: the angular frequencies (rad/s) where
+    /// `|I|² = |I(ω_r)|²/2`, `ω_hi = R/2L + √((R/2L)² + ω_r²)` and `ω_lo = ω_r²/ω_hi` (the
+    /// stable form: no cancellation at low Q), `ω_lo·ω_hi = ω_r²` and `ω_hi − ω_lo = R/L`:
+    /// the [`velocity_half_power`](FrequencyResponse::velocity_half_power) of the charge
+    /// coordinate. Both edges are always there; for `R = 0` the band collapses onto `ω_r`.
+    ///
+    /// ```
+    /// let rlc = vibration::SeriesRlc::new(1.5_f64, 1.0, 0.5)?; // R/2L = 0.75, ω_r² = 2
+    /// let band = rlc.half_power_frequencies();
+    /// let (lo, hi) = (band.lower.unwrap().value(), band.upper.unwrap().value());
+    /// assert!((hi - (0.75 + 2.5625_f64.sqrt())).abs() < 1e-15);
+    /// assert!((hi - lo - 1.5).abs() < 1e-15);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn half_power_frequencies(&self) -> HalfPower<T> {
+        match FrequencyResponse::new(self)
+            .ok()
+            .and_then(|h| h.velocity_half_power())
+        {
+            Some(band) => band,
+            None => {
+                let wr = Some(self.resonant_frequency());
+                HalfPower {
+                    lower: wr,
+                    upper: wr,
+                }
+            }
+        }
+    }
+
+    /// Complex impedance `Z(ω) = R + i(ωL − 1/(ωC))` in Ω at angular frequency `omega`
+    /// (a plain number in **rad/s**, a [`RadPerSec`], or a
+    /// [`Hertz`](crate::units::Hertz) converted by `ω = 2π f`).
+    ///
+    /// # Errors
+    ///
+    /// [`NonPositive`](crate::VibrationError::NonPositive) for `ω ≤ 0` (a capacitor
+    /// blocks DC: the impedance is infinite), `NonFinite` for NaN or infinite ω.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// let rlc = vibration::SeriesRlc::new(3.0_f64, 1.0, 0.25)?;
+    /// let z = rlc.impedance(2.0)?; // at resonance
+    /// assert_eq!((z.re, z.im), (3.0, 0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn impedance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (L, R, 1/C): one kernel.
+        FrequencyResponse::new(self)?.impedance(omega)
+    }
+
     /// The current per volt of source, `I/V = 1/Z` (S), at `omega` (a plain number in
     /// **rad/s**, a [`RadPerSec`] or a [`Hertz`](crate::units::Hertz)): the mobility of
     /// the charge coordinate. 0 at ω = 0 (the capacitor blocks DC); `1/R` at resonance.
@@ -97,6 +150,28 @@ impl<T: Real> SeriesRlc<T> {
 }
 
 impl<T: Real> ParallelRlc<T> {
+    /// Complex admittance `Y(ω) = 1/R + i(ωC − 1/(ωL))` in S at `omega` (a plain number in
+    /// **rad/s**, a [`RadPerSec`] or a [`Hertz`](crate::units::Hertz)); the node voltage
+    /// phasor is `I/Y`.
+    ///
+    /// # Errors
+    ///
+    /// [`NonPositive`](crate::VibrationError::NonPositive) for `ω ≤ 0` (an inductor
+    /// shorts DC), `NonFinite` for NaN or infinite ω.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// let p = vibration::ParallelRlc::new(4.0_f64, 0.25, 1.0)?;
+    /// let y = p.admittance(2.0)?; // at resonance
+    /// assert_eq!((y.re, y.im), (0.25, 0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn admittance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
+        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (C, 1/R, 1/L).
+        FrequencyResponse::new(self)?.impedance(omega)
+    }
+
     /// The node voltage per source current, `V/I = 1/Y` (Ω), at `omega` (rad/s, or a unit
     /// type): `R` at resonance, 0 at DC (the inductor shorts it).
     ///

@@ -3,9 +3,9 @@
 
 use crate::error::{Result, VibrationError};
 use crate::numerics::jacobi::dot2;
-use crate::numerics::linalg::{factor_mass, generalized_eigen, max_abs};
+use crate::numerics::linalg::{SpdFactor, generalized_eigen};
 use crate::units::{Hertz, RadPerSec};
-use crate::{MdofSystem, Real, SecondOrderSystem};
+use crate::{Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector, DVectorView};
 
 /// The undamped modes of a system: the solutions of the generalized symmetric
@@ -102,28 +102,12 @@ impl<T: Real> Modes<T> {
     /// ```
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
         let mass = system.mass_matrix();
-        let sm = max_abs(&mass);
-        let chol = factor_mass(&mass, sm)?;
-        Self::from_factor(
-            &chol,
-            sm,
-            system.stiffness_matrix(),
-            system.stiffness_elements(),
-            mass,
-        )
-    }
-
-    fn from_factor(
-        chol: &nalgebra::Cholesky<T, nalgebra::Dyn>,
-        sm: T,
-        stiffness: DMatrix<T>,
-        elements: Option<(DMatrix<T>, Vec<T>)>,
-        mass: DMatrix<T>,
-    ) -> Result<Self> {
+        let factor = SpdFactor::new(&mass, "mass matrix")?;
+        let stiffness = system.stiffness_matrix();
+        let elements = system.stiffness_elements();
         // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
         let eig = generalized_eigen(
-            chol,
-            sm,
+            &factor,
             &mass,
             &stiffness,
             elements.as_ref().map(|(b, k)| (b, k.as_slice())),
@@ -138,34 +122,6 @@ impl<T: Real> Modes<T> {
             stiffness,
             elements,
         })
-    }
-
-    /// The modes of an [`MdofSystem`] from the Cholesky factor of `M` it already holds
-    /// (no second factorisation); the same numbers as [`Modes::new`].
-    ///
-    /// # Errors
-    ///
-    /// As [`Modes::new`].
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// use vibration::modal::Modes;
-    /// use vibration::{ChainLink, MdofSystem};
-    /// let link = ChainLink { mass: 2.0_f64, stiffness: 50.0, damping: 0.0 };
-    /// let b = MdofSystem::chain(&[link; 4])?;
-    /// assert_eq!(Modes::of(&b)?, Modes::new(&b)?);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn of(system: &MdofSystem<T>) -> Result<Self> {
-        let (chol, scale) = system.mass_factor();
-        Self::from_factor(
-            chol,
-            scale,
-            system.stiffness().clone(),
-            system.stiffness_elements(),
-            system.mass().clone(),
-        )
     }
 
     /// The number of modes (degrees of freedom).

@@ -2,7 +2,6 @@ use super::ScalarSystem;
 use crate::error::{Result, non_negative, positive, representable};
 use crate::units::RadPerSec;
 use crate::{Motion, Real};
-use num_complex::Complex;
 
 /// A series RLC circuit driven by a voltage source: `L q'' + R q' + q/C = V(t)`.
 ///
@@ -153,7 +152,7 @@ impl<T: Real> SeriesRlc<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Step, ScalarSystem, SeriesRlc};
+    /// use vibration::{forcing::Step, ClosedForm, ScalarSystem, SeriesRlc};
     /// // A 12 V step into 10 Ω, 1 mH, 10 µF.
     /// let rlc = SeriesRlc::new(10.0_f64, 1e-3, 10e-6)?;
     /// let r = rlc.step_response(Step::constant(12.0)?)?;
@@ -216,62 +215,6 @@ impl<T: Real> SeriesRlc<T> {
     /// ```
     pub fn bandwidth(&self) -> RadPerSec<T> {
         RadPerSec(self.r / self.l)
-    }
-
-    /// The half-power angular frequencies `(ω_lo, ω_hi)` in rad/s, where
-    /// `|I|² = |I(ω_r)|²/2`: `ω_hi = R/2L + √((R/2L)² + ω_r²)` and `ω_lo = ω_r²/ω_hi`
-    /// (the stable form: no cancellation at low Q). `ω_lo·ω_hi = ω_r²` and
-    /// `ω_hi − ω_lo = R/L`.
-    ///
-    /// ```
-    /// let rlc = vibration::SeriesRlc::new(1.5_f64, 1.0, 0.5)?; // R/2L = 0.75, ω_r² = 2
-    /// let (lo, hi) = rlc.half_power_frequencies();
-    /// assert_eq!(hi.value(), 0.75 + 2.5625_f64.sqrt());
-    /// assert!((hi.value() - lo.value() - 1.5).abs() < 1e-15);
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn half_power_frequencies(&self) -> (RadPerSec<T>, RadPerSec<T>) {
-        let a = self.r / self.l * T::lit(0.5);
-        let wr = self.resonant_frequency().0;
-        if a == T::zero() || !wr.finite() {
-            // R = 0: the band collapses onto the resonance; or ω_r itself overflows
-            // (and with it both edges).
-            return (RadPerSec(wr), RadPerSec(wr));
-        }
-        let hi = a + a.hypot(wr);
-        if hi.finite() {
-            return (RadPerSec(wr / hi * wr), RadPerSec(hi));
-        }
-        // R/2L overflows: ω_hi is beyond range; ω_lo = ω_r²/ω_hi = 2/(R C s) with
-        // s = 1 + √(1 + 4Q²), since (2Q)² = (ω_r/a)².
-        let q = self.quality_factor();
-        let s = T::one() + (T::one() + T::lit(4.0) * q * q).sqrt();
-        (
-            RadPerSec(T::lit(2.0) / (self.r * self.c) / s),
-            RadPerSec(hi),
-        )
-    }
-
-    /// Complex impedance `Z(ω) = R + i(ωL − 1/(ωC))` in Ω at angular frequency `omega`
-    /// (a plain number in **rad/s**, a [`RadPerSec`], or a
-    /// [`Hertz`](crate::units::Hertz) converted by `ω = 2π f`).
-    ///
-    /// # Errors
-    ///
-    /// [`NonPositive`](crate::VibrationError::NonPositive) for `ω ≤ 0` (a capacitor
-    /// blocks DC: the impedance is infinite), `NonFinite` for NaN or infinite ω.
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// let rlc = vibration::SeriesRlc::new(3.0_f64, 1.0, 0.25)?;
-    /// let z = rlc.impedance(2.0)?; // at resonance
-    /// assert_eq!((z.re, z.im), (3.0, 0.0));
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn impedance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
-        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (L, R, 1/C): one kernel.
-        crate::frequency::FrequencyResponse::new(self)?.impedance(omega)
     }
 }
 
@@ -457,7 +400,7 @@ impl<T: Real> ParallelRlc<T> {
     /// # Examples
     ///
     /// ```
-    /// use vibration::{forcing::Step, ParallelRlc, ScalarSystem};
+    /// use vibration::{forcing::Step, ParallelRlc, ClosedForm, ScalarSystem};
     /// // A 1 mA current step into 1 kΩ ∥ 10 mH ∥ 1 µF.
     /// let tank = ParallelRlc::new(1e3_f64, 10e-3, 1e-6)?;
     /// let r = tank.step_response(Step::constant(1e-3)?)?;
@@ -514,28 +457,6 @@ impl<T: Real> ParallelRlc<T> {
     /// ```
     pub fn bandwidth(&self) -> RadPerSec<T> {
         RadPerSec(self.conductance / self.c)
-    }
-
-    /// Complex admittance `Y(ω) = 1/R + i(ωC − 1/(ωL))` in S at `omega` (a plain number in
-    /// **rad/s**, a [`RadPerSec`] or a [`Hertz`](crate::units::Hertz)); the node voltage
-    /// phasor is `I/Y`.
-    ///
-    /// # Errors
-    ///
-    /// [`NonPositive`](crate::VibrationError::NonPositive) for `ω ≤ 0` (an inductor
-    /// shorts DC), `NonFinite` for NaN or infinite ω.
-    ///
-    /// # Examples
-    ///
-    /// ```
-    /// let p = vibration::ParallelRlc::new(4.0_f64, 0.25, 1.0)?;
-    /// let y = p.admittance(2.0)?; // at resonance
-    /// assert_eq!((y.re, y.im), (0.25, 0.0));
-    /// # Ok::<(), vibration::VibrationError>(())
-    /// ```
-    pub fn admittance(&self, omega: impl Into<RadPerSec<T>>) -> Result<Complex<T>> {
-        // The mechanical impedance c + i(mω − k/ω) of (m, c, k) = (C, 1/R, 1/L).
-        crate::frequency::FrequencyResponse::new(self)?.impedance(omega)
     }
 }
 

@@ -21,16 +21,15 @@
 use crate::common::reference::{lit, num};
 use serde_json::Value;
 use std::f64::consts::PI;
-use vibration::forcing::Harmonic;
+use vibration::forcing::{FourierSeries, Harmonic};
 use vibration::frequency::{
-    FourierSeries, FrequencyGrid, FrequencyResponse, Frf, PeriodicResponse, Polar, SteadyState,
-    road_response,
+    FrequencyGrid, FrequencyResponse, Frf, PeriodicResponse, Polar, SteadyState,
 };
 use vibration::nalgebra::DMatrix;
 use vibration::num_complex::Complex;
 use vibration::{
-    ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, Real, ScalarSystem,
-    SecondOrderSystem, SeriesRlc, VibrationError,
+    ChainLink, ClosedForm, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, Real,
+    ScalarSystem, SecondOrderSystem, SeriesRlc, VibrationError,
 };
 
 /// Every row of a 300-row reference file (the count checked: no row skipped).
@@ -337,7 +336,7 @@ fn rlc<T: Real>() {
         g.check(
             &row,
             "omega_hi",
-            hp.upper.value().to_f64(),
+            hp.upper.unwrap().value().to_f64(),
             hi,
             tol::<T>(&row, "omega_hi", hi),
             false,
@@ -441,6 +440,28 @@ fn car<T: Real>(row: &Value) -> QuarterCar<T> {
         tyre_damping: T::zero(),
     })
     .expect("valid row")
+}
+
+/// The fields of `frequency::RoadResponse` (which is `#[non_exhaustive]`), as the generic path forms them.
+struct GenericRoad<T> {
+    body: Complex<T>,
+    wheel: Complex<T>,
+    suspension_travel: Complex<T>,
+    tyre_deflection: Complex<T>,
+}
+
+/// The quarter car's road response through the generic path: `[Z_s, Z_u] = H(ω)·road_load(ω)`
+/// with the car's own matrices, then the travel `Z_s − Z_u` and tyre deflection `Z_u − 1`
+/// as differences (the closed form `QuarterCar::road_response` is its oracle).
+fn road_response<T: Real>(car: &QuarterCar<T>, w: T) -> vibration::Result<GenericRoad<T>> {
+    let z = Frf::new(car)?.response(&car.road_load(w)?, w)?;
+    let one = Complex::new(T::one(), T::zero());
+    Ok(GenericRoad {
+        body: z[0],
+        wheel: z[1],
+        suspension_travel: z[0] - z[1],
+        tyre_deflection: z[1] - one,
+    })
 }
 
 /// The quarter car through the generic path (`Frf` of the car's matrices with its road
@@ -932,7 +953,7 @@ mod properties {
         }
         // The half-power points have |H| = peak/√2 and bracket the peak.
         let hp = fr.half_power().unwrap();
-        for edge in [hp.lower, Some(hp.upper)].into_iter().flatten() {
+        for edge in [hp.lower, hp.upper].into_iter().flatten() {
             let ratio = fr.receptance(edge).unwrap().magnitude().to_f64() / peak;
             // At an edge |H| changes by about 1/ζ per relative change of ω, so an edge
             // frequency accurate to a few ulps gives the level to a few ulps over ζ.
@@ -942,7 +963,7 @@ mod properties {
             );
         }
         if let Some(lo) = hp.lower {
-            prop_assert!(lo.value() < wr && wr < hp.upper.value());
+            prop_assert!(lo.value() < wr && wr < hp.upper.unwrap().value());
         }
         // The RLC quantities equal the mechanical ones under L↔m, R↔c, 1/C↔k.
         let rlc = SeriesRlc::new(s.damping(), s.mass(), T::one() / s.stiffness()).unwrap();

@@ -8,7 +8,7 @@ use vibration::integrate::{
     State, StateTransition,
 };
 use vibration::integrate::{Fixed, Output};
-use vibration::{MassSpringDamper, ScalarSystem, VibrationError};
+use vibration::{ClosedForm, MassSpringDamper, VibrationError};
 
 const H: f64 = 0.01;
 // Not a multiple of 32: the last block is short, and the last step is shortened.

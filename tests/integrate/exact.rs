@@ -10,7 +10,7 @@ use vibration::integrate::{
     Control, Fixed, Method, Newmark, Output, RungeKutta4, Simulation, StateTransition,
 };
 use vibration::{
-    ChainLink, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters, ScalarSystem,
+    ChainLink, ClosedForm, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters,
     VibrationError,
 };
 
@@ -384,7 +384,7 @@ fn harmonic_hold_exact_through_pi_on_the_dense_path_and_in_f32() {
     let f = Harmonic::new(2.0, w, 0.3).unwrap();
     let load = AtDof::new(2, 0, f)
         .unwrap()
-        .and(AtDof::new(2, 1, f).unwrap());
+        .plus(AtDof::new(2, 1, f).unwrap());
     let hold = StateTransition::harmonic_hold(w).unwrap();
     let (x0, v0) = (
         DVector::from_vec(vec![0.1, -0.05]),
@@ -571,7 +571,7 @@ fn run_on_grid_exact_between_steps_on_the_dense_path() {
     let f = Harmonic::new(2.0, 3.0, 0.3).unwrap();
     let load = AtDof::new(2, 0, f)
         .unwrap()
-        .and(AtDof::new(2, 1, f).unwrap());
+        .plus(AtDof::new(2, 1, f).unwrap());
     let (x0, v0) = (
         DVector::from_vec(vec![0.1, -0.05]),
         DVector::from_vec(vec![-0.2, 0.1]),

@@ -11,7 +11,7 @@ use vibration::integrate::{
 };
 use vibration::integrate::{Fixed, Output};
 use vibration::{
-    MassSpringDamper, QuarterCar, QuarterCarParameters, ScalarSystem, SecondOrderSystem,
+    ClosedForm, MassSpringDamper, QuarterCar, QuarterCarParameters, SecondOrderSystem,
     VibrationError,
 };
 

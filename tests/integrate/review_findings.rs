@@ -10,7 +10,7 @@ use vibration::integrate::{
     StateTransition,
 };
 use vibration::integrate::{Fixed, Output};
-use vibration::{MassSpringDamper, ScalarSystem, SecondOrderSystem};
+use vibration::{ClosedForm, MassSpringDamper, SecondOrderSystem};
 
 /// `acceleration_row` accepts a ratio that underflowed to exactly 0: `k/m = 2⁻¹¹⁰⁰` is
 /// neither subnormal nor infinite once rounded (it is 0), so the row is `Some` and the

@@ -10,8 +10,8 @@ use proptest::prelude::*;
 use vibration::forcing::{Forcing, Harmonic, RectangularPulse, RotatingUnbalance, Sampled, Step};
 use vibration::units::{Hertz, Rpm};
 use vibration::{
-    BaseExcited, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar, QuarterCarParameters, Real,
-    ScalarSystem, SecondOrderSystem, SeriesRlc,
+    BaseExcited, ClosedForm, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
+    QuarterCarParameters, Real, ScalarSystem, SecondOrderSystem, SeriesRlc,
     analytic::{Envelope, Motion, StepInfo, StepInfoSettings},
 };
 
@@ -186,9 +186,11 @@ fn scalar_models<T: Real>(m: f64, c: f64, k: f64, p: [f64; 6]) -> Result<(), Tes
         scalar_system(&s, p)?;
         not_nan(s.resonant_frequency().value())?;
         not_nan(s.bandwidth().value())?;
-        let (lo, hi) = s.half_power_frequencies();
-        not_nan(lo.value())?;
-        not_nan(hi.value())?;
+        let band = s.half_power_frequencies();
+        for edge in [band.lower, band.upper] {
+            prop_assert!(edge.is_some());
+            not_nan(edge.map_or(0.0, |e| e.value().to_f64()))?;
+        }
         if let Ok(z) = s.impedance(T::lit(p[4])) {
             prop_assert!(z.re.finite() && z.im.finite());
         }

@@ -30,8 +30,8 @@ use serde_json::Value;
 use std::f64::consts::PI;
 use vibration::forcing::{Harmonic, Step};
 use vibration::{
-    BaseExcited, MassSpringDamper, QuarterCar, QuarterCarParameters, Real, ScalarSystem,
-    SecondOrderSystem, SeriesRlc,
+    BaseExcited, ClosedForm, MassSpringDamper, QuarterCar, QuarterCarParameters, Real,
+    ScalarSystem, SecondOrderSystem, SeriesRlc,
 };
 use vibration::{VibrationError, analytic::Motion};
 
@@ -576,7 +576,11 @@ fn rlc<T: Real>(precision: Precision) {
             num(&row, "bandwidth"),
             false,
         );
-        let (lo, hi) = circuit.half_power_frequencies();
+        let band = circuit.half_power_frequencies();
+        let (lo, hi) = (
+            band.lower.expect("both edges"),
+            band.upper.expect("both edges"),
+        );
         c.check(
             &row,
             "omega_lo",
