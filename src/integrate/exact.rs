@@ -2,10 +2,10 @@
 
 use super::{Integrator, Kind, LinearDynamics, MethodInfo, Scheme, State};
 use crate::error::{Result, VibrationError, finite, positive};
+use crate::numerics::transition::{self, Input};
 use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
-use nalgebra::allocator::Allocator;
-use nalgebra::{Const, DefaultAllocator, Dim, DimMin, DimMinimum, Dyn, OMatrix};
+use nalgebra::DMatrix;
 
 /// How the load is assumed to vary over a step of [`StateTransition`].
 ///
@@ -41,7 +41,9 @@ pub enum Hold<T> {
 /// Exact stepping of `y' = A y + B f(t)`, `y = [x; v]`, for a linear time-invariant
 /// system: the state-transition matrix `Φ = e^{A h}` and the input integrals are
 /// computed once per step size, as one exponential of the augmented matrix (Van Loan;
-/// nalgebra's scaling and squaring with a Padé approximant):
+/// nalgebra's scaling and squaring with a Padé approximant; for one degree of freedom
+/// the one-DOF kernel that the response spectra's Nigam–Jennings recurrence uses, series
+/// and doubling without cancellation):
 ///
 /// ```text
 ///           ⎡ A h   B h   0  ⎤          ⎡ Φ  G₀  G₁ ⎤
@@ -186,7 +188,7 @@ impl<T: Real> StateTransition<T> {
     }
 
     /// Φ, G₀' and G₁' (row-major) for step `h`: for one degree of freedom through a
-    /// 4 × 4 exponential on the stack, otherwise through a dense one.
+    /// the one-DOF kernel, otherwise through a dense exponential.
     fn matrices<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<Transition<T>> {
         let n = s.dof();
         if n > Self::MAX_DOF {
@@ -201,17 +203,70 @@ impl<T: Real> StateTransition<T> {
         let b = s.input_matrix()?;
         let (ea, eb) = (|i, j| a[(i, j)], |i, j| b[(i, j)]);
         if n == 1 {
-            // The acceleration row `a = −(k/m) x − (c/m) v + f/m`, before balancing.
-            let row = [a[(1, 0)], a[(1, 1)], b[(1, 0)]];
-            let e = self.exponential(Const::<4>, 1, ea, eb, h)?;
-            return Ok(e.transition(self.hold, h, true, row));
+            // The acceleration row `a = −(k/m) x − (c/m) v + f/m`.
+            return self.sdof_transition([a[(1, 0)], a[(1, 1)], b[(1, 0)]], h, true);
         }
         let size = match self.hold {
             Hold::Zero => 3 * n,
             _ => 4 * n,
         };
-        let e = self.exponential(Dyn(size), n, ea, eb, h)?;
-        Ok(e.transition(self.hold, h, true, [T::lit(f64::NAN); 3]))
+        let e = self.exponential(size, n, ea, eb, h)?;
+        Ok(e.transition(self.hold, h))
+    }
+
+    /// The one-DOF transition for step `h` from the acceleration row
+    /// `(−k/m, −c/m, 1/m)`, by the one-DOF kernel ([`numerics::transition`]): its weights
+    /// of the input `F/m` times `1/m` are `G₀'` and `G₁'`, the hold already folded in
+    /// (`dense`: with the row-major matrices of the n-DOF step as well).
+    ///
+    /// [`numerics::transition`]: crate::numerics::transition
+    fn sdof_transition(&self, row: [T; 3], h: T, dense: bool) -> Result<Transition<T>> {
+        let [ax, av, af] = row;
+        let overflow = VibrationError::Overflow {
+            quantity: "state-transition matrix",
+        };
+        if !(ax.finite() && av.finite() && af.finite() && h.finite()) {
+            return Err(overflow);
+        }
+        let half_pi = T::lit(core::f64::consts::FRAC_PI_2);
+        let (input, quarter) = match self.hold {
+            Hold::Zero => (Input::Constant, T::lit(f64::NAN)),
+            Hold::FirstOrder => (Input::Linear, T::lit(f64::NAN)),
+            Hold::Harmonic { omega } => (
+                Input::Harmonic { omega },
+                match omega * h > half_pi {
+                    true => half_pi / omega,
+                    false => T::lit(f64::NAN),
+                },
+            ),
+        };
+        let st = transition::step(ax, av, h, input);
+        let [p0, p1, p2, p3] = st.p;
+        let [g0x, g0v] = [st.g0[0] * af, st.g0[1] * af];
+        let [g1x, g1v] = [st.g1[0] * af, st.g1[1] * af];
+        let sdof = [p0, p1, p2, p3, g0x, g0v, g1x, g1v, ax, av, af];
+        if !sdof.iter().all(|x| x.finite()) {
+            return Err(overflow);
+        }
+        let (phi, g0, g1) = match dense {
+            true => (
+                st.p.to_vec(),
+                vec![g0x, g0v],
+                match self.hold {
+                    Hold::Zero => Vec::new(),
+                    _ => vec![g1x, g1v],
+                },
+            ),
+            false => (Vec::new(), Vec::new(), Vec::new()),
+        };
+        Ok(Transition {
+            h,
+            phi,
+            g0,
+            g1,
+            sdof,
+            quarter,
+        })
     }
 
     /// The exponential of the augmented matrix `Z h` (see [`StateTransition`]) of the
@@ -221,18 +276,14 @@ impl<T: Real> StateTransition<T> {
     /// (the columns are the integrals against `cos ωs` and `sin(ωs)/θ`, the first-order
     /// hold's `1` and `s/h` at θ = 0); for `θ > π/2`, `p' = θ q, q' = −θ p` (against
     /// `cos ωs` and `sin ωs`).
-    fn exponential<D>(
+    fn exponential(
         &self,
-        dim: D,
+        size: usize,
         n: usize,
         a: impl Fn(usize, usize) -> T,
         b: impl Fn(usize, usize) -> T,
         h: T,
-    ) -> Result<Exponential<T, D>>
-    where
-        D: DimMin<D, Output = D>,
-        DefaultAllocator: Allocator<D, D> + Allocator<DimMinimum<D, D>> + Allocator<D>,
-    {
+    ) -> Result<Exponential<T>> {
         // Balance: y = D y', D = diag(I, w I) with w ≈ the largest frequency, and
         // f = r f' with r = w² / max|M⁻¹|, so that every block of the augmented matrix
         // is of size w h. Unbalanced (entries of k/m next to 1/m), its exponential would
@@ -258,7 +309,7 @@ impl<T: Real> StateTransition<T> {
             _ => T::one(),
         };
         let row_scale = |i: usize| if i < n { T::one() } else { w };
-        let mut z = OMatrix::<T, D, D>::zeros_generic(dim, dim);
+        let mut z = DMatrix::<T>::zeros(size, size);
         for i in 0..2 * n {
             for j in 0..2 * n {
                 z[(i, j)] = a(i, j) * row_scale(j) / row_scale(i) * h;
@@ -347,11 +398,8 @@ impl<T: Real> StateTransition<T> {
 
 /// The exponential of the balanced augmented matrix, with what undoes the balancing
 /// and folds the hold in.
-struct Exponential<T: Real, D: Dim>
-where
-    DefaultAllocator: Allocator<D, D>,
-{
-    e: OMatrix<T, D, D>,
+struct Exponential<T: Real> {
+    e: DMatrix<T>,
     n: usize,
     /// The balancing: `y = diag(I, w I) y'`, `f = r f'`.
     w: T,
@@ -363,10 +411,7 @@ where
     quarter: T,
 }
 
-impl<T: Real, D: Dim> Exponential<T, D>
-where
-    DefaultAllocator: Allocator<D, D>,
-{
+impl<T: Real> Exponential<T> {
     /// Entry `(i, j)` of Φ (`block` 0), G₀' (1) or G₁' (2), unbalanced: `Φ = D Φ' D⁻¹`,
     /// `G = D G' / r`, with the hold folded in so that a step is
     /// `y₁ = Φ y₀ + G₀' f(tₙ) + G₁' f₁` (`f₁` the end load, or the load a quarter period
@@ -388,12 +433,10 @@ where
         }
     }
 
-    /// The transition for step `h` (`dense`: with the row-major matrices of the n-DOF
-    /// step; without, only the one-DOF array, allocation-free); `accel`: the one-DOF
-    /// acceleration row (−k/m, −c/m, 1/m).
-    fn transition(&self, hold: Hold<T>, h: T, dense: bool, accel: [T; 3]) -> Transition<T> {
+    /// The transition for step `h` of n degrees of freedom: the row-major matrices of
+    /// the dense step.
+    fn transition(&self, hold: Hold<T>, h: T) -> Transition<T> {
         let n = self.n;
-        let has_g1 = hold != Hold::Zero;
         let block = |k: usize, cols: usize| {
             let mut out = Vec::with_capacity(2 * n * cols);
             for i in 0..2 * n {
@@ -403,39 +446,15 @@ where
             }
             out
         };
-        let (phi, g0, g1) = match dense {
-            true => (
-                block(0, 2 * n),
-                block(1, n),
-                if has_g1 { block(2, n) } else { Vec::new() },
-            ),
-            false => (Vec::new(), Vec::new(), Vec::new()),
-        };
-        let sdof = match n {
-            1 => {
-                let e = |k, i, j| self.entry(k, i, j);
-                [
-                    e(0, 0, 0),
-                    e(0, 0, 1),
-                    e(0, 1, 0),
-                    e(0, 1, 1),
-                    e(1, 0, 0),
-                    e(1, 1, 0),
-                    e(2, 0, 0),
-                    e(2, 1, 0),
-                    accel[0],
-                    accel[1],
-                    accel[2],
-                ]
-            }
-            _ => [T::lit(f64::NAN); 11],
-        };
         Transition {
             h,
-            phi,
-            g0,
-            g1,
-            sdof,
+            phi: block(0, 2 * n),
+            g0: block(1, n),
+            g1: match hold {
+                Hold::Zero => Vec::new(),
+                _ => block(2, n),
+            },
+            sdof: [T::lit(f64::NAN); 11],
             quarter: self.quarter,
         }
     }
@@ -559,7 +578,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
     /// An exact partial step of `t − p.t` from `p`, with the hold over that step: exact,
     /// as the steps are, for the hold's class of inputs. It needs its own transition
     /// (the workspace's, for the run's step, is not touched): for one degree of freedom
-    /// in scalar (or `SVector<T, 1>`) coordinates a 4 × 4 exponential on the stack, with
+    /// in scalar (or `SVector<T, 1>`) coordinates the one-DOF kernel, with
     /// no allocation; for n degrees of freedom the `3n`- or `4n`-square exponential of a
     /// step, `O(n³)` for each output time.
     ///
@@ -606,17 +625,7 @@ impl<T: Real> StateTransition<T> {
                 sys.acceleration(&unit(k == 0), &unit(k == 1), &unit(k == 2), &mut acc);
                 *r = acc.as_slice()[0];
             }
-            let [ax, av, af] = row;
-            let a = |i: usize, j: usize| match (i, j) {
-                (0, 1) => T::one(),
-                (1, 0) => ax,
-                (1, 1) => av,
-                _ => T::zero(),
-            };
-            let b = |i: usize, _: usize| if i == 1 { af } else { T::zero() };
-            let m = self
-                .exponential(Const::<4>, 1, a, b, tau)?
-                .transition(self.hold, tau, false, row);
+            let m = self.sdof_transition(row, tau, false)?;
             let (mut f0, mut f1) = (sys.zero_coords(), sys.zero_coords());
             d.load(p.t, &mut f0);
             d.load(t, &mut f1);
