@@ -53,10 +53,6 @@ use crate::Real;
 
 /// The input over a step (see the [module docs](self)).
 #[derive(Debug, Clone, Copy, PartialEq)]
-#[allow(
-    dead_code,
-    reason = "the constant and harmonic inputs are for the one-DOF path of exact stepping"
-)]
 pub(crate) enum Input<T> {
     /// `f = f₀` over the step (zero-order hold).
     Constant,
