@@ -90,9 +90,50 @@ impl<T: Real> Alpha<T> {
 
 impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
     /// One step of `h` to `t1` with the parameters the workspace was made for (see
-    /// [`Alpha`]).
-    #[inline]
-    pub(crate) fn step<D: LinearDynamics<T, Coords = C>>(
+    /// [`Alpha`]). `ALPHA`: whether `α_m` or `α_f` may be nonzero (false for Newmark's
+    /// parameters, whose one-DOF step then has no terms in them).
+    #[inline(always)]
+    pub(crate) fn step<const ALPHA: bool, D: LinearDynamics<T, Coords = C>>(
+        &mut self,
+        d: &mut D,
+        s: &mut State<T, C>,
+        h: T,
+        t1: T,
+    ) {
+        if h != self.h {
+            self.refactor(d, s, h);
+        }
+        if C::LEN == Some(1) {
+            // One degree of freedom (known from the type, no branch).
+            self.sdof_step::<ALPHA, D>(d, s, h, t1);
+        } else {
+            self.dense_step(d, s, h, t1);
+        }
+    }
+
+    /// A new step size (the shortened last step): factors once for it. A failure is
+    /// impossible for a validated system (M_eff is M plus semidefinite terms); for an
+    /// invalid user system the NaN it leaves is reported as divergence.
+    #[cold]
+    #[inline(never)]
+    fn refactor<D: LinearDynamics<T, Coords = C>>(&mut self, d: &D, s: &mut State<T, C>, h: T) {
+        let p = self.params;
+        self.sdof = p.sdof(d.system(), h);
+        match p.factor(d.system(), h) {
+            Ok(f) => self.factor = f,
+            Err(_) => {
+                s.x.as_mut_slice()
+                    .iter_mut()
+                    .for_each(|x| *x = T::lit(f64::NAN))
+            }
+        }
+        self.h = h;
+    }
+
+    /// The step on one degree of freedom: the recurrence in scalars, with the reciprocal
+    /// of the effective mass (no division in the step's chain of dependent operations).
+    #[inline(always)]
+    fn sdof_step<const ALPHA: bool, D: LinearDynamics<T, Coords = C>>(
         &mut self,
         d: &mut D,
         s: &mut State<T, C>,
@@ -100,53 +141,59 @@ impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
         t1: T,
     ) {
         let ws = self;
-        let p = ws.params;
-        if h != ws.h {
-            // A new step size (the shortened last step): factor once for it. A failure
-            // is impossible for a validated system (M_eff is M plus semidefinite terms);
-            // for an invalid user system the NaN it leaves is reported as divergence.
-            ws.sdof = p.sdof(d.system(), h);
-            match p.factor(d.system(), h) {
-                Ok(f) => ws.factor = f,
-                Err(_) => {
-                    s.x.as_mut_slice()
-                        .iter_mut()
-                        .for_each(|x| *x = T::lit(f64::NAN))
-                }
-            }
-            ws.h = h;
+        let Alpha {
+            am,
+            af,
+            beta,
+            gamma,
+        } = ws.params;
+        let (one, hh) = (T::one(), h * h);
+        // The loads first, then the state and the constants (read after the load's
+        // call, they are not kept across it). f(t) first: it is the load the previous
+        // step ended with, still cached.
+        let alpha = ALPHA && af != T::zero();
+        if alpha {
+            d.load(s.t, &mut ws.tmp);
         }
-        let one = T::one();
-        let (am, af, beta, gamma) = (p.am, p.af, p.beta, p.gamma);
-        let hh = h * h;
-        if C::LEN == Some(1) {
-            // One degree of freedom (known from the type, no branch): the same
-            // recurrence in scalars, with the reciprocal of the effective mass (no
-            // division in the step's chain of dependent operations).
-            let [m, c, k, inv_meff] = ws.sdof;
-            let (x, v, a) = (s.x.as_slice()[0], s.v.as_slice()[0], s.a.as_slice()[0]);
-            let xt = x + h * v + hh * (T::lit(0.5) - beta) * a;
-            let vt = v + h * (one - gamma) * a;
-            let (mut r, xa, va) = if af != T::zero() {
-                // f(t) first: it is the load the previous step ended with, still cached.
-                d.load(s.t, &mut ws.tmp);
-                d.load(t1, &mut ws.r);
-                let r = (one - af) * ws.r.as_slice()[0] + af * ws.tmp.as_slice()[0];
-                (r, (one - af) * xt + af * x, (one - af) * vt + af * v)
-            } else {
-                d.load(t1, &mut ws.r);
-                (ws.r.as_slice()[0], xt, vt)
-            };
-            if am != T::zero() {
-                r -= am * (m * a);
-            }
-            let a1 = (r - c * va - k * xa) * inv_meff;
-            s.x.as_mut_slice()[0] = xt + beta * hh * a1;
-            s.v.as_mut_slice()[0] = vt + gamma * h * a1;
-            s.a.as_mut_slice()[0] = a1;
-            s.t = t1;
-            return;
+        d.load(t1, &mut ws.r);
+        let [m, c, k, inv_meff] = ws.sdof;
+        let (x, v, a) = (s.x.as_slice()[0], s.v.as_slice()[0], s.a.as_slice()[0]);
+        let xt = x + h * v + hh * (T::lit(0.5) - beta) * a;
+        let vt = v + h * (one - gamma) * a;
+        let (mut r, xa, va) = if alpha {
+            let r = (one - af) * ws.r.as_slice()[0] + af * ws.tmp.as_slice()[0];
+            (r, (one - af) * xt + af * x, (one - af) * vt + af * v)
+        } else {
+            (ws.r.as_slice()[0], xt, vt)
+        };
+        if ALPHA && am != T::zero() {
+            r -= am * (m * a);
         }
+        let a1 = (r - c * va - k * xa) * inv_meff;
+        s.x.as_mut_slice()[0] = xt + beta * hh * a1;
+        s.v.as_mut_slice()[0] = vt + gamma * h * a1;
+        s.a.as_mut_slice()[0] = a1;
+        s.t = t1;
+    }
+
+    /// The step on n degrees of freedom (out of line: the one-DOF step stays small
+    /// enough to inline into the driver's loop).
+    #[inline(never)]
+    fn dense_step<D: LinearDynamics<T, Coords = C>>(
+        &mut self,
+        d: &mut D,
+        s: &mut State<T, C>,
+        h: T,
+        t1: T,
+    ) {
+        let ws = self;
+        let Alpha {
+            am,
+            af,
+            beta,
+            gamma,
+        } = ws.params;
+        let (one, hh) = (T::one(), h * h);
         // Predictors.
         {
             let (x, v, a) = (s.x.as_slice(), s.v.as_slice(), s.a.as_slice());

@@ -125,7 +125,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for GeneralizedAlpha<T> {
         self.core().workspace(d, h)
     }
 
-    #[inline]
+    #[inline(always)]
     fn advance(
         &self,
         d: &mut D,
@@ -134,6 +134,6 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for GeneralizedAlpha<T> {
         h: T,
         t1: T,
     ) {
-        ws.step(d, s, h, t1)
+        ws.step::<true, D>(d, s, h, t1)
     }
 }

@@ -119,7 +119,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for HhtAlpha<T> {
         self.core().workspace(d, h)
     }
 
-    #[inline]
+    #[inline(always)]
     fn advance(
         &self,
         d: &mut D,
@@ -128,6 +128,6 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for HhtAlpha<T> {
         h: T,
         t1: T,
     ) {
-        ws.step(d, s, h, t1)
+        ws.step::<true, D>(d, s, h, t1)
     }
 }

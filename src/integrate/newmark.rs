@@ -168,7 +168,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Newmark<T> {
         self.core().workspace(d, h)
     }
 
-    #[inline]
+    #[inline(always)]
     fn advance(
         &self,
         d: &mut D,
@@ -177,6 +177,6 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Newmark<T> {
         h: T,
         t1: T,
     ) {
-        ws.step(d, s, h, t1)
+        ws.step::<false, D>(d, s, h, t1)
     }
 }

@@ -154,6 +154,14 @@ pub(crate) fn phase_sin_cos<T: Real>(omega: T, t: T, t0: T, phi: T) -> (T, T) {
     if theta.finite() {
         return theta.sin_cos();
     }
+    reduced_sin_cos(omega, t, t0, phi)
+}
+
+/// [`phase_sin_cos`] for an angle `ω(t − t₀) + φ` that overflows (out of line: the
+/// common path stays small enough to inline into a step).
+#[cold]
+#[inline(never)]
+fn reduced_sin_cos<T: Real>(omega: T, t: T, t0: T, phi: T) -> (T, T) {
     let period = T::two_pi() / omega;
     // ω < 2π/MAX (an infinite period) keeps ωt and ωt₀ below 2π·(1 + ε) each.
     let (t, t0) = if period.finite() {
