@@ -47,7 +47,7 @@ where
         .initial(X0, 0.0)
         .span(0.0, T1)
         .unwrap()
-        .run(method, Output::observe(&mut |_| Control::Continue))
+        .run(method, Output::end())
         .unwrap();
     end.displacements()[0]
 }

@@ -440,15 +440,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         };
         // The steps run in blocks that end at a finiteness check (every 32 steps), a
         // progress report or the last step; inside a block a step is the method's step
-        // and the observer, nothing else (see `Run::block`; with the checks in the loop
-        // a one-DOF exact step took 40.2 M instructions for 200,000 steps, in blocks
-        // 35.3 M). Finiteness is checked every 32 steps, at the end and at a stop, not
-        // after every step: in a standalone one-DOF loop a branch on each step's result
-        // ran at 1.4× a hand-written loop, 1.13× without it. A non-finite displacement
+        // and the observer, nothing else (see `Run::block`). A non-finite displacement
         // or velocity stays non-finite (every method's update carries x and v on, and
-        // NaN or ∞ times anything is not finite), so none is missed; the first
-        // non-finite step is then found exactly by stepping again from the last checked
-        // state. (An observer may have seen up to 31 states past it.)
+        // NaN or ∞ times anything is not finite), so none is missed between checks; the
+        // first non-finite step is then found exactly by stepping again from the last
+        // checked state. (An observer may have seen up to 31 states past it.)
         let mut k = 0;
         while k < n {
             let (end, stop) = if k + 1 == n {
@@ -547,7 +543,8 @@ struct Run<'m, T: Real, D: Dynamics<T>, I: Integrator<T, D>> {
 impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
     /// The steps `k0..end` as [`steps`](Self::steps), without a check for the load's
     /// jumps if none is left (`next_jump` found none after some time: there is none
-    /// later either), as for a harmonic load from the start.
+    /// later either), as for a harmonic load from the start. One loop per case, so that
+    /// a one-DOF step carries no branch on either (it pays on one DOF, not on many).
     #[inline(always)]
     fn block<const LAST: bool>(
         &mut self,
@@ -854,6 +851,11 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> solve::Solve<T, D> for Fixed<
                 rec.push_plain(s);
                 Control::Continue
             })?;
+            return Ok(stats);
+        }
+        if rec.plain_end() {
+            let (stats, last) = sim.drive(method, h, n, |_, _| Control::Continue)?;
+            rec.observed(&last, false);
             return Ok(stats);
         }
         if let Some(observer) = rec.plain_observer() {

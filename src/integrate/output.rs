@@ -9,7 +9,8 @@ use crate::error::{Result, VibrationError};
 use crate::system::Coordinates;
 
 /// What [`Simulation::run`](super::Simulation::run) records: the states at every step,
-/// at given times, or handed to an observer, and the [`Event`]s to locate.
+/// at given times, the last one only, or handed to an observer, and the [`Event`]s to
+/// locate.
 ///
 /// # Examples
 ///
@@ -65,6 +66,29 @@ impl<'o, T, C> Output<'o, T, C> {
         }
     }
 
+    /// The state at the end of the run only: at the span's end, or where a terminal
+    /// event stopped it. The cheapest output, for a final value.
+    ///
+    /// ```
+    /// use vibration::integrate::{Output, RungeKutta4, Simulation};
+    /// use vibration::prelude::*;
+    /// let s = MassSpringDamper::new(1.0, 0.0, 1.0)?;
+    /// let f = Step::constant(0.0)?;
+    /// let run = Simulation::new(&s, &f)
+    ///     .initial(1.0, 0.0)
+    ///     .span(0.0, std::f64::consts::TAU)?
+    ///     .run(&RungeKutta4.with_step(1e-3), Output::end())?;
+    /// assert_eq!(run.len(), 1);
+    /// assert!((run.last().unwrap().x - 1.0).abs() < 1e-12); // one period: back to the start
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn end() -> Self {
+        Self {
+            sink: Sink::End,
+            events: &[],
+        }
+    }
+
     /// Every state (the initial one and every step's) handed to `observer`, which may
     /// stop the run; only the last state is recorded.
     pub fn observe(observer: &'o mut dyn FnMut(&State<T, C>) -> Control) -> Self {
@@ -76,7 +100,8 @@ impl<'o, T, C> Output<'o, T, C> {
 
     /// Also locates `events` on the method's dense output (reported in
     /// [`Trajectory::events`]); a terminal one ends the run there, its state the last
-    /// recorded (for [`steps`](Self::steps) and [`observe`](Self::observe)).
+    /// recorded (for [`steps`](Self::steps), [`end`](Self::end) and
+    /// [`observe`](Self::observe)).
     pub fn with_events(mut self, events: &'o [Event<'o, T>]) -> Self {
         self.events = events;
         self
@@ -89,6 +114,7 @@ impl<T, C> core::fmt::Debug for Output<'_, T, C> {
             Sink::Steps => "steps".to_string(),
             Sink::At { times, .. } => format!("at {} times", times.len()),
             Sink::Observe(_) => "observer".to_string(),
+            Sink::End => "end".to_string(),
         };
         f.debug_struct("Output")
             .field("output", &kind)
@@ -105,6 +131,7 @@ enum Sink<'o, T, C> {
     Steps,
     At { times: &'o [T], next: usize },
     Observe(&'o mut dyn FnMut(&State<T, C>) -> Control),
+    End,
 }
 
 /// The recorder the drivers feed: the output, the events and their locations, and the
@@ -166,7 +193,14 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
         }
     }
 
-    /// The end of a run of [`plain_observer`](Self::plain_observer): its last state, and
+    /// Whether the run records its last state only and watches no event: the driver's
+    /// plain loop, with nothing done between the steps (then [`observed`](Self::observed)).
+    pub(super) fn plain_end(&self) -> bool {
+        matches!(self.sink, Sink::End) && self.events.is_empty()
+    }
+
+    /// The end of a run of [`plain_observer`](Self::plain_observer) or
+    /// [`plain_end`](Self::plain_end): its last state, and
     /// whether the observer stopped it there.
     pub(super) fn observed(&mut self, last: &State<T, C>, stopped: bool) {
         self.trajectory.set_last(last);
@@ -251,6 +285,7 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
                         let _ = f(&e);
                         self.trajectory.set_last(&e);
                     }
+                    Sink::End => self.trajectory.set_last(&e),
                     Sink::At { .. } => {}
                 }
                 self.stopped_at = Some(e.t);
@@ -286,6 +321,10 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
                     self.stopped_at = Some(s.t);
                 }
                 Ok(c)
+            }
+            Sink::End => {
+                self.trajectory.set_last(s);
+                Ok(Control::Continue)
             }
         }
     }
@@ -438,4 +477,66 @@ fn check_times<T: Real>(times: &[T], t0: T, t1: T) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::{DormandPrince54, Event, Method, Newmark, Output, RungeKutta4, Simulation};
+    use crate::forcing::{Harmonic, Step};
+    use crate::{MassSpringDamper, ScalarSystem};
+
+    /// `Output::end` records exactly the last state `Output::steps` does, for every
+    /// method of the list (fixed-step and adaptive), and refuses what it refuses.
+    #[test]
+    fn end_is_the_last_step() {
+        let s = MassSpringDamper::new(1.0, 0.3, 9.0).unwrap();
+        let f = Harmonic::cosine(2.0, 2.5).unwrap();
+        let mut sim = Simulation::new(&s, &f)
+            .initial(0.1, -0.2)
+            .span(0.0, 3.0)
+            .unwrap();
+        for m in Method::all(1e-3, 1e-8, 1e-10).unwrap() {
+            let (all, end) = match (sim.run(&m, Output::steps()), sim.run(&m, Output::end())) {
+                (Ok(all), Ok(end)) => (all, end),
+                // Refused alike (velocity Verlet refuses damping).
+                (Err(a), Err(b)) => {
+                    assert_eq!(a, b);
+                    continue;
+                }
+                (a, b) => panic!("{}: {:?} vs {:?}", m.name(), a.err(), b.err()),
+            };
+            assert_eq!(end.len(), 1, "{}", m.name());
+            assert_eq!(end.last(), all.last(), "{}", m.name());
+            assert_eq!(end.stats().steps, all.stats().steps, "{}", m.name());
+            assert!(!end.stats().stopped);
+        }
+    }
+
+    /// With a terminal event the last state is the event's (the run stops there), on a
+    /// fixed-step method's interpolant and on a pair's continuous extension alike.
+    #[test]
+    fn end_stops_at_a_terminal_event() {
+        let s = MassSpringDamper::new(1.0, 0.2, 4.0).unwrap();
+        let f = Step::constant(4.0).unwrap();
+        let mut sim = Simulation::new(&s, &f).span(0.0, 5.0).unwrap();
+        let peak = [Event::peak(0).terminal()];
+        let wd = s.damped_natural_frequency().unwrap().value();
+        let t_peak = core::f64::consts::PI / wd;
+        let rk4 = RungeKutta4.with_step(0.01);
+        let nm = Newmark::average_acceleration().with_step(0.01);
+        let dp = DormandPrince54::new(1e-10, 1e-12).unwrap();
+        let runs = [
+            sim.run(&rk4, Output::end().with_events(&peak)).unwrap(),
+            sim.run(&nm, Output::end().with_events(&peak)).unwrap(),
+            sim.run(&dp, Output::end().with_events(&peak)).unwrap(),
+        ];
+        for (run, tol) in runs.iter().zip([1e-8, 1e-3, 1e-8]) {
+            assert_eq!(run.len(), 1);
+            assert_eq!(run.events().len(), 1);
+            let last = run.last().unwrap();
+            assert_eq!(last.t, run.events()[0].state.t);
+            assert!((last.t - t_peak).abs() < tol, "{} vs {t_peak}", last.t);
+            assert!(run.stats().stopped);
+        }
+    }
 }
