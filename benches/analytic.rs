@@ -76,10 +76,10 @@ fn harmonic(c: &mut Criterion) {
     g.finish();
 }
 
-/// The issue-7 benchmark problem: m = 1, c = 0.4, k = 25, F = 2 cos(4.5 t), x₀ = 0.1,
+/// The closed-form timing problem: m = 1, c = 0.4, k = 25, F = 2 cos(4.5 t), x₀ = 0.1,
 /// v₀ = 0, at 200 001 points t ∈ [0, 200] (ζ = 0.04, ω/ω₀ = 0.9: well-separated nodes),
 /// against the textbook superposition with its four coefficients computed once.
-fn harmonic_issue7(c: &mut Criterion) {
+fn harmonic_forced_from_x0(c: &mut Criterion) {
     let (m, cc, k, f0, w, x0, v0): (f64, f64, f64, f64, f64, f64, f64) =
         (1.0, 0.4, 25.0, 2.0, 4.5, 0.1, 0.0);
     let s = MassSpringDamper::new(m, cc, k).unwrap();
@@ -142,5 +142,12 @@ fn step_info(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, free, harmonic, harmonic_issue7, step, step_info);
+criterion_group!(
+    benches,
+    free,
+    harmonic,
+    harmonic_forced_from_x0,
+    step,
+    step_info
+);
 criterion_main!(benches);

@@ -4,10 +4,15 @@
 //!   100 log-spaced periods in [0.02, 10] s × 3 damping ratios: 300 exact Nigam–Jennings
 //!   runs, coefficients once per (T, ζ), peaks at the samples;
 //! * the same with the peaks searched between samples (`Subdivided { factor: 4 }`);
+//! * the spectrum at the samples against a hand Nigam–Jennings loop (the textbook
+//!   coefficients from `e^{−ζωΔt}`, `sin ω_dΔt`, `cos ω_dΔt`, then the recurrence with the
+//!   same peaks), timed in alternation (`common::interleaved`): the ratio to quote;
 //! * the eigen-decomposition (`natural_frequencies`) of a 200-mass chain and of a
 //!   200-element simply supported beam (398 DOFs).
 //!
 //! Quote medians: the machine is noisy.
+
+mod common;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -69,7 +74,66 @@ fn spectrum(c: &mut Criterion) {
             )
         })
     });
+    let hand = || hand_spectrum(black_box(&g), &periods, &zetas);
+    let ours = ResponseSpectrum::new(&g, &periods, &zetas).unwrap();
+    for (o, (sd, paa)) in ours.ordinates().iter().zip(hand()) {
+        assert!((o.sd - sd).abs() <= 1e-8 * sd, "{} vs {sd}", o.sd);
+        assert!((o.paa - paa).abs() <= 1e-8 * paa, "{} vs {paa}", o.paa);
+    }
+    common::interleaved(
+        &mut grp,
+        "at_samples_vs_hand_nigam_jennings_interleaved",
+        || {
+            black_box(ResponseSpectrum::new(black_box(&g), &periods, &zetas).unwrap())
+                .ordinates()
+                .len()
+        },
+        || black_box(hand()).len(),
+    );
     grp.finish();
+}
+
+/// The textbook Nigam–Jennings spectrum (underdamped oscillators only): for each period
+/// (outer) and damping ratio (inner), `u'' + 2ζωu' + ω²u = −a_g` stepped exactly under
+/// the linearly interpolated record, `(u, v) ← A (u, v) + B (a₀, a₁)` with `A` from the
+/// free response and `B` from the linear particular solution; the peaks of `|u|` (Sd)
+/// and of the absolute acceleration `|2ζωv + ω²u|` (PAA).
+fn hand_spectrum(g: &GroundMotion<f64>, periods: &[f64], zetas: &[f64]) -> Vec<(f64, f64)> {
+    let (dt, a) = (g.dt(), g.samples());
+    let mut out = Vec::with_capacity(periods.len() * zetas.len());
+    for &t in periods {
+        for &z in zetas {
+            let w = std::f64::consts::TAU / t;
+            let wd = w * (1.0 - z * z).sqrt();
+            let (e, (s, c)) = ((-z * w * dt).exp(), (wd * dt).sin_cos());
+            let a11 = e * (c + z * w / wd * s);
+            let a12 = e * s / wd;
+            let a21 = -w * w / wd * e * s;
+            let a22 = e * (c - z * w / wd * s);
+            // u_p = α + βt for the load −(a₀ + (a₁ − a₀) t/Δt): α, β linear in a₀, a₁.
+            let (al0, al1) = (
+                -1.0 / (w * w) - 2.0 * z / (w * w * w * dt),
+                2.0 * z / (w * w * w * dt),
+            );
+            let (be0, be1) = (1.0 / (w * w * dt), -1.0 / (w * w * dt));
+            let b11 = (1.0 - a11) * al0 + (dt - a12) * be0;
+            let b12 = (1.0 - a11) * al1 + (dt - a12) * be1;
+            let b21 = -a21 * al0 + (1.0 - a22) * be0;
+            let b22 = -a21 * al1 + (1.0 - a22) * be1;
+            let (mut u, mut v, mut sd, mut paa) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+            for p in a.windows(2) {
+                let (a0, a1) = (p[0], p[1]);
+                (u, v) = (
+                    a11 * u + a12 * v + b11 * a0 + b12 * a1,
+                    a21 * u + a22 * v + b21 * a0 + b22 * a1,
+                );
+                sd = sd.max(u.abs());
+                paa = paa.max((2.0 * z * w * v + w * w * u).abs());
+            }
+            out.push((sd, paa));
+        }
+    }
+    out
 }
 
 fn eigen(c: &mut Criterion) {
