@@ -9,7 +9,7 @@
 //! Run with `cargo run --release --example methods`.
 
 use std::time::Instant;
-use vibration::integrate::{Adaptive, Control, EmbeddedPair, Method, Output, Simulation};
+use vibration::integrate::{Adaptive, EmbeddedPair, Method, Output, Simulation};
 use vibration::prelude::*;
 
 /// The error at `t1` of `m`, its steps, evaluations and nanoseconds per step.
@@ -24,7 +24,7 @@ fn end_error(
     let end = Simulation::new(s, f)
         .initial(0.1, 0.0)
         .span(0.0, t1)?
-        .run(m, Output::observe(&mut |_| Control::Continue))?;
+        .run(m, Output::end())?;
     let stats = end.stats();
     let ns = start.elapsed().as_nanos() as f64 / stats.steps as f64;
     let x = end.displacements()[0];
@@ -91,9 +91,7 @@ impl ode_solvers::System<f64, ode_solvers::Vector2<f64>> for Oscillator {
     }
 }
 
-/// Dormand–Prince here and in `ode_solvers` (a dev-dependency, for comparison) at the
-/// same tolerances: accepted steps, evaluations, error at 200 s; and ode_solvers' DOP853.
-/// One of the crate's adaptive methods on the benchmark problem: a row of the table.
+/// One of the crate's adaptive methods on this example's problem: a row of the table.
 fn ours<P: EmbeddedPair<f64>>(
     s: &MassSpringDamper,
     f: &Harmonic,
@@ -120,6 +118,8 @@ fn ours<P: EmbeddedPair<f64>>(
     Ok(())
 }
 
+/// Dormand–Prince here and in `ode_solvers` (a dev-dependency, for comparison) at the
+/// same tolerances: accepted steps, evaluations, error at 200 s; and ode_solvers' DOP853.
 fn adaptive(s: &MassSpringDamper, f: &Harmonic) -> Result<(), VibrationError> {
     use vibration::integrate::{DormandPrince54, DormandPrince853};
     let exact = s.harmonic_response(*f, 0.1, 0.0)?.at(200.0)?.x;
