@@ -441,7 +441,7 @@ fn dopri5(c: &mut Criterion) {
         g.bench_function("vibration_final_only", |b| {
             b.iter(|| {
                 sim()
-                    .run(black_box(&dp), Output::at(&[T1]))
+                    .run(black_box(&dp), Output::end())
                     .unwrap()
                     .last()
                     .unwrap()
@@ -464,7 +464,7 @@ fn dopri5(c: &mut Criterion) {
         g.bench_function("vibration_dop853_final_only", |b| {
             b.iter(|| {
                 sim()
-                    .run(black_box(&dop), Output::at(&[T1]))
+                    .run(black_box(&dop), Output::end())
                     .unwrap()
                     .last()
                     .unwrap()
@@ -538,7 +538,7 @@ fn ratios(c: &mut Criterion) {
             &format!("dopri5_final_only_vs_ode_solvers_tol_{tol:e}"),
             || {
                 sim()
-                    .run(black_box(&dp), Output::at(&[T1]))
+                    .run(black_box(&dp), Output::end())
                     .unwrap()
                     .last()
                     .unwrap()
@@ -708,7 +708,7 @@ fn pairs(c: &mut Criterion) {
             &format!("dop853_final_only_vs_ode_solvers_dopri5_tol_{tol:e}"),
             || {
                 sim()
-                    .run(black_box(&dop), Output::at(&[T1]))
+                    .run(black_box(&dop), Output::end())
                     .unwrap()
                     .last()
                     .unwrap()
@@ -734,7 +734,7 @@ fn pairs(c: &mut Criterion) {
         &format!("dopri5_chain{CHAIN_N}_final_only_vs_ode_solvers_tol_{tol:e}"),
         || {
             sim()
-                .run(black_box(&dp), Output::at(&[CHAIN_T1]))
+                .run(black_box(&dp), Output::end())
                 .unwrap()
                 .last()
                 .unwrap()
@@ -747,7 +747,7 @@ fn pairs(c: &mut Criterion) {
         &format!("dopri5_chain{CHAIN_N}_final_only_vs_ode_solvers_same_dynamics_tol_{tol:e}"),
         || {
             sim()
-                .run(black_box(&dp), Output::at(&[CHAIN_T1]))
+                .run(black_box(&dp), Output::end())
                 .unwrap()
                 .last()
                 .unwrap()
@@ -760,7 +760,7 @@ fn pairs(c: &mut Criterion) {
         &format!("dop853_chain{CHAIN_N}_final_only_vs_ode_solvers_dopri5_tol_{tol:e}"),
         || {
             sim()
-                .run(black_box(&dop), Output::at(&[CHAIN_T1]))
+                .run(black_box(&dop), Output::end())
                 .unwrap()
                 .last()
                 .unwrap()

@@ -249,7 +249,23 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
     /// The step from `t_old` to `s.t`, with `dense(d, t, out, with_a)` writing the
     /// state at `t` inside it (`x` and `v`; `a` too when `with_a`). Locates the events in `(t_old, s.t]`, makes
     /// the outputs in it, and ends the run at a terminal event.
+    #[inline]
     pub(super) fn step<D: Dynamics<T, Coords = C>>(
+        &mut self,
+        d: &mut D,
+        t_old: T,
+        s: &State<T, C>,
+        dense: impl FnMut(&mut D, T, &mut State<T, C>, bool) -> Result<()>,
+    ) -> Result<Control> {
+        // Nothing inside the step to locate or output: the step's end is all.
+        if self.events.is_empty() && !matches!(self.sink, Sink::At { .. }) {
+            return self.emit(d, s);
+        }
+        self.step_inside(d, t_old, s, dense)
+    }
+
+    /// [`step`](Self::step) with events to locate or outputs inside the step.
+    fn step_inside<D: Dynamics<T, Coords = C>>(
         &mut self,
         d: &mut D,
         t_old: T,
@@ -297,6 +313,7 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
     }
 
     /// Hands on the state at the end of a step (or the initial one).
+    #[inline]
     fn emit<D: Dynamics<T, Coords = C>>(&mut self, d: &mut D, s: &State<T, C>) -> Result<Control> {
         match &mut self.sink {
             Sink::Steps => {
