@@ -53,6 +53,8 @@ pub type Harmonic = crate::forcing::Harmonic<f64>;
 pub type Step = crate::forcing::Step<f64>;
 /// [`crate::forcing::RectangularPulse`] in `f64`.
 pub type RectangularPulse = crate::forcing::RectangularPulse<f64>;
+/// [`crate::forcing::HalfSinePulse`] in `f64`.
+pub type HalfSinePulse = crate::forcing::HalfSinePulse<f64>;
 /// [`crate::forcing::RotatingUnbalance`] in `f64`.
 pub type RotatingUnbalance = crate::forcing::RotatingUnbalance<f64>;
 /// [`crate::forcing::Sampled`] in `f64`.

@@ -181,6 +181,7 @@ scalar_load! {
     super::Harmonic<T> => [];
     super::Step<T> => [];
     super::RectangularPulse<T> => [];
+    super::HalfSinePulse<T> => [];
     super::RotatingUnbalance<T> => [];
     super::RunUp<T> => [];
     super::Chirp<T> => [];

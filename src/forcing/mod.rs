@@ -49,7 +49,7 @@ pub use chirp::{Chirp, Sweep};
 pub use fourier::FourierSeries;
 pub use harmonic::Harmonic;
 pub use load::{AtDof, Influence, Load, LoadFn, load_fn};
-pub use pulse::RectangularPulse;
+pub use pulse::{HalfSinePulse, RectangularPulse};
 pub use road::{Bump, BumpShape, HarmonicRoad, RoadInput, RoadProfile, SampledRoad};
 pub use sampled::Sampled;
 pub use step::Step;
