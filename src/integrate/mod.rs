@@ -119,6 +119,8 @@ mod dop853;
 mod dormand_prince;
 mod driver;
 mod embedded;
+#[doc(hidden)]
+pub mod esdirk;
 mod events;
 mod exact;
 mod explicit_euler;
