@@ -31,12 +31,14 @@ Method (independent of the crate's integrators): modal superposition in closed f
 4. x_78(t) = sum_j phi_j[78] q_j(t) on the grid t_k = k * 1e-4 (the double k*1e-4), k = 0..5000,
    rounded to double. The peak |x_78| is located by mp.findroot on the velocity.
 
-Check: double-precision exact stepping (scipy.linalg.expm of the 162-state system with the
-sine's two-state exosystem on the pulse, 160 states after it) at every 50th grid point;
-the largest difference relative to the peak is printed and stored (`check_expm`).
+Check: double-precision exact stepping on the grid (scipy.linalg.expm over 0.1 ms of the
+162-state system with the sine's two-state exosystem on the pulse, of the 160-state one
+after it); the largest difference relative to the peak is printed and stored
+(`check_stepping`: the doubles' propagation error over 5000 steps). A 30-digit check
+without the modal decomposition: tools/cantilever_pulse_check.py.
 
 Writes tests/data/reference/cantilever_pulse.json. Run: python3 tools/cantilever_pulse_reference.py
-(about a minute; mpmath, numpy, scipy).
+(some minutes; mpmath, gmpy2 for speed, numpy, scipy).
 """
 
 import json
@@ -144,8 +146,10 @@ def modal_response(omega, zeta, p):
     return q
 
 
-def expm_check(m, k, alpha, beta, times):
-    """Double-precision exact stepping of the same problem at `times`."""
+def stepping_check(m, k, alpha, beta):
+    """Double-precision exact stepping of the same problem on the output grid: the state
+    with the sine's exosystem propagated by expm of the 162-state matrix over 0.1 ms on the
+    pulse (ten steps), then by expm of the 160-state one; the tip at every grid time."""
     import numpy as np
     from scipy.linalg import expm, solve
 
@@ -162,17 +166,19 @@ def expm_check(m, k, alpha, beta, times):
     A[n:2 * n, 2 * n] = solve(M, e)  # force = F0 * s
     A[2 * n, 2 * n + 1] = W  # s' = W c
     A[2 * n + 1, 2 * n] = -W  # c' = -W s
-    z0 = np.zeros(2 * n + 2)
-    z0[2 * n + 1] = 1.0  # s(0) = 0, c(0) = 1
-    zT = expm(A * T_PULSE) @ z0
-    B = A[:2 * n, :2 * n]
-    out = []
-    for t in times:
-        if t <= T_PULSE:
-            z = expm(A * t) @ z0
-        else:
-            z = expm(B * (t - T_PULSE)) @ zT[:2 * n]
+    z = np.zeros(2 * n + 2)
+    z[2 * n + 1] = 1.0  # s(0) = 0, c(0) = 1
+    pulse_steps = round(T_PULSE / DT)
+    P = expm(A * DT)
+    out = [z[TIP]]
+    for _ in range(pulse_steps):
+        z = P @ z
         out.append(z[TIP])
+    Q = expm(A[:2 * n, :2 * n] * DT)
+    y = z[:2 * n]
+    for _ in range(pulse_steps, N_OUT):
+        y = Q @ y
+        out.append(y[TIP])
     return out
 
 
@@ -212,10 +218,9 @@ def main():
     tp = mp.findroot(lambda t: tip(t)[1], (mp.mpf(times[i - 1]), mp.mpf(times[i + 1])), solver="anderson")
     xp = tip(tp)[0]
     print(f"peak {mp.nstr(xp, 17)} m at t = {mp.nstr(tp, 17)} s (grid max {mp.nstr(xs[i], 10)} at {times[i]})")
-    check_idx = list(range(0, N_OUT + 1, 50)) + [1, 2, 5, 10]
-    chk = expm_check(m, k, alpha, beta, [times[j] for j in check_idx])
-    dev = max(abs(float(xs[j]) - c) for j, c in zip(check_idx, chk)) / abs(float(xp))
-    print(f"expm check at {len(check_idx)} times: max |diff| / |peak| = {dev:.2e}")
+    chk = stepping_check(m, k, alpha, beta)
+    dev = max(abs(float(x) - c) for x, c in zip(xs, chk)) / abs(float(xp))
+    print(f"double-precision exact stepping: max |diff| / |peak| = {dev:.2e}")
     data = {
         "description": "Tip deflection (DOF 78, m) of the 40-element Hermite cantilever "
         "(L = 1 m, EI = 2800 N m^2, rho A = 3.14 kg/m; Rayleigh damping alpha M + beta K, "
@@ -238,7 +243,7 @@ def main():
         "dt": DT,
         "times": times,
         "tip": [float(x) for x in xs],
-        "check_expm": dev,
+        "check_stepping": dev,
     }
     with open(OUT, "w") as f:
         json.dump(data, f, separators=(",", ":"))
