@@ -98,33 +98,51 @@ fn one_degree_of_freedom_matches_the_closed_form() {
     assert!(e_steps < 150.0 * 1e-5 && e_dense < 150.0 * 1e-5);
 }
 
+/// The error at 5 s of fixed steps `h` against the f64 closed form: `x`, and `x` and
+/// `v/5` together; the number of factorisations checked (one, and one more for the last
+/// step, which lands on 5 s and may differ from `h` by rounding).
+fn fixed_step_error<T: Real>(h: T) -> (f64, f64) {
+    let s64 = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f64_ = vibration::forcing::Harmonic::cosine(2.0, 4.5).unwrap();
+    let exact = s64
+        .harmonic_response(f64_, 0.1, 0.0)
+        .unwrap()
+        .at(5.0)
+        .unwrap();
+    let s = MassSpringDamper::new(T::one(), T::lit(0.4), T::lit(25.0)).unwrap();
+    let f = vibration::forcing::Harmonic::cosine(T::lit(2.0), T::lit(4.5)).unwrap();
+    let opts = EsdirkOptions {
+        fixed_step: Some(h),
+        ..EsdirkOptions::new(T::lit(1e-4), T::lit(1e-4))
+    };
+    let mut d = Forced::new(&s, &f).unwrap();
+    let span = (T::zero(), T::lit(5.0));
+    let (out, stats) = run(&mut d, &T::lit(0.1), &T::zero(), span, &opts, None);
+    assert!(stats.factorizations <= 2, "{stats:?}");
+    let (_, x, v) = out[out.len() - 1];
+    let ex = (x.to_f64() - exact.x).abs();
+    (ex, ex.max((v.to_f64() - exact.v).abs() / 5.0))
+}
+
 /// At fixed steps the error at the end falls as `h⁴`: halving divides it by 16 (the
-/// observed order within 0.1 of 4 once `ω h ≤ 0.25`).
+/// observed order within 0.1 of 4 once `ω h ≤ 0.25`); in f32 within 0.2 of 4 over one
+/// halving, 0.1 → 0.05 s (x errors 1e-4 → 6e-6, far above the run's f32 floor of about
+/// 5e-7 that the smaller steps reach).
 #[test]
 fn fourth_order_at_fixed_steps() {
-    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
-    let f = vibration::forcing::Harmonic::cosine(2.0, 4.5).unwrap();
-    let exact = s.harmonic_response(f, 0.1, 0.0).unwrap().at(5.0).unwrap();
-    let err = |h: f64| {
-        let opts = EsdirkOptions {
-            fixed_step: Some(h),
-            ..EsdirkOptions::new(1e-6, 1e-6)
-        };
-        let mut d = Forced::new(&s, &f).unwrap();
-        let (out, stats) = run(&mut d, &0.1, &0.0, (0.0, 5.0), &opts, None);
-        assert_eq!(stats.factorizations, 1 + usize::from(5.0 % h != 0.0));
-        let (_, x, v) = out[out.len() - 1];
-        (x - exact.x).abs().max((v - exact.v).abs() / 5.0)
-    };
     let e: Vec<f64> = [0.05, 0.025, 0.0125, 0.00625]
         .iter()
-        .map(|&h| err(h))
+        .map(|&h| fixed_step_error(h).1)
         .collect();
     for w in e.windows(2) {
         let order = (w[0] / w[1]).log2();
-        println!("errors {:.3e} → {:.3e}: order {order:.3}", w[0], w[1]);
+        println!("f64: errors {:.3e} → {:.3e}: order {order:.3}", w[0], w[1]);
         assert!((order - 4.0).abs() < 0.1, "{order}");
     }
+    let (e1, e2) = (fixed_step_error(0.1_f32).0, fixed_step_error(0.05_f32).0);
+    let order = (e1 / e2).log2();
+    println!("f32: x errors {e1:.3e} → {e2:.3e}: order {order:.3}");
+    assert!((order - 4.0).abs() < 0.2, "{order}");
 }
 
 /// The dense output inside one step from an exact state: `x` has the local error of
@@ -318,6 +336,25 @@ fn steps_land_on_jumps_and_kinks() {
         .fold(0.0, f64::max);
     println!("half-sine: {stats:?}, largest error {worst:.2e}");
     assert!(worst < 100.0 * 1e-9 * 0.08);
+    // f32 at rtol 1e-5: the steps land on the edges (the f32 times of 1 and 1.5), the
+    // response within 150 rtol of the static deflection of the f64 closed form.
+    let s32 = MassSpringDamper::new(1.0_f32, 0.4, 25.0).unwrap();
+    let rect32 = vibration::forcing::RectangularPulse::new(2.0_f32, 1.0, 0.5).unwrap();
+    let mut d = Forced::new(&s32, &rect32).unwrap();
+    let opts = EsdirkOptions::new(1e-5_f32, 1e-7);
+    let (ends, stats) = run(&mut d, &0.0, &0.0, (0.0, 4.0), &opts, None);
+    for e in [1.0_f32, 1.5] {
+        assert!(ends.iter().any(|p| p.0 == e), "f32: no step ends at {e}");
+    }
+    let worst = ends
+        .iter()
+        .map(|&(t, x, _)| {
+            let t = t as f64;
+            (x as f64 - (up.at(t).unwrap().x - down.at(t).unwrap().x)).abs()
+        })
+        .fold(0.0, f64::max);
+    println!("f32 rectangle: {stats:?}, largest error {worst:.2e}");
+    assert!(worst < 150.0 * 1e-5 * 0.08);
 }
 
 /// No allocation per step: at fixed steps (one factorisation) a run of 10 s allocates

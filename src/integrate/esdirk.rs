@@ -778,7 +778,18 @@ pub fn run_esdirk<T: Real, D: LinearDynamics<T>>(
                 h: h_try.to_f64(),
             });
         }
-        let t_new = if landing { end } else { s.t + h_try };
+        // Fixed steps end on the grid t₀ + k h where it is within rounding of the sum
+        // of the steps (which drifts from it by an ulp a step).
+        let t_new = match (landing, options.fixed_step) {
+            (true, _) => end,
+            (false, Some(hf)) => {
+                let g = t0 + T::lit((stats.steps + 1) as f64) * hf;
+                let sum = s.t + h_try;
+                let near = (g - sum).abs() <= T::lit(1e-3) * hf;
+                if near { g } else { sum }
+            }
+            (false, None) => s.t + h_try,
+        };
         let t_end = if landing && jump {
             super::adaptive::left_of(end, s.t)
         } else {
