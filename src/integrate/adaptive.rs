@@ -1,13 +1,114 @@
-//! The adaptive driver: steps of any [`EmbeddedPair`], discontinuities, dense output,
+//! The adaptive driver: steps of any adaptive method (an explicit [`EmbeddedPair`] or
+//! the implicit [`Esdirk436`](super::Esdirk436)), discontinuities, dense output,
 //! events.
 
 use super::driver::solve::Solve;
-use super::embedded::EmbeddedPair;
+use super::embedded::{EmbeddedPair, PairInfo};
 use super::output::Recorder;
 use super::{Adaptive, Control, Dynamics, Simulation, State, Stats};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use crate::system::Coordinates;
+
+/// What the adaptive loop steps (crate-internal): the explicit pairs through their
+/// [`EmbeddedPair`] methods, and the implicit pair on [`LinearDynamics`](super::LinearDynamics).
+pub(super) trait Stepper<T: Real, D: Dynamics<T>>: Sized {
+    /// The run's buffers.
+    type Ws;
+    /// What the pair is and costs.
+    fn pair_info(&self) -> PairInfo;
+    /// A workspace for `d` under the settings of `m`.
+    fn make_workspace(&self, m: &Adaptive<T, Self>, d: &D) -> Result<Self::Ws>;
+    /// The first step from `s`, at most `cap` (s).
+    fn first_step(&self, m: &Adaptive<T, Self>, d: &mut D, s: &State<T, D::Coords>, cap: T) -> T;
+    /// Attempts a step of `h` (the stages at the end at `t_end`): its scaled error norm.
+    fn try_step(
+        &self,
+        m: &Adaptive<T, Self>,
+        d: &mut D,
+        ws: &mut Self::Ws,
+        s: &State<T, D::Coords>,
+        h: T,
+        t_end: T,
+    ) -> Result<T>;
+    /// Accepts the attempted step (the caller sets `s.t`).
+    fn take_step(&self, d: &mut D, ws: &mut Self::Ws, s: &mut State<T, D::Coords>, h: T, t_end: T);
+    /// The controller's next step.
+    fn propose(&self, ws: &mut Self::Ws, h: T, err: T, accepted: bool) -> T;
+    /// The dense output of the last accepted step (ending at `end`) at `t` into `out`:
+    /// `x`, `v`, and `a` when `with_a`. Returns the evaluations it made.
+    fn interpolate(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Ws,
+        end: &State<T, D::Coords>,
+        t: T,
+        out: &mut State<T, D::Coords>,
+        with_a: bool,
+    ) -> usize;
+    /// Half the pair's stable step on `d`'s modes (see [`half_stable_step`]).
+    fn half_stable(&self, d: &D) -> T;
+    /// Adds the workspace's own counts (dense evaluations, factorisations, solves).
+    fn count(&self, ws: &Self::Ws, stats: &mut Stats);
+}
+
+impl<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>> Stepper<T, D> for P {
+    type Ws = P::Workspace<D::Coords>;
+    #[inline(always)]
+    fn pair_info(&self) -> PairInfo {
+        self.info()
+    }
+    #[inline(always)]
+    fn make_workspace(&self, m: &Adaptive<T, Self>, d: &D) -> Result<Self::Ws> {
+        self.workspace(m, d)
+    }
+    #[inline(always)]
+    fn first_step(&self, m: &Adaptive<T, Self>, d: &mut D, s: &State<T, D::Coords>, cap: T) -> T {
+        self.initial_step(m, d, s, cap)
+    }
+    #[inline(always)]
+    fn try_step(
+        &self,
+        m: &Adaptive<T, Self>,
+        d: &mut D,
+        ws: &mut Self::Ws,
+        s: &State<T, D::Coords>,
+        h: T,
+        t_end: T,
+    ) -> Result<T> {
+        Ok(self.attempt(m, d, ws, s, h, t_end))
+    }
+    #[inline(always)]
+    fn take_step(&self, d: &mut D, ws: &mut Self::Ws, s: &mut State<T, D::Coords>, h: T, t_end: T) {
+        self.accept(d, ws, s, h, t_end)
+    }
+    #[inline(always)]
+    fn propose(&self, ws: &mut Self::Ws, h: T, err: T, accepted: bool) -> T {
+        self.next_step(ws, h, err, accepted)
+    }
+    #[inline(always)]
+    fn interpolate(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Ws,
+        end: &State<T, D::Coords>,
+        t: T,
+        out: &mut State<T, D::Coords>,
+        with_a: bool,
+    ) -> usize {
+        self.dense(d, ws, end, t, &mut out.x, &mut out.v);
+        if with_a {
+            d.acceleration(t, &out.x, &out.v, &mut out.a);
+        }
+        usize::from(with_a)
+    }
+    fn half_stable(&self, d: &D) -> T {
+        half_stable_step(d, self)
+    }
+    fn count(&self, ws: &Self::Ws, stats: &mut Stats) {
+        stats.evaluations += self.dense_evaluations_made(ws);
+    }
+}
 
 impl<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>> Solve<T, D> for Adaptive<T, P> {
     fn solve(
@@ -15,26 +116,31 @@ impl<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>> Solve<T, D> for Adaptive<T, P>
         sim: &mut Simulation<'_, T, D>,
         rec: &mut Recorder<'_, T, D::Coords>,
     ) -> Result<Stats> {
-        let pair = self.pair;
-        let mut dense_evaluations = 0;
-        let mut stats = sim.drive_adaptive(self, |d, ws, t_old, s| {
-            let r = match t_old {
-                None => rec.start(d, s),
-                Some(t_old) => rec.step(d, t_old, s, |d, t, out, with_a| {
-                    pair.dense(d, ws, s, t, &mut out.x, &mut out.v);
-                    if with_a {
-                        d.acceleration(t, &out.x, &out.v, &mut out.a);
-                        dense_evaluations += 1;
-                    }
-                    Ok(())
-                }),
-            };
-            r.unwrap_or_else(|e| rec.fail(e))
-        })?;
-        stats.stopped = rec.stopped_before(sim.t1);
-        stats.evaluations += dense_evaluations;
-        Ok(stats)
+        solve_adaptive(self, sim, rec)
     }
+}
+
+/// A run of the adaptive method `m` into the recorder.
+pub(super) fn solve_adaptive<T: Real, D: Dynamics<T>, P: Stepper<T, D>>(
+    m: &Adaptive<T, P>,
+    sim: &mut Simulation<'_, T, D>,
+    rec: &mut Recorder<'_, T, D::Coords>,
+) -> Result<Stats> {
+    let pair = &m.pair;
+    let mut dense_evaluations = 0;
+    let mut stats = sim.drive_adaptive(m, |d, ws, t_old, s| {
+        let r = match t_old {
+            None => rec.start(d, s),
+            Some(t_old) => rec.step(d, t_old, s, |d, t, out, with_a| {
+                dense_evaluations += pair.interpolate(d, ws, s, t, out, with_a);
+                Ok(())
+            }),
+        };
+        r.unwrap_or_else(|e| rec.fail(e))
+    })?;
+    stats.stopped = rec.stopped_before(sim.t1);
+    stats.evaluations += dense_evaluations;
+    Ok(stats)
 }
 
 /// The next step of an adaptive run from `t` with the proposed size `h`: clipped to
@@ -88,20 +194,15 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
     /// The adaptive loop. `sink` sees the initial state (`None`) and every accepted step
     /// (`Some(t_old)`: the step from `t_old`, whose dense output the pair's workspace
     /// holds); it answers whether to go on.
-    fn drive_adaptive<P: EmbeddedPair<T>>(
+    fn drive_adaptive<P: Stepper<T, D>>(
         &mut self,
         m: &Adaptive<T, P>,
-        mut sink: impl FnMut(
-            &mut D,
-            &mut P::Workspace<D::Coords>,
-            Option<T>,
-            &State<T, D::Coords>,
-        ) -> Control,
+        mut sink: impl FnMut(&mut D, &mut P::Ws, Option<T>, &State<T, D::Coords>) -> Control,
     ) -> Result<Stats> {
         self.validate_initial()?;
-        let pair = m.pair;
-        let mut ws = pair.workspace(m, &self.dynamics)?;
-        let info = pair.info();
+        let pair = &m.pair;
+        let mut ws = pair.make_workspace(m, &self.dynamics)?;
+        let info = pair.pair_info();
         let (per_attempt, per_accept) = (
             info.evaluations_per_rejection as usize,
             (info.evaluations_per_step - info.evaluations_per_rejection) as usize,
@@ -125,11 +226,11 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
                 steps: 0,
             });
         }
-        let half_stable = half_stable_step(d, &pair);
+        let half_stable = pair.half_stable(d);
         if sink(d, &mut ws, None, &s) == Control::Stop || t1 == t0 {
             return Ok(stats);
         }
-        let mut h = pair.initial_step(m, d, &s, t1 - t0);
+        let mut h = pair.first_step(m, d, &s, t1 - t0);
         stats.evaluations += usize::from(m.h_initial.is_none());
         // The method's budget and the simulation's, whichever is smaller.
         let budget = m.max_steps.min(self.max_steps);
@@ -141,14 +242,14 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
                 });
             }
             let step = plan_step(d, s.t, t1, h, m.h_min)?;
-            let err = pair.attempt(m, d, &mut ws, &s, step.h, step.t_end);
+            let err = pair.try_step(m, d, &mut ws, &s, step.h, step.t_end)?;
             stats.evaluations += per_attempt;
             if err > T::one() {
                 stats.rejected += 1;
-                h = pair.next_step(&mut ws, step.h, err, false).min(m.h_max);
+                h = pair.propose(&mut ws, step.h, err, false).min(m.h_max);
                 continue;
             }
-            pair.accept(d, &mut ws, &mut s, step.h, step.t_end);
+            pair.take_step(d, &mut ws, &mut s, step.h, step.t_end);
             stats.evaluations += per_accept;
             let t_old = s.t;
             s.t = step.t_new;
@@ -159,7 +260,7 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
             }
             stats.steps += 1;
             stats.stability_limited += usize::from(step.h >= half_stable);
-            h = pair.next_step(&mut ws, step.h, err, true).min(m.h_max);
+            h = pair.propose(&mut ws, step.h, err, true).min(m.h_max);
             if !super::driver::finite(&s) {
                 return Err(VibrationError::Diverged {
                     t: s.t.to_f64(),
@@ -170,7 +271,7 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
                 break;
             }
         }
-        stats.evaluations += pair.dense_evaluations_made(&ws);
+        pair.count(&ws, &mut stats);
         Ok(stats)
     }
 }

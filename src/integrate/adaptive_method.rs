@@ -1,6 +1,5 @@
 //! An adaptive method: an embedded pair with its tolerances, step bounds and budget.
 
-use super::embedded::EmbeddedPair;
 use crate::Real;
 use crate::error::{Result, VibrationError};
 
@@ -57,7 +56,7 @@ fn tolerance<T: Real>(name: &'static str, value: T) -> Result<T> {
     }
 }
 
-impl<T: Real, P: EmbeddedPair<T>> Adaptive<T, P> {
+impl<T: Real, P: Default> Adaptive<T, P> {
     /// With relative tolerance `rtol` and absolute tolerance `atol` (in the units of
     /// each coordinate and velocity), no minimum step, no maximum step, an automatic
     /// initial step and a budget of 10⁷ steps.

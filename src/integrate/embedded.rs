@@ -191,7 +191,7 @@ pub trait EmbeddedPair<T: Real>: sealed::Sealed + Copy + Default + Debug + Parti
 }
 
 /// Hairer's initial step (`hinit` of DOPRI5 and DOP853) for a method of order `order`.
-fn initial_step<T: Real, D: Dynamics<T>>(
+pub(super) fn initial_step<T: Real, D: Dynamics<T>>(
     scale: &ErrorScale<'_, T>,
     order: u32,
     d: &mut D,

@@ -1,21 +1,6 @@
-//! The stiff adaptive method: Kennedy and Carpenter's `ESDIRK4(3)6L[2]SA` on
-//! `M x'' + C x' + K x = f(t)`, with error control and dense output.
-//!
-//! The pair is the implicit part of `ARK4(3)6L[2]SA` (Kennedy & Carpenter, *Additive
-//! Runge–Kutta schemes for convection–diffusion–reaction equations*, Appl. Numer. Math.
-//! 44, 2003; SUNDIALS' `ARK436L2SA_DIRK_6_3_4`): six stages, the first explicit and the
-//! other five with the same diagonal `γ = 1/4`; order 4, stage order 2, an embedded
-//! solution of order 3; stiffly accurate (the last stage is the solution) and L-stable
-//! (`|R(iy)| ≤ 1`, `R(∞) = 0`), so the modes far above the step's resolution are damped
-//! out, not carried along. Why this pair rather than TR-BDF2 or Radau IIA(5): every
-//! implicit stage solves with the one real matrix `M + γhC + γ²h²K`, symmetric positive
-//! definite for the crate's systems, so one Cholesky factorisation per step size serves
-//! all five stages of every step of that size (a step: five load evaluations, six solves
-//! and twelve products by `M`, `C` or `K`, the error filter's included); Radau IIA(5)
-//! (order 5, stage order 3) needs a real and a complex `n × n` factorisation per step
-//! size, the complex one neither Hermitian nor available as a crate kernel; TR-BDF2 has
-//! the same one-matrix structure but order 2, its steps for a tolerance `tol` shrinking
-//! as `tol^{1/2}` rather than `tol^{1/4}`.
+//! The stiff adaptive method [`Esdirk43`]: Kennedy and Carpenter's `ESDIRK4(3)6L[2]SA`
+//! on `M x'' + C x' + K x = f(t)`, its workspace, error estimate, controller and dense
+//! output, stepped by the shared adaptive driver (`adaptive.rs`).
 //!
 //! A stage with `X̂ = xₙ + h Σⱼ aᵢⱼ Vⱼ`, `V̂ = vₙ + h Σⱼ aᵢⱼ Aⱼ` over the stages before it
 //! solves
@@ -26,6 +11,8 @@
 //!
 //! so that `M Aᵢ + C Vᵢ + K Xᵢ = f(tᵢ)` holds exactly: the last stage's `A₆` is the
 //! acceleration at the end of the step and the first stage of the next (no evaluation).
+//! The system is linear, so each stage is one solve with the factor: there is no Newton
+//! iteration to converge.
 //!
 //! The error estimate `e = h Σ (bⱼ − b̂ⱼ) (Vⱼ, Aⱼ)` is filtered as Hairer and Wanner do
 //! for Radau5, `(I − γhJ)⁻¹ e` with `J` the Jacobian of `(x, v)' = (v, a)`: on the second-
@@ -54,17 +41,16 @@
 //! acceleration this method did not produce (the first step, a restart after a jump of
 //! the load) the quartic without it, since there `a` holds the stiff modes' transient,
 //! which a polynomial in the step cannot follow.
-//!
-//! What the shared driver calls (crate-private): `EsdirkWorkspace::new`, then per step
-//! `attempt`, `accept`, `next_step` and `dense`; `info` for the order and the costs,
-//! `stable_step` (none). [`run_esdirk`] is this module's own loop, the test harness
-//! until then.
 
-use super::adaptive_method::ErrorScale;
+use super::adaptive::{Stepper, solve_adaptive};
+use super::adaptive_method::{Adaptive, ErrorScale};
 use super::dense::hermite;
-use super::embedded::{PairInfo, combine};
+use super::driver::solve::Solve;
+use super::embedded::PairInfo;
 use super::factor::SpdFactor;
-use super::{Control, Dynamics, LinearDynamics, State, axpy};
+use super::output::Recorder;
+use super::tableau::combine;
+use super::{LinearDynamics, Simulation, State, Stats, axpy};
 use crate::error::{Result, VibrationError};
 use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
@@ -156,26 +142,180 @@ fn ladder<T: Real>(h: T) -> T {
     if r > T::zero() { r } else { h }
 }
 
-/// What the pair is and costs: order 4 (3), five new load evaluations a step (stages 2
-/// to 6; the first is the last of the step before), none for dense output.
-pub(crate) fn info() -> PairInfo {
-    PairInfo {
-        name: "ESDIRK4(3)6L[2]SA",
-        order: 4,
-        embedded_orders: &[3],
-        dense_order: 4,
-        evaluations_per_step: 5,
-        evaluations_per_rejection: 5,
-        dense_evaluations: 0,
+/// Adaptive `ESDIRK4(3)6L[2]SA` (Kennedy & Carpenter) on a linear system
+/// `M x'' + C x' + K x = f(t)` (x in the system's coordinates, t in s): the crate's
+/// stiff adaptive method, for models whose highest modes are far above those of
+/// interest (a finite-element beam or frame, a chain with a stiff link) and which are
+/// to be integrated to a tolerance, with dense output, events and the load's
+/// discontinuities, at steps set by accuracy rather than by the stiffest mode.
+///
+/// The scheme is the implicit part of `ARK4(3)6L[2]SA` (Kennedy & Carpenter, *Additive
+/// Runge–Kutta schemes for convection–diffusion–reaction equations*, Appl. Numer. Math.
+/// 44, 2003; SUNDIALS' `ARK436L2SA_DIRK_6_3_4`): an explicit first stage and five
+/// implicit stages with the same diagonal `γ = 1/4`; order 4 with an embedded solution
+/// of order 3, stage order 2, stiffly accurate (the last stage is the solution) and
+/// L-stable (`|R(iy)| ≤ 1`, `R(∞) = 0`), so modes far above the step's resolution are
+/// damped out in a step, not carried along. Each implicit stage solves one linear
+/// system with the matrix `M + γhC + γ²h²K`, symmetric positive definite for the
+/// crate's systems; it is factored (scaled Cholesky) once per step size and reused for
+/// every stage of every step of that size: the step sizes are kept on a ladder
+/// `2^{k/4}` s and the factors of the last few rungs kept, so a run factors a few
+/// dozen times in thousands of steps ([`Stats::factorizations`],
+/// [`Stats::linear_solves`]). A step costs five load evaluations and six solves.
+///
+/// Why this scheme: TR-BDF2 has the same one-real-matrix structure but order 2, so its
+/// steps for a tolerance `tol` shrink as `tol^{1/2}` rather than `tol^{1/4}`; Radau
+/// IIA(5) (order 5, stage order 3) needs a real and a complex `n × n` factorisation per
+/// step size, the complex one neither Hermitian nor positive definite.
+///
+/// The settings are those of every [`Adaptive`] method: relative and absolute
+/// tolerances (the error of a step measured as for
+/// [`DormandPrince54`](super::DormandPrince54), on the `2n` displacements and
+/// velocities, after the stiff modes' part of the estimate is filtered out as in
+/// Hairer's Radau5), step bounds, an initial step and a step budget. Steps end on the
+/// load's declared discontinuities and restart after its jumps. Between steps the
+/// dense output is the quintic Hermite interpolant of the step's ends (the quartic,
+/// without the start's acceleration, on a step that starts from an acceleration the
+/// method did not produce: the first one and a restart after a jump); its
+/// acceleration is the interpolant's, not `a(t, x, v)` of the interpolated state, which
+/// the stiffest mode's `ω²` would multiply the interpolation error by. Runs through
+/// [`Simulation::run`](super::Simulation::run) on a [`LinearDynamics`] (the dynamics
+/// of a system under a load).
+///
+/// # Examples
+///
+/// A slow mode (ω ≈ 10 rad/s) and a stiff, well-damped one (a 10 g mass on 1e8 N/m,
+/// ω ≈ 1e5 rad/s), under a step load: an explicit method is held to steps of about
+/// 1e-5 s by the stiff mode; this one follows the slow mode.
+///
+/// ```
+/// use vibration::forcing::AtDof;
+/// use vibration::integrate::{Esdirk43, Output, Simulation, StateTransition};
+/// use vibration::prelude::*;
+/// let links = [
+///     ChainLink { mass: 1.0, stiffness: 100.0, damping: 0.2 },
+///     ChainLink { mass: 0.01, stiffness: 1e8, damping: 1e3 },
+/// ];
+/// let chain = MdofSystem::chain(&links)?;
+/// let f = AtDof::new(2, 1, Step::constant(10.0)?)?; // 10 N on the small mass
+/// let mut sim = Simulation::new(&chain, &f).span(0.0, 2.0)?;
+/// let times = [0.5, 1.0, 1.5, 2.0];
+/// let run = sim.run(&Esdirk43::new(1e-8, 1e-11)?, Output::at(&times))?;
+/// let exact = sim.run(&StateTransition::zero_order_hold().with_step(1e-3), Output::at(&times))?;
+/// for (x, e) in run.displacements().iter().zip(exact.displacements()) {
+///     assert!((x - e).norm() < 1e-7); // m, of a swing up to 0.25 m
+/// }
+/// let st = run.stats();
+/// assert!(st.steps < 2_000 && st.factorizations < 50); // 2 s at 1e-5 s would be 200,000
+/// # Ok::<(), vibration::VibrationError>(())
+/// ```
+pub type Esdirk43<T> = Adaptive<T, Esdirk436>;
+
+/// The `ESDIRK4(3)6L[2]SA` pair of [`Esdirk43`]: six stages, order 4 (3), L-stable,
+/// stiffly accurate. Its stability region holds the whole left half-plane: no stable
+/// step ([`Stats::stability_limited`] is 0).
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::Esdirk436;
+/// let info = Esdirk436::default().info();
+/// assert_eq!((info.name, info.order, info.embedded_orders), ("ESDIRK4(3)6L[2]SA", 4, &[3][..]));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Esdirk436 {
+    /// Hairer's filter `(I − γhJ)⁻¹` on the error estimate (on outside this module's
+    /// tests).
+    filter: bool,
+}
+
+impl Default for Esdirk436 {
+    fn default() -> Self {
+        Self { filter: true }
     }
 }
 
-/// The largest stable step on a linear mode: none (L-stable), for the driver's
-/// stiffness count.
-#[allow(dead_code)] // of the interface for the shared driver; the harness needs none
-pub(crate) fn stable_step<T: Real>(omega: T, damping_rate: T) -> Option<T> {
-    let _ = (omega, damping_rate);
-    None
+impl Esdirk436 {
+    /// What the pair is and what it costs: order 4 (3), five new load evaluations a
+    /// step and a rejection (stages 2 to 6; the first is the last of the step before),
+    /// none for dense output.
+    pub fn info(&self) -> PairInfo {
+        PairInfo {
+            name: "ESDIRK4(3)6L[2]SA",
+            order: 4,
+            embedded_orders: &[3],
+            dense_order: 4,
+            evaluations_per_step: 5,
+            evaluations_per_rejection: 5,
+            dense_evaluations: 0,
+        }
+    }
+}
+
+impl<T: Real, D: LinearDynamics<T>> Stepper<T, D> for Esdirk436 {
+    type Ws = EsdirkWorkspace<T, D::Coords>;
+    fn pair_info(&self) -> PairInfo {
+        self.info()
+    }
+    fn make_workspace(&self, m: &Adaptive<T, Self>, d: &D) -> Result<Self::Ws> {
+        m.scale().check(d.dof())?;
+        Ok(EsdirkWorkspace::new(d, self.filter))
+    }
+    fn first_step(&self, m: &Adaptive<T, Self>, d: &mut D, s: &State<T, D::Coords>, cap: T) -> T {
+        let h = match m.h_initial {
+            Some(h) => h,
+            None => super::embedded::initial_step(&m.scale(), 5, d, s, cap),
+        };
+        h.max(m.h_min).min(m.h_max).min(cap)
+    }
+    fn try_step(
+        &self,
+        m: &Adaptive<T, Self>,
+        d: &mut D,
+        ws: &mut Self::Ws,
+        s: &State<T, D::Coords>,
+        h: T,
+        t_end: T,
+    ) -> Result<T> {
+        ws.attempt(d, s, h, t_end, &m.scale())
+    }
+    fn take_step(&self, d: &mut D, ws: &mut Self::Ws, s: &mut State<T, D::Coords>, h: T, t_end: T) {
+        ws.accept(d, s, h, t_end)
+    }
+    fn propose(&self, ws: &mut Self::Ws, h: T, err: T, accepted: bool) -> T {
+        ws.next_step(h, err, accepted)
+    }
+    fn interpolate(
+        &self,
+        d: &mut D,
+        ws: &mut Self::Ws,
+        end: &State<T, D::Coords>,
+        t: T,
+        out: &mut State<T, D::Coords>,
+        with_a: bool,
+    ) -> usize {
+        let _ = (d, with_a);
+        ws.dense(end, t, out);
+        0
+    }
+    fn half_stable(&self, d: &D) -> T {
+        let _ = d;
+        T::lit(f64::INFINITY)
+    }
+    fn count(&self, ws: &Self::Ws, stats: &mut Stats) {
+        stats.factorizations += ws.factorizations;
+        stats.linear_solves += ws.solves;
+    }
+}
+
+impl<T: Real, D: LinearDynamics<T>> Solve<T, D> for Adaptive<T, Esdirk436> {
+    fn solve(
+        &self,
+        sim: &mut Simulation<'_, T, D>,
+        rec: &mut Recorder<'_, T, D::Coords>,
+    ) -> Result<Stats> {
+        solve_adaptive(self, sim, rec)
+    }
 }
 
 /// The system's matrices, the factors of `M + γhC + γ²h²K` for the last steps used,
@@ -186,12 +326,14 @@ pub(crate) struct EsdirkWorkspace<T: Real, C> {
     m: DMatrix<T>,
     c: DMatrix<T>,
     k: DMatrix<T>,
-    /// `M + γhC + γ²h²K`, formed in place before it is factored.
-    eff: DMatrix<T>,
-    /// The factors of the last steps, most recently used first, at most `cache`.
+    /// Buffers for the factors not yet made (with `factors`, as many as are kept), made
+    /// with the workspace so that no factorisation allocates.
+    spare: Vec<DMatrix<T>>,
+    /// The factors of the last steps, most recently used first.
     factors: Vec<(T, SpdFactor<T>)>,
-    cache: usize,
     factorizations: usize,
+    /// Solves with a factor (the stages' and the error filter's).
+    solves: usize,
     damped: bool,
     filter: bool,
     /// Stage velocities `Vⱼ` and accelerations `Aⱼ`.
@@ -212,7 +354,6 @@ pub(crate) struct EsdirkWorkspace<T: Real, C> {
     has_end: bool,
     /// Whether the last accepted step started from this method's own acceleration.
     smooth_start: bool,
-    scratch: State<T, C>,
     /// Gustafsson's memory: the last accepted step and its error (floored at 1e-2).
     h_acc: T,
     err_acc: T,
@@ -238,13 +379,13 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
         let n = m.nrows().max(1);
         let cache = (CACHE_ENTRIES / n.saturating_mul(n)).clamp(2, MAX_CACHED);
         Self {
-            eff: m.clone(),
+            spare: (0..cache).map(|_| m.clone()).collect(),
             m,
             c: sys.damping_matrix(),
             k: sys.stiffness_matrix(),
             factors: Vec::with_capacity(cache),
-            cache,
             factorizations: 0,
+            solves: 0,
             damped: !sys.damping_structure().is_undamped(),
             filter,
             vs: six(),
@@ -258,7 +399,6 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
             end: state(),
             has_end: false,
             smooth_start: false,
-            scratch: state(),
             h_acc: T::zero(),
             err_acc: T::one(),
             accepted: 0,
@@ -266,27 +406,26 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
         }
     }
 
-    /// The number of factorisations of `M + γhC + γ²h²K` made so far.
-    pub(crate) fn factorizations(&self) -> usize {
-        self.factorizations
-    }
-
-    /// Factors `M + γhC + γ²h²K` for the step `h`.
+    /// Factors `M + γhC + γ²h²K` for the step `h`, in a spare buffer or in the storage
+    /// of the least recently used factor once `cache` are kept (no allocation).
     fn refactor(&mut self, h: T) -> Result<()> {
+        let mut eff = match self.spare.pop() {
+            Some(e) => e,
+            None => match self.factors.pop() {
+                Some((_, f)) => f.into_storage(),
+                None => self.m.clone(),
+            },
+        };
         let gh = T::lit(GAMMA) * h;
         let gh2 = gh * gh;
-        for ((e, &m), (&c, &k)) in self
-            .eff
+        for ((e, &m), (&c, &k)) in eff
             .iter_mut()
             .zip(self.m.iter())
             .zip(self.c.iter().zip(self.k.iter()))
         {
             *e = m + gh * c + gh2 * k;
         }
-        let f = SpdFactor::new(&self.eff, "ESDIRK iteration matrix")?;
-        if self.factors.len() >= self.cache {
-            self.factors.pop();
-        }
+        let f = SpdFactor::in_place(eff, "ESDIRK iteration matrix")?;
         self.factors.insert(0, (h, f));
         self.factorizations += 1;
         Ok(())
@@ -353,6 +492,7 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
             sys.mul_stiffness(&self.xh, &mut self.tmp);
             axpy(self.r.as_mut_slice(), -T::one(), self.tmp.as_slice());
             factor.solve(self.r.as_mut_slice());
+            self.solves += 1;
             let (ai, vh, xh) = (self.r.as_slice(), self.vh.as_slice(), self.xh.as_slice());
             let vi = self.vs[i].as_mut_slice();
             for j in 0..n {
@@ -376,17 +516,26 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
             }
         }
         if self.filter {
-            // (M + γhC + γ²h²K) p_v = M e_v − γh K e_x,  p_x = e_x + γh p_v.
             let sys = d.system();
-            sys.mul_mass(&self.vh, &mut self.r);
-            sys.mul_stiffness(&self.xh, &mut self.tmp);
-            axpy(self.r.as_mut_slice(), -gh, self.tmp.as_slice());
-            factor.solve(self.r.as_mut_slice());
-            let (px, pv) = (self.xh.as_mut_slice(), self.vh.as_mut_slice());
-            let r = self.r.as_slice();
-            pv.copy_from_slice(r);
-            axpy(px, gh, r);
+            filter(
+                sys,
+                factor,
+                gh,
+                (&mut self.xh, &mut self.vh),
+                (&mut self.r, &mut self.tmp),
+            );
+            self.solves += 1;
         }
+        let err = self.norm(s, scale);
+        if !err.finite() {
+            return Ok(T::lit(f64::INFINITY));
+        }
+        Ok(err)
+    }
+
+    /// The scaled RMS norm of `(xh, vh)` for a step from `s` to the candidate end.
+    fn norm(&self, s: &State<T, C>, scale: &ErrorScale<'_, T>) -> T {
+        let n = s.x.as_slice().len();
         let (px, pv) = (self.xh.as_slice(), self.vh.as_slice());
         let mut sum = T::zero();
         scale.for_each(0, s.x.as_slice(), self.x_end.as_slice(), |j, w| {
@@ -395,12 +544,7 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
         scale.for_each(n, s.v.as_slice(), self.vs[5].as_slice(), |j, w| {
             sum += (pv[j] * w) * (pv[j] * w)
         });
-        let err = (sum / T::lit((2 * n) as f64)).sqrt();
-        Ok(if err.finite() {
-            err
-        } else {
-            T::lit(f64::INFINITY)
-        })
+        (sum / T::lit((2 * n) as f64)).sqrt()
     }
 
     /// Accepts the attempted step of `h`: `s.x`, `s.v` become its end and `s.a` the last
@@ -468,35 +612,33 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
     }
 
     /// The dense output of the last accepted step (which ended at `end.t`) at `t` in
-    /// it: writes `x(t)`, `v(t)`. The quintic Hermite interpolant of the two ends, or the
-    /// quartic without the start's acceleration for a step that started from one this
-    /// method did not produce (see the module docs). The end's acceleration is the
-    /// step's own (`end.a` may hold the value after a jump).
-    pub(crate) fn dense<D: Dynamics<T, Coords = C>>(
-        &mut self,
-        d: &mut D,
-        end: &State<T, C>,
-        t: T,
-        x: &mut C,
-        v: &mut C,
-    ) {
-        let _ = d;
+    /// it, into `out` (`t`, `x`, `v` and the interpolant's `a`): the quintic Hermite
+    /// interpolant of the two ends, or the quartic without the start's acceleration for
+    /// a step that started from one this method did not produce (see the module docs).
+    /// The end's acceleration is the step's own (`end.a` may hold the value after a
+    /// jump).
+    pub(crate) fn dense(&mut self, end: &State<T, C>, t: T, out: &mut State<T, C>) {
         self.end.t = end.t;
-        interpolate(
-            &self.start,
-            &self.end,
-            self.smooth_start,
-            t,
-            &mut self.scratch,
-        );
-        x.as_mut_slice().copy_from_slice(self.scratch.x.as_slice());
-        v.as_mut_slice().copy_from_slice(self.scratch.v.as_slice());
+        interpolate(&self.start, &self.end, self.smooth_start, t, out);
     }
+}
 
-    /// The interpolant's acceleration at the time of the last [`dense`](Self::dense).
-    fn dense_acceleration(&self) -> &C {
-        &self.scratch.a
-    }
+/// Hairer's filter on the estimate `(ex, ev)`: `(M + γhC + γ²h²K) p_v = M e_v − γh K e_x`,
+/// `p_x = e_x + γh p_v`, in place (one solve with `factor`; `r`, `tmp` scratch).
+fn filter<T: Real, S: SecondOrderSystem<T>>(
+    sys: &S,
+    factor: &SpdFactor<T>,
+    gh: T,
+    (ex, ev): (&mut S::Coords, &mut S::Coords),
+    (r, tmp): (&mut S::Coords, &mut S::Coords),
+) {
+    sys.mul_mass(ev, r);
+    sys.mul_stiffness(ex, tmp);
+    axpy(r.as_mut_slice(), -gh, tmp.as_slice());
+    factor.solve(r.as_mut_slice());
+    let r = r.as_slice();
+    ev.as_mut_slice().copy_from_slice(r);
+    axpy(ex.as_mut_slice(), gh, r);
 }
 
 /// The interpolant between the states `p` and `q` at `t ∈ [p.t, q.t]` into `out`: the
@@ -558,319 +700,6 @@ fn quartic<T: Real, C: Coordinates<T>>(
         x[i] = x0[i] + s * (h * v0[i] + s * (alpha + s * (beta + s * delta)));
         v[i] = v0[i] + s * (l(2.0) * alpha + s * (l(3.0) * beta + s * l(4.0) * delta)) / h;
         a[i] = (l(2.0) * alpha + s * (l(6.0) * beta + s * l(12.0) * delta)) / (h * h);
-    }
-}
-
-/// The settings of [`run_esdirk`], the module's own loop (test harness).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EsdirkOptions<T> {
-    /// Relative tolerance.
-    pub rtol: T,
-    /// Absolute tolerance, in the units of each coordinate and velocity.
-    pub atol: T,
-    /// The first step (s); `None`: Hairer's estimate.
-    pub h_initial: Option<T>,
-    /// The largest step (s).
-    pub h_max: T,
-    /// The budget of steps, accepted and rejected.
-    pub max_steps: usize,
-    /// Hairer's filter on the error estimate (see the module docs).
-    pub filter: bool,
-    /// Fixed steps of this size (s), every one accepted, for convergence tests; `None`:
-    /// adaptive.
-    pub fixed_step: Option<T>,
-}
-
-impl<T: Real> EsdirkOptions<T> {
-    /// Adaptive with `rtol` and `atol`, filtered, no step bound, 10⁷ steps.
-    ///
-    /// ```
-    /// use vibration::integrate::esdirk::EsdirkOptions;
-    /// let o = EsdirkOptions::new(1e-6_f64, 1e-9);
-    /// assert!(o.filter && o.fixed_step.is_none());
-    /// ```
-    pub fn new(rtol: T, atol: T) -> Self {
-        Self {
-            rtol,
-            atol,
-            h_initial: None,
-            h_max: T::lit(f64::INFINITY),
-            max_steps: 10_000_000,
-            filter: true,
-            fixed_step: None,
-        }
-    }
-}
-
-/// The counts of a [`run_esdirk`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub struct EsdirkStats {
-    /// Accepted steps.
-    pub steps: usize,
-    /// Rejected steps.
-    pub rejected: usize,
-    /// Factorisations of `M + γhC + γ²h²K`.
-    pub factorizations: usize,
-    /// Load evaluations (each with a product by `C` and `K`), the initial acceleration,
-    /// the initial-step estimate and the restarts after jumps included.
-    pub evaluations: usize,
-}
-
-/// The module's own adaptive loop over `[t0, t1]` from `(x0, v0)`: the test harness of
-/// the stiff method, doing what the shared adaptive driver does (steps land on the
-/// load's discontinuities and restart after its jumps, step budget, step bounds,
-/// [`StepSizeUnderflow`](VibrationError::StepSizeUnderflow),
-/// [`Diverged`](VibrationError::Diverged)). `sink` sees the initial state and every
-/// accepted step's end, or, with `grid` (non-decreasing, within the span), the state at
-/// each grid time (from the dense output, with the interpolant's acceleration: no
-/// evaluation); it may stop the run.
-///
-/// # Errors
-///
-/// [`NonFinite`](VibrationError::NonFinite) for a bad span or initial state,
-/// [`EndBeforeStart`](VibrationError::EndBeforeStart),
-/// [`StateSize`](VibrationError::StateSize), [`InvalidTolerance`](VibrationError::InvalidTolerance)
-/// (as [`Adaptive::new`](super::Adaptive::new)), [`InvalidStep`](VibrationError::InvalidStep)
-/// for a bad fixed, initial or largest step, [`OutsideSpan`](VibrationError::OutsideSpan) or
-/// [`UnsortedSamples`](VibrationError::UnsortedSamples) for a bad grid,
-/// [`NotPositiveDefinite`](VibrationError::NotPositiveDefinite) from a factorisation, and
-/// the run's errors above.
-///
-/// # Examples
-///
-/// ```
-/// use vibration::integrate::esdirk::{run_esdirk, EsdirkOptions};
-/// use vibration::integrate::Forced;
-/// use vibration::prelude::*;
-/// let s = MassSpringDamper::new(1.0, 0.4, 25.0)?;
-/// let f = Harmonic::cosine(2.0, 4.5)?;
-/// let mut d = Forced::new(&s, &f)?;
-/// let mut last = 0.0;
-/// let stats = run_esdirk(&mut d, &0.1, &0.0, 0.0, 10.0, &EsdirkOptions::new(1e-8, 1e-10), None, |st| {
-///     last = st.x;
-///     vibration::integrate::Control::Continue
-/// })?;
-/// let exact = s.harmonic_response(f, 0.1, 0.0)?.at(10.0)?.x;
-/// assert!((last - exact).abs() < 1e-6 && stats.factorizations < stats.steps);
-/// # Ok::<(), vibration::VibrationError>(())
-/// ```
-#[allow(clippy::too_many_arguments)]
-pub fn run_esdirk<T: Real, D: LinearDynamics<T>>(
-    d: &mut D,
-    x0: &D::Coords,
-    v0: &D::Coords,
-    t0: T,
-    t1: T,
-    options: &EsdirkOptions<T>,
-    grid: Option<&[T]>,
-    mut sink: impl FnMut(&State<T, D::Coords>) -> Control,
-) -> Result<EsdirkStats> {
-    crate::error::finite("t0", t0)?;
-    crate::error::finite("t1", t1)?;
-    if t1 < t0 {
-        return Err(VibrationError::EndBeforeStart {
-            t0: t0.to_f64(),
-            t1: t1.to_f64(),
-        });
-    }
-    let n = d.dof();
-    for (name, c) in [("initial displacement", x0), ("initial velocity", v0)] {
-        if c.as_slice().len() != n {
-            return Err(VibrationError::StateSize {
-                expected: n,
-                got: c.as_slice().len(),
-            });
-        }
-        for &x in c.as_slice() {
-            crate::error::finite(name, x)?;
-        }
-    }
-    if let Some(g) = grid {
-        for (i, &t) in g.iter().enumerate() {
-            crate::error::finite("output time", t)?;
-            if t < t0 || t > t1 {
-                return Err(VibrationError::OutsideSpan {
-                    t: t.to_f64(),
-                    t0: t0.to_f64(),
-                    t1: t1.to_f64(),
-                });
-            }
-            if i > 0 && t < g[i - 1] {
-                return Err(VibrationError::UnsortedSamples {
-                    index: i,
-                    value: t.to_f64(),
-                });
-            }
-        }
-    }
-    for h in [options.fixed_step, options.h_initial]
-        .into_iter()
-        .flatten()
-    {
-        if !(h.finite() && h > T::zero()) {
-            return Err(VibrationError::InvalidStep { h: h.to_f64() });
-        }
-    }
-    if options.h_max.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater) {
-        return Err(VibrationError::InvalidStep {
-            h: options.h_max.to_f64(),
-        });
-    }
-    let settings = super::DormandPrince54::new(options.rtol, options.atol)?;
-    let scale = settings.scale();
-    let per_attempt = info().evaluations_per_step as usize;
-    let mut ws = EsdirkWorkspace::new(d, options.filter);
-    let mut s = State {
-        t: t0,
-        x: x0.clone(),
-        v: v0.clone(),
-        a: d.zero_coords(),
-    };
-    d.acceleration(t0, &s.x, &s.v, &mut s.a);
-    let mut stats = EsdirkStats {
-        evaluations: 1,
-        ..EsdirkStats::default()
-    };
-    if !s.a.as_slice().iter().all(|x| x.finite()) {
-        return Err(VibrationError::Diverged {
-            t: t0.to_f64(),
-            steps: 0,
-        });
-    }
-    let mut cur = Cursor {
-        next: 0,
-        out: s.clone(),
-    };
-    if emit(&mut ws, d, &s, grid, &mut cur, &mut sink) == Control::Stop || t1 == t0 {
-        return Ok(stats);
-    }
-    let mut h = match (options.fixed_step, options.h_initial) {
-        (Some(h), _) | (None, Some(h)) => h,
-        (None, None) => {
-            stats.evaluations += 1;
-            super::EmbeddedPair::initial_step(&super::Dopri5, &settings, d, &s, t1 - t0)
-        }
-    }
-    .min(options.h_max);
-    while s.t < t1 {
-        if stats.steps + stats.rejected >= options.max_steps {
-            return Err(VibrationError::MaxStepsExceeded {
-                t: s.t.to_f64(),
-                steps: stats.steps + stats.rejected,
-            });
-        }
-        let (mut end, mut jump) = (t1, false);
-        let next_jump = d.next_jump(s.t);
-        if let Some(td) = crate::forcing::earliest(d.next_discontinuity(s.t), next_jump)
-            && td <= t1
-        {
-            (end, jump) = (td, next_jump == Some(td));
-        }
-        let mut h_try = h;
-        let landing = s.t + h_try * T::lit(1.01) >= end;
-        if landing {
-            h_try = end - s.t;
-        }
-        if s.t + h_try == s.t || h_try.partial_cmp(&T::zero()) != Some(core::cmp::Ordering::Greater)
-        {
-            return Err(VibrationError::StepSizeUnderflow {
-                t: s.t.to_f64(),
-                h: h_try.to_f64(),
-            });
-        }
-        // Fixed steps end on the grid t₀ + k h where it is within rounding of the sum
-        // of the steps (which drifts from it by an ulp a step).
-        let t_new = match (landing, options.fixed_step) {
-            (true, _) => end,
-            (false, Some(hf)) => {
-                let g = t0 + T::lit((stats.steps + 1) as f64) * hf;
-                let sum = s.t + h_try;
-                let near = (g - sum).abs() <= T::lit(1e-3) * hf;
-                if near { g } else { sum }
-            }
-            (false, None) => s.t + h_try,
-        };
-        let t_end = if landing && jump {
-            super::adaptive::left_of(end, s.t)
-        } else {
-            t_new
-        };
-        let err = ws.attempt(d, &s, h_try, t_end, &scale)?;
-        stats.evaluations += per_attempt;
-        if options.fixed_step.is_none() && err > T::one() {
-            stats.rejected += 1;
-            h = ws.next_step(h_try, err, false).min(options.h_max);
-            continue;
-        }
-        ws.accept(d, &mut s, h_try, t_end);
-        s.t = t_new;
-        if landing && jump {
-            d.acceleration_after_jump(s.t, s.t, &s.x, &s.v, &mut s.a);
-            stats.evaluations += 1;
-        }
-        stats.steps += 1;
-        if options.fixed_step.is_none() {
-            h = ws.next_step(h_try, err, true).min(options.h_max);
-        }
-        let finite = |c: &D::Coords| c.as_slice().iter().all(|x| x.finite());
-        if !(finite(&s.x) && finite(&s.v) && finite(&s.a)) {
-            return Err(VibrationError::Diverged {
-                t: s.t.to_f64(),
-                steps: stats.steps,
-            });
-        }
-        if emit(&mut ws, d, &s, grid, &mut cur, &mut sink) == Control::Stop {
-            break;
-        }
-    }
-    stats.factorizations = ws.factorizations();
-    Ok(stats)
-}
-
-/// Where [`run_esdirk`]'s grid output is: the next grid time and the state written
-/// there.
-struct Cursor<T, C> {
-    next: usize,
-    out: State<T, C>,
-}
-
-/// The output of [`run_esdirk`] for the step that ended at `q`: `q` itself without a
-/// grid; with one, the grid times in the step (from the dense output, with the
-/// interpolant's acceleration) and those at `q.t`. Stops the run after the last grid
-/// time.
-fn emit<T: Real, D: LinearDynamics<T>>(
-    ws: &mut EsdirkWorkspace<T, D::Coords>,
-    d: &mut D,
-    q: &State<T, D::Coords>,
-    grid: Option<&[T]>,
-    cur: &mut Cursor<T, D::Coords>,
-    sink: &mut impl FnMut(&State<T, D::Coords>) -> Control,
-) -> Control {
-    let Some(g) = grid else {
-        return sink(q);
-    };
-    while cur.next < g.len() && g[cur.next] < q.t {
-        let out = &mut cur.out;
-        out.t = g[cur.next];
-        ws.dense(d, q, out.t, &mut out.x, &mut out.v);
-        out.a
-            .as_mut_slice()
-            .copy_from_slice(ws.dense_acceleration().as_slice());
-        cur.next += 1;
-        if sink(out) == Control::Stop {
-            return Control::Stop;
-        }
-    }
-    while cur.next < g.len() && g[cur.next] == q.t {
-        cur.next += 1;
-        if sink(q) == Control::Stop {
-            return Control::Stop;
-        }
-    }
-    if cur.next < g.len() {
-        Control::Continue
-    } else {
-        Control::Stop
     }
 }
 
@@ -1093,5 +922,174 @@ mod tests {
             assert!((out.v - v(t)).abs() < 1e-13, "v at {t}");
             assert!((out.a - a(t)).abs() < 1e-12, "a at {t}");
         }
+    }
+
+    use crate::ClosedForm;
+    use crate::forcing::{AtDof, Harmonic, Load, Step};
+    use crate::integrate::{Forced, Output, Simulation, StateTransition};
+    use crate::{ChainLink, MassSpringDamper, MdofSystem};
+    use nalgebra::DVector;
+
+    /// `n` fixed steps of `h` by hand on the grid `k h` (each step's end stage at the
+    /// grid time, as the driver hands a step's end on) of the damped oscillator of the
+    /// integrator tests under its harmonic load, from `x = 0.1`; every step accepted.
+    /// Returns the end, the workspace, and (for dense output) the states after each step.
+    fn fixed_steps<T: Real>(h: T, n: usize) -> (State<T, T>, usize, Vec<f64>) {
+        let s = MassSpringDamper::new(T::one(), T::lit(0.4), T::lit(25.0)).unwrap();
+        let f = Harmonic::cosine(T::lit(2.0), T::lit(4.5)).unwrap();
+        let mut d = Forced::new(&s, &f).unwrap();
+        let m = Esdirk43::new(T::lit(1e-4), T::lit(1e-4)).unwrap();
+        let mut ws = EsdirkWorkspace::new(&d, true);
+        let mut st = State {
+            t: T::zero(),
+            x: T::lit(0.1),
+            v: T::zero(),
+            a: T::zero(),
+        };
+        crate::integrate::Dynamics::acceleration(&mut d, st.t, &st.x, &st.v, &mut st.a);
+        let mut dense = Vec::new();
+        for k in 0..n {
+            let t1 = T::lit((k + 1) as f64) * h;
+            ws.attempt(&mut d, &st, h, t1, &m.scale()).unwrap();
+            ws.accept(&mut d, &mut st, h, t1);
+            st.t = t1;
+            // The dense output at 0.37 of the step.
+            let mut out = st.clone();
+            ws.dense(&st, t1 - T::lit(0.63) * h, &mut out);
+            dense.push(out.x.to_f64());
+            dense.push(out.v.to_f64());
+        }
+        (st, ws.factorizations, dense)
+    }
+
+    /// The error at 5 s of fixed steps `h` against the f64 closed form: `x`, and `x` and
+    /// `v/5` together; one factorisation for the whole run.
+    fn fixed_step_error<T: Real>(h: T) -> (f64, f64) {
+        let s64 = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+        let f64_ = Harmonic::cosine(2.0, 4.5).unwrap();
+        let exact = s64
+            .harmonic_response(f64_, 0.1, 0.0)
+            .unwrap()
+            .at(5.0)
+            .unwrap();
+        let n = (5.0 / h.to_f64()).round() as usize;
+        let (st, factorizations, _) = fixed_steps(h, n);
+        assert_eq!(factorizations, 1);
+        let ex = (st.x.to_f64() - exact.x).abs();
+        (ex, ex.max((st.v.to_f64() - exact.v).abs() / 5.0))
+    }
+
+    /// At fixed steps the error at the end falls as `h⁴`: halving divides it by 16 (the
+    /// observed order within 0.1 of 4 once `ω h ≤ 0.25`); in f32 within 0.2 of 4 over one
+    /// halving, 0.1 → 0.05 s (x errors 1e-4 → 6e-6, far above the f32 floor of about
+    /// 5e-7 that the smaller steps reach).
+    #[test]
+    fn fourth_order_at_fixed_steps() {
+        let e: Vec<f64> = [0.05, 0.025, 0.0125, 0.00625]
+            .iter()
+            .map(|&h| fixed_step_error(h).1)
+            .collect();
+        for w in e.windows(2) {
+            let order = (w[0] / w[1]).log2();
+            assert!((order - 4.0).abs() < 0.1, "{order}: {e:?}");
+        }
+        let (e1, e2) = (fixed_step_error(0.1_f32).0, fixed_step_error(0.05_f32).0);
+        let order = (e1 / e2).log2();
+        assert!((order - 4.0).abs() < 0.2, "f32: {order} ({e1:e} → {e2:e})");
+    }
+
+    /// The dense output inside a step from an exact state: `x` has the local error of
+    /// the step's end, `O(h⁵)` (halving `h` divides it by 32 or more: observed order ≥
+    /// 4.9), `v` one order less, `O(h⁴)` (the derivative of an interpolant through ends
+    /// that carry the step's `O(h⁵)` error: observed ≥ 3.9), both below the global error
+    /// `O(h⁴)`. The first step (the quartic interpolant, without the start's
+    /// acceleration) and the second (the quintic) alike.
+    #[test]
+    fn dense_output_has_the_local_order() {
+        let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+        let f = Harmonic::cosine(2.0, 4.5).unwrap();
+        let exact = s.harmonic_response(f, 0.1, 0.0).unwrap();
+        let err = |h: f64, k: usize| {
+            let (_, _, dense) = fixed_steps(h, 2);
+            let e = exact.at((k as f64 + 0.37) * h).unwrap();
+            ((dense[2 * k] - e.x).abs(), (dense[2 * k + 1] - e.v).abs())
+        };
+        for k in [0, 1] {
+            let e: Vec<(f64, f64)> = [0.02, 0.01, 0.005].iter().map(|&h| err(h, k)).collect();
+            for w in e.windows(2) {
+                let (px, pv) = ((w[0].0 / w[1].0).log2(), (w[0].1 / w[1].1).log2());
+                assert!(px > 4.9 && pv > 3.9, "step {}: {px} {pv}", k + 1);
+            }
+        }
+    }
+
+    /// The stiff two-mode chain of `tests/integrate/stiff.rs`: a slow mode (ω ≈ 10
+    /// rad/s) swinging at 0.1 m and a stiff, well-damped one (1e8 N/m to 10 g, ω ≈ 1e5
+    /// rad/s); at 0.5 s a pair of opposite forces of 1000 N across the stiff spring
+    /// switches on (its rest length changes by 1e-5 m, 100 times the tolerance there).
+    fn two_mode() -> (MdofSystem<f64>, impl Load<f64>) {
+        let links = [
+            ChainLink {
+                mass: 1.0,
+                stiffness: 100.0,
+                damping: 0.2,
+            },
+            ChainLink {
+                mass: 1e-2,
+                stiffness: 1e8,
+                damping: 1e3,
+            },
+        ];
+        let f = AtDof::new(2, 1, Step::new(1e3, 0.5).unwrap())
+            .unwrap()
+            .plus(AtDof::new(2, 0, Step::new(-1e3, 0.5).unwrap()).unwrap());
+        (MdofSystem::chain(&links).unwrap(), f)
+    }
+
+    /// The filter is what lets the step go on over the stiff mode's transient: the
+    /// unfiltered estimate of the first step after the jump is about `0.15 |Δ|` in that
+    /// mode (`R̂(∞) = −3/20`) for the jump `Δ` of its rest length, the filtered one about
+    /// `0.6 |Δ|/|hλ|`. At rtol 1e-4 filtered the run steps over the jump with no more
+    /// than two rejections and steps in (0.5, 0.6) s; unfiltered it resolves the
+    /// transient with a dozen rejected and as many more steps. Both within 50 rtol of
+    /// exact stepping on a 1 ms grid (x and v/10, relative to the 0.1 m amplitude).
+    #[test]
+    fn the_error_filter_steps_over_stiff_transients() {
+        let (sys, f) = two_mode();
+        let x0 = DVector::from_element(2, 0.1);
+        let mut sim = Simulation::new(&sys, &f)
+            .initial(x0, DVector::zeros(2))
+            .span(0.0, 1.0)
+            .unwrap();
+        let grid: Vec<f64> = (0..=1000).map(|k| k as f64 * 1e-3).collect();
+        let exact = sim
+            .run(
+                &StateTransition::zero_order_hold().with_step(1e-4),
+                Output::at(&grid),
+            )
+            .unwrap();
+        let rtol = 1e-4;
+        let filtered = Esdirk43::new(rtol, rtol * 1e-3).unwrap();
+        let mut unfiltered = filtered.clone();
+        unfiltered.pair.filter = false;
+        let mut counts = Vec::new();
+        for m in [&filtered, &unfiltered] {
+            let out = sim.run(m, Output::at(&grid)).unwrap();
+            let mut worst = 0.0_f64;
+            for i in 0..out.len() {
+                let (x, v) = (&out.displacements()[i], &out.velocities()[i]);
+                let (ex, ev) = (&exact.displacements()[i], &exact.velocities()[i]);
+                worst = worst.max((x - ex).amax()).max((v - ev).amax() / 10.0);
+            }
+            assert!(worst / 0.1 < 50.0 * rtol, "{}", worst / 0.1);
+            let ends = sim.run(m, Output::steps()).unwrap();
+            let after = ends.times().iter().filter(|&&t| t > 0.5 && t < 0.6).count();
+            counts.push((after, ends.stats().rejected));
+        }
+        let [(on_after, on_rej), (off_after, off_rej)] = counts[..] else {
+            unreachable!()
+        };
+        assert!(on_after <= 2 && on_rej <= 2, "{counts:?}");
+        assert!(off_after >= 10 && off_rej >= 10, "{counts:?}");
     }
 }

@@ -2,15 +2,32 @@
 //! the [`Method`] enum, its dispatch and its names are made.
 
 use super::driver::solve::Solve;
-use super::embedded::EmbeddedPair;
+use super::embedded::{EmbeddedPair, PairInfo};
 use super::output::Recorder;
 use super::{
-    Adaptive, Dop853, Dopri5, ExplicitEuler, Fixed, GeneralizedAlpha, HhtAlpha, LinearDynamics,
-    Newmark, RungeKutta4, Scheme, SemiImplicitEuler, Simulation, StateTransition, Stats,
-    VelocityVerlet,
+    Adaptive, Dop853, Dopri5, Esdirk436, ExplicitEuler, Fixed, GeneralizedAlpha, HhtAlpha,
+    LinearDynamics, Newmark, RungeKutta4, Scheme, SemiImplicitEuler, Simulation, StateTransition,
+    Stats, VelocityVerlet,
 };
 use crate::Real;
 use crate::error::{Result, VibrationError};
+
+/// What the method list reads of an adaptive pair: its [`PairInfo`].
+trait Pair<T> {
+    fn pair_info(&self) -> PairInfo;
+}
+
+impl<T: Real, P: EmbeddedPair<T>> Pair<T> for P {
+    fn pair_info(&self) -> PairInfo {
+        self.info()
+    }
+}
+
+impl<T: Real> Pair<T> for Esdirk436 {
+    fn pair_info(&self) -> PairInfo {
+        self.info()
+    }
+}
 
 /// The methods: fixed-step ones (`Variant: type = its default`) and adaptive ones
 /// (`Variant: type`, at the given tolerances). Everything else in this file, and the
@@ -70,7 +87,7 @@ macro_rules! methods {
             pub fn names() -> impl Iterator<Item = &'static str> {
                 [
                     $( <$fty as Scheme<T>>::info(&$fdef).name, )*
-                    $( EmbeddedPair::<T>::info(&<$pty>::default()).name, )*
+                    $( Pair::<T>::pair_info(&<$pty>::default()).name, )*
                 ]
                 .into_iter()
             }
@@ -121,7 +138,7 @@ macro_rules! methods {
                     }
                 )*
                 $(
-                    if EmbeddedPair::<T>::info(&<$pty>::default()).name.eq_ignore_ascii_case(name) {
+                    if Pair::<T>::pair_info(&<$pty>::default()).name.eq_ignore_ascii_case(name) {
                         return Ok(Method::$av(Adaptive::<T, $pty>::new(rtol, atol)?));
                     }
                 )*
@@ -132,7 +149,7 @@ macro_rules! methods {
             pub fn name(&self) -> &'static str {
                 match self {
                     $( Method::$fv(m) => Scheme::<T>::info(m.method()).name, )*
-                    $( Method::$av(m) => EmbeddedPair::<T>::info(m.pair()).name, )*
+                    $( Method::$av(m) => Pair::<T>::pair_info(m.pair()).name, )*
                 }
             }
 
@@ -140,7 +157,7 @@ macro_rules! methods {
             pub fn order(&self) -> u32 {
                 match self {
                     $( Method::$fv(m) => Scheme::<T>::info(m.method()).order, )*
-                    $( Method::$av(m) => EmbeddedPair::<T>::info(m.pair()).order, )*
+                    $( Method::$av(m) => Pair::<T>::pair_info(m.pair()).order, )*
                 }
             }
 
@@ -197,6 +214,7 @@ methods! {
     adaptive {
         DormandPrince54: Dopri5,
         DormandPrince853: Dop853,
+        Esdirk43: Esdirk436,
     }
 }
 

@@ -119,8 +119,7 @@ mod dop853;
 mod dormand_prince;
 mod driver;
 mod embedded;
-#[doc(hidden)]
-pub mod esdirk;
+mod esdirk;
 mod events;
 mod exact;
 mod explicit_euler;
@@ -142,6 +141,7 @@ pub use dop853::{Dop853, DormandPrince853};
 pub use dormand_prince::{Dopri5, DormandPrince54};
 pub use driver::{Control, Fixed, Progress, Simulation, Solver};
 pub use embedded::{EmbeddedPair, PairInfo};
+pub use esdirk::{Esdirk43, Esdirk436};
 pub use events::{Direction, Event, EventHit};
 pub use exact::{Hold, StateTransition, TransitionWorkspace};
 pub use explicit_euler::ExplicitEuler;

@@ -587,7 +587,7 @@ fn nested<T: Real, C: Coordinates<T>>(r: &[C], i: usize, th: T, th1: T) -> T {
 /// for `x = −0`, so the compiler keeps a zero start as one more addition on each stage's
 /// critical path. 0 if every `cⱼ` is.
 #[inline(always)]
-fn combine<T: Real, C: Coordinates<T>>(c: &[f64], k: &[C], i: usize) -> T {
+pub(super) fn combine<T: Real, C: Coordinates<T>>(c: &[f64], k: &[C], i: usize) -> T {
     let mut sum = None;
     for (j, &cj) in c.iter().enumerate() {
         if cj != 0.0 {

@@ -39,6 +39,15 @@ pub struct Stats {
     /// one (Newmark, HHT-α) at a step set by accuracy takes far fewer. 0 for fixed steps
     /// and for dynamics that declare no modes.
     pub stability_limited: usize,
+    /// Factorisations of the iteration matrix `M + γhC + γ²h²K` of
+    /// [`Esdirk43`](super::Esdirk43) (one per step size not kept from an earlier step);
+    /// 0 for the other methods.
+    pub factorizations: usize,
+    /// Linear solves with a factored iteration matrix by [`Esdirk43`](super::Esdirk43):
+    /// one per implicit stage (five a step, rejected steps included) and one for the
+    /// error estimate's filter. The stages of a linear system need no Newton
+    /// iteration: each is one solve. 0 for the other methods.
+    pub linear_solves: usize,
 }
 
 impl Stats {

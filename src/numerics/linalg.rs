@@ -35,19 +35,30 @@ impl<T: Real> SpdFactor<T> {
     /// [`NotPositiveDefinite`](VibrationError::NotPositiveDefinite) (with `name`) if `a`
     /// is zero, not finite, or not positive definite to working precision.
     pub(crate) fn new(a: &DMatrix<T>, name: &'static str) -> Result<Self> {
+        Self::in_place(a.clone(), name)
+    }
+
+    /// [`new`](Self::new) in the storage of `a`, which becomes the factor's: no
+    /// allocation ([`into_storage`](Self::into_storage) hands it back).
+    pub(crate) fn in_place(mut a: DMatrix<T>, name: &'static str) -> Result<Self> {
         let err = VibrationError::NotPositiveDefinite { name };
-        let scale = max_abs(a);
+        let scale = max_abs(&a);
         if !(scale.finite() && scale > T::zero()) {
             return Err(err);
         }
-        let l = nalgebra::Cholesky::new(a / scale)
-            .ok_or(err.clone())?
-            .unpack();
+        a /= scale;
+        let l = nalgebra::Cholesky::new(a).ok_or(err.clone())?.unpack();
         if l.iter().all(|x| x.finite()) {
             Ok(Self { l, scale })
         } else {
             Err(err)
         }
+    }
+
+    /// The factor's storage, for [`in_place`](Self::in_place) to factor another matrix
+    /// of the same size in.
+    pub(crate) fn into_storage(self) -> DMatrix<T> {
+        self.l
     }
 
     /// `s = max |Aᵢⱼ|`.

@@ -17,3 +17,4 @@ mod order;
 mod regressions;
 mod review_findings;
 mod review_integrate;
+mod stiff;
