@@ -217,6 +217,20 @@ pub enum VibrationError {
         /// The step (s).
         h: f64,
     },
+    /// An adaptive method's error estimate at `t` is mostly rounding: at this precision
+    /// the problem's conditioning (a stiff spring between large displacements, whose
+    /// force is the small difference of large ones) leaves a noise in each step that
+    /// the tolerance does not clear, so no step size meets it as the method's order
+    /// promises. Loosen the tolerances, or compute in `f64`.
+    #[error(
+        "at t = {t} s (step {h} s) rounding is half the error estimate or more: the tolerance is below what this precision resolves for the problem; loosen it or use f64"
+    )]
+    ToleranceBelowRounding {
+        /// The time (s).
+        t: f64,
+        /// The step attempted (s).
+        h: f64,
+    },
     /// A method that assumes a velocity-independent force (velocity Verlet) was given a
     /// damped system: rather than silently dropping to order 1, it refuses.
     #[error("{method} needs a velocity-independent force, but the system is damped")]

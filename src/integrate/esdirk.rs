@@ -354,6 +354,9 @@ pub(crate) struct EsdirkWorkspace<T: Real, C> {
     has_end: bool,
     /// Whether the last accepted step started from this method's own acceleration.
     smooth_start: bool,
+    /// The step and the rounding part of the estimate of the last rejection of the
+    /// current step whose estimate was mostly rounding.
+    noisy: Option<(T, T)>,
     /// Gustafsson's memory: the last accepted step and its error (floored at 1e-2).
     h_acc: T,
     err_acc: T,
@@ -399,6 +402,7 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
             end: state(),
             has_end: false,
             smooth_start: false,
+            noisy: None,
             h_acc: T::zero(),
             err_acc: T::one(),
             accepted: 0,
@@ -530,6 +534,65 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
         if !err.finite() {
             return Ok(T::lit(f64::INFINITY));
         }
+        if err > T::one() {
+            // A rejection: how much of the estimate is rounding. The last stage's
+            // residual f − M A₆ − C V₆ − K X₆ in working precision is the rounding of
+            // its solve (algebraically zero); through the factor it is the noise of a
+            // stage's acceleration, and `h Σ |bⱼ − b̂ⱼ|` times that (`γh` times more for
+            // the displacements), filtered as the estimate is, bounds the estimate's
+            // share of it.
+            d.load(t_end, &mut self.r);
+            let sys = d.system();
+            sys.mul_mass(&self.acc[5], &mut self.tmp);
+            axpy(self.r.as_mut_slice(), -T::one(), self.tmp.as_slice());
+            if self.damped {
+                sys.mul_damping(&self.vs[5], &mut self.tmp);
+                axpy(self.r.as_mut_slice(), -T::one(), self.tmp.as_slice());
+            }
+            sys.mul_stiffness(&self.x_end, &mut self.tmp);
+            axpy(self.r.as_mut_slice(), -T::one(), self.tmp.as_slice());
+            factor.solve(self.r.as_mut_slice());
+            self.solves += 1;
+            let weight = h * T::lit(E.iter().map(|e| e.abs()).sum::<f64>());
+            let (nx, nv, r) = (
+                self.xh.as_mut_slice(),
+                self.vh.as_mut_slice(),
+                self.r.as_slice(),
+            );
+            for j in 0..n {
+                nv[j] = weight * r[j].abs();
+                nx[j] = gh * nv[j];
+            }
+            if self.filter {
+                filter(
+                    sys,
+                    factor,
+                    gh,
+                    (&mut self.xh, &mut self.vh),
+                    (&mut self.r, &mut self.tmp),
+                );
+                self.solves += 1;
+            }
+            let noise = self.norm(s, scale);
+            if noise.partial_cmp(&(T::lit(0.5) * err)) == Some(core::cmp::Ordering::Less) {
+                self.noisy = None;
+            } else {
+                // Rounding is half the estimate or more. Shrinking the step reduces it
+                // on the modes the step resolves; on the stiff ones the filter's
+                // `1/|γhλ|` makes it grow instead: rounding that did not fall with the
+                // step since the last rejection of this step will not.
+                if let Some((h_prev, noise_prev)) = self.noisy
+                    && h < h_prev
+                    && noise >= noise_prev
+                {
+                    return Err(VibrationError::ToleranceBelowRounding {
+                        t: s.t.to_f64(),
+                        h: h.to_f64(),
+                    });
+                }
+                self.noisy = Some((h, noise));
+            }
+        }
         Ok(err)
     }
 
@@ -558,6 +621,7 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
         t_end: T,
     ) {
         let _ = (d, h, t_end);
+        self.noisy = None;
         self.smooth_start = self.has_end && s.a.as_slice() == self.end.a.as_slice();
         self.start.t = s.t;
         self.start.x.as_mut_slice().copy_from_slice(s.x.as_slice());

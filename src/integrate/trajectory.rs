@@ -44,8 +44,9 @@ pub struct Stats {
     /// 0 for the other methods.
     pub factorizations: usize,
     /// Linear solves with a factored iteration matrix by [`Esdirk43`](super::Esdirk43):
-    /// one per implicit stage (five a step, rejected steps included) and one for the
-    /// error estimate's filter. The stages of a linear system need no Newton
+    /// one per implicit stage (five a step, rejected steps included), one for the
+    /// error estimate's filter, and two more on a rejected step (the estimate's
+    /// rounding check). The stages of a linear system need no Newton
     /// iteration: each is one solve. 0 for the other methods.
     pub linear_solves: usize,
 }

@@ -54,7 +54,7 @@ fn sdof_errors<T: Real>(rtol: T, atol: T) -> (f64, f64, Stats) {
 /// run takes 220 to 7000 steps, and the global error is that multiple of rtol from 1e-4
 /// to 1e-12, so it falls in proportion to the tolerance); the f32 run at 1e-5 (≥ 10 ε of
 /// f32) alike. Few factorisations (the ladder of steps keeps them), six solves an
-/// attempt, five load evaluations an attempt besides the initial acceleration and the
+/// attempt and two more a rejection (its rounding check), five load evaluations an attempt besides the initial acceleration and the
 /// initial-step estimate.
 #[test]
 fn one_degree_of_freedom_matches_the_closed_form() {
@@ -65,7 +65,7 @@ fn one_degree_of_freedom_matches_the_closed_form() {
         assert!(e_steps < 150.0 * rtol && e_dense < 150.0 * rtol);
         assert!(stats.factorizations * 20 < stats.steps);
         let attempts = stats.steps + stats.rejected;
-        assert_eq!(stats.linear_solves, 6 * attempts);
+        assert_eq!(stats.linear_solves, 6 * attempts + 2 * stats.rejected);
         assert_eq!(stats.evaluations, 2 + 5 * attempts);
         assert_eq!(stats.stability_limited, 0);
         if last.is_finite() {
@@ -231,6 +231,31 @@ fn stiff_two_mode_chain() {
     let (e, stats, _) = two_mode_run(1e6, 10.0, 1e-4_f32).unwrap();
     println!("f32: {e:.2e} {stats:?}");
     assert!(e < 50.0 * 1e-4);
+}
+
+/// f32 past its precision is a typed error, not a result: on the 1e8 N/m spring the
+/// force of one ulp of x = 0.1 across it (0.75 N) moves the 10 g mass's velocity by
+/// 75 m/s² of noise, far above the tolerance's reach, and the filtered estimate of the
+/// stiff mode does not fall as the step does (`1/|γhλ|`): the run reports
+/// `ToleranceBelowRounding` (stepping on, it took 15,547 steps and ended 18 % off). At
+/// 1e7 N/m and rtol 1e-5 alike; at rtol 1e-4 on 1e7 N/m and on 1e6 N/m it runs, within
+/// 50 rtol of exact stepping (the bound of the f64 runs above).
+#[test]
+fn f32_past_its_precision_is_an_error() {
+    for (k, force, rtol) in [(1e8, 1e3, 1e-4_f32), (1e8, 1e3, 1e-3), (1e7, 1e2, 1e-5)] {
+        let r = two_mode_run(k, force, rtol);
+        assert!(
+            matches!(r, Err(VibrationError::ToleranceBelowRounding { .. })),
+            "k = {k:e}, rtol = {rtol:e}: {r:?}"
+        );
+    }
+    for (k, force, rtol) in [(1e7, 1e2, 1e-4_f32), (1e6, 10.0, 1e-4)] {
+        let (e, stats, _) = two_mode_run(k, force, rtol).unwrap();
+        println!("f32 k = {k:e}, rtol {rtol:e}: {e:.2e} {stats:?}");
+        assert!(e < 50.0 * rtol as f64, "{e}");
+    }
+    // f64 on the stiffest spring runs to its tolerance (above).
+    assert!(two_mode_run(1e8, 1e3, 1e-6_f64).is_ok());
 }
 
 /// Steps land on the load's declared times: a rectangular pulse's edges (jumps: the run
