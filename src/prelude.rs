@@ -127,6 +127,8 @@ pub type StateTransition = crate::integrate::StateTransition<f64>;
 pub type DormandPrince54 = crate::integrate::DormandPrince54<f64>;
 /// [`crate::integrate::DormandPrince853`] in `f64`.
 pub type DormandPrince853 = crate::integrate::DormandPrince853<f64>;
+/// [`crate::integrate::Esdirk43`] in `f64`.
+pub type Esdirk43 = crate::integrate::Esdirk43<f64>;
 /// [`crate::integrate::Event`] in `f64`.
 pub type Event<'a> = crate::integrate::Event<'a, f64>;
 /// [`crate::integrate::Method`] in `f64`.

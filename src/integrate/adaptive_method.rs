@@ -3,14 +3,15 @@
 use crate::Real;
 use crate::error::{Result, VibrationError};
 
-/// An adaptive embedded Runge–Kutta method: the pair `P` ([`Dopri5`](super::Dopri5) or
-/// [`Dop853`](super::Dop853)) with the settings every pair shares: relative and absolute
-/// tolerances (scalar or one per component), step bounds, an initial step and a step
-/// budget.
+/// An adaptive embedded Runge–Kutta method: the pair `P` (the explicit
+/// [`Dopri5`](super::Dopri5) or [`Dop853`](super::Dop853), or the implicit
+/// [`Esdirk436`](super::Esdirk436)) with the settings every pair shares: relative and
+/// absolute tolerances (scalar or one per component), step bounds, an initial step and
+/// a step budget. (The builders take any `P`; only the crate's pairs run.)
 ///
-/// Use it through its names, [`DormandPrince54`](super::DormandPrince54) and
-/// [`DormandPrince853`](super::DormandPrince853), and run it with
-/// [`Simulation::run`](super::Simulation::run).
+/// Use it through its names, [`DormandPrince54`](super::DormandPrince54),
+/// [`DormandPrince853`](super::DormandPrince853) and [`Esdirk43`](super::Esdirk43), and
+/// run it with [`Simulation::run`](super::Simulation::run).
 ///
 /// The error of a step is measured against `scᵢ = atolᵢ + rtol · max(|yᵢ|, |ŷᵢ|)` over all
 /// `2n` components (the `n` displacements, then the `n` velocities) of the start `y` and

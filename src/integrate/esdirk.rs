@@ -988,7 +988,6 @@ mod tests {
         }
     }
 
-    use crate::ClosedForm;
     use crate::forcing::{AtDof, Harmonic, Load, Step};
     use crate::integrate::{Forced, Output, Simulation, StateTransition};
     use crate::{ChainLink, MassSpringDamper, MdofSystem};
@@ -1026,16 +1025,25 @@ mod tests {
         (st, ws.factorizations, dense)
     }
 
-    /// The error at 5 s of fixed steps `h` against the f64 closed form: `x`, and `x` and
+    /// The state at `t` of the oscillator from `x = 0.1` under the harmonic load, by exact
+    /// stepping with the harmonic hold (exact for it, to rounding).
+    fn exact_at(s: &MassSpringDamper<f64>, f: Harmonic<f64>, t: f64) -> State<f64, f64> {
+        let hold = StateTransition::harmonic_hold(4.5).unwrap();
+        let run = Simulation::new(s, &f)
+            .initial(0.1, 0.0)
+            .span(0.0, t)
+            .unwrap()
+            .run(&hold.with_step(1e-3), Output::at(&[t]))
+            .unwrap();
+        run.last().unwrap()
+    }
+
+    /// The error at 5 s of fixed steps `h` against the f64 exact solution: `x`, and `x` and
     /// `v/5` together; one factorisation for the whole run.
     fn fixed_step_error<T: Real>(h: T) -> (f64, f64) {
         let s64 = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
         let f64_ = Harmonic::cosine(2.0, 4.5).unwrap();
-        let exact = s64
-            .harmonic_response(f64_, 0.1, 0.0)
-            .unwrap()
-            .at(5.0)
-            .unwrap();
+        let exact = exact_at(&s64, f64_, 5.0);
         let n = (5.0 / h.to_f64()).round() as usize;
         let (st, factorizations, _) = fixed_steps(h, n);
         assert_eq!(factorizations, 1);
@@ -1072,10 +1080,9 @@ mod tests {
     fn dense_output_has_the_local_order() {
         let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
         let f = Harmonic::cosine(2.0, 4.5).unwrap();
-        let exact = s.harmonic_response(f, 0.1, 0.0).unwrap();
         let err = |h: f64, k: usize| {
             let (_, _, dense) = fixed_steps(h, 2);
-            let e = exact.at((k as f64 + 0.37) * h).unwrap();
+            let e = exact_at(&s, f, (k as f64 + 0.37) * h);
             ((dense[2 * k] - e.x).abs(), (dense[2 * k + 1] - e.v).abs())
         };
         for k in [0, 1] {

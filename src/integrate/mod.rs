@@ -33,7 +33,8 @@
 //!   pair with its error estimate and continuous extension.
 //! - The method with its step control, what a run takes ([`Solver`]): [`Fixed`] (a
 //!   fixed-step method at its step: `RungeKutta4.with_step(1e-3)`), [`Adaptive`] (a
-//!   pair at its tolerances: `DormandPrince54::new(rtol, atol)`), or [`Method`], the
+//!   pair at its tolerances: `DormandPrince54::new(rtol, atol)`, `Esdirk43::new(rtol,
+//!   atol)`), or [`Method`], the
 //!   run-time choice among all of them (an enum made from one list, the same numbers).
 //! - [`Simulation`]: the problem (dynamics, initial state, span) and its one driver,
 //!   [`run`](Simulation::run)`(&method, output)`. The [`Output`] is every step, a grid
@@ -57,6 +58,7 @@
 //! | [`StateTransition`] ([`Hold`]) | exact for held inputs; else 1, 2, 2 | exact (`e^{A h}`), at most [`StateTransition::MAX_DOF`] DOF | any | yes |
 //! | [`DormandPrince54`] | 5 (4) | adaptive explicit, dense output, events | `c h ≤ 3.31`, `ω h ≤ 0.997` undamped | yes |
 //! | [`DormandPrince853`] | 8 (5, 3) | adaptive explicit, dense output, events | `c h ≤ 6.39`, `ω h ≤ 5.96` undamped | yes |
+//! | [`Esdirk43`] (`ESDIRK4(3)6L[2]SA`) | 4 (3) | adaptive implicit (L-stable, stage order 2), linear systems, dense output, events | any | yes |
 //!
 //! Every fixed-step run checks its step against the method's stable step on every
 //! mode the system can have before the first step ([`Scheme::stable_step`] over the
@@ -73,7 +75,10 @@
 //! every step and located on it to a few ulps of t ([`Output::with_events`]).
 //! [`DormandPrince853`] (order 8, a 7th-order continuous extension) runs with the same
 //! settings ([`Adaptive`]); at tight tolerances it needs a fraction of the evaluations.
-//! Both are [`EmbeddedPair`]s.
+//! Both are [`EmbeddedPair`]s. [`Esdirk43`] is the stiff adaptive method with the same
+//! settings and outputs: an L-stable implicit pair on a linear system
+//! `M x'' + C x' + K x = f(t)`, one factorisation of `M + γhC + γ²h²K` per step size
+//! kept across steps ([`Stats::factorizations`], [`Stats::linear_solves`]).
 //!
 //! [`StateTransition`] steps a linear time-invariant system exactly (its
 //! state-transition matrix `e^{A h}`, once per step size) for inputs held constant,
@@ -87,6 +92,7 @@
 //! |---|---|---|
 //! | a linear system under a sampled record (an accelerogram), a step, a pulse or a harmonic load | [`StateTransition`] (first-order, zero-order or harmonic hold) | exact at any step for those inputs; up to a few hundred DOF |
 //! | a finite-element model (beams, frames, a fine chain): stiff, its highest modes far above those of interest | [`Newmark::average_acceleration`], [`HhtAlpha`] or [`GeneralizedAlpha`], `h` set by the modes you read | unconditionally stable: the step follows the physics, not ω_max (an explicit method, adaptive or not, needs `h ≲ 3/ω_max`, and a fine mesh's ω_max is orders of magnitude above the modes you read); HHT-α and generalized-α damp the spurious high modes |
+//! | a stiff linear model (a finite-element beam, a chain with a stiff link) to a tolerance, with events or dense output | [`Esdirk43`] | L-stable: its steps follow the modes being resolved, not ω_max, with error control (an explicit pair is held to `h ≲ 3/ω_max`; fixed-step Newmark needs a step small enough for the tolerance everywhere) |
 //! | a smooth, non-stiff problem, to a tolerance, with events or dense output | [`DormandPrince54`]; [`DormandPrince853`] for tolerances below about 1e-8 | error control, events located to ulps; check [`Stats::stiff`] afterwards |
 //! | a long undamped run where energy must not drift | [`VelocityVerlet`], [`SemiImplicitEuler`] or [`Newmark::average_acceleration`] | symplectic or energy-conserving: bounded energy error over any number of periods |
 //! | a nonlinear model ([`Dynamics`] of your own) | [`RungeKutta4`] at a small step, or an adaptive pair | the implicit methods need a linear system; no stability check is made for dynamics that declare no [`mode_bound`](Dynamics::mode_bound) |

@@ -484,12 +484,11 @@ fn cantilever_target(t1: f64) -> (f64, Stats) {
 
 /// The target: the 40-element cantilever under the tip pulse, 0.5 s, at rtol 1e-6: the
 /// tip deflection within 1e-5 of its peak of the 50-digit reference at every 0.1 ms, in
-/// fewer steps than fixed-step Newmark needs for that. About 12 s of CPU in a debug build
-/// (the system's dense products in unoptimised nalgebra), under one in release: it runs
-/// in release (`cargo test --release --test integrate stiff::`); in debug the first 50 ms (the
+/// fewer steps than fixed-step Newmark needs for that. Ignored in a debug build (the
+/// system's dense products in unoptimised nalgebra are slow there): it runs in release (`cargo test --release --test integrate stiff::`); in debug the first 50 ms (the
 /// pulse, the peak at 12 ms and three periods of mode 1) run below.
 #[test]
-#[cfg_attr(debug_assertions, ignore = "12 s in debug: run in release")]
+#[cfg_attr(debug_assertions, ignore = "slow in debug: run in release")]
 fn cantilever_tip_pulse_meets_the_target() {
     let (worst, stats) = cantilever_target(0.5);
     println!("ESDIRK4(3) at rtol 1e-6 over 0.5 s: {stats:?}, max error / peak {worst:.2e}");
@@ -521,7 +520,7 @@ fn cpu_time() -> f64 {
 /// tip is within 1e-5 of the peak) and DP5(4) at the target's tolerances over the first
 /// 0.01 s.
 #[test]
-#[ignore = "a comparison in release mode, about a minute"]
+#[ignore = "a comparison, to run in release mode"]
 fn cantilever_comparison() {
     let r = reference();
     let (beam, tip, load) = cantilever(r.alpha, r.beta);
