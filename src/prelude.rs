@@ -53,6 +53,8 @@ pub type Harmonic = crate::forcing::Harmonic<f64>;
 pub type Step = crate::forcing::Step<f64>;
 /// [`crate::forcing::RectangularPulse`] in `f64`.
 pub type RectangularPulse = crate::forcing::RectangularPulse<f64>;
+/// [`crate::forcing::HalfSinePulse`] in `f64`.
+pub type HalfSinePulse = crate::forcing::HalfSinePulse<f64>;
 /// [`crate::forcing::RotatingUnbalance`] in `f64`.
 pub type RotatingUnbalance = crate::forcing::RotatingUnbalance<f64>;
 /// [`crate::forcing::Sampled`] in `f64`.
@@ -125,6 +127,8 @@ pub type StateTransition = crate::integrate::StateTransition<f64>;
 pub type DormandPrince54 = crate::integrate::DormandPrince54<f64>;
 /// [`crate::integrate::DormandPrince853`] in `f64`.
 pub type DormandPrince853 = crate::integrate::DormandPrince853<f64>;
+/// [`crate::integrate::Esdirk43`] in `f64`.
+pub type Esdirk43 = crate::integrate::Esdirk43<f64>;
 /// [`crate::integrate::Event`] in `f64`.
 pub type Event<'a> = crate::integrate::Event<'a, f64>;
 /// [`crate::integrate::Method`] in `f64`.

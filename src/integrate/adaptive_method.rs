@@ -1,17 +1,17 @@
 //! An adaptive method: an embedded pair with its tolerances, step bounds and budget.
 
-use super::embedded::EmbeddedPair;
 use crate::Real;
 use crate::error::{Result, VibrationError};
 
-/// An adaptive embedded Runge–Kutta method: the pair `P` ([`Dopri5`](super::Dopri5) or
-/// [`Dop853`](super::Dop853)) with the settings every pair shares: relative and absolute
-/// tolerances (scalar or one per component), step bounds, an initial step and a step
-/// budget.
+/// An adaptive embedded Runge–Kutta method: the pair `P` (the explicit
+/// [`Dopri5`](super::Dopri5) or [`Dop853`](super::Dop853), or the implicit
+/// [`Esdirk436`](super::Esdirk436)) with the settings every pair shares: relative and
+/// absolute tolerances (scalar or one per component), step bounds, an initial step and
+/// a step budget. (The builders take any `P`; only the crate's pairs run.)
 ///
-/// Use it through its names, [`DormandPrince54`](super::DormandPrince54) and
-/// [`DormandPrince853`](super::DormandPrince853), and run it with
-/// [`Simulation::run`](super::Simulation::run).
+/// Use it through its names, [`DormandPrince54`](super::DormandPrince54),
+/// [`DormandPrince853`](super::DormandPrince853) and [`Esdirk43`](super::Esdirk43), and
+/// run it with [`Simulation::run`](super::Simulation::run).
 ///
 /// The error of a step is measured against `scᵢ = atolᵢ + rtol · max(|yᵢ|, |ŷᵢ|)` over all
 /// `2n` components (the `n` displacements, then the `n` velocities) of the start `y` and
@@ -57,7 +57,7 @@ fn tolerance<T: Real>(name: &'static str, value: T) -> Result<T> {
     }
 }
 
-impl<T: Real, P: EmbeddedPair<T>> Adaptive<T, P> {
+impl<T: Real, P: Default> Adaptive<T, P> {
     /// With relative tolerance `rtol` and absolute tolerance `atol` (in the units of
     /// each coordinate and velocity), no minimum step, no maximum step, an automatic
     /// initial step and a budget of 10⁷ steps.
