@@ -175,3 +175,135 @@ fn the_checker_sees_paths() {
     assert_eq!(roots.len(), 3);
     assert_eq!(roots[2], ("Real".to_string(), "real".to_string()));
 }
+
+/// The names after `prefix` in `code` (as [`crate_paths`] for `crate::`).
+fn paths_after(code: &str, prefix: &str) -> BTreeSet<String> {
+    crate_paths(&code.replace(prefix, "crate::"))
+}
+
+/// The submodule each item re-exported by a `mod.rs` comes from (`pub use x::{A, B}`).
+fn reexports(modrs: &str, modules: &BTreeSet<String>) -> Vec<(String, String)> {
+    let mut items = Vec::new();
+    for stmt in modrs.split(';') {
+        let Some(i) = stmt.find("use ") else {
+            continue;
+        };
+        let path = stmt[i + "use ".len()..].trim();
+        let module = ident(path);
+        if !modules.contains(module) {
+            continue;
+        }
+        let tail = path[module.len()..].trim_start_matches("::");
+        for name in crate_paths(&format!("crate::{tail}")) {
+            items.push((name, module.to_string()));
+        }
+    }
+    items
+}
+
+/// The first cycle of the graph `edges` (module → the modules it names), if any.
+fn find_cycle(edges: &std::collections::BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>> {
+    fn visit(
+        m: &str,
+        edges: &std::collections::BTreeMap<String, BTreeSet<String>>,
+        state: &mut std::collections::BTreeMap<String, u8>,
+        stack: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        match state.get(m) {
+            Some(2) => return None,
+            Some(1) => {
+                let from = stack.iter().position(|s| s == m).expect("on the stack");
+                let mut cycle = stack[from..].to_vec();
+                cycle.push(m.to_string());
+                return Some(cycle);
+            }
+            _ => {}
+        }
+        state.insert(m.to_string(), 1);
+        stack.push(m.to_string());
+        for n in edges.get(m).into_iter().flatten() {
+            if let Some(c) = visit(n, edges, state, stack) {
+                return Some(c);
+            }
+        }
+        stack.pop();
+        state.insert(m.to_string(), 2);
+        None
+    }
+    let mut state = std::collections::BTreeMap::new();
+    for m in edges.keys() {
+        if let Some(c) = visit(m, edges, &mut state, &mut Vec::new()) {
+            return Some(c);
+        }
+    }
+    None
+}
+
+/// Inside `integrate`, the files name each other without a cycle: each `super::x` path
+/// (or an item `super::X` re-exported from the file `x`) is an edge; items of `mod.rs`
+/// itself (`State`, the traits) are the root every file may use. Unit-test modules are
+/// left out.
+#[test]
+fn integrate_files_name_each_other_without_a_cycle() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/integrate");
+    let mut files = Vec::new();
+    rust_files(&dir, &mut files);
+    let modules: BTreeSet<String> = files
+        .iter()
+        .filter_map(|p| p.file_stem().and_then(|s| s.to_str()).map(String::from))
+        .filter(|s| s != "mod")
+        .collect();
+    let items = reexports(&code(&dir.join("mod.rs")), &modules);
+    let mut edges = std::collections::BTreeMap::new();
+    for file in &files {
+        let stem = file.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+        if stem == "mod" {
+            continue;
+        }
+        let text = code(file);
+        let text = match text.find("#[cfg(test)]") {
+            Some(i) => &text[..i],
+            None => &text[..],
+        };
+        let mut names = paths_after(text, "super::");
+        names.extend(paths_after(text, "crate::integrate::"));
+        let targets: BTreeSet<String> = names
+            .iter()
+            .filter_map(|n| match modules.contains(n) {
+                true => Some(n.clone()),
+                false => items.iter().find(|(i, _)| i == n).map(|(_, m)| m.clone()),
+            })
+            .filter(|m| m != stem)
+            .collect();
+        edges.insert(stem.to_string(), targets);
+    }
+    assert!(
+        edges.len() > 20,
+        "only {} files under {}",
+        edges.len(),
+        dir.display()
+    );
+    assert_eq!(find_cycle(&edges), None, "integrate's files: {edges:?}");
+}
+
+#[test]
+fn the_cycle_check_finds_cycles() {
+    let graph = |e: &[(&str, &[&str])]| {
+        e.iter()
+            .map(|(a, b)| (a.to_string(), b.iter().map(|s| s.to_string()).collect()))
+            .collect::<std::collections::BTreeMap<String, BTreeSet<String>>>()
+    };
+    assert_eq!(
+        find_cycle(&graph(&[("a", &["b"]), ("b", &["c"]), ("c", &[])])),
+        None
+    );
+    let c = find_cycle(&graph(&[("a", &["b"]), ("b", &["c"]), ("c", &["a"])])).unwrap();
+    assert_eq!(c.first(), c.last());
+    assert_eq!(c.len(), 4);
+    let modules: BTreeSet<String> = ["x", "y"].map(String::from).into();
+    let r = reexports(
+        "mod x;\npub use x::{A, B};\npub use y::C;\nuse z::D;",
+        &modules,
+    );
+    assert_eq!(r.len(), 3);
+}

@@ -77,8 +77,9 @@
 //! response, time integration) stand side by side and do not name each other; modal
 //! analysis uses them, and structures use everything. A method that answers an
 //! analysis' question about a model lives with the analysis (`SeriesRlc::impedance` in
-//! `frequency`, the response constructors of [`ClosedForm`] in `analytic`). A unit test
-//! reads the sources and checks the order.
+//! `frequency`, the response constructors of [`ClosedForm`] in `analytic`). Inside
+//! `integrate` the files name each other without a cycle (the methods below the drivers,
+//! the drivers below the method list). Unit tests read the sources and check both.
 //!
 //! ## Scalars: `f64` by `prelude`, or generic
 //!

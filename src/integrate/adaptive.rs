@@ -5,7 +5,7 @@
 use super::driver::solve::Solve;
 use super::embedded::{EmbeddedPair, PairInfo};
 use super::output::Recorder;
-use super::{Adaptive, Control, Dynamics, Simulation, State, Stats};
+use super::{Adaptive, Control, Dynamics, Simulation, State, Stats, left_of};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use crate::system::Coordinates;
@@ -261,7 +261,7 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
             stats.steps += 1;
             stats.stability_limited += usize::from(step.h >= half_stable);
             h = pair.propose(&mut ws, step.h, err, true).min(m.h_max);
-            if !super::driver::finite(&s) {
+            if !super::finite(&s) {
                 return Err(VibrationError::Diverged {
                     t: s.t.to_f64(),
                     steps: stats.steps,
@@ -284,19 +284,4 @@ fn half_stable_step<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(d: &D, pair: &P
         .filter(|b| super::stability::rate_spread(b) >= T::lit(10.0))
         .and_then(|b| super::stability::smallest_limit(&b, |w, c| pair.stable_step(w, c)))
         .map_or(T::lit(f64::INFINITY), |(h, _, _)| h * T::lit(0.5))
-}
-
-/// A time just below the discontinuity `end` (8 ulps of it, so that no load cache keyed
-/// on nearby times can mistake it for `end`), or `end` itself for a step too short to
-/// hold it.
-pub(super) fn left_of<T: Real>(end: T, start: T) -> T {
-    let tl = end - (T::lit(8.0) * T::epsilon() * end.abs()).max(T::min_positive());
-    if tl > start { tl } else { end }
-}
-
-/// A time just after the jump `t` (8 ulps of it): where a load that keeps its value
-/// before a jump at the jump itself (a sampled record at its last sample) has the value
-/// after it.
-pub(super) fn right_of<T: Real>(t: T) -> T {
-    t + (T::lit(8.0) * T::epsilon() * t.abs()).max(T::min_positive())
 }

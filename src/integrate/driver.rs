@@ -2,27 +2,11 @@
 //! observer.
 
 use super::output::{Output, Recorder};
-use super::{Dynamics, Forced, Integrator, State, Stats, Trajectory};
+use super::{Control, Dynamics, Forced, Integrator, State, Stats, Trajectory, copy_state, finite};
 use crate::error::{Result, VibrationError};
 use crate::forcing::Load;
 use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
-
-/// What an observer tells the driver after each step.
-///
-/// # Examples
-///
-/// ```
-/// use vibration::integrate::Control;
-/// assert_ne!(Control::Continue, Control::Stop);
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Control {
-    /// Go on.
-    Continue,
-    /// End the run here (the result reports [`Stats::stopped`]).
-    Stop,
-}
 
 /// Progress of a long run, passed to the callback of
 /// [`Simulation::on_progress`].
@@ -711,7 +695,7 @@ fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
         // The stages end just below the jump and the grid time, whichever is first (the
         // end time differs from the grid time, so exact stepping reads the start load of
         // the next step afresh instead of carrying the load before the jump).
-        let before = super::adaptive::left_of(tk1.min(at), s.t);
+        let before = super::left_of(tk1.min(at), s.t);
         method.advance(d, ws, s, hk, before);
         s.t = tk1;
         d.acceleration_after_jump(tk1, at, &s.x, &s.v, &mut s.a);
@@ -753,19 +737,6 @@ fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
         t: found.0.to_f64(),
         steps: found.1,
     }
-}
-
-/// Whether every entry of the state is finite.
-pub(super) fn finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> bool {
-    let ok = |c: &C| c.as_slice().iter().all(|x| x.finite());
-    ok(&s.x) && ok(&s.v) && ok(&s.a)
-}
-
-pub(super) fn copy_state<T: Real, C: Coordinates<T>>(from: &State<T, C>, to: &mut State<T, C>) {
-    to.t = from.t;
-    to.x.as_mut_slice().copy_from_slice(from.x.as_slice());
-    to.v.as_mut_slice().copy_from_slice(from.v.as_slice());
-    to.a.as_mut_slice().copy_from_slice(from.a.as_slice());
 }
 
 /// A fixed-step method with its step `h` (s): what [`Simulation::run`] takes for

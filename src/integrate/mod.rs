@@ -145,7 +145,7 @@ mod velocity_verlet;
 pub use adaptive_method::Adaptive;
 pub use dop853::{Dop853, DormandPrince853};
 pub use dormand_prince::{Dopri5, DormandPrince54};
-pub use driver::{Control, Fixed, Progress, Simulation, Solver};
+pub use driver::{Fixed, Progress, Simulation, Solver};
 pub use embedded::{EmbeddedPair, PairInfo};
 pub use esdirk::{Esdirk43, Esdirk436};
 pub use events::{Direction, Event, EventHit};
@@ -155,7 +155,7 @@ pub use generalized_alpha::GeneralizedAlpha;
 pub use hht::HhtAlpha;
 pub use method::Method;
 pub use newmark::Newmark;
-pub use output::Output;
+pub use output::{Control, Output};
 pub use rk4::RungeKutta4;
 pub use semi_implicit_euler::SemiImplicitEuler;
 pub use stability::ModeBound;
@@ -248,7 +248,7 @@ pub trait Dynamics<T: Real> {
         v: &Self::Coords,
         a: &mut Self::Coords,
     ) {
-        self.acceleration(adaptive::right_of(t.max(jump)), x, v, a)
+        self.acceleration(right_of(t.max(jump)), x, v, a)
     }
 
     /// The box of modes of the linearised dynamics (see [`ModeBound`]), for the
@@ -393,7 +393,7 @@ impl<T: Real, S: SecondOrderSystem<T>, L: Load<T>> Dynamics<T> for Forced<'_, T,
         a: &mut S::Coords,
     ) {
         self.load
-            .write(adaptive::right_of(t.max(jump)), self.f.as_mut_slice());
+            .write(right_of(t.max(jump)), self.f.as_mut_slice());
         self.tf = t;
         self.system.acceleration(x, v, &self.f, a);
     }
@@ -733,4 +733,33 @@ pub(crate) fn axpy<T: Real>(y: &mut [T], s: T, x: &[T]) {
     for (yi, xi) in y.iter_mut().zip(x) {
         *yi += s * *xi;
     }
+}
+
+/// Whether every entry of the state is finite.
+pub(super) fn finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> bool {
+    let ok = |c: &C| c.as_slice().iter().all(|x| x.finite());
+    ok(&s.x) && ok(&s.v) && ok(&s.a)
+}
+
+/// Copies `from` into `to` without allocating.
+pub(super) fn copy_state<T: Real, C: Coordinates<T>>(from: &State<T, C>, to: &mut State<T, C>) {
+    to.t = from.t;
+    to.x.as_mut_slice().copy_from_slice(from.x.as_slice());
+    to.v.as_mut_slice().copy_from_slice(from.v.as_slice());
+    to.a.as_mut_slice().copy_from_slice(from.a.as_slice());
+}
+
+/// A time just below the discontinuity `end` (8 ulps of it, so that no load cache keyed
+/// on nearby times can mistake it for `end`), or `end` itself for a step too short to
+/// hold it.
+pub(super) fn left_of<T: Real>(end: T, start: T) -> T {
+    let tl = end - (T::lit(8.0) * T::epsilon() * end.abs()).max(T::min_positive());
+    if tl > start { tl } else { end }
+}
+
+/// A time just after the jump `t` (8 ulps of it): where a load that keeps its value
+/// before a jump at the jump itself (a sampled record at its last sample) has the value
+/// after it.
+pub(super) fn right_of<T: Real>(t: T) -> T {
+    t + (T::lit(8.0) * T::epsilon() * t.abs()).max(T::min_positive())
 }

@@ -3,10 +3,26 @@
 //! dense output.
 
 use super::events::{Event, EventHit};
-use super::{Control, Dynamics, State, Trajectory};
+use super::{Dynamics, State, Trajectory};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use crate::system::Coordinates;
+
+/// What an observer tells the driver after each step.
+///
+/// # Examples
+///
+/// ```
+/// use vibration::integrate::Control;
+/// assert_ne!(Control::Continue, Control::Stop);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Control {
+    /// Go on.
+    Continue,
+    /// End the run here (the result reports [`Stats::stopped`](super::Stats::stopped)).
+    Stop,
+}
 
 /// What [`Simulation::run`](super::Simulation::run) records: the states at every step,
 /// at given times, the last one only, or handed to an observer, and the [`Event`]s to
@@ -467,7 +483,7 @@ fn event_value<T: Real, C: Coordinates<T>>(e: &Event<'_, T>, s: &State<T, C>) ->
 
 /// An output between steps must be finite.
 fn check_finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> Result<()> {
-    match super::driver::finite(s) {
+    match super::finite(s) {
         true => Ok(()),
         false => Err(VibrationError::Overflow {
             quantity: "output between steps",
