@@ -5,7 +5,7 @@
 use super::driver::solve::Solve;
 use super::embedded::{EmbeddedPair, PairInfo};
 use super::output::Recorder;
-use super::{Adaptive, Control, Dynamics, Simulation, State, Stats, left_of};
+use super::{Adaptive, Control, Dynamics, Progress, Simulation, State, Stats, left_of};
 use crate::Real;
 use crate::error::{Result, VibrationError};
 use crate::system::Coordinates;
@@ -267,7 +267,18 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
                     steps: stats.steps,
                 });
             }
-            if sink(d, &mut ws, Some(t_old), &s) == Control::Stop {
+            let stop = sink(d, &mut ws, Some(t_old), &s) == Control::Stop;
+            if let Some((every, f)) = &mut self.progress
+                && (stats.steps.is_multiple_of(*every) || stop || s.t >= t1)
+            {
+                f(&Progress {
+                    t: s.t,
+                    t0,
+                    t1,
+                    steps: stats.steps,
+                });
+            }
+            if stop {
                 break;
             }
         }

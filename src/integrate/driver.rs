@@ -216,8 +216,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         self
     }
 
-    /// Calls `callback` every `every` steps (at least 1) with the [`Progress`] of the
-    /// run: for a progress bar, a log line, a cancellation check.
+    /// Calls `callback` every `every` steps (at least 1; accepted steps of an adaptive
+    /// method) and after the last with the [`Progress`] of the run: for a progress bar
+    /// or a log line.
     ///
     /// ```
     /// use vibration::integrate::{Output, RungeKutta4, Simulation};
@@ -230,6 +231,17 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     ///     .on_progress(250, |p| seen.push(p.fraction()))
     ///     .run(&RungeKutta4.with_step(1e-3), Output::steps())?;
     /// assert_eq!(seen, vec![0.25, 0.5, 0.75, 1.0]);
+    ///
+    /// // An adaptive run: every 100 accepted steps, and at the end.
+    /// let (mut reports, mut last) = (0, 0.0);
+    /// let dp = vibration::integrate::DormandPrince54::new(1e-10, 1e-10)?;
+    /// let run = Simulation::new(&s, &f)
+    ///     .initial(1.0, 0.0)
+    ///     .span(0.0, 10.0)?
+    ///     .on_progress(100, |p| (reports, last) = (reports + 1, p.fraction()))
+    ///     .run(&dp, Output::end())?;
+    /// assert_eq!(last, 1.0);
+    /// assert_eq!(reports, run.stats().steps.div_ceil(100));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn on_progress(mut self, every: usize, callback: impl FnMut(&Progress<T>) + 'p) -> Self {
