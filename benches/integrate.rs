@@ -717,7 +717,7 @@ fn pairs(c: &mut Criterion) {
             || ode_solvers_dopri5(black_box(tol)).0,
         );
     }
-    let chain = vibration::structures::uniform_fixed_fixed_chain(CHAIN_N, 1.0, 100.0, 0.2).unwrap();
+    let chain = vibration::structures::uniform_fixed_fixed_chain(CHAIN_N, 1.0, 0.2, 100.0).unwrap();
     let load = vibration::forcing::AtDof::new(CHAIN_N, 0, f).unwrap();
     let sim = || Simulation::new(&chain, &load).span(0.0, CHAIN_T1).unwrap();
     let tol = 1e-8;
