@@ -46,8 +46,11 @@ pub(super) trait Stepper<T: Real, D: Dynamics<T>>: Sized {
         out: &mut State<T, D::Coords>,
         with_a: bool,
     ) -> usize;
-    /// Half the pair's stable step on `d`'s modes (see [`half_stable_step`]).
-    fn half_stable(&self, d: &D) -> T;
+    /// Half the pair's stable step on `d`'s modes, to be worked out when a step
+    /// reaches its floor (see [`HalfStable`]).
+    fn half_stable(&self, d: &D) -> HalfStable<T>;
+    /// Whether the accepted step `h` is at least half the stable step of `limit`.
+    fn limited(&self, limit: &mut HalfStable<T>, h: T) -> bool;
     /// Adds the workspace's own counts (dense evaluations, factorisations, solves).
     fn count(&self, ws: &Self::Ws, stats: &mut Stats);
 }
@@ -102,8 +105,12 @@ impl<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>> Stepper<T, D> for P {
         }
         usize::from(with_a)
     }
-    fn half_stable(&self, d: &D) -> T {
-        half_stable_step(d, self)
+    fn half_stable(&self, d: &D) -> HalfStable<T> {
+        HalfStable::new(d, self.stable_step(T::one(), T::zero()))
+    }
+    #[inline(always)]
+    fn limited(&self, limit: &mut HalfStable<T>, h: T) -> bool {
+        h >= limit.floor && limit.reached(h, |w, c| self.stable_step(w, c))
     }
     fn count(&self, ws: &Self::Ws, stats: &mut Stats) {
         stats.evaluations += self.dense_evaluations_made(ws);
@@ -226,7 +233,7 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
                 steps: 0,
             });
         }
-        let half_stable = pair.half_stable(d);
+        let mut half_stable = pair.half_stable(d);
         if sink(d, &mut ws, None, &s) == Control::Stop || t1 == t0 {
             return Ok(stats);
         }
@@ -259,7 +266,7 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
                 stats.evaluations += 1;
             }
             stats.steps += 1;
-            stats.stability_limited += usize::from(step.h >= half_stable);
+            stats.stability_limited += usize::from(pair.limited(&mut half_stable, step.h));
             h = pair.propose(&mut ws, step.h, err, true).min(m.h_max);
             if !super::finite(&s) {
                 return Err(VibrationError::Diverged {
@@ -290,9 +297,62 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
 /// Half the pair's stable step on the system's modes: longer accepted steps are counted
 /// as limited by stability, where the modes' rates spread over a decade or more (a
 /// problem with one time scale is not stiff, whatever its step); ∞ otherwise.
-fn half_stable_step<T: Real, D: Dynamics<T>, P: EmbeddedPair<T>>(d: &D, pair: &P) -> T {
-    d.mode_bound()
-        .filter(|b| super::stability::rate_spread(b) >= T::lit(10.0))
-        .and_then(|b| super::stability::smallest_limit(&b, |w, c| pair.stable_step(w, c)))
-        .map_or(T::lit(f64::INFINITY), |(h, _, _)| h * T::lit(0.5))
+///
+/// The scan of the modes' box for the smallest stable step runs once, and only when an
+/// accepted step reaches `floor`, a lower bound of the half step that needs no scan:
+/// half the pair's stable step on the imaginary axis (`radius`, its boundary's nearest
+/// point to 0 in the left half-plane for both pairs, checked in the tableau tests) over
+/// the fastest rate `max(ω_max, c_max)` the box allows. Runs whose steps stay below it,
+/// the usual case, pay for the box's Lanczos bounds alone. For a count against a factor
+/// of two, the scan takes a coarser grid of the box than the fixed-step check (the
+/// frequencies' ends and middle by 17 damping rates).
+pub(super) struct HalfStable<T> {
+    /// No step shorter than this is limited.
+    floor: T,
+    bound: Option<super::stability::ModeBound<T>>,
+    /// Half the smallest stable step of the box, once worked out.
+    value: Option<T>,
+}
+
+impl<T: Real> HalfStable<T> {
+    /// For the modes of `d`, with `radius` the pair's stable step on `λ = ±i` (`None`:
+    /// no limit).
+    pub(super) fn new<D: Dynamics<T>>(d: &D, radius: Option<T>) -> Self {
+        let bound = radius.and_then(|_| {
+            d.mode_bound()
+                .filter(|b| super::stability::rate_spread(b) >= T::lit(10.0))
+        });
+        let floor = match (&bound, radius) {
+            (Some(b), Some(r)) => T::lit(0.5) * r / b.omega.max(b.max_damping_rate),
+            _ => T::lit(f64::INFINITY),
+        };
+        Self {
+            floor: if floor >= T::zero() { floor } else { T::zero() },
+            bound,
+            value: None,
+        }
+    }
+
+    /// No limit (an implicit method).
+    pub(super) fn none() -> Self {
+        Self {
+            floor: T::lit(f64::INFINITY),
+            bound: None,
+            value: None,
+        }
+    }
+
+    /// Whether `h` (at least the floor) reaches half the smallest stable step, by
+    /// `stable_step(ω, c)` over the box (worked out on the first call).
+    #[cold]
+    fn reached(&mut self, h: T, stable_step: impl Fn(T, T) -> Option<T>) -> bool {
+        let bound = &self.bound;
+        let half = *self.value.get_or_insert_with(|| {
+            bound
+                .as_ref()
+                .and_then(|b| super::stability::smallest_limit_on(b, &stable_step, (3, 17)))
+                .map_or(T::lit(f64::INFINITY), |(h, _, _)| h * T::lit(0.5))
+        });
+        h >= half
+    }
 }

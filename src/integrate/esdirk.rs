@@ -42,7 +42,7 @@
 //! the load) the quartic without it, since there `a` holds the stiff modes' transient,
 //! which a polynomial in the step cannot follow.
 
-use super::adaptive::{Stepper, solve_adaptive};
+use super::adaptive::{HalfStable, Stepper, solve_adaptive};
 use super::adaptive_method::{Adaptive, ErrorScale};
 use super::dense::hermite;
 use super::driver::solve::Solve;
@@ -298,9 +298,13 @@ impl<T: Real, D: LinearDynamics<T>> Stepper<T, D> for Esdirk436 {
         ws.dense(end, t, out);
         0
     }
-    fn half_stable(&self, d: &D) -> T {
+    fn half_stable(&self, d: &D) -> HalfStable<T> {
         let _ = d;
-        T::lit(f64::INFINITY)
+        HalfStable::none()
+    }
+    fn limited(&self, limit: &mut HalfStable<T>, h: T) -> bool {
+        let _ = (limit, h);
+        false
     }
     fn count(&self, ws: &Self::Ws, stats: &mut Stats) {
         stats.factorizations += ws.factorizations;

@@ -85,6 +85,16 @@ pub(crate) fn smallest_limit<T: Real>(
     b: &ModeBound<T>,
     limit: impl Fn(T, T) -> Option<T>,
 ) -> Option<(T, T, T)> {
+    smallest_limit_on(b, limit, (9, 65))
+}
+
+/// [`smallest_limit`] on a grid of `nw` frequencies by `nc` damping rates (each at
+/// least 2).
+pub(crate) fn smallest_limit_on<T: Real>(
+    b: &ModeBound<T>,
+    limit: impl Fn(T, T) -> Option<T>,
+    (grid_w, grid_c): (usize, usize),
+) -> Option<(T, T, T)> {
     let lerp = |lo: T, hi: T, i: usize, n: usize| {
         if i + 1 == n {
             hi
@@ -93,11 +103,11 @@ pub(crate) fn smallest_limit<T: Real>(
         }
     };
     // One point where the box is one (a single degree of freedom).
-    let nw = if b.min_omega == b.omega { 1 } else { 9 };
+    let nw = if b.min_omega == b.omega { 1 } else { grid_w };
     let nc = if b.min_damping_rate == b.max_damping_rate {
         1
     } else {
-        65
+        grid_c
     };
     let mut best: Option<(T, T, T)> = None;
     for i in 0..nw {

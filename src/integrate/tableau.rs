@@ -852,4 +852,28 @@ mod tests {
             assert!(g > 1.5 * c.max_factor, "{c:?}: {g}");
         }
     }
+
+    /// The floor of the adaptive driver's stability count (`adaptive::HalfStable`): on
+    /// every damped mode the pair's stable step is at least its stable step on the
+    /// imaginary axis over the mode's fastest rate `max(ω, c)`, i.e. no direction of the
+    /// left half-plane leaves the stability region nearer to 0 than the imaginary axis.
+    #[test]
+    fn the_imaginary_axis_is_nearest_the_stability_boundary() {
+        fn check<P: crate::integrate::EmbeddedPair<f64>>(pair: P) {
+            let r = pair.stable_step(1.0, 0.0).expect("a limit");
+            assert!(r > 0.5, "{r}");
+            for i in 0..=4000 {
+                // c/ω from 0 to 1e4, log-spaced past 1e-3.
+                let c = if i == 0 {
+                    0.0
+                } else {
+                    1e-3 * 10f64.powf(7.0 * i as f64 / 4000.0)
+                };
+                let h = pair.stable_step(1.0, c).expect("a limit");
+                assert!(h >= r / c.max(1.0), "c = {c}: {h} < {}", r / c.max(1.0));
+            }
+        }
+        check(Dopri5);
+        check(Dop853);
+    }
 }
