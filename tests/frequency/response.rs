@@ -1202,11 +1202,11 @@ fn relative_transmissibility_against_50_digits() {
     println!("relative transmissibility vs 50 digits: worst {worst:.2} ε");
 }
 
-/// The harmonic steady state has the mechanism of issue 14 item 11 too: `v = −ω Im(X z)`
-/// and `a = −ω² Re(X z)` from an `X = H F` that underflows while `ω²` overflows (before:
-/// `a = NaN` at ω = 1e200). Now from the mobility and accelerance, as for
-/// `PeriodicResponse`; and at a time so late that `ωt` overflows, the phase is reduced
-/// modulo 2π (before: NaN), for both.
+/// The harmonic steady state far above resonance: `v = −ω Im(X z)` and
+/// `a = −ω² Re(X z)` from an `X = H F` that underflows while `ω²` overflows would give
+/// `a = NaN` at ω = 1e200; the velocity and acceleration come from the mobility and
+/// accelerance, as for `PeriodicResponse`. At a time so late that `ωt` overflows, the
+/// phase is reduced modulo 2π, for both.
 #[test]
 fn harmonic_steady_state_far_above_resonance_and_late() {
     let s = MassSpringDamper::new(1.0, 0.1, 4.0).unwrap();

@@ -2,7 +2,8 @@
 //! over 1e-4 … 1e-12, the dense output matches between steps, events are located to
 //! 1e-10 in t, declared discontinuities are stepped onto, bad input is a typed error.
 
-use vibration::forcing::{Harmonic, Step, from_fn};
+use crate::stability::diag_system;
+use vibration::forcing::{self as fc, Harmonic, Step, from_fn};
 use vibration::integrate::{Direction, DormandPrince54, Event, Output, Simulation};
 use vibration::{ChainLink, ClosedForm, MassSpringDamper, MdofSystem, VibrationError};
 
@@ -404,4 +405,216 @@ fn stiff_runs_are_flagged() {
         .run(&DormandPrince54::new(1e-8, 1e-8).unwrap(), Output::steps())
         .unwrap();
     assert_eq!(run.stats().stability_limited, 0);
+}
+
+/// An event function that turns NaN is an error, not an event never reported.
+#[test]
+fn nan_event_function_is_an_error() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f = Harmonic::cosine(2.0, 4.5).unwrap();
+    let ev = [Event::new(
+        |t: f64, x: &[f64], _: &[f64]| if t > 1.0 { f64::NAN } else { x[0] },
+        Direction::Either,
+    )];
+    let r = Simulation::new(&s, &f)
+        .initial(0.1, 0.0)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run(&crate::dopri5_at(1e-8), Output::steps().with_events(&ev));
+    match &r {
+        Ok(run) => println!(
+            "Ok with {} hits (all before t = 1: {})",
+            run.events().len(),
+            run.events().iter().all(|h| h.state.t <= 1.0)
+        ),
+        Err(e) => println!("Err {e:?}"),
+    }
+    assert!(r.is_err(), "a NaN event function was silently ignored");
+}
+
+/// Two events in one step, one terminal (time order, the run ends there); an event
+/// exactly at t1 (found there); one at t0 (not a crossing).
+#[test]
+fn events_in_one_step_at_t1_and_at_t0() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f = Harmonic::cosine(2.0, 4.5).unwrap();
+    let mut sim = Simulation::new(&s, &f)
+        .initial(0.1, 0.0)
+        .span(0.0, 1.0)
+        .unwrap();
+    let ev = [
+        Event::new(
+            |t: f64, _: &[f64], _: &[f64]| t - 0.50000001,
+            Direction::Rising,
+        )
+        .terminal(),
+        Event::new(|t: f64, _: &[f64], _: &[f64]| t - 0.5, Direction::Rising),
+        Event::new(|t: f64, _: &[f64], _: &[f64]| t - 1.0, Direction::Rising),
+        Event::new(|t: f64, _: &[f64], _: &[f64]| t, Direction::Rising),
+    ];
+    let run = sim
+        .run(&crate::dop853_at(1e-6), Output::steps().with_events(&ev))
+        .unwrap();
+    let hits = run.events().to_vec();
+    for h in &hits {
+        println!("event {} at {:.17}", h.index, h.state.t);
+    }
+    println!(
+        "last t {} stopped {}",
+        run.last().unwrap().t,
+        run.stats().stopped
+    );
+    assert_eq!(hits.iter().map(|h| h.index).collect::<Vec<_>>(), vec![1, 0]);
+    assert!(run.stats().stopped && (run.last().unwrap().t - 0.50000001).abs() < 1e-12);
+    let hits_run = sim
+        .run(
+            &crate::dop853_at(1e-6),
+            Output::steps().with_events(&ev[2..]),
+        )
+        .unwrap();
+    let hits = hits_run.events().to_vec();
+    let found: Vec<_> = hits.iter().map(|h| (h.index, h.state.t)).collect();
+    assert_eq!(found, vec![(0, 1.0)]);
+}
+
+/// The automatic (or given) initial step is kept within the step bounds: a run from rest
+/// whose unbounded first step is below 1e-3 succeeds with h_min = 1e-3.
+#[test]
+fn the_initial_step_is_kept_within_the_step_bounds() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f = Harmonic::cosine(2.0, 4.5).unwrap();
+    let free = crate::dopri5_at(1e-8);
+    let run = Simulation::new(&s, &f)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run(&free, Output::steps())
+        .unwrap();
+    let hmin_seen = run
+        .times()
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::MAX, f64::min);
+    let bounded = crate::dopri5_at(1e-8).with_step_bounds(1e-3, 1.0).unwrap();
+    let r = Simulation::new(&s, &f)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run(&bounded, Output::steps());
+    println!(
+        "first step unbounded {:e}, smallest step {hmin_seen:e}; with h_min 1e-3: {:?}",
+        run.times()[1],
+        r.as_ref().map(|r| r.stats()).err()
+    );
+    assert!(r.is_ok());
+}
+
+/// A run held back by the fastest damping rate counts as stability-limited, not only
+/// one held back by the highest undamped mode: a large damper on a soft DOF (c = 1e5,
+/// λ ≈ −1e5) pins DOPRI5 at h ≈ 3.3e-5 (tens of thousands of steps for 1 s, where half
+/// the stable step of the ω = 100 mode is 5e-3), and the run is flagged `stiff()`.
+#[test]
+fn a_run_stiff_through_its_damping_is_flagged_stiff() {
+    let sys = diag_system(&[1e4, 1.0], &[0.0, 1e5]);
+    let f = fc::Influence::new(vec![1.0, 1.0], Harmonic::cosine(1.0, 0.5).unwrap()).unwrap();
+    let dp = vibration::integrate::DormandPrince54::new(1e-5, 1e-5).unwrap();
+    let run = Simulation::new(&sys, &f)
+        .span(0.0, 1.0)
+        .unwrap()
+        .run(&dp, Output::steps())
+        .unwrap();
+    let st = run.stats();
+    // Stability-limited by construction: an accuracy-limited run of this smooth
+    // response takes a few hundred steps.
+    assert!(st.steps > 10_000, "{st:?}");
+    assert!(
+        st.stiff(),
+        "{} steps, {} counted limited: {st:?}",
+        st.steps,
+        st.stability_limited
+    );
+}
+
+/// The converse: an undamped SDOF at a loose tolerance takes accuracy-limited steps
+/// longer than half of DOPRI5's stable step (ω h ≤ 0.997), and is not flagged stiff; a
+/// single-mode problem cannot be stiff (an implicit method needs the same steps for the
+/// same accuracy).
+#[test]
+fn a_one_mode_run_at_loose_tolerance_is_not_stiff() {
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Harmonic::cosine(1.0, 0.3).unwrap();
+    let dp = vibration::integrate::DormandPrince54::new(1e-3, 1e-3).unwrap();
+    let run = Simulation::new(&s, &f)
+        .initial(1.0, 0.0)
+        .span(0.0, 100.0)
+        .unwrap()
+        .run(&dp, Output::steps())
+        .unwrap();
+    let st = run.stats();
+    assert!(!st.stiff(), "{st:?}");
+}
+
+/// `with_interior_points(usize::MAX)` is refused (or clamped) with an error, or runs and
+/// finds every crossing; it does not panic or overflow the count of checked points (which
+/// would skip every check).
+#[test]
+fn interior_points_at_usize_max_is_not_a_panic() {
+    use vibration::integrate::{Direction, DormandPrince54, Event, Output};
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let dp = DormandPrince54::new(1e-8, 1e-8).unwrap();
+    let r = std::panic::catch_unwind(|| {
+        let e = [Event::zero_crossing(0, Direction::Either).with_interior_points(usize::MAX)];
+        Simulation::new(&s, &f)
+            .initial(1.0, 0.0)
+            .span(0.0, 10.0)
+            .unwrap()
+            .run(&dp, Output::steps().with_events(&e))
+            .map(|run| run.events().len())
+    });
+    match r {
+        Err(_) => panic!("panicked"),
+        Ok(Ok(n)) => assert_eq!(n, 3, "x = cos t crosses 0 three times in [0, 10]"),
+        Ok(Err(_)) => {}
+    }
+}
+
+/// A NaN of the event function met while *locating* a zero (not at a checked point) is
+/// reported (`NonFinite`, as a NaN at a checked point is) or avoided (the true zero), not
+/// taken as "the other sign" by the root search and returned as the zero. Here g = x − 0.5
+/// except NaN within 1e-7 of the level (narrower than the checked points' spacing, so only
+/// the location meets it).
+#[test]
+fn a_nan_met_while_locating_an_event_is_reported() {
+    use vibration::integrate::{Direction, DormandPrince54, Event};
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let dp = DormandPrince54::new(1e-10, 1e-10).unwrap();
+    let g = |_t: f64, x: &[f64], _v: &[f64]| {
+        let d = x[0] - 0.5;
+        if d.abs() < 1e-7 && d.abs() > 0.0 {
+            f64::NAN
+        } else {
+            d
+        }
+    };
+    let e = [Event::new(g, Direction::Falling).terminal()];
+    let r = Simulation::new(&s, &f)
+        .initial(1.0, 0.0)
+        .span(0.0, 2.0)
+        .unwrap()
+        .run(&dp, Output::steps().with_events(&e));
+    match r {
+        Err(VibrationError::NonFinite { .. }) => eprintln!("NonFinite"),
+        Err(e) => panic!("{e}"),
+        Ok(run) => {
+            let h = &run.events()[0].state;
+            eprintln!("hit at {} x-0.5 = {:e}", h.t, h.x - 0.5);
+            let exact = std::f64::consts::FRAC_PI_3;
+            assert!(
+                (h.t - exact).abs() < 1e-9,
+                "Ok: event 'located' at t = {} (x − 0.5 = {:e}), the zero is at {exact}",
+                h.t,
+                h.x - 0.5
+            );
+        }
+    }
 }

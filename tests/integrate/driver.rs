@@ -2,13 +2,14 @@
 //! progress report, the last step on its own): what the observer, the progress callback
 //! and the result see must not depend on where the blocks end.
 
-use vibration::forcing::{Harmonic, Step};
+use std::cell::Cell;
+use vibration::forcing::{self as fc, Harmonic, Step};
 use vibration::integrate::{
-    Control, Dynamics, Forced, GeneralizedAlpha, Integrator, Newmark, RungeKutta4, Simulation,
-    State, StateTransition,
+    Control, Direction, DormandPrince54, DormandPrince853, Dynamics, Event, Forced,
+    GeneralizedAlpha, Integrator, Newmark, RungeKutta4, Simulation, State, StateTransition,
 };
 use vibration::integrate::{Fixed, Output};
-use vibration::{ClosedForm, MassSpringDamper, VibrationError};
+use vibration::{ChainLink, ClosedForm, MassSpringDamper, MdofSystem, VibrationError};
 
 const H: f64 = 0.01;
 // Not a multiple of 32: the last block is short, and the last step is shortened.
@@ -263,4 +264,376 @@ fn exact_stepping_evaluates_the_load_once_a_step() {
         )
         .unwrap();
     assert_eq!(calls.get(), 1 + STEPS, "three DOF");
+}
+
+/// A named run that counts its evaluations.
+type Case<'a> = (&'a str, Box<dyn Fn(&Cell<usize>) -> usize + 'a>);
+
+/// A Dynamics wrapper counting evaluations, against Stats::evaluations.
+struct Counting<'a, D> {
+    d: D,
+    n: &'a Cell<usize>,
+}
+
+impl<D: Dynamics<f64>> Dynamics<f64> for Counting<'_, D> {
+    type Coords = D::Coords;
+    fn dof(&self) -> usize {
+        self.d.dof()
+    }
+    fn zero_coords(&self) -> D::Coords {
+        self.d.zero_coords()
+    }
+    fn acceleration(&mut self, t: f64, x: &D::Coords, v: &D::Coords, a: &mut D::Coords) {
+        self.n.set(self.n.get() + 1);
+        self.d.acceleration(t, x, v, a)
+    }
+    fn velocity_independent(&self) -> bool {
+        self.d.velocity_independent()
+    }
+    fn next_discontinuity(&self, after: f64) -> Option<f64> {
+        self.d.next_discontinuity(after)
+    }
+    fn energy(&self, x: &D::Coords, v: &D::Coords) -> f64 {
+        self.d.energy(x, v)
+    }
+}
+
+/// `Stats::evaluations` counts every call of the dynamics' acceleration: DOPRI5 on
+/// steps, with a given initial step and on a grid, DOP853 on a grid and with events.
+#[test]
+fn stats_evaluations_match_the_calls() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f = Harmonic::cosine(2.0, 4.5).unwrap();
+    let times: Vec<f64> = (0..=50).map(|i| 0.2 * i as f64).collect();
+    let mut report = vec![];
+    let cases: Vec<Case<'_>> = vec![
+        (
+            "DP54 run_adaptive",
+            Box::new(|n| {
+                let d = Counting {
+                    d: Forced::new(&s, &f).unwrap(),
+                    n,
+                };
+                Simulation::from_dynamics(d)
+                    .initial(0.1, 0.0)
+                    .span(0.0, 10.0)
+                    .unwrap()
+                    .run(&crate::dopri5_at(1e-8), Output::steps())
+                    .unwrap()
+                    .stats()
+                    .evaluations
+            }),
+        ),
+        (
+            "DP54 with_initial_step",
+            Box::new(|n| {
+                let d = Counting {
+                    d: Forced::new(&s, &f).unwrap(),
+                    n,
+                };
+                Simulation::from_dynamics(d)
+                    .initial(0.1, 0.0)
+                    .span(0.0, 10.0)
+                    .unwrap()
+                    .run(
+                        &crate::dopri5_at(1e-8).with_initial_step(1e-3).unwrap(),
+                        Output::steps(),
+                    )
+                    .unwrap()
+                    .stats()
+                    .evaluations
+            }),
+        ),
+        (
+            "DP54 on grid",
+            Box::new(|n| {
+                let d = Counting {
+                    d: Forced::new(&s, &f).unwrap(),
+                    n,
+                };
+                Simulation::from_dynamics(d)
+                    .initial(0.1, 0.0)
+                    .span(0.0, 10.0)
+                    .unwrap()
+                    .run(&crate::dopri5_at(1e-8), Output::at(&times))
+                    .unwrap()
+                    .stats()
+                    .evaluations
+            }),
+        ),
+        (
+            "DOP853 on grid",
+            Box::new(|n| {
+                let d = Counting {
+                    d: Forced::new(&s, &f).unwrap(),
+                    n,
+                };
+                Simulation::from_dynamics(d)
+                    .initial(0.1, 0.0)
+                    .span(0.0, 10.0)
+                    .unwrap()
+                    .run(&crate::dop853_at(1e-8), Output::at(&times))
+                    .unwrap()
+                    .stats()
+                    .evaluations
+            }),
+        ),
+        (
+            "DOP853 events",
+            Box::new(|n| {
+                let d = Counting {
+                    d: Forced::new(&s, &f).unwrap(),
+                    n,
+                };
+                let ev = [Event::zero_crossing(0, Direction::Either)];
+                Simulation::from_dynamics(d)
+                    .initial(0.1, 0.0)
+                    .span(0.0, 10.0)
+                    .unwrap()
+                    .run(&crate::dop853_at(1e-8), Output::steps().with_events(&ev))
+                    .unwrap()
+                    .stats()
+                    .evaluations
+            }),
+        ),
+    ];
+    let mut bad = false;
+    for (name, c) in &cases {
+        let n = Cell::new(0);
+        let reported = c(&n);
+        report.push(format!("{name}: reported {reported}, made {}", n.get()));
+        bad |= reported != n.get();
+    }
+    println!("{}", report.join("\n"));
+    assert!(!bad, "{}", report.join("; "));
+}
+
+/// Extreme spans and step bounds: spans at the ends of the f64 range, a negative
+/// span, an empty span, step budgets of 0 and 1, h_min above the span, tolerances
+/// below rounding and far above the response, a component tolerance of the wrong size,
+/// invalid and underflowing fixed steps, and an output grid with duplicates at t0 and t1.
+#[test]
+fn extreme_spans_and_step_bounds() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f = Harmonic::cosine(2.0, 4.5).unwrap();
+    let sim = |t0: f64, t1: f64| Simulation::new(&s, &f).initial(0.1, 0.0).span(t0, t1);
+    // Times near the end of the range: the load cos(ω t) is finite there (its phase is
+    // reduced modulo 2π), but a step of the adaptive size does not move t = −MAX, or
+    // the step budget runs out before a step is taken.
+    let r = sim(-f64::MAX, f64::MAX).unwrap().run(
+        &crate::dopri5_at(1e-8).with_max_steps(1000),
+        Output::steps(),
+    );
+    assert!(
+        matches!(r, Err(VibrationError::StepSizeUnderflow { t, .. }) if t == -f64::MAX),
+        "{:?}",
+        r.err()
+    );
+    let r = sim(-f64::MAX, f64::MAX)
+        .unwrap()
+        .run(&RungeKutta4.with_step(1e300), Output::steps());
+    assert!(
+        matches!(r, Err(VibrationError::MaxStepsExceeded { .. })),
+        "{:?}",
+        r.err()
+    );
+    // (ω h = 5e307: past RK4's stability limit, refused before the load is evaluated.)
+    let r = sim(1e308, 1.7e308)
+        .unwrap()
+        .run(&RungeKutta4.with_step(1e307), Output::steps());
+    assert!(
+        matches!(r, Err(VibrationError::UnstableStep { .. })),
+        "{:?}",
+        r.err()
+    );
+    let r = sim(-5.0, -4.0)
+        .unwrap()
+        .run(&crate::dopri5_at(1e-8), Output::steps())
+        .unwrap();
+    assert_eq!(r.last().unwrap().t, -4.0);
+    let r = sim(1.0, 1.0)
+        .unwrap()
+        .run(&crate::dopri5_at(1e-8), Output::steps())
+        .unwrap();
+    assert_eq!((r.len(), r.stats().steps), (1, 0));
+    for n in [0, 1] {
+        let r = sim(0.0, 1.0)
+            .unwrap()
+            .run(&crate::dopri5_at(1e-8).with_max_steps(n), Output::steps());
+        assert!(
+            matches!(r, Err(VibrationError::MaxStepsExceeded { steps, .. }) if steps == n),
+            "max_steps {n}: {:?}",
+            r.err()
+        );
+    }
+    // h_min above the span: the first step (the whole span) is rejected, and the next
+    // would be below h_min.
+    let r = sim(0.0, 1.0).unwrap().run(
+        &crate::dopri5_at(1e-8)
+            .with_step_bounds(10.0, 100.0)
+            .unwrap(),
+        Output::steps(),
+    );
+    assert!(
+        matches!(r, Err(VibrationError::StepSizeUnderflow { t: 0.0, .. })),
+        "{:?}",
+        r.err()
+    );
+    // A relative tolerance below the rounding of f64 is refused up front.
+    assert!(matches!(
+        DormandPrince54::new(1e-300, 1e-300),
+        Err(VibrationError::InvalidTolerance { name: "rtol", .. })
+    ));
+    // A huge tolerance: a handful of steps to the end, no failure.
+    let tol = 1e300;
+    let r = sim(0.0, 1.0)
+        .unwrap()
+        .run(&crate::dopri5_at(tol), Output::steps())
+        .unwrap();
+    assert!(
+        r.last().unwrap().t == 1.0 && r.stats().steps < 20,
+        "{:?}",
+        r.stats()
+    );
+    let r = sim(0.0, 1.0)
+        .unwrap()
+        .run(&crate::dop853_at(tol), Output::steps())
+        .unwrap();
+    assert!(
+        r.last().unwrap().t == 1.0 && r.stats().steps < 20,
+        "{:?}",
+        r.stats()
+    );
+    let r = sim(0.0, 1.0).unwrap().run(
+        &crate::dopri5_at(1e-8)
+            .with_component_atol(vec![1e-8])
+            .unwrap(),
+        Output::steps(),
+    );
+    assert_eq!(
+        r.unwrap_err(),
+        VibrationError::StateSize {
+            expected: 2,
+            got: 1
+        }
+    );
+    for h in [f64::NAN, 0.0, f64::INFINITY] {
+        let r = sim(0.0, 1.0)
+            .unwrap()
+            .run(&RungeKutta4.with_step(h), Output::steps());
+        assert!(
+            matches!(r, Err(VibrationError::InvalidStep { .. })),
+            "h {h:e}: {:?}",
+            r.err()
+        );
+    }
+    for h in [5e-324, 1e-300] {
+        let r = sim(0.0, 1.0)
+            .unwrap()
+            .run(&RungeKutta4.with_step(h), Output::steps());
+        assert!(
+            matches!(r, Err(VibrationError::StepSizeUnderflow { .. })),
+            "h {h:e}: {:?}",
+            r.err()
+        );
+    }
+    // A step larger than the span: one step, shortened to end at t1 (and checked for
+    // stability at that length: ω h = 0.5 here, 5 over [0, 1], which RK4 refuses).
+    let r = sim(0.0, 0.1)
+        .unwrap()
+        .run(&RungeKutta4.with_step(1e300), Output::steps())
+        .unwrap();
+    assert_eq!((r.len(), r.last().unwrap().t), (2, 0.1));
+    let r = sim(0.0, 1.0)
+        .unwrap()
+        .run(&RungeKutta4.with_step(1e300), Output::steps());
+    assert!(
+        matches!(r, Err(VibrationError::UnstableStep { h: 1.0, .. })),
+        "{r:?}"
+    );
+    // f32 at rtol 1e-10 (below its rounding) is refused; at 1e-5 it runs in a few
+    // hundred steps.
+    assert!(matches!(
+        DormandPrince853::new(1e-10_f32, 1e-10),
+        Err(VibrationError::InvalidTolerance { name: "rtol", .. })
+    ));
+    let s32 = vibration::MassSpringDamper::<f32>::new(1.0_f32, 0.4, 25.0).unwrap();
+    let f32_ = fc::Harmonic::<f32>::cosine(2.0_f32, 4.5).unwrap();
+    let r = Simulation::new(&s32, &f32_)
+        .initial(0.1, 0.0)
+        .span(0.0, 10.0)
+        .unwrap()
+        .run(
+            &DormandPrince853::new(1e-5_f32, 1e-5).unwrap(),
+            Output::steps(),
+        )
+        .unwrap();
+    assert!(r.stats().steps < 1000, "{:?}", r.stats());
+    // grid with duplicates, times at t0 and t1
+    let times = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
+    let r = sim(0.0, 1.0)
+        .unwrap()
+        .run(&crate::dop853_at(1e-10), Output::at(&times))
+        .unwrap();
+    let exact = s.harmonic_response(f, 0.1, 0.0).unwrap();
+    assert_eq!(r.times(), &times);
+    for (t, x) in r.times().iter().zip(r.displacements()) {
+        assert!((x - exact.at(*t).unwrap().x).abs() < 1e-9);
+    }
+}
+
+/// A trajectory that memory cannot hold is refused before the first step
+/// (`TooLarge`), at once: 2⁵² steps of a 10-DOF chain and of one DOF.
+#[test]
+fn a_trajectory_too_large_for_memory_is_refused() {
+    use vibration::integrate::Newmark;
+    let link = ChainLink {
+        mass: 1.0,
+        stiffness: 1.0,
+        damping: 0.0,
+    };
+    let chain = MdofSystem::chain(&[link; 10]).unwrap();
+    let zero = fc::Influence::new(vec![0.0; 10], Step::constant(0.0).unwrap()).unwrap();
+    // 2⁵² steps of 10 DOF: 2⁵² · (16 + 3 · 104) bytes, more than any address space.
+    let start = std::time::Instant::now();
+    let r = Simulation::new(&chain, &zero)
+        .span(0.0, 2f64.powi(52) * 0.01)
+        .unwrap()
+        .max_steps(usize::MAX)
+        .run(
+            &Newmark::average_acceleration().with_step(0.01),
+            Output::steps(),
+        );
+    assert!(
+        matches!(
+            r,
+            Err(VibrationError::TooLarge {
+                name: "trajectory",
+                ..
+            })
+        ),
+        "{r:?}"
+    );
+    assert!(start.elapsed().as_secs_f64() < 5.0);
+    // The same for one DOF (no heap coordinates) and on an output grid.
+    let s = MassSpringDamper::new(1.0, 0.0, 1.0).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let r = Simulation::new(&s, &f)
+        .span(0.0, 2f64.powi(52) * 0.01)
+        .unwrap()
+        .max_steps(usize::MAX)
+        .run(
+            &Newmark::average_acceleration().with_step(0.01),
+            Output::steps(),
+        );
+    assert!(
+        matches!(
+            r,
+            Err(VibrationError::TooLarge {
+                name: "trajectory",
+                ..
+            })
+        ),
+        "{r:?}"
+    );
 }

@@ -7,11 +7,13 @@ use nalgebra::{DVector, Vector2};
 use serde_json::Value;
 use vibration::forcing::{AtDof, Bump, Harmonic, RoadInput, RoadProfile, Sampled, Step};
 use vibration::integrate::{
-    Control, Fixed, Method, Newmark, Output, RungeKutta4, Simulation, StateTransition,
+    Control, Dynamics, Fixed, Forced, Integrator, LinearDynamics, Method, Newmark, Output,
+    RungeKutta4, Simulation, State, StateTransition,
 };
+use vibration::structures::{GroundMotion, PeakSearch, response_history};
 use vibration::{
     ChainLink, ClosedForm, MassSpringDamper, MdofSystem, QuarterCar, QuarterCarParameters,
-    VibrationError,
+    SecondOrderSystem, VibrationError,
 };
 
 #[test]
@@ -642,8 +644,8 @@ impl vibration::SecondOrderSystem<f64> for Oscillators {
 }
 
 /// Exact stepping refuses, at once and with a typed error naming the alternatives, a
-/// system whose transition it cannot compute in reasonable time (the issue's
-/// reproducer: 10 steps of a 1000-DOF chain took 285 s).
+/// system larger than `StateTransition::MAX_DOF`, whose dense transition it cannot
+/// compute in reasonable time (a 1000-DOF chain, and one DOF past the limit).
 #[test]
 fn exact_stepping_refuses_systems_beyond_its_limit() {
     let limit = StateTransition::<f64>::MAX_DOF;
@@ -674,4 +676,213 @@ fn exact_stepping_refuses_systems_beyond_its_limit() {
         // Refused before any work.
         assert!(start.elapsed().as_secs_f64() < 1.0, "{:?}", start.elapsed());
     }
+}
+
+/// Harmonic hold: ω h_last a multiple of π on the shortened last step (0.85 = 3·0.25 +
+/// 0.1, ω·0.1 = π): the hold is exact there too (to 1e-15, not `Diverged`).
+#[test]
+fn harmonic_hold_last_step_multiple_of_pi() {
+    use vibration::integrate::{Fixed, Output, StateTransition};
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let w = 10.0 * std::f64::consts::PI;
+    let f = Harmonic::cosine(1.0, w).unwrap();
+    let st = StateTransition::harmonic_hold(w).unwrap();
+    let r = Simulation::new(&s, &f)
+        .span(0.0, 0.85)
+        .unwrap()
+        .run(&Fixed::new(st, 0.25), Output::steps())
+        .unwrap()
+        .last()
+        .unwrap();
+    let exact = s.harmonic_response(f, 0.0, 0.0).unwrap().at(0.85).unwrap();
+    assert!(
+        r.t == 0.85 && (r.x - exact.x).abs() < 1e-15,
+        "{r:?} vs {exact:?}"
+    );
+}
+
+/// A sampled record stepped exactly with a first-order hold, to the end of the record:
+/// the last step must evaluate the load at the last sample, not one ulp past it (where
+/// the record is silent). Here `t₁₉₉₉ + h = 20.000000000000004 > 20`, so the driver must
+/// end the last step exactly at t1; an evaluation past the record puts the last point off
+/// by 1.5e-3 relative. The oracle is the exact Nigam–Jennings recurrence of the
+/// structures module.
+#[test]
+fn exact_stepping_reaches_the_last_sample_of_a_record() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let samples: Vec<f64> = (0..2001).map(|i| (i as f64 * 0.037).sin() + 0.3).collect();
+    let record = GroundMotion::new(0.01, samples.clone()).unwrap();
+    let nj = response_history(
+        &record,
+        std::f64::consts::TAU / 5.0,
+        0.04,
+        PeakSearch::Samples,
+    )
+    .unwrap();
+    // u'' + 2ζω u' + ω² u = −a_g: the force on a unit mass is −a_g.
+    let load = Sampled::uniform(0.0, 0.01, samples.iter().map(|a| -a).collect()).unwrap();
+    let run = Simulation::new(&s, &load)
+        .initial(0.0, 0.0)
+        .span(0.0, record.duration())
+        .unwrap()
+        .run(
+            &StateTransition::first_order_hold().with_step(0.01),
+            Output::steps(),
+        )
+        .unwrap();
+    let x = run.displacements();
+    assert_eq!(x.len(), nj.displacement.len());
+    let scale = nj.displacement.iter().fold(0.0_f64, |m, u| m.max(u.abs()));
+    for (i, (a, b)) in x.iter().zip(&nj.displacement).enumerate() {
+        assert!((a - b).abs() <= 1e-12 * scale, "sample {i}: {a} vs {b}");
+    }
+}
+
+/// A plant under a digital controller, the zero-order hold's own use case ("a digital
+/// controller's output"), written as a `LinearDynamics` whose load is the held command.
+struct Plant<'a> {
+    system: &'a MassSpringDamper<f64>,
+    command: f64,
+}
+
+impl Dynamics<f64> for Plant<'_> {
+    type Coords = f64;
+    fn dof(&self) -> usize {
+        1
+    }
+    fn zero_coords(&self) -> f64 {
+        0.0
+    }
+    fn acceleration(&mut self, _t: f64, x: &f64, v: &f64, a: &mut f64) {
+        self.system.acceleration(x, v, &self.command, a);
+    }
+    fn velocity_independent(&self) -> bool {
+        false
+    }
+}
+
+impl LinearDynamics<f64> for Plant<'_> {
+    type System = MassSpringDamper<f64>;
+    fn system(&self) -> &MassSpringDamper<f64> {
+        self.system
+    }
+    fn load(&mut self, _t: f64, f: &mut f64) {
+        *f = self.command;
+    }
+}
+
+/// Stepped by hand (`Integrator::advance`), setting the command before each step, each
+/// step reads its start load, so the new command acts on the step it is set for: one
+/// workspace for the run gives the same states as a fresh workspace for every step (a
+/// step that started from an end load kept from the step before would act every command
+/// one step late).
+#[test]
+fn a_held_command_acts_on_the_step_it_is_set_for() {
+    let s = MassSpringDamper::new(1.0, 0.2, 4.0).unwrap();
+    let zoh = StateTransition::zero_order_hold();
+    let h = 0.05;
+    // The command sequence of a proportional-derivative controller, stepped twice: with
+    // one workspace for the run, and with a fresh workspace for every step (nothing
+    // carried between steps: the exact zero-order hold of each command).
+    let run = |fresh_each_step: bool| {
+        let mut d = Plant {
+            system: &s,
+            command: 0.0,
+        };
+        let mut ws = zoh.workspace(&d, h).unwrap();
+        let mut st = State {
+            t: 0.0,
+            x: 1.0,
+            v: 0.0,
+            a: 0.0,
+        };
+        d.acceleration(0.0, &st.x, &st.v, &mut st.a);
+        let mut xs = Vec::new();
+        for k in 0..40 {
+            d.command = -8.0 * st.x - 2.0 * st.v;
+            if fresh_each_step {
+                ws = zoh.workspace(&d, h).unwrap();
+            }
+            zoh.advance(&mut d, &mut ws, &mut st, h, (k + 1) as f64 * h);
+            xs.push(st.x);
+        }
+        xs
+    };
+    let (kept, fresh) = (run(false), run(true));
+    for (k, (a, b)) in kept.iter().zip(&fresh).enumerate() {
+        assert!(
+            (a - b).abs() <= 1e-14 * b.abs().max(1e-3),
+            "step {k}: {a} with the run's workspace, {b} with a fresh one"
+        );
+    }
+}
+
+/// The same with the crate's own `Forced`: a run stepped by hand in two phases with two
+/// loads (nothing, then a constant force from t = 0.5), one workspace for both (its type
+/// does not depend on the load). The first step of the second phase starts from the
+/// second load's value at 0.5, not from the first phase's end load (0): both runs end on
+/// the step response to 4 N from t = 0.5, to 1e-14.
+#[test]
+fn a_workspace_does_not_carry_a_load_across_dynamics() {
+    let s = MassSpringDamper::new(1.0, 0.2, 4.0).unwrap();
+    let (off, on) = (Step::constant(0.0).unwrap(), Step::constant(4.0).unwrap());
+    let zoh = StateTransition::zero_order_hold();
+    let h = 0.05;
+    let phases = |reuse: bool| {
+        let mut d1 = Forced::new(&s, &off).unwrap();
+        let mut d2 = Forced::new(&s, &on).unwrap();
+        let mut ws = zoh.workspace(&d1, h).unwrap();
+        let mut st = State {
+            t: 0.0,
+            x: 0.0,
+            v: 0.0,
+            a: 0.0,
+        };
+        for k in 0..10 {
+            zoh.advance(&mut d1, &mut ws, &mut st, h, (k + 1) as f64 * h);
+        }
+        if !reuse {
+            ws = zoh.workspace(&d2, h).unwrap();
+        }
+        for k in 10..20 {
+            zoh.advance(&mut d2, &mut ws, &mut st, h, (k + 1) as f64 * h);
+        }
+        st.x
+    };
+    let (reused, fresh) = (phases(true), phases(false));
+    // The exact answer: the step response to 4 N from t = 0.5, at t = 1.
+    let exact = s.step_response(on).unwrap().at(0.5).unwrap().x;
+    assert!((fresh - exact).abs() < 1e-14, "{fresh} vs {exact}");
+    assert!(
+        (reused - exact).abs() < 1e-14,
+        "reused workspace: {reused}, exact {exact}"
+    );
+}
+
+/// The driver's exact stepping (which carries each step's end load to the next step)
+/// agrees with the closed forms, landing steps included: a first-order hold over a step
+/// load switched on at 0.32, with a free response from x₀ = 0.1, to 1e-13 at t = 1.
+#[test]
+fn the_driver_carries_the_end_load_between_exact_steps() {
+    let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
+    let f = Step::new(1.0, 0.32).unwrap();
+    let foh = StateTransition::first_order_hold();
+    let last_run = Simulation::new(&s, &f)
+        .initial(0.1, 0.0)
+        .span(0.0, 1.0)
+        .unwrap()
+        .run(
+            &Fixed::new(foh, 0.01),
+            Output::observe(&mut |_| Control::Continue),
+        )
+        .unwrap();
+    let (last, _) = (last_run.last().unwrap(), last_run.stats());
+    let exact_free: f64 = s.free_response(0.1, 0.0).unwrap().at(1.0).unwrap().x;
+    let exact_step = s
+        .step_response(Step::constant(1.0).unwrap())
+        .unwrap()
+        .at(1.0 - 0.32)
+        .unwrap()
+        .x;
+    assert!((last.x - (exact_free + exact_step)).abs() < 1e-13);
 }

@@ -10,10 +10,19 @@ mod discontinuity;
 mod dop853;
 mod driver;
 mod exact;
-mod hostile;
 mod implicit;
 mod operators_loads;
 mod order;
-mod regressions;
-mod review_findings;
-mod review_integrate;
+mod stability;
+
+use vibration::integrate::{DormandPrince54, DormandPrince853};
+
+/// DOPRI5 at `rtol = atol = tol`.
+fn dopri5_at(tol: f64) -> DormandPrince54<f64> {
+    DormandPrince54::new(tol, tol).unwrap()
+}
+
+/// DOP853 at `rtol = atol = tol`.
+fn dop853_at(tol: f64) -> DormandPrince853<f64> {
+    DormandPrince853::new(tol, tol).unwrap()
+}

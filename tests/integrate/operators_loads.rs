@@ -7,9 +7,10 @@ use vibration::forcing::{
     AtDof, Bump, Forcing, Harmonic, HarmonicRoad, Influence, Load, RectangularPulse, RoadInput,
     RoadProfile, Sampled, SampledRoad, Step, load_fn,
 };
+use vibration::integrate::{Output, RungeKutta4, Simulation};
 use vibration::system::{Coordinates, DampingStructure};
 use vibration::{
-    BaseExcited, ChainLink, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
+    BaseExcited, ChainLink, ClosedForm, MassSpringDamper, MdofSystem, ParallelRlc, QuarterCar,
     QuarterCarParameters, SecondOrderSystem, SeriesRlc, VibrationError,
 };
 
@@ -509,4 +510,50 @@ fn phases_beyond_the_range_are_reduced() {
     assert!(road.height(1e308).is_finite() && road.rate(-1e308).is_finite());
     // Where the phase is representable, the values are those of cos(ωt + φ) as before.
     assert_eq!(h.force(0.7), 2.0 * (10.0_f64 * 0.7 + 0.3).cos());
+}
+
+/// The scalar acceleration where `k/m = 2⁻¹¹⁰⁰` underflows to exactly 0 (neither
+/// subnormal nor infinite once rounded) keeps the spring: the division
+/// `(f − c v − k x)/m` gives the exact `−2⁻⁹⁰⁰`, where a product with the rounded ratio
+/// `k/m` would drop the spring. The same in f32 with numbers of a less exotic size.
+#[test]
+fn an_acceleration_whose_k_over_m_underflows_keeps_the_spring() {
+    let (m, k) = (2f64.powi(600), 2f64.powi(-500)); // both normal, k/m = 2^-1100
+    let s = MassSpringDamper::new(m, 0.0, k).unwrap();
+    let x = 2f64.powi(200);
+    let mut a = 0.0;
+    s.acceleration(&x, &0.0, &0.0, &mut a);
+    assert_eq!(a, -(2f64.powi(-900)));
+
+    // The same in f32, with numbers of a less exotic size.
+    let s = MassSpringDamper::new(1e30_f32, 0.0, 1e-20).unwrap(); // k/m = 1e-50 -> 0
+    let mut a = 0.0_f32;
+    s.acceleration(&1e25, &0.0, &0.0, &mut a);
+    let exact = -(1e-20_f32 as f64 * 1e25_f32 as f64 / 1e30_f32 as f64);
+    assert!(((a as f64 - exact) / exact).abs() < 1e-6, "{a} vs {exact}");
+}
+
+/// The consequence in a run: the system `m = 2⁶⁰⁰, k = 2⁻⁵⁰⁰` (ω₀ = 2⁻⁵⁵⁰ rad/s) over half
+/// a period goes from x₀ to −x₀, in the closed form and in RK4 (a run that dropped the
+/// spring would leave x at x₀).
+#[test]
+fn a_slow_heavy_oscillator_still_oscillates() {
+    let (m, k) = (2f64.powi(600), 2f64.powi(-500));
+    let s = MassSpringDamper::new(m, 0.0, k).unwrap();
+    let f = Step::constant(0.0).unwrap();
+    let half = std::f64::consts::PI * 2f64.powi(550);
+    let x0 = 2f64.powi(200);
+    let run = Simulation::new(&s, &f)
+        .initial(x0, 0.0)
+        .span(0.0, half)
+        .unwrap()
+        .run(&RungeKutta4.with_step(half / 1000.0), Output::steps())
+        .unwrap();
+    let closed = s.free_response(x0, 0.0).unwrap().at(half).unwrap().x;
+    assert!((closed / x0 + 1.0).abs() < 1e-12, "closed form {closed:e}");
+    assert!(
+        (run.last().unwrap().x / x0 + 1.0).abs() < 1e-9,
+        "RK4 x(T)/x0 = {}",
+        run.last().unwrap().x / x0
+    );
 }

@@ -4,6 +4,6 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod graded;
 mod mdof;
 mod modes;
-mod review_modal;

@@ -623,7 +623,7 @@ fn rayleigh_fit_of_frequencies_far_apart() {
     assert!(Rayleigh::fit(1e-300, 0.05, 1e300, 0.0).is_err());
 }
 
-/// Ten unit masses on unit springs whose ground spring is `k₁` (issue 14 item 9).
+/// Ten unit masses on unit springs whose ground spring is `k₁`.
 fn graded_chain(k1: f64) -> MdofSystem<f64> {
     let links: Vec<ChainLink<f64>> = (0..10)
         .map(|i| ChainLink {

@@ -1,5 +1,5 @@
-//! Regression tests for every reproducer of issue 8 ("no silently wrong answer anywhere
-//! in the floating-point range"): each input against its exact value, computed with
+//! The scalar models at the extremes of the floating-point range (no silently wrong
+//! answer anywhere in it): each input against its exact value, computed with
 //! mpmath at 1200 digits for the exact input doubles (free, forced, step and impulse
 //! responses by superposing the exact characteristic roots and the exact steady state,
 //! which at that precision cancels harmlessly), to within a few ulps times the

@@ -1,10 +1,12 @@
 #![allow(clippy::excessive_precision)]
-//! Review of the relatively accurate modes, rigid-body classification, Rayleigh::fit and
-//! Frf::condition_estimate. The `defect_*` tests fail on the reviewed commit (752bbc0);
-//! `passing_*` are checks that hold (kept as regression guards); the bench and the defects
-//! not yet fixed are `#[ignore]` (each says why).
-//! References: mpmath at 200 digits on the exact f64 entries (scripts in the review report)
-//! or closed forms stated at each test.
+//! Strongly graded systems (entries over hundreds of orders of magnitude, soft springs
+//! beside stiff ones): relatively accurate modes from the element path, the rigid-body
+//! classification, complex modes under a change of units, `Rayleigh::fit` at close
+//! frequencies, effective masses at a subnormal ω². The cases still open are
+//! `#[ignore]`, each with the reason; the timing comparison with nalgebra's symmetric
+//! eigensolver is `#[ignore]` too.
+//! References: mpmath at 200 digits on the exact f64 entries, or closed forms stated at
+//! each test.
 use nalgebra::DMatrix;
 use vibration::modal::{Modes, Rayleigh, complex_modes};
 use vibration::{ChainLink, MassSpringDamper, MdofSystem, SecondOrderSystem};
@@ -38,7 +40,7 @@ fn rel(a: f64, b: f64) -> f64 {
 /// to a subnormal (its square root keeps ~10 bits).
 #[test]
 #[ignore = "known defect: an element's scaled stiffness underflows to 0 (k = 1e-305 next to 1e30) and the mode is taken as rigid"]
-fn defect_element_scaling_underflows_soft_spring() {
+fn element_scaling_keeps_a_soft_spring_beside_a_stiff_one() {
     // k₁ 2^-s → 0: ω₁ = 0 and "rigid body" for a fully elastic chain.
     let s = chain(&[1.0, 1.0], &[1e-305, 1e30]);
     let m = Modes::new(&s).unwrap();
@@ -61,7 +63,7 @@ fn defect_element_scaling_underflows_soft_spring() {
 
 #[test]
 #[ignore = "known defect: an element's scaled stiffness lands in the subnormals (k = 1e-290 next to 1e30) and its square root keeps ~10 bits"]
-fn defect_element_scaling_subnormal_loses_digits() {
+fn element_scaling_keeps_the_digits_of_a_subnormal_scaled_spring() {
     // k₁ 2^-s lands in the subnormals: no fallback, ω₁ silently off.
     let s = chain(&[1.0, 1.0], &[1e-290, 1e30]);
     let w1 = Modes::new(&s).unwrap().frequencies()[0].value();
@@ -81,7 +83,7 @@ fn defect_element_scaling_subnormal_loses_digits() {
 /// doc says "When K is positive definite no mode is rigid-body".
 #[test]
 #[ignore = "known defect: a graded positive definite K given without elements falls to the QR path through the Rayleigh-quotient floor"]
-fn defect_graded_pd_stiffness_without_elements_loses_low_mode() {
+fn graded_pd_stiffness_without_elements_keeps_its_low_mode() {
     let n = 5;
     let d: Vec<f64> = (0..n).map(|i| 10f64.powi(-8 * i as i32)).collect();
     let k = DMatrix::from_fn(n, n, |i, j| (if i == j { 1.0 } else { 0.3 }) * d[i] * d[j]);
@@ -107,12 +109,12 @@ fn defect_graded_pd_stiffness_without_elements_loses_low_mode() {
 }
 
 /// A one-DOF oscillator m = 1, k = 1e-20 (ω = 1e-10 rad/s; the same system as m = k = 1
-/// with time in units of 1e10 s): `complex_modes` reports two rigid-body modes λ = 0. The
-/// tolerance |λ|² ≤ 128 n ε ‖A‖ is absolute in the unbalanced state matrix, whose ‖A‖ ≥ 1
-/// from its identity block whatever the system's time scale; the 2×2 problem itself has
-/// λ = ±1e-10 i to full precision. Same with damping (m = 1, c = 1e-12, k = 1e-14).
+/// with time in units of 1e10 s) has two elastic complex modes λ = ±1e-10 i, to 1e-10
+/// relative, not two rigid-body modes λ = 0: the rigid-body test must be relative to the
+/// system's own time scale, not absolute in the state matrix (whose ‖A‖ ≥ 1 from its
+/// identity block). Same with damping (m = 1, c = 1e-12, k = 1e-14).
 #[test]
-fn defect_complex_modes_soft_sdof_reported_rigid() {
+fn complex_modes_of_a_soft_sdof_are_elastic() {
     for (c, k) in [(0.0, 1e-20), (1e-12, 1e-14)] {
         let s = MassSpringDamper::new(1.0f64, c, k).unwrap();
         let cm = complex_modes(&s).unwrap();
@@ -131,13 +133,12 @@ fn defect_complex_modes_soft_sdof_reported_rigid() {
 }
 
 /// Equal targets ζ₁ = ζ₂ = ζ at close frequencies: exactly α = 2ζω₁ω₂/(ω₁+ω₂),
-/// β = 2ζ/(ω₁+ω₂) (no cancellation). The fit forms ζ₁ − ζ₂r with r = ω₁/ω₂ rounded, which
-/// cancels to the rounding of ζ₂r: relative error ≈ ε/(1 − r). f64 at ω₂ = 1 + 1e-10:
-/// α, β 1.0e-10 off (promise ~1e-12); at ω₂ = 1 + 2ε: α = β = 0.046875 (6 % off); at
-/// 1 + ε: 0.0625 (25 %). f32 at 1 + ε₃₂: 0.0625 (25 %). A cure: ζ₁ − ζ₂r =
-/// (ζ₁ − ζ₂) + ζ₂(1 − r) with the exact 1 − r = (ω₂ − ω₁)/ω₂ already computed for d.
+/// β = 2ζ/(ω₁+ω₂), to 1e-12 in f64 at ω₂ = 1 + 1e-10 and 1 + 2ε, and to 1e-5 in f32 at
+/// 1 + ε₃₂. Forming ζ₁ − ζ₂r with r = ω₁/ω₂ rounded cancels to the rounding of ζ₂r
+/// (relative error ≈ ε/(1 − r): 25 % at 1 + ε); (ζ₁ − ζ₂) + ζ₂(1 − r) with the exact
+/// 1 − r = (ω₂ − ω₁)/ω₂ does not.
 #[test]
-fn defect_rayleigh_fit_close_frequencies_cancels() {
+fn rayleigh_fit_at_close_frequencies_does_not_cancel() {
     let z = 0.05f64;
     for w2 in [1.0 + 1e-10, 1.0 + 2.0 * f64::EPSILON] {
         let r = Rayleigh::fit(1.0, z, w2, z).unwrap();
@@ -170,7 +171,7 @@ fn defect_rayleigh_fit_close_frequencies_cancels() {
 /// subnormal range.
 #[test]
 #[ignore = "known defect: Γ = φᵀ(Kι)/ω² with ω² subnormal loses digits"]
-fn defect_effective_mass_subnormal_omega_squared() {
+fn effective_masses_at_a_subnormal_omega_squared() {
     let unit = Modes::new(&chain(&[1.0; 3], &[1.0; 3]))
         .unwrap()
         .effective_mass_fraction(&[1.0; 3])
@@ -201,7 +202,7 @@ fn defect_effective_mass_subnormal_omega_squared() {
 /// n − 1 nonzero elements, would keep it).
 #[test]
 #[ignore = "known defect: a free–free chain (K singular) takes the QR path, absolutely accurate only, though its elements determine the soft mode"]
-fn defect_free_free_chain_soft_mode_only_absolutely_accurate() {
+fn free_free_chain_soft_mode_relatively_accurate() {
     for (k2, want) in [
         (1e-10, 1.1547005383471765351e-5),
         (1e-14, 1.1547005383792483208e-7),
@@ -219,13 +220,12 @@ fn defect_free_free_chain_soft_mode_only_absolutely_accurate() {
 
 /// A 3-mass chain with ζ ≈ 0.2–0.9 at m = 10^(−e) kg, k = 10^e N/m, c = 1 N·s/m is the
 /// m = k = c = 1 chain with time in units of 10^(−e) s: its eigenvalues are exactly 10^e
-/// times the unit chain's, its damping ratios the same. `complex_modes` works on the
-/// unbalanced state matrix [[0, I], [−M⁻¹K, −M⁻¹C]] (entries 1 and 10^(2e)): at e = 5
-/// (ω ≈ 1e5 rad/s) ω and ζ are 1.1e-7 off; at e = 10 it returns Ok with ω = 3.7e11
-/// (true 4.5e9 … 1.8e10) and "unstable" modes with ζ = −1; the free–free version (k₁ = 0)
-/// at e = 10 also misses both rigid-body eigenvalues and reports λ = +8058 (ζ = −1).
+/// times the unit chain's, its damping ratios the same. `complex_modes` follows to 1e-10
+/// (frequencies relative, damping ratios absolute) at e = 5 and 10, rigid-body modes
+/// included (the free–free version, k₁ = 0), although the unbalanced state matrix
+/// [[0, I], [−M⁻¹K, −M⁻¹C]] has entries 1 and 10^(2e).
 #[test]
-fn defect_complex_modes_not_scale_invariant() {
+fn complex_modes_are_invariant_under_a_change_of_time_unit() {
     let build = |e: i32, k0: f64| {
         let (m, k) = (10f64.powi(-e), 10f64.powi(e));
         let links = [
@@ -285,9 +285,11 @@ fn defect_complex_modes_not_scale_invariant() {
     }
 }
 
-/// Checks that hold on the reviewed commit (50-digit references as in the report).
+/// Graded chains against 50-digit references: a soft top link (ω₁ = 1.0000e-8) is
+/// elastic; modal or Rayleigh damping keeps the links (the same ω₁ bit for bit); a
+/// free–free damped pair has two rigid-body λ = 0.
 #[test]
-fn passing_graded_chains_and_friends() {
+fn graded_chains_with_and_without_damping() {
     let ones = |n| vec![1.0; n];
     // Contrast at the top: the last link 1e-16, ω₁ = 1.0000e-8 (mpmath 9.9999999999999999e-9…).
     let mut k = ones(10);
@@ -325,8 +327,8 @@ fn passing_graded_chains_and_friends() {
     assert_eq!(cm.iter().filter(|c| c.is_rigid_body()).count(), 2);
 }
 
-/// Timing (release, `--ignored --nocapture`): Modes::new against nalgebra's SymmetricEigen
-/// (the old QR path) on the same matrices.
+/// Timing (release, `--ignored --nocapture`): Modes::new against nalgebra's
+/// SymmetricEigen (a QR path) on the same matrices.
 #[test]
 #[ignore]
 fn bench_modes_vs_symmetric_eigen() {
