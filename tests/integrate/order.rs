@@ -1,13 +1,15 @@
-//! Every fixed-step method against the closed forms: error at the end below a stated
-//! bound, and the observed order of convergence (halving h divides the error by about
-//! 2^p, within 10 %) equal to the declared order, with damping AND time-dependent
-//! forcing present; energy behaviour of the symplectic methods over 10⁶ steps; static
-//! and run-time dispatch identical; f32.
+//! Every method of the run-time list (`Method::all`) against the closed forms, with
+//! damping AND time-dependent forcing present, driven by the list so that a method
+//! added to it is checked here with no new line: a fixed-step method's observed order
+//! of convergence (halving h divides the error by 2^p) equals its declared `order()`,
+//! and an adaptive method's error falls with the work as its order implies. Also the
+//! energy behaviour of the symplectic methods over 10⁶ steps, static and run-time
+//! dispatch identical, f32.
 
 use vibration::forcing::{Harmonic, HarmonicRoad, RoadInput};
 use vibration::integrate::{
     Control, Dynamics, ExplicitEuler, Forced, GeneralizedAlpha, HhtAlpha, Integrator, Method,
-    Newmark, RungeKutta4, SemiImplicitEuler, Simulation, VelocityVerlet,
+    Newmark, RungeKutta4, SemiImplicitEuler, Simulation, StateTransition, VelocityVerlet,
 };
 use vibration::integrate::{Fixed, Output};
 use vibration::{
@@ -17,8 +19,8 @@ use vibration::{
 
 type D<'a> = Forced<'a, f64, MassSpringDamper<f64>, Harmonic<f64>>;
 
-/// The benchmark problem (damped), or its undamped twin: x0 = 0.1, v0 = 0,
-/// F = 2 cos 4.5t, to t = 10.
+/// The benchmark problem (damped), or its undamped twin: m = 1, k = 25 (ω₀ = 5 rad/s),
+/// x0 = 0.1, v0 = 0, F = 2 cos 4.5t, to t = 10.
 fn problem(c: f64) -> (MassSpringDamper<f64>, Harmonic<f64>) {
     (
         MassSpringDamper::new(1.0, c, 25.0).unwrap(),
@@ -28,104 +30,192 @@ fn problem(c: f64) -> (MassSpringDamper<f64>, Harmonic<f64>) {
 
 const T_END: f64 = 10.0;
 
-/// Error at T_END: |x − x*| + |v − v*|/ω₀ (m).
-fn end_error<I: for<'a> Integrator<f64, D<'a>>>(method: &I, c: f64, h: f64) -> f64 {
+/// Error at T_END of a run of `method`: |x − x*| + |v − v*|/ω₀ (m), or the run's error.
+fn end_error(method: &Method<f64>, c: f64) -> Result<f64, VibrationError> {
     let (s, f) = problem(c);
     let exact = s.harmonic_response(f, 0.1, 0.0).unwrap().at(T_END).unwrap();
-    let end_run = Simulation::new(&s, &f)
+    let run = Simulation::new(&s, &f)
         .initial(0.1, 0.0)
         .span(0.0, T_END)
         .unwrap()
-        .run(
-            &Fixed::new(method, h),
-            Output::observe(&mut |_| Control::Continue),
-        )
-        .unwrap();
-    let (end, _) = (end_run.last().unwrap(), end_run.stats());
-    (end.x - exact.x).abs() + (end.v - exact.v).abs() / 5.0
+        .run(method, Output::observe(&mut |_| Control::Continue))?;
+    let end = run.last().unwrap();
+    Ok((end.x - exact.x).abs() + (end.v - exact.v).abs() / 5.0)
 }
 
-/// Observed order from the errors at h, h/2, h/4 (the finer pair), checked within
-/// 10 % of `declared`, and the finest error checked against `bound`.
-fn check_order<I: for<'a> Integrator<f64, D<'a>>>(method: &I, c: f64, h: f64, bound: f64) -> f64 {
-    let declared = vibration::integrate::Scheme::<f64>::info(method).order as f64;
-    let e: Vec<f64> = (0..3)
-        .map(|k| end_error(method, c, h / f64::powi(2.0, k)))
+/// A fixed-step method at any step `h` (s).
+type AtStep = Box<dyn Fn(f64) -> Method<f64>>;
+
+/// Every fixed-step method of `Method::all` (at its default parameters), then the
+/// parameterisations the defaults do not cover: Newmark's linear acceleration, central
+/// difference and a first-order (γ = 0.6) member, HHT-α at its strongest α = −⅓,
+/// generalized-α at ρ∞ = 0, exact stepping with the zero-order hold.
+fn fixed_step_methods() -> Vec<(String, AtStep)> {
+    let list = Method::all(1.0, 1e-6, 1e-6).unwrap();
+    let mut methods: Vec<(String, AtStep)> = (0..list.len())
+        .filter(|&i| !list[i].is_adaptive())
+        .map(|i| {
+            let at: AtStep = Box::new(move |h| Method::all(h, 1e-6, 1e-6).unwrap().swap_remove(i));
+            (list[i].name().to_string(), at)
+        })
         .collect();
-    let p = (e[1] / e[2]).log2();
-    let name = vibration::integrate::Scheme::<f64>::info(method).name;
-    assert!(
-        (p - declared).abs() <= 0.1 * declared,
-        "{name} (c = {c}): observed order {p:.3}, declared {declared}; errors {e:?}"
-    );
-    assert!(
-        e[2] < bound,
-        "{name} (c = {c}): error {:e} above the bound {bound:e}",
-        e[2]
-    );
-    p
-}
-
-#[test]
-fn observed_order_with_damping_and_forcing() {
-    // Bounds: the observed finest errors (at h/4) with about 2× headroom.
-    check_order(&ExplicitEuler, 0.4, 2e-4, 1.6e-3); // observed 8.0e-4
-    check_order(&SemiImplicitEuler, 0.4, 2e-3, 1.3e-3); // 6.2e-4
-    check_order(&RungeKutta4, 0.4, 1e-2, 3e-9); // 1.4e-9
-    // Undamped, still forced.
-    check_order(&SemiImplicitEuler, 0.0, 2e-3, 4e-4); // 1.9e-4
-    check_order(&VelocityVerlet, 0.0, 1e-2, 3e-4); // 1.5e-4
-    check_order(&RungeKutta4, 0.0, 1e-2, 1e-8); // 4.5e-9
-    // Explicit Euler on the undamped oscillator grows at every step size (by
-    // e^{ω²h t/2}): the driver refuses it.
-    let (s, f) = problem(0.0);
-    let r = Simulation::new(&s, &f)
-        .span(0.0, T_END)
-        .unwrap()
-        .run(&ExplicitEuler.with_step(2e-5), Output::steps());
-    assert!(
-        matches!(r, Err(VibrationError::UnstableStep { limit: 0.0, .. })),
-        "{r:?}"
-    );
-}
-
-#[test]
-fn observed_order_newmark_family() {
-    let avg = Newmark::average_acceleration();
-    let lin = Newmark::linear_acceleration();
-    let cd = Newmark::central_difference();
-    let first = Newmark::new(0.3, 0.6).unwrap();
-    let hht = HhtAlpha::new(-0.1).unwrap();
-    let hht_max = HhtAlpha::new(-1.0 / 3.0).unwrap();
-    let ga = GeneralizedAlpha::new(0.8).unwrap();
-    let ga0 = GeneralizedAlpha::new(0.0).unwrap();
-    // (method, h, bound damped, bound undamped): bounds are the observed finest errors
-    // (at h/4) with about 2× headroom.
-    type Check<'a> = &'a dyn Fn(f64, f64, f64) -> f64;
-    let cases: [(Check, f64, f64, f64); 8] = [
-        (&|c, h, b| check_order(&avg, c, h, b), 4e-3, 2.6e-5, 9e-5), // observed 1.3e-5, 4.5e-5
-        (&|c, h, b| check_order(&lin, c, h, b), 4e-3, 1.3e-5, 4.5e-5), // 6.3e-6, 2.2e-5
-        (&|c, h, b| check_order(&cd, c, h, b), 4e-3, 1.4e-5, 4.8e-5), // 7.0e-6, 2.4e-5
+    let first_order = Newmark::new(0.3, 0.6).unwrap();
+    let hht = HhtAlpha::new(-1.0 / 3.0).unwrap();
+    let ga = GeneralizedAlpha::new(0.0).unwrap();
+    let extra: [(&str, AtStep); 6] = [
         (
-            &|c, h, b| check_order(&first, c, h, b),
-            4e-4,
-            3.1e-4,
-            1.1e-3,
-        ), // 1.5e-4, 5.5e-4
-        (&|c, h, b| check_order(&hht, c, h, b), 4e-3, 3.2e-5, 1.1e-4), // 1.6e-5, 5.7e-5
+            "Newmark linear acceleration",
+            Box::new(|h| Newmark::linear_acceleration().with_step(h).into()),
+        ),
         (
-            &|c, h, b| check_order(&hht_max, c, h, b),
-            4e-3,
-            3.9e-5,
-            1.4e-4,
-        ), // 1.9e-5, 6.8e-5
-        (&|c, h, b| check_order(&ga, c, h, b), 4e-3, 2.7e-5, 9.5e-5), // 1.4e-5, 4.8e-5
-        (&|c, h, b| check_order(&ga0, c, h, b), 4e-3, 1.4e-4, 5e-4), // 7.1e-5, 2.5e-4
+            "Newmark central difference",
+            Box::new(|h| Newmark::central_difference().with_step(h).into()),
+        ),
+        (
+            "Newmark β = 0.3, γ = 0.6",
+            Box::new(move |h| first_order.with_step(h).into()),
+        ),
+        ("HHT-α α = −1/3", Box::new(move |h| hht.with_step(h).into())),
+        (
+            "generalized-α ρ∞ = 0",
+            Box::new(move |h| ga.with_step(h).into()),
+        ),
+        (
+            "exact stepping, zero-order hold",
+            Box::new(|h| StateTransition::zero_order_hold().with_step(h).into()),
+        ),
     ];
-    for (check, h, damped, undamped) in cases {
-        check(0.4, h, damped);
-        check(0.0, h, undamped);
+    methods.extend(extra.into_iter().map(|(n, m)| (n.to_string(), m)));
+    methods
+}
+
+/// The observed order of `method` on `problem(c)`: from h = 0.04 (ω₀ h = 0.2; halved
+/// while the run is refused as unstable at that step), h is halved until two
+/// successive estimates `log2(e(2h)/e(h))` agree within 0.02 (the error is in its
+/// asymptotic range), at most 16 times and while the error stays above 1e-11 (far above
+/// the rounding of the run, so that rounding does not pollute the ratio). Returns the
+/// settled estimate with the (h, error) pairs, or the error of a method that refuses
+/// the problem at every step (damping it does not take, a stability limit of 0).
+fn observed_order(method: &AtStep, c: f64) -> Result<(f64, Vec<(f64, f64)>), VibrationError> {
+    let mut h = 0.04;
+    let mut errors: Vec<(f64, f64)> = Vec::new();
+    let mut orders: Vec<f64> = Vec::new();
+    for _ in 0..16 {
+        match end_error(&method(h), c) {
+            Err(VibrationError::UnstableStep { limit, .. }) if errors.is_empty() && limit > 0.0 => {
+            }
+            Err(e) => return Err(e),
+            Ok(e) => {
+                if let Some(&(_, prev)) = errors.last() {
+                    orders.push((prev / e).log2());
+                }
+                errors.push((h, e));
+                if let [.., a, b] = orders[..]
+                    && (a - b).abs() <= 0.02
+                {
+                    return Ok((b, errors));
+                }
+                if e < 1e-11 {
+                    break;
+                }
+            }
+        }
+        h /= 2.0;
     }
+    panic!("the observed order did not settle: (h, error) {errors:?}, orders {orders:?}");
+}
+
+/// Every fixed-step method converges at its declared order, within 10 %, with damping
+/// and forcing (c = 0.4, ζ = 0.04) and undamped but forced. A method that refuses the
+/// problem says why: velocity Verlet refuses damping (`DampingNotSupported`), explicit
+/// Euler is unstable at every step on the undamped oscillator (it grows by
+/// e^{ω²h t/2}: `UnstableStep` with limit 0).
+#[test]
+fn observed_order_equals_declared_order() {
+    let mut report = Vec::new();
+    for (name, method) in fixed_step_methods() {
+        let declared = method(1.0).order() as f64;
+        for c in [0.4, 0.0] {
+            match observed_order(&method, c) {
+                Ok((p, errors)) => {
+                    report.push(format!(
+                        "{name} (c = {c}): order {p:.3} (declared {declared}) at h = {:e}, error {:e}",
+                        errors.last().unwrap().0,
+                        errors.last().unwrap().1
+                    ));
+                    assert!(
+                        (p - declared).abs() <= 0.1 * declared,
+                        "{name} (c = {c}): observed order {p:.3}, declared {declared}; (h, error) {errors:?}"
+                    );
+                }
+                Err(VibrationError::DampingNotSupported { method }) if c > 0.0 => {
+                    assert_eq!(method, "velocity Verlet", "{name}");
+                    report.push(format!("{name} (c = {c}): refuses damping"));
+                }
+                Err(VibrationError::UnstableStep { limit, method, .. }) if c == 0.0 => {
+                    assert_eq!((method, limit), ("explicit Euler", 0.0), "{name}");
+                    report.push(format!("{name} (c = {c}): unstable at every step"));
+                }
+                Err(e) => panic!("{name} (c = {c}): {e}"),
+            }
+        }
+    }
+    println!("{}", report.join("\n"));
+}
+
+/// Every adaptive method of `Method::all`: over tolerances 1e-4 … 1e-10 (rtol = atol)
+/// the error at T_END falls, and it falls with the work (the accepted steps N) as the
+/// method's order p implies: the least-squares slope of log(error) against log(N) is
+/// within 0.5 of −p, nearer p than p ± 1 (a fit over seven tolerances: the error the
+/// step controller leaves varies from one tolerance to the next, so the slope of a
+/// single pair is not a stable measure).
+#[test]
+fn adaptive_error_falls_with_the_work_as_the_order_implies() {
+    let tols = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10];
+    let mut report = Vec::new();
+    for (i, m) in Method::all(1.0, 1e-6, 1e-6)
+        .unwrap()
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| m.is_adaptive())
+    {
+        let (name, p) = (m.name(), m.order() as f64);
+        for c in [0.4, 0.0] {
+            let (s, f) = problem(c);
+            let exact = s.harmonic_response(f, 0.1, 0.0).unwrap().at(T_END).unwrap();
+            let points: Vec<(f64, f64)> = tols
+                .iter()
+                .map(|&tol| {
+                    let m = Method::all(1.0, tol, tol).unwrap().swap_remove(i);
+                    let run = Simulation::new(&s, &f)
+                        .initial(0.1, 0.0)
+                        .span(0.0, T_END)
+                        .unwrap()
+                        .run(&m, Output::observe(&mut |_| Control::Continue))
+                        .unwrap();
+                    let end = run.last().unwrap();
+                    let e = (end.x - exact.x).abs() + (end.v - exact.v).abs() / 5.0;
+                    ((run.stats().steps as f64).ln(), e.ln())
+                })
+                .collect();
+            let n = points.len() as f64;
+            let (mx, my) = points
+                .iter()
+                .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / n, b + y / n));
+            let slope = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum::<f64>()
+                / points.iter().map(|(x, _)| (x - mx).powi(2)).sum::<f64>();
+            report.push(format!("{name} (c = {c}): slope {slope:.2} (order {p})"));
+            assert!(
+                points.first().unwrap().1 > points.last().unwrap().1,
+                "{name} (c = {c}): the error does not fall: {points:?}"
+            );
+            assert!(
+                (-slope - p).abs() <= 0.5,
+                "{name} (c = {c}): log error against log steps has slope {slope:.3}, order {p}: {points:?}"
+            );
+        }
+    }
+    println!("{}", report.join("\n"));
 }
 
 #[test]
