@@ -100,6 +100,24 @@ fn ulp<T: Real>(x: f64) -> f64 {
     two(e - p + 1)
 }
 
+/// "f64" or "f32".
+fn tag<T: Real>() -> &'static str {
+    if precision::<T>().0 == 53 {
+        "f64"
+    } else {
+        "f32"
+    }
+}
+
+/// The exponent of case `i` in `[−r, r]`: the two ends of the range first, then random.
+fn exponent(g: &mut Rng, i: usize, r: i32) -> i32 {
+    match i {
+        0 => -r,
+        1 => r,
+        _ => g.int(-r, r),
+    }
+}
+
 /// A named record of the worst deviation of one identity.
 struct Worst {
     name: String,
@@ -112,10 +130,12 @@ struct Worst {
 }
 
 impl Worst {
-    fn new(name: &str, range: String) -> Self {
+    /// The record of identity `what` in the precision of `T`, over exponents
+    /// `letter ∈ [−r, r]`.
+    fn new<T: Real>(what: &str, letter: char, r: i32) -> Self {
         Self {
-            name: name.into(),
-            range,
+            name: format!("{} {what}", tag::<T>()),
+            range: format!("{letter} ∈ [−{r}, {r}]"),
             ulps: 0.0,
             at: String::new(),
             compared: 0,
@@ -176,6 +196,24 @@ impl Worst {
                 self.same_error += 1;
             }
             (l, r) => panic!("{}: {what}: {l:?} vs {r:?} at {}", self.name, case()),
+        }
+    }
+
+    /// The identity check: every output computed on inputs scaled by `2^exponent`
+    /// (`scaled`) against the same output computed on the unscaled inputs (`base`)
+    /// times `2^(power·exponent)`, where `power = dims[scaling]` is the output's power of
+    /// the scaling applied.
+    fn identity<T: Real, const N: usize>(
+        &mut self,
+        scaled: Vec<Output<T, N>>,
+        base: &[Output<T, N>],
+        scaling: usize,
+        exponent: i32,
+        case: &dyn Fn() -> String,
+    ) {
+        assert_eq!(scaled.len(), base.len(), "{}", self.name);
+        for ((name, dims, l), (_, _, r)) in scaled.into_iter().zip(base.iter().cloned()) {
+            self.compare(name, l, r, dims[scaling] * exponent, case);
         }
     }
 
@@ -306,9 +344,13 @@ impl Case {
 
 type Out<T> = Result<T, VibrationError>;
 
+/// One output of a model: its name, its dimensions (the powers of the scalings that
+/// multiply it), its value.
+type Output<T, const N: usize> = (&'static str, [i32; N], Out<T>);
+
 /// Every response output of a case, with its dimensions (mass, time, amplitude) as the
 /// powers of the three scalings that multiply it.
-fn responses<T: Real>(p: &Case) -> Vec<(&'static str, [i32; 3], Out<T>)> {
+fn responses<T: Real>(p: &Case) -> Vec<Output<T, 3>> {
     let l = T::lit;
     let s = MassSpringDamper::new(l(p.m), l(p.c), l(p.k)).unwrap();
     let mut out = Vec::new();
@@ -348,7 +390,7 @@ fn responses<T: Real>(p: &Case) -> Vec<(&'static str, [i32; 3], Out<T>)> {
 }
 
 /// Every derived quantity, with its dimensions (mass, time).
-fn derived<T: Real, S: ScalarSystem<T>>(s: &S) -> Vec<(&'static str, [i32; 2], Out<T>)> {
+fn derived<T: Real, S: ScalarSystem<T>>(s: &S) -> Vec<Output<T, 2>> {
     let none = || VibrationError::Overflow {
         quantity: "no oscillation (None)",
     };
@@ -379,67 +421,28 @@ fn scalar_identities<T: Real>(
     rd: i32,
     max_ulps: f64,
 ) {
-    let tag = if precision::<T>().0 == 53 {
-        "f64"
-    } else {
-        "f32"
-    };
     let mut g = Rng::new(precision::<T>().0 as u64);
-    let mut mass = Worst::new(
-        &format!("{tag} mass 2^a, responses"),
-        format!("a ∈ [−{ra}, {ra}]"),
-    );
-    let mut time = Worst::new(
-        &format!("{tag} time 2^b, responses"),
-        format!("b ∈ [−{rb}, {rb}]"),
-    );
-    let mut amp = Worst::new(
-        &format!("{tag} amplitude 2^d, responses"),
-        format!("d ∈ [−{rd}, {rd}]"),
-    );
-    let mut dmass = Worst::new(
-        &format!("{tag} mass 2^a, derived"),
-        format!("a ∈ [−{ra}, {ra}]"),
-    );
-    let mut dtime = Worst::new(
-        &format!("{tag} time 2^b, derived"),
-        format!("b ∈ [−{rb}, {rb}]"),
-    );
+    let mut mass = Worst::new::<T>("mass 2^a, responses", 'a', ra);
+    let mut time = Worst::new::<T>("time 2^b, responses", 'b', rb);
+    let mut amp = Worst::new::<T>("amplitude 2^d, responses", 'd', rd);
+    let mut dmass = Worst::new::<T>("mass 2^a, derived", 'a', ra);
+    let mut dtime = Worst::new::<T>("time 2^b, derived", 'b', rb);
     for i in 0..cases {
         let p = Case::draw(&mut g, lo, hi);
-        // The ends of each range, then random exponents.
-        let pick = |g: &mut Rng, r: i32| match i {
-            0 => -r,
-            1 => r,
-            _ => g.int(-r, r),
-        };
-        let (a, b, d) = (pick(&mut g, ra), pick(&mut g, rb), pick(&mut g, rd));
+        let (a, b, d) = (
+            exponent(&mut g, i, ra),
+            exponent(&mut g, i, rb),
+            exponent(&mut g, i, rd),
+        );
+        let case = || format!("{p:?}, exponents a = {a}, b = {b}, d = {d}");
         let base = responses::<T>(&p);
-        for (id, (q, w, case)) in [
-            (0, (p.mass(a), &mut mass, a)),
-            (1, (p.time(b), &mut time, b)),
-            (2, (p.amplitude(d), &mut amp, d)),
-        ] {
-            let scaled = responses::<T>(&q);
-            for ((name, dim, l), (_, _, r)) in scaled.into_iter().zip(base.iter().cloned()) {
-                let shift = dim[id] * case;
-                w.compare(name, l, r, shift, &|| format!("{p:?}, exponent {case}"));
-            }
-        }
+        mass.identity(responses::<T>(&p.mass(a)), &base, 0, a, &case);
+        time.identity(responses::<T>(&p.time(b)), &base, 1, b, &case);
+        amp.identity(responses::<T>(&p.amplitude(d)), &base, 2, d, &case);
         let sys = |p: &Case| MassSpringDamper::new(T::lit(p.m), T::lit(p.c), T::lit(p.k)).unwrap();
         let base = derived(&sys(&p));
-        for (id, (q, w, case)) in [
-            (0, (p.mass(a), &mut dmass, a)),
-            (1, (p.time(b), &mut dtime, b)),
-        ] {
-            for ((name, dim, l), (_, _, r)) in
-                derived(&sys(&q)).into_iter().zip(base.iter().cloned())
-            {
-                w.compare(name, l, r, dim[id] * case, &|| {
-                    format!("{p:?}, exponent {case}")
-                });
-            }
-        }
+        dmass.identity(derived(&sys(&p.mass(a))), &base, 0, a, &case);
+        dtime.identity(derived(&sys(&p.time(b))), &base, 1, b, &case);
     }
     for w in [mass, time, amp, dmass, dtime] {
         w.finish(max_ulps);
@@ -457,22 +460,16 @@ fn scalar_scaling_f32() {
 }
 
 /// RLC circuits: an impedance scaling (R, L)·2^a, C·2^{−a} for the series circuit and
-/// C·2^a, (R, L)·2^{−a} for the parallel one (the analogue of the mass scaling), and a
-/// time scaling (series: R·2^{−b}, C·2^{2b}; parallel: R·2^{b}, L·2^{2b}).
+/// C·2^a, (R, L)·2^{−a} for the parallel one (the analogue of the mass scaling: every
+/// rate and ratio unchanged, c_c = 2√(L/C) scaled by 2^a), and a time scaling (series:
+/// R·2^{−b}, C·2^{2b}; parallel: R·2^{b}, L·2^{2b}).
 fn rlc_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i32, max_ulps: f64) {
-    let tag = if precision::<T>().0 == 53 {
-        "f64"
-    } else {
-        "f32"
-    };
     let mut g = Rng::new(7 + precision::<T>().0 as u64);
-    let mut ws = Worst::new(
-        &format!("{tag} RLC impedance 2^a"),
-        format!("a ∈ [−{ra}, {ra}]"),
-    );
-    let mut wt = Worst::new(&format!("{tag} RLC time 2^b"), format!("b ∈ [−{rb}, {rb}]"));
+    let mut ws = Worst::new::<T>("RLC impedance 2^a", 'a', ra);
+    let mut wt = Worst::new::<T>("RLC time 2^b", 'b', rb);
     let l = T::lit;
-    let series = |r: f64, ll: f64, c: f64| -> Vec<(&'static str, i32, Out<T>)> {
+    // Dimensions: (impedance, time), as `derived` gives them.
+    let series = |r: f64, ll: f64, c: f64| -> Vec<Output<T, 2>> {
         let s = SeriesRlc::new(l(r), l(ll), l(c)).unwrap();
         let band = s.half_power_frequencies();
         let (lo, hi) = (
@@ -480,69 +477,41 @@ fn rlc_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i32, max
             band.upper.expect("both edges"),
         );
         let mut v = vec![
-            ("series Q", 0, Ok(s.quality_factor())),
-            ("series ω_r", -1, Ok(s.resonant_frequency().value())),
-            ("series bandwidth", -1, Ok(s.bandwidth().value())),
-            ("series ω_lo", -1, Ok(lo.value())),
-            ("series ω_hi", -1, Ok(hi.value())),
+            ("series Q", [0, 0], Ok(s.quality_factor())),
+            ("series ω_r", [0, -1], Ok(s.resonant_frequency().value())),
+            ("series bandwidth", [0, -1], Ok(s.bandwidth().value())),
+            ("series ω_lo", [0, -1], Ok(lo.value())),
+            ("series ω_hi", [0, -1], Ok(hi.value())),
         ];
-        v.extend(derived(&s).into_iter().map(|(n, d, x)| (n, d[1], x)));
+        v.extend(derived(&s));
         v
     };
-    let parallel = |r: f64, ll: f64, c: f64| -> Vec<(&'static str, i32, Out<T>)> {
+    let parallel = |r: f64, ll: f64, c: f64| -> Vec<Output<T, 2>> {
         let s = ParallelRlc::new(l(r), l(ll), l(c)).unwrap();
         let mut v = vec![
-            ("parallel Q", 0, Ok(s.quality_factor())),
-            ("parallel ω_r", -1, Ok(s.resonant_frequency().value())),
-            ("parallel bandwidth", -1, Ok(s.bandwidth().value())),
+            ("parallel Q", [0, 0], Ok(s.quality_factor())),
+            ("parallel ω_r", [0, -1], Ok(s.resonant_frequency().value())),
+            ("parallel bandwidth", [0, -1], Ok(s.bandwidth().value())),
         ];
-        v.extend(derived(&s).into_iter().map(|(n, d, x)| (n, d[1], x)));
+        v.extend(derived(&s));
         v
     };
     for i in 0..cases {
         let (r, ll, c) = (g.log(lo, hi), g.log(lo, hi), g.log(lo, hi));
-        let a = if i == 0 {
-            -ra
-        } else if i == 1 {
-            ra
-        } else {
-            g.int(-ra, ra)
-        };
-        let b = if i == 0 {
-            -rb
-        } else if i == 1 {
-            rb
-        } else {
-            g.int(-rb, rb)
-        };
+        let (a, b) = (exponent(&mut g, i, ra), exponent(&mut g, i, rb));
         let case = || format!("(R, L, C) = ({r:e}, {ll:e}, {c:e}), a = {a}, b = {b}");
-        for ((n, _, x), (_, _, y)) in series(sc(r, a), sc(ll, a), sc(c, -a))
-            .into_iter()
-            .zip(series(r, ll, c))
-        {
-            // Impedance scaling leaves every rate and ratio unchanged (c_c = 2√(L/C) scales by 2^a).
-            let shift = if n == "c_c" { a } else { 0 };
-            ws.compare(n, x, y, shift, &case);
-        }
-        for ((n, dt, x), (_, _, y)) in series(sc(r, -b), ll, sc(c, 2 * b))
-            .into_iter()
-            .zip(series(r, ll, c))
-        {
-            wt.compare(n, x, y, dt * b, &case);
-        }
-        for ((n, _, x), (_, _, y)) in parallel(sc(r, -a), sc(ll, -a), sc(c, a))
-            .into_iter()
-            .zip(parallel(r, ll, c))
-        {
-            let shift = if n == "c_c" { a } else { 0 };
-            ws.compare(n, x, y, shift, &case);
-        }
-        for ((n, dt, x), (_, _, y)) in parallel(sc(r, b), sc(ll, 2 * b), c)
-            .into_iter()
-            .zip(parallel(r, ll, c))
-        {
-            wt.compare(n, x, y, dt * b, &case);
-        }
+        let base = series(r, ll, c);
+        ws.identity(series(sc(r, a), sc(ll, a), sc(c, -a)), &base, 0, a, &case);
+        wt.identity(series(sc(r, -b), ll, sc(c, 2 * b)), &base, 1, b, &case);
+        let base = parallel(r, ll, c);
+        ws.identity(
+            parallel(sc(r, -a), sc(ll, -a), sc(c, a)),
+            &base,
+            0,
+            a,
+            &case,
+        );
+        wt.identity(parallel(sc(r, b), sc(ll, 2 * b), c), &base, 1, b, &case);
     }
     ws.finish(max_ulps);
     wt.finish(max_ulps);
@@ -563,30 +532,14 @@ fn rlc_scaling_f32() {
 /// MDOF chains: masses and stiffnesses ·2^a change nothing, stiffnesses ·2^{−2b} scale
 /// the natural frequencies by 2^{−b}.
 fn multi_dof_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i32, max_ulps: f64) {
-    let tag = if precision::<T>().0 == 53 {
-        "f64"
-    } else {
-        "f32"
-    };
     let mut g = Rng::new(11 + precision::<T>().0 as u64);
-    let mut qa = Worst::new(
-        &format!("{tag} quarter car mass 2^a"),
-        format!("a ∈ [−{ra}, {ra}]"),
-    );
-    let mut qb = Worst::new(
-        &format!("{tag} quarter car time 2^b"),
-        format!("b ∈ [−{rb}, {rb}]"),
-    );
-    let mut ma = Worst::new(
-        &format!("{tag} MDOF chain mass 2^a"),
-        format!("a ∈ [−{ra}, {ra}]"),
-    );
-    let mut mb = Worst::new(
-        &format!("{tag} MDOF chain time 2^b"),
-        format!("b ∈ [−{rb}, {rb}]"),
-    );
+    let mut qa = Worst::new::<T>("quarter car mass 2^a", 'a', ra);
+    let mut qb = Worst::new::<T>("quarter car time 2^b", 'b', rb);
+    let mut ma = Worst::new::<T>("MDOF chain mass 2^a", 'a', ra);
+    let mut mb = Worst::new::<T>("MDOF chain time 2^b", 'b', rb);
     let l = T::lit;
-    let car = |p: [f64; 6], w: f64| -> Vec<(&'static str, i32, Out<T>)> {
+    // Dimensions: (mass, time).
+    let car = |p: [f64; 6], w: f64| -> Vec<Output<T, 2>> {
         let car = QuarterCar::new(QuarterCarParameters {
             sprung_mass: l(p[0]),
             unsprung_mass: l(p[1]),
@@ -596,15 +549,15 @@ fn multi_dof_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i3
             tyre_damping: l(p[5]),
         })
         .unwrap();
-        let mut v: Vec<(&'static str, i32, Out<T>)> = Vec::new();
+        let mut v: Vec<Output<T, 2>> = Vec::new();
         match car.natural_frequencies() {
             Ok(f) => {
-                v.push(("ω₁", -1, Ok(f[0].value())));
-                v.push(("ω₂", -1, Ok(f[1].value())));
+                v.push(("ω₁", [0, -1], Ok(f[0].value())));
+                v.push(("ω₂", [0, -1], Ok(f[1].value())));
             }
             Err(e) => {
-                v.push(("ω₁", -1, Err(e.clone())));
-                v.push(("ω₂", -1, Err(e)));
+                v.push(("ω₁", [0, -1], Err(e.clone())));
+                v.push(("ω₂", [0, -1], Err(e)));
             }
         }
         let r = car.road_response(l(w));
@@ -622,7 +575,7 @@ fn multi_dof_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i3
                 let z = [r.body, r.wheel, r.suspension_travel, r.tyre_deflection][part / 2];
                 if part % 2 == 0 { z.re } else { z.im }
             });
-            v.push((name, 0, x));
+            v.push((name, [0, 0], x));
         }
         v
     };
@@ -638,28 +591,10 @@ fn multi_dof_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i3
             p[3] = 0.0;
         }
         let w = if g.chance(0.05) { 0.0 } else { g.log(lo, hi) };
-        let a = if i == 0 {
-            -ra
-        } else if i == 1 {
-            ra
-        } else {
-            g.int(-ra, ra)
-        };
-        let b = if i == 0 {
-            -rb
-        } else if i == 1 {
-            rb
-        } else {
-            g.int(-rb, rb)
-        };
+        let (a, b) = (exponent(&mut g, i, ra), exponent(&mut g, i, rb));
         let case = || format!("{p:?}, ω = {w:e}, a = {a}, b = {b}");
         let base = car(p, w);
-        for ((n, _, x), (_, _, y)) in car(p.map(|x| sc(x, a)), w)
-            .into_iter()
-            .zip(base.iter().cloned())
-        {
-            qa.compare(n, x, y, 0, &case);
-        }
+        qa.identity(car(p.map(|x| sc(x, a)), w), &base, 0, a, &case);
         let q = [
             p[0],
             p[1],
@@ -668,13 +603,11 @@ fn multi_dof_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i3
             sc(p[4], -2 * b),
             sc(p[5], -b),
         ];
-        for ((n, dt, x), (_, _, y)) in car(q, sc(w, -b)).into_iter().zip(base.iter().cloned()) {
-            qb.compare(n, x, y, dt * b, &case);
-        }
+        qb.identity(car(q, sc(w, -b)), &base, 1, b, &case);
         // A chain of 2 to 6 masses.
         let n = 2 + (i % 5);
         let links: Vec<(f64, f64)> = (0..n).map(|_| (g.log(lo, hi), g.log(lo, hi))).collect();
-        let freqs = |s: i32, kscale: i32| -> Vec<Out<T>> {
+        let freqs = |s: i32, kscale: i32| -> Vec<Output<T, 2>> {
             let chain: Vec<ChainLink<T>> = links
                 .iter()
                 .map(|&(m, k)| ChainLink {
@@ -684,34 +617,32 @@ fn multi_dof_identities<T: Real>(cases: usize, lo: f64, hi: f64, ra: i32, rb: i3
                 })
                 .collect();
             match MdofSystem::chain(&chain).and_then(|c| c.natural_frequencies()) {
-                Ok(f) => f.into_iter().map(|w| Ok(w.value())).collect(),
-                Err(e) => vec![Err(e); n],
+                Ok(f) => f
+                    .into_iter()
+                    .map(|w| ("ω", [0, -1], Ok(w.value())))
+                    .collect(),
+                Err(e) => vec![("ω", [0, -1], Err(e)); n],
             }
         };
         let base = freqs(0, 0);
         let case = || format!("chain {links:?}, a = {a}, b = {b}");
-        for (x, y) in freqs(a, 0).into_iter().zip(base.iter().cloned()) {
-            ma.compare("ω", x, y, 0, &case);
-        }
-        for (x, y) in freqs(0, -2 * b).into_iter().zip(base.iter().cloned()) {
-            mb.compare("ω", x, y, -b, &case);
-        }
+        ma.identity(freqs(a, 0), &base, 0, a, &case);
+        mb.identity(freqs(0, -2 * b), &base, 1, b, &case);
     }
     // The generic eigen-solver path must also serve a matrix system built directly.
     let m = DMatrix::from_row_slice(2, 2, &[l(2.0), T::zero(), T::zero(), l(1.0)]);
     let k = DMatrix::from_row_slice(2, 2, &[l(6.0), l(-2.0), l(-2.0), l(4.0)]);
-    let f = |s: i32| {
+    let f = |s: i32| -> Vec<Output<T, 2>> {
         let p = T::lit(two(s));
         MdofSystem::new(&m * p, &m * T::zero(), &k * p)
             .unwrap()
             .natural_frequencies()
             .unwrap()
+            .into_iter()
+            .map(|w| ("ω (matrix)", [0, -1], Ok(w.value())))
+            .collect()
     };
-    for (x, y) in f(ra).into_iter().zip(f(0)) {
-        ma.compare("ω (matrix)", Ok(x.value()), Ok(y.value()), 0, &|| {
-            "diag(2, 1)".into()
-        });
-    }
+    ma.identity(f(ra), &f(0), 0, ra, &|| "diag(2, 1)".into());
     for w in [qa, qb, ma, mb] {
         w.finish(max_ulps);
     }
