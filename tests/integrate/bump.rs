@@ -136,19 +136,20 @@ where
 fn every_row_rk4_within_tol() {
     let cars = cars();
     assert_eq!(cars.iter().map(|c| c.rows.len()).sum::<usize>(), 200);
-    // RK4 with h = 1e-4 (ω h ≤ 0.019 for the fastest input, Ω = 187 rad/s): within the
-    // rows' `tol` (4e-9 of the scale). Observed: 4.2e-3 × tol at h = 5e-5, so about
-    // 0.07 × tol here.
-    let w = cars
+    // RK4 with h = 1.5e-4 (ω h ≤ 0.028 for the fastest input, Ω = 187 rad/s): within
+    // the rows' `tol` (4e-9 of the scale). Observed worst: 0.16, 0.34 and 1.08 × tol at
+    // h = 1.25e-4, 1.5e-4 and 2e-4 (fourth order: 4.2e-3 × tol at h = 5e-5).
+    let h = 1.5e-4;
+    let per_car: Vec<f64> = cars
         .iter()
-        .map(|c| worst(c, |h| RungeKutta4.with_step(h), 1e-4))
-        .fold(0.0, f64::max);
+        .map(|c| worst(c, |h| RungeKutta4.with_step(h), h))
+        .collect();
+    let w = per_car.iter().copied().fold(0.0, f64::max);
     assert!(w <= 1.0, "RK4: worst error {w:.3} × tol");
     // Static and run-time dispatch agree on the whole table.
-    let c = &cars[3];
     assert_eq!(
-        worst(c, |h| RungeKutta4.with_step(h), 1e-4),
-        worst(c, |h| Method::from(RungeKutta4.with_step(h)), 1e-4)
+        per_car[3],
+        worst(&cars[3], |h| Method::from(RungeKutta4.with_step(h)), h)
     );
 }
 
