@@ -191,23 +191,48 @@ pub(crate) fn runge_kutta_step<T: Real>(coefficients: &[f64], omega: T, c: T) ->
     limit.is_finite().then(|| T::lit(limit))
 }
 
+/// The most stages [`explicit_polynomial`] takes.
+const MAX_STAGES: usize = 16;
+
 /// The stability polynomial `R(z) = 1 + Σₖ (bᵀ A^{k−1} 1) zᵏ` of an explicit
-/// Runge–Kutta method of `stages` stages, coupling coefficients `a(i, j)` (`j < i`)
-/// and weights `b(j)`: its coefficients, constant term first.
+/// Runge–Kutta method of `stages` stages (at most 16), coupling coefficients `a(i, j)`
+/// (`j < i`) and weights `b(j)`: its coefficients, constant term first, in a fixed
+/// array (no allocation: a run's stability count may need it mid-run).
 pub(crate) fn explicit_polynomial(
     stages: usize,
     a: impl Fn(usize, usize) -> f64,
     b: impl Fn(usize) -> f64,
-) -> Vec<f64> {
-    let mut coefficients = vec![1.0];
-    let mut v = vec![1.0; stages];
-    for _ in 0..stages {
-        coefficients.push((0..stages).map(|j| b(j) * v[j]).sum());
-        v = (0..stages)
-            .map(|i| (0..i).map(|j| a(i, j) * v[j]).sum())
-            .collect();
+) -> Polynomial {
+    assert!(stages <= MAX_STAGES, "{stages} stages");
+    let mut out = Polynomial {
+        c: [0.0; MAX_STAGES + 1],
+        len: stages + 1,
+    };
+    out.c[0] = 1.0;
+    let mut v = [1.0; MAX_STAGES];
+    for k in 1..=stages {
+        out.c[k] = (0..stages).map(|j| b(j) * v[j]).sum();
+        let mut next = [0.0; MAX_STAGES];
+        for (i, n) in next.iter_mut().enumerate().take(stages) {
+            *n = (0..i).map(|j| a(i, j) * v[j]).sum();
+        }
+        v = next;
     }
-    coefficients
+    out
+}
+
+/// The coefficients of a stability polynomial, constant term first.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Polynomial {
+    c: [f64; MAX_STAGES + 1],
+    len: usize,
+}
+
+impl core::ops::Deref for Polynomial {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        &self.c[..self.len]
+    }
 }
 
 /// The distance from 0 along the unit direction `u` to the first point where
