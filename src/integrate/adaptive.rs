@@ -344,7 +344,6 @@ impl<T: Real> HalfStable<T> {
 
     /// Whether `h` (at least the floor) reaches half the smallest stable step, by
     /// `stable_step(ω, c)` over the box (worked out on the first call).
-    #[cold]
     fn reached(&mut self, h: T, stable_step: impl Fn(T, T) -> Option<T>) -> bool {
         let bound = &self.bound;
         let half = *self.value.get_or_insert_with(|| {

@@ -459,6 +459,16 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 let found = (run.s.t, k);
                 return Err(replay(method, d, &mut run.ws, checkpoint, run.grid, found));
             }
+            if let Some((every, f)) = &mut self.progress
+                && (k.is_multiple_of(*every) || last || stop)
+            {
+                f(&Progress {
+                    t: run.s.t,
+                    t0: self.t0,
+                    t1: self.t1,
+                    steps: k,
+                });
+            }
             if stop {
                 // The observer stopped the run inside the block.
                 stats.stopped = true;
@@ -467,16 +477,6 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             if k & 31 == 0 {
                 checkpoint.0 = k;
                 copy_state(&run.s, &mut checkpoint.1);
-            }
-            if let Some((every, f)) = &mut self.progress
-                && (k.is_multiple_of(*every) || last)
-            {
-                f(&Progress {
-                    t: run.s.t,
-                    t0: self.t0,
-                    t1: self.t1,
-                    steps: k,
-                });
             }
             let out = shown_state(d, &run.s, &mut run.shown);
             if sink(d, out) == Control::Stop {

@@ -514,7 +514,9 @@ fn check_times<T: Real>(times: &[T], t0: T, t1: T) -> Result<()> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{DormandPrince54, Event, Method, Newmark, Output, RungeKutta4, Simulation};
+    use super::super::{
+        Control, DormandPrince54, Event, Method, Newmark, Output, RungeKutta4, Simulation,
+    };
     use crate::forcing::{Harmonic, Step};
     use crate::{MassSpringDamper, ScalarSystem};
 
@@ -542,6 +544,32 @@ mod tests {
             assert_eq!(end.last(), all.last(), "{}", m.name());
             assert_eq!(end.stats().steps, all.stats().steps, "{}", m.name());
             assert!(!end.stats().stopped);
+        }
+    }
+
+    /// A run the observer stops reports its progress at the stop, as one that ends at
+    /// t1 does at t1: fixed-step and adaptive alike.
+    #[test]
+    fn progress_reports_the_last_state() {
+        let s = MassSpringDamper::new(1.0, 0.2, 4.0).unwrap();
+        let f = Step::constant(4.0).unwrap();
+        let rk4 = RungeKutta4.with_step(0.01);
+        let dp = DormandPrince54::new(1e-8, 1e-8).unwrap();
+        for m in [Method::from(rk4), Method::from(dp)] {
+            let mut last = None;
+            let mut stop = |st: &super::super::State<f64, f64>| match st.t >= 1.0 {
+                true => Control::Stop,
+                false => Control::Continue,
+            };
+            let run = Simulation::new(&s, &f)
+                .span(0.0, 5.0)
+                .unwrap()
+                .on_progress(1000, |p| last = Some((p.t, p.steps)))
+                .run(&m, Output::observe(&mut stop))
+                .unwrap();
+            let end = run.last().unwrap();
+            assert!(run.stats().stopped, "{}", m.name());
+            assert_eq!(last, Some((end.t, run.stats().steps)), "{}", m.name());
         }
     }
 
