@@ -304,8 +304,8 @@ impl<T: Real, D: Dynamics<T>> Simulation<'_, T, D> {
 /// point to 0 in the left half-plane for both pairs, checked in the tableau tests) over
 /// the fastest rate `max(ω_max, c_max)` the box allows. Runs whose steps stay below it,
 /// the usual case, pay for the box's Lanczos bounds alone. For a count against a factor
-/// of two, the scan takes a coarser grid of the box than the fixed-step check (the
-/// frequencies' ends and middle by 17 damping rates).
+/// of two, the scan samples the box's far edges more coarsely than the fixed-step check
+/// (17 damping rates at `ω_max`; the frequencies' ends and middle at `c_max`).
 pub(super) struct HalfStable<T> {
     /// No step shorter than this is limited.
     floor: T,

@@ -92,7 +92,7 @@ impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
     /// One step of `h` to `t1` with the parameters the workspace was made for (see
     /// [`Alpha`]). `ALPHA`: whether `α_m` or `α_f` may be nonzero (false for Newmark's
     /// parameters, whose one-DOF step then has no terms in them).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     pub(crate) fn step<const ALPHA: bool, D: LinearDynamics<T, Coords = C>>(
         &mut self,
         d: &mut D,
@@ -132,7 +132,7 @@ impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
 
     /// The step on one degree of freedom: the recurrence in scalars, with the reciprocal
     /// of the effective mass (no division in the step's chain of dependent operations).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn sdof_step<const ALPHA: bool, D: LinearDynamics<T, Coords = C>>(
         &mut self,
         d: &mut D,

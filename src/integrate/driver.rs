@@ -1,5 +1,10 @@
 //! The driver: from `t0` to `t1`, with output at every step, on a grid, or to an
 //! observer.
+//!
+//! The step functions of the loop (the loop variants here, each method's `advance`, the
+//! α-methods' and the pairs' stages) are forced inline in builds without debug
+//! assertions only: a debug build calls them, where forcing would copy each method's
+//! step into every loop variant for every system and output a program runs.
 
 use super::output::{Output, Recorder};
 use super::{Control, Dynamics, Forced, Integrator, State, Stats, Trajectory, copy_state, finite};
@@ -541,7 +546,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
     /// jumps if none is left (`next_jump` found none after some time: there is none
     /// later either), as for a harmonic load from the start. One loop per case, so that
     /// a one-DOF step carries no branch on either (it pays on one DOF, not on many).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn block<const LAST: bool>(
         &mut self,
         d: &mut D,
@@ -561,7 +566,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
     /// first). Returns the steps taken and whether the observer stopped the run.
     /// `JUMPS`: whether a step may reach a jump of the load; `SHOWN`: whether the
     /// observer is handed a copy with the true acceleration (the α-methods).
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn steps<const LAST: bool, const JUMPS: bool, const SHOWN: bool>(
         &mut self,
         d: &mut D,
@@ -601,7 +606,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
 
 /// The state handed to the observer: the step's state, or for the α-methods (whose
 /// state carries the algorithmic acceleration) a copy with the true acceleration.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn shown_state<'s, T: Real, D: Dynamics<T>>(
     d: &mut D,
     s: &'s State<T, D::Coords>,
@@ -654,7 +659,7 @@ impl<T: Real> Jump<T> {
 /// Without this, RK4, Newmark and the first-order hold dropped to first order on a step
 /// load switched on at a grid time. `jump` is the next declared discontinuity, kept up
 /// to date.
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     method: &I,
     d: &mut D,
@@ -671,7 +676,7 @@ fn step_on_grid<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
 }
 
 /// [`step_on_grid`], or without the check for a jump (`JUMPS` false: none is left).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn grid_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>, const JUMPS: bool>(
     method: &I,
     d: &mut D,

@@ -531,7 +531,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
 
     // Small (the n-DOF product and the refactor are out of line): always inlined into
     // the driver's loop, so that a one-DOF step has no call and no spills.
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn advance(
         &self,
         d: &mut D,

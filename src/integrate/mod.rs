@@ -704,7 +704,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D> + ?Sized> Integrator<T, D> for
     fn workspace(&self, dynamics: &D, h: T) -> Result<Self::Workspace> {
         (**self).workspace(dynamics, h)
     }
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn advance(
         &self,
         dynamics: &mut D,

@@ -168,7 +168,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for Newmark<T> {
         self.core().workspace(d, h)
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn advance(
         &self,
         d: &mut D,

@@ -85,7 +85,7 @@ impl<T: Real, D: Dynamics<T>> Integrator<T, D> for RungeKutta4 {
         })
     }
 
-    #[inline(always)]
+    #[cfg_attr(not(debug_assertions), inline(always))]
     fn advance(
         &self,
         d: &mut D,

@@ -76,20 +76,23 @@ pub(crate) fn mode_bound<T: Real, S: SecondOrderSystem<T>>(s: &S) -> Option<Mode
 /// The smallest of `limit(ω, c)` over the box of `b`: safe for every mode, and for
 /// more than one degree of freedom conservative where the modes differ in damping (the
 /// highest frequency is taken with the lowest damping rate, which bounds explicit
-/// Euler's `c/ω²` far below that of any real mode of, say, a quarter car). A grid of 9
-/// frequencies by 65
-/// damping rates, their ends included: each method's limit is monotone in ω for a
-/// given `c`, and the grid resolves its variation in `c`), with the mode where it is
-/// smallest. `None` if `limit` has none anywhere.
+/// Euler's `c/ω²` far below that of any real mode of, say, a quarter car), with the mode
+/// where it is smallest. `None` if `limit` has none anywhere.
+///
+/// A method's limit depends on `(h ω, h c)` alone, so `limit(s ω, s c) = limit(ω, c)/s`:
+/// along a ray from the origin of the `(ω, c)` plane the limit falls, and the smallest
+/// over the box lies on its far edges, `ω = ω_max` and `c = c_max`, where every ray
+/// through the box leaves it. These are sampled: 65 damping rates on the first and 33
+/// frequencies on the second, their ends included.
 pub(crate) fn smallest_limit<T: Real>(
     b: &ModeBound<T>,
     limit: impl Fn(T, T) -> Option<T>,
 ) -> Option<(T, T, T)> {
-    smallest_limit_on(b, limit, (9, 65))
+    smallest_limit_on(b, limit, (33, 65))
 }
 
-/// [`smallest_limit`] on a grid of `nw` frequencies by `nc` damping rates (each at
-/// least 2).
+/// [`smallest_limit`] on `grid_w` frequencies along `c = c_max` and `grid_c` damping
+/// rates along `ω = ω_max` (each at least 2).
 pub(crate) fn smallest_limit_on<T: Real>(
     b: &ModeBound<T>,
     limit: impl Fn(T, T) -> Option<T>,
@@ -102,24 +105,25 @@ pub(crate) fn smallest_limit_on<T: Real>(
             lo + (hi - lo) * T::lit(i as f64 / (n - 1) as f64)
         }
     };
-    // One point where the box is one (a single degree of freedom).
+    // One point where an edge is one (a single degree of freedom is a point).
     let nw = if b.min_omega == b.omega { 1 } else { grid_w };
     let nc = if b.min_damping_rate == b.max_damping_rate {
         1
     } else {
         grid_c
     };
+    let (top, right) = (
+        (0..nc).map(|j| (b.omega, lerp(b.min_damping_rate, b.max_damping_rate, j, nc))),
+        // (Without the corner `(ω_max, c_max)`, the top edge's last point.)
+        (0..nw - 1).map(|i| (lerp(b.min_omega, b.omega, i, nw), b.max_damping_rate)),
+    );
     let mut best: Option<(T, T, T)> = None;
-    for i in 0..nw {
-        let w = lerp(b.min_omega, b.omega, i, nw);
-        for j in 0..nc {
-            let c = lerp(b.min_damping_rate, b.max_damping_rate, j, nc);
-            // (On a tie, the higher mode: the one a user would look for.)
-            if let Some(h) = limit(w, c)
-                && best.is_none_or(|(bh, bw, _)| h < bh || h == bh && w >= bw)
-            {
-                best = Some((h, w, c));
-            }
+    for (w, c) in top.chain(right) {
+        // (On a tie, the higher mode: the one a user would look for.)
+        if let Some(h) = limit(w, c)
+            && best.is_none_or(|(bh, bw, _)| h < bh || h == bh && w >= bw)
+        {
+            best = Some((h, w, c));
         }
     }
     best
@@ -179,15 +183,21 @@ pub(crate) fn check<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
 /// `h` at which `|R(h λ)|` passes 1 for either. `None` for a mode at rest (`ω = c = 0`).
 pub(crate) fn runge_kutta_step<T: Real>(coefficients: &[f64], omega: T, c: T) -> Option<T> {
     let (w, c) = (omega.to_f64(), c.to_f64());
-    let disc = Complex::new(c * c - 4.0 * w * w, 0.0).sqrt();
-    let lambdas = [(-c + disc) * 0.5, (-c - disc) * 0.5];
-    let mut limit = f64::INFINITY;
-    for l in lambdas {
+    let disc = c * c - 4.0 * w * w;
+    // The two eigenvalues are conjugate (`|R(z̄)| = |R(z)|`: one ray serves both) or
+    // real and negative (one ray, −1, and the larger modulus).
+    let (u, r) = if disc < 0.0 {
+        let l = Complex::new(-0.5 * c, 0.5 * (-disc).sqrt());
         let r = l.norm();
-        if r > 0.0 {
-            limit = limit.min(ray_radius(coefficients, l / r) / r);
-        }
-    }
+        (l / r, r)
+    } else {
+        (Complex::new(-1.0, 0.0), 0.5 * (c + disc.sqrt()))
+    };
+    let limit = if r > 0.0 {
+        ray_radius(coefficients, u) / r
+    } else {
+        f64::INFINITY
+    };
     limit.is_finite().then(|| T::lit(limit))
 }
 
@@ -236,36 +246,64 @@ impl core::ops::Deref for Polynomial {
 }
 
 /// The distance from 0 along the unit direction `u` to the first point where
-/// `|R(z)| > 1`: scanned in steps of 1/64, then bisected to adjacent floats.
+/// `|R(z)| > 1`: scanned in steps of 1/64 (up to 16 + 1/64; ∞ if none), then bisected to
+/// adjacent floats.
 fn ray_radius(coefficients: &[f64], u: Complex<f64>) -> f64 {
-    let grows = |r: f64| {
-        let z = u * r;
-        let mut p = Complex::new(0.0, 0.0);
-        for &a in coefficients.iter().rev() {
-            p = p * z + a;
+    const STEP: f64 = 1.0 / 64.0;
+    const LAST: usize = 1025;
+    // `R(0) = 1` does not grow; the scan's points are `k/64`, four at a time.
+    let mut k = 0;
+    let (mut lo, mut hi) = 'scan: loop {
+        let r = [1, 2, 3, 4].map(|i| (k + i) as f64 * STEP);
+        let g = norms(coefficients, r.map(|r| u * r));
+        for i in 0..4 {
+            if g[i] > 1.0 {
+                break 'scan ((k + i) as f64 * STEP, r[i]);
+            }
+            if k + i + 1 >= LAST {
+                return f64::INFINITY;
+            }
         }
-        p.norm_sqr() > 1.0
+        k += 4;
     };
-    let step = 1.0 / 64.0;
-    let (mut lo, mut hi) = (0.0, step);
-    while !grows(hi) {
-        if hi > 16.0 {
-            return f64::INFINITY;
+    // Three points a time while they split the bracket, then halves.
+    loop {
+        let d = hi - lo;
+        let m = [lo + d * 0.25, lo + d * 0.5, lo + d * 0.75];
+        if !(lo < m[0] && m[0] < m[1] && m[1] < m[2] && m[2] < hi) {
+            break;
         }
-        lo = hi;
-        hi += step;
+        let g = norms(coefficients, m.map(|r| u * r));
+        (lo, hi) = match g.iter().position(|&g| g > 1.0) {
+            Some(0) => (lo, m[0]),
+            Some(i) => (m[i - 1], m[i]),
+            None => (m[2], hi),
+        };
     }
     loop {
         let mid = lo + (hi - lo) * 0.5;
         if mid <= lo || mid >= hi {
             return lo;
         }
-        if grows(mid) {
+        if norms(coefficients, [u * mid])[0] > 1.0 {
             hi = mid;
         } else {
             lo = mid;
         }
     }
+}
+
+/// `|R(z)|²` at `N` points, `R(z) = Σ coefficients[k] zᵏ` by Horner's rule (`N`
+/// independent chains, evaluated together).
+#[inline(always)]
+fn norms<const N: usize>(coefficients: &[f64], z: [Complex<f64>; N]) -> [f64; N] {
+    let mut p = [Complex::new(0.0, 0.0); N];
+    for &a in coefficients.iter().rev() {
+        for (p, z) in p.iter_mut().zip(&z) {
+            *p = *p * z + a;
+        }
+    }
+    p.map(|p| p.norm_sqr())
 }
 
 /// `xᵀ y`.
@@ -527,6 +565,45 @@ mod tests {
         let p = explicit_polynomial(4, |i, j| a[i][j], |j| b[j]);
         for (x, y) in p.iter().zip(RK4) {
             assert!((x - y).abs() <= 2.0 * f64::EPSILON, "{p:?}");
+        }
+    }
+
+    /// The far edges hold the smallest limit of the whole box: RK4's limit (whose
+    /// radius varies with the direction of `hλ`, 2.62 to 2.96) over a 65 × 65 grid of
+    /// each box is not below the edges' sampled minimum by more than the sampling
+    /// between edge points (1e-3), and the limit is homogeneous of degree −1 (the
+    /// premise, to rounding).
+    #[test]
+    fn the_smallest_limit_is_on_the_far_edges() {
+        let limit = |w: f64, c: f64| runge_kutta_step(&RK4, w, c);
+        for (w, c, s) in [(3.0, 0.4, 7.5), (10.0, 25.0, 0.01), (0.0, 2.0, 3.0)] {
+            let (a, b) = (limit(w, c).unwrap(), limit(s * w, s * c).unwrap() * s);
+            assert!((a - b).abs() <= 1e-14 * a, "{a} vs {b}");
+        }
+        for (w0, w1, c0, c1) in [
+            (1.0, 10.0, 0.0, 3.14),
+            (2.0, 70.0, 0.5, 120.0),
+            (0.0, 5.0, 0.0, 40.0),
+            (9.8, 10.0, 0.0, 3.14),
+        ] {
+            let b = ModeBound {
+                omega: w1,
+                min_omega: w0,
+                max_damping_rate: c1,
+                min_damping_rate: c0,
+            };
+            let (edges, w, c) = smallest_limit(&b, limit).unwrap();
+            assert!(w == w1 || c == c1, "({w}, {c}) is not on a far edge");
+            let mut inside = f64::INFINITY;
+            for i in 0..65 {
+                for j in 0..65 {
+                    let (fi, fj) = (i as f64 / 64.0, j as f64 / 64.0);
+                    if let Some(h) = limit(w0 + (w1 - w0) * fi, c0 + (c1 - c0) * fj) {
+                        inside = inside.min(h);
+                    }
+                }
+            }
+            assert!(edges <= inside * (1.0 + 1e-3), "{edges} vs {inside}");
         }
     }
 

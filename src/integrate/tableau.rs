@@ -495,7 +495,7 @@ pub(super) fn dense_evaluations_made<T: Real, C: Coordinates<T>, P: Tableau>(
 /// The stages `lo … hi − 1` of a step from `(x, v)` at `t`, one monomorphised call
 /// each (dead calls past `hi` fold away).
 #[allow(clippy::too_many_arguments)]
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn stages<T: Real, D: Dynamics<T>, P: Tableau>(
     lo: usize,
     hi: usize,
@@ -523,7 +523,7 @@ fn stages<T: Real, D: Dynamics<T>, P: Tableau>(
 /// Stage `S` of a step from `(x, v)` at `t`: `y_S = y + h Σ_{j<S} a_{Sj} k_j`,
 /// `k_S = (v_S, a(t + c_S h, y_S))`, a stage with `c = 1` at `t_end` (`t + h`, or just
 /// below a discontinuity the step lands on).
-#[inline(always)]
+#[cfg_attr(not(debug_assertions), inline(always))]
 fn stage<T: Real, D: Dynamics<T>, P: Tableau, const S: usize>(
     d: &mut D,
     k: &mut StageBuffers<D::Coords, P>,
