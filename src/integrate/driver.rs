@@ -389,56 +389,19 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         n: usize,
         mut sink: impl FnMut(&mut D, &State<T, D::Coords>) -> Control,
     ) -> Result<(Stats, State<T, D::Coords>)> {
-        // A step longer than the span is one step of the span's length.
-        let span = self.t1 - self.t0;
-        let h_first = if n == 1 { h.min(span) } else { h };
-        if n > 0 {
-            // The longest step of the run: the last one may be a little longer than `h`
-            // (a span within 1e-9 of a whole number of steps is not given a sliver).
-            // (Beyond the rounding of `span − (n − 1) h`.)
-            let last = span - h * T::lit((n - 1) as f64);
-            let longer = last > h + T::lit(4.0) * T::epsilon() * span.abs();
-            super::stability::check(method, &self.dynamics, if longer { last } else { h_first })?;
-        }
-        let ws = method.workspace(&self.dynamics, h_first)?;
-        let info = method.info();
-        let per_step =
-            info.evaluations_per_step as usize + usize::from(info.algorithmic_acceleration);
+        let (mut run, mut stats) = self.start(method, h, n)?;
         let d = &mut self.dynamics;
-        let mut s = State {
-            t: self.t0,
-            x: self.x0.clone(),
-            v: self.v0.clone(),
-            a: d.zero_coords(),
-        };
-        d.acceleration(s.t, &s.x, &s.v, &mut s.a);
-        let mut stats = Stats {
-            evaluations: 1,
-            ..Stats::default()
-        };
-        if !finite(&s) {
-            return Err(VibrationError::Diverged {
-                t: s.t.to_f64(),
-                steps: 0,
-            });
-        }
-        if sink(d, &s) == Control::Stop {
+        if sink(d, &run.s) == Control::Stop {
             stats.stopped = n > 0;
-            return Ok((stats, s));
+            return Ok((stats, run.s));
         }
-        let (t0, t1) = (self.t0, self.t1);
         let every = self.progress.as_ref().map_or(usize::MAX, |p| p.0);
-        // The last state known finite, and the steps taken to it.
-        let mut checkpoint = (0, s.clone());
-        let mut run = Run {
-            method,
-            ws,
-            shown: info.algorithmic_acceleration.then(|| s.clone()),
-            s,
-            grid: (t0, t1, h, n),
-            jump: Jump::new(d, t0, (t0, t1, h)),
-            restarts: 0,
+        let per_step = {
+            let info = method.info();
+            info.evaluations_per_step as usize + usize::from(info.algorithmic_acceleration)
         };
+        // The last state known finite, and the steps taken to it.
+        let mut checkpoint = (0, run.s.clone());
         // The steps run in blocks that end at a finiteness check (every 32 steps), a
         // progress report or the last step; inside a block a step is the method's step
         // and the observer, nothing else (see `Run::block`). A non-finite displacement
@@ -449,11 +412,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         let mut k = 0;
         while k < n {
             let (end, stop) = if k + 1 == n {
-                run.block::<true>(d, (k, n), &mut sink)
+                run.last(d)
             } else {
                 let next_report = (k / every).saturating_add(1).saturating_mul(every);
                 let end = ((k | 31) + 1).min(n - 1).min(next_report);
-                run.block::<false>(d, (k, end), &mut sink)
+                run.block(d, (k, end), &mut sink)
             };
             k = end;
             stats.steps = k;
@@ -494,6 +457,57 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             }
         }
         Ok((stats, run.shown.unwrap_or(run.s)))
+    }
+
+    /// The run before its first step: the stability check, the method's workspace and
+    /// the initial state with its acceleration (an error if it is not finite).
+    fn start<'m, I: Integrator<T, D>>(
+        &mut self,
+        method: &'m I,
+        h: T,
+        n: usize,
+    ) -> Result<(Run<'m, T, D, I>, Stats)> {
+        // A step longer than the span is one step of the span's length.
+        let span = self.t1 - self.t0;
+        let h_first = if n == 1 { h.min(span) } else { h };
+        if n > 0 {
+            // The longest step of the run: the last one may be a little longer than `h`
+            // (a span within 1e-9 of a whole number of steps is not given a sliver).
+            // (Beyond the rounding of `span − (n − 1) h`.)
+            let last = span - h * T::lit((n - 1) as f64);
+            let longer = last > h + T::lit(4.0) * T::epsilon() * span.abs();
+            super::stability::check(method, &self.dynamics, if longer { last } else { h_first })?;
+        }
+        let ws = method.workspace(&self.dynamics, h_first)?;
+        let d = &mut self.dynamics;
+        let mut s = State {
+            t: self.t0,
+            x: self.x0.clone(),
+            v: self.v0.clone(),
+            a: d.zero_coords(),
+        };
+        d.acceleration(s.t, &s.x, &s.v, &mut s.a);
+        if !finite(&s) {
+            return Err(VibrationError::Diverged {
+                t: s.t.to_f64(),
+                steps: 0,
+            });
+        }
+        let (t0, t1) = (self.t0, self.t1);
+        let run = Run {
+            method,
+            ws,
+            shown: method.info().algorithmic_acceleration.then(|| s.clone()),
+            s,
+            grid: (t0, t1, h, n),
+            jump: Jump::new(d, t0, (t0, t1, h)),
+            restarts: 0,
+        };
+        let stats = Stats {
+            evaluations: 1,
+            ..Stats::default()
+        };
+        Ok((run, stats))
     }
 }
 
@@ -542,32 +556,33 @@ struct Run<'m, T: Real, D: Dynamics<T>, I: Integrator<T, D>> {
 }
 
 impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
-    /// The steps `k0..end` as [`steps`](Self::steps), without a check for the load's
-    /// jumps if none is left (`next_jump` found none after some time: there is none
-    /// later either), as for a harmonic load from the start. One loop per case, so that
-    /// a one-DOF step carries no branch on either (it pays on one DOF, not on many).
+    /// The steps `k0..end` (not the run's last) as [`steps`](Self::steps), without a
+    /// check for the load's jumps if none is left (`next_jump` found none after some
+    /// time: there is none later either), as for a harmonic load from the start. One
+    /// loop per case, so that a one-DOF step carries no branch on either (it pays on one
+    /// DOF, not on many).
     #[cfg_attr(not(debug_assertions), inline(always))]
-    fn block<const LAST: bool>(
+    fn block(
         &mut self,
         d: &mut D,
         range: (usize, usize),
         sink: &mut impl FnMut(&mut D, &State<T, D::Coords>) -> Control,
     ) -> (usize, bool) {
         match (self.jump.at.finite(), self.shown.is_some()) {
-            (true, true) => self.steps::<LAST, true, true>(d, range, sink),
-            (true, false) => self.steps::<LAST, true, false>(d, range, sink),
-            (false, true) => self.steps::<LAST, false, true>(d, range, sink),
-            (false, false) => self.steps::<LAST, false, false>(d, range, sink),
+            (true, true) => self.steps::<true, true>(d, range, sink),
+            (true, false) => self.steps::<true, false>(d, range, sink),
+            (false, true) => self.steps::<false, true>(d, range, sink),
+            (false, false) => self.steps::<false, false>(d, range, sink),
         }
     }
 
-    /// The steps `k0..end` (`LAST`: the one last step of the run), the observer after
-    /// each but the block's last (the caller checks finiteness and reports progress
-    /// first). Returns the steps taken and whether the observer stopped the run.
-    /// `JUMPS`: whether a step may reach a jump of the load; `SHOWN`: whether the
-    /// observer is handed a copy with the true acceleration (the α-methods).
+    /// The steps `k0..end` of the grid's interior, the observer after each but the
+    /// block's last (the caller checks finiteness and reports progress first). Returns
+    /// the steps taken and whether the observer stopped the run. `JUMPS`: whether a
+    /// step may reach a jump of the load; `SHOWN`: whether the observer is handed a copy
+    /// with the true acceleration (the α-methods).
     #[cfg_attr(not(debug_assertions), inline(always))]
-    fn steps<const LAST: bool, const JUMPS: bool, const SHOWN: bool>(
+    fn steps<const JUMPS: bool, const SHOWN: bool>(
         &mut self,
         d: &mut D,
         (k0, end): (usize, usize),
@@ -578,17 +593,13 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
             ws,
             s,
             shown,
-            grid: (t0, t1, h, _),
+            grid: (t0, _, h, _),
             jump,
             restarts,
         } = self;
-        let (t0, t1, h) = (*t0, *t1, *h);
-        let at = |k: usize, t: T| match LAST {
-            true => final_step(t1, h, t),
-            false => interior(t0, h, k),
-        };
+        let (t0, h) = (*t0, *h);
         for k in k0..end - 1 {
-            let step = at(k, s.t);
+            let step = interior(t0, h, k);
             *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
             let out = match SHOWN {
                 true => shown_state(d, s, shown),
@@ -598,9 +609,18 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
                 return (k + 1, true);
             }
         }
-        let step = at(end - 1, s.t);
+        let step = interior(t0, h, end - 1);
         *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
         (end, false)
+    }
+
+    /// The run's last step, to `t1`. Returns the steps taken (all) and `false`.
+    fn last(&mut self, d: &mut D) -> (usize, bool) {
+        let (_, t1, h, n) = self.grid;
+        let step = final_step(t1, h, self.s.t);
+        let (s, jump) = (&mut self.s, &mut self.jump);
+        self.restarts += usize::from(step_on_grid(self.method, d, &mut self.ws, s, step, jump));
+        (n, false)
     }
 }
 
