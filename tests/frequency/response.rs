@@ -648,18 +648,24 @@ fn chain_of_100_tip_frf_matches_modal_closed_form() {
         .collect();
     let grid = FrequencyGrid::logarithmic(0.1, 100.0, 200).unwrap();
     let (mut worst_banded, mut worst_dense, mut worst_mutual) = (0.0_f64, 0.0_f64, 0.0_f64);
-    for &w in grid.omega() {
+    // The banded path against the closed form at all 200 frequencies; the dense LU, the
+    // independent baseline at O(n³) a frequency, at every 8th of them (25, across the
+    // whole band).
+    for (i, &w) in grid.omega().iter().enumerate() {
         let exact: Complex<f64> = modes
             .iter()
             .map(|&(l, phi2)| Complex::new(phi2, 0.0) / Complex::new(l - w * w, w * 0.01 * l))
             .sum();
         let banded = frf.entry(n - 1, n - 1, w).unwrap();
-        let dense = dense_tip(&sys, w);
         let rb = (banded - exact).norm() / exact.norm();
-        let rd = (dense - exact).norm() / exact.norm();
         worst_banded = worst_banded.max(rb);
-        worst_dense = worst_dense.max(rd);
         assert!(rb < 1e-10, "ω = {w}: banded {banded} vs {exact}");
+        if i % 8 != 0 {
+            continue;
+        }
+        let dense = dense_tip(&sys, w);
+        let rd = (dense - exact).norm() / exact.norm();
+        worst_dense = worst_dense.max(rd);
         assert!(rd < 1e-10, "ω = {w}: dense {dense} vs {exact}");
         // Banded and dense agree to 1e-12 relative where Z is well conditioned; next to
         // a lightly damped mode both are backward stable and differ by up to u·κ(Z),
