@@ -408,7 +408,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         // or velocity stays non-finite (every method's update carries x and v on, and
         // NaN or ∞ times anything is not finite), so none is missed between checks; the
         // first non-finite step is then found exactly by stepping again from the last
-        // checked state. (An observer may have seen up to 31 states past it.)
+        // checked state. (An observer may have seen up to 31 states past it. The
+        // α-methods' shown state, whose true acceleration is not carried on, is checked
+        // at every step.)
         let mut k = 0;
         while k < n {
             let (end, stop) = if k + 1 == n {
@@ -422,8 +424,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             stats.steps = k;
             stats.evaluations = 1 + k * per_step + run.restarts;
             let last = k == n;
-            let check = stop || last || k & 31 == 0;
-            if check && !finite(&run.s) {
+            if !stop {
+                // (A stopped block's last state was shown already.)
+                shown_state(d, &run.s, &mut run.shown);
+            }
+            let check = stop || last || k & 31 == 0 || run.shown.is_some();
+            if check && !run.finite() {
                 let found = (run.s.t, k);
                 return Err(replay(method, d, &mut run.ws, checkpoint, run.grid, found));
             }
@@ -446,9 +452,8 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 checkpoint.0 = k;
                 copy_state(&run.s, &mut checkpoint.1);
             }
-            let out = shown_state(d, &run.s, &mut run.shown);
-            if sink(d, out) == Control::Stop {
-                if !finite(&run.s) {
+            if sink(d, run.shown.as_ref().unwrap_or(&run.s)) == Control::Stop {
+                if !run.finite() {
                     let found = (run.s.t, k);
                     return Err(replay(method, d, &mut run.ws, checkpoint, run.grid, found));
                 }
@@ -602,7 +607,16 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
             let step = interior(t0, h, k);
             *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
             let out = match SHOWN {
-                true => shown_state(d, s, shown),
+                true => {
+                    // The true acceleration is not carried on, so it may overflow at
+                    // one step alone: checked at every step (before the observer sees
+                    // it), and the run ends there, as if stopped, for the caller's check.
+                    let out = shown_state(d, s, shown);
+                    if !finite(out) {
+                        return (k + 1, true);
+                    }
+                    out
+                }
                 false => &*s,
             };
             if sink(d, out) == Control::Stop {
@@ -612,6 +626,11 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         let step = interior(t0, h, end - 1);
         *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
         (end, false)
+    }
+
+    /// Whether the state, and the state shown with the true acceleration, are finite.
+    fn finite(&self) -> bool {
+        finite(&self.s) && self.shown.as_ref().is_none_or(finite)
     }
 
     /// The run's last step, to `t1`. Returns the steps taken (all) and `false`.
@@ -745,9 +764,10 @@ fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     at_end
 }
 
-/// Steps again from the last state known finite, checking every step, and reports the
-/// first one that is not: the steps are deterministic (the load is a function of t),
-/// so this is the step at which the run diverged.
+/// Steps again from the last state known finite, checking every step (with the true
+/// acceleration, for the α-methods), and reports the first one that is not: the steps
+/// are deterministic (the load is a function of t), so this is the step at which the
+/// run diverged.
 #[cold]
 fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     method: &I,
@@ -758,10 +778,12 @@ fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     found: (T, usize),
 ) -> VibrationError {
     let mut jump = Jump::new(d, s.t, (t0, t1, h));
+    let mut shown = method.info().algorithmic_acceleration.then(|| s.clone());
     for k in from..n {
         let step = grid(t0, t1, h, k, n, s.t);
         step_on_grid(method, d, ws, &mut s, step, &mut jump);
-        if !finite(&s) {
+        let out = shown_state(d, &s, &mut shown);
+        if !(finite(&s) && finite(out)) {
             return VibrationError::Diverged {
                 t: s.t.to_f64(),
                 steps: k + 1,

@@ -12,7 +12,7 @@ use vibration::forcing as fc;
 use vibration::integrate::{
     ExplicitEuler, Forced, Integrator, Newmark, RungeKutta4, SemiImplicitEuler, Simulation,
 };
-use vibration::integrate::{Fixed, Output};
+use vibration::integrate::{Control, Fixed, GeneralizedAlpha, HhtAlpha, Method, Output};
 use vibration::prelude::*;
 
 /// A stiff chain: 100 unit masses, 1e6 N/m springs from the ground (fixed–free,
@@ -247,6 +247,42 @@ fn infinite_energies_are_divergence() {
         r.unwrap_err(),
         VibrationError::Overflow { quantity: "energy" }
     );
+}
+
+/// The α-methods hand out the true acceleration `(f − c v − k x)/m`, which their state
+/// does not carry on, so it can overflow for a few steps alone: a mass of 1e-300 under a
+/// 1e9 N half-sine pulse over steps 40–50 (x ≈ f/k, quasi-static, and |k x|/m past the
+/// largest f64 while |x| > 1.8e8). The run is a divergence at the first such step, not a
+/// trajectory with ∞ in it, and no observer sees that state.
+#[test]
+fn alpha_methods_true_acceleration_overflow_is_divergence() {
+    let s = MassSpringDamper::new(1e-300, 0.0, 1.0).unwrap();
+    let pulse = fc::HalfSinePulse::new(1e9, 0.040, 0.010).unwrap();
+    for method in [
+        Method::from(HhtAlpha::new(-0.1).unwrap().with_step(1e-3)),
+        Method::from(GeneralizedAlpha::new(0.8).unwrap().with_step(1e-3)),
+    ] {
+        let sim = || Simulation::new(&s, &pulse).span(0.0, 0.1).unwrap();
+        let mut seen_infinite = false;
+        let observed = sim().run(
+            &method,
+            Output::observe(&mut |st| {
+                seen_infinite |= !st.a.is_finite();
+                Control::Continue
+            }),
+        );
+        assert!(!seen_infinite);
+        for r in [observed, sim().run(&method, Output::steps())] {
+            match r {
+                // sin(π (t − 0.04)/0.01) = 0.18 at t = 0.0406: the first step past 1.8e8 N.
+                Err(VibrationError::Diverged { steps, t }) => {
+                    assert_eq!(steps, 41, "{}", method.name());
+                    assert!((t - 0.041).abs() < 1e-12);
+                }
+                r => panic!("{}: {r:?}", method.name()),
+            }
+        }
+    }
 }
 
 /// The driver checks finiteness in batches of 32 steps and then finds the first
