@@ -199,9 +199,20 @@ impl<T: Real> FrequencyResponse<T> {
     /// The half-power points of the **velocity** response (mobility, or the current of a
     /// series RLC): `ω = ∓σ + √(σ² + ω₀²)` with the decay rate `σ = c/2m` (rounded once),
     /// exactly `2σ = 2ζω₀` apart and with `ω_lower ω_upper = ω₀²` (the lower edge is formed
-    /// as `ω₀²/ω_upper`, without cancellation, and as `ω₀/(ζ + √(1 + ζ²))` where
-    /// `ω_upper` overflows). Both edges are always there. `None` for `c = 0` (the band
-    /// collapses onto ω₀) or `k = 0` (no resonance).
+    /// as `ω₀²/ω_upper`, without cancellation; where `ω_upper` overflows, as
+    /// `(k/c)/(½ + √(¼ + km/c²))` for heavy damping, whose lower edge tends to `k/c`, and
+    /// as `ω₀/(ζ + √(1 + ζ²))` otherwise). Both edges are always there, never NaN. `None`
+    /// for `c = 0` (the band collapses onto ω₀) or `k = 0` (no resonance).
+    ///
+    /// A series RLC of R = f64::MAX Ω, L = 5e-324 H and C = 2e-308 F has ω₀ and σ beyond
+    /// the range, and its lower edge `1/RC = 0.28 rad/s`:
+    ///
+    /// ```
+    /// let rlc = vibration::SeriesRlc::new(f64::MAX, 5e-324, 2e-308)?;
+    /// let lo = rlc.half_power_frequencies().lower.unwrap().value();
+    /// assert!((lo - 1.0 / (f64::MAX * 2e-308)).abs() < 1e-15 * lo);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
     ///
     /// # Examples
     ///
@@ -214,16 +225,21 @@ impl<T: Real> FrequencyResponse<T> {
     /// ```
     pub fn velocity_half_power(&self) -> Option<HalfPower<T>> {
         let (z, w0) = self.ratio_and_frequency();
-        let (_, c, k) = self.parameters();
+        let (m, c, k) = self.parameters();
         if c == T::zero() || k == T::zero() {
             return None;
         }
         let sigma = self.decay_rate();
         let hi = sigma + sigma.hypot(w0);
-        let lo = match hi.finite() {
-            true => w0 / hi * w0,
-            // σ (or ω_upper) beyond the range: ω₀²/ω_upper through ζ = σ/ω₀.
-            false => w0 / (z + z.hypot(T::one())),
+        // σ (or ω_upper, or ω₀ itself) beyond the range: ω₀²/ω_upper in the parameters,
+        // `(k/c)/(½ + √(¼ + km/c²))` where the damping is heavy (its limit k/c), else
+        // through ζ = σ/ω₀.
+        let r = k.sqrt() * m.sqrt() / c;
+        let half = T::lit(0.5);
+        let lo = match (hi.finite(), r <= T::one()) {
+            (true, _) => w0 / hi * w0,
+            (false, true) => k / c / (half + half.hypot(r)),
+            (false, false) => w0 / (z + z.hypot(T::one())),
         };
         Some(HalfPower {
             lower: Some(RadPerSec(lo)),
