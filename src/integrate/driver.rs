@@ -286,8 +286,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
     /// infinite; [`TooLarge`](VibrationError::TooLarge) if memory cannot hold the
     /// recorded trajectory; for [`Output::at`],
     /// [`UnsortedSamples`](VibrationError::UnsortedSamples) or
-    /// [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times and
-    /// [`Overflow`](VibrationError::Overflow) if an output between steps overflows; a
+    /// [`OutsideSpan`](VibrationError::OutsideSpan) for bad output times;
+    /// [`Overflow`](VibrationError::Overflow) if an output between steps (on the grid or
+    /// at an event) overflows; a
     /// [`NonFinite`](VibrationError::NonFinite) event function; the method's own
     /// refusal (such as [`DampingNotSupported`](VibrationError::DampingNotSupported)).
     ///

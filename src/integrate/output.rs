@@ -416,6 +416,7 @@ impl<'o, T: Real, C: Coordinates<T>> Recorder<'o, T, C> {
                     } else {
                         dense(d, te, probe, true)?;
                         probe.t = te;
+                        check_finite(probe)?;
                         self.hits.push(EventHit {
                             index: k,
                             state: probe.clone(),
@@ -481,7 +482,7 @@ fn event_value<T: Real, C: Coordinates<T>>(e: &Event<'_, T>, s: &State<T, C>) ->
     }
 }
 
-/// An output between steps must be finite.
+/// An output between steps (on the grid, or at an event) must be finite.
 fn check_finite<T: Real, C: Coordinates<T>>(s: &State<T, C>) -> Result<()> {
     match super::finite(s) {
         true => Ok(()),

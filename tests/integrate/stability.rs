@@ -9,10 +9,10 @@
 use crate::common::no_modes::NoModes;
 use nalgebra::{DMatrix, DVector};
 use vibration::forcing as fc;
+use vibration::integrate::{Control, Fixed, GeneralizedAlpha, HhtAlpha, Method, Output};
 use vibration::integrate::{
     ExplicitEuler, Forced, Integrator, Newmark, RungeKutta4, SemiImplicitEuler, Simulation,
 };
-use vibration::integrate::{Control, Fixed, GeneralizedAlpha, HhtAlpha, Method, Output};
 use vibration::prelude::*;
 
 /// A stiff chain: 100 unit masses, 1e6 N/m springs from the ground (fixed–free,
@@ -282,6 +282,32 @@ fn alpha_methods_true_acceleration_overflow_is_divergence() {
                 r => panic!("{}: {r:?}", method.name()),
             }
         }
+    }
+}
+
+/// A state located at an event is made from the dense output with the acceleration of
+/// its `(t, x, v)`, which can overflow where the steps' own states do not: a mass of
+/// 5.6e-309 on a unit spring, held at x = 3e38 by a 3e38 N load, where one rounding of x
+/// is an acceleration past the largest f64. The run is an `Overflow`, not an event state
+/// with −∞ in it.
+#[test]
+fn an_event_state_that_overflows_is_an_error() {
+    use vibration::integrate::{Direction, Event};
+    let s = MassSpringDamper::new(5.562684646268003e-309, 0.0, 1.0).unwrap();
+    let f = Harmonic::new(3e38, 1.0, 0.0).unwrap();
+    let ev = [Event::peak(0).terminal(), Event::zero_crossing(0, Direction::Either)];
+    let r = Simulation::new(&s, &f)
+        .initial(3e38, 1.0)
+        .span(-7.378558071965504e-302, 0.0)
+        .unwrap()
+        .max_steps(300)
+        .run(
+            &vibration::integrate::Esdirk43::new(1e-4, 1e-6).unwrap(),
+            Output::steps().with_events(&ev),
+        );
+    match r {
+        Err(VibrationError::Overflow { .. }) => {}
+        r => panic!("{r:?}"),
     }
 }
 
