@@ -295,7 +295,10 @@ fn an_event_state_that_overflows_is_an_error() {
     use vibration::integrate::{Direction, Event};
     let s = MassSpringDamper::new(5.562684646268003e-309, 0.0, 1.0).unwrap();
     let f = Harmonic::new(3e38, 1.0, 0.0).unwrap();
-    let ev = [Event::peak(0).terminal(), Event::zero_crossing(0, Direction::Either)];
+    let ev = [
+        Event::peak(0).terminal(),
+        Event::zero_crossing(0, Direction::Either),
+    ];
     let r = Simulation::new(&s, &f)
         .initial(3e38, 1.0)
         .span(-7.378558071965504e-302, 0.0)
