@@ -83,7 +83,11 @@ fn residual_with<T: Real>(s: &MassSpringDamper<T>, mo: Motion<T>, force: f64, ex
     let tiny = T::min_positive().to_f64();
     let terms =
         (m * a).abs() + (c * v).abs() + (k * x).abs() + force.abs() + extra + (m + c + k) * tiny;
-    (m * a + c * v + k * x - force).abs() / terms
+    // Among subnormals this f64 sum itself rounds to multiples of the smallest one,
+    // 4.9e-324 (half of it at each of its three products and three sums): that much of
+    // the residual is the test's arithmetic, not the response's.
+    let own = 4.0 * f64::from_bits(1);
+    ((m * a + c * v + k * x - force).abs() - own).max(0.0) / terms
 }
 
 /// The size of the ODE's terms for the two basis solutions that a free response from
@@ -258,7 +262,7 @@ fn continuity_omega<T: Real>(p: Params, tau: f64, delta: f64) -> Result<(), Test
 /// total response is transient + steady state (two different evaluation paths); (3) a
 /// step response is `(F₀/k)(1 − u₁(t))` with `u₁` the free response from (1, 0).
 /// The comparisons are relative to the size of the superposed terms (that is what
-/// superposition can promise), a few ε times `(1 + ωt)` for phase rounding.
+/// superposition can promise), a few ε times `(1 + (ω + ω₀)t)` for phase rounding.
 fn linearity<T: Real>(p: Params, tau: f64, r: f64, phi: f64) -> Result<(), TestCaseError> {
     let s = sys::<T>(p);
     let t = T::lit(tau / p.w0);
@@ -278,7 +282,9 @@ fn linearity<T: Real>(p: Params, tau: f64, r: f64, phi: f64) -> Result<(), TestC
     // cos(ωt + φ) = cos φ·cos ωt − sin φ·sin ωt, and x_sin answers cos(ωt − π/2).
     let combo = phi_t.cos() * xc - phi_t.sin() * xs;
     let size = xc.abs() + xs.abs() + 1e-300;
-    let allowed = 64.0 * eps::<T>() * (1.0 + w.to_f64() * t.to_f64());
+    // The responses from rest hold the free oscillation at ω₀ too, whose phase ω₀t
+    // rounds as the forcing's ωt does.
+    let allowed = 64.0 * eps::<T>() * (1.0 + (w.to_f64() + p.w0) * t.to_f64());
     prop_assert!(
         (xp - combo).abs() <= allowed * size,
         "phase superposition {xp:e} vs {combo:e}"
@@ -288,7 +294,10 @@ fn linearity<T: Real>(p: Params, tau: f64, r: f64, phi: f64) -> Result<(), TestC
     let h = s.harmonic_response(f, T::lit(0.3), T::lit(-0.2)).unwrap();
     if let (Ok(tr), Ok(ss)) = (h.transient(t), h.steady_state(t)) {
         let total = h.at(t).unwrap();
-        let size = tr.x.to_f64().abs() + ss.x.to_f64().abs();
+        // The steady state's amplitude, not its value: near a zero of its cosine the
+        // phase's rounding still moves it by ε·ωt times the amplitude.
+        let amplitude = h.steady_amplitude().map_or(0.0, |a| a.to_f64());
+        let size = tr.x.to_f64().abs() + ss.x.to_f64().abs() + amplitude;
         let allowed = 64.0 * eps::<T>() * (1.0 + (w.to_f64() + p.w0) * t.to_f64());
         prop_assert!(((tr.x + ss.x) - total.x).to_f64().abs() <= allowed * size + 1e-300);
     }
