@@ -432,7 +432,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             let check = stop || last || k & 31 == 0 || run.shown.is_some();
             if check && !run.finite() {
                 let found = (run.s.t, k);
-                return Err(replay(method, d, &mut run.ws, checkpoint, run.grid, found));
+                return Err(replay(method, d, checkpoint, run.grid, found));
             }
             if let Some((every, f)) = &mut self.progress
                 && (k.is_multiple_of(*every) || last || stop)
@@ -456,7 +456,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
             if sink(d, run.shown.as_ref().unwrap_or(&run.s)) == Control::Stop {
                 if !run.finite() {
                     let found = (run.s.t, k);
-                    return Err(replay(method, d, &mut run.ws, checkpoint, run.grid, found));
+                    return Err(replay(method, d, checkpoint, run.grid, found));
                 }
                 stats.stopped = !last;
                 break;
@@ -502,8 +502,9 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         let (t0, t1) = (self.t0, self.t1);
         let run = Run {
             method,
-            ws,
+            ws: Some(ws),
             shown: method.info().algorithmic_acceleration.then(|| s.clone()),
+            spare: Some(s.clone()),
             s,
             grid: (t0, t1, h, n),
             jump: Jump::new(d, t0, (t0, t1, h)),
@@ -549,8 +550,12 @@ fn final_step<T: Real>(t1: T, h: T, t: T) -> (T, T) {
 /// The moving parts of a fixed-step run, between the blocks of [`Run::block`].
 struct Run<'m, T: Real, D: Dynamics<T>, I: Integrator<T, D>> {
     method: &'m I,
-    ws: I::Workspace,
+    /// The method's workspace: always there between blocks (a block moves it into a
+    /// local of its own, see `Run::steps`).
+    ws: Option<I::Workspace>,
     s: State<T, D::Coords>,
+    /// Storage a block swaps with `s` for the same reason.
+    spare: Option<State<T, D::Coords>>,
     /// For the α-methods: the state handed out, with the true acceleration.
     shown: Option<State<T, D::Coords>>,
     /// `(t0, t1, h, n)`.
@@ -596,37 +601,55 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
     ) -> (usize, bool) {
         let Run {
             method,
-            ws,
-            s,
+            ws: run_ws,
+            s: run_s,
+            spare,
             shown,
             grid: (t0, _, h, _),
             jump,
             restarts,
         } = self;
         let (t0, h) = (*t0, *h);
-        for k in k0..end - 1 {
-            let step = interior(t0, h, k);
-            *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
-            let out = match SHOWN {
-                true => {
-                    // The true acceleration is not carried on, so it may overflow at
-                    // one step alone: checked at every step (before the observer sees
-                    // it), and the run ends there, as if stopped, for the caller's check.
-                    let out = shown_state(d, s, shown);
-                    if !finite(out) {
-                        return (k + 1, true);
+        // The block steps a state and a workspace of its own (moved or swapped in and
+        // out, no copy of the coordinates' storage), whose addresses nothing outside the
+        // loop holds: the compiler may keep them in registers.
+        let mut ws = run_ws
+            .take()
+            .expect("the workspace is back after every block");
+        let mut st = spare.take().unwrap_or_else(|| run_s.clone());
+        core::mem::swap(&mut st, run_s);
+        let (ws_l, s) = (&mut ws, &mut st);
+        let done = 'block: {
+            for k in k0..end - 1 {
+                let step = interior(t0, h, k);
+                *restarts +=
+                    usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws_l, s, step, jump));
+                let out = match SHOWN {
+                    true => {
+                        // The true acceleration is not carried on, so it may overflow at
+                        // one step alone: checked at every step (before the observer sees
+                        // it), and the run ends there, as if stopped, for the caller's
+                        // check.
+                        let out = shown_state(d, s, shown);
+                        if !finite(out) {
+                            break 'block (k + 1, true);
+                        }
+                        out
                     }
-                    out
+                    false => &*s,
+                };
+                if sink(d, out) == Control::Stop {
+                    break 'block (k + 1, true);
                 }
-                false => &*s,
-            };
-            if sink(d, out) == Control::Stop {
-                return (k + 1, true);
             }
-        }
-        let step = interior(t0, h, end - 1);
-        *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws, s, step, jump));
-        (end, false)
+            let step = interior(t0, h, end - 1);
+            *restarts += usize::from(grid_step::<_, _, _, JUMPS>(*method, d, ws_l, s, step, jump));
+            (end, false)
+        };
+        core::mem::swap(&mut st, run_s);
+        *spare = Some(st);
+        *run_ws = Some(ws);
+        done
     }
 
     /// Whether the state, and the state shown with the true acceleration, are finite.
@@ -639,7 +662,11 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         let (_, t1, h, n) = self.grid;
         let step = final_step(t1, h, self.s.t);
         let (s, jump) = (&mut self.s, &mut self.jump);
-        self.restarts += usize::from(step_on_grid(self.method, d, &mut self.ws, s, step, jump));
+        let ws = self
+            .ws
+            .as_mut()
+            .expect("the workspace is back after every block");
+        self.restarts += usize::from(step_on_grid(self.method, d, ws, s, step, jump));
         (n, false)
     }
 }
@@ -773,11 +800,18 @@ fn landing_step<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
 fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     method: &I,
     d: &mut D,
-    ws: &mut I::Workspace,
     (from, mut s): (usize, State<T, D::Coords>),
     (t0, t1, h, n): (T, T, T, usize),
     found: (T, usize),
 ) -> VibrationError {
+    let diverged = VibrationError::Diverged {
+        t: found.0.to_f64(),
+        steps: found.1,
+    };
+    // A workspace of its own: the run's is not handed out of the loop that owns it.
+    let Ok(ws) = &mut method.workspace(d, if n == 1 { h.min(t1 - t0) } else { h }) else {
+        return diverged;
+    };
     let mut jump = Jump::new(d, s.t, (t0, t1, h));
     let mut shown = method.info().algorithmic_acceleration.then(|| s.clone());
     for k in from..n {
@@ -793,10 +827,7 @@ fn replay<T: Real, D: Dynamics<T>, I: Integrator<T, D>>(
     }
     // Only for dynamics whose acceleration is not a function of (t, x, v) alone: where
     // the run found the state non-finite.
-    VibrationError::Diverged {
-        t: found.0.to_f64(),
-        steps: found.1,
-    }
+    diverged
 }
 
 /// A fixed-step method with its step `h` (s): what [`Simulation::run`] takes for
