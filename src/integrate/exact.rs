@@ -543,22 +543,24 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
         if h != ws.m.h {
             self.refactor(d.system(), &mut ws.m, h);
         }
-        // The loads in time order, so that a load that keeps the last time's value
-        // (`Forced`) holds the end load for the next step's start.
-        d.load(s.t, &mut ws.f0);
         let quarter = ws.m.quarter.finite();
-        if quarter {
-            d.load(s.t + ws.m.quarter, &mut ws.fq);
-        }
-        d.load(t1, &mut ws.f1);
         if <D::Coords as Coordinates<T>>::LEN == Some(1) {
             // One degree of freedom (known from the type, no branch), the common case:
             // the 2×2 product written out, and the acceleration from its row of the
-            // state equations (no division).
-            let (f0, f1) = (ws.f0.as_slice()[0], ws.f1.as_slice()[0]);
+            // state equations (no division). The loads go to copies on the stack (one
+            // number each, no allocation), which the compiler keeps in registers, not
+            // to the workspace. In time order, so that a load that keeps the last
+            // time's value (`Forced`) holds the end load for the next step's start.
+            let (mut l0, mut lq, mut l1) = (ws.f0.clone(), ws.fq.clone(), ws.f1.clone());
+            d.load(s.t, &mut l0);
+            if quarter {
+                d.load(s.t + ws.m.quarter, &mut lq);
+            }
+            d.load(t1, &mut l1);
+            let (f0, f1) = (l0.as_slice()[0], l1.as_slice()[0]);
             // The load that G₁' multiplies: the end load, or the load a quarter period
             // into a long step of the harmonic hold.
-            let fg = if quarter { ws.fq.as_slice()[0] } else { f1 };
+            let fg = if quarter { lq.as_slice()[0] } else { f1 };
             // (Read after the load: read before, they would be kept across its call.)
             let (x, v) = (s.x.as_slice()[0], s.v.as_slice()[0]);
             let (x1, v1, a1) = sdof_update(&ws.m.sdof, x, v, f0, fg, f1);
@@ -567,6 +569,11 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
             s.a.as_mut_slice()[0] = a1;
             s.t = t1;
         } else {
+            d.load(s.t, &mut ws.f0);
+            if quarter {
+                d.load(s.t + ws.m.quarter, &mut ws.fq);
+            }
+            d.load(t1, &mut ws.f1);
             dense_step(ws, quarter, &mut s.x, &mut s.v);
             s.t = t1;
             // From the end load already at hand (not `d.acceleration`, which would
