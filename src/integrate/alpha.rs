@@ -150,21 +150,23 @@ impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
         let (one, hh) = (T::one(), h * h);
         // The loads first, then the state and the constants (read after the load's
         // call, they are not kept across it). f(t) first: it is the load the previous
-        // step ended with, still cached.
+        // step ended with, still cached. Into copies on the stack (one number each, no
+        // allocation), which the compiler keeps in registers, not into the workspace.
         let alpha = ALPHA && af != T::zero();
+        let (mut f0, mut f1) = (ws.tmp.clone(), ws.r.clone());
         if alpha {
-            d.load(s.t, &mut ws.tmp);
+            d.load(s.t, &mut f0);
         }
-        d.load(t1, &mut ws.r);
+        d.load(t1, &mut f1);
         let [m, c, k, inv_meff] = ws.sdof;
         let (x, v, a) = (s.x.as_slice()[0], s.v.as_slice()[0], s.a.as_slice()[0]);
         let xt = x + h * v + hh * (T::lit(0.5) - beta) * a;
         let vt = v + h * (one - gamma) * a;
         let (mut r, xa, va) = if alpha {
-            let r = (one - af) * ws.r.as_slice()[0] + af * ws.tmp.as_slice()[0];
+            let r = (one - af) * f1.as_slice()[0] + af * f0.as_slice()[0];
             (r, (one - af) * xt + af * x, (one - af) * vt + af * v)
         } else {
-            (ws.r.as_slice()[0], xt, vt)
+            (f1.as_slice()[0], xt, vt)
         };
         if ALPHA && am != T::zero() {
             r -= am * (m * a);
