@@ -403,13 +403,13 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         };
         // The last state known finite, and the steps taken to it.
         let mut checkpoint = (0, run.s.clone());
-        // The steps run in blocks that end at a finiteness check (every 32 steps), a
+        // The steps run in blocks that end at a finiteness check (every 128 steps), a
         // progress report or the last step; inside a block a step is the method's step
         // and the observer, nothing else (see `Run::block`). A non-finite displacement
         // or velocity stays non-finite (every method's update carries x and v on, and
         // NaN or ∞ times anything is not finite), so none is missed between checks; the
         // first non-finite step is then found exactly by stepping again from the last
-        // checked state. (An observer may have seen up to 31 states past it. The
+        // checked state. (An observer may have seen up to 127 states past it. The
         // α-methods' shown state, whose true acceleration is not carried on, is checked
         // at every step.)
         let mut k = 0;
@@ -418,7 +418,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 run.last(d)
             } else {
                 let next_report = (k / every).saturating_add(1).saturating_mul(every);
-                let end = ((k | 31) + 1).min(n - 1).min(next_report);
+                let end = ((k | 127) + 1).min(n - 1).min(next_report);
                 run.block(d, (k, end), &mut sink)
             };
             k = end;
@@ -429,7 +429,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 // (A stopped block's last state was shown already.)
                 shown_state(d, &run.s, &mut run.shown);
             }
-            let check = stop || last || k & 31 == 0 || run.shown.is_some();
+            let check = stop || last || k & 127 == 0 || run.shown.is_some();
             if check && !run.finite() {
                 let found = (run.s.t, k);
                 return Err(replay(method, d, checkpoint, run.grid, found));
@@ -449,7 +449,7 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 stats.stopped = true;
                 break;
             }
-            if k & 31 == 0 {
+            if k & 127 == 0 {
                 checkpoint.0 = k;
                 copy_state(&run.s, &mut checkpoint.1);
             }

@@ -1,4 +1,4 @@
-//! The fixed-step driver runs its steps in blocks (a finiteness check every 32 steps, a
+//! The fixed-step driver runs its steps in blocks (a finiteness check every 128 steps, a
 //! progress report, the last step on its own): what the observer, the progress callback
 //! and the result see must not depend on where the blocks end.
 

@@ -314,7 +314,7 @@ fn an_event_state_that_overflows_is_an_error() {
     }
 }
 
-/// The driver checks finiteness in batches of 32 steps and then finds the first
+/// The driver checks finiteness in batches of 128 steps and then finds the first
 /// non-finite step by stepping again from the last checked state: the error names exactly
 /// the step a hand-driven loop sees diverge, here explicit Euler at ω h = 10 (growth ≈ 10
 /// a step), at a step inside a batch. With the system's modes declared, the same run is
@@ -345,7 +345,7 @@ fn divergence_is_reported_at_the_exact_step() {
     }
     let (steps, t) = first.unwrap();
     assert!(
-        steps % 32 != 0,
+        steps % 128 != 0,
         "the case should fall inside a batch: {steps}"
     );
     // The run refuses this step outright (explicit Euler is unstable on an undamped
