@@ -269,6 +269,10 @@ fn exact_stepping_evaluates_the_load_once_a_step() {
 /// A named run that counts its evaluations.
 type Case<'a> = (&'a str, Box<dyn Fn(&Cell<usize>) -> usize + 'a>);
 
+/// The counted simulation of `stats_evaluations_match_the_calls`.
+type CountedSim<'a> =
+    Simulation<'a, f64, Counting<'a, Forced<'a, f64, MassSpringDamper<f64>, Harmonic<f64>>>>;
+
 /// A Dynamics wrapper counting evaluations, against Stats::evaluations.
 struct Counting<'a, D> {
     d: D,
@@ -306,94 +310,63 @@ fn stats_evaluations_match_the_calls() {
     let f = Harmonic::cosine(2.0, 4.5).unwrap();
     let times: Vec<f64> = (0..=50).map(|i| 0.2 * i as f64).collect();
     let mut report = vec![];
+    // The evaluations a run reports, with `n` counting the calls it makes.
+    let run = |n: &Cell<usize>, method: &dyn Fn(&mut CountedSim<'_>) -> usize| {
+        let d = Counting {
+            d: Forced::new(&s, &f).unwrap(),
+            n,
+        };
+        let mut sim = Simulation::from_dynamics(d)
+            .initial(0.1, 0.0)
+            .span(0.0, 10.0)
+            .unwrap();
+        method(&mut sim)
+    };
+    let evaluations = |r: vibration::Result<vibration::integrate::Trajectory<f64, f64>>| {
+        r.unwrap().stats().evaluations
+    };
+    let ev = [Event::zero_crossing(0, Direction::Either)];
     let cases: Vec<Case<'_>> = vec![
         (
-            "DP54 run_adaptive",
+            "DP54 on steps",
             Box::new(|n| {
-                let d = Counting {
-                    d: Forced::new(&s, &f).unwrap(),
-                    n,
-                };
-                Simulation::from_dynamics(d)
-                    .initial(0.1, 0.0)
-                    .span(0.0, 10.0)
-                    .unwrap()
-                    .run(&crate::dopri5_at(1e-8), Output::steps())
-                    .unwrap()
-                    .stats()
-                    .evaluations
+                run(n, &|sim| {
+                    evaluations(sim.run(&crate::dopri5_at(1e-8), Output::steps()))
+                })
             }),
         ),
         (
             "DP54 with_initial_step",
             Box::new(|n| {
-                let d = Counting {
-                    d: Forced::new(&s, &f).unwrap(),
-                    n,
-                };
-                Simulation::from_dynamics(d)
-                    .initial(0.1, 0.0)
-                    .span(0.0, 10.0)
-                    .unwrap()
-                    .run(
-                        &crate::dopri5_at(1e-8).with_initial_step(1e-3).unwrap(),
-                        Output::steps(),
-                    )
-                    .unwrap()
-                    .stats()
-                    .evaluations
+                run(n, &|sim| {
+                    let dp = crate::dopri5_at(1e-8).with_initial_step(1e-3).unwrap();
+                    evaluations(sim.run(&dp, Output::steps()))
+                })
             }),
         ),
         (
             "DP54 on grid",
             Box::new(|n| {
-                let d = Counting {
-                    d: Forced::new(&s, &f).unwrap(),
-                    n,
-                };
-                Simulation::from_dynamics(d)
-                    .initial(0.1, 0.0)
-                    .span(0.0, 10.0)
-                    .unwrap()
-                    .run(&crate::dopri5_at(1e-8), Output::at(&times))
-                    .unwrap()
-                    .stats()
-                    .evaluations
+                run(n, &|sim| {
+                    evaluations(sim.run(&crate::dopri5_at(1e-8), Output::at(&times)))
+                })
             }),
         ),
         (
             "DOP853 on grid",
             Box::new(|n| {
-                let d = Counting {
-                    d: Forced::new(&s, &f).unwrap(),
-                    n,
-                };
-                Simulation::from_dynamics(d)
-                    .initial(0.1, 0.0)
-                    .span(0.0, 10.0)
-                    .unwrap()
-                    .run(&crate::dop853_at(1e-8), Output::at(&times))
-                    .unwrap()
-                    .stats()
-                    .evaluations
+                run(n, &|sim| {
+                    evaluations(sim.run(&crate::dop853_at(1e-8), Output::at(&times)))
+                })
             }),
         ),
         (
             "DOP853 events",
             Box::new(|n| {
-                let d = Counting {
-                    d: Forced::new(&s, &f).unwrap(),
-                    n,
-                };
-                let ev = [Event::zero_crossing(0, Direction::Either)];
-                Simulation::from_dynamics(d)
-                    .initial(0.1, 0.0)
-                    .span(0.0, 10.0)
-                    .unwrap()
-                    .run(&crate::dop853_at(1e-8), Output::steps().with_events(&ev))
-                    .unwrap()
-                    .stats()
-                    .evaluations
+                run(n, &|sim| {
+                    let out = Output::steps().with_events(&ev);
+                    evaluations(sim.run(&crate::dop853_at(1e-8), out))
+                })
             }),
         ),
     ];
