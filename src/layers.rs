@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 const ORDER: &[&[&str]] = &[
     &["real", "error", "units", "motion"],
     &["numerics"],
+    &["matrix"],
     &["system"],
     &["forcing"],
     &["analytic", "frequency", "integrate"],

@@ -128,6 +128,7 @@ pub mod frequency;
 pub mod integrate;
 #[cfg(test)]
 mod layers;
+pub mod matrix;
 pub mod modal;
 mod motion;
 mod numerics;

@@ -1,9 +1,9 @@
 //! The one-step core of the Newmark family: generalized-α with parameters
 //! `(α_m, α_f, β, γ)`; Newmark is `α_m = α_f = 0`, HHT-α is `α_m = 0`.
 
-use super::factor::SpdFactor;
 use super::{LinearDynamics, State, axpy};
 use crate::error::Result;
+use crate::matrix::{SymmetricFactor, SymmetricMatrix};
 use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
 
@@ -30,7 +30,7 @@ pub(crate) struct Alpha<T> {
 pub struct AlphaWorkspace<T, C> {
     params: Alpha<T>,
     h: T,
-    factor: SpdFactor<T>,
+    factor: SymmetricFactor<T>,
     /// One degree of freedom in scalar (or `SVector<T, 1>`) coordinates: `[m, c, k,
     /// 1/m_eff]`, the step written out in scalars (NaN for more degrees of freedom).
     sdof: [T; 4],
@@ -43,12 +43,20 @@ pub struct AlphaWorkspace<T, C> {
 
 impl<T: Real> Alpha<T> {
     /// `M_eff = (1 − α_m) M + (1 − α_f) γ h C + (1 − α_f) β h² K`, factored.
-    fn factor<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<SpdFactor<T>> {
+    /// In the storage of `M + C + K`.
+    fn factor<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<SymmetricFactor<T>> {
         let one = T::one();
-        let m = s.mass_matrix() * (one - self.am)
-            + s.damping_matrix() * ((one - self.af) * self.gamma * h)
-            + s.stiffness_matrix() * ((one - self.af) * self.beta * h * h);
-        SpdFactor::new(&m, "effective stiffness matrix")
+        let (m, c, k) = (
+            s.mass_storage()?,
+            s.damping_storage()?,
+            s.stiffness_storage()?,
+        );
+        let eff = SymmetricMatrix::combination(&[
+            (one - self.am, &m),
+            ((one - self.af) * self.gamma * h, &c),
+            ((one - self.af) * self.beta * h * h, &k),
+        ])?;
+        SymmetricFactor::new(&eff, "effective stiffness matrix")
     }
 
     /// `[m, c, k, 1/m_eff]` of a one-DOF system at step `h` (see `AlphaWorkspace::sdof`).

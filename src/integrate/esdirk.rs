@@ -47,14 +47,13 @@ use super::adaptive_method::{Adaptive, ErrorScale};
 use super::dense::hermite;
 use super::driver::solve::Solve;
 use super::embedded::PairInfo;
-use super::factor::SpdFactor;
 use super::output::Recorder;
 use super::tableau::combine;
 use super::{LinearDynamics, Simulation, State, Stats, axpy};
 use crate::error::{Result, VibrationError};
+use crate::matrix::{Pencil, SymmetricFactor};
 use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
-use nalgebra::DMatrix;
 
 /// The diagonal `γ`.
 const GAMMA: f64 = 0.25;
@@ -259,7 +258,7 @@ impl<T: Real, D: LinearDynamics<T>> Stepper<T, D> for Esdirk436 {
     }
     fn make_workspace(&self, m: &Adaptive<T, Self>, d: &D) -> Result<Self::Ws> {
         m.scale().check(d.dof())?;
-        Ok(EsdirkWorkspace::new(d, self.filter))
+        EsdirkWorkspace::new(d, self.filter)
     }
     fn first_step(&self, m: &Adaptive<T, Self>, d: &mut D, s: &State<T, D::Coords>, cap: T) -> T {
         let h = match m.h_initial {
@@ -327,14 +326,13 @@ impl<T: Real, D: LinearDynamics<T>> Solve<T, D> for Adaptive<T, Esdirk436> {
 /// [`new`](Self::new) and at a factorisation, not per step.
 #[derive(Debug, Clone)]
 pub(crate) struct EsdirkWorkspace<T: Real, C> {
-    m: DMatrix<T>,
-    c: DMatrix<T>,
-    k: DMatrix<T>,
-    /// Buffers for the factors not yet made (with `factors`, as many as are kept), made
-    /// with the workspace so that no factorisation allocates.
-    spare: Vec<DMatrix<T>>,
+    /// `M`, `C`, `K` in the storage of their sum.
+    pencil: Pencil<T>,
+    /// Factors not yet in use (with `factors`, as many as are kept), made with the
+    /// workspace so that no factorisation allocates.
+    spare: Vec<SymmetricFactor<T>>,
     /// The factors of the last steps, most recently used first.
-    factors: Vec<(T, SpdFactor<T>)>,
+    factors: Vec<(T, SymmetricFactor<T>)>,
     factorizations: usize,
     /// Solves with a factor (the stages' and the error filter's).
     solves: usize,
@@ -372,7 +370,7 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
     /// A workspace for `d` (its matrices copied once); `filter` applies Hairer's
     /// `(I − γhJ)⁻¹` to the error estimate (see the module docs; on by default in the
     /// harness).
-    pub(crate) fn new<D: LinearDynamics<T, Coords = C>>(d: &D, filter: bool) -> Self {
+    pub(crate) fn new<D: LinearDynamics<T, Coords = C>>(d: &D, filter: bool) -> Result<Self> {
         let sys = d.system();
         let z = d.zero_coords();
         let six = || core::array::from_fn(|_| z.clone());
@@ -382,14 +380,17 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
             v: z.clone(),
             a: z.clone(),
         };
-        let m = sys.mass_matrix();
-        let n = m.nrows().max(1);
-        let cache = (CACHE_ENTRIES / n.saturating_mul(n)).clamp(2, MAX_CACHED);
-        Self {
-            spare: (0..cache).map(|_| m.clone()).collect(),
-            m,
-            c: sys.damping_matrix(),
-            k: sys.stiffness_matrix(),
+        let mut pencil = Pencil::new(
+            &*sys.mass_storage()?,
+            &*sys.damping_storage()?,
+            &*sys.stiffness_storage()?,
+        )?;
+        // The factors are made in the storage of M + C + K, M's own to begin with.
+        let first = pencil.factor(T::one(), T::zero(), T::zero(), "mass matrix")?;
+        let cache = (CACHE_ENTRIES / first.stored_entries().max(1)).clamp(2, MAX_CACHED);
+        Ok(Self {
+            spare: vec![first; cache],
+            pencil,
             factors: Vec::with_capacity(cache),
             factorizations: 0,
             solves: 0,
@@ -411,29 +412,26 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
             err_acc: T::one(),
             accepted: 0,
             rejected_last: false,
-        }
+        })
     }
 
-    /// Factors `M + γhC + γ²h²K` for the step `h`, in a spare buffer or in the storage
-    /// of the least recently used factor once `cache` are kept (no allocation).
+    /// Factors `M + γhC + γ²h²K` for the step `h`, in a spare factor or in that of the
+    /// least recently used step once `cache` are kept (no allocation).
     fn refactor(&mut self, h: T) -> Result<()> {
-        let mut eff = match self.spare.pop() {
-            Some(e) => e,
+        let mut f = match self.spare.pop() {
+            Some(f) => f,
             None => match self.factors.pop() {
-                Some((_, f)) => f.into_storage(),
-                None => self.m.clone(),
+                Some((_, f)) => f,
+                None => {
+                    return Err(VibrationError::NotPositiveDefinite {
+                        name: "ESDIRK iteration matrix",
+                    });
+                }
             },
         };
         let gh = T::lit(GAMMA) * h;
-        let gh2 = gh * gh;
-        for ((e, &m), (&c, &k)) in eff
-            .iter_mut()
-            .zip(self.m.iter())
-            .zip(self.c.iter().zip(self.k.iter()))
-        {
-            *e = m + gh * c + gh2 * k;
-        }
-        let f = SpdFactor::in_place(eff, "ESDIRK iteration matrix")?;
+        self.pencil
+            .refactor(T::one(), gh, gh * gh, &mut f, "ESDIRK iteration matrix")?;
         self.factors.insert(0, (h, f));
         self.factorizations += 1;
         Ok(())
@@ -695,7 +693,7 @@ impl<T: Real, C: Coordinates<T>> EsdirkWorkspace<T, C> {
 /// `p_x = e_x + γh p_v`, in place (one solve with `factor`; `r`, `tmp` scratch).
 fn filter<T: Real, S: SecondOrderSystem<T>>(
     sys: &S,
-    factor: &SpdFactor<T>,
+    factor: &SymmetricFactor<T>,
     gh: T,
     (ex, ev): (&mut S::Coords, &mut S::Coords),
     (r, tmp): (&mut S::Coords, &mut S::Coords),
@@ -1006,7 +1004,7 @@ mod tests {
         let f = Harmonic::cosine(T::lit(2.0), T::lit(4.5)).unwrap();
         let mut d = Forced::new(&s, &f).unwrap();
         let m = Esdirk43::new(T::lit(1e-4), T::lit(1e-4)).unwrap();
-        let mut ws = EsdirkWorkspace::new(&d, true);
+        let mut ws = EsdirkWorkspace::new(&d, true).unwrap();
         let mut st = State {
             t: T::zero(),
             x: T::lit(0.1),

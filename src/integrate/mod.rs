@@ -129,7 +129,6 @@ mod esdirk;
 mod events;
 mod exact;
 mod explicit_euler;
-mod factor;
 mod generalized_alpha;
 mod hht;
 mod method;

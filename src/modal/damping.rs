@@ -324,6 +324,9 @@ impl<T: Real> MdofSystem<T> {
     /// ```
     pub fn with_modal_damping(self, zetas: &[T]) -> Result<Self> {
         let c = Modes::new(&self)?.damping_matrix(zetas)?;
-        self.with_damping_matrix(c)
+        self.with_damping_matrix(crate::matrix::SymmetricMatrix::from_dense_named(
+            c,
+            "damping matrix",
+        )?)
     }
 }

@@ -19,7 +19,7 @@
 //! let modes = Modes::new(&MdofSystem::chain(&[link; 4])?)?;
 //! // Φᵀ K Φ = diag(ω²) and Φᵀ M Φ = I.
 //! let phi = modes.shapes();
-//! let k = MdofSystem::chain(&[link; 4])?.stiffness().clone();
+//! let k = MdofSystem::chain(&[link; 4])?.stiffness().to_dense()?;
 //! let d = phi.transpose() * k * phi;
 //! assert!((d[(1, 1)] - modes.eigenvalues()[1]).abs() < 1e-14);
 //! assert!(d[(0, 1)].abs() < 1e-14);

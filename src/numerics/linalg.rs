@@ -55,10 +55,13 @@ impl<T: Real> SpdFactor<T> {
         }
     }
 
-    /// The factor's storage, for [`in_place`](Self::in_place) to factor another matrix
-    /// of the same size in.
-    pub(crate) fn into_storage(self) -> DMatrix<T> {
-        self.l
+    /// Factors `a` (of this factor's dimension) in this factor's storage: no
+    /// allocation. On an error the factor is left unusable.
+    pub(crate) fn refactor(&mut self, a: &DMatrix<T>, name: &'static str) -> Result<()> {
+        let mut l = core::mem::replace(&mut self.l, DMatrix::zeros(0, 0));
+        l.copy_from(a);
+        *self = Self::in_place(l, name)?;
+        Ok(())
     }
 
     /// `s = max |Aᵢⱼ|`.

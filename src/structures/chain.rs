@@ -1,6 +1,7 @@
 //! Spring–mass chains held at both ends.
 
 use crate::error::{Result, VibrationError, non_negative};
+use crate::matrix::SymmetricMatrix;
 use crate::{ChainLink, MdofSystem, Real};
 
 /// A spring and a dashpot in parallel, with no mass: damping (N·s/m) and stiffness (N/m).
@@ -61,19 +62,19 @@ pub fn fixed_fixed_chain<T: Real>(
     let cw = non_negative("damping", far_wall.damping)?;
     let free = MdofSystem::chain(links)?;
     let n = links.len();
-    let (m, mut c, mut k) = (
-        free.mass().clone(),
-        free.damping().clone(),
-        free.stiffness().clone(),
-    );
-    k[(n - 1, n - 1)] += kw;
-    c[(n - 1, n - 1)] += cw;
-    if !(k[(n - 1, n - 1)].finite() && c[(n - 1, n - 1)].finite()) {
-        return Err(VibrationError::Overflow {
-            quantity: "chain stiffness matrix",
-        });
-    }
-    MdofSystem::new(m, c, k)
+    // The wall's spring and damper on the last diagonal entry.
+    let last = |v: T| {
+        let mut d = vec![T::zero(); n];
+        d[n - 1] = v;
+        SymmetricMatrix::diagonal(d)
+    };
+    let one = T::one();
+    let overflow = |quantity| move |_| VibrationError::Overflow { quantity };
+    let k = SymmetricMatrix::combination(&[(one, free.stiffness()), (one, &last(kw)?)])
+        .map_err(overflow("chain stiffness matrix"))?;
+    let c = SymmetricMatrix::combination(&[(one, free.damping()), (one, &last(cw)?)])
+        .map_err(overflow("chain damping matrix"))?;
+    MdofSystem::from_symmetric(free.mass().clone(), c, k)
 }
 
 /// `n` equal masses `mass` (kg) between two walls, tied by `n + 1` equal dampers

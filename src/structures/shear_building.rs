@@ -231,7 +231,12 @@ impl<T: Real> ShearBuilding<T> {
             });
         }
         let s = &self.system;
-        let (m, c, k) = tmd.attach_matrices(s.mass(), s.damping(), s.stiffness(), floor)?;
+        let (m, c, k) = tmd.attach_matrices(
+            &s.mass().to_dense()?,
+            &s.damping().to_dense()?,
+            &s.stiffness().to_dense()?,
+            floor,
+        )?;
         let n = m.nrows();
         let mut dampers = self.dampers.clone();
         dampers.push(n - 1);
@@ -270,13 +275,18 @@ impl<T: Real> ShearBuilding<T> {
 
     /// The total mass `ιᵀ M ι` (kg), dampers included.
     pub fn total_mass(&self) -> T {
-        (0..self.system.mass().nrows()).fold(T::zero(), |s, i| s + self.system.mass()[(i, i)])
+        let m = self.system.mass();
+        (0..m.dim()).fold(T::zero(), |s, i| s + m[(i, i)])
     }
 
     /// The effective earthquake load `−M ι a_g` (N) for a ground acceleration `a_g`
     /// (m/s²).
     pub fn earthquake_load(&self, ground_acceleration: T) -> DVector<T> {
-        -(self.system.mass() * &self.influence) * ground_acceleration
+        let mut f = DVector::zeros(self.influence.len());
+        self.system
+            .mass()
+            .mul_vec(self.influence.as_slice(), f.as_mut_slice());
+        -f * ground_acceleration
     }
 }
 

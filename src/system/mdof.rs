@@ -1,9 +1,9 @@
-use super::second_order::quadratic_form;
 use super::{DampingStructure, SecondOrderSystem};
 use crate::Real;
 use crate::error::{Result, VibrationError, non_negative, positive};
-use crate::numerics::linalg::{SpdFactor, max_abs};
-use nalgebra::{Cholesky, DMatrix, DVector};
+use crate::matrix::{SymmetricFactor, SymmetricMatrix};
+use nalgebra::{DMatrix, DVector};
+use std::borrow::Cow;
 
 /// A general n-degree-of-freedom linear system `M x'' + C x' + K x = f(t)` from its
 /// matrices: a building, a shaft, a chain of 100 masses.
@@ -14,7 +14,11 @@ use nalgebra::{Cholesky, DMatrix, DVector};
 /// `16·n·ε·max|entry|` (ε the machine epsilon of `T`). Units are those of the coordinates: for displacements in m, `M` in
 /// kg, `C` in N·s/m, `K` in N/m and `f` in N.
 ///
-/// The Cholesky factor of `M` is computed once at construction, so
+/// The matrices are held in the storage their structure fits (diagonal, banded, sparse
+/// or dense; see [`matrix`](crate::matrix)), so a product costs O(nnz): a chain of 3000
+/// masses holds 9000 numbers and steps in O(n). [`MdofSystem::new`] finds the structure
+/// of dense matrices, [`MdofSystem::from_symmetric`] takes matrices already stored. The
+/// Cholesky factor of `M` is computed once at construction (in the storage of `M`), so
 /// [`acceleration`](SecondOrderSystem::acceleration) solves in place without allocating.
 ///
 /// # Examples
@@ -36,11 +40,11 @@ use nalgebra::{Cholesky, DMatrix, DVector};
 /// ```
 #[derive(Debug, Clone)]
 pub struct MdofSystem<T: Real> {
-    m: DMatrix<T>,
-    c: DMatrix<T>,
-    k: DMatrix<T>,
-    /// The scaled Cholesky factor of `M`.
-    mass_factor: SpdFactor<T>,
+    m: SymmetricMatrix<T>,
+    c: SymmetricMatrix<T>,
+    k: SymmetricMatrix<T>,
+    /// The Cholesky factor of `M`, in its storage.
+    mass_factor: SymmetricFactor<T>,
     /// How `C` was built (Rayleigh coefficients are kept).
     structure: DampingStructure<T>,
     /// A chain's link stiffnesses (`K = Σᵢ kᵢ dᵢdᵢᵀ`, `dᵢ = eᵢ − eᵢ₋₁`), for
@@ -94,16 +98,59 @@ impl<T: Real> MdofSystem<T> {
             });
         }
         for (name, a) in [("damping matrix", &c), ("stiffness matrix", &k)] {
-            check_size(name, a, n)?;
+            check_size(name, a.nrows(), a.ncols(), n)?;
         }
-        for (name, a) in [
-            ("mass matrix", &m),
-            ("damping matrix", &c),
-            ("stiffness matrix", &k),
-        ] {
-            check_finite_symmetric(name, a)?;
+        Self::from_symmetric(
+            SymmetricMatrix::from_dense_named(m, "mass matrix")?,
+            SymmetricMatrix::from_dense_named(c, "damping matrix")?,
+            SymmetricMatrix::from_dense_named(k, "stiffness matrix")?,
+        )
+    }
+
+    /// A system from its mass `m`, damping `c` and stiffness `k` matrices as stored (see
+    /// [`matrix`](crate::matrix)): a finite-element model assembled by
+    /// [`SymmetricMatrix::from_triplets`], a chain by [`SymmetricMatrix::tridiagonal`].
+    /// Validation costs what the storage does: `M` is factored (in its storage) once,
+    /// and `C`, `K` are proven semidefinite by diagonal dominance (O(nnz)) or, failing
+    /// that, by a factorisation of `A/max|Aᵢⱼ| + 16 n ε I` in their storage.
+    ///
+    /// # Errors
+    ///
+    /// - [`DimensionMismatch`](VibrationError::DimensionMismatch) if `C` or `K` is not
+    ///   the size of `M`;
+    /// - [`NotPositiveDefinite`](VibrationError::NotPositiveDefinite) for `M`,
+    ///   [`NotPositiveSemidefinite`](VibrationError::NotPositiveSemidefinite) for `C`, `K`
+    ///   (the smallest eigenvalue is reported for n ≤ 500, NaN above);
+    /// - [`TooLarge`](VibrationError::TooLarge) if the factor of `M` cannot be allocated.
+    ///
+    /// # Examples
+    ///
+    /// ```
+    /// use vibration::matrix::SymmetricMatrix;
+    /// use vibration::{MdofSystem, SecondOrderSystem};
+    /// use vibration::nalgebra::DVector;
+    /// // A 10,000-mass chain: three diagonals, O(n) to build, store and step.
+    /// let n = 10_000;
+    /// let m = SymmetricMatrix::diagonal(vec![1.0_f64; n])?;
+    /// let k = SymmetricMatrix::tridiagonal(vec![2e4; n], vec![-1e4; n - 1])?;
+    /// let c = SymmetricMatrix::combination(&[(1e-3, &k)])?;
+    /// let sys = MdofSystem::from_symmetric(m, c, k)?;
+    /// let mut a = DVector::zeros(n);
+    /// let x = DVector::from_fn(n, |i, _| if i == 0 { 1e-3 } else { 0.0 });
+    /// sys.acceleration(&x, &DVector::zeros(n), &DVector::zeros(n), &mut a);
+    /// assert_eq!((a[0], a[1], a[2]), (-20.0, 10.0, 0.0));
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn from_symmetric(
+        m: SymmetricMatrix<T>,
+        c: SymmetricMatrix<T>,
+        k: SymmetricMatrix<T>,
+    ) -> Result<Self> {
+        let n = m.dim();
+        for (name, a) in [("damping matrix", &c), ("stiffness matrix", &k)] {
+            check_size(name, a.dim(), a.dim(), n)?;
         }
-        let mass_factor = SpdFactor::new(&m, "mass matrix")?;
+        let mass_factor = SymmetricFactor::new(&m, "mass matrix")?;
         check_semidefinite("damping matrix", &c)?;
         check_semidefinite("stiffness matrix", &k)?;
         let structure = structure_of(&c);
@@ -133,7 +180,7 @@ impl<T: Real> MdofSystem<T> {
     /// [`Negative`](VibrationError::Negative) for a negative stiffness or damping,
     /// [`NonFinite`](VibrationError::NonFinite) for NaN or infinite input,
     /// [`Overflow`](VibrationError::Overflow) if a diagonal sum `kᵢ + kᵢ₊₁` overflows,
-    /// [`TooLarge`](VibrationError::TooLarge) if the `n × n` matrices cannot be
+    /// [`TooLarge`](VibrationError::TooLarge) if the three diagonals cannot be
     /// allocated.
     ///
     /// # Examples
@@ -159,33 +206,24 @@ impl<T: Real> MdofSystem<T> {
             non_negative("damping", l.damping)?;
         }
         let tridiagonal = |e: &dyn Fn(&ChainLink<T>) -> T, name| {
-            let mut a = crate::numerics::alloc::zeros(name, n, n)?;
+            let mut diag = crate::numerics::alloc::with_capacity(name, n)?;
+            let mut off = crate::numerics::alloc::with_capacity(name, n - 1)?;
             for i in 0..n {
-                let next = if i + 1 < n {
-                    e(&links[i + 1])
-                } else {
-                    T::zero()
-                };
-                a[(i, i)] = e(&links[i]) + next;
+                let next = links.get(i + 1).map_or(T::zero(), e);
+                diag.push(e(&links[i]) + next);
                 if i + 1 < n {
-                    a[(i, i + 1)] = -next;
-                    a[(i + 1, i)] = -next;
+                    off.push(-next);
                 }
             }
-            match a.iter().all(|x| x.finite()) {
-                true => Ok(a),
+            match diag.iter().all(|x| x.finite()) {
+                true => SymmetricMatrix::tridiagonal(diag, off),
                 false => Err(VibrationError::Overflow { quantity: name }),
             }
         };
-        // The n × n matrices through a fallible allocation: a chain of 10⁵ links asks
-        // for 80 GB a matrix, which is an error to report, not an abort.
         let c = tridiagonal(&|l| l.damping, "chain damping matrix")?;
         let k = tridiagonal(&|l| l.stiffness, "chain stiffness matrix")?;
-        let mut m = crate::numerics::alloc::zeros("chain mass matrix", n, n)?;
-        for (i, l) in links.iter().enumerate() {
-            m[(i, i)] = l.mass;
-        }
-        let mut sys = Self::new(m, c, k)?;
+        let m = SymmetricMatrix::diagonal(links.iter().map(|l| l.mass).collect())?;
+        let mut sys = Self::from_symmetric(m, c, k)?;
         sys.links = Some(links.iter().map(|l| l.stiffness).collect());
         Ok(sys)
     }
@@ -217,12 +255,12 @@ impl<T: Real> MdofSystem<T> {
     pub fn with_rayleigh_damping(self, alpha: T, beta: T) -> Result<Self> {
         let alpha = non_negative("Rayleigh alpha", alpha)?;
         let beta = non_negative("Rayleigh beta", beta)?;
-        let c = &self.m * alpha + &self.k * beta;
-        if !c.iter().all(|x| x.finite()) {
-            return Err(VibrationError::Overflow {
-                quantity: "Rayleigh damping matrix",
-            });
-        }
+        let c =
+            SymmetricMatrix::combination(&[(alpha, &self.m), (beta, &self.k)]).map_err(|_| {
+                VibrationError::Overflow {
+                    quantity: "Rayleigh damping matrix",
+                }
+            })?;
         let structure = if alpha == T::zero() && beta == T::zero() {
             DampingStructure::Undamped
         } else {
@@ -235,21 +273,23 @@ impl<T: Real> MdofSystem<T> {
         })
     }
 
-    /// The mass matrix `M`.
+    /// The mass matrix `M`, as stored.
     ///
     /// ```
     /// use vibration::MdofSystem;
+    /// use vibration::matrix::Storage;
     /// use nalgebra::DMatrix;
     /// let i = DMatrix::<f64>::identity(3, 3);
     /// let s = MdofSystem::new(i.clone(), i.clone() * 0.0, i.clone())?;
-    /// assert_eq!(s.mass(), &i);
+    /// assert_eq!(s.mass().storage(), Storage::Diagonal);
+    /// assert_eq!(s.mass().to_dense()?, i);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn mass(&self) -> &DMatrix<T> {
+    pub fn mass(&self) -> &SymmetricMatrix<T> {
         &self.m
     }
 
-    /// The damping matrix `C`.
+    /// The damping matrix `C`, as stored.
     ///
     /// ```
     /// use vibration::MdofSystem;
@@ -259,11 +299,11 @@ impl<T: Real> MdofSystem<T> {
     /// assert_eq!(s.damping()[(2, 2)], 0.5);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn damping(&self) -> &DMatrix<T> {
+    pub fn damping(&self) -> &SymmetricMatrix<T> {
         &self.c
     }
 
-    /// The stiffness matrix `K`.
+    /// The stiffness matrix `K`, as stored.
     ///
     /// ```
     /// use vibration::MdofSystem;
@@ -273,15 +313,14 @@ impl<T: Real> MdofSystem<T> {
     /// assert_eq!(s.stiffness()[(0, 0)], 4.0);
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
-    pub fn stiffness(&self) -> &DMatrix<T> {
+    pub fn stiffness(&self) -> &SymmetricMatrix<T> {
         &self.k
     }
 
     /// A copy with the damping matrix `c` (checked as by [`MdofSystem::new`]), the rest
     /// (mass factor, a chain's links) kept.
-    pub(crate) fn with_damping_matrix(self, c: DMatrix<T>) -> Result<Self> {
-        check_size("damping matrix", &c, self.dof())?;
-        check_finite_symmetric("damping matrix", &c)?;
+    pub(crate) fn with_damping_matrix(self, c: SymmetricMatrix<T>) -> Result<Self> {
+        check_size("damping matrix", c.dim(), c.dim(), self.dof())?;
         check_semidefinite("damping matrix", &c)?;
         let structure = structure_of(&c);
         Ok(Self {
@@ -289,16 +328,6 @@ impl<T: Real> MdofSystem<T> {
             structure,
             ..self
         })
-    }
-}
-
-impl<T: Real> MdofSystem<T> {
-    fn check_len(&self, what: &str, a: usize, b: usize) {
-        let n = self.dof();
-        assert!(
-            a == n && b == n,
-            "MdofSystem::{what}: vectors must have {n} entries (got {a} and {b})"
-        );
     }
 }
 
@@ -312,7 +341,7 @@ impl<T: Real> MdofSystem<T> {
 /// let links: Vec<ChainLink<f64>> = (0..10)
 ///     .map(|i| ChainLink { mass: 1.0, stiffness: 1000.0 - 50.0 * i as f64, damping: 0.5 })
 ///     .collect();
-/// assert_eq!(MdofSystem::chain(&links)?.mass().nrows(), 10);
+/// assert_eq!(MdofSystem::chain(&links)?.mass().dim(), 10);
 /// # Ok::<(), vibration::VibrationError>(())
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -325,98 +354,108 @@ pub struct ChainLink<T> {
     pub stiffness: T,
 }
 
-/// The tolerance for "equal within rounding" in an n×n matrix with largest entry `scale`.
-fn rounding<T: Real>(n: usize, scale: T) -> T {
-    T::lit(16.0 * n as f64) * T::epsilon() * scale
-}
-
-/// `a` is `n × n`, or [`DimensionMismatch`](VibrationError::DimensionMismatch).
-fn check_size<T: Real>(name: &'static str, a: &DMatrix<T>, n: usize) -> Result<()> {
-    if a.nrows() != n || a.ncols() != n {
+/// A `rows × cols` matrix is `n × n`, or [`DimensionMismatch`](VibrationError::DimensionMismatch).
+fn check_size(name: &'static str, rows: usize, cols: usize, n: usize) -> Result<()> {
+    if rows != n || cols != n {
         return Err(VibrationError::DimensionMismatch {
             name,
             expected: n,
-            rows: a.nrows(),
-            cols: a.ncols(),
+            rows,
+            cols,
         });
     }
     Ok(())
 }
 
 /// `Undamped` for a zero damping matrix, else `General`.
-fn structure_of<T: Real>(c: &DMatrix<T>) -> DampingStructure<T> {
-    if c.iter().all(|x| *x == T::zero()) {
+fn structure_of<T: Real>(c: &SymmetricMatrix<T>) -> DampingStructure<T> {
+    if c.is_zero() {
         DampingStructure::Undamped
     } else {
         DampingStructure::General
     }
 }
 
-fn check_finite_symmetric<T: Real>(name: &'static str, a: &DMatrix<T>) -> Result<()> {
-    if let Some(bad) = a.iter().find(|x| !x.finite()) {
-        return Err(VibrationError::NonFinite {
-            name,
-            value: bad.to_f64(),
-        });
-    }
-    let tol = rounding(a.nrows(), max_abs(a));
-    for j in 0..a.ncols() {
-        for i in 0..j {
-            if (a[(i, j)] - a[(j, i)]).abs() > tol {
-                return Err(VibrationError::NotSymmetric {
-                    name,
-                    row: i,
-                    col: j,
-                });
-            }
-        }
-    }
-    Ok(())
-}
+/// Up to this dimension a matrix that is not semidefinite has its smallest eigenvalue
+/// reported (a dense eigen-decomposition).
+const EIGENVALUE_REPORT: usize = 500;
 
-fn check_semidefinite<T: Real>(name: &'static str, a: &DMatrix<T>) -> Result<()> {
-    let n = a.nrows();
-    let scale = max_abs(a);
-    if scale == T::zero() {
+fn check_semidefinite<T: Real>(name: &'static str, a: &SymmetricMatrix<T>) -> Result<()> {
+    if a.is_semidefinite() {
         return Ok(());
     }
-    // Work on A / max|Aᵢⱼ| (entries in [−1, 1]): nothing can overflow.
-    // A + δI is positive definite for every A that is semidefinite within rounding.
-    let unit = a / scale;
-    let shifted = &unit + DMatrix::identity(n, n) * rounding(n, T::one());
-    if Cholesky::new(shifted).is_some() {
-        return Ok(());
-    }
-    let sym = (&unit + unit.transpose()) * T::lit(0.5);
-    let min = nalgebra::SymmetricEigen::try_new(sym, T::epsilon(), 1000 * n + 1000)
-        .map(|e| e.eigenvalues.iter().fold(T::one(), |m, &x| m.min(x)) * scale);
+    let n = a.dim();
+    let min = match n <= EIGENVALUE_REPORT {
+        true => a.to_dense().ok().and_then(|d| {
+            nalgebra::SymmetricEigen::try_new(d, T::epsilon(), 1000 * n + 1000).map(|e| {
+                e.eigenvalues
+                    .iter()
+                    .fold(T::lit(f64::INFINITY), |m, &x| m.min(x))
+            })
+        }),
+        false => None,
+    };
     Err(VibrationError::NotPositiveSemidefinite {
         name,
         min_eigenvalue: min.map_or(f64::NAN, |m| m.to_f64()),
     })
 }
 
+impl<T: Real> MdofSystem<T> {
+    /// The dense copy of a matrix for the trait's dense accessors.
+    fn dense(a: &SymmetricMatrix<T>) -> DMatrix<T> {
+        match a.to_dense() {
+            Ok(d) => d,
+            Err(e) => {
+                panic!("MdofSystem: {e}; use the matrix as stored (mass_storage and its siblings)")
+            }
+        }
+    }
+}
+
 impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
     type Coords = DVector<T>;
 
     fn dof(&self) -> usize {
-        self.m.nrows()
+        self.m.dim()
     }
 
     fn zero_coords(&self) -> DVector<T> {
         DVector::zeros(self.dof())
     }
 
+    /// `M` as a dense matrix (n² entries).
+    ///
+    /// # Panics
+    ///
+    /// If the n² entries cannot be allocated (a system of 10⁵ degrees of freedom): read
+    /// [`mass_storage`](SecondOrderSystem::mass_storage) or
+    /// [`MdofSystem::mass`] instead. The same holds for the damping and stiffness.
     fn mass_matrix(&self) -> DMatrix<T> {
-        self.m.clone()
+        Self::dense(&self.m)
     }
 
     fn damping_matrix(&self) -> DMatrix<T> {
-        self.c.clone()
+        Self::dense(&self.c)
     }
 
     fn stiffness_matrix(&self) -> DMatrix<T> {
-        self.k.clone()
+        Self::dense(&self.k)
+    }
+
+    /// `M` as stored: borrowed, no copy.
+    fn mass_storage(&self) -> Result<Cow<'_, SymmetricMatrix<T>>> {
+        Ok(Cow::Borrowed(&self.m))
+    }
+
+    /// `C` as stored: borrowed, no copy.
+    fn damping_storage(&self) -> Result<Cow<'_, SymmetricMatrix<T>>> {
+        Ok(Cow::Borrowed(&self.c))
+    }
+
+    /// `K` as stored: borrowed, no copy.
+    fn stiffness_storage(&self) -> Result<Cow<'_, SymmetricMatrix<T>>> {
+        Ok(Cow::Borrowed(&self.k))
     }
 
     fn stiffness_elements(&self) -> Option<(DMatrix<T>, Vec<T>)> {
@@ -432,8 +471,8 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
         Some((b, links.clone()))
     }
 
-    /// `a = M⁻¹ (f − C v − K x)` with two matrix–vector products and the stored Cholesky
-    /// factor; no allocation.
+    /// `a = M⁻¹ (f − C v − K x)` with two products in the storage of `C` and `K` (O(nnz))
+    /// and the stored factor of `M`; no allocation.
     ///
     /// # Panics
     ///
@@ -461,8 +500,9 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
             a.len()
         );
         a.copy_from(f);
-        a.gemv(-T::one(), &self.c, v, T::one());
-        a.gemv(-T::one(), &self.k, x, T::one());
+        let one = T::one();
+        self.c.mul_acc(one, a.as_mut_slice(), -one, v.as_slice());
+        self.k.mul_acc(one, a.as_mut_slice(), -one, x.as_slice());
         self.mass_factor.solve(a.as_mut_slice());
     }
 
@@ -471,35 +511,38 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
     }
 
     fn mul_mass(&self, x: &DVector<T>, out: &mut DVector<T>) {
-        self.check_len("mul_mass", x.len(), out.len());
-        out.gemv(T::one(), &self.m, x, T::zero());
+        self.m.mul_vec(x.as_slice(), out.as_mut_slice());
     }
 
     fn mul_damping(&self, v: &DVector<T>, out: &mut DVector<T>) {
-        self.check_len("mul_damping", v.len(), out.len());
-        out.gemv(T::one(), &self.c, v, T::zero());
+        self.c.mul_vec(v.as_slice(), out.as_mut_slice());
     }
 
     fn mul_stiffness(&self, x: &DVector<T>, out: &mut DVector<T>) {
-        self.check_len("mul_stiffness", x.len(), out.len());
-        out.gemv(T::one(), &self.k, x, T::zero());
+        self.k.mul_vec(x.as_slice(), out.as_mut_slice());
     }
 
-    /// `M⁻¹ r` with the Cholesky factor stored at construction; no allocation.
+    /// `M⁻¹ r` with the factor stored at construction; no allocation.
     fn solve_mass(&self, r: &DVector<T>, out: &mut DVector<T>) {
-        self.check_len("solve_mass", r.len(), out.len());
+        let n = self.dof();
+        assert!(
+            r.len() == n && out.len() == n,
+            "MdofSystem::solve_mass: vectors must have {n} entries (got {} and {})",
+            r.len(),
+            out.len()
+        );
         out.copy_from(r);
         self.mass_factor.solve(out.as_mut_slice());
     }
 
     /// `½ vᵀ M v` without allocating.
     fn kinetic_energy(&self, v: &DVector<T>) -> T {
-        quadratic_form(&self.m, v.as_slice())
+        self.m.half_quadratic_form(v.as_slice())
     }
 
     /// `½ xᵀ K x` without allocating.
     fn potential_energy(&self, x: &DVector<T>) -> T {
-        quadratic_form(&self.k, x.as_slice())
+        self.k.half_quadratic_form(x.as_slice())
     }
 }
 
@@ -561,8 +604,8 @@ mod tests {
         assert_eq!(s.potential_energy(&x), 0.5 * (3.0 - 4.0 + 4.0));
         let mut a = DVector::zeros(2);
         s.acceleration(&x, &v, &DVector::zeros(2), &mut a);
-        let expect =
-            -(s.mass().clone().try_inverse().unwrap()) * (s.damping() * &v + s.stiffness() * &x);
+        let expect = -(s.mass_matrix().try_inverse().unwrap())
+            * (s.damping_matrix() * &v + s.stiffness_matrix() * &x);
         assert!((a - expect).norm() < 1e-14);
     }
 }

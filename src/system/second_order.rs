@@ -1,9 +1,11 @@
 use super::Coordinates;
 use crate::Real;
 use crate::error::{Result, VibrationError};
+use crate::matrix::SymmetricMatrix;
 use crate::numerics::linalg::{SpdFactor, generalized_frequencies, max_abs};
 use crate::units::{Hertz, RadPerSec};
 use nalgebra::DMatrix;
+use std::borrow::Cow;
 
 #[cfg(doc)]
 use super::ScalarSystem;
@@ -102,6 +104,51 @@ pub trait SecondOrderSystem<T: Real> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn stiffness_matrix(&self) -> DMatrix<T>;
+
+    /// `M` in the storage it has (diagonal, banded, sparse or dense: see
+    /// [`matrix`](crate::matrix)), which the analyses read so that they cost what the
+    /// structure does: a step of a chain O(n), not O(n²).
+    ///
+    /// The default stores [`mass_matrix`](Self::mass_matrix) as
+    /// [`SymmetricMatrix::from_dense`] does (it allocates; the analyses call it once, at
+    /// set-up); [`MdofSystem`](crate::MdofSystem) lends the matrix it holds.
+    ///
+    /// # Errors
+    ///
+    /// As [`SymmetricMatrix::from_dense`]: only for a user implementation whose matrix
+    /// is not finite or not symmetric.
+    ///
+    /// ```
+    /// use vibration::{ChainLink, MdofSystem, SecondOrderSystem};
+    /// use vibration::matrix::Storage;
+    /// let link = ChainLink { mass: 1.0_f64, stiffness: 4.0, damping: 0.1 };
+    /// let chain = MdofSystem::chain(&[link; 3000])?;
+    /// assert_eq!(chain.mass_storage()?.storage(), Storage::Diagonal);
+    /// assert_eq!(chain.stiffness_storage()?.storage(), Storage::Banded { bandwidth: 1 });
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn mass_storage(&self) -> Result<Cow<'_, SymmetricMatrix<T>>> {
+        SymmetricMatrix::from_dense_named(self.mass_matrix(), "mass matrix").map(Cow::Owned)
+    }
+
+    /// `C` in the storage it has; see [`mass_storage`](Self::mass_storage).
+    ///
+    /// # Errors
+    ///
+    /// As [`mass_storage`](Self::mass_storage).
+    fn damping_storage(&self) -> Result<Cow<'_, SymmetricMatrix<T>>> {
+        SymmetricMatrix::from_dense_named(self.damping_matrix(), "damping matrix").map(Cow::Owned)
+    }
+
+    /// `K` in the storage it has; see [`mass_storage`](Self::mass_storage).
+    ///
+    /// # Errors
+    ///
+    /// As [`mass_storage`](Self::mass_storage).
+    fn stiffness_storage(&self) -> Result<Cow<'_, SymmetricMatrix<T>>> {
+        SymmetricMatrix::from_dense_named(self.stiffness_matrix(), "stiffness matrix")
+            .map(Cow::Owned)
+    }
 
     /// The stiffness matrix as the model's elements give it, `K = B diag(k) Bᵀ`: the
     /// incidence `B` (n × p, column `j` the deformation of element `j` per unit
@@ -501,25 +548,6 @@ pub(crate) fn mat_vec<T: Real>(a: &DMatrix<T>, x: &[T], out: &mut [T]) {
 /// `xᵀ y`.
 pub(crate) fn dot<T: Real>(x: &[T], y: &[T]) -> T {
     x.iter().zip(y).fold(T::zero(), |s, (a, b)| s + *a * *b)
-}
-
-/// `½ xᵀ A x` without allocating.
-pub(crate) fn quadratic_form<T: Real>(a: &DMatrix<T>, x: &[T]) -> T {
-    let n = x.len();
-    assert!(
-        a.nrows() == n && a.ncols() == n,
-        "energy: coordinates have {n} entries, the system {}",
-        a.nrows()
-    );
-    let mut s = T::zero();
-    for j in 0..n {
-        let mut col = T::zero();
-        for i in 0..n {
-            col += a[(i, j)] * x[i];
-        }
-        s += col * x[j];
-    }
-    s * T::lit(0.5)
 }
 
 /// How a system's damping matrix `C` is built, from

@@ -197,8 +197,8 @@ mod properties {
         let sys = build::<T>(n, a, b, alpha, beta);
         let modes = Modes::new(&sys).unwrap();
         let (m, k) = (
-            sys.mass().map(|x| x.to_f64()),
-            sys.stiffness().map(|x| x.to_f64()),
+            sys.mass_matrix().map(|x| x.to_f64()),
+            sys.stiffness_matrix().map(|x| x.to_f64()),
         );
         let phi = modes.shapes().map(|x| x.to_f64());
         let lam: Vec<f64> = modes.eigenvalues().iter().map(|x| x.to_f64()).collect();
@@ -414,12 +414,21 @@ fn complex_modes_solve_the_quadratic_eigenproblem() {
     let mut c = DMatrix::zeros(n, n);
     c[(0, 0)] = 3.0; // one strong damper: far from classical
     c[(2, 2)] = 0.5;
-    let sys = MdofSystem::new(base.mass().clone(), c, base.stiffness().clone()).unwrap();
+    let sys = MdofSystem::new(
+        base.mass_matrix().clone(),
+        c,
+        base.stiffness_matrix().clone(),
+    )
+    .unwrap();
     assert!(!is_classically_damped(&sys).unwrap());
     let cm = vibration::modal::complex_modes(&sys).unwrap();
     assert!(!cm.is_empty());
     let cc = |a: &DMatrix<f64>| a.map(|x| Complex::new(x, 0.0));
-    let (m, cd, k) = (cc(sys.mass()), cc(sys.damping()), cc(sys.stiffness()));
+    let (m, cd, k) = (
+        cc(&sys.mass_matrix()),
+        cc(&sys.damping_matrix()),
+        cc(&sys.stiffness_matrix()),
+    );
     for mode in &cm {
         let l = mode.eigenvalue();
         let q = &m * (l * l) + &cd * l + &k;
@@ -454,7 +463,7 @@ fn modal_time_response_matches_state_space_exponential() {
         .unwrap();
     // y' = A y + B·p·1.5·cos(ωt + φ), the cos/sin of the phase as two more states.
     let a = sys.state_matrix().unwrap();
-    let minv = sys.mass().clone().try_inverse().unwrap();
+    let minv = sys.mass_matrix().clone().try_inverse().unwrap();
     let bp = &minv * vibration::nalgebra::DVector::from_column_slice(&p) * 1.5;
     let mut aug = DMatrix::zeros(2 * n + 2, 2 * n + 2);
     aug.view_mut((0, 0), (2 * n, 2 * n)).copy_from(&a);
@@ -587,7 +596,7 @@ fn modal_ground_motion_history_matches_state_space_stepping() {
     println!("modal ground-motion history vs state-space stepping: worst {worst:.2e} of the peak");
     assert!(worst < 1e-10);
     // One mode of four: the static truncation error says how much is missing.
-    let m_iota: Vec<f64> = (b.system().mass() * b.influence())
+    let m_iota: Vec<f64> = (b.system().mass_matrix() * b.influence())
         .iter()
         .copied()
         .collect();
@@ -841,9 +850,9 @@ fn cantilever_low_modes_are_relatively_accurate() {
     let s32 = cantilever::<f32>(16);
     let w32 = Modes::new(&s32).unwrap().frequencies().to_vec();
     let s64 = MdofSystem::new(
-        s32.mass().map(|x| x as f64),
+        s32.mass_matrix().map(|x| x as f64),
         DMatrix::zeros(32, 32),
-        s32.stiffness().map(|x| x as f64),
+        s32.stiffness_matrix().map(|x| x as f64),
     )
     .unwrap();
     let w64 = Modes::new(&s64).unwrap().frequencies().to_vec();

@@ -7,7 +7,7 @@ use vibration::modal::{
     ModalModel, Modes, Rayleigh, Residual, complex_modes, is_classically_damped,
 };
 use vibration::nalgebra::DMatrix;
-use vibration::{ChainLink, MdofSystem, Real};
+use vibration::{ChainLink, MdofSystem, Real, SecondOrderSystem};
 
 fn modal<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
     let links: Vec<ChainLink<T>> = (0..3)
@@ -26,7 +26,7 @@ fn modal<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
     .flatten()
     .collect();
     for sys in systems {
-        let n = sys.mass().nrows();
+        let n = sys.mass_matrix().nrows();
         let _ = is_classically_damped(&sys);
         let _ = complex_modes(&sys);
         let _ = sys.clone().with_modal_damping(&vec![T::lit(e[5]); n]);
@@ -40,7 +40,7 @@ fn modal<T: Real>(e: [f64; 6], w: f64) -> Result<(), TestCaseError> {
             let _ = modes.cumulative_effective_mass_fraction(&iota);
             let _ = modes.modes_for_mass_fraction(&iota, T::lit(e[0]));
             let _ = modes.damping_matrix(&vec![T::lit(e[1]); n]);
-            let _ = modes.damping_ratios(sys.damping());
+            let _ = modes.damping_ratios(&sys.damping_matrix());
             let _ = modes.modal_mass_and_stiffness(0);
             let _ = modes.shape(n);
         }
