@@ -3,6 +3,7 @@
 
 use super::check_omega;
 use crate::error::{Result, VibrationError};
+use crate::matrix::SymmetricMatrix;
 use crate::numerics::cdiv;
 use crate::units::RadPerSec;
 use crate::{Real, SecondOrderSystem};
@@ -18,7 +19,7 @@ use num_complex::Complex;
 ///
 /// `H_ij` is the displacement of coordinate `i` per unit force at coordinate `j` (m/N
 /// for a mechanical system). Built once from any [`SecondOrderSystem`] (its matrices are
-/// copied); each evaluation assembles `Z` and solves. When `M`, `C` and `K` are all
+/// copied in their storage, O(nnz)); each evaluation assembles `Z` and solves. When `M`, `C` and `K` are all
 /// tridiagonal (a chain, a shear building, the quarter car) the solve is an O(n) pivoted
 /// tridiagonal LU (LAPACK's `gtsv` scheme) instead of a dense O(n³) one, with the same
 /// answers to rounding; [`is_tridiagonal`](Self::is_tridiagonal) says which is used.
@@ -63,9 +64,9 @@ use num_complex::Complex;
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct Frf<T: Real> {
-    m: DMatrix<T>,
-    c: DMatrix<T>,
-    k: DMatrix<T>,
+    m: SymmetricMatrix<T>,
+    c: SymmetricMatrix<T>,
+    k: SymmetricMatrix<T>,
     tridiagonal: bool,
 }
 
@@ -74,8 +75,9 @@ impl<T: Real> Frf<T> {
     ///
     /// # Errors
     ///
-    /// [`NonFinite`](VibrationError::NonFinite) if a matrix entry is not finite (only
-    /// possible for a user implementation of [`SecondOrderSystem`]).
+    /// [`NonFinite`](VibrationError::NonFinite) or
+    /// [`NotSymmetric`](VibrationError::NotSymmetric) if a matrix is not finite or not
+    /// symmetric (only possible for a user implementation of [`SecondOrderSystem`]).
     ///
     /// # Examples
     ///
@@ -87,24 +89,13 @@ impl<T: Real> Frf<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
+        // The matrices as stored (finite and symmetric by construction).
         let (m, c, k) = (
-            system.mass_matrix(),
-            system.damping_matrix(),
-            system.stiffness_matrix(),
+            system.mass_storage()?.into_owned(),
+            system.damping_storage()?.into_owned(),
+            system.stiffness_storage()?.into_owned(),
         );
-        for (name, a) in [
-            ("mass matrix", &m),
-            ("damping matrix", &c),
-            ("stiffness matrix", &k),
-        ] {
-            if let Some(bad) = a.iter().find(|x| !x.finite()) {
-                return Err(VibrationError::NonFinite {
-                    name,
-                    value: bad.to_f64(),
-                });
-            }
-        }
-        let tridiagonal = [&m, &c, &k].iter().all(|a| is_tridiagonal(a));
+        let tridiagonal = [&m, &c, &k].iter().all(|a| a.bandwidth() <= 1);
         Ok(Self {
             m,
             c,
@@ -115,7 +106,7 @@ impl<T: Real> Frf<T> {
 
     /// The number of degrees of freedom n.
     pub fn dof(&self) -> usize {
-        self.m.nrows()
+        self.m.dim()
     }
 
     /// Whether the banded O(n) solve is used (`M`, `C`, `K` all tridiagonal).
@@ -529,9 +520,4 @@ impl<T: Real> Frf<T> {
             })
         }
     }
-}
-
-fn is_tridiagonal<T: Real>(a: &DMatrix<T>) -> bool {
-    let n = a.nrows();
-    (0..n).all(|j| (0..n).all(|i| i.abs_diff(j) <= 1 || a[(i, j)] == T::zero()))
 }

@@ -10,6 +10,7 @@
 
 use super::{Dynamics, Integrator};
 use crate::error::{Result, VibrationError};
+use crate::matrix::{Storage, SymmetricMatrix};
 use crate::system::Coordinates;
 use crate::{Real, SecondOrderSystem};
 use num_complex::Complex;
@@ -55,11 +56,22 @@ pub struct ModeBound<T> {
 /// Lanczos on `(K, M)` and `(C, M)`. `None` if the system's operators give a non-finite
 /// value.
 pub(crate) fn mode_bound<T: Real, S: SecondOrderSystem<T>>(s: &S) -> Option<ModeBound<T>> {
-    let (w2_min, w2_max) = extremes(s, |s, x, out| s.mul_stiffness(x, out))?;
+    let large = s.dof() > MAX_STEPS;
+    let k_bound = large.then(|| {
+        s.stiffness_storage()
+            .ok()
+            .and_then(|k| gershgorin_bound(s, &k))
+    });
+    let (w2_min, w2_max) = extremes(s, k_bound.flatten(), |s, x, out| s.mul_stiffness(x, out))?;
     let (c_min, c_max) = if s.damping_structure().is_undamped() {
         (T::zero(), T::zero())
     } else {
-        extremes(s, |s, x, out| s.mul_damping(x, out))?
+        let c_bound = large.then(|| {
+            s.damping_storage()
+                .ok()
+                .and_then(|c| gershgorin_bound(s, &c))
+        });
+        extremes(s, c_bound.flatten(), |s, x, out| s.mul_damping(x, out))?
     };
     let b = ModeBound {
         omega: w2_max.max(T::zero()).sqrt(),
@@ -330,21 +342,17 @@ fn axpy<T: Real, C: Coordinates<T>>(y: &mut C, s: T, x: &C) {
 /// `|β_m s_m|`.
 fn extremes<T: Real, S: SecondOrderSystem<T>>(
     s: &S,
+    bound: Option<T>,
     apply: impl Fn(&S, &S::Coords, &mut S::Coords),
 ) -> Option<(T, T)> {
     let n = s.dof();
+    if n > MAX_STEPS {
+        return largest(s, bound, apply).map(|upper| (T::zero(), upper));
+    }
     let max = n.min(MAX_STEPS);
     let mut q: Vec<S::Coords> = Vec::with_capacity(max);
     let mut mq: Vec<S::Coords> = Vec::with_capacity(max);
-    // A start with every sign pattern present: a fixed pseudo-random vector.
-    let mut next = s.zero_coords();
-    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
-    for x in next.as_mut_slice() {
-        seed = seed
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        *x = T::lit((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
-    }
+    let mut next = start(s);
     let (mut w, mut aw) = (s.zero_coords(), s.zero_coords());
     let (mut alpha, mut beta): (Vec<T>, Vec<T>) = (Vec::new(), Vec::new());
     // The M-norm of the direction after the last basis vector (0: an invariant space).
@@ -405,6 +413,117 @@ fn extremes<T: Real, S: SecondOrderSystem<T>>(
     (upper.finite() && lower.finite()).then_some((lower.max(T::zero()), upper))
 }
 
+/// Gershgorin's upper bound on the eigenvalues of `A φ = μ M φ` for a diagonal `M`
+/// (those of `M^{−½} A M^{−½}`): `maxᵢ Σⱼ |aᵢⱼ| / √(mᵢ mⱼ)`, O(nnz). `None` for another
+/// `M` or a bound that is not finite.
+fn gershgorin_bound<T: Real, S: SecondOrderSystem<T>>(s: &S, a: &SymmetricMatrix<T>) -> Option<T> {
+    let m = s.mass_storage().ok()?;
+    if m.storage() != Storage::Diagonal {
+        return None;
+    }
+    let root: Vec<T> = (0..m.dim()).map(|i| m.get(i, i).sqrt()).collect();
+    let mut row = vec![T::zero(); root.len()];
+    a.for_each_lower(|i, j, v| {
+        let x = v.abs() / root[i] / root[j];
+        row[i] += x;
+        if i != j {
+            row[j] += x;
+        }
+    });
+    let g = row.iter().fold(T::zero(), |g, &r| g.max(r));
+    g.finite().then_some(g)
+}
+
+/// A start with every sign pattern present: a fixed pseudo-random vector.
+fn start<T: Real, S: SecondOrderSystem<T>>(s: &S) -> S::Coords {
+    let mut next = s.zero_coords();
+    let mut seed: u64 = 0x9E37_79B9_7F4A_7C15;
+    for x in next.as_mut_slice() {
+        seed = seed
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        *x = T::lit((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5);
+    }
+    next
+}
+
+/// The estimate of the largest eigenvalue of `A φ = μ M φ` for more than `MAX_STEPS`
+/// degrees of freedom: the largest Ritz value of Lanczos in the M-inner product plus its
+/// residual bound `|β_m s_m|`, once that is within 1e-4 of it (or after
+/// `LARGE_MAX_STEPS`), plus `64 ε` of it; or the upper bound `bound` (Gershgorin's, for
+/// a diagonal `M`) as soon as a Ritz value, which is below the largest eigenvalue, is
+/// within 1e-4 of it.
+///
+/// The three-term recurrence (each direction orthogonalised against the last two only)
+/// keeps six vectors and costs one product with `A` and `M` and one solve with `M` a
+/// step: O(nnz) a step, O(n) memory. The loss of orthogonality it allows only repeats
+/// converged Ritz values; it never moves the largest beyond the spectrum.
+fn largest<T: Real, S: SecondOrderSystem<T>>(
+    s: &S,
+    bound: Option<T>,
+    apply: impl Fn(&S, &S::Coords, &mut S::Coords),
+) -> Option<T> {
+    let mut q = start(s);
+    let mut mq = s.zero_coords();
+    s.mul_mass(&q, &mut mq);
+    let norm = dot(&q, &mq).sqrt();
+    if !(norm.finite() && norm > T::zero()) {
+        return None;
+    }
+    let inv = T::one() / norm;
+    q.as_mut_slice().iter_mut().for_each(|x| *x *= inv);
+    mq.as_mut_slice().iter_mut().for_each(|x| *x *= inv);
+    let (mut prev, mut aq, mut d) = (s.zero_coords(), s.zero_coords(), s.zero_coords());
+    let (mut alpha, mut beta): (Vec<T>, Vec<T>) = (Vec::new(), Vec::new());
+    let residual = loop {
+        apply(s, &q, &mut aq);
+        let a = dot(&q, &aq);
+        alpha.push(a);
+        s.solve_mass(&aq, &mut d);
+        axpy(&mut d, -a, &q);
+        if let Some(&b) = beta.last() {
+            axpy(&mut d, -b, &prev);
+        }
+        // Once more against q, in M: the recurrence's own rounding.
+        let c = dot(&mq, &d);
+        axpy(&mut d, -c, &q);
+        s.mul_mass(&d, &mut aq);
+        let b = dot(&d, &aq).sqrt();
+        if !b.finite() {
+            return None;
+        }
+        let scale = alpha.iter().fold(T::zero(), |m, a| m.max(a.abs()));
+        if b <= T::lit(64.0) * T::epsilon() * scale {
+            break T::zero();
+        }
+        let m = alpha.len();
+        if m >= MIN_STEPS && m.is_multiple_of(8) {
+            let (theta, _, upper) = ritz(&alpha, &beta, b);
+            let tol = T::lit(1e-4) * theta.abs();
+            if let Some(g) = bound.filter(|&g| g - theta <= tol) {
+                return Some(g);
+            }
+            if upper - theta <= tol {
+                break b;
+            }
+        }
+        if m == LARGE_MAX_STEPS {
+            break b;
+        }
+        beta.push(b);
+        let inv = T::one() / b;
+        core::mem::swap(&mut prev, &mut q);
+        core::mem::swap(&mut q, &mut d);
+        q.as_mut_slice().iter_mut().for_each(|x| *x *= inv);
+        core::mem::swap(&mut mq, &mut aq);
+        mq.as_mut_slice().iter_mut().for_each(|x| *x *= inv);
+    };
+    let (theta, _, upper) = ritz(&alpha, &beta, residual);
+    let upper = upper + T::lit(64.0) * T::epsilon() * theta.abs();
+    let upper = bound.map_or(upper, |g| upper.min(g));
+    upper.finite().then_some(upper)
+}
+
 /// The smallest eigenvalue of the symmetric tridiagonal matrix (diagonal `alpha`,
 /// off-diagonal `beta`), by Sturm bisection to adjacent floats.
 fn smallest<T: Real>(alpha: &[T], beta: &[T]) -> T {
@@ -416,6 +535,8 @@ fn smallest<T: Real>(alpha: &[T], beta: &[T]) -> T {
 /// least before the convergence test.
 const MAX_STEPS: usize = 200;
 const MIN_STEPS: usize = 16;
+/// Lanczos steps at most for more than `MAX_STEPS` degrees of freedom.
+const LARGE_MAX_STEPS: usize = 400;
 
 /// The largest eigenvalue `θ` of the Lanczos matrix `T` (diagonal `alpha`,
 /// off-diagonal `beta`), its unit eigenvector `s`, and the upper estimate

@@ -349,6 +349,19 @@ impl<T: Real> SymmetricMatrix<T> {
         Self::from_lower_columns(n, start, rows, values)
     }
 
+    /// The diagonal matrix of `d` (nonempty, finite entries).
+    pub(crate) fn from_diagonal(d: Vec<T>) -> Self {
+        debug_assert!(!d.is_empty());
+        Self::with(d.len(), Repr::Diagonal(d))
+    }
+
+    /// The banded matrix of half-bandwidth `width ≥ 1` from its band in storage order
+    /// (see [`Repr::Banded`]; `(width + 1) n` finite entries, zeros past the last row).
+    pub(crate) fn from_band(n: usize, width: usize, band: Vec<T>) -> Self {
+        debug_assert!(width >= 1 && band.len() == (width + 1) * n);
+        Self::with(n, Repr::Banded { width, band })
+    }
+
     /// The matrix from its lower triangle by columns (as [`Repr::Sparse`], entries
     /// finite, the diagonal first in each column), in the storage that fits.
     pub(crate) fn from_lower_columns(
@@ -598,13 +611,11 @@ impl<T: Real> SymmetricMatrix<T> {
         }
     }
 
-    /// The diagonal entry `A[i, i]`.
-    pub(crate) fn diag(&self, i: usize) -> T {
+    /// The entries of a diagonal matrix (`None` for another storage).
+    pub(crate) fn diagonal_entries(&self) -> Option<&[T]> {
         match &self.repr {
-            Repr::Diagonal(d) => d[i],
-            Repr::Banded { width, band } => band[i * (width + 1)],
-            Repr::Sparse { start, values, .. } => values[start[i]],
-            Repr::Dense(a) => a[(i, i)],
+            Repr::Diagonal(d) => Some(d),
+            _ => None,
         }
     }
 
@@ -883,14 +894,17 @@ impl<T: Real> SymmetricMatrix<T> {
         }
         let n = self.n;
         let tol = rounding(n, scale);
-        let mut off = vec![T::zero(); n];
+        // Row i's diagonal less the absolute off-diagonal entries of its row.
+        let mut margin = vec![T::zero(); n];
         self.for_each_lower(|i, j, v| {
-            if i != j {
-                off[i] += v.abs();
-                off[j] += v.abs();
+            if i == j {
+                margin[i] += v;
+            } else {
+                margin[i] -= v.abs();
+                margin[j] -= v.abs();
             }
         });
-        if (0..n).all(|i| self.diag(i) + tol >= off[i]) {
+        if margin.iter().all(|&d| d + tol >= T::zero()) {
             return true;
         }
         SymmetricFactor::shifted(self, rounding(n, T::one()), "semidefinite check").is_ok()

@@ -43,8 +43,9 @@ pub struct MdofSystem<T: Real> {
     m: SymmetricMatrix<T>,
     c: SymmetricMatrix<T>,
     k: SymmetricMatrix<T>,
-    /// The Cholesky factor of `M`, in its storage.
-    mass_factor: SymmetricFactor<T>,
+    /// The Cholesky factor of `M`, in its storage (`None` for a diagonal `M`, which is
+    /// its own: a solve divides).
+    mass_factor: Option<SymmetricFactor<T>>,
     /// How `C` was built (Rayleigh coefficients are kept).
     structure: DampingStructure<T>,
     /// A chain's link stiffnesses (`K = Σᵢ kᵢ dᵢdᵢᵀ`, `dᵢ = eᵢ − eᵢ₋₁`), for
@@ -150,7 +151,7 @@ impl<T: Real> MdofSystem<T> {
         for (name, a) in [("damping matrix", &c), ("stiffness matrix", &k)] {
             check_size(name, a.dim(), a.dim(), n)?;
         }
-        let mass_factor = SymmetricFactor::new(&m, "mass matrix")?;
+        let mass_factor = mass_factor(&m)?;
         check_semidefinite("damping matrix", &c)?;
         check_semidefinite("stiffness matrix", &k)?;
         let structure = structure_of(&c);
@@ -200,32 +201,60 @@ impl<T: Real> MdofSystem<T> {
         if n == 0 {
             return Err(VibrationError::Empty { name: "chain" });
         }
-        for l in links {
-            positive("mass", l.mass)?;
-            non_negative("stiffness", l.stiffness)?;
-            non_negative("damping", l.damping)?;
+        // One pass: the checks (all at once, the first bad link reported after), the
+        // mass diagonal and the bands of C and K (column j: the diagonal entry
+        // eⱼ + eⱼ₊₁, then −eⱼ₊₁ below it); C and K are Σ eᵢ dᵢdᵢᵀ with every eᵢ ≥ 0,
+        // semidefinite by construction.
+        use crate::numerics::alloc::filled;
+        let zero = T::zero();
+        let mut mass = filled("chain mass matrix", n, zero)?;
+        let mut springs = filled("chain springs", n, zero)?;
+        let mut kb = filled("chain stiffness matrix", 2 * n, zero)?;
+        let mut cb = filled("chain damping matrix", 2 * n, zero)?;
+        let mut ok = true;
+        for i in 0..n {
+            let l = links[i];
+            let next = links.get(i + 1).copied().unwrap_or(ChainLink {
+                mass: T::one(),
+                stiffness: zero,
+                damping: zero,
+            });
+            ok &= l.mass > zero && l.mass.finite() && l.stiffness >= zero && l.damping >= zero;
+            mass[i] = l.mass;
+            springs[i] = l.stiffness;
+            kb[2 * i] = l.stiffness + next.stiffness;
+            kb[2 * i + 1] = -next.stiffness;
+            cb[2 * i] = l.damping + next.damping;
+            cb[2 * i + 1] = -next.damping;
         }
-        let tridiagonal = |e: &dyn Fn(&ChainLink<T>) -> T, name| {
-            let mut diag = crate::numerics::alloc::with_capacity(name, n)?;
-            let mut off = crate::numerics::alloc::with_capacity(name, n - 1)?;
-            for i in 0..n {
-                let next = links.get(i + 1).map_or(T::zero(), e);
-                diag.push(e(&links[i]) + next);
-                if i + 1 < n {
-                    off.push(-next);
-                }
+        if !ok {
+            for l in links {
+                positive("mass", l.mass)?;
+                non_negative("stiffness", l.stiffness)?;
+                non_negative("damping", l.damping)?;
             }
-            match diag.iter().all(|x| x.finite()) {
-                true => SymmetricMatrix::tridiagonal(diag, off),
-                false => Err(VibrationError::Overflow { quantity: name }),
+        }
+        for (band, quantity) in [
+            (&kb, "chain stiffness matrix"),
+            (&cb, "chain damping matrix"),
+        ] {
+            if !band.iter().step_by(2).fold(true, |ok, x| ok & x.finite()) {
+                return Err(VibrationError::Overflow { quantity });
             }
-        };
-        let c = tridiagonal(&|l| l.damping, "chain damping matrix")?;
-        let k = tridiagonal(&|l| l.stiffness, "chain stiffness matrix")?;
-        let m = SymmetricMatrix::diagonal(links.iter().map(|l| l.mass).collect())?;
-        let mut sys = Self::from_symmetric(m, c, k)?;
-        sys.links = Some(links.iter().map(|l| l.stiffness).collect());
-        Ok(sys)
+        }
+        let c = SymmetricMatrix::from_band(n, 1, cb);
+        let k = SymmetricMatrix::from_band(n, 1, kb);
+        let m = SymmetricMatrix::from_diagonal(mass);
+        let mass_factor = mass_factor(&m)?;
+        let structure = structure_of(&c);
+        Ok(Self {
+            m,
+            c,
+            k,
+            mass_factor,
+            structure,
+            links: Some(springs),
+        })
     }
 
     /// Returns a copy with Rayleigh (proportional) damping `C = α M + β K`: `alpha` in
@@ -352,6 +381,29 @@ pub struct ChainLink<T> {
     pub damping: T,
     /// The spring to the previous mass or the ground (N/m).
     pub stiffness: T,
+}
+
+/// The factor of `M`: `None` if `M` is diagonal (and positive, else an error).
+fn mass_factor<T: Real>(m: &SymmetricMatrix<T>) -> Result<Option<SymmetricFactor<T>>> {
+    match m.diagonal_entries() {
+        Some(d) if d.iter().all(|&x| x > T::zero()) => Ok(None),
+        Some(_) => Err(VibrationError::NotPositiveDefinite {
+            name: "mass matrix",
+        }),
+        None => SymmetricFactor::new(m, "mass matrix").map(Some),
+    }
+}
+
+impl<T: Real> MdofSystem<T> {
+    /// `b ← M⁻¹ b`.
+    #[inline]
+    fn solve_mass_in_place(&self, b: &mut [T]) {
+        match (&self.mass_factor, self.m.diagonal_entries()) {
+            (Some(f), _) => f.solve(b),
+            (None, Some(d)) => b.iter_mut().zip(d).for_each(|(x, &d)| *x /= d),
+            (None, None) => unreachable!("a mass matrix without a factor is diagonal"),
+        }
+    }
 }
 
 /// A `rows × cols` matrix is `n × n`, or [`DimensionMismatch`](VibrationError::DimensionMismatch).
@@ -503,7 +555,7 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
         let one = T::one();
         self.c.mul_acc(one, a.as_mut_slice(), -one, v.as_slice());
         self.k.mul_acc(one, a.as_mut_slice(), -one, x.as_slice());
-        self.mass_factor.solve(a.as_mut_slice());
+        self.solve_mass_in_place(a.as_mut_slice());
     }
 
     fn damping_structure(&self) -> DampingStructure<T> {
@@ -532,7 +584,7 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
             out.len()
         );
         out.copy_from(r);
-        self.mass_factor.solve(out.as_mut_slice());
+        self.solve_mass_in_place(out.as_mut_slice());
     }
 
     /// `½ vᵀ M v` without allocating.

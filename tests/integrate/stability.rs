@@ -572,3 +572,43 @@ fn a_repeated_top_frequency_is_checked_with_its_least_damped_mode() {
     let g = growth(&sys, &ExplicitEuler, 1e-3, 200.0);
     assert!(g.is_none_or(|g| g < 2.0), "accepted, |x| grew to {g:?}");
 }
+
+/// Beyond 200 degrees of freedom the highest frequency comes from the three-term
+/// Lanczos iteration capped by Gershgorin's bound (diagonal `M`): on a 1000-mass
+/// fixed–free chain (ω_max = 2√(k/m) sin((2n − 1)π/(2(2n + 1))), the top of a cluster of
+/// close frequencies) the estimate is at least the true ω_max and within 1e-4 of it, so
+/// RK4 0.1 % past its true limit 2√2/ω_max is refused and 0.1 % inside it runs.
+#[test]
+fn a_large_chain_is_checked_against_its_true_highest_frequency() {
+    use vibration::integrate::Dynamics;
+    let n = 1000;
+    let link = ChainLink {
+        mass: 2.0,
+        stiffness: 5e3,
+        damping: 0.0,
+    };
+    let sys = MdofSystem::chain(&vec![link; n]).unwrap();
+    let f = zero(n);
+    let w_max = 2.0
+        * (link.stiffness / link.mass).sqrt()
+        * ((2 * n - 1) as f64 * std::f64::consts::PI / (2 * (2 * n + 1)) as f64).sin();
+    let b = Forced::new(&sys, &f).unwrap().mode_bound().unwrap();
+    assert!(
+        b.omega >= w_max && b.omega <= w_max * (1.0 + 1e-4),
+        "estimate {} vs ω_max {w_max}",
+        b.omega
+    );
+    // RK4's undamped limit: |R(iy)| = 1 at y = 2√2.
+    let limit = 8f64.sqrt() / w_max;
+    let run = |h: f64| {
+        Simulation::new(&sys, &f)
+            .span(0.0, 20.0 * h)
+            .unwrap()
+            .run(&RungeKutta4.with_step(h), Output::end())
+    };
+    assert!(matches!(
+        run(limit * 1.001),
+        Err(VibrationError::UnstableStep { .. })
+    ));
+    assert!(run(limit * 0.999).is_ok());
+}

@@ -8,4 +8,5 @@ mod counting_alloc;
 
 mod adaptive;
 mod frequency;
+mod memory;
 mod time_domain;
