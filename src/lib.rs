@@ -29,6 +29,9 @@
 //!   frequency (rad/s and Hz), damping ratio, damped frequency, regime, Q, logarithmic
 //!   decrement, critical damping; [`impl_second_order_system!`] turns your own `m`, `c`, `k`
 //!   into a full model.
+//! - Matrices ([`matrix`]): [`SymmetricMatrix`](matrix::SymmetricMatrix), a model's
+//!   `M`, `C` or `K` stored as its structure fits (diagonal, banded, sparse, dense), so
+//!   that every multi-DOF analysis costs O(nnz): a chain of 3000 masses steps in O(n).
 //! - Models ([`system`]): [`MassSpringDamper`], [`SeriesRlc`] and [`ParallelRlc`] (with
 //!   their circuit quantities), [`BaseExcited`], the 2-DOF [`QuarterCar`] and the general
 //!   [`MdofSystem`] (or a chain of [`ChainLink`]s).
@@ -66,13 +69,14 @@
 //! The modules build on each other in one order, and each names only those below it:
 //!
 //! ```text
-//! real, error, units, Motion → numerics → system → forcing
+//! real, error, units, Motion → numerics → matrix → system → forcing
 //!     → { analytic, frequency, integrate } → modal → structures
 //! ```
 //!
 //! `numerics` holds the kernels, one of each (scaling, discriminant, the dynamic stiffness
 //! `k − mω² + icω`, 1-D searches, the scaled SPD factorisation, the exact one-step map of
-//! one degree of freedom) and knows no model; `system` knows the models and no input;
+//! one degree of freedom) and knows no model; `matrix` stores and factors symmetric
+//! matrices in their structure; `system` knows the models and no input;
 //! `forcing` the inputs. The three analyses of one model (closed forms, frequency
 //! response, time integration) stand side by side and do not name each other; modal
 //! analysis uses them, and structures use everything. A method that answers an
