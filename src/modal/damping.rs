@@ -282,9 +282,9 @@ pub fn is_classically_damped<T: Real, S: SecondOrderSystem<T> + ?Sized>(
     system: &S,
 ) -> Result<bool> {
     let (m, c, k) = (
-        system.mass_matrix(),
-        system.damping_matrix(),
-        system.stiffness_matrix(),
+        system.mass_storage()?.to_dense()?,
+        system.damping_storage()?.to_dense()?,
+        system.stiffness_storage()?.to_dense()?,
     );
     let n = m.nrows();
     let (sc, sk) = (max_abs(&c), max_abs(&k));

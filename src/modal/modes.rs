@@ -101,9 +101,9 @@ impl<T: Real> Modes<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
-        let mass = system.mass_matrix();
+        let mass = system.mass_storage()?.to_dense()?;
         let factor = SpdFactor::new(&mass, "mass matrix")?;
-        let stiffness = system.stiffness_matrix();
+        let stiffness = system.stiffness_storage()?.to_dense()?;
         let elements = system.stiffness_elements();
         // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
         let eig = generalized_eigen(

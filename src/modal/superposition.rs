@@ -99,12 +99,13 @@ impl<T: Real> ModalModel<T> {
     /// See [`ModalModel`].
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
         let modes = Modes::new(system)?;
-        let zeta = modes.damping_ratios(&system.damping_matrix())?;
+        let zeta = modes.damping_ratios(&system.damping_storage()?.to_dense()?)?;
         let classical = super::is_classically_damped(system)?;
-        let flexibility = SpdFactor::new(&system.stiffness_matrix(), "stiffness matrix")
-            .ok()
-            .map(|f| f.unit_inverse().unscale(f.scale()))
-            .filter(|f| f.iter().all(|x| x.finite()));
+        let flexibility =
+            SpdFactor::new(&system.stiffness_storage()?.to_dense()?, "stiffness matrix")
+                .ok()
+                .map(|f| f.unit_inverse().unscale(f.scale()))
+                .filter(|f| f.iter().all(|x| x.finite()));
         Ok(Self {
             modes,
             zeta,

@@ -95,6 +95,48 @@ macro_rules! delegate_second_order {
                 self.system.stiffness_matrix()
             }
 
+            fn mass_storage(
+                &self,
+            ) -> $crate::Result<std::borrow::Cow<'_, $crate::matrix::SymmetricMatrix<T>>> {
+                self.system.mass_storage()
+            }
+
+            fn damping_storage(
+                &self,
+            ) -> $crate::Result<std::borrow::Cow<'_, $crate::matrix::SymmetricMatrix<T>>> {
+                self.system.damping_storage()
+            }
+
+            fn stiffness_storage(
+                &self,
+            ) -> $crate::Result<std::borrow::Cow<'_, $crate::matrix::SymmetricMatrix<T>>> {
+                self.system.stiffness_storage()
+            }
+
+            fn stiffness_elements(&self) -> Option<(nalgebra::DMatrix<T>, Vec<T>)> {
+                self.system.stiffness_elements()
+            }
+
+            fn damping_structure(&self) -> $crate::system::DampingStructure<T> {
+                self.system.damping_structure()
+            }
+
+            fn mul_mass(&self, x: &nalgebra::DVector<T>, out: &mut nalgebra::DVector<T>) {
+                self.system.mul_mass(x, out)
+            }
+
+            fn mul_damping(&self, v: &nalgebra::DVector<T>, out: &mut nalgebra::DVector<T>) {
+                self.system.mul_damping(v, out)
+            }
+
+            fn mul_stiffness(&self, x: &nalgebra::DVector<T>, out: &mut nalgebra::DVector<T>) {
+                self.system.mul_stiffness(x, out)
+            }
+
+            fn solve_mass(&self, r: &nalgebra::DVector<T>, out: &mut nalgebra::DVector<T>) {
+                self.system.solve_mass(r, out)
+            }
+
             /// As [`MdofSystem`](crate::MdofSystem)'s: no allocation; panics for vectors
             /// of the wrong length.
             fn acceleration(

@@ -513,7 +513,9 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
     fn stiffness_elements(&self) -> Option<(DMatrix<T>, Vec<T>)> {
         let links = self.links.as_ref()?;
         let n = links.len();
-        let mut b = DMatrix::zeros(n, n);
+        // None when n × n entries cannot be allocated: the analyses then report
+        // `TooLarge` for the dense matrices they form.
+        let mut b = crate::numerics::alloc::zeros("chain incidence matrix", n, n).ok()?;
         for i in 0..n {
             b[(i, i)] = T::one();
             if i > 0 {

@@ -396,7 +396,7 @@ pub trait SecondOrderSystem<T: Real> {
     /// ```
     fn state_matrix(&self) -> Result<DMatrix<T>> {
         let n = self.dof();
-        let m = self.mass_matrix();
+        let m = self.mass_storage()?.to_dense()?;
         let factor = SpdFactor::new(&m, "mass matrix")?;
         let sm = factor.scale();
         let solve = |a: DMatrix<T>| -> Result<DMatrix<T>> {
@@ -413,9 +413,9 @@ pub trait SecondOrderSystem<T: Real> {
                 }),
             }
         };
-        let mk = solve(self.stiffness_matrix())?;
-        let mc = solve(self.damping_matrix())?;
-        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        let mk = solve(self.stiffness_storage()?.to_dense()?)?;
+        let mc = solve(self.damping_storage()?.to_dense()?)?;
+        let mut a = crate::numerics::alloc::zeros("state matrix", 2 * n, 2 * n)?;
         for i in 0..n {
             a[(i, n + i)] = T::one();
             for j in 0..n {
@@ -444,7 +444,7 @@ pub trait SecondOrderSystem<T: Real> {
     /// ```
     fn input_matrix(&self) -> Result<DMatrix<T>> {
         let n = self.dof();
-        let m = self.mass_matrix();
+        let m = self.mass_storage()?.to_dense()?;
         let factor = SpdFactor::new(&m, "mass matrix")?;
         let mut inv = factor.unit_inverse();
         inv.unscale_mut(factor.scale());
@@ -493,8 +493,8 @@ pub trait SecondOrderSystem<T: Real> {
     /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
         Ok(generalized_frequencies(
-            &self.mass_matrix(),
-            &self.stiffness_matrix(),
+            &self.mass_storage()?.to_dense()?,
+            &self.stiffness_storage()?.to_dense()?,
             self.stiffness_elements()
                 .as_ref()
                 .map(|(b, k)| (b, k.as_slice())),

@@ -40,3 +40,25 @@ fn a_3000_mass_chain_and_its_analyses_hold_under_10_mb() {
         peak as f64 / 1e6
     );
 }
+
+/// A 10⁵-mass chain is built, stepped and its FRF column found in O(n); an analysis
+/// that still forms dense n × n matrices (80 GB each) says so with `TooLarge`, it does
+/// not abort.
+#[test]
+fn dense_analyses_of_a_huge_chain_are_too_large_not_an_abort() {
+    use vibration::{SecondOrderSystem, VibrationError};
+    let n = 100_000;
+    let link = ChainLink {
+        mass: 1.0_f64,
+        stiffness: 1e4,
+        damping: 1.0,
+    };
+    let sys = MdofSystem::chain(&vec![link; n]).unwrap();
+    let h = Frf::new(&sys).unwrap().column(n - 1, 5.0).unwrap();
+    assert!(h[n - 1].re.is_finite());
+    let too_large =
+        |r: Result<(), VibrationError>| matches!(r, Err(VibrationError::TooLarge { .. }));
+    assert!(too_large(sys.natural_frequencies().map(drop)));
+    assert!(too_large(sys.state_matrix().map(drop)));
+    assert!(too_large(vibration::modal::Modes::new(&sys).map(drop)));
+}

@@ -100,6 +100,17 @@ fn hot_paths_do_not_allocate() {
     })
     .unwrap();
     let sdof = MassSpringDamper::new(2.0, 0.4, 8.0).unwrap();
+    // A wrapper of an MdofSystem (the structures' models forward every operator).
+    let building = vibration::structures::ShearBuilding::uniform(
+        n,
+        1e3,
+        2e6,
+        vibration::structures::BuildingDamping::Rayleigh {
+            alpha: 0.1,
+            beta: 1e-3,
+        },
+    )
+    .unwrap();
     let quake = Influence::ground_acceleration(&sys, &vec![1.0; n], table.clone()).unwrap();
     let tip = AtDof::new(n, n - 1, Harmonic::cosine(1.0, 3.0).unwrap()).unwrap();
     let loads = quake.plus(tip);
@@ -116,6 +127,8 @@ fn hot_paths_do_not_allocate() {
         for i in 0..100 {
             let t = i as f64 * 0.003;
             sum += operators(&sys, &x, &mut out) + operators(&rayleigh, &v, &mut out);
+            sum += operators(&building, &x, &mut out);
+            let _ = building.damping_structure();
             sum += operators(&car, &Vector2::new(0.01, t), &mut out2);
             let mut o = 0.0;
             sum += operators(&sdof, &t, &mut o);
