@@ -18,8 +18,10 @@
 //!
 //! [`from_triplets`](SymmetricMatrix::from_triplets) and
 //! [`from_dense`](SymmetricMatrix::from_dense) choose the storage themselves: diagonal
-//! when nothing is off the diagonal, banded when the band is at most twice the stored
-//! entries, sparse (or dense) otherwise.
+//! when nothing is off the diagonal; banded when the band is narrower than the matrix
+//! and holds at most twice the entries a sparse lower triangle would (its nonzeros and
+//! every diagonal entry); sparse (from triplets) or dense (from a dense matrix)
+//! otherwise.
 //!
 //! # Examples
 //!
@@ -382,7 +384,7 @@ impl<T: Real> SymmetricMatrix<T> {
             let d = (0..n).map(|j| values[start[j]]).collect();
             return Ok(Self::with(n, Repr::Diagonal(d)));
         }
-        if (width + 1).saturating_mul(n) <= 2 * stored {
+        if (width + 1).saturating_mul(n) <= 2 * stored && width + 1 < n {
             let len = alloc::count("band of a banded matrix", width + 1, n)?;
             let mut band = alloc::filled("band of a banded matrix", len, T::zero())?;
             for j in 0..n {
@@ -402,9 +404,8 @@ impl<T: Real> SymmetricMatrix<T> {
         ))
     }
 
-    /// The matrix with the entries of `a`, in the storage its structure fits: diagonal,
-    /// banded when the band holds at most twice the nonzeros of the lower triangle,
-    /// dense otherwise.
+    /// The matrix with the entries of `a`, in the storage its structure fits (the rule of
+    /// [`from_triplets`](Self::from_triplets), with dense in place of sparse).
     ///
     /// # Errors
     ///
@@ -464,7 +465,9 @@ impl<T: Real> SymmetricMatrix<T> {
                 Repr::Diagonal(a.diagonal().as_slice().to_vec()),
             ));
         }
-        if (width + 1) * n <= 2 * nonzeros.max(n) && width + 1 < n {
+        // The rule of `from_lower_columns`, which stores every diagonal entry.
+        let stored = nonzeros + (0..n).filter(|&i| a[(i, i)] == T::zero()).count();
+        if (width + 1) * n <= 2 * stored && width + 1 < n {
             let mut band = vec![T::zero(); (width + 1) * n];
             for j in 0..n {
                 for i in j..n.min(j + width + 1) {
@@ -866,7 +869,10 @@ impl<T: Real> SymmetricMatrix<T> {
             for &(c, a) in terms {
                 a.for_each_lower(|i, j, v| entries.push((j, i, c * v)));
             }
-            let (start, rows, values) = compress(n, entries)?;
+            let (start, rows, values) = compress(n, entries).map_err(|e| match e {
+                VibrationError::NonFinite { .. } => overflow.clone(),
+                e => e,
+            })?;
             Self::with(
                 n,
                 Repr::Sparse {
@@ -876,11 +882,10 @@ impl<T: Real> SymmetricMatrix<T> {
                 },
             )
         };
-        if result.max_abs().finite() {
-            Ok(result)
-        } else {
-            Err(overflow)
-        }
+        // Every entry, not the largest: ∞ − ∞ is a NaN that `max` would pass over.
+        let mut finite = true;
+        result.for_each_lower(|_, _, v| finite &= v.finite());
+        if finite { Ok(result) } else { Err(overflow) }
     }
 
     /// Whether `A` is positive semidefinite to within rounding, by the cheapest proof

@@ -282,7 +282,6 @@ fn combination_overflow_in_every_storage() {
 }
 
 #[test]
-#[ignore = "bug: combination of sparse matrices reports an overflow as NonFinite, not the documented Overflow"]
 fn combination_overflow_of_sparse_matrices_is_overflow() {
     let a = of_storage(2, f64::MAX);
     assert!(matches!(a.storage(), Storage::Sparse { .. }));
@@ -297,7 +296,6 @@ fn combination_overflow_of_sparse_matrices_is_overflow() {
 /// Terms that overflow to +∞ and −∞ in one entry make NaN, which `max_abs` must not
 /// skip: an `Overflow`, never an `Ok` holding NaN.
 #[test]
-#[ignore = "bug: combination returns Ok with NaN entries when +inf and -inf terms meet (max_abs skips NaN)"]
 fn combination_overflowing_both_ways_is_an_error() {
     let mut wrong = Vec::new();
     for s in 0..4 {
@@ -365,7 +363,6 @@ proptest! {
     }
 
     #[test]
-    #[ignore = "bug: combination returns Ok with NaN entries when +inf and -inf terms meet (max_abs skips NaN)"]
     fn combinations_of_huge_matrices_are_finite_or_overflow(seed in any::<u64>()) {
         combination_is_finite_or_an_error(seed)?;
     }

@@ -26,33 +26,25 @@ pub fn gamma(k: usize, eps: f64) -> f64 {
 
 /// The storage `from_triplets` documents for a matrix of half-bandwidth `w` with `nz`
 /// nonzeros in its strict lower triangle: diagonal when `w = 0`, banded when the band
-/// `(w + 1) n` is at most twice the stored entries (`n + nz`, the diagonal always
-/// stored), sparse otherwise.
+/// is narrower than the matrix (`w + 1 < n`) and `(w + 1) n` is at most twice the
+/// stored entries (`n + nz`, the diagonal always stored), sparse otherwise.
 pub fn triplet_storage(n: usize, w: usize, nz: usize) -> Storage {
     let stored = n + nz;
     if w == 0 {
         Storage::Diagonal
-    } else if (w + 1) * n <= 2 * stored {
+    } else if (w + 1) * n <= 2 * stored && w + 1 < n {
         Storage::Banded { bandwidth: w }
     } else {
         Storage::Sparse { nonzeros: stored }
     }
 }
 
-/// The storage `from_dense` chooses for a matrix of half-bandwidth `w` with `nonzeros`
-/// nonzeros in its lower triangle (the diagonal's counted only where nonzero):
-/// diagonal when `w = 0`, banded when the band `(w + 1) n` is at most twice
-/// `max(nonzeros, n)` and narrower than the whole matrix (`w + 1 < n`), dense
-/// otherwise. (The docs say "at most twice the nonzeros of the lower triangle"; the
-/// floor `n` and the clause `w + 1 < n`, under which a full-width band is stored dense,
-/// are the implementation's, shown by the doc example of a full 3 × 3 matrix.)
-pub fn dense_storage(n: usize, w: usize, nonzeros: usize) -> Storage {
-    if w == 0 {
-        Storage::Diagonal
-    } else if (w + 1) * n <= 2 * nonzeros.max(n) && w + 1 < n {
-        Storage::Banded { bandwidth: w }
-    } else {
-        Storage::Dense
+/// The storage `from_dense` chooses for the same structure: that of `from_triplets`
+/// with dense in place of sparse.
+pub fn dense_storage(n: usize, w: usize, nz: usize) -> Storage {
+    match triplet_storage(n, w, nz) {
+        Storage::Sparse { .. } => Storage::Dense,
+        s => s,
     }
 }
 
@@ -163,8 +155,7 @@ fn assembled<T: Real>(
     check_products(&m, &r, &mut rng)?;
 
     let d = SymmetricMatrix::from_dense(r.clone()).unwrap();
-    let diagonal = (0..n).filter(|&i| r[(i, i)] != T::zero()).count();
-    prop_assert_eq!(d.storage(), dense_storage(n, w, nz + diagonal));
+    prop_assert_eq!(d.storage(), dense_storage(n, w, nz));
     check_reads(&d, &r)?;
     check_products(&d, &r, &mut rng)?;
 
