@@ -297,5 +297,71 @@ fn series(c: &mut Criterion) {
     }
 }
 
-criterion_group!(benches, ratios, series);
+/// A deterministic pseudo-random number in [−0.5, 0.5) (xorshift).
+fn rnd(s: &mut u64) -> f64 {
+    *s ^= *s << 13;
+    *s ^= *s >> 7;
+    *s ^= *s << 17;
+    (*s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+}
+
+/// A dense symmetric positive definite `R Rᵀ / n + shift I` of a random `R`.
+fn random_spd(n: usize, shift: f64, seed: u64) -> vibration::nalgebra::DMatrix<f64> {
+    let mut s = seed;
+    let r = vibration::nalgebra::DMatrix::from_fn(n, n, |_, _| rnd(&mut s));
+    &r * r.transpose() / n as f64 + vibration::nalgebra::DMatrix::identity(n, n) * shift
+}
+
+/// The median wall time of `f` over `runs` runs (s).
+fn median_time<R>(runs: usize, f: impl Fn() -> R) -> f64 {
+    let mut t: Vec<f64> = (0..runs)
+        .map(|_| {
+            let start = Instant::now();
+            black_box(f());
+            start.elapsed().as_secs_f64()
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[runs / 2]
+}
+
+/// Dense symmetric-definite eigen at n = 1000 (random K, M) and the frequencies of a
+/// 1000-mass chain: medians printed for `tools/eigen_vs_scipy.py`, which times scipy on
+/// the same matrices (written to `target/scale_eigen_{k,m}.f64`, column-major, when
+/// `VIBRATION_EIGEN_DUMP` is set).
+fn eigen(c: &mut Criterion) {
+    use vibration::SecondOrderSystem;
+    let filter: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    if !filter.iter().all(|f| "scale_eigen".contains(f.as_str())) {
+        return;
+    }
+    let _ = c;
+    let n = 1000;
+    let k = random_spd(n, 0.1, 1);
+    let m = random_spd(n, 1.0, 2);
+    if std::env::var_os("VIBRATION_EIGEN_DUMP").is_some() {
+        for (name, a) in [("k", &k), ("m", &m)] {
+            let bytes: Vec<u8> = a.iter().flat_map(|x| x.to_le_bytes()).collect();
+            std::fs::write(format!("target/scale_eigen_{name}.f64"), bytes).unwrap();
+        }
+    }
+    let zero = vibration::nalgebra::DMatrix::zeros(n, n);
+    let sys = MdofSystem::new(m, zero, k).unwrap();
+    let values = median_time(5, || sys.natural_frequencies().unwrap()[0].value());
+    let vectors = median_time(5, || vibration::modal::Modes::new(&sys).unwrap().len());
+    let chain = MdofSystem::chain(&links(n)).unwrap();
+    let chain_values = median_time(5, || chain.natural_frequencies().unwrap()[0].value());
+    eprintln!(
+        "scale_eigen: n = {n}, random dense K, M: natural_frequencies {:.1} ms, Modes::new {:.1} ms; \
+         {n}-mass chain natural_frequencies {:.1} ms",
+        values * 1e3,
+        vectors * 1e3,
+        chain_values * 1e3
+    );
+}
+
+criterion_group!(benches, ratios, series, eigen);
 criterion_main!(benches);

@@ -3,7 +3,7 @@
 
 use crate::error::{Result, VibrationError};
 use crate::numerics::jacobi::dot2;
-use crate::numerics::linalg::{SpdFactor, generalized_eigen};
+use crate::numerics::linalg::eigen_pair;
 use crate::units::{Hertz, RadPerSec};
 use crate::{Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector, DVectorView};
@@ -102,15 +102,14 @@ impl<T: Real> Modes<T> {
     /// ```
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
         let mass = system.mass_storage()?.to_dense()?;
-        let factor = SpdFactor::new(&mass, "mass matrix")?;
         let stiffness = system.stiffness_storage()?.to_dense()?;
         let elements = system.stiffness_elements();
         // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
-        let eig = generalized_eigen(
-            &factor,
+        let eig = eigen_pair(
             &mass,
             &stiffness,
             elements.as_ref().map(|(b, k)| (b, k.as_slice())),
+            true,
         )?;
         let omega2 = eig.omega.iter().map(|&w| w * w).collect();
         Ok(Self {

@@ -138,14 +138,171 @@ impl<T: Real> SpdFactor<T> {
 }
 
 /// The square roots `ω` of the eigenvalues of `K φ = ω² M φ` in ascending order, as
-/// [`generalized_eigen`] computes them (without the shapes' sort-order bookkeeping).
+/// [`eigen_pair`] computes them (without the shapes).
 pub(crate) fn generalized_frequencies<T: Real>(
     m: &DMatrix<T>,
     k: &DMatrix<T>,
     elements: Option<(&DMatrix<T>, &[T])>,
 ) -> Result<Vec<T>> {
-    let mass = SpdFactor::new(m, "mass matrix")?;
-    Ok(generalized_eigen(&mass, m, k, elements)?.omega)
+    Ok(eigen_pair(m, k, elements, false)?.omega)
+}
+
+/// Up to this many degrees of freedom the eigen path is [`generalized_eigen`]'s (each
+/// frequency relatively accurate for a positive definite `K`); beyond, [`large_eigen`]'s
+/// (faer's dense decompositions).
+pub(crate) const DENSE_LIMIT: usize = 256;
+
+/// The frequencies and (if `vectors`) the M-orthonormal shapes of `K φ = ω² M φ`, by
+/// the path for the size (see [`DENSE_LIMIT`]); without `vectors` on the large path the
+/// shapes are a 0 × 0 matrix.
+pub(crate) fn eigen_pair<T: Real>(
+    m: &DMatrix<T>,
+    k: &DMatrix<T>,
+    elements: Option<(&DMatrix<T>, &[T])>,
+    vectors: bool,
+) -> Result<Eigen<T>> {
+    if m.nrows() <= DENSE_LIMIT {
+        let mass = SpdFactor::new(m, "mass matrix")?;
+        return generalized_eigen(&mass, m, k, elements);
+    }
+    large_eigen(m, k, elements, vectors)
+}
+
+/// Below this fraction of the largest, an eigenvalue of the large path is refined (see
+/// [`large_eigen`]).
+const REFINE_BELOW: f64 = 1e-3;
+
+/// The eigen path beyond [`DENSE_LIMIT`] degrees of freedom, on faer's blocked
+/// decompositions: with `M' = M 2^{−e_M}` and `K' = K 2^{−s}` (the exact power-of-two
+/// scaling of [`generalized_eigen`]), `M' = L Lᵀ` (`L` diagonal for a diagonal `M`), the
+/// eigenvalues `λ'` and vectors `Y` of `L⁻¹ K' L⁻ᵀ`, `φ = L⁻ᵀ Y 2^{−e_M/2}` and
+/// `ω = √λ' 2^h`.
+///
+/// Those eigenvalues carry errors of a few `ε λ'_max`, large relative to the lowest
+/// ones, so every `λ'` below `REFINE_BELOW · λ'_max` is refined by the Rayleigh quotient
+/// `ψᵀK'ψ / ψᵀM'ψ` of its shape `ψ = L⁻ᵀ y` in compensated arithmetic (`ψᵀK'ψ` as
+/// `Σ kⱼ (bⱼᵀψ)²` from the model's `elements` when it has them), whose error is of
+/// second order in the shape's (the shapes are computed for that when they were not
+/// asked for).
+fn large_eigen<T: Real>(
+    m: &DMatrix<T>,
+    k: &DMatrix<T>,
+    elements: Option<(&DMatrix<T>, &[T])>,
+    vectors: bool,
+) -> Result<Eigen<T>> {
+    let n = m.nrows();
+    let overflow = VibrationError::Overflow {
+        quantity: "natural frequencies",
+    };
+    let not_pd = VibrationError::NotPositiveDefinite {
+        name: "mass matrix",
+    };
+    let (sm, sk) = (max_abs(m), max_abs(k));
+    if !(sm.finite() && sm > T::zero()) {
+        return Err(not_pd);
+    }
+    let em = split(sm).1;
+    let (h, s) = if sk == T::zero() {
+        (0, em)
+    } else {
+        let h = (split(sk).1 - em).div_euclid(2);
+        (h, em + 2 * h)
+    };
+    let ms = m.map(|x| ldexp(x, -em));
+    let ks = k.map(|x| ldexp(x, -s));
+    let l = super::dense::cholesky(&ms).ok_or(not_pd)?;
+    let a = super::dense::congruence(&l, &ks);
+    if !(0..n).all(|j| (0..n).all(|i| a[(i, j)].finite())) {
+        return Err(overflow);
+    }
+    let no_convergence = VibrationError::NoConvergence {
+        what: "symmetric eigenvalue iteration",
+    };
+    let (mut lam, mut y) =
+        super::dense::symmetric_eigen(&a, vectors).ok_or(no_convergence.clone())?;
+    let threshold = T::lit(REFINE_BELOW) * lam[n - 1];
+    if y.is_none() && lam[0] < threshold {
+        // Low eigenvalues to refine: their shapes are needed.
+        (lam, y) = super::dense::symmetric_eigen(&a, true).ok_or(no_convergence)?;
+    }
+    let psi = y.map(|y| super::dense::back_transform(&l, y.as_ref()));
+    let elements = elements.filter(|(b, e)| b.nrows() == n && b.ncols() == e.len());
+    if let Some(psi) = &psi {
+        for (j, l) in lam
+            .iter_mut()
+            .enumerate()
+            .take_while(|(_, l)| **l < threshold)
+        {
+            let v: Vec<T> = psi.column(j).iter().copied().collect();
+            // ψᵀK'ψ: from the elements, a sum of nonnegative terms kⱼ(bⱼᵀψ)² (no
+            // cancellation, and the soft elements the assembled K rounds away kept).
+            let num = match elements {
+                Some((b, e)) => b
+                    .column_iter()
+                    .zip(e)
+                    .map(|(bj, &kj)| {
+                        let d = super::jacobi::dot2(
+                            bj.iter()
+                                .zip(&v)
+                                .filter(|(b, _)| **b != T::zero())
+                                .map(|(&b, &x)| (b, x)),
+                        );
+                        ldexp(kj, -s) * d * d
+                    })
+                    .fold(T::zero(), |a, x| a + x),
+                None => super::jacobi::quadratic_form(&ks, &v),
+            };
+            let q = num / super::jacobi::quadratic_form(&ms, &v);
+            if q.finite() {
+                *l = q.max(T::zero());
+            }
+        }
+    }
+    let psi = psi.filter(|_| vectors);
+    let omega: Vec<T> = lam
+        .iter()
+        .map(|&l| ldexp(l.max(T::zero()).sqrt(), h))
+        .collect();
+    if !omega.iter().all(|x| x.finite()) {
+        return Err(overflow);
+    }
+    let shapes = match psi {
+        Some(psi) => {
+            // φ = ψ 2^{−e_M/2} (an odd e_M: √2 into the mantissa), φᵀ M φ = 1.
+            let (ms, es) = even(T::one(), em);
+            let inv_root = T::one() / ms.sqrt();
+            let phi = psi.map(|x| ldexp(x * inv_root, -es / 2));
+            if !phi.iter().all(|x| x.finite()) {
+                return Err(VibrationError::Overflow {
+                    quantity: "mode shapes",
+                });
+            }
+            with_sign_convention(phi)
+        }
+        None => DMatrix::zeros(0, 0),
+    };
+    Ok(Eigen {
+        omega,
+        shapes,
+        relative: false,
+    })
+}
+
+/// Each column with its largest component (the first of equal ones) positive.
+fn with_sign_convention<T: Real>(mut phi: DMatrix<T>) -> DMatrix<T> {
+    let n = phi.nrows();
+    for mut v in phi.column_iter_mut() {
+        let mut big = 0;
+        for r in 0..n {
+            if v[r].abs() > v[big].abs() * (T::one() + T::lit(64.0) * T::epsilon()) {
+                big = r;
+            }
+        }
+        if v[big] < T::zero() {
+            v.neg_mut();
+        }
+    }
+    phi
 }
 
 /// The result of [`generalized_eigen`].
@@ -344,6 +501,73 @@ fn relative_eigen<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A fixed–free chain: diagonal M, tridiagonal K, with the links' incidence.
+    fn chain(m: &[f64], k: &[f64]) -> (DMatrix<f64>, DMatrix<f64>, DMatrix<f64>) {
+        let n = m.len();
+        let b = DMatrix::from_fn(n, n, |i, j| match (i, j) {
+            _ if i == j => 1.0,
+            _ if j == i + 1 => -1.0,
+            _ => 0.0,
+        });
+        let kd = DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(k));
+        let kk = &b * kd * b.transpose();
+        (
+            DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(m)),
+            kk,
+            b,
+        )
+    }
+
+    /// The large (faer) path against the closed form of a uniform fixed–free chain,
+    /// `ω_j = 2√(k/m) sin((2j − 1)π/(2(2n + 1)))` (κ = ω_max²/ω_min² = 1.5e5: the lowest
+    /// frequencies are the refined ones, each within 5e-14 of itself), and against the
+    /// relatively accurate small path on a graded chain (stiffnesses over six decades,
+    /// κ = 1.4e10) with values only, which refines its lowest too: both within 1e-13.
+    #[test]
+    fn the_large_path_agrees_with_closed_forms_and_the_small_path() {
+        let n = 300;
+        let (m, k, _) = chain(&vec![2.0; n], &vec![5e3; n]);
+        let e = large_eigen(&m, &k, None, true).unwrap();
+        let mut worst: f64 = 0.0;
+        for (j, w) in e.omega.iter().enumerate() {
+            let exact = 2.0
+                * (2.5e3_f64).sqrt()
+                * ((2 * j + 1) as f64 * std::f64::consts::PI / (2 * (2 * n + 1)) as f64).sin();
+            worst = worst.max((w - exact).abs() / exact);
+        }
+        assert!(worst < 5e-14, "worst relative error {worst:e}");
+        // M-orthonormal shapes that solve K φ = ω² M φ.
+        let phi = &e.shapes;
+        let gram = phi.transpose() * &m * phi;
+        assert!((gram - DMatrix::identity(n, n)).amax() < 1e-12);
+        let w2 = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+            n,
+            e.omega.iter().map(|w| w * w),
+        ));
+        let residual = &k * phi - &m * phi * w2;
+        assert!(
+            residual.amax() < 1e-9 * 1e4,
+            "residual {:e}",
+            residual.amax()
+        );
+        // A graded chain (stiffnesses over six decades) on both paths.
+        let n = 120;
+        let links: Vec<f64> = (0..n)
+            .map(|i| 10f64.powf(6.0 * i as f64 / n as f64))
+            .collect();
+        let masses: Vec<f64> = (0..n).map(|i| 1.0 + (i % 7) as f64).collect();
+        let (m, k, b) = chain(&masses, &links);
+        let large = large_eigen(&m, &k, Some((&b, &links)), false)
+            .unwrap()
+            .omega;
+        let factor = SpdFactor::new(&m, "mass").unwrap();
+        let small = generalized_eigen(&factor, &m, &k, Some((&b, &links))).unwrap();
+        assert!(small.relative);
+        for (a, b) in large.iter().zip(&small.omega) {
+            assert!((a - b).abs() <= 1e-13 * b, "{a} vs {b}");
+        }
+    }
 
     #[test]
     fn spd_factor_solves_at_any_scale() {

@@ -10,6 +10,7 @@
 pub(crate) mod alloc;
 pub(crate) mod coarse;
 mod complex;
+pub(crate) mod dense;
 mod discriminant;
 pub(crate) mod dynamic;
 pub(crate) mod jacobi;
