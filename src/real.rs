@@ -73,9 +73,7 @@ pub trait Real:
 
 mod sealed {
     /// The private supertrait of [`Real`](super::Real): only `f32` and `f64` have it.
-    /// It carries faer's scalar bound, for the dense decompositions the crate hands to
-    /// faer (see `numerics::dense`).
-    pub trait Sealed: faer::traits::RealField {}
+    pub trait Sealed {}
     impl Sealed for f32 {}
     impl Sealed for f64 {}
 }

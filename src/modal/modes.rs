@@ -111,9 +111,22 @@ impl<T: Real> Modes<T> {
             elements.as_ref().map(|(b, k)| (b, k.as_slice())),
             true,
         )?;
-        let omega2 = eig.omega.iter().map(|&w| w * w).collect();
+        // A chain (its elements a chain's incidence, a diagonal M): the frequencies of
+        // `natural_frequencies`' chain path, with the shapes above.
+        let mut omega = eig.omega;
+        if let Some((b, k)) = &elements
+            && (0..mass.nrows())
+                .all(|j| (0..mass.nrows()).all(|i| i == j || mass[(i, j)] == T::zero()))
+            && crate::numerics::dqds::is_chain_incidence(b)
+        {
+            let m: Vec<T> = (0..mass.nrows()).map(|i| mass[(i, i)]).collect();
+            if let Some(w) = crate::numerics::dqds::chain_frequencies(&m, k) {
+                omega = w;
+            }
+        }
+        let omega2 = omega.iter().map(|&w| w * w).collect();
         Ok(Self {
-            omega: eig.omega.into_iter().map(RadPerSec).collect(),
+            omega: omega.into_iter().map(RadPerSec).collect(),
             omega2,
             shapes: eig.shapes,
             mass,

@@ -190,6 +190,41 @@ fn large_eigen<T: Real>(
     elements: Option<(&DMatrix<T>, &[T])>,
     vectors: bool,
 ) -> Result<Eigen<T>> {
+    let wide = |a: &DMatrix<T>| a.map(|x| x.to_f64());
+    let b = elements.map(|(b, e)| (wide(b), e.iter().map(|x| x.to_f64()).collect::<Vec<_>>()));
+    let e = large_eigen_f64(
+        &wide(m),
+        &wide(k),
+        b.as_ref().map(|(b, e)| (b, e.as_slice())),
+        vectors,
+    )?;
+    let omega: Vec<T> = e.omega.iter().map(|&w| T::lit(w)).collect();
+    let shapes = e.shapes.map(T::lit);
+    if !omega.iter().all(|x| x.finite()) {
+        return Err(VibrationError::Overflow {
+            quantity: "natural frequencies",
+        });
+    }
+    if !shapes.iter().all(|x| x.finite()) {
+        return Err(VibrationError::Overflow {
+            quantity: "mode shapes",
+        });
+    }
+    Ok(Eigen {
+        omega,
+        shapes,
+        relative: false,
+    })
+}
+
+/// [`large_eigen`] in `f64`: compiled once.
+fn large_eigen_f64(
+    m: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+    elements: Option<(&DMatrix<f64>, &[f64])>,
+    vectors: bool,
+) -> Result<Eigen<f64>> {
+    type T = f64;
     let n = m.nrows();
     let overflow = VibrationError::Overflow {
         quantity: "natural frequencies",
@@ -198,11 +233,11 @@ fn large_eigen<T: Real>(
         name: "mass matrix",
     };
     let (sm, sk) = (max_abs(m), max_abs(k));
-    if !(sm.finite() && sm > T::zero()) {
+    if !(sm.finite() && sm > 0.0) {
         return Err(not_pd);
     }
     let em = split(sm).1;
-    let (h, s) = if sk == T::zero() {
+    let (h, s) = if sk == 0.0 {
         (0, em)
     } else {
         let h = (split(sk).1 - em).div_euclid(2);
@@ -220,7 +255,7 @@ fn large_eigen<T: Real>(
     };
     let (mut lam, mut y) =
         super::dense::symmetric_eigen(&a, vectors).ok_or(no_convergence.clone())?;
-    let threshold = T::lit(REFINE_BELOW) * lam[n - 1];
+    let threshold = (REFINE_BELOW) * lam[n - 1];
     if y.is_none() && lam[0] < threshold {
         // Low eigenvalues to refine: their shapes are needed.
         (lam, y) = super::dense::symmetric_eigen(&a, true).ok_or(no_convergence)?;
@@ -244,33 +279,30 @@ fn large_eigen<T: Real>(
                         let d = super::jacobi::dot2(
                             bj.iter()
                                 .zip(&v)
-                                .filter(|(b, _)| **b != T::zero())
+                                .filter(|(b, _)| **b != 0.0)
                                 .map(|(&b, &x)| (b, x)),
                         );
                         ldexp(kj, -s) * d * d
                     })
-                    .fold(T::zero(), |a, x| a + x),
+                    .fold(0.0, |a, x| a + x),
                 None => super::jacobi::quadratic_form(&ks, &v),
             };
             let q = num / super::jacobi::quadratic_form(&ms, &v);
             if q.finite() {
-                *l = q.max(T::zero());
+                *l = q.max(0.0);
             }
         }
     }
     let psi = psi.filter(|_| vectors);
-    let omega: Vec<T> = lam
-        .iter()
-        .map(|&l| ldexp(l.max(T::zero()).sqrt(), h))
-        .collect();
+    let omega: Vec<T> = lam.iter().map(|&l| ldexp(l.max(0.0).sqrt(), h)).collect();
     if !omega.iter().all(|x| x.finite()) {
         return Err(overflow);
     }
     let shapes = match psi {
         Some(psi) => {
             // φ = ψ 2^{−e_M/2} (an odd e_M: √2 into the mantissa), φᵀ M φ = 1.
-            let (ms, es) = even(T::one(), em);
-            let inv_root = T::one() / ms.sqrt();
+            let (ms, es) = even(1.0_f64, em);
+            let inv_root = 1.0 / ms.sqrt();
             let phi = psi.map(|x| ldexp(x * inv_root, -es / 2));
             if !phi.iter().all(|x| x.finite()) {
                 return Err(VibrationError::Overflow {

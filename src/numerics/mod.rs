@@ -12,6 +12,7 @@ pub(crate) mod coarse;
 mod complex;
 pub(crate) mod dense;
 mod discriminant;
+pub(crate) mod dqds;
 pub(crate) mod dynamic;
 pub(crate) mod jacobi;
 pub(crate) mod linalg;

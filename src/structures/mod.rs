@@ -137,6 +137,10 @@ macro_rules! delegate_second_order {
                 self.system.solve_mass(r, out)
             }
 
+            fn natural_frequencies(&self) -> $crate::Result<Vec<$crate::units::RadPerSec<T>>> {
+                self.system.natural_frequencies()
+            }
+
             /// As [`MdofSystem`](crate::MdofSystem)'s: no allocation; panics for vectors
             /// of the wrong length.
             fn acceleration(

@@ -576,6 +576,35 @@ impl<T: Real> SecondOrderSystem<T> for MdofSystem<T> {
         self.k.mul_vec(x.as_slice(), out.as_mut_slice());
     }
 
+    /// The natural frequencies (rad/s), ascending. For a chain
+    /// ([`MdofSystem::chain`]) whose links all have a spring, in O(n²) operations by dqds
+    /// on the bidiagonal factor `M^{−½} B diag(√k)` of its `M^{−½} K M^{−½}`, each
+    /// frequency accurate relative to itself however graded the chain; otherwise as
+    /// [`SecondOrderSystem::natural_frequencies`] says.
+    ///
+    /// # Errors
+    ///
+    /// As [`SecondOrderSystem::natural_frequencies`].
+    ///
+    /// ```
+    /// use vibration::{ChainLink, MdofSystem, SecondOrderSystem};
+    /// // 1000 storeys: ω_j = 2√(k/m) sin((2j − 1)π/(2(2n + 1))).
+    /// let n = 1000;
+    /// let storey = ChainLink { mass: 1e3_f64, stiffness: 4e6, damping: 0.0 };
+    /// let w = MdofSystem::chain(&vec![storey; n])?.natural_frequencies()?;
+    /// let exact = 2.0 * (4e6_f64 / 1e3).sqrt() * (std::f64::consts::PI / (2.0 * (2 * n + 1) as f64)).sin();
+    /// assert!((w[0].value() - exact).abs() < 1e-14 * exact);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    fn natural_frequencies(&self) -> Result<Vec<crate::units::RadPerSec<T>>> {
+        if let (Some(links), Some(m)) = (&self.links, self.m.diagonal_entries())
+            && let Some(w) = crate::numerics::dqds::chain_frequencies(m, links)
+        {
+            return Ok(w.into_iter().map(crate::units::RadPerSec).collect());
+        }
+        super::second_order::dense_natural_frequencies(self)
+    }
+
     /// `M⁻¹ r` with the factor stored at construction; no allocation.
     fn solve_mass(&self, r: &DVector<T>, out: &mut DVector<T>) {
         let n = self.dof();

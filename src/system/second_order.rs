@@ -492,16 +492,7 @@ pub trait SecondOrderSystem<T: Real> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn natural_frequencies(&self) -> Result<Vec<RadPerSec<T>>> {
-        Ok(generalized_frequencies(
-            &self.mass_storage()?.to_dense()?,
-            &self.stiffness_storage()?.to_dense()?,
-            self.stiffness_elements()
-                .as_ref()
-                .map(|(b, k)| (b, k.as_slice())),
-        )?
-        .into_iter()
-        .map(RadPerSec)
-        .collect())
+        dense_natural_frequencies(self)
     }
 
     /// The undamped natural frequencies in **Hz**, `fᵢ = ωᵢ / 2π`, ascending.
@@ -525,6 +516,23 @@ pub trait SecondOrderSystem<T: Real> {
             .map(RadPerSec::to_hz)
             .collect())
     }
+}
+
+/// The default [`SecondOrderSystem::natural_frequencies`]: the dense eigen path on the
+/// system's matrices and elements.
+pub(crate) fn dense_natural_frequencies<T: Real, S: SecondOrderSystem<T> + ?Sized>(
+    s: &S,
+) -> Result<Vec<RadPerSec<T>>> {
+    Ok(generalized_frequencies(
+        &s.mass_storage()?.to_dense()?,
+        &s.stiffness_storage()?.to_dense()?,
+        s.stiffness_elements()
+            .as_ref()
+            .map(|(b, k)| (b, k.as_slice())),
+    )?
+    .into_iter()
+    .map(RadPerSec)
+    .collect())
 }
 
 /// `out = A x` without allocating.

@@ -41,9 +41,9 @@ fn a_3000_mass_chain_and_its_analyses_hold_under_10_mb() {
     );
 }
 
-/// A 10⁵-mass chain is built, stepped and its FRF column found in O(n); an analysis
-/// that still forms dense n × n matrices (80 GB each) says so with `TooLarge`, it does
-/// not abort.
+/// A 10⁵-mass chain is built and its FRF column found in O(n); an analysis that still
+/// forms dense n × n matrices (80 GB each) says so with `TooLarge`, it does not abort.
+/// (The chain's `natural_frequencies` need no dense matrix: O(n²) time, O(n) memory.)
 #[test]
 fn dense_analyses_of_a_huge_chain_are_too_large_not_an_abort() {
     use vibration::{SecondOrderSystem, VibrationError};
@@ -58,7 +58,6 @@ fn dense_analyses_of_a_huge_chain_are_too_large_not_an_abort() {
     assert!(h[n - 1].re.is_finite());
     let too_large =
         |r: Result<(), VibrationError>| matches!(r, Err(VibrationError::TooLarge { .. }));
-    assert!(too_large(sys.natural_frequencies().map(drop)));
     assert!(too_large(sys.state_matrix().map(drop)));
     assert!(too_large(vibration::modal::Modes::new(&sys).map(drop)));
 }
