@@ -1,5 +1,6 @@
 //! The FRF matrix `H(ω) = (K − ω²M + iωC)⁻¹` of any system, by a direct complex solve:
-//! dense LU, or an O(n) pivoted tridiagonal solve for chains and shear buildings.
+//! dense LU, a pivoted banded LU in O(n w²) for banded systems (beams), or an O(n)
+//! pivoted tridiagonal solve for chains and shear buildings.
 
 use super::check_omega;
 use crate::error::{Result, VibrationError};
@@ -19,10 +20,13 @@ use num_complex::Complex;
 ///
 /// `H_ij` is the displacement of coordinate `i` per unit force at coordinate `j` (m/N
 /// for a mechanical system). Built once from any [`SecondOrderSystem`] (its matrices are
-/// copied in their storage, O(nnz)); each evaluation assembles `Z` and solves. When `M`, `C` and `K` are all
-/// tridiagonal (a chain, a shear building, the quarter car) the solve is an O(n) pivoted
-/// tridiagonal LU (LAPACK's `gtsv` scheme) instead of a dense O(n³) one, with the same
-/// answers to rounding; [`is_tridiagonal`](Self::is_tridiagonal) says which is used.
+/// copied in their storage, O(nnz)); each evaluation assembles `Z` and solves. When `M`,
+/// `C` and `K` are all tridiagonal (a chain, a shear building, the quarter car) the solve
+/// is an O(n) pivoted tridiagonal LU (LAPACK's `gtsv` scheme); when they are banded with
+/// a half-bandwidth `w` (a beam: 3), a pivoted banded LU in O(n w²) (`gbsv`'s scheme);
+/// otherwise a dense O(n³) LU. All are backward stable;
+/// [`is_tridiagonal`](Self::is_tridiagonal) and [`bandwidth`](Self::bandwidth) say
+/// which is used.
 ///
 /// `omega` is a plain number in **rad/s**, a [`RadPerSec`] or a
 /// [`Hertz`](crate::units::Hertz).
@@ -68,6 +72,9 @@ pub struct Frf<T: Real> {
     c: SymmetricMatrix<T>,
     k: SymmetricMatrix<T>,
     tridiagonal: bool,
+    /// The half-bandwidth `w` of `Z` when a banded solve (O(n w²)) is used: `2 ≤ w` and
+    /// the band `3w + 1` narrower than the matrix.
+    band: Option<usize>,
 }
 
 impl<T: Real> Frf<T> {
@@ -95,12 +102,19 @@ impl<T: Real> Frf<T> {
             system.damping_storage()?.into_owned(),
             system.stiffness_storage()?.into_owned(),
         );
-        let tridiagonal = [&m, &c, &k].iter().all(|a| a.bandwidth() <= 1);
+        let width = [&m, &c, &k]
+            .iter()
+            .map(|a| a.bandwidth())
+            .max()
+            .unwrap_or(0);
+        let tridiagonal = width <= 1;
+        let band = (width >= 2 && 3 * width + 1 < m.dim()).then_some(width);
         Ok(Self {
             m,
             c,
             k,
             tridiagonal,
+            band,
         })
     }
 
@@ -112,6 +126,24 @@ impl<T: Real> Frf<T> {
     /// Whether the banded O(n) solve is used (`M`, `C`, `K` all tridiagonal).
     pub fn is_tridiagonal(&self) -> bool {
         self.tridiagonal
+    }
+
+    /// The half-bandwidth `w` of `Z(ω)` (the largest `|i − j|` of a nonzero entry of `M`,
+    /// `C` or `K`): a band of `w ≥ 2` narrower than the matrix is solved by a pivoted
+    /// banded LU in O(n w²) a frequency, a tridiagonal one in O(n), others densely.
+    ///
+    /// ```
+    /// use vibration::frequency::Frf;
+    /// use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    /// // 40 Hermite elements: two DOF a node, a half-bandwidth of 3.
+    /// let props = BeamProperties { length: 1.0, flexural_rigidity: 2800.0, mass_per_length: 3.2 };
+    /// let beam = Beam::new(props, BeamSupport::Cantilever, 40)?;
+    /// assert_eq!(Frf::new(&beam)?.bandwidth(), 3);
+    /// # Ok::<(), vibration::VibrationError>(())
+    /// ```
+    pub fn bandwidth(&self) -> usize {
+        self.band
+            .unwrap_or(if self.tridiagonal { 1 } else { self.dof() - 1 })
     }
 
     /// The dynamic stiffness matrix `Z(ω) = K − ω²M + iωC` (N/m).
@@ -155,8 +187,8 @@ impl<T: Real> Frf<T> {
     pub fn matrix(&self, omega: impl Into<RadPerSec<T>>) -> Result<DMatrix<Complex<T>>> {
         let w = check_omega(omega.into().value())?;
         let n = self.dof();
-        if self.tridiagonal {
-            // n banded solves, O(n) each.
+        if self.tridiagonal || self.band.is_some() {
+            // n banded solves, O(n) or O(n w²) each.
             let mut h = DMatrix::from_element(n, n, Complex::new(T::zero(), T::zero()));
             for j in 0..n {
                 let col = self.column(j, w)?;
@@ -282,6 +314,8 @@ impl<T: Real> Frf<T> {
         }
         let x = if self.tridiagonal {
             self.solve_tridiagonal(load, w, false)?
+        } else if let Some(width) = self.band {
+            self.solve_banded(load, w, width)?
         } else {
             self.solve_dense(load, w)?
         };
@@ -335,7 +369,7 @@ impl<T: Real> Frf<T> {
         for j in 0..n {
             let mut col = T::zero();
             for i in 0..n {
-                if !self.tridiagonal || i.abs_diff(j) <= 1 {
+                if i.abs_diff(j) <= self.bandwidth() {
                     col += abs(self.z_entry(i, j, w)?);
                 }
             }
@@ -343,7 +377,7 @@ impl<T: Real> Frf<T> {
         }
         let infinite = T::one() / T::zero();
         // The dense factorisations of Z and Zᵀ, once.
-        let dense = if self.tridiagonal {
+        let dense = if self.tridiagonal || self.band.is_some() {
             None
         } else {
             let z = self.dynamic_stiffness(w)?;
@@ -363,7 +397,11 @@ impl<T: Real> Frf<T> {
                     let f = if adjoint { zt } else { z };
                     f.solve(&DVector::from_vec(b))?
                 }
-                None => self.solve_tridiagonal(&b, w, adjoint).ok()?,
+                // Z is complex symmetric: Zᵀ = Z for the banded solve.
+                None => match self.band {
+                    Some(width) => self.solve_banded(&b, w, width).ok()?,
+                    None => self.solve_tridiagonal(&b, w, adjoint).ok()?,
+                },
             };
             if !y.iter().all(|v| v.re.finite() && v.im.finite()) {
                 return None;
@@ -431,6 +469,67 @@ impl<T: Real> Frf<T> {
     }
 
     /// The banded solve of `Z x = load` (or `Zᵀ x = load` if `transpose`).
+    /// `Z(ω) x = load` by Gaussian elimination with partial pivoting on the band of
+    /// half-width `width` (LAPACK's `gbsv` scheme): row `i` is kept over columns
+    /// `i − w ..= i + 2w`, room for the fill the row interchanges bring. O(n w²).
+    fn solve_banded(&self, load: &[Complex<T>], w: T, width: usize) -> Result<DVector<Complex<T>>> {
+        let n = self.dof();
+        let span = 3 * width + 1;
+        let zero = Complex::new(T::zero(), T::zero());
+        let mut a = crate::numerics::alloc::filled("banded dynamic stiffness", n * span, zero)?;
+        // Entry (i, col) at i·span + col − (i − width), for i − width ≤ col ≤ i + 2·width.
+        let at = |i: usize, col: usize| i * span + col + width - i;
+        for i in 0..n {
+            for col in i.saturating_sub(width)..=(i + width).min(n - 1) {
+                a[at(i, col)] = self.z_entry(i, col, w)?;
+            }
+        }
+        let mut b = load.to_vec();
+        let singular = VibrationError::UndampedResonance { omega: w.to_f64() };
+        let norm1 = |z: Complex<T>| z.re.abs() + z.im.abs();
+        for j in 0..n {
+            let last_row = (j + width).min(n - 1);
+            let last_col = (j + 2 * width).min(n - 1);
+            let p = (j..=last_row).fold(j, |p, r| {
+                if norm1(a[at(r, j)]) > norm1(a[at(p, j)]) {
+                    r
+                } else {
+                    p
+                }
+            });
+            if norm1(a[at(p, j)]) == T::zero() {
+                return Err(singular);
+            }
+            if p != j {
+                for col in j..=last_col {
+                    a.swap(at(j, col), at(p, col));
+                }
+                b.swap(j, p);
+            }
+            let pivot = a[at(j, j)];
+            for r in j + 1..=last_row {
+                let f = cdiv(a[at(r, j)], pivot);
+                if f == zero {
+                    continue;
+                }
+                for col in j + 1..=last_col {
+                    let v = a[at(j, col)];
+                    a[at(r, col)] -= f * v;
+                }
+                let bj = b[j];
+                b[r] -= f * bj;
+            }
+        }
+        for i in (0..n).rev() {
+            let mut s = b[i];
+            for col in i + 1..=(i + 2 * width).min(n - 1) {
+                s -= a[at(i, col)] * b[col];
+            }
+            b[i] = cdiv(s, a[at(i, i)]);
+        }
+        Ok(DVector::from_vec(b))
+    }
+
     fn solve_tridiagonal(
         &self,
         load: &[Complex<T>],

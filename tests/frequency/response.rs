@@ -1272,3 +1272,54 @@ fn harmonic_steady_state_far_above_resonance_and_late() {
             .is_finite()
     );
 }
+
+/// The pivoted banded LU (half-bandwidth 3, a 40-element Hermite cantilever with 2 %
+/// Rayleigh damping, n = 80) against an independent dense LU of `Z(ω)`, off resonance
+/// and within 1 % of the first two modes: each column's residual is of rounding size
+/// (`16 n ε ‖Z‖ ‖x‖`: backward stable), the columns agree to `64 n ε κ₁(Z)` of their
+/// size (the forward bound of two backward-stable solves, κ₁ from the condition
+/// estimate, 6e6–1e10 here), and H is symmetric to the same bound.
+#[test]
+fn banded_lu_of_a_beam_agrees_with_dense_lu() {
+    use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    let props = BeamProperties {
+        length: 1.0,
+        flexural_rigidity: 2800.0,
+        mass_per_length: 3.2,
+    };
+    let beam = Beam::new(props, BeamSupport::Cantilever, 40)
+        .unwrap()
+        .with_rayleigh_damping(0.5, 2e-5)
+        .unwrap();
+    let frf = Frf::new(&beam).unwrap();
+    assert_eq!(frf.bandwidth(), 3);
+    assert!(!frf.is_tridiagonal());
+    let w1 = beam.natural_frequencies().unwrap()[0].value();
+    let w2 = beam.natural_frequencies().unwrap()[1].value();
+    let n = 80;
+    for w in [0.0, 0.3 * w1, 0.99 * w1, w1, 1.01 * w2, 10.0 * w2] {
+        let z = frf.dynamic_stiffness(w).unwrap();
+        let lu = z.clone().lu();
+        let kappa = frf.condition_estimate(w).unwrap();
+        for j in [0, 41, 78] {
+            let col = frf.column(j, w).unwrap();
+            let mut e = vibration::nalgebra::DVector::from_element(n, Complex::new(0.0, 0.0));
+            e[j] = Complex::new(1.0, 0.0);
+            let reference = lu.solve(&e).unwrap();
+            let bound = 64.0 * n as f64 * f64::EPSILON * kappa * reference.norm();
+            assert!(
+                (&col - &reference).norm() <= bound,
+                "ω = {w}, column {j}: {:e} > {bound:e}",
+                (&col - &reference).norm()
+            );
+            // Backward stable: a residual of rounding size against ‖Z‖‖x‖.
+            let residual = (&z * &col - &e).norm();
+            assert!(
+                residual <= 16.0 * n as f64 * f64::EPSILON * z.norm() * col.norm(),
+                "ω = {w}, column {j}: residual {residual:e}"
+            );
+            let row = frf.column(78, w).unwrap();
+            assert!((col[78] - row[j]).norm() <= bound, "reciprocity at ω = {w}");
+        }
+    }
+}
