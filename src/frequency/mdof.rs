@@ -23,7 +23,8 @@ use num_complex::Complex;
 /// copied in their storage, O(nnz)); each evaluation assembles `Z` and solves. When `M`,
 /// `C` and `K` are all tridiagonal (a chain, a shear building, the quarter car) the solve
 /// is an O(n) pivoted tridiagonal LU (LAPACK's `gtsv` scheme); when they are banded with
-/// a half-bandwidth `w` (a beam: 3), a pivoted banded LU in O(n w²) (`gbsv`'s scheme);
+/// a half-bandwidth `w` (a beam: 3), a pivoted banded LU in O(n w²) (`gbsv`'s scheme;
+/// sparse matrices first reordered by reverse Cuthill–McKee when that narrows the band);
 /// otherwise a dense O(n³) LU. All are backward stable;
 /// [`is_tridiagonal`](Self::is_tridiagonal) and [`bandwidth`](Self::bandwidth) say
 /// which is used.
@@ -75,6 +76,9 @@ pub struct Frf<T: Real> {
     /// The half-bandwidth `w` of `Z` when a banded solve (O(n w²)) is used: `2 ≤ w` and
     /// the band `3w + 1` narrower than the matrix.
     band: Option<usize>,
+    /// The coordinates' order for the banded solve, `order[k]` the coordinate of row
+    /// `k` (reverse Cuthill–McKee for sparse matrices; empty for the natural order).
+    order: Vec<usize>,
 }
 
 impl<T: Real> Frf<T> {
@@ -102,19 +106,33 @@ impl<T: Real> Frf<T> {
             system.damping_storage()?.into_owned(),
             system.stiffness_storage()?.into_owned(),
         );
-        let width = [&m, &c, &k]
+        let mut width = [&m, &c, &k]
             .iter()
             .map(|a| a.bandwidth())
             .max()
             .unwrap_or(0);
         let tridiagonal = width <= 1;
+        let sparse = [&m, &c, &k]
+            .iter()
+            .any(|a| matches!(a.storage(), crate::matrix::Storage::Sparse { .. }));
+        let mut order = Vec::new();
+        if !tridiagonal
+            && sparse
+            && let Some((o, w)) = crate::matrix::band_reducing_order(&[&m, &c, &k])
+        {
+            (order, width) = (o, w);
+        }
         let band = (width >= 2 && 3 * width + 1 < m.dim()).then_some(width);
+        if band.is_none() {
+            order.clear();
+        }
         Ok(Self {
             m,
             c,
             k,
             tridiagonal,
             band,
+            order,
         })
     }
 
@@ -129,8 +147,10 @@ impl<T: Real> Frf<T> {
     }
 
     /// The half-bandwidth `w` of `Z(ω)` (the largest `|i − j|` of a nonzero entry of `M`,
-    /// `C` or `K`): a band of `w ≥ 2` narrower than the matrix is solved by a pivoted
-    /// banded LU in O(n w²) a frequency, a tridiagonal one in O(n), others densely.
+    /// `C` or `K`; for sparse matrices, under the reverse Cuthill–McKee ordering when it
+    /// narrows the band): a band of `w ≥ 2` narrower than the matrix is solved by a
+    /// pivoted banded LU in O(n w²) a frequency, a tridiagonal one in O(n), others
+    /// densely.
     ///
     /// ```
     /// use vibration::frequency::Frf;
@@ -366,12 +386,19 @@ impl<T: Real> Frf<T> {
         let n = self.dof();
         let abs = |z: Complex<T>| z.re.hypot(z.im);
         let mut norm = T::zero();
+        // Over the band in the solve's order (‖Z‖₁ does not depend on the order).
+        let old = |k: usize| {
+            if self.order.is_empty() {
+                k
+            } else {
+                self.order[k]
+            }
+        };
+        let width = self.bandwidth();
         for j in 0..n {
             let mut col = T::zero();
-            for i in 0..n {
-                if i.abs_diff(j) <= self.bandwidth() {
-                    col += abs(self.z_entry(i, j, w)?);
-                }
+            for i in j.saturating_sub(width)..=(j + width).min(n - 1) {
+                col += abs(self.z_entry(old(i), old(j), w)?);
             }
             norm = norm.max(col);
         }
@@ -479,12 +506,19 @@ impl<T: Real> Frf<T> {
         let mut a = crate::numerics::alloc::filled("banded dynamic stiffness", n * span, zero)?;
         // Entry (i, col) at i·span + col − (i − width), for i − width ≤ col ≤ i + 2·width.
         let at = |i: usize, col: usize| i * span + col + width - i;
+        let old = |k: usize| {
+            if self.order.is_empty() {
+                k
+            } else {
+                self.order[k]
+            }
+        };
         for i in 0..n {
             for col in i.saturating_sub(width)..=(i + width).min(n - 1) {
-                a[at(i, col)] = self.z_entry(i, col, w)?;
+                a[at(i, col)] = self.z_entry(old(i), old(col), w)?;
             }
         }
-        let mut b = load.to_vec();
+        let mut b: Vec<Complex<T>> = (0..n).map(|k| load[old(k)]).collect();
         let singular = VibrationError::UndampedResonance { omega: w.to_f64() };
         let norm1 = |z: Complex<T>| z.re.abs() + z.im.abs();
         for j in 0..n {
@@ -527,7 +561,11 @@ impl<T: Real> Frf<T> {
             }
             b[i] = cdiv(s, a[at(i, i)]);
         }
-        Ok(DVector::from_vec(b))
+        let mut x = DVector::from_element(n, zero);
+        for (k, v) in b.into_iter().enumerate() {
+            x[old(k)] = v;
+        }
+        Ok(x)
     }
 
     fn solve_tridiagonal(

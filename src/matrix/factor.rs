@@ -242,6 +242,44 @@ fn reverse_cuthill_mckee(cols: &[Vec<usize>]) -> Vec<usize> {
     order
 }
 
+/// An ordering of the coordinates that narrows the band of the union of `matrices`
+/// (their stored positions) by reverse Cuthill–McKee, when it does: `order[k]` the old
+/// index of new index `k`, and the half-bandwidth under it; `None` when the natural
+/// order's band is as narrow.
+pub(crate) fn band_reducing_order<T: Real>(
+    matrices: &[&SymmetricMatrix<T>],
+) -> Option<(Vec<usize>, usize)> {
+    let n = matrices.first()?.dim();
+    let mut cols: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for a in matrices {
+        a.for_each_lower(|i, j, v| {
+            if i == j || v != T::zero() {
+                cols[j].push(i);
+            }
+        });
+    }
+    for c in &mut cols {
+        c.sort_unstable();
+        c.dedup();
+    }
+    let width = |new: &dyn Fn(usize) -> usize| {
+        cols.iter()
+            .enumerate()
+            .flat_map(|(j, rows)| rows.iter().map(move |&i| (i, j)))
+            .map(|(i, j)| new(i).abs_diff(new(j)))
+            .max()
+            .unwrap_or(0)
+    };
+    let natural = width(&|i| i);
+    let order = reverse_cuthill_mckee(&cols);
+    let mut new = vec![0; n];
+    for (k, &old) in order.iter().enumerate() {
+        new[old] = k;
+    }
+    let reordered = width(&|i| new[i]);
+    (reordered < natural).then_some((order, reordered))
+}
+
 /// The envelope size `Σᵢ (i − fᵢ + 1)` of the pattern under `new` (old → new index),
 /// with the first columns `first`.
 fn envelope(cols: &[Vec<usize>], new: &[usize]) -> (usize, Vec<usize>) {

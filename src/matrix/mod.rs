@@ -41,7 +41,7 @@
 mod factor;
 mod pencil;
 
-pub(crate) use factor::SymmetricFactor;
+pub(crate) use factor::{SymmetricFactor, band_reducing_order};
 pub(crate) use pencil::Pencil;
 
 use crate::Real;

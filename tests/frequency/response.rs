@@ -1323,3 +1323,73 @@ fn banded_lu_of_a_beam_agrees_with_dense_lu() {
         }
     }
 }
+
+/// A sparse model whose coordinates are scrambled (the cantilever above, numbered by a
+/// permutation): reverse Cuthill–McKee finds a narrow band again, and the banded LU in
+/// that order gives, coordinate for coordinate, the natural-order beam's FRF column to
+/// `64 n ε κ₁(Z)` of its size, with a residual of rounding size.
+#[test]
+fn a_scrambled_sparse_model_is_solved_in_a_narrow_band() {
+    use vibration::SecondOrderSystem;
+    use vibration::matrix::{Storage, SymmetricMatrix};
+    use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    let props = BeamProperties {
+        length: 1.0,
+        flexural_rigidity: 2800.0,
+        mass_per_length: 3.2,
+    };
+    let beam = Beam::new(props, BeamSupport::Cantilever, 40)
+        .unwrap()
+        .with_rayleigh_damping(0.5, 2e-5)
+        .unwrap();
+    let n = 80;
+    let p = |i: usize| (i * 37) % n; // a permutation: gcd(37, 80) = 1
+    let scramble = |a: DMatrix<f64>| {
+        let mut t = Vec::new();
+        for i in 0..n {
+            for j in 0..n {
+                if a[(i, j)] != 0.0 {
+                    t.push((p(i), p(j), a[(i, j)]));
+                }
+            }
+        }
+        SymmetricMatrix::from_triplets(n, &t).unwrap()
+    };
+    let (m, c, k) = (
+        scramble(beam.mass_matrix()),
+        scramble(beam.damping_matrix()),
+        scramble(beam.stiffness_matrix()),
+    );
+    assert!(matches!(k.storage(), Storage::Sparse { .. }));
+    let sys = MdofSystem::from_symmetric(m, c, k).unwrap();
+    let frf = Frf::new(&sys).unwrap();
+    assert!(frf.bandwidth() <= 6, "bandwidth {}", frf.bandwidth());
+    let natural = Frf::new(&beam).unwrap();
+    let w1 = beam.natural_frequencies().unwrap()[0].value();
+    for w in [0.3 * w1, 0.99 * w1, 20.0 * w1] {
+        let kappa = natural.condition_estimate(w).unwrap();
+        let scrambled_kappa = frf.condition_estimate(w).unwrap();
+        // Both estimates are lower bounds of κ₁(Z), which the order does not change;
+        // Hager–Higham's iteration from another start may stop at another one.
+        assert!(
+            scrambled_kappa <= 3.0 * kappa && kappa <= 3.0 * scrambled_kappa,
+            "{scrambled_kappa} vs {kappa}"
+        );
+        for j in [0, 41, 78] {
+            let reference = natural.column(j, w).unwrap();
+            let col = frf.column(p(j), w).unwrap();
+            let bound = 64.0 * n as f64 * f64::EPSILON * kappa * reference.norm();
+            for i in 0..n {
+                assert!(
+                    (col[p(i)] - reference[i]).norm() <= bound,
+                    "ω = {w}, entry ({i}, {j})"
+                );
+            }
+            let z = frf.dynamic_stiffness(w).unwrap();
+            let mut e = vibration::nalgebra::DVector::from_element(n, Complex::new(0.0, 0.0));
+            e[p(j)] = Complex::new(1.0, 0.0);
+            let residual = (&z * &col - &e).norm();
+            assert!(residual <= 16.0 * n as f64 * f64::EPSILON * z.norm() * col.norm());
+        }
+    }
+}
