@@ -462,11 +462,17 @@ pub trait SecondOrderSystem<T: Real> {
     /// the eigenvalues of the generalized problem `K φ = ω² M φ`.
     ///
     /// The generic implementation factors `M = L Lᵀ` and takes the eigenvalues of
-    /// `L⁻¹ K L⁻ᵀ` by the path of [`Modes`](crate::modal::Modes) (the same numbers; each
-    /// relatively accurate when `K` is positive definite, from the
-    /// [`stiffness_elements`](Self::stiffness_elements) if the model has them), so the result
-    /// does not depend on the units beyond its exponent and nothing overflows while the
-    /// frequencies are representable; models with a closed form override it.
+    /// `L⁻¹ K L⁻ᵀ` by the path of [`Modes`](crate::modal::Modes) (the same numbers), so
+    /// the result does not depend on the units beyond its exponent and nothing overflows
+    /// while the frequencies are representable; models with a closed form override it.
+    /// Up to 256 degrees of freedom each frequency is accurate relative to itself when
+    /// `K` is positive definite (from the [`stiffness_elements`](Self::stiffness_elements)
+    /// if the model has them); beyond, faer's blocked decompositions give every frequency
+    /// to a few `ε ω_max` and those below `0.03 ω_max` are refined by Rayleigh quotients
+    /// of their shapes in compensated arithmetic (from the elements when given), to a
+    /// few ε relative for well separated ones. A chain
+    /// ([`MdofSystem::chain`](crate::MdofSystem::chain)) takes dqds at any size: O(n²),
+    /// each frequency relatively accurate.
     ///
     /// # Errors
     ///
