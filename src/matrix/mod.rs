@@ -614,6 +614,14 @@ impl<T: Real> SymmetricMatrix<T> {
         }
     }
 
+    /// The dense matrix of a dense storage (both triangles; `None` for another).
+    pub(crate) fn dense_entries(&self) -> Option<&DMatrix<T>> {
+        match &self.repr {
+            Repr::Dense(a) => Some(a),
+            _ => None,
+        }
+    }
+
     /// The entries of a diagonal matrix (`None` for another storage).
     pub(crate) fn diagonal_entries(&self) -> Option<&[T]> {
         match &self.repr {
