@@ -232,23 +232,34 @@ impl<T: Real, C: Coordinates<T>> AlphaWorkspace<T, C> {
             sys.mul_mass(&s.a, &mut ws.out);
             axpy(ws.r.as_mut_slice(), -am, ws.out.as_slice());
         }
-        blend(
-            ws.tmp.as_mut_slice(),
-            one - af,
-            ws.vt.as_slice(),
-            af,
-            s.v.as_slice(),
-        );
-        sys.mul_damping(&ws.tmp, &mut ws.out);
+        // The blends (1 − α_f) ṽ + α_f v and (1 − α_f) x̃ + α_f x are ṽ and x̃ for α_f = 0.
+        let v_alpha = if af == T::zero() {
+            &ws.vt
+        } else {
+            blend(
+                ws.tmp.as_mut_slice(),
+                one - af,
+                ws.vt.as_slice(),
+                af,
+                s.v.as_slice(),
+            );
+            &ws.tmp
+        };
+        sys.mul_damping(v_alpha, &mut ws.out);
         axpy(ws.r.as_mut_slice(), -one, ws.out.as_slice());
-        blend(
-            ws.tmp.as_mut_slice(),
-            one - af,
-            ws.xt.as_slice(),
-            af,
-            s.x.as_slice(),
-        );
-        sys.mul_stiffness(&ws.tmp, &mut ws.out);
+        let x_alpha = if af == T::zero() {
+            &ws.xt
+        } else {
+            blend(
+                ws.tmp.as_mut_slice(),
+                one - af,
+                ws.xt.as_slice(),
+                af,
+                s.x.as_slice(),
+            );
+            &ws.tmp
+        };
+        sys.mul_stiffness(x_alpha, &mut ws.out);
         axpy(ws.r.as_mut_slice(), -one, ws.out.as_slice());
         ws.factor.solve(ws.r.as_mut_slice());
         // Correctors.
