@@ -134,9 +134,9 @@ proptest! {
 
 /// 320 links over 24 decades (`case320`): dqds does not answer (the result is not its
 /// sorted output), and the large dense path that then does returns the frequencies out
-/// of order, with zeros among them, for a chain whose every link has a spring.
+/// of order (34 descents).
 #[test]
-#[ignore = "bug: a 320-link chain over 24 decades falls off dqds; the large path then returns unsorted frequencies with zeros"]
+#[ignore = "bug: a 320-link chain over 24 decades falls off dqds; the large path then returns unsorted frequencies"]
 fn a_graded_chain_of_320_is_well_formed() {
     let w = omega(&chain(crate::case320::M, crate::case320::K));
     assert_eq!(w.len(), 320);
