@@ -127,6 +127,21 @@ pub(crate) fn eigenvalues<T: Real>(mut q: Vec<T>, mut e: Vec<T>) -> Option<Vec<T
 /// finite number, or the iteration does not converge (the caller's general path then
 /// answers).
 pub(crate) fn chain_frequencies<T: Real>(m: &[T], k: &[T]) -> Option<Vec<T>> {
+    // In f64 for either scalar (an f32 chain's frequencies to f64's accuracy, rounded).
+    let (m64, k64): (Vec<f64>, Vec<f64>) = (
+        m.iter().map(|x| x.to_f64()).collect(),
+        k.iter().map(|x| x.to_f64()).collect(),
+    );
+    let w: Vec<T> = chain_frequencies_f64(&m64, &k64)?
+        .into_iter()
+        .map(T::lit)
+        .collect();
+    w.iter().all(|x| x.finite()).then_some(w)
+}
+
+/// [`chain_frequencies`] in `f64`.
+fn chain_frequencies_f64(m: &[f64], k: &[f64]) -> Option<Vec<f64>> {
+    type T = f64;
     let n = m.len();
     if n == 0 || k.len() != n {
         return None;
@@ -136,7 +151,7 @@ pub(crate) fn chain_frequencies<T: Real>(m: &[T], k: &[T]) -> Option<Vec<T>> {
     // The array scaled by an even power of two to a largest entry in [1, 4): exact, so
     // the frequencies of a model in other units (by powers of two) are the same bit for
     // bit, and the products of the iteration do not underflow.
-    let top = q.iter().chain(&e).fold(T::zero(), |a, &b| a.max(b));
+    let top = q.iter().chain(&e).fold(0.0, |a: T, &b| a.max(b));
     let (_, ex) = super::scale::split(top);
     let s = ex - ex.rem_euclid(2);
     for x in q.iter_mut().chain(e.iter_mut()) {

@@ -293,7 +293,16 @@ fn large_eigen_f64(
             }
         }
     }
-    let psi = psi.filter(|_| vectors);
+    // The refined values may reorder close neighbours: ascending again, the shapes with
+    // them.
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| lam[a].total_cmp(&lam[b]));
+    if order.iter().enumerate().any(|(i, &j)| i != j) {
+        lam = order.iter().map(|&j| lam[j]).collect();
+    }
+    let psi = psi
+        .filter(|_| vectors)
+        .map(|p| DMatrix::from_fn(n, n, |i, c| p[(i, order[c])]));
     let omega: Vec<T> = lam.iter().map(|&l| ldexp(l.max(0.0).sqrt(), h)).collect();
     if !omega.iter().all(|x| x.finite()) {
         return Err(overflow);
