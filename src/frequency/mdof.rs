@@ -25,8 +25,7 @@ use num_complex::Complex;
 /// is an O(n) pivoted tridiagonal LU (LAPACK's `gtsv` scheme); when they are banded with
 /// a half-bandwidth `w` (a beam: 3), a pivoted banded LU in O(n w²) (`gbsv`'s scheme;
 /// sparse matrices first reordered by reverse Cuthill–McKee when that narrows the band);
-/// otherwise a dense O(n³) LU (faer's blocked LU with partial pivoting, in `f64` for
-/// either scalar type). All are backward stable;
+/// otherwise a dense O(n³) LU. All are backward stable;
 /// [`is_tridiagonal`](Self::is_tridiagonal) and [`bandwidth`](Self::bandwidth) say
 /// which is used.
 ///
@@ -489,8 +488,7 @@ impl<T: Real> Frf<T> {
     /// The dense solve, for any structure (the baseline the banded solve is checked
     /// against).
     pub(crate) fn solve_dense(&self, load: &[Complex<T>], w: T) -> Result<DVector<Complex<T>>> {
-        let wide = |v: Complex<T>| Complex::new(v.re.to_f64(), v.im.to_f64());
-        let mut z64 = match (
+        let z = match (
             self.m.dense_entries(),
             self.c.dense_entries(),
             self.k.dense_entries(),
@@ -498,7 +496,8 @@ impl<T: Real> Frf<T> {
             // All three dense: Z from their entries in storage order, in one pass.
             (Some(m), Some(c), Some(k)) => {
                 let n = self.dof();
-                let mut z = DMatrix::from_element(n, n, Complex::new(0.0, 0.0));
+                let zero = Complex::new(T::zero(), T::zero());
+                let mut z = DMatrix::from_element(n, n, zero);
                 let zs = z.as_mut_slice();
                 for (((zv, &m), &c), &k) in zs
                     .iter_mut()
@@ -506,26 +505,21 @@ impl<T: Real> Frf<T> {
                     .zip(c.as_slice())
                     .zip(k.as_slice())
                 {
-                    *zv = wide(crate::numerics::dynamic::dynamic_stiffness(m, c, k, w));
+                    *zv = crate::numerics::dynamic::dynamic_stiffness(m, c, k, w);
                 }
-                if !zs.iter().all(|v| v.re.is_finite() && v.im.is_finite()) {
+                if !zs.iter().all(|v| v.re.finite() && v.im.finite()) {
                     return Err(VibrationError::Overflow {
                         quantity: "dynamic stiffness matrix",
                     });
                 }
                 z
             }
-            _ => self.dynamic_stiffness(w)?.map(wide),
+            _ => self.dynamic_stiffness(w)?,
         };
-        let mut b: Vec<Complex<f64>> = load.iter().map(|&v| wide(v)).collect();
-        if !crate::numerics::dense::complex_solve(&mut z64, &mut b) {
-            return Err(VibrationError::UndampedResonance { omega: w.to_f64() });
-        }
-        Ok(DVector::from_iterator(
-            b.len(),
-            b.into_iter()
-                .map(|v| Complex::new(T::lit(v.re), T::lit(v.im))),
-        ))
+        let b = DVector::from_column_slice(load);
+        z.lu()
+            .solve(&b)
+            .ok_or(VibrationError::UndampedResonance { omega: w.to_f64() })
     }
 
     /// `Z(ω) x = load` by Gaussian elimination with partial pivoting on the band of

@@ -85,30 +85,3 @@ pub(crate) fn symmetric_eigen(a: &Mat<T>, vectors: bool) -> Option<(Vec<T>, Opti
             .map(|v| (v, None))
     }
 }
-
-/// `b ← Z⁻¹ b` for a square complex `z` by LU with partial pivoting (blocked), factored in
-/// the storage of `z` (which is overwritten by the factors); `false` if `z` has an
-/// exactly zero pivot (`b` then unchanged).
-pub(crate) fn complex_solve(z: &mut DMatrix<faer::c64>, b: &mut [faer::c64]) -> bool {
-    use faer::dyn_stack::{MemBuffer, MemStack};
-    use faer::linalg::lu::partial_pivoting::{factor, solve};
-    type C = faer::c64;
-    let n = z.nrows();
-    let par = faer::Par::Seq;
-    let (mut fwd, mut bwd) = (vec![0usize; n], vec![0usize; n]);
-    let mut mem = MemBuffer::new(
-        factor::lu_in_place_scratch::<usize, C>(n, n, par, Default::default())
-            .or(solve::solve_in_place_scratch::<usize, C>(n, 1, par)),
-    );
-    let stack = MemStack::new(&mut mem);
-    let a = faer::MatMut::from_column_major_slice_mut(z.as_mut_slice(), n, n);
-    let (_, perm) = factor::lu_in_place(a, &mut fwd, &mut bwd, par, stack, Default::default());
-    let lu = MatRef::from_column_major_slice(z.as_slice(), n, n);
-    if (0..n).any(|i| lu[(i, i)] == C::new(0.0, 0.0)) {
-        return false;
-    }
-    // The unit lower factor below the diagonal and the upper one on and above it.
-    let rhs = faer::MatMut::from_column_major_slice_mut(b, n, 1);
-    solve::solve_in_place(lu, lu, perm, rhs, par, stack);
-    true
-}
