@@ -4,6 +4,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod eigen;
 mod graded;
 mod mdof;
 mod modes;

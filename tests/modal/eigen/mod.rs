@@ -4,12 +4,6 @@
 //! refined by compensated Rayleigh quotients). References from mpmath
 //! (`tools/eigen_reference.py`) or from the other path.
 
-// Loops over a mode index read several parallel arrays (frequencies, references, shapes).
-#![allow(clippy::needless_range_loop)]
-
-#[path = "../common/mod.rs"]
-mod common;
-
 mod case320;
 mod chains;
 mod large;

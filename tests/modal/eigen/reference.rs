@@ -1,9 +1,10 @@
+#![allow(clippy::needless_range_loop)]
 #![allow(clippy::excessive_precision)]
 //! Graded chains against mpmath: `tools/eigen_reference.py` draws the masses and
 //! springs (printed here with `repr`, so exactly the f64 it used) and computes ω from
 //! the tridiagonal `M^{−½} K M^{−½}` of the exact entries by `mpmath.eigsy` at 80 digits
 //! (printed to 25).
-use crate::{chain, omega, rel};
+use super::{chain, omega, rel};
 use vibration::SecondOrderSystem;
 use vibration::modal::Modes;
 use vibration::structures::{BuildingDamping, ShearBuilding, Storey};

@@ -1,6 +1,9 @@
+#![allow(clippy::needless_range_loop)]
+
 //! Random chains: dqds against the dense (one-sided Jacobi) path of the same matrices,
 //! single against double precision, and a change of units by powers of two.
-use crate::{chain, common, dense_chain, omega, rel};
+use super::{chain, dense_chain, omega, rel};
+use crate::common;
 use nalgebra::DMatrix;
 use proptest::prelude::*;
 use vibration::MdofSystem;
@@ -136,7 +139,7 @@ proptest! {
 /// of order (34 descents).
 #[test]
 fn a_graded_chain_of_320_is_well_formed() {
-    let w = omega(&chain(crate::case320::M, crate::case320::K));
+    let w = omega(&chain(super::case320::M, super::case320::K));
     assert_eq!(w.len(), 320);
     let unsorted = w.windows(2).filter(|p| p[0] > p[1]).count();
     let zeros = w.iter().filter(|x| **x <= 0.0).count();

@@ -1,8 +1,9 @@
+#![allow(clippy::needless_range_loop)]
 #![allow(clippy::excessive_precision)]
 //! More than 256 degrees of freedom, not a chain: the dense path on faer's
 //! decompositions, the frequencies below `0.03 ω_max` refined by compensated Rayleigh
 //! quotients.
-use crate::{omega, rel};
+use super::{omega, rel};
 use nalgebra::{DMatrix, DVector};
 use vibration::MdofSystem;
 use vibration::modal::Modes;
