@@ -1273,6 +1273,21 @@ fn harmonic_steady_state_far_above_resonance_and_late() {
     );
 }
 
+/// A steel cantilever of 40 Hermite elements (n = 80, half-bandwidth 3) with Rayleigh
+/// damping `0.5 M + 2e-5 K`.
+fn damped_cantilever() -> vibration::structures::Beam<f64> {
+    use vibration::structures::{Beam, BeamProperties, BeamSupport};
+    let props = BeamProperties {
+        length: 1.0,
+        flexural_rigidity: 2800.0,
+        mass_per_length: 3.2,
+    };
+    Beam::new(props, BeamSupport::Cantilever, 40)
+        .unwrap()
+        .with_rayleigh_damping(0.5, 2e-5)
+        .unwrap()
+}
+
 /// The pivoted banded LU (half-bandwidth 3, a 40-element Hermite cantilever with 2 %
 /// Rayleigh damping, n = 80) against an independent dense LU of `Z(ω)`, off resonance
 /// and within 1 % of the first two modes: each column's residual is of rounding size
@@ -1281,16 +1296,7 @@ fn harmonic_steady_state_far_above_resonance_and_late() {
 /// estimate, 6e6–1e10 here), and H is symmetric to the same bound.
 #[test]
 fn banded_lu_of_a_beam_agrees_with_dense_lu() {
-    use vibration::structures::{Beam, BeamProperties, BeamSupport};
-    let props = BeamProperties {
-        length: 1.0,
-        flexural_rigidity: 2800.0,
-        mass_per_length: 3.2,
-    };
-    let beam = Beam::new(props, BeamSupport::Cantilever, 40)
-        .unwrap()
-        .with_rayleigh_damping(0.5, 2e-5)
-        .unwrap();
+    let beam = damped_cantilever();
     let frf = Frf::new(&beam).unwrap();
     assert_eq!(frf.bandwidth(), 3);
     assert!(!frf.is_tridiagonal());
@@ -1332,16 +1338,7 @@ fn banded_lu_of_a_beam_agrees_with_dense_lu() {
 fn a_scrambled_sparse_model_is_solved_in_a_narrow_band() {
     use vibration::SecondOrderSystem;
     use vibration::matrix::{Storage, SymmetricMatrix};
-    use vibration::structures::{Beam, BeamProperties, BeamSupport};
-    let props = BeamProperties {
-        length: 1.0,
-        flexural_rigidity: 2800.0,
-        mass_per_length: 3.2,
-    };
-    let beam = Beam::new(props, BeamSupport::Cantilever, 40)
-        .unwrap()
-        .with_rayleigh_damping(0.5, 2e-5)
-        .unwrap();
+    let beam = damped_cantilever();
     let n = 80;
     let p = |i: usize| (i * 37) % n; // a permutation: gcd(37, 80) = 1
     let scramble = |a: DMatrix<f64>| {
