@@ -5,10 +5,12 @@ build step already compiled.
 `cargo doc` type-checks every dependency again in check mode (its own artifacts, apart
 from the build's), which costs as much as building most of them. rustdoc reads a
 dependency's metadata from its `.rmeta` as well, so this script asks cargo for the
-library's build artifacts (fresh after `cargo test --no-run`) and for the names the
-library gives its direct dependencies, then runs rustdoc on `src/lib.rs` with the same
-`--extern` and `-L` flags cargo's own rustdoc call would get. The lints are the same:
-rustdoc's, the crate's `#![deny(...)]` attributes and `-D warnings`.
+artifacts of `cargo test --no-run` (fresh after the build step; `cargo build --lib`
+would build the dependencies again, without the features that the dev-dependencies
+unify into them) and for the names the library gives its direct dependencies, then
+runs rustdoc on `src/lib.rs` with the `--extern` and `-L` flags cargo's own rustdoc
+call would get. The lints are the same: rustdoc's, the crate's `#![deny(...)]`
+attributes and `-D warnings`.
 
 Environment: CARGO_TARGET_DIR (as `.ci/run` sets it); RUSTDOCFLAGS is appended.
 """
@@ -39,7 +41,7 @@ def main():
     }
 
     build = subprocess.run(
-        ["cargo", "build", "--lib", "--message-format=json"],
+        ["cargo", "test", "--no-run", "--message-format=json"],
         stdout=subprocess.PIPE,
         check=True,
         text=True,

@@ -68,16 +68,32 @@ pub(crate) fn eigenvalues<T: Real>(mut q: Vec<T>, mut e: Vec<T>) -> Option<Vec<T
     let tol2 = eps * eps;
     let (mut qn, mut en) = (vec![T::zero(); n], vec![T::zero(); n]);
     let mut out = Vec::with_capacity(n);
-    // The shifts so far: every active eigenvalue is σ plus one of the array's.
+    // The shifts so far: every eigenvalue of the bottom block is σ plus one of its
+    // array's.
     let mut sigma = T::zero();
     // The next shift (a Newton step of the last transform), none after a deflation.
     let mut step: Option<T> = None;
+    // The array splits where a coupling `eᵢ` is negligible against both its rows; the
+    // iteration works on the bottom block `start..active`, the blocks above wait with
+    // the σ they had when they split off (their start and σ, bottom-most last).
+    let mut start = 0;
+    let mut above: Vec<(usize, T)> = Vec::new();
     let mut active = n;
     let mut budget = 60 * n + 100;
     while active > 0 {
-        if active == 1 {
-            out.push(sigma + q[0]);
-            break;
+        if active == start {
+            // The bottom block is done: the one above it is next.
+            let Some((s, sg)) = above.pop() else {
+                return None;
+            };
+            (start, sigma, step) = (s, sg, None);
+            continue;
+        }
+        if active - start == 1 {
+            out.push(sigma + q[start]);
+            active -= 1;
+            step = None;
+            continue;
         }
         let last = active - 1;
         let bottom = e[last - 1];
@@ -88,15 +104,20 @@ pub(crate) fn eigenvalues<T: Real>(mut q: Vec<T>, mut e: Vec<T>) -> Option<Vec<T
             step = None;
             continue;
         }
+        if let Some(i) = (start..last - 1).rfind(|&i| e[i] <= tol2 * q[i].min(q[i + 1])) {
+            above.push((start, sigma));
+            (start, step) = (i + 1, None);
+            continue;
+        }
         if budget == 0 {
             return None;
         }
         budget -= 1;
         // The shift: a damped Newton step on the last pivot f(σ) (the bottom `q` of the
-        // array shifted by σ, zero at the smallest eigenvalue) from the last transform,
+        // block shifted by σ, zero at its smallest eigenvalue) from the last transform,
         // or zero after a deflation; the step is halved on every failure and zero after
         // a few, which cannot fail.
-        let (qa, ea) = (&mut q[..active], &mut e[..active - 1]);
+        let (qa, ea) = (&mut q[start..active], &mut e[start..active - 1]);
         let mut tau = step.take().unwrap_or(T::zero());
         let mut tries = 0;
         loop {

@@ -71,7 +71,7 @@ proptest! {
     }
 
     /// Full 53-bit inputs over 24 decades, n up to 256 (beyond, see
-    /// `a_graded_chain_of_320_is_well_formed`): never a panic, always n frequencies
+    /// `a_graded_chain_of_320_against_its_reference`): never a panic, always n frequencies
     /// ascending, positive, finite.
     #[test]
     fn dqds_is_well_formed_on_any_graded_chain(
@@ -134,22 +134,20 @@ proptest! {
     }
 }
 
-/// 320 links over 24 decades (`case320`): dqds does not answer (the result is not its
-/// sorted output), and the large dense path that then does returns the frequencies out
-/// of order (34 descents).
+/// 320 links over 24 decades (`case320`): dqds answers (its array splits where a
+/// coupling underflows, so the blocks converge on their own), every frequency relative
+/// to itself within `64 n ε` of the reference (bisection at 70 digits), ω from 3.0e-13
+/// to 2.7e11 rad/s.
 #[test]
-fn a_graded_chain_of_320_is_well_formed() {
-    let w = omega(&chain(super::case320::M, super::case320::K));
+fn a_graded_chain_of_320_against_its_reference() {
+    use super::case320::{K, M, W};
+    let w = omega(&chain(M, K));
     assert_eq!(w.len(), 320);
-    let unsorted = w.windows(2).filter(|p| p[0] > p[1]).count();
-    let zeros = w.iter().filter(|x| **x <= 0.0).count();
-    assert!(
-        unsorted == 0 && zeros == 0,
-        "{unsorted} descents, {zeros} zeros; first: {:e} {:e} {:e}",
-        w[0],
-        w[1],
-        w[2]
-    );
+    let tol = 64.0 * 320.0 * f64::EPSILON;
+    for j in 0..320 {
+        let e = rel(w[j], W[j]);
+        assert!(e <= tol, "ω_{j}: {:e} vs {:e} (rel {e:.1e})", w[j], W[j]);
+    }
 }
 
 /// The case `single_precision_is_relatively_accurate` shrank to (f32 inputs, mostly unit
