@@ -83,10 +83,8 @@ pub(crate) fn eigenvalues<T: Real>(mut q: Vec<T>, mut e: Vec<T>) -> Option<Vec<T
     while active > 0 {
         if active == start {
             // The bottom block is done: the one above it is next.
-            let Some((s, sg)) = above.pop() else {
-                return None;
-            };
-            (start, sigma, step) = (s, sg, None);
+            (start, sigma) = above.pop()?;
+            step = None;
             continue;
         }
         if active - start == 1 {
