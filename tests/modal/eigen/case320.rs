@@ -1,3 +1,4 @@
+#![allow(clippy::excessive_precision)]
 //! A chain the property test `dqds_is_well_formed_on_any_graded_chain` found (shrunk
 //! by proptest): 320 links, masses and springs over 24 decades.
 
