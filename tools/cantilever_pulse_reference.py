@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Reference tip displacement of the 80-DOF cantilever under a half-sine tip pulse.
 
-The problem (tests/integrate/stiff.rs builds the same one with the crate):
+The problem (tests/suite/integrate/stiff.rs builds the same one with the crate):
 
 * `structures::Beam`, `BeamSupport::Cantilever`, 40 Hermite-cubic elements with the
   consistent mass matrix; a steel bar 1 m long with a 20 x 20 mm section:

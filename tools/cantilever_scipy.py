@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
-"""scipy's stiff solvers on the target problem of tests/integrate/stiff.rs, for comparison.
+"""scipy's stiff solvers on the target problem of tests/suite/integrate/stiff.rs, for comparison.
 
 The 80-DOF cantilever under the 1 ms, 500 N half-sine tip pulse (see
 tools/cantilever_pulse_reference.py): M, K assembled as `Beam::new` does (checked against
-the crate's export `target/stiff/cantilever.json` when it exists: `cargo test --test integrate stiff::export_cantilever_matrices
+the crate's export `target/stiff/cantilever.json` when it exists: `cargo test --test suite integrate::stiff::export_cantilever_matrices
 -- --ignored`), C = alpha M + beta K with the reference's
 alpha, beta. As a first-order system y = (x, v), y' = A y + b F(t) with the constant
 Jacobian A given to the solver. `solve_ivp` with Radau and BDF at rtol 1e-6, atol 1e-9

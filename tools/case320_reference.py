@@ -1,9 +1,9 @@
-"""Reference natural frequencies of tests/modal/eigen/case320.rs (a fixed-free chain,
+"""Reference natural frequencies of tests/suite/modal/eigen/case320.rs (a fixed-free chain,
 320 links over 24 decades): each eigenvalue of the tridiagonal M^-1/2 K M^-1/2, from
 the exact f64 inputs at 70 digits, by bisection on its logarithm with a Sturm count
 (an independent method from the crate's dqds); prints the W array of case320.rs."""
 import re, mpmath as mp
-s=open('tests/modal/eigen/case320.rs').read()
+s=open('tests/suite/modal/eigen/case320.rs').read()
 def arr(name):
     body=re.search(r'pub const %s: &\[f64\] = &\[(.*?)\];'%name, s, re.S).group(1)
     return [float(x) for x in re.findall(r'[-0-9.eE+]+', body)]

@@ -1096,7 +1096,7 @@ mod tests {
         }
     }
 
-    /// The stiff two-mode chain of `tests/integrate/stiff.rs`: a slow mode (ω ≈ 10
+    /// The stiff two-mode chain of `tests/suite/integrate/stiff.rs`: a slow mode (ω ≈ 10
     /// rad/s) swinging at 0.1 m and a stiff, well-damped one (1e8 N/m to 10 g, ω ≈ 1e5
     /// rad/s); at 0.5 s a pair of opposite forces of 1000 N across the stiff spring
     /// switches on (its rest length changes by 1e-5 m, 100 times the tolerance there).

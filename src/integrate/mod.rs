@@ -105,7 +105,7 @@
 //!
 //! The global error at a fixed end time falls as `h^p`: halving the step divides it by
 //! `2^p`. The tests check this for every method with damping **and** time-dependent
-//! forcing present (`tests/integrate/order.rs`), where a method built for
+//! forcing present (`tests/suite/integrate/order.rs`), where a method built for
 //! `x'' = f(x)` would silently drop to order 1.
 //!
 //! Fixed-step methods step on the grid `t₀ + k h` (the last step shortened to end at

@@ -195,9 +195,9 @@ fn an_adaptive_run_with_a_jump_exactly_at_t1_sees_the_load_before_it() {
                 .span(0.0, 1.0)
                 .unwrap();
             let run = if dp {
-                sim.run(&crate::dopri5_at(tol), Output::steps())
+                sim.run(&crate::integrate::dopri5_at(tol), Output::steps())
             } else {
-                sim.run(&crate::dop853_at(tol), Output::steps())
+                sim.run(&crate::integrate::dop853_at(tol), Output::steps())
             }
             .unwrap();
             (
@@ -310,7 +310,7 @@ fn a_next_discontinuity_that_breaks_its_contract_is_a_typed_error() {
             .span(0.0, 1.0)
             .unwrap()
             .run(
-                &crate::dopri5_at(1e-8).with_max_steps(100_000),
+                &crate::integrate::dopri5_at(1e-8).with_max_steps(100_000),
                 Output::steps(),
             );
         println!(

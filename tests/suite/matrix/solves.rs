@@ -21,8 +21,8 @@
 //! `‖M⁻¹‖₂ ‖Δr‖₂`.
 
 use crate::common::persisted;
-use crate::products::gamma;
-use crate::random::{self, Pattern, Rng};
+use crate::matrix::products::gamma;
+use crate::matrix::random::{self, Pattern, Rng};
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
 use vibration::matrix::{Storage, SymmetricMatrix};

@@ -2,9 +2,6 @@
 //! cannot be allocated are typed errors: every call gives `Err(VibrationError)` or a
 //! value it documents.
 
-#[path = "../common/mod.rs"]
-mod common;
-
 mod adaptive;
 mod frequency;
 mod modal;

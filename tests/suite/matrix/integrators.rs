@@ -18,7 +18,7 @@
 //! practice.
 
 use crate::common::persisted;
-use crate::random::Rng;
+use crate::matrix::random::Rng;
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
 use vibration::forcing::{Harmonic, Influence};

@@ -2,7 +2,7 @@
 //! over 1e-4 … 1e-12, the dense output matches between steps, events are located to
 //! 1e-10 in t, declared discontinuities are stepped onto, bad input is a typed error.
 
-use crate::stability::diag_system;
+use crate::integrate::stability::diag_system;
 use vibration::forcing::{self as fc, Harmonic, Step, from_fn};
 use vibration::integrate::{Direction, DormandPrince54, Event, Output, Simulation};
 use vibration::{ChainLink, ClosedForm, MassSpringDamper, MdofSystem, VibrationError};
@@ -420,7 +420,10 @@ fn nan_event_function_is_an_error() {
         .initial(0.1, 0.0)
         .span(0.0, 10.0)
         .unwrap()
-        .run(&crate::dopri5_at(1e-8), Output::steps().with_events(&ev));
+        .run(
+            &crate::integrate::dopri5_at(1e-8),
+            Output::steps().with_events(&ev),
+        );
     match &r {
         Ok(run) => println!(
             "Ok with {} hits (all before t = 1: {})",
@@ -453,7 +456,10 @@ fn events_in_one_step_at_t1_and_at_t0() {
         Event::new(|t: f64, _: &[f64], _: &[f64]| t, Direction::Rising),
     ];
     let run = sim
-        .run(&crate::dop853_at(1e-6), Output::steps().with_events(&ev))
+        .run(
+            &crate::integrate::dop853_at(1e-6),
+            Output::steps().with_events(&ev),
+        )
         .unwrap();
     let hits = run.events().to_vec();
     for h in &hits {
@@ -468,7 +474,7 @@ fn events_in_one_step_at_t1_and_at_t0() {
     assert!(run.stats().stopped && (run.last().unwrap().t - 0.50000001).abs() < 1e-12);
     let hits_run = sim
         .run(
-            &crate::dop853_at(1e-6),
+            &crate::integrate::dop853_at(1e-6),
             Output::steps().with_events(&ev[2..]),
         )
         .unwrap();
@@ -483,7 +489,7 @@ fn events_in_one_step_at_t1_and_at_t0() {
 fn the_initial_step_is_kept_within_the_step_bounds() {
     let s = MassSpringDamper::new(1.0, 0.4, 25.0).unwrap();
     let f = Harmonic::cosine(2.0, 4.5).unwrap();
-    let free = crate::dopri5_at(1e-8);
+    let free = crate::integrate::dopri5_at(1e-8);
     let run = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()
@@ -494,7 +500,9 @@ fn the_initial_step_is_kept_within_the_step_bounds() {
         .windows(2)
         .map(|w| w[1] - w[0])
         .fold(f64::MAX, f64::min);
-    let bounded = crate::dopri5_at(1e-8).with_step_bounds(1e-3, 1.0).unwrap();
+    let bounded = crate::integrate::dopri5_at(1e-8)
+        .with_step_bounds(1e-3, 1.0)
+        .unwrap();
     let r = Simulation::new(&s, &f)
         .span(0.0, 10.0)
         .unwrap()

@@ -485,7 +485,7 @@ fn cantilever_target(t1: f64) -> (f64, Stats) {
 /// The target: the 40-element cantilever under the tip pulse, 0.5 s, at rtol 1e-6: the
 /// tip deflection within 1e-5 of its peak of the 50-digit reference at every 0.1 ms, in
 /// fewer steps than fixed-step Newmark needs for that. Ignored in a debug build (the
-/// system's dense products in unoptimised nalgebra are slow there): it runs in release (`cargo test --release --test integrate stiff::`); in debug the first 50 ms (the
+/// system's dense products in unoptimised nalgebra are slow there): it runs in release (`cargo test --release --test suite integrate::stiff::`); in debug the first 50 ms (the
 /// pulse, the peak at 12 ms and three periods of mode 1) run below.
 #[test]
 #[cfg_attr(debug_assertions, ignore = "slow in debug: run in release")]
@@ -622,7 +622,7 @@ fn cantilever_comparison() {
 }
 
 /// Writes the target's M, C, K (and the tip index, α, β) to `target/stiff/cantilever.json`
-/// (`cargo test --test integrate stiff::export_cantilever_matrices -- --ignored`)
+/// (`cargo test --test suite integrate::stiff::export_cantilever_matrices -- --ignored`)
 /// for `tools/cantilever_scipy.py` and the reference script's check of its assembly.
 #[test]
 #[ignore = "writes a file for the Python scripts"]

@@ -4,7 +4,7 @@
 //! cannot prove are accepted.
 
 use crate::common::persisted;
-use crate::random::Rng;
+use crate::matrix::random::Rng;
 use nalgebra::{DMatrix, dmatrix};
 use proptest::prelude::*;
 use vibration::matrix::{Storage, SymmetricMatrix};

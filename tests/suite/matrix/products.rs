@@ -13,7 +13,7 @@
 //! its own `γ_{n+3}` in f64's ε, so the bound is `(γ_{n+3}(ε_T) + γ_{n+3}(ε_f64)) Sᵢ`.
 
 use crate::common::persisted;
-use crate::random::{self, Pattern, Rng};
+use crate::matrix::random::{self, Pattern, Rng};
 use nalgebra::{DMatrix, DVector};
 use proptest::prelude::*;
 use vibration::Real;

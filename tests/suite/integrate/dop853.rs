@@ -355,7 +355,7 @@ type Car = (QuarterCar<f64>, Bump<f64>, Vec<Row>);
 
 /// The quarter cars of `tests/data/reference/quarter_car_bump.jsonl` (50-digit rows).
 fn bump_cars() -> Vec<Car> {
-    let text = include_str!("../data/reference/quarter_car_bump.jsonl");
+    let text = include_str!("../../data/reference/quarter_car_bump.jsonl");
     let mut out: Vec<(Vec<f64>, Car)> = Vec::new();
     for line in text.lines().filter(|l| !l.trim().is_empty()) {
         let r: Value = serde_json::from_str(line).unwrap();

@@ -1,9 +1,6 @@
 //! One-degree-of-freedom closed forms (free, harmonic, step and impulse responses, their
 //! derived quantities and step metrics) against independent references.
 
-#[path = "../common/mod.rs"]
-mod common;
-
 mod extreme;
 mod harmonic_beats;
 mod properties;

@@ -183,7 +183,7 @@ fn first_order_hold_is_exact_for_piecewise_linear_input() {
 
 #[test]
 fn quarter_car_bump_rows_within_tol_strict() {
-    let text = include_str!("../data/reference/quarter_car_bump.jsonl");
+    let text = include_str!("../../data/reference/quarter_car_bump.jsonl");
     let mut cars: Vec<(Vec<f64>, Vec<Value>)> = Vec::new();
     for line in text.lines().filter(|l| !l.trim().is_empty()) {
         let r: Value = serde_json::from_str(line).unwrap();

@@ -7,9 +7,6 @@
 //! on banded, sparse (reordered) and dense copies of one system; and every constructor's
 //! typed errors. In f64 and f32.
 
-#[path = "../common/mod.rs"]
-mod common;
-
 mod errors;
 mod integrators;
 mod products;

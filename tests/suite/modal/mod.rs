@@ -1,9 +1,6 @@
 //! Many-degree-of-freedom systems and their modal analysis: natural frequencies, mode
 //! shapes, participation, complex modes and Rayleigh damping.
 
-#[path = "../common/mod.rs"]
-mod common;
-
 mod eigen;
 mod graded;
 mod mdof;

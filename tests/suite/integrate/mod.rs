@@ -1,9 +1,6 @@
 //! The time integrators (fixed-step, adaptive, implicit and exact stepping), their
 //! driver, and the operators and loads they evaluate.
 
-#[path = "../common/mod.rs"]
-mod common;
-
 mod adaptive;
 mod bump;
 mod discontinuity;

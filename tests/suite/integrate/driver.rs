@@ -331,7 +331,7 @@ fn stats_evaluations_match_the_calls() {
             "DP54 on steps",
             Box::new(|n| {
                 run(n, &|sim| {
-                    evaluations(sim.run(&crate::dopri5_at(1e-8), Output::steps()))
+                    evaluations(sim.run(&crate::integrate::dopri5_at(1e-8), Output::steps()))
                 })
             }),
         ),
@@ -339,7 +339,9 @@ fn stats_evaluations_match_the_calls() {
             "DP54 with_initial_step",
             Box::new(|n| {
                 run(n, &|sim| {
-                    let dp = crate::dopri5_at(1e-8).with_initial_step(1e-3).unwrap();
+                    let dp = crate::integrate::dopri5_at(1e-8)
+                        .with_initial_step(1e-3)
+                        .unwrap();
                     evaluations(sim.run(&dp, Output::steps()))
                 })
             }),
@@ -348,7 +350,7 @@ fn stats_evaluations_match_the_calls() {
             "DP54 on grid",
             Box::new(|n| {
                 run(n, &|sim| {
-                    evaluations(sim.run(&crate::dopri5_at(1e-8), Output::at(&times)))
+                    evaluations(sim.run(&crate::integrate::dopri5_at(1e-8), Output::at(&times)))
                 })
             }),
         ),
@@ -356,7 +358,7 @@ fn stats_evaluations_match_the_calls() {
             "DOP853 on grid",
             Box::new(|n| {
                 run(n, &|sim| {
-                    evaluations(sim.run(&crate::dop853_at(1e-8), Output::at(&times)))
+                    evaluations(sim.run(&crate::integrate::dop853_at(1e-8), Output::at(&times)))
                 })
             }),
         ),
@@ -365,7 +367,7 @@ fn stats_evaluations_match_the_calls() {
             Box::new(|n| {
                 run(n, &|sim| {
                     let out = Output::steps().with_events(&ev);
-                    evaluations(sim.run(&crate::dop853_at(1e-8), out))
+                    evaluations(sim.run(&crate::integrate::dop853_at(1e-8), out))
                 })
             }),
         ),
@@ -394,7 +396,7 @@ fn extreme_spans_and_step_bounds() {
     // reduced modulo 2π), but a step of the adaptive size does not move t = −MAX, or
     // the step budget runs out before a step is taken.
     let r = sim(-f64::MAX, f64::MAX).unwrap().run(
-        &crate::dopri5_at(1e-8).with_max_steps(1000),
+        &crate::integrate::dopri5_at(1e-8).with_max_steps(1000),
         Output::steps(),
     );
     assert!(
@@ -421,18 +423,19 @@ fn extreme_spans_and_step_bounds() {
     );
     let r = sim(-5.0, -4.0)
         .unwrap()
-        .run(&crate::dopri5_at(1e-8), Output::steps())
+        .run(&crate::integrate::dopri5_at(1e-8), Output::steps())
         .unwrap();
     assert_eq!(r.last().unwrap().t, -4.0);
     let r = sim(1.0, 1.0)
         .unwrap()
-        .run(&crate::dopri5_at(1e-8), Output::steps())
+        .run(&crate::integrate::dopri5_at(1e-8), Output::steps())
         .unwrap();
     assert_eq!((r.len(), r.stats().steps), (1, 0));
     for n in [0, 1] {
-        let r = sim(0.0, 1.0)
-            .unwrap()
-            .run(&crate::dopri5_at(1e-8).with_max_steps(n), Output::steps());
+        let r = sim(0.0, 1.0).unwrap().run(
+            &crate::integrate::dopri5_at(1e-8).with_max_steps(n),
+            Output::steps(),
+        );
         assert!(
             matches!(r, Err(VibrationError::MaxStepsExceeded { steps, .. }) if steps == n),
             "max_steps {n}: {:?}",
@@ -442,7 +445,7 @@ fn extreme_spans_and_step_bounds() {
     // h_min above the span: the first step (the whole span) is rejected, and the next
     // would be below h_min.
     let r = sim(0.0, 1.0).unwrap().run(
-        &crate::dopri5_at(1e-8)
+        &crate::integrate::dopri5_at(1e-8)
             .with_step_bounds(10.0, 100.0)
             .unwrap(),
         Output::steps(),
@@ -461,7 +464,7 @@ fn extreme_spans_and_step_bounds() {
     let tol = 1e300;
     let r = sim(0.0, 1.0)
         .unwrap()
-        .run(&crate::dopri5_at(tol), Output::steps())
+        .run(&crate::integrate::dopri5_at(tol), Output::steps())
         .unwrap();
     assert!(
         r.last().unwrap().t == 1.0 && r.stats().steps < 20,
@@ -470,7 +473,7 @@ fn extreme_spans_and_step_bounds() {
     );
     let r = sim(0.0, 1.0)
         .unwrap()
-        .run(&crate::dop853_at(tol), Output::steps())
+        .run(&crate::integrate::dop853_at(tol), Output::steps())
         .unwrap();
     assert!(
         r.last().unwrap().t == 1.0 && r.stats().steps < 20,
@@ -478,7 +481,7 @@ fn extreme_spans_and_step_bounds() {
         r.stats()
     );
     let r = sim(0.0, 1.0).unwrap().run(
-        &crate::dopri5_at(1e-8)
+        &crate::integrate::dopri5_at(1e-8)
             .with_component_atol(vec![1e-8])
             .unwrap(),
         Output::steps(),
@@ -546,7 +549,7 @@ fn extreme_spans_and_step_bounds() {
     let times = [0.0, 0.0, 0.5, 0.5, 1.0, 1.0];
     let r = sim(0.0, 1.0)
         .unwrap()
-        .run(&crate::dop853_at(1e-10), Output::at(&times))
+        .run(&crate::integrate::dop853_at(1e-10), Output::at(&times))
         .unwrap();
     let exact = s.harmonic_response(f, 0.1, 0.0).unwrap();
     assert_eq!(r.times(), &times);

@@ -1,7 +1,4 @@
 //! The frequency module: receptances, transmissibilities, steady states and frequency
 //! response functions against the 50-digit reference data and closed forms.
 
-#[path = "../common/mod.rs"]
-mod common;
-
 mod response;
