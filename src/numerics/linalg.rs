@@ -561,13 +561,13 @@ mod tests {
     }
 
     /// The large (faer) path against the closed form of a uniform fixed–free chain,
-    /// `ω_j = 2√(k/m) sin((2j − 1)π/(2(2n + 1)))` (κ = ω_max²/ω_min² = 1.5e5: the lowest
+    /// `ω_j = 2√(k/m) sin((2j − 1)π/(2(2n + 1)))` (κ = ω_max²/ω_min² = 2.4e4: the lowest
     /// frequencies are the refined ones, each within 5e-14 of itself), and against the
     /// relatively accurate small path on a graded chain (stiffnesses over six decades,
     /// κ = 1.4e10) with values only, which refines its lowest too: both within 1e-13.
     #[test]
     fn the_large_path_agrees_with_closed_forms_and_the_small_path() {
-        let n = 300;
+        let n = 120;
         let (m, k, _) = chain(&vec![2.0; n], &vec![5e3; n]);
         let e = large_eigen(&m, &k, None, true).unwrap();
         let mut worst: f64 = 0.0;

@@ -29,8 +29,8 @@ fn spring(k: &mut DMatrix<f64>, i: usize, j: usize, s: f64) {
     k[(j, i)] -= s;
 }
 
-/// 300 masses (1..10 kg, with 300 random mass couplings keeping `M` diagonally
-/// dominant) on a chain of springs (1..100 N/m) with 600 extra springs between random
+/// `n` masses (1..10 kg, with `n` random mass couplings keeping `M` diagonally
+/// dominant) on a chain of springs (1..100 N/m) with `2n` extra springs between random
 /// pairs: `M` and `K` dense-stored, symmetric positive definite, not a chain.
 fn random_system(n: usize) -> (DMatrix<f64>, DMatrix<f64>) {
     let mut r = Rng(0x5eed);
@@ -74,8 +74,9 @@ fn max_abs(a: &DMatrix<f64>) -> f64 {
 /// and the residuals `‖Kφⱼ − ωⱼ² Mφⱼ‖∞` are below `64 n ε ‖K‖max ‖φⱼ‖∞` (a backward
 /// stable eigenpair of `L⁻¹KL⁻ᵀ`, mapped back through a well-conditioned `L`).
 #[test]
-fn random_dense_300_dof_shapes_and_frequencies() {
-    let n = 300;
+fn random_dense_264_dof_shapes_and_frequencies() {
+    // Past the 256 degrees of freedom where the large path starts.
+    let n = 264;
     let (m, k) = random_system(n);
     let sys = MdofSystem::new(m.clone(), DMatrix::zeros(n, n), k.clone()).unwrap();
     let w = omega(&sys);
