@@ -388,11 +388,12 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
         method: &I,
         h: T,
         n: usize,
-        mut sink: impl FnMut(&mut D, &State<T, D::Coords>) -> Control,
+        mut sink: impl FnMut(&mut D, &mut I::Workspace, &State<T, D::Coords>) -> Control,
     ) -> Result<(Stats, State<T, D::Coords>)> {
         let (mut run, mut stats) = self.start(method, h, n)?;
         let d = &mut self.dynamics;
-        if sink(d, &run.s) == Control::Stop {
+        let ws = run.ws.as_mut().expect("made by `start`");
+        if sink(d, ws, &run.s) == Control::Stop {
             stats.stopped = n > 0;
             return Ok((stats, run.s));
         }
@@ -453,7 +454,11 @@ impl<'p, T: Real, D: Dynamics<T>> Simulation<'p, T, D> {
                 checkpoint.0 = k;
                 copy_state(&run.s, &mut checkpoint.1);
             }
-            if sink(d, run.shown.as_ref().unwrap_or(&run.s)) == Control::Stop {
+            let ws = run
+                .ws
+                .as_mut()
+                .expect("the workspace is back after every block");
+            if sink(d, ws, run.shown.as_ref().unwrap_or(&run.s)) == Control::Stop {
                 if !run.finite() {
                     let found = (run.s.t, k);
                     return Err(replay(method, d, checkpoint, run.grid, found));
@@ -577,7 +582,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         &mut self,
         d: &mut D,
         range: (usize, usize),
-        sink: &mut impl FnMut(&mut D, &State<T, D::Coords>) -> Control,
+        sink: &mut impl FnMut(&mut D, &mut I::Workspace, &State<T, D::Coords>) -> Control,
     ) -> (usize, bool) {
         match (self.jump.at.finite(), self.shown.is_some()) {
             (true, true) => self.steps::<true, true>(d, range, sink),
@@ -597,7 +602,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
         &mut self,
         d: &mut D,
         (k0, end): (usize, usize),
-        sink: &mut impl FnMut(&mut D, &State<T, D::Coords>) -> Control,
+        sink: &mut impl FnMut(&mut D, &mut I::Workspace, &State<T, D::Coords>) -> Control,
     ) -> (usize, bool) {
         let Run {
             method,
@@ -638,7 +643,7 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> Run<'_, T, D, I> {
                     }
                     false => &*s,
                 };
-                if sink(d, out) == Control::Stop {
+                if sink(d, ws_l, out) == Control::Stop {
                     break 'block (k + 1, true);
                 }
             }
@@ -909,29 +914,29 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D>> solve::Solve<T, D> for Fixed<
                 requested: usize::MAX,
             })?;
             rec.reserve_steps(len, sim.dynamics.dof())?;
-            let (stats, _) = sim.drive(method, h, n, |_, s| {
+            let (stats, _) = sim.drive(method, h, n, |_, _, s| {
                 rec.push_plain(s);
                 Control::Continue
             })?;
             return Ok(stats);
         }
         if rec.plain_end() {
-            let (stats, last) = sim.drive(method, h, n, |_, _| Control::Continue)?;
+            let (stats, last) = sim.drive(method, h, n, |_, _, _| Control::Continue)?;
             rec.observed(&last, false);
             return Ok(stats);
         }
         if let Some(observer) = rec.plain_observer() {
-            let (stats, last) = sim.drive(method, h, n, |_, s| observer(s))?;
+            let (stats, last) = sim.drive(method, h, n, |_, _, s| observer(s))?;
             rec.observed(&last, stats.stopped);
             return Ok(stats);
         }
         // The state before each step, for the dense output inside it.
         let mut prev: Option<State<T, D::Coords>> = None;
-        let (mut stats, _) = sim.drive(method, h, n, |d, s| {
+        let (mut stats, _) = sim.drive(method, h, n, |d, ws, s| {
             let r = match &prev {
                 None => rec.start(d, s),
                 Some(p) => rec.step(d, p.t, s, |d, t, out, _| {
-                    method.dense_output(d, p, s, t, out)
+                    method.dense_output(d, ws, p, s, t, out)
                 }),
             };
             match &mut prev {

@@ -4,8 +4,10 @@ use super::{Integrator, Kind, LinearDynamics, MethodInfo, Scheme, State};
 use crate::error::{Result, VibrationError, finite, positive};
 use crate::numerics::transition::{self, Input};
 use crate::system::Coordinates;
+use crate::system::DampingStructure;
 use crate::{Real, SecondOrderSystem};
 use nalgebra::DMatrix;
+use std::sync::Arc;
 
 /// How the load is assumed to vary over a step of [`StateTransition`].
 ///
@@ -70,8 +72,17 @@ pub enum Hold<T> {
 /// the step (which [`MethodInfo::evaluations_per_step`] and the run's statistics do not
 /// count).
 ///
-/// The set-up is `O(n³)`: systems of more than [`MAX_DOF`](Self::MAX_DOF) degrees of
-/// freedom are refused.
+/// **Classical damping** (declared, [`DampingStructure::Undamped`] or
+/// [`DampingStructure::Rayleigh`], or found: `C M⁻¹ K` symmetric on the stored entries
+/// for a diagonal `M`, else `C φⱼ = cⱼ M φⱼ` mode by mode) decouples the step: the
+/// undamped modes (`M`-orthonormal `φⱼ`, once per run, whatever the step size) and each
+/// mode's `qⱼ'' + cⱼ qⱼ' + ωⱼ² qⱼ = φⱼᵀ f` stepped exactly by the one-DOF kernel
+/// above; a step projects `x`, `v` and the loads on the modes and sums them back, `O(n²)`
+/// (no `4n × 4n` exponential, and a new step size costs `O(n)` one-DOF transitions), at
+/// any size: a 1000-DOF chain sets up in well under a second (optimised build). Other
+/// damping takes the dense exponential above, `O(n³)` in time and `O(n²)` in memory for
+/// each step size: systems of more than [`MAX_DOF`](Self::MAX_DOF) degrees of freedom
+/// are refused.
 ///
 /// [`state_matrix`]: crate::SecondOrderSystem::state_matrix
 /// [`input_matrix`]: crate::SecondOrderSystem::input_matrix
@@ -96,12 +107,13 @@ pub struct StateTransition<T> {
 }
 
 impl<T: Real> StateTransition<T> {
-    /// The most degrees of freedom exact stepping accepts. Its set-up exponentiates a
-    /// dense matrix of `3n` (zero-order hold) or `4n` rows (the other holds) for a
-    /// system of `n` degrees of freedom, `O(n³)` in time and `O(n²)` in memory, once per
-    /// step size (again for a shortened last step, and in
-    /// [`Output::at`](super::Output::at) for each output time between
-    /// steps); a larger system is refused with
+    /// The most degrees of freedom exact stepping accepts for a system whose damping is
+    /// not classical (classically damped systems step in modal coordinates at any size;
+    /// see [`StateTransition`]). Its set-up exponentiates a dense matrix of `3n`
+    /// (zero-order hold) or `4n` rows (the other holds) for a system of `n` degrees of
+    /// freedom, `O(n³)` in time and `O(n²)` in memory, once per step size (again for a
+    /// shortened last step, and in [`Output::at`](super::Output::at) for each output
+    /// time between steps); a larger system is refused with
     /// [`TooManyDegreesOfFreedom`](VibrationError::TooManyDegreesOfFreedom). For one, use
     /// an implicit method ([`Newmark`](super::Newmark), [`HhtAlpha`](super::HhtAlpha)),
     /// which factors an `n × n` matrix, or modal superposition
@@ -177,26 +189,56 @@ impl<T: Real> StateTransition<T> {
     #[cold]
     #[inline(never)]
     fn refactor<S: SecondOrderSystem<T>>(&self, s: &S, m: &mut Transition<T>, h: T) {
-        match self.matrices(s, h) {
-            Ok(new) => *m = new,
-            Err(_) => {
-                m.h = h;
-                m.phi.iter_mut().for_each(|x| *x = T::lit(f64::NAN));
-                m.sdof = [T::lit(f64::NAN); 11];
+        let done = match m.basis.clone() {
+            // The modes do not depend on h: only their 2×2 transitions are made again.
+            Some(basis) => {
+                m.quarter = self.quarter(h);
+                self.modal_steps(&basis, h, &mut m.modes)
             }
+            None => self.matrices(s, h).map(|new| *m = new),
+        };
+        m.h = h;
+        if done.is_err() {
+            m.phi.iter_mut().for_each(|x| *x = T::lit(f64::NAN));
+            m.sdof = [T::lit(f64::NAN); 11];
+            m.modes.iter_mut().for_each(|x| *x = [T::lit(f64::NAN); 11]);
         }
     }
 
-    /// Φ, G₀' and G₁' (row-major) for step `h`: for one degree of freedom through a
-    /// the one-DOF kernel, otherwise through a dense exponential.
+    /// The transition for step `h`: for one degree of freedom through the one-DOF
+    /// kernel; for a classically damped system, the modes and each mode's one-DOF
+    /// transition; otherwise Φ, G₀' and G₁' (row-major) through a dense exponential.
     fn matrices<S: SecondOrderSystem<T>>(&self, s: &S, h: T) -> Result<Transition<T>> {
         let n = s.dof();
+        if n > 1
+            && let Some(basis) = ModalBasis::new(s)?
+        {
+            let mut modes = Vec::new();
+            modes
+                .try_reserve_exact(n)
+                .map_err(|_| VibrationError::TooLarge {
+                    name: "modal transitions",
+                    requested: n,
+                })?;
+            let basis = Arc::new(basis);
+            self.modal_steps(&basis, h, &mut modes)?;
+            return Ok(Transition {
+                h,
+                phi: Vec::new(),
+                g0: Vec::new(),
+                g1: Vec::new(),
+                sdof: [T::lit(f64::NAN); 11],
+                quarter: self.quarter(h),
+                basis: Some(basis),
+                modes,
+            });
+        }
         if n > Self::MAX_DOF {
             return Err(VibrationError::TooManyDegreesOfFreedom {
                 method: self.name(),
                 dof: n,
                 limit: Self::MAX_DOF,
-                instead: "an implicit method (Newmark, HHT-α) or modal superposition (ModalModel)",
+                instead: "an implicit method (Newmark, HHT-α) or modal superposition (ModalModel); exact stepping of a larger system needs classical damping",
             });
         }
         let a = s.state_matrix()?;
@@ -214,6 +256,26 @@ impl<T: Real> StateTransition<T> {
         Ok(e.transition(self.hold, h))
     }
 
+    /// Each mode's one-DOF transition for step `h` (the arrays of `Transition::sdof`)
+    /// into `out`, in place (no allocation once `out` holds one per mode).
+    fn modal_steps(&self, basis: &ModalBasis<T>, h: T, out: &mut Vec<[T; 11]>) -> Result<()> {
+        out.clear();
+        for &row in &basis.rows {
+            out.push(self.sdof_transition(row, h, false)?.sdof);
+        }
+        Ok(())
+    }
+
+    /// The offset `π/(2ω)` of the harmonic hold's second sample on a step `h` longer
+    /// than a quarter period (NaN otherwise: the second sample is the end load).
+    fn quarter(&self, h: T) -> T {
+        let half_pi = T::lit(core::f64::consts::FRAC_PI_2);
+        match self.hold {
+            Hold::Harmonic { omega } if omega * h > half_pi => half_pi / omega,
+            _ => T::lit(f64::NAN),
+        }
+    }
+
     /// The one-DOF transition for step `h` from the acceleration row
     /// `(−k/m, −c/m, 1/m)`, by the one-DOF kernel ([`numerics::transition`]): its weights
     /// of the input `F/m` times `1/m` are `G₀'` and `G₁'`, the hold already folded in
@@ -228,18 +290,12 @@ impl<T: Real> StateTransition<T> {
         if !(ax.finite() && av.finite() && af.finite() && h.finite()) {
             return Err(overflow);
         }
-        let half_pi = T::lit(core::f64::consts::FRAC_PI_2);
-        let (input, quarter) = match self.hold {
-            Hold::Zero => (Input::Constant, T::lit(f64::NAN)),
-            Hold::FirstOrder => (Input::Linear, T::lit(f64::NAN)),
-            Hold::Harmonic { omega } => (
-                Input::Harmonic { omega },
-                match omega * h > half_pi {
-                    true => half_pi / omega,
-                    false => T::lit(f64::NAN),
-                },
-            ),
+        let input = match self.hold {
+            Hold::Zero => Input::Constant,
+            Hold::FirstOrder => Input::Linear,
+            Hold::Harmonic { omega } => Input::Harmonic { omega },
         };
+        let quarter = self.quarter(h);
         let st = transition::step(ax, av, h, input);
         let [p0, p1, p2, p3] = st.p;
         let [g0x, g0v] = [st.g0[0] * af, st.g0[1] * af];
@@ -266,6 +322,8 @@ impl<T: Real> StateTransition<T> {
             g1,
             sdof,
             quarter,
+            basis: None,
+            modes: Vec::new(),
         })
     }
 
@@ -456,6 +514,8 @@ impl<T: Real> Exponential<T> {
             },
             sdof: [T::lit(f64::NAN); 11],
             quarter: self.quarter,
+            basis: None,
+            modes: Vec::new(),
         }
     }
 }
@@ -476,6 +536,182 @@ struct Transition<T> {
     /// The harmonic hold on a step longer than a quarter period: the offset `π/(2ω)` of
     /// the load that G₁' multiplies (NaN otherwise: G₁' multiplies the end load).
     quarter: T,
+    /// A classically damped system's modes (then Φ, G₀' and G₁' are empty), shared by
+    /// the transitions of every step size.
+    basis: Option<Arc<ModalBasis<T>>>,
+    /// With `basis`: each mode's one-DOF transition (as `sdof`) for step `h`.
+    modes: Vec<[T; 11]>,
+}
+
+/// The undamped modes of a classically damped system of `n > 1` degrees of freedom, in
+/// which its exact step decouples: mode `j`'s coordinate `qⱼ = φⱼᵀ M x` obeys
+/// `qⱼ'' = −ωⱼ² qⱼ − cⱼ qⱼ' + φⱼᵀ f` (`cⱼ = φⱼᵀ C φⱼ = 2ζⱼωⱼ`), stepped by the one-DOF
+/// kernel, and `x = Σⱼ φⱼ qⱼ`. Independent of the step size.
+#[derive(Debug)]
+struct ModalBasis<T> {
+    n: usize,
+    /// The M-orthonormal shapes, column-major (mode `j` at `j n..(j + 1) n`).
+    phi: Vec<T>,
+    /// `M Φ`, column-major: `qⱼ = (M φⱼ)ᵀ x`.
+    psi: Vec<T>,
+    /// Each mode's acceleration row `(−ωⱼ², −cⱼ, 1)`.
+    rows: Vec<[T; 3]>,
+}
+
+impl<T: Real> ModalBasis<T> {
+    /// The modes of `s` (n > 1) if its damping is classical: declared so
+    /// ([`DampingStructure::Undamped`], [`DampingStructure::Rayleigh`], whose `cⱼ = α +
+    /// β ωⱼ²` is taken as is), or found so, mode by mode, as `C φⱼ = cⱼ M φⱼ` to within
+    /// `64 n ε (‖C‖∞ + |cⱼ| ‖M‖∞) ‖φⱼ‖∞` (the modes are a backward-stable eigenbasis);
+    /// `None` otherwise. The modes are [`Modes::new`](crate::modal::Modes::new)'s.
+    fn new<S: SecondOrderSystem<T> + ?Sized>(s: &S) -> Result<Option<Self>> {
+        let n = s.dof();
+        let structure = s.damping_structure();
+        let (m, c) = (s.mass_storage()?, s.damping_storage()?);
+        // A diagonal M: classical damping is `C M⁻¹ K` symmetric, checked on the stored
+        // entries before any eigen-decomposition.
+        if matches!(structure, DampingStructure::General)
+            && let Some(d) = m.diagonal_entries()
+            && !commutes(&c, d, s.stiffness_storage()?.as_ref())?
+        {
+            return Ok(None);
+        }
+        // (The dense M and K the modes came from are dropped here.)
+        let crate::system::UndampedModes { omega, shapes, .. } = crate::system::undamped_modes(s)?;
+        let buffer = |name| {
+            let mut v = Vec::new();
+            v.try_reserve_exact(n * n)
+                .map_err(|_| VibrationError::TooLarge {
+                    name,
+                    requested: n.saturating_mul(n),
+                })?;
+            Ok::<_, VibrationError>(v)
+        };
+        let phi: Vec<T> = shapes.data.into();
+        let mut psi = buffer("mass times mode shapes")?;
+        psi.resize(n * n, T::zero());
+        for (shape, out) in phi.chunks_exact(n).zip(psi.chunks_exact_mut(n)) {
+            m.mul_vec(shape, out);
+        }
+        let w2: Vec<T> = omega.iter().map(|&w| w * w).collect();
+        let rows: Vec<[T; 3]> = match structure {
+            DampingStructure::Undamped => w2.iter().map(|&l| [-l, T::zero(), T::one()]).collect(),
+            DampingStructure::Rayleigh { alpha, beta } => w2
+                .iter()
+                .map(|&l| [-l, -(alpha + beta * l), T::one()])
+                .collect(),
+            DampingStructure::General => {
+                let (norm_c, norm_m) = (row_norm(&c), row_norm(&m));
+                let tol = T::lit(64.0 * n as f64) * T::epsilon();
+                let mut cphi = vec![T::zero(); n];
+                let mut rows = Vec::with_capacity(n);
+                for j in 0..n {
+                    let (shape, mshape) = (&phi[j * n..(j + 1) * n], &psi[j * n..(j + 1) * n]);
+                    c.mul_vec(shape, &mut cphi);
+                    let cj = dot(shape, &cphi);
+                    let residual = cphi
+                        .iter()
+                        .zip(mshape)
+                        .fold(T::zero(), |r, (a, b)| r.max((*a - cj * *b).abs()));
+                    let size = shape.iter().fold(T::zero(), |r, x| r.max(x.abs()));
+                    // (NaN anywhere: not classical.)
+                    let bound = tol * (norm_c + cj.abs() * norm_m) * size;
+                    if residual.partial_cmp(&bound).is_none_or(|o| o.is_gt()) {
+                        return Ok(None);
+                    }
+                    rows.push([-w2[j], -cj, T::one()]);
+                }
+                rows
+            }
+        };
+        Ok(Some(Self { n, phi, psi, rows }))
+    }
+}
+
+/// Whether `P = C D⁻¹ K` (`D` the diagonal `d`) is symmetric, `|pᵢⱼ − pⱼᵢ| ≤ 16 w ε
+/// (|C| D⁻¹ |K|)ᵢⱼ` (`w` the most entries of a row of C), which for symmetric C and K is
+/// `C M⁻¹ K = K M⁻¹ C`: the modes of `(K, M)` then diagonalise C. From the stored entries
+/// by rows (sparse products, `O(Σᵢ Σ_{k ∈ row i of C} |row k of K|)`).
+fn commutes<T: Real>(
+    c: &crate::matrix::SymmetricMatrix<T>,
+    d: &[T],
+    k: &crate::matrix::SymmetricMatrix<T>,
+) -> Result<bool> {
+    let n = d.len();
+    let (cr, kr) = (rows(c), rows(k));
+    let width = cr.iter().map(Vec::len).max().unwrap_or(0);
+    let tol = T::lit(16.0 * width.max(1) as f64) * T::epsilon();
+    // Row i of P (and of |C| D⁻¹ |K|), sorted by column.
+    let mut p: Vec<Vec<(usize, T, T)>> = Vec::new();
+    p.try_reserve_exact(n)
+        .map_err(|_| VibrationError::TooLarge {
+            name: "damping check",
+            requested: n,
+        })?;
+    let (mut acc, mut abs, mut seen) = (vec![T::zero(); n], vec![T::zero(); n], vec![false; n]);
+    let mut touched = Vec::new();
+    for row in &cr {
+        for &(kk, cik) in row {
+            for &(j, kkj) in &kr[kk] {
+                let t = cik * kkj / d[kk];
+                acc[j] += t;
+                abs[j] += t.abs();
+                if !seen[j] {
+                    seen[j] = true;
+                    touched.push(j);
+                }
+            }
+        }
+        touched.sort_unstable();
+        p.push(touched.iter().map(|&j| (j, acc[j], abs[j])).collect());
+        for &j in &touched {
+            (acc[j], abs[j], seen[j]) = (T::zero(), T::zero(), false);
+        }
+        touched.clear();
+    }
+    let at = |i: usize, j: usize| match p[i].binary_search_by(|e| e.0.cmp(&j)) {
+        Ok(e) => (p[i][e].1, p[i][e].2),
+        Err(_) => (T::zero(), T::zero()),
+    };
+    // Every stored pᵢⱼ against pⱼᵢ (zero where row j does not reach column i).
+    Ok((0..n).all(|i| {
+        p[i].iter().filter(|e| e.0 != i).all(|&(j, pij, aij)| {
+            let (pji, aji) = at(j, i);
+            (pij - pji).abs() <= tol * aij.max(aji)
+        })
+    }))
+}
+
+/// The entries of the symmetric `a` by rows, both triangles: row `i` as `(j, aᵢⱼ)`.
+fn rows<T: Real>(a: &crate::matrix::SymmetricMatrix<T>) -> Vec<Vec<(usize, T)>> {
+    let mut out = vec![Vec::new(); a.dim()];
+    a.for_each_lower(|i, j, v| {
+        if v != T::zero() {
+            out[i].push((j, v));
+            if i != j {
+                out[j].push((i, v));
+            }
+        }
+    });
+    out
+}
+
+/// `‖A‖∞`, the largest row sum of `|aᵢⱼ|`.
+fn row_norm<T: Real>(a: &crate::matrix::SymmetricMatrix<T>) -> T {
+    let mut sums = vec![T::zero(); a.dim()];
+    a.for_each_lower(|i, j, v| {
+        sums[i] += v.abs();
+        if i != j {
+            sums[j] += v.abs();
+        }
+    });
+    sums.into_iter().fold(T::zero(), |r, x| r.max(x))
+}
+
+/// `aᵀ b`.
+#[inline(always)]
+fn dot<T: Real>(a: &[T], b: &[T]) -> T {
+    a.iter().zip(b).fold(T::zero(), |s, (p, q)| s + *p * *q)
 }
 
 /// The matrices and buffers of [`StateTransition`] for the step it was made for.
@@ -487,6 +723,30 @@ pub struct TransitionWorkspace<T, C> {
     /// The load a quarter period into the step (see `Transition::quarter`).
     fq: C,
     y: Vec<T>,
+    /// The modal transitions of a partial step (dense output), apart from the run's.
+    partial: Vec<[T; 11]>,
+}
+
+impl<T: Real, C: Coordinates<T>> TransitionWorkspace<T, C> {
+    /// The workspace of transition `m` for coordinates like `z` (zero).
+    fn new(m: Transition<T>, z: C) -> Result<Self> {
+        let mut partial = Vec::new();
+        partial
+            .try_reserve_exact(m.modes.len())
+            .map_err(|_| VibrationError::TooLarge {
+                name: "modal transitions",
+                requested: m.modes.len(),
+            })?;
+        let y = vec![T::zero(); 2 * z.as_slice().len()];
+        Ok(Self {
+            m,
+            f0: z.clone(),
+            f1: z.clone(),
+            fq: z,
+            y,
+            partial,
+        })
+    }
 }
 
 impl<T: Real> Scheme<T> for StateTransition<T> {
@@ -519,14 +779,7 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
     /// an error of the system's [`state_matrix`](crate::SecondOrderSystem::state_matrix)
     /// or [`input_matrix`](crate::SecondOrderSystem::input_matrix).
     fn workspace(&self, d: &D, h: T) -> Result<Self::Workspace> {
-        let z = d.zero_coords();
-        Ok(TransitionWorkspace {
-            m: self.matrices(d.system(), h)?,
-            f0: z.clone(),
-            f1: z.clone(),
-            fq: z,
-            y: vec![T::zero(); 2 * d.dof()],
-        })
+        TransitionWorkspace::new(self.matrices(d.system(), h)?, d.zero_coords())
     }
 
     // Small (the n-DOF product and the refactor are out of line): always inlined into
@@ -585,9 +838,10 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
     /// An exact partial step of `t − p.t` from `p`, with the hold over that step: exact,
     /// as the steps are, for the hold's class of inputs. It needs its own transition
     /// (the workspace's, for the run's step, is not touched): for one degree of freedom
-    /// in scalar (or `SVector<T, 1>`) coordinates the one-DOF kernel, with
-    /// no allocation; for n degrees of freedom the `3n`- or `4n`-square exponential of a
-    /// step, `O(n³)` for each output time.
+    /// in scalar (or `SVector<T, 1>`) coordinates the one-DOF kernel, with no
+    /// allocation; for a classically damped system the run's modes with each mode's
+    /// one-DOF transition for `t − p.t`, `O(n²)` and no allocation; otherwise the `3n`-
+    /// or `4n`-square exponential of a step, `O(n³)` for each output time.
     ///
     /// # Errors
     ///
@@ -595,12 +849,13 @@ impl<T: Real, D: LinearDynamics<T>> Integrator<T, D> for StateTransition<T> {
     fn dense_output(
         &self,
         d: &mut D,
+        ws: &mut Self::Workspace,
         p: &State<T, D::Coords>,
         _q: &State<T, D::Coords>,
         t: T,
         out: &mut State<T, D::Coords>,
     ) -> Result<()> {
-        self.partial_step(d, p, t, out)
+        self.partial_step(d, ws, p, t, out)
     }
 }
 
@@ -609,6 +864,7 @@ impl<T: Real> StateTransition<T> {
     fn partial_step<D: LinearDynamics<T>>(
         &self,
         d: &mut D,
+        ws: &mut TransitionWorkspace<T, D::Coords>,
         p: &State<T, D::Coords>,
         t: T,
         out: &mut State<T, D::Coords>,
@@ -656,15 +912,33 @@ impl<T: Real> StateTransition<T> {
             out.x.as_mut_slice()[0] = x1;
             out.v.as_mut_slice()[0] = v1;
             out.a.as_mut_slice()[0] = a1;
+        } else if let Some(basis) = ws.m.basis.clone() {
+            // The run's modes, each mode's transition for τ in the workspace's spare
+            // array (the run's own are untouched).
+            self.modal_steps(&basis, tau, &mut ws.partial)?;
+            let quarter = self.quarter(tau);
+            d.load(p.t, &mut ws.f0);
+            if quarter.finite() {
+                d.load(p.t + quarter, &mut ws.fq);
+            }
+            d.load(t, &mut ws.f1);
+            let fg = match quarter.finite() {
+                true => ws.fq.as_slice(),
+                false => ws.f1.as_slice(),
+            };
+            modal_step(
+                &basis,
+                &ws.partial,
+                ws.f0.as_slice(),
+                fg,
+                out.x.as_mut_slice(),
+                out.v.as_mut_slice(),
+                &mut ws.y,
+            );
+            d.system().acceleration(&out.x, &out.v, &ws.f1, &mut out.a);
         } else {
             let z = d.zero_coords();
-            let mut ws = TransitionWorkspace {
-                m: self.matrices(d.system(), tau)?,
-                f0: z.clone(),
-                f1: z.clone(),
-                fq: z,
-                y: vec![T::zero(); 2 * d.dof()],
-            };
+            let mut ws = TransitionWorkspace::new(self.matrices(d.system(), tau)?, z)?;
             d.load(p.t, &mut ws.f0);
             d.load(t, &mut ws.f1);
             let quarter = ws.m.quarter.finite();
@@ -698,6 +972,15 @@ fn dense_step<T: Real, C: Coordinates<T>>(
     x: &mut C,
     v: &mut C,
 ) {
+    if let Some(basis) = &ws.m.basis {
+        let fg = match quarter {
+            true => ws.fq.as_slice(),
+            false => ws.f1.as_slice(),
+        };
+        let (x, v) = (x.as_mut_slice(), v.as_mut_slice());
+        modal_step(basis, &ws.m.modes, ws.f0.as_slice(), fg, x, v, &mut ws.y);
+        return;
+    }
     let n = x.as_slice().len();
     {
         let (x, v) = (x.as_slice(), v.as_slice());
@@ -708,7 +991,6 @@ fn dense_step<T: Real, C: Coordinates<T>>(
             false => ws.f1.as_slice(),
         };
         let m = &ws.m;
-        let dot = |a: &[T], b: &[T]| a.iter().zip(b).fold(T::zero(), |s, (p, q)| s + *p * *q);
         let rows = m.phi.chunks_exact(2 * n).zip(m.g0.chunks_exact(n));
         for (i, (row, g0)) in rows.enumerate() {
             let (px, pv) = row.split_at(n);
@@ -721,4 +1003,92 @@ fn dense_step<T: Real, C: Coordinates<T>>(
     }
     x.as_mut_slice().copy_from_slice(&ws.y[..n]);
     v.as_mut_slice().copy_from_slice(&ws.y[n..]);
+}
+
+/// The exact step in modal coordinates (see [`ModalBasis`]) with each mode's transition
+/// in `modes`: `qⱼ = (Mφⱼ)ᵀ x` and `qⱼ' = (Mφⱼ)ᵀ v`, the mode's step with the modal loads
+/// `φⱼᵀ f₀` and `φⱼᵀ f_g` (`f_g` what G₁' multiplies), then `x = Σ φⱼ qⱼ`, `v = Σ φⱼ qⱼ'`;
+/// `y` (2n) holds the new modal state. `O(n²)`, in two passes over the shapes.
+#[inline(never)]
+fn modal_step<T: Real>(
+    basis: &ModalBasis<T>,
+    modes: &[[T; 11]],
+    f0: &[T],
+    fg: &[T],
+    x: &mut [T],
+    v: &mut [T],
+    y: &mut [T],
+) {
+    let n = basis.n;
+    let (q1, r1) = y.split_at_mut(n);
+    let columns = basis.phi.chunks_exact(n).zip(basis.psi.chunks_exact(n));
+    for (j, ((shape, mshape), m)) in columns.zip(modes).enumerate() {
+        let (mut q, mut r, mut p0, mut pg) = (T::zero(), T::zero(), T::zero(), T::zero());
+        for i in 0..n {
+            q += mshape[i] * x[i];
+            r += mshape[i] * v[i];
+            p0 += shape[i] * f0[i];
+            pg += shape[i] * fg[i];
+        }
+        let (qn, rn, _) = sdof_update(m, q, r, p0, pg, T::zero());
+        q1[j] = qn;
+        r1[j] = rn;
+    }
+    x.fill(T::zero());
+    v.fill(T::zero());
+    for (j, shape) in basis.phi.chunks_exact(n).enumerate() {
+        let (q, r) = (q1[j], r1[j]);
+        for i in 0..n {
+            x[i] += shape[i] * q;
+            v[i] += shape[i] * r;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{ChainLink, MdofSystem};
+    use nalgebra::dmatrix;
+
+    /// Which damping takes the modal path: declared (Rayleigh), found on the entries
+    /// (diagonal M, `C = 0.01 K`), found mode by mode (consistent M, `C = 0.2 M + 0.01
+    /// K`); not a dashpot between two masses only, with either M; in f64 and f32.
+    #[test]
+    fn classical_damping_is_recognised() {
+        fn check<T: Real>() {
+            let t = |x: f64| T::lit(x);
+            let diagonal =
+                dmatrix![t(1.0), t(0.0), t(0.0); t(0.0), t(2.0), t(0.0); t(0.0), t(0.0), t(1.5)];
+            let consistent =
+                dmatrix![t(1.0), t(0.2), t(0.0); t(0.2), t(2.0), t(0.3); t(0.0), t(0.3), t(1.5)];
+            let k = dmatrix![t(30.0), t(-10.0), t(0.0); t(-10.0), t(25.0), t(-15.0); t(0.0), t(-15.0), t(15.0)];
+            let dashpot =
+                dmatrix![t(0.3), t(-0.3), t(0.0); t(-0.3), t(0.3), t(0.0); t(0.0), t(0.0), t(0.0)];
+            let modal = |m: &DMatrix<T>, c: DMatrix<T>| {
+                let sys = MdofSystem::new(m.clone(), c, k.clone()).unwrap();
+                ModalBasis::new(&sys).unwrap().is_some()
+            };
+            assert!(modal(&diagonal, &k * t(0.01)));
+            assert!(modal(&consistent, &consistent * t(0.2) + &k * t(0.01)));
+            assert!(!modal(&diagonal, dashpot.clone()));
+            assert!(!modal(&consistent, dashpot));
+            let link = ChainLink {
+                mass: t(1.0),
+                stiffness: t(4.0),
+                damping: t(0.0),
+            };
+            let chain = MdofSystem::chain(&[link; 5])
+                .unwrap()
+                .with_rayleigh_damping(t(0.1), t(0.01))
+                .unwrap();
+            let basis = ModalBasis::new(&chain).unwrap().unwrap();
+            // cⱼ = α + β ωⱼ², taken as declared.
+            for row in &basis.rows {
+                assert_eq!(row[1], -(t(0.1) + t(0.01) * -row[0]));
+            }
+        }
+        check::<f64>();
+        check::<f32>();
+    }
 }

@@ -55,7 +55,7 @@
 //! | [`Newmark`] (β, γ) | 2 for γ = ½, else 1 | implicit; average acceleration energy-conserving | any for `2β ≥ γ ≥ ½`; central difference `ω h ≤ 2` | yes |
 //! | [`HhtAlpha`] (α ∈ [−⅓, 0]) | 2 | implicit, high-frequency dissipation `ρ∞ = (1+α)/(1−α)` | any | yes |
 //! | [`GeneralizedAlpha`] (ρ∞ ∈ [0, 1]) | 2 | implicit, high-frequency radius ρ∞ | any | yes |
-//! | [`StateTransition`] ([`Hold`]) | exact for held inputs; else 1, 2, 2 | exact (`e^{A h}`), at most [`StateTransition::MAX_DOF`] DOF | any | yes |
+//! | [`StateTransition`] ([`Hold`]) | exact for held inputs; else 1, 2, 2 | exact (`e^{A h}`); classical damping in modal coordinates at any size, other damping at most [`StateTransition::MAX_DOF`] DOF | any | yes |
 //! | [`DormandPrince54`] | 5 (4) | adaptive explicit, dense output, events | `c h ≤ 3.31`, `ω h ≤ 0.997` undamped | yes |
 //! | [`DormandPrince853`] | 8 (5, 3) | adaptive explicit, dense output, events | `c h ≤ 6.39`, `ω h ≤ 5.96` undamped | yes |
 //! | [`Esdirk43`] (`ESDIRK4(3)6L[2]SA`) | 4 (3) | adaptive implicit (L-stable, stage order 2), linear systems, dense output, events | any | yes |
@@ -650,8 +650,11 @@ pub trait Integrator<T: Real, D: Dynamics<T>>: Scheme<T> {
     /// and `q` of a run of this method (`p.t < t < q.t`): the output of
     /// [`Output::at`] between steps, and where events are located. By default the
     /// quintic Hermite interpolant of `x`, `v`, `a` at both ends (local error `O(h⁶)` in
-    /// `x`, `O(h⁵)` in `v`); [`StateTransition`] replaces it with an exact partial step of `t − p.t` from
-    /// `p`, which leaves `q` unused.
+    /// `x`, `O(h⁵)` in `v`); [`StateTransition`] replaces it with an exact partial step
+    /// of `t − p.t` from `p`, which leaves `q` unused and reuses what its workspace holds
+    /// independent of the step size (the modes of a classically damped system). The
+    /// workspace is the run's: a method may use its scratch, but leaves it fit for the
+    /// run's next step.
     ///
     /// # Errors
     ///
@@ -669,19 +672,21 @@ pub trait Integrator<T: Real, D: Dynamics<T>>: Scheme<T> {
     /// let p = State { t: 0.0, x: 0.0, v: 0.0, a: 2.0 };
     /// let q = State { t: 1.0, x: 1.0, v: 2.0, a: 2.0 };
     /// let mut out = p.clone();
-    /// RungeKutta4.dense_output(&mut d, &p, &q, 0.5, &mut out)?;
+    /// let mut ws = RungeKutta4.workspace(&d, 1.0)?;
+    /// RungeKutta4.dense_output(&mut d, &mut ws, &p, &q, 0.5, &mut out)?;
     /// assert_eq!((out.t, out.x, out.v), (0.5, 0.25, 1.0));
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     fn dense_output(
         &self,
         dynamics: &mut D,
+        ws: &mut Self::Workspace,
         p: &State<T, D::Coords>,
         q: &State<T, D::Coords>,
         t: T,
         out: &mut State<T, D::Coords>,
     ) -> Result<()> {
-        let _ = dynamics;
+        let _ = (dynamics, ws);
         dense::hermite(p, q, t, out);
         Ok(())
     }
@@ -717,12 +722,13 @@ impl<T: Real, D: Dynamics<T>, I: Integrator<T, D> + ?Sized> Integrator<T, D> for
     fn dense_output(
         &self,
         dynamics: &mut D,
+        ws: &mut Self::Workspace,
         p: &State<T, D::Coords>,
         q: &State<T, D::Coords>,
         t: T,
         out: &mut State<T, D::Coords>,
     ) -> Result<()> {
-        (**self).dense_output(dynamics, p, q, t, out)
+        (**self).dense_output(dynamics, ws, p, q, t, out)
     }
 }
 

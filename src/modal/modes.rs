@@ -3,7 +3,6 @@
 
 use crate::error::{Result, VibrationError};
 use crate::numerics::jacobi::dot2;
-use crate::numerics::linalg::eigen_pair;
 use crate::units::{Hertz, RadPerSec};
 use crate::{Real, SecondOrderSystem};
 use nalgebra::{DMatrix, DVector, DVectorView};
@@ -101,38 +100,16 @@ impl<T: Real> Modes<T> {
     /// # Ok::<(), vibration::VibrationError>(())
     /// ```
     pub fn new<S: SecondOrderSystem<T> + ?Sized>(system: &S) -> Result<Self> {
-        let mass = system.mass_storage()?.to_dense()?;
-        let stiffness = system.stiffness_storage()?.to_dense()?;
-        let elements = system.stiffness_elements();
-        // The one eigen path: the same frequencies as `natural_frequencies`, with shapes.
-        let eig = eigen_pair(
-            &mass,
-            &stiffness,
-            elements.as_ref().map(|(b, k)| (b, k.as_slice())),
-            true,
-        )?;
-        // A chain (its elements a chain's incidence, a diagonal M): the frequencies of
-        // `natural_frequencies`' chain path, with the shapes above.
-        let mut omega = eig.omega;
-        if let Some((b, k)) = &elements
-            && (0..mass.nrows())
-                .all(|j| (0..mass.nrows()).all(|i| i == j || mass[(i, j)] == T::zero()))
-            && crate::numerics::dqds::is_chain_incidence(b)
-        {
-            let m: Vec<T> = (0..mass.nrows()).map(|i| mass[(i, i)]).collect();
-            if let Some(w) = crate::numerics::dqds::chain_frequencies(&m, k) {
-                omega = w;
-            }
-        }
-        let omega2 = omega.iter().map(|&w| w * w).collect();
+        let m = crate::system::undamped_modes(system)?;
+        let omega2 = m.omega.iter().map(|&w| w * w).collect();
         Ok(Self {
-            omega: omega.into_iter().map(RadPerSec).collect(),
+            omega: m.omega.into_iter().map(RadPerSec).collect(),
             omega2,
-            shapes: eig.shapes,
-            mass,
-            relative: eig.relative,
-            stiffness,
-            elements,
+            shapes: m.shapes,
+            mass: m.mass,
+            relative: m.relative,
+            stiffness: m.stiffness,
+            elements: m.elements,
         })
     }
 

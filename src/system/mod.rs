@@ -39,3 +39,4 @@ pub use quarter_car::{QuarterCar, QuarterCarParameters};
 pub use rlc::{ParallelRlc, ParallelRlcState, SeriesRlc, SeriesRlcState};
 pub use scalar::{DampingRegime, ScalarSystem};
 pub use second_order::{DampingStructure, SecondOrderSystem};
+pub(crate) use second_order::{UndampedModes, undamped_modes};

@@ -541,6 +541,58 @@ pub(crate) fn dense_natural_frequencies<T: Real, S: SecondOrderSystem<T> + ?Size
     .collect())
 }
 
+/// The undamped modes of a system: what [`Modes::new`](crate::modal::Modes::new) holds
+/// and exact stepping in modal coordinates uses.
+pub(crate) struct UndampedModes<T: Real> {
+    /// ω (rad/s), ascending.
+    pub(crate) omega: Vec<T>,
+    /// The M-orthonormal shapes, one column a mode.
+    pub(crate) shapes: DMatrix<T>,
+    /// Whether the frequencies are relatively accurate (`K` positive definite).
+    pub(crate) relative: bool,
+    /// The dense `M` and `K` they came from.
+    pub(crate) mass: DMatrix<T>,
+    pub(crate) stiffness: DMatrix<T>,
+    /// The system's stiffness elements `B`, `k`, if it gives them.
+    pub(crate) elements: Option<(DMatrix<T>, Vec<T>)>,
+}
+
+/// The undamped modes of `s`: the one eigen path (the frequencies of
+/// [`dense_natural_frequencies`], with shapes); for a chain (its elements a chain's
+/// incidence, a diagonal `M`) the frequencies of the chain path (dqds), with those
+/// shapes.
+pub(crate) fn undamped_modes<T: Real, S: SecondOrderSystem<T> + ?Sized>(
+    s: &S,
+) -> Result<UndampedModes<T>> {
+    let mass = s.mass_storage()?.to_dense()?;
+    let stiffness = s.stiffness_storage()?.to_dense()?;
+    let elements = s.stiffness_elements();
+    let eig = crate::numerics::linalg::eigen_pair(
+        &mass,
+        &stiffness,
+        elements.as_ref().map(|(b, k)| (b, k.as_slice())),
+        true,
+    )?;
+    let mut omega = eig.omega;
+    if let Some((b, k)) = &elements
+        && (0..mass.nrows()).all(|j| (0..mass.nrows()).all(|i| i == j || mass[(i, j)] == T::zero()))
+        && crate::numerics::dqds::is_chain_incidence(b)
+    {
+        let m: Vec<T> = (0..mass.nrows()).map(|i| mass[(i, i)]).collect();
+        if let Some(w) = crate::numerics::dqds::chain_frequencies(&m, k) {
+            omega = w;
+        }
+    }
+    Ok(UndampedModes {
+        omega,
+        shapes: eig.shapes,
+        relative: eig.relative,
+        mass,
+        stiffness,
+        elements,
+    })
+}
+
 /// `out = A x` without allocating.
 pub(crate) fn mat_vec<T: Real>(a: &DMatrix<T>, x: &[T], out: &mut [T]) {
     let n = a.nrows();

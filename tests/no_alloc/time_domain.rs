@@ -228,6 +228,31 @@ fn hot_paths_do_not_allocate() {
         let (a, b) = (count(&few), count(&many));
         assert_eq!(a, b, "{m:?}, h = {h}: run_on_grid");
     }
+    // Exact stepping in modal coordinates (the Rayleigh-damped chain): the steps, the
+    // shortened last step and the partial steps between them reuse the run's modes and
+    // buffers: six times the steps allocate nothing more, and each output time only the
+    // three vectors (x, v, a) the trajectory stores for it.
+    for m in [
+        StateTransition::zero_order_hold(),
+        StateTransition::harmonic_hold(3.0).unwrap(),
+    ] {
+        let runs = |t1: f64, k: usize| {
+            let times: Vec<f64> = (1..=k).map(|i| i as f64 * t1 / (k + 1) as f64).collect();
+            let mut sim = Simulation::new(&rayleigh, &loads).span(0.0, t1).unwrap();
+            allocations_during(|| {
+                let r = sim.run(&m.with_step(0.07), Output::at(&times)).unwrap();
+                assert_eq!(r.len(), k);
+            })
+        };
+        let (few, many) = (runs(0.5, 10), runs(0.5, 100));
+        assert_eq!(few, runs(3.0, 10), "{m:?}: steps in modal coordinates");
+        assert_eq!(many, runs(3.0, 100), "{m:?}: steps in modal coordinates");
+        assert_eq!(
+            many - few,
+            3 * 90,
+            "{m:?}: partial steps in modal coordinates"
+        );
+    }
     // Dormand–Prince: an adaptive run to one output time allocates the same over 0.5 s
     // as over 3 s (six times the steps).
     use vibration::integrate::DormandPrince54;

@@ -609,11 +609,19 @@ fn run_on_grid_exact_between_steps_on_the_dense_path() {
     }
 }
 
-/// `n` unit oscillators (`x'' = f − x`), without the set-up checks of `MdofSystem`
-/// (its eigen-decompositions of a 1000-DOF chain take minutes unoptimised).
-struct Oscillators(usize);
+/// `n` unit masses on grounded springs `kᵢ = 1 + i/n`, each with a dashpot of 0.1 to
+/// ground and one more of 0.05 between masses 0 and 1: non-classical damping
+/// (`C M⁻¹ K` is not symmetric, `c₀₁ k₁ ≠ c₁₀ k₀`). Without the set-up checks of
+/// `MdofSystem`.
+struct NonClassical(usize);
 
-impl vibration::SecondOrderSystem<f64> for Oscillators {
+impl NonClassical {
+    fn k(&self, i: usize) -> f64 {
+        1.0 + i as f64 / self.0 as f64
+    }
+}
+
+impl vibration::SecondOrderSystem<f64> for NonClassical {
     type Coords = DVector<f64>;
     fn dof(&self) -> usize {
         self.0
@@ -625,10 +633,15 @@ impl vibration::SecondOrderSystem<f64> for Oscillators {
         nalgebra::DMatrix::identity(self.0, self.0)
     }
     fn damping_matrix(&self) -> nalgebra::DMatrix<f64> {
-        nalgebra::DMatrix::identity(self.0, self.0) * 0.1
+        let mut c = nalgebra::DMatrix::identity(self.0, self.0) * 0.1;
+        c[(0, 0)] += 0.05;
+        c[(1, 1)] += 0.05;
+        c[(0, 1)] = -0.05;
+        c[(1, 0)] = -0.05;
+        c
     }
     fn stiffness_matrix(&self) -> nalgebra::DMatrix<f64> {
-        nalgebra::DMatrix::identity(self.0, self.0)
+        nalgebra::DMatrix::from_diagonal(&DVector::from_fn(self.0, |i, _| self.k(i)))
     }
     fn acceleration(
         &self,
@@ -638,30 +651,35 @@ impl vibration::SecondOrderSystem<f64> for Oscillators {
         a: &mut DVector<f64>,
     ) {
         for i in 0..self.0 {
-            a[i] = f[i] - 0.1 * v[i] - x[i];
+            a[i] = f[i] - 0.1 * v[i] - self.k(i) * x[i];
         }
+        let d = 0.05 * (v[0] - v[1]);
+        a[0] -= d;
+        a[1] += d;
     }
 }
 
 /// Exact stepping refuses, at once and with a typed error naming the alternatives, a
-/// system larger than `StateTransition::MAX_DOF`, whose dense transition it cannot
-/// compute in reasonable time (a 1000-DOF chain, and one DOF past the limit).
+/// non-classically damped system larger than `StateTransition::MAX_DOF`, whose dense
+/// transition it cannot compute in reasonable time (1000 DOF, and one DOF past the
+/// limit): with a diagonal M the damping is found non-classical on the stored entries,
+/// before any eigen-decomposition (which would take minutes in a debug build), in well
+/// under a second a run.
 #[test]
-fn exact_stepping_refuses_systems_beyond_its_limit() {
+fn exact_stepping_refuses_non_classical_systems_beyond_its_limit() {
     let limit = StateTransition::<f64>::MAX_DOF;
     for n in [1000, limit + 1] {
-        let sys = Oscillators(n);
+        let sys = NonClassical(n);
         let tip = AtDof::new(n, n - 1, Step::constant(10.0).unwrap()).unwrap();
         let mut sim = Simulation::new(&sys, &tip).span(0.0, 0.5).unwrap();
-        let start = std::time::Instant::now();
         for m in [
             StateTransition::zero_order_hold(),
             StateTransition::first_order_hold(),
             StateTransition::harmonic_hold(3.0).unwrap(),
         ] {
             for r in [
-                sim.run(&Fixed::new(m, 0.05), Output::steps()),
-                sim.run(&Method::from(m.with_step(0.05)), Output::steps()),
+                timed(|| sim.run(&Fixed::new(m, 0.05), Output::steps())),
+                timed(|| sim.run(&Method::from(m.with_step(0.05)), Output::steps())),
             ] {
                 let e = r.unwrap_err();
                 assert!(e.to_string().contains("Newmark"), "{e}");
@@ -673,8 +691,124 @@ fn exact_stepping_refuses_systems_beyond_its_limit() {
                 }
             }
         }
-        // Refused before any work.
-        assert!(start.elapsed().as_secs_f64() < 1.0, "{:?}", start.elapsed());
+    }
+}
+
+/// `f()`, asserted to take less than a second.
+fn timed<R>(f: impl FnOnce() -> R) -> R {
+    let start = std::time::Instant::now();
+    let r = f();
+    assert!(start.elapsed().as_secs_f64() < 1.0, "{:?}", start.elapsed());
+    r
+}
+
+/// A classically damped chain (120 links; masses and springs graded over a decade,
+/// dashpots `cᵢ = 2e-3 kᵢ`, so `C = 2e-3 K`, found classical on its entries) steps
+/// exactly in modal coordinates, the path of any classically damped system of more than
+/// one DOF, `MAX_DOF` or not: under a step at the tip (zero-order hold, exact for it)
+/// every DOF at every step of 0.05 s, and between steps (`Output::at`), equals the modal
+/// closed form of `ModalModel::step_response` (all modes) to 1e-12 of the response's
+/// scale.
+#[test]
+fn a_classically_damped_chain_steps_in_modal_coordinates() {
+    use vibration::modal::ModalModel;
+    let n = 120;
+    let links: Vec<ChainLink<f64>> = (0..n)
+        .map(|i| {
+            let k = 1e3 * 10f64.powf(i as f64 / n as f64);
+            ChainLink {
+                mass: 1.0 + 9.0 * ((i * 7) % 11) as f64 / 10.0,
+                stiffness: k,
+                damping: 2e-3 * k,
+            }
+        })
+        .collect();
+    let chain = MdofSystem::chain(&links).unwrap();
+    let step = Step::constant(10.0).unwrap();
+    let tip = AtDof::new(n, n - 1, step).unwrap();
+    let mut load = vec![0.0; n];
+    load[n - 1] = 1.0;
+    let closed = ModalModel::new(&chain)
+        .unwrap()
+        .step_response(&load, step, n)
+        .unwrap();
+    let times: Vec<f64> = (1..40).map(|i| 0.0371 * i as f64).collect();
+    let method = StateTransition::zero_order_hold().with_step(0.05);
+    let mut sim = Simulation::new(&chain, &tip).span(0.0, 1.5).unwrap();
+    let steps = sim.run(&method, Output::steps()).unwrap();
+    let between = sim.run(&method, Output::at(&times)).unwrap();
+    let scale = closed.at(1.5).unwrap().amax();
+    assert!(scale > 1e-3);
+    let mut worst = 0.0_f64;
+    for run in [&steps, &between] {
+        for i in 0..run.len() {
+            let st = run.state(i).unwrap();
+            worst = worst.max((&st.x - closed.at(st.t).unwrap()).amax() / scale);
+        }
+    }
+    assert!(worst < 1e-12, "worst {worst:e}");
+}
+
+/// The worst error, every step and between steps, of exact stepping with the harmonic
+/// hold at ω = 3 rad/s (steps of `h`) of `sys` under `2 cos 3t` at its last DOF, started
+/// on the steady state `x(t) = Re(X e^{iωt})`, `X = H(ω) F` from the complex impedance
+/// (`Frf`), which it then follows exactly: relative to `max |Xᵢ|` (x, and v/ω).
+fn steady_state_error(sys: &MdofSystem<f64>, h: f64) -> f64 {
+    use vibration::frequency::Frf;
+    let (n, w) = (sys.dof(), 3.0);
+    let f = Harmonic::cosine(2.0, w).unwrap();
+    let load = AtDof::new(n, n - 1, f).unwrap();
+    let x = Frf::new(sys).unwrap().column(n - 1, w).unwrap() * num_complex::Complex::from(2.0);
+    let at = |t: f64| {
+        let e = num_complex::Complex::from_polar(1.0, w * t);
+        let z = x.map(|xi| xi * e);
+        (z.map(|zi| zi.re), z.map(|zi| -w * zi.im))
+    };
+    let (x0, v0) = at(0.0);
+    let scale = x.iter().fold(0.0_f64, |s, z| s.max(z.norm()));
+    let times = [0.13, 0.77, 3.3337, 7.25];
+    let method = StateTransition::harmonic_hold(w).unwrap().with_step(h);
+    let mut sim = Simulation::new(sys, &load)
+        .initial(x0, v0)
+        .span(0.0, 8.0)
+        .unwrap();
+    let mut worst = 0.0_f64;
+    for out in [Output::steps(), Output::at(&times)] {
+        let run = sim.run(&method, out).unwrap();
+        for i in 0..run.len() {
+            let st = run.state(i).unwrap();
+            let (xe, ve) = at(st.t);
+            worst = worst.max((&st.x - xe).amax().max((&st.v - ve).amax() / w) / scale);
+        }
+    }
+    worst
+}
+
+/// Exact stepping of three-mass systems on each of its paths follows a harmonic steady
+/// state from the complex impedance to 1e-13 of its amplitude, at ω h = 0.6 and 2.1:
+/// - the dense transition: a dashpot between the first two masses only (non-classical);
+/// - modal coordinates, found classical mode by mode: a consistent (non-diagonal) M with
+///   `C = 0.2 M + 0.01 K` given as a plain matrix;
+/// - modal coordinates, found classical on the entries (`C M⁻¹ K` symmetric): the
+///   diagonal M with `C = 0.01 K`.
+#[test]
+fn every_path_follows_a_steady_state_exactly() {
+    use nalgebra::{DMatrix, dmatrix};
+    let diagonal = DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, 2.0, 1.5]));
+    let consistent = dmatrix![1.0, 0.2, 0.0; 0.2, 2.0, 0.3; 0.0, 0.3, 1.5];
+    let k = dmatrix![30.0, -10.0, 0.0; -10.0, 25.0, -15.0; 0.0, -15.0, 15.0];
+    let dashpot = dmatrix![0.3, -0.3, 0.0; -0.3, 0.3, 0.0; 0.0, 0.0, 0.0];
+    let systems = [
+        (diagonal.clone(), dashpot),
+        (consistent.clone(), &consistent * 0.2 + &k * 0.01),
+        (diagonal, &k * 0.01),
+    ];
+    for (i, (m, c)) in systems.into_iter().enumerate() {
+        let sys = MdofSystem::new(m, c, k.clone()).unwrap();
+        for h in [0.2, 0.7] {
+            let e = steady_state_error(&sys, h);
+            assert!(e < 1e-13, "system {i}, h {h}: {e:e}");
+        }
     }
 }
 
