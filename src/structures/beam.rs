@@ -1,5 +1,6 @@
 //! The Euler–Bernoulli beam by finite elements.
 
+use super::{Dof, FrameModel};
 use crate::error::{Result, VibrationError, positive, representable};
 use crate::units::RadPerSec;
 use crate::{MdofSystem, Real};
@@ -189,70 +190,39 @@ impl<T: Real> Beam<T> {
         };
         let nodes = elements.checked_add(1).ok_or(too_big.clone())?;
         let total = nodes.checked_mul(2).ok_or(too_big.clone())?;
-        total.checked_mul(total).ok_or(too_big)?;
-        let fixed = |g: usize| -> bool {
-            let (node, rot) = (g / 2, g % 2 == 1);
-            match support {
-                BeamSupport::SimplySupported => !rot && (node == 0 || node == elements),
-                BeamSupport::Cantilever => node == 0,
-                BeamSupport::Clamped => node == 0 || node == elements,
-            }
-        };
-        let mut map = crate::numerics::alloc::with_capacity("beam degrees of freedom", total)?;
-        let mut next = 0;
-        for g in 0..total {
-            if fixed(g) {
-                map.push(None);
-            } else {
-                map.push(Some(next));
-                next += 1;
-            }
+        // Each element's 16 entries of K and of M.
+        let entries = elements.checked_mul(16).ok_or(too_big)?;
+        // The beam as plane finite elements along x: bending-only elements, so the
+        // system's DOF are each node's deflection and rotation, numbered node by node.
+        let mut model = FrameModel::new();
+        model.reserve(nodes, entries)?;
+        let mut nodes = crate::numerics::alloc::with_capacity("beam nodes", nodes)?;
+        for i in 0..=elements {
+            nodes.push(model.node(len * T::lit(i as f64) / T::lit(elements as f64), T::zero())?);
         }
-        let n = next;
         let l = len / T::lit(elements as f64);
-        let kf = representable("beam stiffness matrix", ei / (l * l * l))?;
-        let mf = representable("beam mass matrix", rho_a * l / T::lit(420.0))?;
-        let ke = [
-            [12.0, 6.0, -12.0, 6.0],
-            [6.0, 4.0, -6.0, 2.0],
-            [-12.0, -6.0, 12.0, -6.0],
-            [6.0, 2.0, -6.0, 4.0],
-        ];
-        let me = [
-            [156.0, 22.0, 54.0, -13.0],
-            [22.0, 4.0, 13.0, -3.0],
-            [54.0, 13.0, 156.0, -22.0],
-            [-13.0, -3.0, -22.0, 4.0],
-        ];
-        // Powers of ℓ carried by entry (a, b): one per rotation index.
-        let lp = |a: usize, b: usize| -> T {
-            let p = (a % 2) + (b % 2);
-            match p {
-                0 => T::one(),
-                1 => l,
-                _ => l * l,
+        for w in nodes.windows(2) {
+            model.beam_along_x((w[0], w[1]), ei, rho_a, l)?;
+        }
+        let (first, last) = (nodes[0], nodes[elements]);
+        match support {
+            BeamSupport::SimplySupported => {
+                model.fix(first, &[Dof::Uy])?;
+                model.fix(last, &[Dof::Uy])?;
             }
-        };
-        let mut k = crate::numerics::alloc::zeros::<T>("beam stiffness matrix", n, n)?;
-        let mut m = crate::numerics::alloc::zeros::<T>("beam mass matrix", n, n)?;
-        for e in 0..elements {
-            let dofs = [2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3];
-            for a in 0..4 {
-                let Some(i) = map[dofs[a]] else { continue };
-                for b in 0..4 {
-                    let Some(j) = map[dofs[b]] else { continue };
-                    k[(i, j)] += kf * T::lit(ke[a][b]) * lp(a, b);
-                    m[(i, j)] += mf * T::lit(me[a][b]) * lp(a, b);
-                }
+            BeamSupport::Cantilever => model.fix(first, &Dof::ALL)?,
+            BeamSupport::Clamped => {
+                model.fix(first, &Dof::ALL)?;
+                model.fix(last, &Dof::ALL)?;
             }
         }
-        if !(k.iter().all(|x| x.finite()) && m.iter().all(|x| x.finite())) {
-            return Err(VibrationError::Overflow {
-                quantity: "beam matrices",
-            });
+        let frame = model.assemble()?;
+        let mut map = crate::numerics::alloc::with_capacity("beam degrees of freedom", total)?;
+        for g in 0..total {
+            let dof = if g % 2 == 1 { Dof::Rz } else { Dof::Uy };
+            map.push(frame.dof(nodes[g / 2], dof));
         }
-        let c = crate::numerics::alloc::zeros("beam damping matrix", n, n)?;
-        let system = MdofSystem::new(m, c, k)?;
+        let system = frame.into_system();
         Ok(Self {
             system,
             properties,

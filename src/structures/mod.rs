@@ -7,8 +7,9 @@
 //! | [`ShearBuilding`] ([`Storey`], [`BuildingDamping`]) | n-storey shear building, influence vector ι | wraps an [`MdofSystem`] |
 //! | [`TunedMassDamper`], [`DenHartog`] | absorber on a 1-DOF primary or on a floor, optimal tuning | [`MdofSystem`], [`ShearBuilding`] |
 //! | [`Beam`] ([`BeamProperties`], [`BeamSupport`]) | Euler–Bernoulli beam, Hermite cubic elements, consistent mass | wraps an [`MdofSystem`] |
+//! | [`FrameModel`] ([`Node`], [`Dof`], [`Section`], [`MassMatrix`]) | plane finite elements: frame, bar and beam elements, springs, dashpots, point masses, supports, Rayleigh damping | [`FrameSystem`] (sparse, with its DOF numbering and influence vectors ([`Direction`])) |
 //!
-//! [`ShearBuilding`] and [`Beam`] are [`SecondOrderSystem`]s themselves (delegating to
+//! [`ShearBuilding`], [`Beam`] and [`FrameSystem`] are [`SecondOrderSystem`]s themselves (delegating to
 //! their [`MdofSystem`]), so `natural_frequencies()` and
 //! [`Frf`](crate::frequency::Frf) take them directly.
 //!
@@ -46,6 +47,7 @@
 mod beam;
 mod chain;
 mod combination;
+mod frame;
 mod ground_motion;
 mod modal_history;
 mod nigam_jennings;
@@ -56,6 +58,7 @@ mod tmd;
 pub use beam::{Beam, BeamProperties, BeamSupport};
 pub use chain::{Spring, fixed_fixed_chain, uniform_fixed_fixed_chain};
 pub use combination::{cqc, cqc_correlation, srss};
+pub use frame::{Direction, Dof, FrameModel, FrameSystem, MassMatrix, Node, Section};
 pub use ground_motion::GroundMotion;
 pub use modal_history::modal_ground_motion_history;
 pub use nigam_jennings::NigamJennings;

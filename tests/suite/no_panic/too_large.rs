@@ -58,7 +58,8 @@ fn structures() {
         flexural_rigidity: 1.0,
         mass_per_length: 1.0,
     };
-    // 2³¹ elements: 2³² degrees of freedom, whose n × n matrices overflow the count.
+    // 2³¹ elements: 2³² degrees of freedom, whose 2³⁵ matrix entries (768 GB) no
+    // machine holds.
     assert!(too_large(Beam::new(p, BeamSupport::Cantilever, 1 << 31)));
     assert_eq!(
         Beam::new(p, BeamSupport::Cantilever, usize::MAX).unwrap_err(),

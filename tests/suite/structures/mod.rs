@@ -2,4 +2,5 @@
 //! earthquake response spectra.
 
 mod builders;
+mod frame;
 mod spectrum;
