@@ -217,6 +217,30 @@ fn large_eigen<T: Real>(
     })
 }
 
+/// The nonzero entries `(row, value)` of each column of `a`, in row order.
+fn nonzero_columns(a: &DMatrix<f64>) -> Vec<Vec<(usize, f64)>> {
+    a.column_iter()
+        .map(|c| {
+            c.iter()
+                .enumerate()
+                .filter(|(_, x)| **x != 0.0)
+                .map(|(i, &x)| (i, x))
+                .collect()
+        })
+        .collect()
+}
+
+/// [`jacobi::quadratic_form`](super::jacobi::quadratic_form) of the symmetric matrix
+/// whose columns (rows) are `columns` ([`nonzero_columns`]): the same compensated sums.
+fn sparse_quadratic_form(columns: &[Vec<(usize, f64)>], v: &[f64]) -> f64 {
+    super::jacobi::dot2(
+        columns
+            .iter()
+            .zip(v)
+            .map(|(col, &vi)| (vi, super::jacobi::dot2(col.iter().map(|&(r, x)| (x, v[r]))))),
+    )
+}
+
 /// [`large_eigen`] in `f64`: compiled once.
 fn large_eigen_f64(
     m: &DMatrix<f64>,
@@ -263,31 +287,27 @@ fn large_eigen_f64(
     let psi = y.map(|y| super::dense::back_transform(&l, y.as_ref()));
     let elements = elements.filter(|(b, e)| b.nrows() == n && b.ncols() == e.len());
     if let Some(psi) = &psi {
-        for (j, l) in lam
-            .iter_mut()
-            .enumerate()
-            .take_while(|(_, l)| **l < threshold)
-        {
+        // The nonzero entries by columns, once: each refinement then costs O(nnz), with
+        // the same compensated sums over the same terms as the dense forms.
+        let refined = lam.iter().take_while(|l| **l < threshold).count();
+        let (kc, mc) = (nonzero_columns(&ks), nonzero_columns(&ms));
+        let bc = elements.map(|(b, e)| (nonzero_columns(b), e));
+        for (j, l) in lam.iter_mut().enumerate().take(refined) {
             let v: Vec<T> = psi.column(j).iter().copied().collect();
             // ψᵀK'ψ: from the elements, a sum of nonnegative terms kⱼ(bⱼᵀψ)² (no
             // cancellation, and the soft elements the assembled K rounds away kept).
-            let num = match elements {
+            let num = match &bc {
                 Some((b, e)) => b
-                    .column_iter()
-                    .zip(e)
+                    .iter()
+                    .zip(e.iter())
                     .map(|(bj, &kj)| {
-                        let d = super::jacobi::dot2(
-                            bj.iter()
-                                .zip(&v)
-                                .filter(|(b, _)| **b != 0.0)
-                                .map(|(&b, &x)| (b, x)),
-                        );
+                        let d = super::jacobi::dot2(bj.iter().map(|&(i, b)| (b, v[i])));
                         ldexp(kj, -s) * d * d
                     })
                     .fold(0.0, |a, x| a + x),
-                None => super::jacobi::quadratic_form(&ks, &v),
+                None => sparse_quadratic_form(&kc, &v),
             };
-            let q = num / super::jacobi::quadratic_form(&ms, &v);
+            let q = num / sparse_quadratic_form(&mc, &v);
             if q.finite() {
                 *l = q.max(0.0);
             }

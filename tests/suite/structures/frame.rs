@@ -401,3 +401,82 @@ fn bad_models_are_typed_errors() {
         Err(VibrationError::Empty { .. })
     ));
 }
+
+/// The 3-storey, 2-bay steel frame of `tests/data/reference/frame_3x2_modes.json`
+/// (columns on x = 0, 6, 12 m, floors every 3.2 m, each member in 4 frame elements,
+/// consistent mass, fixed bases: 162 DOF), built as `tools/frame_reference.py` builds
+/// it (exact decimal inputs in mpmath, `eigsy` at 40 digits; OpenSees'
+/// `elasticBeamColumn -cMass` agrees with it to 3.6e-13, scipy's `eigh` to 2e-12): the
+/// 10 lowest frequencies to 1e-13 relative (4.6e-14 here: the frame is graded,
+/// λ_max/λ₁ ≈ 5.5e6, and the small path's compensated Rayleigh quotients keep the low
+/// ones to a few ulps), and the effective mass fractions along x to 1e-12 absolute.
+#[test]
+fn a_three_storey_frame_against_mpmath_and_opensees() {
+    let text = include_str!("../../data/reference/frame_3x2_modes.json");
+    let data: serde_json::Value = serde_json::from_str(text).unwrap();
+    let numbers = |key: &str| -> Vec<f64> {
+        data[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| {
+                x.as_str()
+                    .map_or_else(|| x.as_f64().unwrap(), |s| s.parse().unwrap())
+            })
+            .collect()
+    };
+    let (reference, fractions) = (numbers("omega_rad_s"), numbers("effective_mass_fraction_x"));
+    let col = Section {
+        youngs_modulus: 2e11,
+        area: 1.2e-2,
+        inertia: 2e-4,
+        mass_per_length: 94.2,
+    };
+    let beam = Section {
+        youngs_modulus: 2e11,
+        area: 8e-3,
+        inertia: 3e-4,
+        mass_per_length: 1062.8,
+    };
+    let mut m = FrameModel::new();
+    let grid: Vec<Vec<_>> = (0..=3)
+        .map(|s| {
+            (0..=2)
+                .map(|b| m.node(6.0 * b as f64, 3.2 * s as f64).unwrap())
+                .collect()
+        })
+        .collect();
+    for b in 0..=2 {
+        m.fix(grid[0][b], &Dof::ALL).unwrap();
+    }
+    for s in 1..=3 {
+        for b in 0..=2 {
+            m.frame_subdivided(grid[s - 1][b], grid[s][b], col, MassMatrix::Consistent, 4)
+                .unwrap();
+            if b > 0 {
+                m.frame_subdivided(grid[s][b - 1], grid[s][b], beam, MassMatrix::Consistent, 4)
+                    .unwrap();
+            }
+        }
+    }
+    let fe = m.assemble().unwrap();
+    assert_eq!(fe.system().dof(), data["dof"].as_u64().unwrap() as usize);
+    let modes = Modes::new(fe.system()).unwrap();
+    let w = modes.frequencies();
+    let mut worst = 0.0_f64;
+    for j in 0..10 {
+        worst = worst.max(rel(w[j].value(), reference[j]));
+    }
+    assert!(worst < 1e-13, "worst relative error {worst:e}");
+    let got = modes
+        .effective_mass_fraction(&fe.influence(Direction::X))
+        .unwrap();
+    for j in 0..10 {
+        assert!(
+            (got[j] - fractions[j]).abs() < 1e-12,
+            "mode {j}: {} vs {}",
+            got[j],
+            fractions[j]
+        );
+    }
+}
