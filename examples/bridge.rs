@@ -91,5 +91,46 @@ fn main() -> Result<()> {
         "FE reproduces FL³/48EI"
     );
     assert!((fe[0].value() / exact[0].value() - 1.0).abs() < 1e-5);
+
+    // The deck in 2000 elements, with the same damping: the FRF is banded (a pivoted
+    // band LU per frequency), so its peaks come at O(n) a frequency.
+    let clock = std::time::Instant::now();
+    let fine =
+        Beam::new(deck, BeamSupport::SimplySupported, 2000)?.with_rayleigh_damping(alpha, beta)?;
+    let fine_frf = Frf::new(&fine)?;
+    let built = clock.elapsed().as_secs_f64();
+    let fine_mid = fine.midspan_dof().expect("an even mesh has a midspan node");
+    let clock = std::time::Instant::now();
+    let points = 400;
+    let fine_peaks = fine_frf.peaks(fine_mid, fine_mid, 0.5 * w1, 30.0 * w1, points)?;
+    let swept = clock.elapsed().as_secs_f64();
+    println!(
+        "
+the deck in 2000 elements ({} DOF, band {}): built in {built:.3} s, {points} frequencies swept in {swept:.2} s",
+        fine.dof(),
+        fine_frf.bandwidth()
+    );
+    println!(
+        "{:>5} {:>14} {:>14} {:>14}",
+        "mode", "20 el. (Hz)", "2000 el. (Hz)", "exact (Hz)"
+    );
+    for (k, p) in fine_peaks.iter().enumerate().take(3) {
+        // The odd modes (1, 3, 5) show at midspan.
+        let j = 2 * k;
+        let coarse = peaks.get(k).map_or(f64::NAN, |q| q.omega.to_hz().value());
+        println!(
+            "{:>5} {coarse:>14.6} {:>14.6} {:>14.6}",
+            j + 1,
+            p.omega.to_hz().value(),
+            exact[j].to_hz().value()
+        );
+    }
+    // A peak of the damped receptance lies within about ζ² of ωₙ, and the sweep's grid
+    // resolves it to about 1e-4.
+    let first = fine_peaks[0].omega.value() / exact[0].value() - 1.0;
+    assert!(
+        first.abs() < 1e-3,
+        "the fine mesh's first resonance: {first:e}"
+    );
     Ok(())
 }
