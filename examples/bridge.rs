@@ -1,9 +1,12 @@
 //! A footbridge deck swaying under a harmonic load: a simply supported Euler–Bernoulli
 //! beam by finite elements, its natural frequencies against the analytic
 //! `ωⱼ = (jπ)² √(EI/(ρA L⁴))`, and the midspan frequency response to a force at
-//! midspan near the first mode (a crowd walking in step, a gusting wind).
+//! midspan near the first mode (a crowd walking in step, a gusting wind). Then the same
+//! deck in 2000 elements (4000 DOF): its banded frequency response, each frequency in
+//! O(n), finds the resonances without an eigen-decomposition.
 //!
-//! Run with `cargo run --example bridge`.
+//! Run with `cargo run --release --example bridge` (the fine deck's sweep takes about a
+//! second optimised, ten in an unoptimised build).
 
 use vibration::frequency::Frf;
 use vibration::structures::{Beam, BeamProperties, BeamSupport};
