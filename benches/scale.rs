@@ -363,5 +363,50 @@ fn eigen(c: &mut Criterion) {
     );
 }
 
-criterion_group!(benches, ratios, series, eigen);
+/// Exact stepping of the (classically damped) chain in modal coordinates: the set-up
+/// (the modes and one step) and the time per step, medians of 3, at n = 100 … 1000
+/// (3000 takes a quarter of a minute a run: `scale_exact_3000` in the filter adds it).
+fn exact(c: &mut Criterion) {
+    use vibration::integrate::StateTransition;
+    let filter: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    if !filter
+        .iter()
+        .all(|f| "scale_exact_3000".contains(f.as_str()))
+    {
+        return;
+    }
+    let _ = c;
+    let big = filter.iter().any(|f| f == "scale_exact_3000");
+    let method = StateTransition::zero_order_hold().with_step(0.01);
+    eprintln!("scale_exact: exact stepping (zero-order hold, h = 0.01 s) of the chain");
+    eprintln!("{:>8} {:>12} {:>14}", "n", "set-up (s)", "a step (ms)");
+    for n in [100, 300, 1000, 3000] {
+        if n == 3000 && !big {
+            continue;
+        }
+        let sys = MdofSystem::chain(&links(n)).unwrap();
+        let f = load(n);
+        let steps = 100;
+        let timed = |k: usize| {
+            median_time(3, || {
+                Simulation::new(&sys, &f)
+                    .span(0.0, 0.01 * k as f64)
+                    .unwrap()
+                    .run(&method, Output::end())
+                    .unwrap()
+                    .len()
+            })
+        };
+        let (one, many) = (timed(1), timed(steps + 1));
+        eprintln!(
+            "{n:>8} {one:>12.3} {:>14.3}",
+            (many - one) / steps as f64 * 1e3
+        );
+    }
+}
+
+criterion_group!(benches, ratios, series, eigen, exact);
 criterion_main!(benches);
