@@ -576,7 +576,6 @@ impl<T: Real> ModalBasis<T> {
         {
             return Ok(None);
         }
-        // (The dense M and K the modes came from are dropped here.)
         let crate::system::UndampedModes { omega, shapes, .. } = crate::system::undamped_modes(s)?;
         let buffer = |name| {
             let mut v = Vec::new();

@@ -182,7 +182,12 @@ impl<T: Real> Modes<T> {
                 right: zetas.len(),
             });
         }
-        let mphi = self.mass() * self.shapes();
+        let phi = self.shapes();
+        let mut mphi = DMatrix::zeros(n, phi.ncols());
+        for j in 0..phi.ncols() {
+            self.mass()
+                .mul_vec(phi.column(j).as_slice(), mphi.column_mut(j).as_mut_slice());
+        }
         let mut scaled = mphi.clone();
         for (j, (&z, w)) in zetas.iter().zip(self.frequencies()).enumerate() {
             let z = non_negative("modal damping ratio", z)?;

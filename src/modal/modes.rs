@@ -2,6 +2,7 @@
 //! effective modal mass.
 
 use crate::error::{Result, VibrationError};
+use crate::matrix::SymmetricMatrix;
 use crate::numerics::jacobi::dot2;
 use crate::units::{Hertz, RadPerSec};
 use crate::{Real, SecondOrderSystem};
@@ -72,10 +73,11 @@ pub struct Modes<T: Real> {
     /// `ω²` (may be +∞ where ω is representable but its square is not).
     omega2: Vec<T>,
     shapes: DMatrix<T>,
-    mass: DMatrix<T>,
+    /// `M` and `K` as the system stores them.
+    mass: SymmetricMatrix<T>,
     /// Whether the frequencies are relatively accurate (`K` positive definite).
     relative: bool,
-    stiffness: DMatrix<T>,
+    stiffness: SymmetricMatrix<T>,
     /// The model's stiffness elements `B`, `k` (`K = B diag(k) Bᵀ`), if it gives them.
     elements: Option<(DMatrix<T>, Vec<T>)>,
 }
@@ -106,9 +108,9 @@ impl<T: Real> Modes<T> {
             omega: m.omega.into_iter().map(RadPerSec).collect(),
             omega2,
             shapes: m.shapes,
-            mass: m.mass,
+            mass: system.mass_storage()?.into_owned(),
             relative: m.relative,
-            stiffness: m.stiffness,
+            stiffness: system.stiffness_storage()?.into_owned(),
             elements: m.elements,
         })
     }
@@ -276,9 +278,7 @@ impl<T: Real> Modes<T> {
                     .map(|r| dot2((0..b.ncols()).map(|c| (b[(r, c)], d[c]))))
                     .collect()
             }
-            None => (0..n)
-                .map(|r| dot2((0..n).map(|c| (self.stiffness[(r, c)], iota[c]))))
-                .collect(),
+            None => compensated_product(&self.stiffness, iota),
         };
         let (mut num, mut den) = (T::zero(), T::zero());
         for (g, &l) in by_mass.iter().zip(&self.omega2) {
@@ -406,8 +406,8 @@ impl<T: Real> Modes<T> {
             .map_or(self.len(), |i| i + 1))
     }
 
-    /// The mass matrix the modes were computed with.
-    pub(crate) fn mass(&self) -> &DMatrix<T> {
+    /// The mass matrix the modes were computed with, as the system stores it.
+    pub(crate) fn mass(&self) -> &SymmetricMatrix<T> {
         &self.mass
     }
 
@@ -441,9 +441,24 @@ impl<T: Real> Modes<T> {
         for &x in iota {
             crate::error::finite("influence vector", x)?;
         }
-        let n = self.len();
-        Ok(DVector::from_fn(n, |r, _| {
-            dot2((0..n).map(|c| (self.mass[(r, c)], iota[c])))
-        }))
+        Ok(DVector::from_vec(compensated_product(&self.mass, iota)))
     }
+}
+
+/// `A x` with each row's sum compensated ([`dot2`] over the row's stored entries in
+/// column order, as over the dense row: the zeros add nothing), in O(nnz).
+fn compensated_product<T: Real>(a: &SymmetricMatrix<T>, x: &[T]) -> Vec<T> {
+    let mut rows: Vec<Vec<(usize, T)>> = vec![Vec::new(); a.dim()];
+    a.for_each_lower(|i, j, v| {
+        rows[i].push((j, v));
+        if i != j {
+            rows[j].push((i, v));
+        }
+    });
+    rows.into_iter()
+        .map(|mut row| {
+            row.sort_unstable_by_key(|e| e.0);
+            dot2(row.into_iter().map(|(c, v)| (v, x[c])))
+        })
+        .collect()
 }

@@ -551,8 +551,9 @@ impl<T: Real> ModalModel<T> {
             }
         }
         let m = self.modes.mass();
-        let mx = m * DVector::from_column_slice(x0);
-        let mv = m * DVector::from_column_slice(v0);
+        let (mut mx, mut mv) = (DVector::zeros(n), DVector::zeros(n));
+        m.mul_vec(x0, mx.as_mut_slice());
+        m.mul_vec(v0, mv.as_mut_slice());
         let phi = self.modes.shapes();
         let mut out = (Vec::new(), Vec::new(), Vec::new());
         for r in 0..n_modes {

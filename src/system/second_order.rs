@@ -550,9 +550,6 @@ pub(crate) struct UndampedModes<T: Real> {
     pub(crate) shapes: DMatrix<T>,
     /// Whether the frequencies are relatively accurate (`K` positive definite).
     pub(crate) relative: bool,
-    /// The dense `M` and `K` they came from.
-    pub(crate) mass: DMatrix<T>,
-    pub(crate) stiffness: DMatrix<T>,
     /// The system's stiffness elements `B`, `k`, if it gives them.
     pub(crate) elements: Option<(DMatrix<T>, Vec<T>)>,
 }
@@ -587,8 +584,6 @@ pub(crate) fn undamped_modes<T: Real, S: SecondOrderSystem<T> + ?Sized>(
         omega,
         shapes: eig.shapes,
         relative: eig.relative,
-        mass,
-        stiffness,
         elements,
     })
 }
