@@ -7,6 +7,7 @@ mod discontinuity;
 mod dop853;
 mod driver;
 mod exact;
+mod exact_modal;
 mod implicit;
 mod operators_loads;
 mod order;
