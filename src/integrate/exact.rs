@@ -73,8 +73,9 @@ pub enum Hold<T> {
 /// count).
 ///
 /// **Classical damping** (declared, [`DampingStructure::Undamped`] or
-/// [`DampingStructure::Rayleigh`], or found: `C M⁻¹ K` symmetric on the stored entries
-/// for a diagonal `M`, else `C φⱼ = cⱼ M φⱼ` mode by mode) decouples the step: the
+/// [`DampingStructure::Rayleigh`], or found for a diagonal `M`: `C M⁻¹ K` symmetric on
+/// the stored entries; a general `C` with a non-diagonal `M` is taken as not classical)
+/// decouples the step: the
 /// undamped modes (`M`-orthonormal `φⱼ`, once per run, whatever the step size) and each
 /// mode's `qⱼ'' + cⱼ qⱼ' + ωⱼ² qⱼ = φⱼᵀ f` stepped exactly by the one-DOF kernel
 /// above; a step projects `x`, `v` and the loads on the modes and sums them back, `O(n²)`
@@ -561,22 +562,29 @@ struct ModalBasis<T> {
 impl<T: Real> ModalBasis<T> {
     /// The modes of `s` (n > 1) if its damping is classical: declared so
     /// ([`DampingStructure::Undamped`], [`DampingStructure::Rayleigh`], whose `cⱼ = α +
-    /// β ωⱼ²` is taken as is), or found so, mode by mode, as `C φⱼ = cⱼ M φⱼ` to within
-    /// `64 n ε (‖C‖∞ + |cⱼ| ‖M‖∞) ‖φⱼ‖∞` (the modes are a backward-stable eigenbasis);
-    /// `None` otherwise. The modes are [`Modes::new`](crate::modal::Modes::new)'s.
+    /// β ωⱼ²` is taken as is), or found so for a diagonal M, by `C M⁻¹ K` symmetric on
+    /// the stored entries ([`commutes`]) and each computed mode one of C (`cⱼ = φⱼᵀ C
+    /// φⱼ`, see below); `None` otherwise. The modes are [`Modes::new`](crate::modal::Modes::new)'s.
     fn new<S: SecondOrderSystem<T> + ?Sized>(s: &S) -> Result<Option<Self>> {
         let n = s.dof();
         let structure = s.damping_structure();
         let (m, c) = (s.mass_storage()?, s.damping_storage()?);
-        // A diagonal M: classical damping is `C M⁻¹ K` symmetric, checked on the stored
-        // entries before any eigen-decomposition.
-        if matches!(structure, DampingStructure::General)
-            && let Some(d) = m.diagonal_entries()
-            && !commutes(&c, d, s.stiffness_storage()?.as_ref())?
-        {
-            return Ok(None);
+        // General damping is classical if `C M⁻¹ K` is symmetric, checked on the stored
+        // entries (before any eigen-decomposition) for a diagonal M. With another M it is
+        // taken as not classical: a residual test on the computed modes cannot tell a
+        // small dashpot from rounding on a graded system.
+        if matches!(structure, DampingStructure::General) {
+            match m.diagonal_entries() {
+                Some(d) if commutes(&c, d, s.stiffness_storage()?.as_ref())? => {}
+                _ => return Ok(None),
+            }
         }
-        let crate::system::UndampedModes { omega, shapes, .. } = crate::system::undamped_modes(s)?;
+        let crate::system::UndampedModes {
+            omega,
+            shapes,
+            relative,
+            ..
+        } = crate::system::undamped_modes(s)?;
         let buffer = |name| {
             let mut v = Vec::new();
             v.try_reserve_exact(n * n)
@@ -592,13 +600,26 @@ impl<T: Real> ModalBasis<T> {
         for (shape, out) in phi.chunks_exact(n).zip(psi.chunks_exact_mut(n)) {
             m.mul_vec(shape, out);
         }
-        let w2: Vec<T> = omega.iter().map(|&w| w * w).collect();
+        // A rigid-body mode's rounding-level ω is zero (as `Modes::is_rigid_body` says):
+        // left at ε-size, it would add a spurious `ω² t²` to the drift of a free body.
+        let w2: Vec<T> = (0..n)
+            .map(
+                |j| match crate::system::is_rigid_body(&omega, j, relative) {
+                    true => T::zero(),
+                    false => omega[j] * omega[j],
+                },
+            )
+            .collect();
         let rows: Vec<[T; 3]> = match structure {
             DampingStructure::Undamped => w2.iter().map(|&l| [-l, T::zero(), T::one()]).collect(),
             DampingStructure::Rayleigh { alpha, beta } => w2
                 .iter()
                 .map(|&l| [-l, -(alpha + beta * l), T::one()])
                 .collect(),
+            // Found classical on the entries (a diagonal M): cⱼ = φⱼᵀ C φⱼ, each mode
+            // checked to be one of C as well, `C φⱼ = cⱼ M φⱼ` within `64 n ε (‖C‖∞ +
+            // |cⱼ| ‖M‖∞) ‖φⱼ‖∞`: where frequencies repeat, the computed modes are any basis
+            // of their space, which need not be one that diagonalises C.
             DampingStructure::General => {
                 let (norm_c, norm_m) = (row_norm(&c), row_norm(&m));
                 let tol = T::lit(64.0 * n as f64) * T::epsilon();
@@ -1051,8 +1072,9 @@ mod tests {
     use nalgebra::dmatrix;
 
     /// Which damping takes the modal path: declared (Rayleigh), found on the entries
-    /// (diagonal M, `C = 0.01 K`), found mode by mode (consistent M, `C = 0.2 M + 0.01
-    /// K`); not a dashpot between two masses only, with either M; in f64 and f32.
+    /// (diagonal M, `C = 0.01 K`); not a dashpot between two masses only, with either M,
+    /// nor a plain `C = 0.2 M + 0.01 K` with a consistent M (not checked on the entries,
+    /// so not taken as classical); in f64 and f32.
     #[test]
     fn classical_damping_is_recognised() {
         fn check<T: Real>() {
@@ -1069,7 +1091,7 @@ mod tests {
                 ModalBasis::new(&sys).unwrap().is_some()
             };
             assert!(modal(&diagonal, &k * t(0.01)));
-            assert!(modal(&consistent, &consistent * t(0.2) + &k * t(0.01)));
+            assert!(!modal(&consistent, &consistent * t(0.2) + &k * t(0.01)));
             assert!(!modal(&diagonal, dashpot.clone()));
             assert!(!modal(&consistent, dashpot));
             let link = ChainLink {

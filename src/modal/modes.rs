@@ -170,12 +170,8 @@ impl<T: Real> Modes<T> {
     /// ```
     pub fn is_rigid_body(&self, j: usize) -> Result<bool> {
         self.check(j)?;
-        if self.relative {
-            return Ok(false);
-        }
-        let top = self.omega.iter().fold(T::zero(), |a, b| a.max(b.value()));
-        let tol = (T::lit(64.0 * self.len() as f64) * T::epsilon()).sqrt();
-        Ok(self.omega[j].value() <= tol * top)
+        let omega: Vec<T> = self.omega.iter().map(|w| w.value()).collect();
+        Ok(crate::system::is_rigid_body(&omega, j, self.relative))
     }
 
     /// The eigenvalues `ωⱼ²` (rad²/s²): the modal stiffnesses of the mass-normalised

@@ -39,4 +39,4 @@ pub use quarter_car::{QuarterCar, QuarterCarParameters};
 pub use rlc::{ParallelRlc, ParallelRlcState, SeriesRlc, SeriesRlcState};
 pub use scalar::{DampingRegime, ScalarSystem};
 pub use second_order::{DampingStructure, SecondOrderSystem};
-pub(crate) use second_order::{UndampedModes, undamped_modes};
+pub(crate) use second_order::{UndampedModes, is_rigid_body, undamped_modes};

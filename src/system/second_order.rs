@@ -554,6 +554,18 @@ pub(crate) struct UndampedModes<T: Real> {
     pub(crate) elements: Option<(DMatrix<T>, Vec<T>)>,
 }
 
+/// Whether mode `j` of `omega` (ascending, the frequencies of an `n`-DOF system) is a
+/// rigid-body mode: `K` is not known positive definite (`relative` false) and
+/// `ωⱼ ≤ √(64 n ε) ω_max`, the size rounding gives a zero eigenvalue on the dense paths.
+pub(crate) fn is_rigid_body<T: Real>(omega: &[T], j: usize, relative: bool) -> bool {
+    if relative {
+        return false;
+    }
+    let top = omega.iter().fold(T::zero(), |a, b| a.max(*b));
+    let tol = (T::lit(64.0 * omega.len() as f64) * T::epsilon()).sqrt();
+    omega[j] <= tol * top
+}
+
 /// The undamped modes of `s`: the one eigen path (the frequencies of
 /// [`dense_natural_frequencies`], with shapes); for a chain (its elements a chain's
 /// incidence, a diagonal `M`) the frequencies of the chain path (dqds), with those

@@ -787,8 +787,8 @@ fn steady_state_error(sys: &MdofSystem<f64>, h: f64) -> f64 {
 /// Exact stepping of three-mass systems on each of its paths follows a harmonic steady
 /// state from the complex impedance to 1e-13 of its amplitude, at ω h = 0.6 and 2.1:
 /// - the dense transition: a dashpot between the first two masses only (non-classical);
-/// - modal coordinates, found classical mode by mode: a consistent (non-diagonal) M with
-///   `C = 0.2 M + 0.01 K` given as a plain matrix;
+/// - the dense transition again: a consistent (non-diagonal) M with `C = 0.2 M + 0.01 K`
+///   given as a plain matrix (classical, but not found so on the entries);
 /// - modal coordinates, found classical on the entries (`C M⁻¹ K` symmetric): the
 ///   diagonal M with `C = 0.01 K`.
 #[test]

@@ -255,7 +255,6 @@ fn rigid_body_modes_of_a_free_free_chain_are_exact() {
 /// at t = 10⁴ s (the same chain built by `MdofSystem::chain` has ω₀ = 0 and is exact to
 /// rounding, as above). Expected: 1e-13 (100 steps, as above).
 #[test]
-#[ignore = "bug: a rigid-body mode keeps its rounding-level ω (1.3e-8 rad/s): drift off by ω²t²/12"]
 fn rigid_body_mode_of_an_assembled_singular_stiffness_is_exact() {
     let ks = [3.0, 1.0, 4.0, 1.5];
     let masses = [1.8, 0.6, 2.8, 1.1, 3.4];
@@ -572,19 +571,20 @@ fn nearly_classical_damping_is_not_dropped() {
     }
 }
 
-/// BUG: the mode-by-mode test of classical damping (`C φⱼ = cⱼ M φⱼ` within
-/// `64 n ε (‖C‖∞ + |cⱼ| ‖M‖∞) ‖φⱼ‖∞`) is normwise: on a graded system `‖C‖∞` is the stiff
-/// end's, and a dashpot at the soft end far above rounding there passes it. A chain of 8
+/// A normwise mode-by-mode test of classical damping (`C φⱼ = cⱼ M φⱼ` within
+/// `64 n ε (‖C‖∞ + |cⱼ| ‖M‖∞) ‖φⱼ‖∞`) cannot see a dashpot at the soft end of a graded
+/// system far above rounding there (`‖C‖∞` is the stiff end's), so a general C with a
+/// non-diagonal M is taken as not classical and runs on the dense path. A chain of 8
 /// unit masses on springs from 1e3 down to 1e-6 N/m (consistent, tridiagonal mass 0.1
 /// off the diagonal, so the entrywise test of a diagonal M is not used), `C = K` plus a
 /// dashpot between the last two masses of 1e-4 times the last link's damping (1e-10
-/// N·s/m): it takes the modal path, drops the dashpot's coupling of the two lowest modes,
-/// and misses the harmonic steady state from `Frf` at the second frequency by 5.2e-8 of
-/// its amplitude (DOP853 at 1e-13 follows it to 1e-13; with the dashpot 1e-2 of the
-/// link's the run takes the dense path, 4e-10; with no dashpot, the modal path, 1.3e-14).
-/// Expected: 1e-12, as for the other paths.
+/// N·s/m): the modal path would drop the dashpot's coupling of the two lowest modes and
+/// miss the harmonic steady state from `Frf` at the second frequency by 5.2e-8 of its
+/// amplitude (DOP853 at 1e-13 follows it to 1e-13). The dense path keeps it; its
+/// exponential is accurate normwise, which on these nine decades is 3.3e-10 of the
+/// amplitude (4e-10 with a dashpot 1e-2 of the link's): the bound is 5e-9, ten times
+/// under the dropped coupling's error.
 #[test]
-#[ignore = "bug: the normwise mode-by-mode test takes a graded system's soft-end dashpot as classical (5e-8)"]
 fn nearly_classical_damping_of_a_graded_system_is_not_dropped() {
     let n = 8;
     let links: Vec<ChainLink<f64>> = (0..n)
@@ -611,7 +611,11 @@ fn nearly_classical_damping_of_a_graded_system_is_not_dropped() {
     let steady = SteadyState::new(&sys, n - 1, w);
     let h = 0.3 / w;
     let e = steady.run_error(&sys, h, 100.0 * h, &[]);
-    assert!(e < 1e-12, "{e:e} (dense path: {})", sys.took_dense_path());
+    assert!(
+        sys.took_dense_path(),
+        "a non-diagonal M with a general C taken as classical"
+    );
+    assert!(e < 5e-9, "{e:e}");
 }
 
 /// A fixed–free chain of `n` links (masses 1 + 0.3 i kg, springs 60 + 15 i N/m) with
