@@ -317,19 +317,13 @@ impl<T: Real> FrameModel<T> {
         let (ea, ei) = (e * area / l, e * inertia / (l * l * l));
         let mut kl = [[T::zero(); 6]; 6];
         // Axial (local u at 0 and 3).
-        kl[0][0] = ea;
-        kl[3][3] = ea;
-        kl[0][3] = -ea;
-        kl[3][0] = -ea;
+        pair(&mut kl, (0, 3), ea, -ea);
         bending(&mut kl, ei, l, [1, 2, 4, 5]);
         let ml = match mass {
             MassMatrix::Consistent => {
                 let mut ml = [[T::zero(); 6]; 6];
                 let axial = rho * l / T::lit(6.0);
-                ml[0][0] = axial * T::lit(2.0);
-                ml[3][3] = axial * T::lit(2.0);
-                ml[0][3] = axial;
-                ml[3][0] = axial;
+                pair(&mut ml, (0, 3), axial * T::lit(2.0), axial);
                 consistent_bending(&mut ml, rho * l / T::lit(420.0), l, [1, 2, 4, 5]);
                 ml
             }
@@ -428,20 +422,14 @@ impl<T: Real> FrameModel<T> {
         let g = self.geometry(a, b)?;
         let l = g.length;
         let mut kl = [[T::zero(); 6]; 6];
-        kl[0][0] = ea / l;
-        kl[3][3] = ea / l;
-        kl[0][3] = -ea / l;
-        kl[3][0] = -ea / l;
+        pair(&mut kl, (0, 3), ea / l, -ea / l);
         let ml = match mass {
             MassMatrix::Consistent => {
                 let mut ml = [[T::zero(); 6]; 6];
                 let q = rho * l / T::lit(6.0);
-                for (p, r) in [(0, 3), (1, 4)] {
-                    ml[p][p] = q * T::lit(2.0);
-                    ml[r][r] = q * T::lit(2.0);
-                    ml[p][r] = q;
-                    ml[r][p] = q;
-                }
+                // Along (local u) and across (local v) the bar.
+                pair(&mut ml, (0, 3), q * T::lit(2.0), q);
+                pair(&mut ml, (1, 4), q * T::lit(2.0), q);
                 ml
             }
             MassMatrix::Lumped => lumped(rho * l, l, false),
@@ -863,6 +851,14 @@ impl<T: Real> Geometry<T> {
         }
         out
     }
+}
+
+/// Sets `[d o; o d]` at local indices `(p, r)`.
+fn pair<T: Real>(a: &mut [[T; 6]; 6], (p, r): (usize, usize), d: T, o: T) {
+    a[p][p] = d;
+    a[r][r] = d;
+    a[p][r] = o;
+    a[r][p] = o;
 }
 
 /// Adds `f [12 6ℓ −12 6ℓ; 6ℓ 4ℓ² −6ℓ 2ℓ²; −12 −6ℓ 12 −6ℓ; 6ℓ 2ℓ² −6ℓ 4ℓ²]` (`f = EI/ℓ³`)

@@ -22,6 +22,24 @@ fn omega<S: SecondOrderSystem<f64>>(s: &S) -> Vec<f64> {
         .collect()
 }
 
+/// The steel column and beam sections of the frame tests and `tools/frame_reference.py`
+/// (the beams carry 1000 kg/m of slab).
+fn steel() -> (Section<f64>, Section<f64>) {
+    let column = Section {
+        youngs_modulus: 2e11,
+        area: 1.2e-2,
+        inertia: 2e-4,
+        mass_per_length: 94.2,
+    };
+    let beam = Section {
+        youngs_modulus: 2e11,
+        area: 8e-3,
+        inertia: 3e-4,
+        mass_per_length: 1062.8,
+    };
+    (column, beam)
+}
+
 /// A cantilever of `parts` frame elements from the origin along the angle `alpha`.
 fn cantilever<T: Real>(alpha: f64, parts: usize, mass: MassMatrix) -> FrameModel<T> {
     let s = Section {
@@ -214,18 +232,7 @@ fn springs_and_masses_are_the_shear_building() {
 /// masses of all modes sum to `ιᵀ M ι`, the mass that moves with the ground, to 1e-12.
 #[test]
 fn effective_masses_sum_to_the_moving_mass() {
-    let col = Section {
-        youngs_modulus: 2e11,
-        area: 1.2e-2,
-        inertia: 2e-4,
-        mass_per_length: 94.2,
-    };
-    let beam = Section {
-        youngs_modulus: 2e11,
-        area: 8e-3,
-        inertia: 3e-4,
-        mass_per_length: 1062.8,
-    };
+    let (col, beam) = steel();
     let mut m = FrameModel::new();
     let (b0, b1) = (m.node(0.0, 0.0).unwrap(), m.node(6.0, 0.0).unwrap());
     let (t0, t1) = (m.node(0.0, 3.2).unwrap(), m.node(6.0, 3.2).unwrap());
@@ -262,18 +269,7 @@ fn effective_masses_sum_to_the_moving_mass() {
 fn a_large_frame_is_stored_sparse() {
     use vibration::forcing::{AtDof, Step};
     use vibration::integrate::{Newmark, Output, Simulation};
-    let col = Section {
-        youngs_modulus: 2e11,
-        area: 1.2e-2,
-        inertia: 2e-4,
-        mass_per_length: 94.2,
-    };
-    let beam = Section {
-        youngs_modulus: 2e11,
-        area: 8e-3,
-        inertia: 3e-4,
-        mass_per_length: 1062.8,
-    };
+    let (col, beam) = steel();
     let (storeys, bays) = (20, 6);
     let mut m = FrameModel::new();
     let grid: Vec<Vec<_>> = (0..=storeys)
@@ -426,18 +422,7 @@ fn a_three_storey_frame_against_mpmath_and_opensees() {
             .collect()
     };
     let (reference, fractions) = (numbers("omega_rad_s"), numbers("effective_mass_fraction_x"));
-    let col = Section {
-        youngs_modulus: 2e11,
-        area: 1.2e-2,
-        inertia: 2e-4,
-        mass_per_length: 94.2,
-    };
-    let beam = Section {
-        youngs_modulus: 2e11,
-        area: 8e-3,
-        inertia: 3e-4,
-        mass_per_length: 1062.8,
-    };
+    let (col, beam) = steel();
     let mut m = FrameModel::new();
     let grid: Vec<Vec<_>> = (0..=3)
         .map(|s| {
